@@ -205,6 +205,11 @@ pub(crate) enum Command {
         /// Worker threads (default: one per core).
         #[arg(long, value_name = "T", value_parser = clap::value_parser!(u64).range(1..=1024))]
         threads: Option<u64>,
+        /// Propagate the stated input uncertainties only. By default each
+        /// branch's model-error prior (the pair check's, docs/output.md) is
+        /// sampled with them, so that the intervals cover the truth.
+        #[arg(long)]
+        inputs_only: bool,
     },
     /// Derivatives of every output with respect to every uncertain input of
     /// CASE, their shares of the output's variance, and the range method's

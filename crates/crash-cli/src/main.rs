@@ -40,7 +40,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
             seed,
             json,
             threads,
-        } => monte_carlo(&case, samples, seed, json, threads),
+            inputs_only,
+        } => monte_carlo(&case, samples, seed, json, threads, inputs_only),
         Command::Sensitivity { case, json } => sensitivity(&case, json),
         Command::Report {
             case,

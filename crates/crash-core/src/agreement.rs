@@ -298,7 +298,7 @@ const fn tol(site: ModelError, damage: ModelError) -> PairTolerance {
 /// | separation speed at the centroids (2.6 / 4.6d) | 10 %, ≥ 2 mph | 15 %, ≥ 1 mph |
 /// | restitution (2.7 / 3.4) | 0.05 | 0.05 |
 /// | impact speed, closing speed, delta-V (2.1, 2.2, 2.3 / 5.1, 4.6) | 5 %, ≥ 1 mph | 15 %, ≥ 1 mph |
-/// | force angle (2.4 / examination) | 5° | 10° |
+/// | force angle (2.4 / examination) | 2° | 10° |
 pub const DEFAULT_TOLERANCES: [PairTolerance; KINDS] = {
     let speed_site = ModelError::new(0.05, MPH);
     let speed_damage = ModelError::new(0.15, MPH);
@@ -324,7 +324,7 @@ pub const DEFAULT_TOLERANCES: [PairTolerance; KINDS] = {
         // DeltaV
         tol(speed_site, speed_damage),
         // ForceAngle
-        tol(ModelError::new(0.0, 5.0 * DEGREE), ModelError::new(0.0, 10.0 * DEGREE)),
+        tol(ModelError::new(0.0, 2.0 * DEGREE), ModelError::new(0.0, 10.0 * DEGREE)),
     ]
 };
 

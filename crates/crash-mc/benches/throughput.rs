@@ -29,6 +29,7 @@ fn bench_threads(bencher: divan::Bencher, threads: Option<usize>) {
         samples: SAMPLES,
         seed: 1,
         threads,
+        model_error: true,
     };
     bencher
         .counter(ItemsCount::new(SAMPLES))
@@ -51,7 +52,7 @@ fn all_threads(bencher: divan::Bencher) {
 #[divan::bench(sample_size = 2000)]
 fn per_sample(bencher: divan::Bencher) {
     let case = common::intersection_ten_inputs();
-    let plan = Plan::new(&case, 1).expect("valid inputs");
+    let plan = Plan::new(&case, 1, true).expect("valid inputs");
     let mut work = case.clone();
     let mut stats = plan.stats();
     let mut rng = crash_mc::mc::chunk_rng(1, 0);
@@ -67,7 +68,7 @@ fn per_sample(bencher: divan::Bencher) {
 #[divan::bench(sample_size = 2000)]
 fn reconstruct_only(bencher: divan::Bencher) {
     let case = common::intersection_ten_inputs();
-    let plan = Plan::new(&case, 1).expect("valid inputs");
+    let plan = Plan::new(&case, 1, true).expect("valid inputs");
     let mut work = case.clone();
     let mut rng = crash_mc::mc::chunk_rng(1, 0);
     let mut rec = Reconstruction::blank(case.mode);

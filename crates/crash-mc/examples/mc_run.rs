@@ -19,7 +19,7 @@ fn main() {
     let threads: Option<usize> = args.next().and_then(|a| a.parse().ok());
     let case = common::intersection_ten_inputs();
     if samples == 0 {
-        let plan = crash_mc::mc::Plan::new(&case, 1).expect("valid inputs");
+        let plan = crash_mc::mc::Plan::new(&case, 1, true).expect("valid inputs");
         println!("pilot only: {} outputs", plan.outputs.len());
         return;
     }
@@ -27,6 +27,7 @@ fn main() {
         samples,
         seed: 1,
         threads,
+        model_error: true,
     };
     let start = std::time::Instant::now();
     let mc = crash_mc::run(&case, &options).expect("valid inputs");

@@ -32,6 +32,7 @@ pub mod error;
 pub mod inputs;
 mod linalg;
 pub mod mc;
+pub mod model_error;
 pub mod normal;
 pub mod outputs;
 pub mod refine;

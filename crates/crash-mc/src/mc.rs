@@ -19,10 +19,11 @@
 //! the same for 10⁸ samples as for 10⁶.
 
 use crate::inputs::{InputSummary, Inputs};
+use crate::model_error::ModelErrors;
 use crate::outputs::{outputs, Output};
 use crate::stats::{Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
-use crash_core::agreement::AgreementOptions;
+use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
 use crash_core::reconstruct::{reconstruct_into, Reconstruction};
 use rand_core::SeedableRng;
@@ -45,6 +46,9 @@ pub struct McOptions {
     pub seed: u64,
     /// Worker threads; `None`: one per core.
     pub threads: Option<usize>,
+    /// Sample each branch's model-error prior with the inputs
+    /// ([`crate::model_error`]); `false`: the stated inputs' spread only.
+    pub model_error: bool,
 }
 
 /// The generator of chunk `chunk` of a run with `seed`.
@@ -77,21 +81,24 @@ pub struct Plan {
     pub inputs: Inputs,
     pub outputs: Vec<Output>,
     pub layout: Layout,
+    /// The branches' priors when they are sampled, else `None`.
+    pub model_errors: Option<ModelErrors>,
 }
 
 impl Plan {
-    /// Check the inputs and run the pilot.
-    pub fn new(case: &Case, seed: u64) -> Result<Plan, Error> {
+    /// Check the inputs and run the pilot; `model_error`: sample the
+    /// branches' priors ([`McOptions::model_error`]).
+    pub fn new(case: &Case, seed: u64, model_error: bool) -> Result<Plan, Error> {
         let inputs = Inputs::new(case)?;
         let outputs = outputs(case.units);
+        let model_errors = model_error.then(|| ModelErrors::new(&priors_with_stated(case)));
         let mut pilot = Pilot::new(outputs.len());
         let mut work = case.clone();
         work.options.agreement = AgreementOptions::off();
         let mut rng = pilot_rng(seed);
         let mut rec = Reconstruction::blank(case.mode);
         for _ in 0..PILOT {
-            inputs.sample_into(&mut rng, &mut work);
-            reconstruct_into(&work, &mut rec);
+            sample(&inputs, model_errors.as_ref(), &mut rng, &mut work, &mut rec);
             pilot.push(&outputs, &rec);
         }
         let layout = pilot.layout();
@@ -99,6 +106,7 @@ impl Plan {
             inputs,
             outputs,
             layout,
+            model_errors,
         })
     }
 
@@ -119,8 +127,7 @@ impl Plan {
         let mut rng = chunk_rng(seed, chunk);
         let mut rec = Reconstruction::blank(case.mode);
         for _ in 0..chunk_len(chunk, samples) {
-            self.inputs.sample_into(&mut rng, case);
-            reconstruct_into(case, &mut rec);
+            sample(&self.inputs, self.model_errors.as_ref(), &mut rng, case, &mut rec);
             stats.push(&self.layout, &self.outputs, &rec);
         }
     }
@@ -139,9 +146,30 @@ impl Plan {
                  linear within a bin: each is within one bin width of the sample percentile \
                  (`error` gives the bound; wider where a percentile falls outside the histogram)"
             ),
+            spread: if self.model_errors.is_some() {
+                "inputs and model error"
+            } else {
+                "inputs only"
+            },
             inputs: self.inputs.summaries(),
             outputs: total.summary(&self.layout, &self.outputs),
         }
+    }
+}
+
+/// One sample: draw the inputs into `case`, reconstruct into `rec`, then
+/// (when sampled) draw and apply the branches' model errors.
+fn sample(
+    inputs: &Inputs,
+    model_errors: Option<&ModelErrors>,
+    rng: &mut Xoshiro256PlusPlus,
+    case: &mut Case,
+    rec: &mut Reconstruction,
+) {
+    inputs.sample_into(rng, case);
+    reconstruct_into(case, rec);
+    if let Some(m) = model_errors {
+        m.apply(&ModelErrors::draw(rng), rec);
     }
 }
 
@@ -158,6 +186,9 @@ pub struct MonteCarlo {
     pub bins: usize,
     pub generator: &'static str,
     pub percentile_note: String,
+    /// What the spread stands for: "inputs and model error" (the
+    /// branches' priors sampled with the inputs) or "inputs only".
+    pub spread: &'static str,
     pub inputs: Vec<InputSummary>,
     pub outputs: Vec<OutputSummary>,
 }
@@ -185,7 +216,7 @@ pub fn run_with_progress(case: &Case, options: &McOptions, progress: &mut dyn Fn
         Some(t) => t,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let plan = Plan::new(case, options.seed)?;
+    let plan = Plan::new(case, options.seed, options.model_error)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .thread_name(|i| format!("crash-mc-{i}"))

@@ -7,6 +7,15 @@ use crate::sensitivity::Sensitivity;
 use crate::stats::OutputSummary;
 use std::fmt::Write;
 
+/// What the spread line adds to the run's `spread`.
+fn spread_note(spread: &str) -> &'static str {
+    if spread == "inputs only" {
+        " (--inputs-only: the branches' model errors are not in these intervals)"
+    } else {
+        " (each branch's model-error prior sampled with the inputs; --inputs-only leaves it out)"
+    }
+}
+
 /// A number to four significant digits, without exponent for the
 /// magnitudes of this program ("0.7512", "25.21", "33038"): the reports'
 /// one formatter, [`crash_core::format::significant`].
@@ -65,6 +74,7 @@ pub fn mc_text(mc: &MonteCarlo, timing: Option<Timing>) -> String {
     for i in &mc.inputs {
         let _ = writeln!(s, "  {:<40} {}", i.path, i.describe());
     }
+    let _ = writeln!(s, "\nSpread: {}{}", mc.spread, spread_note(mc.spread));
     let _ = writeln!(
         s,
         "\n{:<50} {:>7} {:>10} {:>9} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>8}",

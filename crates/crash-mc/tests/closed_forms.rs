@@ -16,6 +16,8 @@ fn options() -> McOptions {
         samples: SAMPLES,
         seed: 42,
         threads: None,
+        // The closed forms are of the inputs' spread alone.
+        model_error: false,
     }
 }
 
@@ -237,4 +239,40 @@ fn truncated_normal_input_has_the_truncated_moments() {
             );
         }
     }
+}
+
+#[test]
+fn sampled_model_error_adds_its_variance_to_the_inputs_spread() {
+    // v' = v + σ(v)·z with z ~ N(0, 1) independent of the inputs and
+    // σ(v) = r|v| (above the 1 mph floor): E[v'] = E[v] and
+    // Var(v') = Var(v) + r² E[v²] = Var(v) + r² (Var(v) + E[v]²).
+    let case = common::intersection_ten_inputs();
+    let r = crash_core::agreement::priors_with_stated(&case)
+        .tolerance(crash_core::agreement::PairKind::DeltaV)
+        .damage
+        .relative;
+    let inputs_only = run(&case, &options()).unwrap();
+    let with = run(
+        &case,
+        &McOptions {
+            model_error: true,
+            ..options()
+        },
+    )
+    .unwrap();
+    assert_eq!(inputs_only.spread, "inputs only");
+    assert_eq!(with.spread, "inputs and model error");
+    let name = "vehicle[2].delta_v_damage";
+    let (a, b) = (inputs_only.output(name).unwrap(), with.output(name).unwrap());
+    let (m, sd) = (a.mean.unwrap(), a.sd.unwrap());
+    assert!(r * (m - 4.0 * sd) > 1.0, "above the 1 mph floor: {m} ± {sd} mph");
+    let expected = (sd * sd + r * r * (sd * sd + m * m)).sqrt();
+    let sd_with = b.sd.unwrap();
+    // The sd of a sample sd is about sd/√(2n) for a near-normal output.
+    let se = expected / (2.0 * SAMPLES as f64).sqrt();
+    assert!(
+        (sd_with - expected).abs() < 4.0 * se,
+        "sd {sd_with} against {expected} ± {se} (inputs alone {sd}, r = {r})"
+    );
+    assert!((b.mean.unwrap() - m).abs() < 4.0 * sd_with / (SAMPLES as f64).sqrt());
 }

@@ -18,7 +18,19 @@ fn options(threads: usize) -> McOptions {
         samples: SAMPLES,
         seed: SEED,
         threads: Some(threads),
+        model_error: true,
     }
+}
+
+/// After each sample's reconstruction, the branches' model errors drawn
+/// from the same generator (crash_mc::model_error).
+fn plain_model_error(
+    plan: &Plan,
+    rng: &mut rand_xoshiro::Xoshiro256PlusPlus,
+    rec: &mut crash_core::reconstruct::Reconstruction,
+) {
+    let errors = plan.model_errors.as_ref().expect("sampled by default");
+    errors.apply(&crash_mc::model_error::ModelErrors::draw(rng), rec);
 }
 
 #[test]
@@ -26,7 +38,7 @@ fn parallel_sampler_equals_a_plain_loop_bit_for_bit() {
     let case = common::intersection_ten_inputs();
     // The plain loop: one case, chunk after chunk, each chunk's statistics
     // from its own generator, added to the total in chunk order.
-    let plan = Plan::new(&case, SEED).unwrap();
+    let plan = Plan::new(&case, SEED, true).unwrap();
     let mut work = case.clone();
     let mut total = plan.stats();
     for c in 0..chunks(SAMPLES) {
@@ -34,7 +46,8 @@ fn parallel_sampler_equals_a_plain_loop_bit_for_bit() {
         let mut chunk = plan.stats();
         for _ in 0..chunk_len(c, SAMPLES) {
             plan.inputs.sample_into(&mut rng, &mut work);
-            let rec = reconstruct(&work);
+            let mut rec = reconstruct(&work);
+            plain_model_error(&plan, &mut rng, &mut rec);
             chunk.push(&plan.layout, &plan.outputs, &rec);
         }
         total.merge(&chunk);
@@ -60,7 +73,7 @@ fn moments_agree_with_a_naive_computation() {
     // Mean and sd of one output from all its values kept in memory, summed
     // plainly: equal to the streaming statistics to rounding.
     let case = common::intersection_ten_inputs();
-    let plan = Plan::new(&case, SEED).unwrap();
+    let plan = Plan::new(&case, SEED, true).unwrap();
     let key = plan
         .outputs
         .iter()
@@ -73,7 +86,9 @@ fn moments_agree_with_a_naive_computation() {
         let mut rng = chunk_rng(SEED, c);
         for _ in 0..chunk_len(c, SAMPLES) {
             plan.inputs.sample_into(&mut rng, &mut work);
-            if let Some(v) = out.get(&reconstruct(&work)) {
+            let mut rec = reconstruct(&work);
+            plain_model_error(&plan, &mut rng, &mut rec);
+            if let Some(v) = out.get(&rec) {
                 values.push(v / out.factor);
             }
         }
@@ -108,6 +123,7 @@ fn a_different_seed_gives_different_samples() {
             samples: 2000,
             seed: 1,
             threads: Some(1),
+            model_error: true,
         },
     )
     .unwrap();
@@ -117,6 +133,7 @@ fn a_different_seed_gives_different_samples() {
             samples: 2000,
             seed: 2,
             threads: Some(1),
+            model_error: true,
         },
     )
     .unwrap();

@@ -269,6 +269,7 @@ fn mc(case: Case, query: &str, opts: &ServeOptions) -> Result<Value, Reply> {
         samples,
         seed,
         threads: None,
+        model_error: true,
     };
     match crash_mc::mc::run(&case, &options) {
         Ok(result) => {

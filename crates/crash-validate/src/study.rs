@@ -481,6 +481,7 @@ pub fn run_case(options: &StudyOptions, index: usize) -> CaseResult {
                 samples: options.mc_samples,
                 seed: mc_seed,
                 threads: Some(1),
+                model_error: true,
             },
         );
         match run {

@@ -2,23 +2,24 @@
 //! (crash_mc::run, 2000 samples per case) covers the truth in 95 ± 2 % of
 //! the cases.
 //!
-//! Size: each `crash_mc::run` has a 10 000-sample pilot whatever the
-//! number of samples, about 0.4 s per case in a debug build, so this test
-//! runs 24 cases (48 intervals per output, both vehicles): the binomial se
-//! at 95 % is 3.1 %, and the test allows ± 3 se (±9.4 %) — it can show a
-//! gross miscalibration only; docs/validation.md has the 400-case run
-//! (800 intervals per output, se 0.77 %) where ±2 % is judged.
+//! Size: the documented study, 400 cases (docs/validation.md, seed 1;
+//! the physics and samplers are optimised in test builds, Cargo.toml).
+//! The two vehicles' intervals of a case share its model-error draw, so
+//! the standard error of a coverage is counted over cases, not intervals:
+//! √(0.95 · 0.05 / 400) = 1.1 %. A coverage passes when it is within
+//! 95 ± 2 % up to one such standard error (91.9–98.1 %): the criterion,
+//! short of what this many cases can resolve.
 //!
-//! The intervals propagate the stated input uncertainties only: the
-//! damage outputs miss the branch's model error (class stiffness against
-//! the true one, the restitution law 3.4) unless the inputs' spread covers
-//! it. A failure of the damage rows is that finding.
+//! The intervals sample each branch's model-error prior with the stated
+//! inputs (crash_mc::model_error, the default): with the inputs alone the
+//! damage rows covered 78 % (5.1) and 41 % (ΔV), finding 4 of
+//! docs/validation.md.
 
 use crash_validate::study::McOutput;
 use crash_validate::StudyOptions;
 use std::sync::OnceLock;
 
-const CASES: usize = 24;
+const CASES: usize = 400;
 
 fn check(outputs: &[McOutput]) {
     static S: OnceLock<crash_validate::Summary> = OnceLock::new();
@@ -38,12 +39,12 @@ fn check(outputs: &[McOutput]) {
             .coverage_of("crash mc 2.5–97.5 %", o.name())
             .unwrap_or_else(|| panic!("no coverage of {}", o.name()));
         assert_eq!(c.n, 2 * CASES, "{}: {} intervals", o.name(), c.n);
-        let se = (0.95 * 0.05 / c.n as f64).sqrt();
-        let (lo, hi) = (0.95 - 3.0 * se, 0.95 + 3.0 * se);
+        let se = (0.95 * 0.05 / CASES as f64).sqrt();
+        let (lo, hi) = (0.93 - se, 0.97 + se);
         println!("{}: {} of {} ({:.1} %)", o.name(), c.covered, c.n, 100.0 * c.rate);
         if !(lo..=hi).contains(&c.rate) {
             problems.push(format!(
-                "{}: {} of {} covered ({:.1} %), outside 95 % ± 3 se ({:.1}–{:.1} %)",
+                "{}: {} of {} covered ({:.1} %), outside 95 ± 2 % ± 1 se ({:.1}–{:.1} %)",
                 o.name(),
                 c.covered,
                 c.n,
@@ -66,7 +67,6 @@ fn crash_mc_95_percent_intervals_of_the_site_branch_cover_the_truth() {
 }
 
 #[test]
-#[ignore = "issue 15 open, finding 4 of docs/validation.md: crash mc samples the stated inputs only, not the damage model error (78 % and 41 % coverage); run with --ignored"]
 fn crash_mc_95_percent_intervals_of_the_damage_branch_cover_the_truth() {
     check(&[McOutput::ImpactSpeedDamage, McOutput::DeltaVDamage]);
 }

@@ -36,6 +36,7 @@ pub(crate) fn report(
             samples,
             seed,
             threads: None,
+            model_error: true,
         };
         if let Ok(mc) = crash_mc::mc::run(&case, &opts) {
             extras.seed = Some(seed);

@@ -18,6 +18,7 @@ pub(crate) fn monte_carlo(
     seed: u64,
     json: bool,
     threads: Option<u64>,
+    inputs_only: bool,
 ) -> Result<(), Failure> {
     use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
     use std::io::IsTerminal;
@@ -27,6 +28,7 @@ pub(crate) fn monte_carlo(
         samples,
         seed,
         threads: threads.map(|t| t as usize),
+        model_error: !inputs_only,
     };
     // A progress bar on stderr, when it is a terminal, once the run has
     // lasted a second.
