@@ -542,7 +542,7 @@ mod tests {
             });
             case.vehicles[1].fixed = true;
             let rec = reconstruct(&case);
-            let via = rec.closing_speed_at_centroid_damage.unwrap();
+            let via = rec.damage.closing_speed_at_centroid.unwrap();
             let direct = barrier_speed(&t, s, reading);
             assert!((via - direct).abs() < 1e-9 * direct, "{via} vs {direct}");
         }

@@ -13,10 +13,10 @@
 use std::collections::HashSet;
 use std::sync::OnceLock;
 
-use crash_core::reconstruct::{PdofSource, Reconstruction, VehicleResult};
+use crash_core::reconstruct::{PdofSource, Reconstruction};
 use crash_core::spin::RunoutMethod;
 use crash_core::units::{LengthKind, UnitSystem};
-use crash_report::quantities::{Field, CASE, VEHICLE};
+use crash_report::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
 
 use crate::error::RowError;
 use crate::num::Digits;
@@ -26,8 +26,8 @@ use crate::num::Digits;
 pub(crate) enum Source {
     /// The input line number.
     Line,
-    Vehicle(usize, &'static Field<VehicleResult>),
-    Case(&'static Field<Reconstruction>),
+    Vehicle(usize, &'static Field<VehicleGet>),
+    Case(&'static Field<CaseGet>),
     /// `pdof_source` of a vehicle (text).
     PdofFrom(usize),
     /// The run-out method of a vehicle (text).
@@ -209,16 +209,16 @@ pub(crate) fn encode_results<S: Sink>(
         match c.source {
             Source::Line => sink.line(line),
             Source::Vehicle(v, f) => {
-                let x = rec.and_then(|r| (f.get)(&r.vehicles[v])).map(|x| x / c.factor);
+                let x = rec.and_then(|r| f.value(r, v)).map(|x| x / c.factor);
                 sink.number(x.filter(|x| x.is_finite()));
             }
             Source::Case(f) => {
-                let x = rec.and_then(|r| (f.get)(r)).map(|x| x / c.factor);
+                let x = rec.and_then(|r| f.value(r)).map(|x| x / c.factor);
                 sink.number(x.filter(|x| x.is_finite()));
             }
-            Source::PdofFrom(v) => sink.text(rec.and_then(|r| r.vehicles[v].pdof_source).map(pdof_source)),
-            Source::SpinMethod(v) => sink.text(rec.and_then(|r| r.vehicles[v].runout).map(|r| method(r.method))),
-            Source::MomentumRejected => sink.text(rec.map(|r| if r.momentum_rejected { "true" } else { "false" })),
+            Source::PdofFrom(v) => sink.text(rec.and_then(|r| r.damage.vehicles[v].pdof_source).map(pdof_source)),
+            Source::SpinMethod(v) => sink.text(rec.and_then(|r| r.separation[v].runout).map(|r| method(r.method))),
+            Source::MomentumRejected => sink.text(rec.map(|r| if r.site.momentum_rejected { "true" } else { "false" })),
             Source::Warnings => {
                 scratch.clear();
                 if let Some(r) = rec {

@@ -78,7 +78,7 @@ stiffness = { A = 356, B = 34, G = 1874 }
         "{:?}",
         r.warnings
     );
-    assert!(r.vehicles[1].delta_v_damage.is_some());
+    assert!(r.damage.vehicles[1].delta_v.is_some());
 }
 
 #[test]

@@ -236,7 +236,7 @@ fn example_scene_intersection_reproduces_intersection() {
     }
     // The reconstruction agrees to within 1 %.
     let (a, b) = (reconstruct(&scene), reconstruct(&reduced));
-    for (x, y) in a.vehicles.iter().zip(&b.vehicles) {
+    for (x, y) in a.site.vehicles.iter().zip(&b.site.vehicles) {
         assert_relative_eq!(x.impact_speed.unwrap(), y.impact_speed.unwrap(), max_relative = 0.01);
         assert_relative_eq!(x.delta_v.unwrap(), y.delta_v.unwrap(), max_relative = 0.01);
     }
@@ -435,7 +435,7 @@ fn two_surfaces_by_hand() {
     assert_relative_eq!(t.braking, 0.3);
     assert_relative_eq!(t.final_drag.unwrap(), 0.15, max_relative = 1e-14);
     let r = reconstruct(&c);
-    let u_f = r.vehicles[0].runout.unwrap().post_spin_speed;
+    let u_f = r.separation[0].runout.unwrap().post_spin_speed;
     assert_relative_eq!(u_f * u_f, 2.0 * G * 0.15 * 5.0, max_relative = 1e-12);
     assert_relative_eq!(u_f, 3.835_358, max_relative = 1e-6);
     assert!(derived(&c, 0, "μ").1.contains("12 m at μ 0.8, 8 m at μ 0.5"));
@@ -444,7 +444,7 @@ fn two_surfaces_by_hand() {
     let c = ok(&metric(&format!(
         "{DIRECT}[vehicle.trajectory]\nspin_distance = 35\nsurfaces = [{{ distance = 20, friction = 0.8 }}, {{ distance = 15, friction = 0.4 }}]\n"
     )));
-    let u = reconstruct(&c).vehicles[0].runout.unwrap().separation_speed;
+    let u = reconstruct(&c).separation[0].runout.unwrap().separation_speed;
     assert_relative_eq!(u * u, 2.0 * G * 22.0, max_relative = 1e-12);
     assert_relative_eq!(u, 20.772_40, max_relative = 1e-6);
 }
@@ -465,7 +465,7 @@ fn grade_by_hand() {
     let c = ok(&metric(&format!(
         "{DIRECT}[vehicle.trajectory]\nspin_distance = 20\nfriction = 0.7\nbraking = 0.5\ngrade = \"-5 %\"\n"
     )));
-    let u = reconstruct(&c).vehicles[0].runout.unwrap().separation_speed;
+    let u = reconstruct(&c).separation[0].runout.unwrap().separation_speed;
     assert_relative_eq!(u * u, 117.532_98, max_relative = 1e-7);
     assert_relative_eq!(u, 10.841_26, max_relative = 1e-6);
     assert!(derived(&c, 0, "μ").1.starts_with("no rotation"));

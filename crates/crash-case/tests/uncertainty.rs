@@ -658,7 +658,11 @@ fn a_midpoint_nominal_is_the_plain_value_to_rounding() {
     nominal.uncertain.clear();
     assert_same_case(&nominal, &plain, 1e-15);
     let (a, b) = (reconstruct(&c), reconstruct(&plain));
-    assert_relative_eq!(a.closing_speed.unwrap(), b.closing_speed.unwrap(), max_relative = 1e-12);
+    assert_relative_eq!(
+        a.site.closing_speed.unwrap(),
+        b.site.closing_speed.unwrap(),
+        max_relative = 1e-12
+    );
 }
 
 // ---------------------------------------------------------------- errors

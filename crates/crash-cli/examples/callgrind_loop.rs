@@ -15,7 +15,7 @@ fn main() {
     let mut sum = 0.0;
     for _ in 0..n {
         let r = crash_core::reconstruct::reconstruct(std::hint::black_box(&case));
-        sum += r.vehicles[0].delta_v.unwrap_or(0.0);
+        sum += r.site.vehicles[0].delta_v.unwrap_or(0.0);
     }
     println!("{sum}");
 }

@@ -204,26 +204,22 @@ pub struct PairValues {
 pub fn pair_values(rec: &Reconstruction) -> [PairValues; PAIR_COUNT] {
     PAIR_ROWS.map(|(kind, vehicle)| {
         let (site, damage) = match (kind, vehicle) {
-            (PairKind::SeparationYawRate, Some(i)) => {
-                let v = &rec.vehicles[i];
-                (v.separation_yaw_rate, v.yaw_rate_damage)
-            }
-            (PairKind::ImpactForce, Some(i)) => (rec.vehicles[i].peak_force, rec.vehicles[i].crush_force),
+            (PairKind::SeparationYawRate, Some(i)) => (rec.separation[i].yaw_rate, rec.damage.vehicles[i].yaw_rate),
+            (PairKind::ImpactForce, Some(i)) => (rec.site.vehicles[i].peak_force, rec.damage.vehicles[i].crush_force),
             (PairKind::ImpactSpeed, Some(i)) => {
-                let v = &rec.vehicles[i];
-                (v.impact_speed, v.impact_speed_damage)
+                (rec.site.vehicles[i].impact_speed, rec.damage.vehicles[i].impact_speed)
             }
-            (PairKind::DeltaV, Some(i)) => (rec.vehicles[i].delta_v, rec.vehicles[i].delta_v_damage),
-            (PairKind::ForceAngle, Some(i)) => {
-                let v = &rec.vehicles[i];
-                (v.force_angle_from_normal, v.force_angle_estimated)
-            }
-            (PairKind::CentroidSeparationSpeed, _) => (
-                rec.separation_speed_at_centroid_site,
-                rec.separation_speed_at_centroid_damage,
+            (PairKind::DeltaV, Some(i)) => (rec.site.vehicles[i].delta_v, rec.damage.vehicles[i].delta_v),
+            (PairKind::ForceAngle, Some(i)) => (
+                rec.site.vehicles[i].force_angle_from_normal,
+                rec.damage.vehicles[i].force_angle_estimated,
             ),
-            (PairKind::Restitution, _) => (rec.restitution_site, rec.restitution_damage),
-            (PairKind::ClosingSpeed, _) => (rec.closing_speed, rec.closing_speed_damage),
+            (PairKind::CentroidSeparationSpeed, _) => (
+                rec.site.separation_speed_at_centroid,
+                rec.damage.separation_speed_at_centroid,
+            ),
+            (PairKind::Restitution, _) => (rec.site.restitution, rec.damage.restitution),
+            (PairKind::ClosingSpeed, _) => (rec.site.closing_speed, rec.damage.closing_speed),
             // A per-vehicle kind always has its vehicle in PAIR_ROWS.
             _ => (None, None),
         };

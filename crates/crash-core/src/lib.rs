@@ -289,15 +289,16 @@
 //! let rec = reconstruct(&case);
 //!
 //! let mph = |x: Option<f64>| x.map_or(f64::NAN, |x| x / MPH);
-//! for (i, v) in rec.vehicles.iter().enumerate() {
+//! let (site, damage) = (&rec.site.vehicles, &rec.damage.vehicles);
+//! for i in 0..2 {
 //!     println!(
 //!         "vehicle {}: impact speed {:.1} mph (site, 2.1) / {:.1} mph (damage, 5.1); \
 //!          delta-V {:.1} mph (2.3) / {:.1} mph (4.6)",
 //!         i + 1,
-//!         mph(v.impact_speed),
-//!         mph(v.impact_speed_damage),
-//!         mph(v.delta_v),
-//!         mph(v.delta_v_damage),
+//!         mph(site[i].impact_speed),
+//!         mph(damage[i].impact_speed),
+//!         mph(site[i].delta_v),
+//!         mph(damage[i].delta_v),
 //!     );
 //! }
 //! for w in &rec.warnings {
@@ -307,16 +308,17 @@
 //! // The site branch returns the exchange it was fed: 30 and 20 mph at
 //! // impact, 21 and 15 mph of delta-V.
 //! let close = |x: Option<f64>, expected: f64| (x.unwrap() - expected).abs() < 1e-9 * expected;
-//! let [r1, r2] = &rec.vehicles;
-//! assert!(close(r1.impact_speed, u1) && close(r2.impact_speed, u2));
-//! assert!(close(r1.delta_v, 21.0 * MPH) && close(r2.delta_v, 15.0 * MPH));
+//! let [s1, s2] = site;
+//! assert!(close(s1.impact_speed, u1) && close(s2.impact_speed, u2));
+//! assert!(close(s1.delta_v, 21.0 * MPH) && close(s2.delta_v, 15.0 * MPH));
 //! // The damage branch conserves momentum too: ΔV1 M1 = ΔV2 M2 (4.6b).
-//! assert!(close(r2.delta_v_damage.map(|dv| dv * m2), r1.delta_v_damage.unwrap() * m1));
+//! let [d1, d2] = damage;
+//! assert!(close(d2.delta_v.map(|dv| dv * m2), d1.delta_v.unwrap() * m1));
 //! // From the crush alone it finds 21.0 and 15.0 mph of delta-V and, with
 //! // the separation velocities, 30.0 and 20.0 mph at impact (5.1).
-//! assert!((mph(r1.delta_v_damage) - 21.0).abs() < 0.1);
-//! assert!((mph(r1.impact_speed_damage) - 30.0).abs() < 0.1);
-//! assert!((mph(r2.impact_speed_damage) - 20.0).abs() < 0.1);
+//! assert!((mph(d1.delta_v) - 21.0).abs() < 0.1);
+//! assert!((mph(d1.impact_speed) - 30.0).abs() < 0.1);
+//! assert!((mph(d2.impact_speed) - 20.0).abs() < 0.1);
 //! ```
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

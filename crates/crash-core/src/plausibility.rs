@@ -4,7 +4,7 @@
 //! case invalid are checked when it is read.
 
 use crate::case::{Case, Face, ReboundFactor};
-use crate::reconstruct::VehicleResult;
+use crate::reconstruct::{DamageResult, SiteResult};
 use crate::stiffness::square_completing_G;
 use crate::units::{INCH, MPH, POUND_MASS};
 use crate::warning::Code;
@@ -125,15 +125,15 @@ pub fn inputs(case: &Case) -> Vec<Warning> {
 }
 
 /// Warnings for implausible results (none allocated when all is plausible).
-pub fn results(case: &Case, out: &[VehicleResult; 2]) -> Vec<Warning> {
+pub fn results(case: &Case, site: &SiteResult, damage: &DamageResult) -> Vec<Warning> {
     let show = Show(case.units);
     let mut list = Vec::new();
-    for (i, o) in out.iter().enumerate() {
+    for (i, (s, d)) in site.vehicles.iter().zip(&damage.vehicles).enumerate() {
         for (what, value, limit) in [
-            ("impact speed (2.1)", o.impact_speed, FAST),
-            ("impact speed (5.1)", o.impact_speed_damage, FAST),
-            ("delta-V (2.3)", o.delta_v, LARGE_DELTA_V),
-            ("delta-V (4.6)", o.delta_v_damage, LARGE_DELTA_V),
+            ("impact speed (2.1)", s.impact_speed, FAST),
+            ("impact speed (5.1)", d.impact_speed, FAST),
+            ("delta-V (2.3)", s.delta_v, LARGE_DELTA_V),
+            ("delta-V (4.6)", d.delta_v, LARGE_DELTA_V),
         ] {
             if let Some(x) = value.filter(|x| x.abs() > limit) {
                 list.push(Warning {

@@ -64,7 +64,7 @@ fn oblique_factor_in_revised_mode_reports_the_angle() {
         d.scrape = 10.0 * INCH;
     }
     let r = reconstruct(&c);
-    let xi = r.vehicles[0].crush_angle.unwrap();
+    let xi = r.damage.vehicles[0].crush_angle.unwrap();
     assert!(xi.abs() > 25.0 * DEGREE, "ξ_c = {}°", xi.to_degrees());
     // arctan 0.55 = 28.8°: at 30° from the normal scraping is credible.
     assert!(
@@ -97,8 +97,8 @@ fn crash3_takes_g_from_a_and_b() {
     }
     let (r, r0) = (reconstruct(&c), reconstruct(&reference));
     assert_relative_eq!(
-        r.vehicles[0].crush_energy.unwrap(),
-        r0.vehicles[0].crush_energy.unwrap(),
+        r.damage.vehicles[0].crush_energy.unwrap(),
+        r0.damage.vehicles[0].crush_energy.unwrap(),
         max_relative = 1e-12
     );
     assert!(codes(&r).contains(&"crash3_g_replaced"));
@@ -106,7 +106,7 @@ fn crash3_takes_g_from_a_and_b() {
     // Revised mode keeps the given G.
     c.mode = Mode::Revised;
     let rv = reconstruct(&c);
-    assert!(rv.vehicles[0].crush_energy.unwrap() > r0.vehicles[0].crush_energy.unwrap() * 1.01);
+    assert!(rv.damage.vehicles[0].crush_energy.unwrap() > r0.damage.vehicles[0].crush_energy.unwrap() * 1.01);
 }
 
 #[test]
@@ -124,7 +124,11 @@ fn scraping_that_dominates_the_energy_is_reported() {
     v1.damage = Some(d1);
     v2.damage = Some(d2);
     let r = reconstruct(&case(v1.clone(), v2.clone()));
-    assert!(r.scraping_factor.unwrap() > 2.0, "R_s {:?}", r.scraping_factor);
+    assert!(
+        r.damage.scraping_factor.unwrap() > 2.0,
+        "R_s {:?}",
+        r.damage.scraping_factor
+    );
     assert!(codes(&r).contains(&"scrape_dominates"), "{:?}", r.warnings);
     // Deep crush with the same scrape: R_s < 2, no warning.
     for v in [&mut v1, &mut v2] {
@@ -132,7 +136,7 @@ fn scraping_that_dominates_the_energy_is_reported() {
         d.crush = vec![12.0 * INCH, 14.0 * INCH, 12.0 * INCH];
     }
     let r = reconstruct(&case(v1, v2));
-    assert!(r.scraping_factor.unwrap() < 2.0);
+    assert!(r.damage.scraping_factor.unwrap() < 2.0);
     assert!(!codes(&r).contains(&"scrape_dominates"));
 }
 
@@ -188,11 +192,11 @@ fn a_small_spin_at_partial_braking_is_reported() {
     c.vehicles[0].trajectory = Some(run(0.5));
     let r = reconstruct(&c);
     assert!(codes(&r).contains(&"spin_below_fit"), "{:?}", r.warnings);
-    let spin = r.vehicles[0].separation_speed.unwrap();
+    let spin = r.separation[0].speed.unwrap();
     c.vehicles[0].trajectory = Some(run(0.0));
     let r = reconstruct(&c);
     assert!(!codes(&r).contains(&"spin_below_fit"));
-    let slide = r.vehicles[0].separation_speed.unwrap();
+    let slide = r.separation[0].speed.unwrap();
     assert!(spin / slide > 1.5, "{spin} vs {slide}");
     // Inside the fit's range, or at θ = 1, no warning.
     c.vehicles[0].trajectory = Some(run(45.0));
@@ -220,7 +224,7 @@ fn a_negative_impact_speed_from_damage_is_reported() {
     v2.separation_speed = Some(5.0 * MPH);
     v2.separation_course = Some(0.0);
     let r = reconstruct(&case(v1, v2));
-    let u = r.vehicles[1].impact_speed_damage.unwrap();
+    let u = r.damage.vehicles[1].impact_speed.unwrap();
     assert!(u < 0.0, "{u}");
     assert!(
         r.warnings

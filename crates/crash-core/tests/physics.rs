@@ -74,17 +74,17 @@ fn intersection(mode: Mode) -> Case {
 fn intersection_case_is_complete_in_both_modes() {
     for mode in [Mode::Revised, Mode::Crash3] {
         let r = reconstruct(&intersection(mode));
-        for v in &r.vehicles {
+        for i in 0..2 {
             assert!(
-                v.separation_speed.is_some() && v.delta_v_damage.is_some(),
+                r.separation[i].speed.is_some() && r.damage.vehicles[i].delta_v.is_some(),
                 "{mode:?}: {:?}",
                 r.warnings
             );
         }
-        if !r.momentum_rejected {
-            assert!(r.vehicles[0].impact_speed.is_some());
+        if !r.site.momentum_rejected {
+            assert!(r.site.vehicles[0].impact_speed.is_some());
         }
-        assert!(r.equivalent_energy.unwrap() > 0.0);
+        assert!(r.damage.equivalent_energy.unwrap() > 0.0);
     }
 }
 
@@ -94,15 +94,15 @@ fn momentum_is_conserved_in_both_branches() {
     let c = intersection(Mode::Revised);
     let r = reconstruct(&c);
     let (m1, m2) = (c.vehicles[0].mass, c.vehicles[1].mass);
-    let v = &r.vehicles;
+    let (v, d) = (&r.site.vehicles, &r.damage.vehicles);
     assert_relative_eq!(
         v[0].delta_v.unwrap() * m1,
         v[1].delta_v.unwrap() * m2,
         max_relative = 1e-9
     );
     assert_relative_eq!(
-        v[0].delta_v_damage.unwrap() * m1,
-        v[1].delta_v_damage.unwrap() * m2,
+        d[0].delta_v.unwrap() * m1,
+        d[1].delta_v.unwrap() * m2,
         max_relative = 1e-12
     );
 }
@@ -115,15 +115,15 @@ fn swapping_the_vehicles_swaps_the_results() {
         swapped.vehicles.swap(0, 1);
         let (a, b) = (reconstruct(&c), reconstruct(&swapped));
         let pick = |r: &crash_core::reconstruct::Reconstruction, i: usize| {
-            let v = &r.vehicles[i];
+            let (v, d) = (&r.site.vehicles[i], &r.damage.vehicles[i]);
             [
-                v.separation_speed,
+                r.separation[i].speed,
                 v.impact_speed,
                 v.delta_v,
-                v.delta_v_damage,
-                v.crush_energy,
-                v.yaw_rate_damage,
-                v.impact_speed_damage,
+                d.delta_v,
+                d.crush_energy,
+                d.yaw_rate,
+                d.impact_speed,
             ]
         };
         for i in 0..2 {
@@ -136,13 +136,13 @@ fn swapping_the_vehicles_swaps_the_results() {
             }
         }
         assert_relative_eq!(
-            a.equivalent_energy.unwrap(),
-            b.equivalent_energy.unwrap(),
+            a.damage.equivalent_energy.unwrap(),
+            b.damage.equivalent_energy.unwrap(),
             max_relative = 1e-12
         );
         for (x, y) in [
-            (a.closing_speed, b.closing_speed),
-            (a.restitution_site, b.restitution_site),
+            (a.site.closing_speed, b.site.closing_speed),
+            (a.site.restitution, b.site.restitution),
         ] {
             if let (Some(x), Some(y)) = (x, y) {
                 assert_relative_eq!(x, y, max_relative = 1e-9);
@@ -186,24 +186,24 @@ fn revised_reduces_to_crash3_without_restitution_scrape_or_obliquity() {
     let (a, b) = (reconstruct(&revised), reconstruct(&crash3));
     for i in 0..2 {
         assert_relative_eq!(
-            a.vehicles[i].crush_energy.unwrap(),
-            b.vehicles[i].crush_energy.unwrap(),
+            a.damage.vehicles[i].crush_energy.unwrap(),
+            b.damage.vehicles[i].crush_energy.unwrap(),
             max_relative = 1e-12
         );
         assert_relative_eq!(
-            a.vehicles[i].delta_v_damage.unwrap(),
-            b.vehicles[i].delta_v_damage.unwrap(),
+            a.damage.vehicles[i].delta_v.unwrap(),
+            b.damage.vehicles[i].delta_v.unwrap(),
             max_relative = 1e-12
         );
         assert_relative_eq!(
-            a.vehicles[i].impact_speed_damage.unwrap(),
-            b.vehicles[i].impact_speed_damage.unwrap(),
+            a.damage.vehicles[i].impact_speed.unwrap(),
+            b.damage.vehicles[i].impact_speed.unwrap(),
             max_relative = 1e-12
         );
     }
     assert_relative_eq!(
-        a.equivalent_energy.unwrap(),
-        b.equivalent_energy.unwrap(),
+        a.damage.equivalent_energy.unwrap(),
+        b.damage.equivalent_energy.unwrap(),
         max_relative = 1e-12
     );
     assert!(a.warnings.iter().any(|w| w.code == "axial_impact"));
@@ -214,7 +214,7 @@ fn rear_impact_speeds_from_damage_by_hand() {
     // Damage-only axial impact, both centred (γ = 1), ε from 3.4.
     let c = rear_impact(0.0, 180.0);
     let r = reconstruct(&c);
-    let v = &r.vehicles;
+    let v = &r.damage.vehicles;
     let (m1, m2) = (c.vehicles[0].mass, c.vehicles[1].mass);
     // Vehicle 1 front: C = 9,10,11,11,10,9 in, w = 12 in, A 302, B 47, G 970 (B/6 = 7.8333):
     //   (9,10): 970 + 151·19 + 7.8333·271 = 5961.83;  (10,11): 970 + 151·21 + 7.8333·331 = 6733.83
@@ -226,26 +226,22 @@ fn rear_impact_speeds_from_damage_by_hand() {
     // C** = 11.7 in: ε = 0.358 (1 − 11.7/36.8) = 0.358 × 0.682065 = 0.244179.
     assert_relative_eq!(v[0].mean_crush.unwrap() / INCH, 10.2, max_relative = 1e-12);
     assert_relative_eq!(v[1].mean_crush.unwrap() / INCH, 13.2, max_relative = 1e-12);
-    assert_relative_eq!(r.restitution_damage.unwrap(), 0.244_179, max_relative = 1e-5);
-    let eps = r.restitution_damage.unwrap();
+    assert_relative_eq!(r.damage.restitution.unwrap(), 0.244_179, max_relative = 1e-5);
+    let eps = r.damage.restitution.unwrap();
     // E* = (E1 + E2)(1 + ε)² (barrier reading), ΔV1 = √(2 E* M2 / (M1 (M1 + M2))).
     let e = (v[0].crush_energy.unwrap() + v[1].crush_energy.unwrap()) * (1.0 + eps).powi(2);
-    assert_relative_eq!(r.equivalent_energy.unwrap(), e, max_relative = 1e-12);
+    assert_relative_eq!(r.damage.equivalent_energy.unwrap(), e, max_relative = 1e-12);
     let dv1 = (2.0 * e * m2 / (m1 * (m1 + m2))).sqrt();
-    assert_relative_eq!(v[0].delta_v_damage.unwrap(), dv1, max_relative = 1e-12);
+    assert_relative_eq!(v[0].delta_v.unwrap(), dv1, max_relative = 1e-12);
     // 5.1: striking U'_o = U_s + ΔV (ξ_Δ = 180°), struck U'_o = U_s − ΔV.
+    assert_relative_eq!(v[0].impact_speed.unwrap(), 18.0 * MPH + dv1, max_relative = 1e-12);
     assert_relative_eq!(
-        v[0].impact_speed_damage.unwrap(),
-        18.0 * MPH + dv1,
-        max_relative = 1e-12
-    );
-    assert_relative_eq!(
-        v[1].impact_speed_damage.unwrap(),
+        v[1].impact_speed.unwrap(),
         27.0 * MPH - dv1 * m1 / m2,
         max_relative = 1e-12
     );
     // Centred: no yaw from damage.
-    assert!(v[0].yaw_rate_damage.unwrap().abs() < 1e-12);
+    assert!(v[0].yaw_rate.unwrap().abs() < 1e-12);
 }
 
 proptest! {
@@ -277,7 +273,7 @@ proptest! {
         v2.separation_speed = Some(vs2.0.hypot(vs2.1));
         v2.separation_course = Some(vs2.1.atan2(vs2.0));
         let r = reconstruct(&case(v1, v2, Mode::Revised));
-        let v = &r.vehicles;
+        let v = &r.site.vehicles;
         prop_assert!((v[0].impact_speed.unwrap() - u1).abs() < 1e-9 * u1.max(1.0));
         prop_assert!((v[1].impact_speed.unwrap() - u2).abs() < 1e-9 * u2.max(1.0));
         // The impulse direction in space: ν_o1 + ξ_Δ1 = φ; on vehicle 2, φ + 180°.
@@ -303,12 +299,12 @@ proptest! {
             d.scrape = scrape * INCH;
         }
         let r = reconstruct(&rc);
-        let v = &r.vehicles;
-        if let (Some(e1), Some(dv1), Some(dv2)) = (v[0].crush_energy, v[0].delta_v_damage, v[1].delta_v_damage) {
+        let v = &r.damage.vehicles;
+        if let (Some(e1), Some(dv1), Some(dv2)) = (v[0].crush_energy, v[0].delta_v, v[1].delta_v) {
             prop_assert!(e1 >= 0.0);
             let (m1, m2) = (rc.vehicles[0].mass, rc.vehicles[1].mass);
             prop_assert!((dv1 * m1 - dv2 * m2).abs() < 1e-9 * dv1 * m1);
-            prop_assert!(r.scraping_factor.unwrap() >= 1.0);
+            prop_assert!(r.damage.scraping_factor.unwrap() >= 1.0);
         } else {
             prop_assert!(r.warnings.iter().any(|w| w.code == "oblique_profile_invalid"));
         }
@@ -320,8 +316,9 @@ fn momentum_pdofs_are_adopted_together_or_not_at_all() {
     use crash_core::reconstruct::PdofSource;
     // Default μ_v = 0.55: whatever the case gives, the two sources agree.
     let r = reconstruct(&intersection(Mode::Revised));
-    let momentum =
-        |r: &crash_core::reconstruct::Reconstruction, i: usize| r.vehicles[i].pdof_source == Some(PdofSource::Momentum);
+    let momentum = |r: &crash_core::reconstruct::Reconstruction, i: usize| {
+        r.damage.vehicles[i].pdof_source == Some(PdofSource::Momentum)
+    };
     assert_eq!(momentum(&r, 0), momentum(&r, 1));
     // A tiny intervehicle friction (limit 5.7°) makes the momentum PDOFs
     // incredible: both vehicles fall back on their estimates, limited.
@@ -329,7 +326,7 @@ fn momentum_pdofs_are_adopted_together_or_not_at_all() {
     c.options.vehicle_friction = 0.1;
     let r = reconstruct(&c);
     assert!(!momentum(&r, 0) && !momentum(&r, 1));
-    for v in &r.vehicles {
+    for v in &r.damage.vehicles {
         assert!(v.crush_angle.unwrap().abs() <= 0.1f64.atan() + 1e-12);
     }
 }

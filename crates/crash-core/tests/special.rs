@@ -45,10 +45,14 @@ fn stopped_vehicle_rear_impact_by_momentum() {
     v1.separation_course = Some(0.0);
     v2.separation_course = Some(0.0);
     let r = reconstruct(&case(v1, v2));
-    assert_relative_eq!(r.vehicles[0].impact_speed.unwrap() / MPH, 30.0, max_relative = 1e-12);
-    assert_eq!(r.vehicles[1].impact_speed, Some(0.0));
-    assert_relative_eq!(r.vehicles[0].delta_v.unwrap() / MPH, 15.0, max_relative = 1e-12);
-    assert_relative_eq!(r.vehicles[1].delta_v.unwrap() / MPH, 20.0, max_relative = 1e-12);
+    assert_relative_eq!(
+        r.site.vehicles[0].impact_speed.unwrap() / MPH,
+        30.0,
+        max_relative = 1e-12
+    );
+    assert_eq!(r.site.vehicles[1].impact_speed, Some(0.0));
+    assert_relative_eq!(r.site.vehicles[0].delta_v.unwrap() / MPH, 15.0, max_relative = 1e-12);
+    assert_relative_eq!(r.site.vehicles[1].delta_v.unwrap() / MPH, 20.0, max_relative = 1e-12);
     assert!(!r.warnings.iter().any(|w| w.code == "axial_impact"), "{:?}", r.warnings);
 }
 
@@ -86,11 +90,11 @@ fn barrier_impact_recovers_the_test_speed() {
     let mut c = case(v1, wall);
     c.options.restitution = Some(0.0);
     let r = reconstruct(&c);
-    let v = &r.vehicles[0];
-    assert_relative_eq!(v.delta_v_damage.unwrap() / MPH, 27.0, max_relative = 1e-9);
-    assert_relative_eq!(v.impact_speed_damage.unwrap() / MPH, 27.0, max_relative = 1e-9);
-    assert_relative_eq!(r.closing_speed_damage.unwrap() / MPH, 27.0, max_relative = 1e-9);
-    assert_eq!(r.vehicles[1].delta_v_damage, None);
+    let v = &r.damage.vehicles[0];
+    assert_relative_eq!(v.delta_v.unwrap() / MPH, 27.0, max_relative = 1e-9);
+    assert_relative_eq!(v.impact_speed.unwrap() / MPH, 27.0, max_relative = 1e-9);
+    assert_relative_eq!(r.damage.closing_speed.unwrap() / MPH, 27.0, max_relative = 1e-9);
+    assert_eq!(r.damage.vehicles[1].delta_v, None);
     assert!(r.warnings.iter().any(|w| w.code == "fixed_object"));
     // The barrier's EES equals the impact speed: E = ½ M V².
     assert_relative_eq!(v.energy_equivalent_speed.unwrap() / MPH, 27.0, max_relative = 1e-9);
@@ -111,9 +115,17 @@ fn vehicles_that_do_not_separate() {
     let mut c = case(v1, v2);
     c.together = true;
     let r = reconstruct(&c);
-    assert_relative_eq!(r.vehicles[0].impact_speed.unwrap() / MPH, 30.0, max_relative = 1e-12);
-    assert_relative_eq!(r.vehicles[1].impact_speed.unwrap() / MPH, 20.0, max_relative = 1e-12);
-    assert_eq!(r.vehicles[0].separation_speed, r.vehicles[1].separation_speed);
+    assert_relative_eq!(
+        r.site.vehicles[0].impact_speed.unwrap() / MPH,
+        30.0,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        r.site.vehicles[1].impact_speed.unwrap() / MPH,
+        20.0,
+        max_relative = 1e-12
+    );
+    assert_eq!(r.separation[0].speed, r.separation[1].speed);
     assert!(r.warnings.iter().any(|w| w.code == "combined_runout"));
 }
 
@@ -126,7 +138,7 @@ fn together_means_no_rebound_in_the_damage_branch() {
     let mut c = case(v1, v2);
     c.together = true;
     let r = reconstruct(&c);
-    assert_eq!(r.restitution_damage, Some(0.0));
+    assert_eq!(r.damage.restitution, Some(0.0));
 }
 
 #[test]
@@ -138,15 +150,15 @@ fn missing_crush_is_reconstructed_to_match_the_force() {
     v1.damage = Some(damage(Face::Front, &[6.0, 10.0, 12.0, 9.0], steel()));
     v2.damage = Some(damage(Face::Front, &[], steel()));
     let r = reconstruct(&case(v1, v2));
-    let rebuilt = r.vehicles[1].reconstructed_crush.clone().expect("rebuilt");
+    let rebuilt = r.damage.vehicles[1].reconstructed_crush.clone().expect("rebuilt");
     let inches: Vec<f64> = rebuilt.iter().map(|c| (c / INCH * 1e9).round() / 1e9).collect();
     assert_eq!(inches, vec![9.0, 12.0, 10.0, 6.0]);
     assert_relative_eq!(
-        r.vehicles[0].crush_force.unwrap(),
-        r.vehicles[1].crush_force.unwrap(),
+        r.damage.vehicles[0].crush_force.unwrap(),
+        r.damage.vehicles[1].crush_force.unwrap(),
         max_relative = 1e-12
     );
-    assert!(r.vehicles[1].delta_v_damage.is_some());
+    assert!(r.damage.vehicles[1].delta_v.is_some());
     assert!(r.warnings.iter().any(|w| w.code == "contour_reconstructed"));
     // A softer vehicle 2 (half B, same A) crushes more to carry the same force:
     // L (A + B' C̄') = L (A + B C̄) → C̄' = 2 C̄ (ξ_c = 0).
@@ -163,8 +175,8 @@ fn missing_crush_is_reconstructed_to_match_the_force() {
     c.vehicles[0].damage = Some(damage(Face::Front, &[6.0, 10.0, 12.0, 9.0], steel()));
     let r = reconstruct(&c);
     assert_relative_eq!(
-        r.vehicles[1].mean_crush.unwrap(),
-        2.0 * r.vehicles[0].mean_crush.unwrap(),
+        r.damage.vehicles[1].mean_crush.unwrap(),
+        2.0 * r.damage.vehicles[0].mean_crush.unwrap(),
         max_relative = 1e-12
     );
 }
@@ -183,7 +195,7 @@ fn nearly_axial_impacts_are_judged_by_their_conditioning() {
     }
     let r = reconstruct(&case(v1.clone(), v2.clone()));
     assert!(r.warnings.iter().any(|w| w.code == "courses_close"), "{:?}", r.warnings);
-    assert!(r.vehicles[0].impact_speed.is_some());
+    assert!(r.site.vehicles[0].impact_speed.is_some());
     assert_relative_eq!(
         crash_core::agreement::conditioning(v1.approach_course, v2.approach_course),
         1.0 / (8.0 * DEGREE).sin(),
@@ -197,7 +209,7 @@ fn nearly_axial_impacts_are_judged_by_their_conditioning() {
     c.options.axial_limit = 10.0 * DEGREE;
     let r = reconstruct(&c);
     assert!(r.warnings.iter().any(|w| w.code == "axial_impact"));
-    assert!(r.vehicles[0].impact_speed.is_none());
+    assert!(r.site.vehicles[0].impact_speed.is_none());
     // 1.5° from head-on is axial by default.
     v2.approach_course = 178.5 * DEGREE;
     let r = reconstruct(&case(v1, v2));
@@ -230,9 +242,9 @@ fn axial_simplification_rounds_the_direction_in_5_1() {
         r.warnings
     );
     // Rounded: the crosswise residual is just U_s sin(ν_s − ν_o).
-    let v = &r.vehicles[0];
+    let v = &r.damage.vehicles[0];
     assert_relative_eq!(
-        v.crosswise_residual_damage.unwrap(),
+        v.crosswise_residual.unwrap(),
         18.0 * MPH * (2.0 * DEGREE).sin(),
         max_relative = 1e-9
     );
@@ -292,7 +304,7 @@ fn corner_damage_is_the_sum_of_its_parts() {
     d2.pdof = Some(0.0);
     v2.damage = Some(d2);
     let r = reconstruct(&case(v1, v2));
-    let v = &r.vehicles[0];
+    let v = &r.damage.vehicles[0];
     assert_eq!(
         v.pdof_source,
         Some(crash_core::reconstruct::PdofSource::Estimated),
@@ -328,7 +340,7 @@ fn implausible_inputs_and_results_are_flagged() {
         r.warnings
     );
     // The reconstruction is still computed.
-    assert!(r.vehicles[0].delta_v_damage.is_some());
+    assert!(r.damage.vehicles[0].delta_v.is_some());
 }
 
 #[test]

@@ -5,15 +5,15 @@
 //! pointers. Values go to case units as `crash_report`'s (private) `Out`
 //! converts them: v / factor(dimension, vehicle length).
 
-use crash_core::reconstruct::{Reconstruction, VehicleResult};
+use crash_core::reconstruct::Reconstruction;
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
-use crash_report::quantities::{CASE, VEHICLE};
+use crash_report::quantities::{CaseGet, VehicleGet, CASE, VEHICLE};
 
 /// How to read an output from a result (SI).
 #[derive(Clone, Copy)]
 enum Source {
-    Vehicle(usize, fn(&VehicleResult) -> Option<f64>),
-    Case(fn(&Reconstruction) -> Option<f64>),
+    Vehicle(usize, VehicleGet),
+    Case(CaseGet),
 }
 
 /// One tracked output.
@@ -53,7 +53,7 @@ impl Output {
     #[inline]
     pub fn get(&self, rec: &Reconstruction) -> Option<f64> {
         match self.source {
-            Source::Vehicle(i, get) => get(&rec.vehicles[i]),
+            Source::Vehicle(i, get) => get(rec, i),
             Source::Case(get) => get(rec),
         }
     }

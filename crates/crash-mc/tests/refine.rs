@@ -178,13 +178,13 @@ fn the_refined_case_file_runs_and_gives_the_refined_results() {
     let (got, want) = (reconstruct(&parsed), reconstruct(&expected));
     for i in 0..2 {
         approx::assert_relative_eq!(
-            got.vehicles[i].impact_speed.unwrap(),
-            want.vehicles[i].impact_speed.unwrap(),
+            got.site.vehicles[i].impact_speed.unwrap(),
+            want.site.vehicles[i].impact_speed.unwrap(),
             max_relative = 1e-4
         );
         approx::assert_relative_eq!(
-            got.vehicles[i].delta_v_damage.unwrap(),
-            want.vehicles[i].delta_v_damage.unwrap(),
+            got.damage.vehicles[i].delta_v.unwrap(),
+            want.damage.vehicles[i].delta_v.unwrap(),
             max_relative = 1e-4
         );
     }
@@ -269,8 +269,8 @@ fn a_refined_file_with_g_implicit_reproduces_refines_results() {
     let (got, want) = (reconstruct(&parsed), reconstruct(&r.refined_case(&case).unwrap()));
     for i in 0..2 {
         approx::assert_relative_eq!(
-            got.vehicles[i].delta_v_damage.unwrap(),
-            want.vehicles[i].delta_v_damage.unwrap(),
+            got.damage.vehicles[i].delta_v.unwrap(),
+            want.damage.vehicles[i].delta_v.unwrap(),
             max_relative = 1e-5
         );
     }

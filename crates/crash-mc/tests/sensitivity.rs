@@ -60,7 +60,7 @@ fn derivatives_match_independent_finite_differences() {
     let at = |ds: f64| {
         let mut c = case.clone();
         c.vehicles[0].trajectory.as_mut().unwrap().spin_distance += ds;
-        reconstruct(&c).vehicles[1].impact_speed.unwrap()
+        reconstruct(&c).site.vehicles[1].impact_speed.unwrap()
     };
     let d = (at(h) - at(-h)) / (2.0 * h) * FOOT / MPH; // mph/ft
     let e = effect(&sens, "vehicle[2].impact_speed", "vehicle[1].trajectory.spin_distance");
@@ -72,7 +72,7 @@ fn derivatives_match_independent_finite_differences() {
     let at = |dm: f64| {
         let mut c = case.clone();
         c.vehicles[0].mass += dm;
-        reconstruct(&c).vehicles[0].delta_v_damage.unwrap()
+        reconstruct(&c).damage.vehicles[0].delta_v.unwrap()
     };
     let d = (at(h) - at(-h)) / (2.0 * h) * POUND_MASS / MPH;
     let e = effect(&sens, "vehicle[1].delta_v_damage", "vehicle[1].weight");
@@ -146,11 +146,11 @@ fn range_method_equals_brute_force_on_three_inputs() {
     for (name, get, factor) in [
         (
             "vehicle[1].impact_speed",
-            (|r: &crash_core::reconstruct::Reconstruction| r.vehicles[0].impact_speed) as fn(&_) -> _,
+            (|r: &crash_core::reconstruct::Reconstruction| r.site.vehicles[0].impact_speed) as fn(&_) -> _,
             MPH,
         ),
-        ("vehicle[2].delta_v", |r| r.vehicles[1].delta_v, MPH),
-        ("restitution.site", |r| r.restitution_site, 1.0),
+        ("vehicle[2].delta_v", |r| r.site.vehicles[1].delta_v, MPH),
+        ("restitution.site", |r| r.site.restitution, 1.0),
     ] {
         let mut lo = f64::INFINITY;
         let mut hi = f64::NEG_INFINITY;

@@ -47,8 +47,8 @@ fn rows(o: Out, rev: &Reconstruction, c3: &Reconstruction) -> Vec<Row> {
                 name: format!("{}, vehicle {}", field.label, i + 1),
                 eq: field.eq,
                 dim: field.dim,
-                revised: o.field(field, &rev.vehicles[i]),
-                crash3: o.field(field, &c3.vehicles[i]),
+                revised: o.field(field, field.value(rev, i)),
+                crash3: o.field(field, field.value(c3, i)),
             });
         }
     }
@@ -62,8 +62,8 @@ fn rows(o: Out, rev: &Reconstruction, c3: &Reconstruction) -> Vec<Row> {
                 name: field.label.to_string(),
                 eq: field.eq,
                 dim: field.dim,
-                revised: o.field(field, rev),
-                crash3: o.field(field, c3),
+                revised: o.field(field, field.value(rev)),
+                crash3: o.field(field, field.value(c3)),
             });
         }
     }

@@ -493,7 +493,7 @@ impl Report<'_> {
     }
 
     fn results(&self, s: &mut String) {
-        let v = &self.rec.vehicles;
+        let (sep, site, v) = (&self.rec.separation, &self.rec.site.vehicles, &self.rec.damage.vehicles);
         let o = self.o;
         self.section(s, "results");
         let _ = writeln!(
@@ -531,26 +531,34 @@ impl Report<'_> {
             match section {
                 Section::Separation => {
                     let m = |i: usize| {
-                        v[i].runout
+                        sep[i]
+                            .runout
                             .map_or("—".into(), |r| format!("{:?}", r.method).to_lowercase())
                     };
                     row(s, input::RUNOUT_METHOD, "", m(0), m(1));
                 }
-                Section::Momentum => row(s, input::PDOF_CLOCK, "2.3", pdof(v[0].pdof), pdof(v[1].pdof)),
+                Section::Momentum => row(s, input::PDOF_CLOCK, "2.3", pdof(site[0].pdof), pdof(site[1].pdof)),
                 Section::Damage => {
-                    row(s, input::PDOF_USED, "", pdof(v[0].pdof_damage), pdof(v[1].pdof_damage));
-                    let src = |i: usize| v[i].pdof_source.map_or("—".into(), |p| p.short().to_string());
+                    row(s, input::PDOF_USED, "", pdof(v[0].pdof), pdof(v[1].pdof));
+                    let src = |i: usize| {
+                        v[i].pdof_source
+                            .map_or("—".into(), |p| crate::quantities::pdof_source_short(p).to_string())
+                    };
                     row(s, input::PDOF_SOURCE, "", src(0), src(1));
                 }
                 Section::None => {}
             }
             for field in VEHICLE.iter().filter(|f| f.section == section) {
                 let d = decimals(field.dim, o.0);
-                let [a, b] = [0, 1].map(|i| show(o.field(field, &v[i]), d, o.display(field.dim)));
+                let [a, b] = [0, 1].map(|i| show(o.field(field, field.value(self.rec, i)), d, o.display(field.dim)));
                 row(s, field.label, field.eq, a, b);
             }
             for field in CASE.iter().filter(|f| f.section == section) {
-                let value = show(o.field(field, self.rec), decimals(field.dim, o.0), o.display(field.dim));
+                let value = show(
+                    o.field(field, field.value(self.rec)),
+                    decimals(field.dim, o.0),
+                    o.display(field.dim),
+                );
                 let _ = writeln!(
                     s,
                     "<tr><td>{}</td><td class=\"eq\">({})</td><td class=\"num\" colspan=\"2\">{}</td></tr>",

@@ -1,9 +1,9 @@
 //! The JSON result of `crash run CASE --json` (CONTRACT.md), in case units.
 
-use crate::quantities::{CASE, VEHICLE};
+use crate::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
 use crate::units::Out;
 use crash_core::case::{Case, Mode};
-use crash_core::reconstruct::{Reconstruction, VehicleResult};
+use crash_core::reconstruct::Reconstruction;
 use crash_core::units::Dimension;
 use serde_json::{json, Map, Value};
 
@@ -15,27 +15,28 @@ fn num(v: Option<f64>) -> Value {
     }
 }
 
-/// The flat fields of `list` for `of`, in list order.
-fn flat<T>(list: &[crate::quantities::Field<T>], of: &T, out: Out, into: &mut Map<String, Value>) {
+/// The flat fields of `list`, each read by `value`, in list order.
+fn flat<G>(list: &[Field<G>], value: impl Fn(&Field<G>) -> Option<f64>, out: Out, into: &mut Map<String, Value>) {
     for field in list.iter().filter(|f| f.group.is_none()) {
-        into.insert(field.key.into(), num(out.field(field, of)));
+        into.insert(field.key.into(), num(out.field(field, value(field))));
     }
 }
 
 /// The fields of `list` that the JSON writes in the nested object `group`.
-fn nested<T>(list: &[crate::quantities::Field<T>], of: &T, out: Out, group: &str) -> Value {
+fn nested<G>(list: &[Field<G>], value: impl Fn(&Field<G>) -> Option<f64>, out: Out, group: &str) -> Value {
     let mut m = Map::new();
     for field in list.iter().filter(|f| f.group == Some(group)) {
-        m.insert(field.key.into(), num(out.field(field, of)));
+        m.insert(field.key.into(), num(out.field(field, value(field))));
     }
     Value::Object(m)
 }
 
 fn vehicle(case: &Case, rec: &Reconstruction, i: usize, out: Out) -> Value {
-    let v: &VehicleResult = &rec.vehicles[i];
+    let v = &rec.damage.vehicles[i];
+    let of = |f: &Field<VehicleGet>| f.value(rec, i);
     let mut m = Map::new();
     m.insert("name".into(), json!(case.vehicles[i].name));
-    flat(VEHICLE, v, out, &mut m);
+    flat(VEHICLE, of, out, &mut m);
     m.insert("pdof_source".into(), json!(v.pdof_source));
     let rebuilt = v
         .reconstructed_crush
@@ -45,13 +46,13 @@ fn vehicle(case: &Case, rec: &Reconstruction, i: usize, out: Out) -> Value {
     m.insert(
         "crush_centroid".into(),
         if v.crush_centroid.is_some() {
-            nested(VEHICLE, v, out, "crush_centroid")
+            nested(VEHICLE, of, out, "crush_centroid")
         } else {
             Value::Null
         },
     );
-    let spin = v.runout.map(|r| {
-        let mut s = nested(VEHICLE, v, out, "spin");
+    let spin = rec.separation[i].runout.map(|r| {
+        let mut s = nested(VEHICLE, of, out, "spin");
         s["method"] = json!(r.method);
         s["iterations"] = json!(r.iterations);
         s["converged"] = json!(r.converged);
@@ -102,15 +103,16 @@ pub fn result(case: &Case, rec: &Reconstruction) -> Value {
         "vehicles".into(),
         json!([vehicle(case, rec, 0, out), vehicle(case, rec, 1, out)]),
     );
-    flat(CASE, rec, out, &mut m);
-    m.insert("restitution".into(), nested(CASE, rec, out, "restitution"));
+    let of = |f: &Field<CaseGet>| f.value(rec);
+    flat(CASE, of, out, &mut m);
+    m.insert("restitution".into(), nested(CASE, of, out, "restitution"));
     m.insert(
         "separation_speed_at_centroid".into(),
-        nested(CASE, rec, out, "separation_speed_at_centroid"),
+        nested(CASE, of, out, "separation_speed_at_centroid"),
     );
     m.insert("pairs".into(), json!(pairs));
     m.insert("warnings".into(), json!(rec.warnings));
-    m.insert("momentum_rejected".into(), json!(rec.momentum_rejected));
+    m.insert("momentum_rejected".into(), json!(rec.site.momentum_rejected));
     let crash3 = rec.mode == Mode::Crash3;
     m.insert(
         "options".into(),

@@ -5,7 +5,7 @@
 //! next.
 
 use crash_core::angle::clock;
-use crash_core::reconstruct::{Reconstruction, VehicleResult};
+use crash_core::reconstruct::{PdofSource, Reconstruction};
 use crash_core::units::Dimension;
 
 /// Where a quantity appears in the readable report.
@@ -41,6 +41,28 @@ pub fn mode_text(mode: crash_core::case::Mode) -> &'static str {
     match mode {
         crash_core::case::Mode::Revised => "revised (Fonda, CRASH Revisited)",
         crash_core::case::Mode::Crash3 => "crash3 (CRASH3's assumptions reinstated)",
+    }
+}
+
+/// Where the damage branch's PDOF came from, in a few words for a table column.
+pub fn pdof_source_short(source: PdofSource) -> &'static str {
+    match source {
+        PdofSource::Momentum => "momentum",
+        PdofSource::Estimated => "estimate",
+        PdofSource::EstimatedLimited => "limited estimate",
+        PdofSource::Normal => "face normal",
+        PdofSource::Crash3Adjusted => "CRASH3 adjusted",
+    }
+}
+
+/// Where the damage branch's PDOF came from, in plain words for the report.
+pub fn pdof_source_words(source: PdofSource) -> &'static str {
+    match source {
+        PdofSource::Momentum => "momentum (2.3)",
+        PdofSource::Estimated => "estimated on the vehicle",
+        PdofSource::EstimatedLimited => "estimated, limited by Coulomb",
+        PdofSource::Normal => "face normal (no estimate given)",
+        PdofSource::Crash3Adjusted => "user's PDOF, CRASH3 colinearity adjustment",
     }
 }
 
@@ -98,8 +120,14 @@ pub mod input {
     pub const RECONSTRUCTED_CRUSH: &str = "C, reconstructed crush";
 }
 
-/// One output quantity read from `T` (a vehicle's result or the whole case).
-pub struct Field<T> {
+/// How a per-vehicle output is read: from the result, for vehicle i (0, 1).
+pub type VehicleGet = fn(&Reconstruction, usize) -> Option<f64>;
+
+/// How a whole-case output is read from the result.
+pub type CaseGet = fn(&Reconstruction) -> Option<f64>;
+
+/// One output quantity, read by `G` ([`VehicleGet`] or [`CaseGet`]).
+pub struct Field<G> {
     /// JSON key (a flat key of the object it belongs to).
     pub key: &'static str,
     /// Label in the report, with the paper's symbol.
@@ -111,17 +139,17 @@ pub struct Field<T> {
     /// The nested JSON object the value is written in (`"spin"`), or `None`
     /// for a key of the object itself.
     pub group: Option<&'static str>,
-    pub get: fn(&T) -> Option<f64>,
+    pub get: G,
 }
 
-const fn f<T>(
+const fn f<G: Copy>(
     key: &'static str,
     label: &'static str,
     eq: &'static str,
     dim: Dimension,
     section: Section,
-    get: fn(&T) -> Option<f64>,
-) -> Field<T> {
+    get: G,
+) -> Field<G> {
     Field {
         key,
         label,
@@ -134,10 +162,24 @@ const fn f<T>(
 }
 
 /// A field written in the nested JSON object `group`.
-const fn nested<T>(group: &'static str, field: Field<T>) -> Field<T> {
+const fn nested<G: Copy>(group: &'static str, field: Field<G>) -> Field<G> {
     Field {
         group: Some(group),
         ..field
+    }
+}
+
+impl Field<VehicleGet> {
+    /// The value (SI) for vehicle i (0, 1) of a result.
+    pub fn value(&self, rec: &Reconstruction, i: usize) -> Option<f64> {
+        (self.get)(rec, i)
+    }
+}
+
+impl Field<CaseGet> {
+    /// The value (SI) of a result.
+    pub fn value(&self, rec: &Reconstruction) -> Option<f64> {
+        (self.get)(rec)
     }
 }
 
@@ -146,7 +188,7 @@ use Section::{Damage, Momentum, Separation};
 
 /// Per-vehicle quantities, in the report's order (JSON objects are keyed,
 /// so their order there does not matter).
-pub const VEHICLE: &[Field<VehicleResult>] = &[
+pub const VEHICLE: &[Field<VehicleGet>] = &[
     // Separation, from the run-out.
     f(
         "separation_speed",
@@ -154,7 +196,7 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "1.6a",
         Speed,
         Separation,
-        |v| v.separation_speed,
+        |r, i| r.separation[i].speed,
     ),
     f(
         "separation_yaw_rate",
@@ -162,12 +204,13 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "1.6b",
         YawRate,
         Separation,
-        |v| v.separation_yaw_rate,
+        |r, i| r.separation[i].yaw_rate,
     ),
     nested(
         "spin",
-        f("spin_time", "T, spin time", "1.6c", Time, Separation, |v| {
-            v.runout
+        f("spin_time", "T, spin time", "1.6c", Time, Separation, |r, i| {
+            r.separation[i]
+                .runout
                 .filter(|r| r.method != crash_core::spin::RunoutMethod::Slide)
                 .map(|r| r.spin_time)
         }),
@@ -180,7 +223,7 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
             "1.1",
             Speed,
             Separation,
-            |v| v.runout.map(|r| r.post_spin_speed),
+            |r, i| r.separation[i].runout.map(|r| r.post_spin_speed),
         ),
     ),
     nested(
@@ -191,7 +234,7 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
             "1.1",
             Time,
             Separation,
-            |v| v.runout.map(|r| r.post_spin_time),
+            |r, i| r.separation[i].runout.map(|r| r.post_spin_time),
         ),
     ),
     nested(
@@ -202,21 +245,23 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
             "1.9",
             Ratio,
             Separation,
-            |v| v.runout.map(|r| r.rho_star).filter(|x| x.is_finite()),
+            |r, i| r.separation[i].runout.map(|r| r.rho_star).filter(|x| x.is_finite()),
         ),
     ),
     // Momentum solution.
-    f("impact_speed", "U_o, impact speed", "2.1", Speed, Momentum, |v| {
-        v.impact_speed
+    f("impact_speed", "U_o, impact speed", "2.1", Speed, Momentum, |r, i| {
+        r.site.vehicles[i].impact_speed
     }),
-    f("delta_v", "U_Δ, delta-V", "2.3", Speed, Momentum, |v| v.delta_v),
+    f("delta_v", "U_Δ, delta-V", "2.3", Speed, Momentum, |r, i| {
+        r.site.vehicles[i].delta_v
+    }),
     f(
         "delta_v_direction",
         "ξ_Δ, delta-V direction from course",
         "2.3",
         Angle,
         Momentum,
-        |v| v.delta_v_direction,
+        |r, i| r.site.vehicles[i].delta_v_direction,
     ),
     f(
         "force_angle_from_normal",
@@ -224,7 +269,7 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "2.4",
         Angle,
         Momentum,
-        |v| v.force_angle_from_normal,
+        |r, i| r.site.vehicles[i].force_angle_from_normal,
     ),
     f(
         "lever_arm_site",
@@ -232,9 +277,11 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "4.5a",
         Length,
         Momentum,
-        |v| v.lever_arm_site,
+        |r, i| r.site.vehicles[i].lever_arm,
     ),
-    f("peak_force", "F, peak force", "2.5", Force, Momentum, |v| v.peak_force),
+    f("peak_force", "F, peak force", "2.5", Force, Momentum, |r, i| {
+        r.site.vehicles[i].peak_force
+    }),
     // Damage solution.
     f(
         "crush_angle",
@@ -242,10 +289,10 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "3.2c",
         Angle,
         Damage,
-        |v| v.crush_angle,
+        |r, i| r.damage.vehicles[i].crush_angle,
     ),
-    f("crush_energy", "E_c, crush energy", "3.2b", Energy, Damage, |v| {
-        v.crush_energy
+    f("crush_energy", "E_c, crush energy", "3.2b", Energy, Damage, |r, i| {
+        r.damage.vehicles[i].crush_energy
     }),
     f(
         "oblique_factor",
@@ -253,7 +300,7 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "4.3b",
         Ratio,
         Damage,
-        |v| v.oblique_factor,
+        |r, i| r.damage.vehicles[i].oblique_factor,
     ),
     f(
         "energy_equivalent_speed",
@@ -261,26 +308,28 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "",
         Speed,
         Damage,
-        |v| v.energy_equivalent_speed,
+        |r, i| r.damage.vehicles[i].energy_equivalent_speed,
     ),
-    f("mean_crush", "C*, mean crush", "3.3", Length, Damage, |v| v.mean_crush),
-    f("crush_force", "F_c', crush force", "3.5", Force, Damage, |v| {
-        v.crush_force
+    f("mean_crush", "C*, mean crush", "3.3", Length, Damage, |r, i| {
+        r.damage.vehicles[i].mean_crush
+    }),
+    f("crush_force", "F_c', crush force", "3.5", Force, Damage, |r, i| {
+        r.damage.vehicles[i].crush_force
     }),
     nested(
         "crush_centroid",
-        f("x", "crush centroid x (forward)", "", Length, Damage, |v| {
-            v.crush_centroid.map(|c| c.0)
+        f("x", "crush centroid x (forward)", "", Length, Damage, |r, i| {
+            r.damage.vehicles[i].crush_centroid.map(|c| c.0)
         }),
     ),
     nested(
         "crush_centroid",
-        f("y", "crush centroid y (right)", "", Length, Damage, |v| {
-            v.crush_centroid.map(|c| c.1)
+        f("y", "crush centroid y (right)", "", Length, Damage, |r, i| {
+            r.damage.vehicles[i].crush_centroid.map(|c| c.1)
         }),
     ),
-    f("lever_arm", "h, force-line offset", "4.5a", Length, Damage, |v| {
-        v.lever_arm
+    f("lever_arm", "h, force-line offset", "4.5a", Length, Damage, |r, i| {
+        r.damage.vehicles[i].lever_arm
     }),
     f(
         "effective_mass_factor",
@@ -288,10 +337,10 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "4.5b",
         Ratio,
         Damage,
-        |v| v.effective_mass_factor,
+        |r, i| r.damage.vehicles[i].effective_mass_factor,
     ),
-    f("delta_v_damage", "U'_Δ, delta-V", "4.6a,b", Speed, Damage, |v| {
-        v.delta_v_damage
+    f("delta_v_damage", "U'_Δ, delta-V", "4.6a,b", Speed, Damage, |r, i| {
+        r.damage.vehicles[i].delta_v
     }),
     f(
         "delta_v_direction_damage",
@@ -299,7 +348,7 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "",
         Angle,
         Damage,
-        |v| v.delta_v_direction_damage,
+        |r, i| r.damage.vehicles[i].delta_v_direction,
     ),
     f(
         "yaw_rate_damage",
@@ -307,31 +356,38 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "4.6c",
         YawRate,
         Damage,
-        |v| v.yaw_rate_damage,
+        |r, i| r.damage.vehicles[i].yaw_rate,
     ),
-    f("impact_speed_damage", "U'_o, impact speed", "5.1", Speed, Damage, |v| {
-        v.impact_speed_damage
-    }),
+    f(
+        "impact_speed_damage",
+        "U'_o, impact speed",
+        "5.1",
+        Speed,
+        Damage,
+        |r, i| r.damage.vehicles[i].impact_speed,
+    ),
     f(
         "crosswise_residual_damage",
         "  crosswise residual",
         "5.1",
         Speed,
         Damage,
-        |v| v.crosswise_residual_damage,
+        |r, i| r.damage.vehicles[i].crosswise_residual,
     ),
     // Shown another way in the report.
-    f("pdof_clock", "PDOF clock", "2.3", Ratio, Section::None, |v| {
-        v.pdof.or(v.pdof_damage).map(clock)
+    f("pdof_clock", "PDOF clock", "2.3", Ratio, Section::None, |r, i| {
+        r.site.vehicles[i].pdof.or(r.damage.vehicles[i].pdof).map(clock)
     }),
-    f("pdof", "PDOF from momentum", "2.3", Angle, Section::None, |v| v.pdof),
+    f("pdof", "PDOF from momentum", "2.3", Angle, Section::None, |r, i| {
+        r.site.vehicles[i].pdof
+    }),
     f(
         "pdof_damage",
         "PDOF used by the damage branch",
         "",
         Angle,
         Section::None,
-        |v| v.pdof_damage,
+        |r, i| r.damage.vehicles[i].pdof,
     ),
     f(
         "force_angle_estimated",
@@ -339,14 +395,14 @@ pub const VEHICLE: &[Field<VehicleResult>] = &[
         "",
         Angle,
         Section::None,
-        |v| v.force_angle_estimated,
+        |r, i| r.damage.vehicles[i].force_angle_estimated,
     ),
 ];
 
 /// Whole-case quantities.
-pub const CASE: &[Field<Reconstruction>] = &[
+pub const CASE: &[Field<CaseGet>] = &[
     f("closing_speed", "U_Δo, closing speed", "2.2", Speed, Momentum, |r| {
-        r.closing_speed
+        r.site.closing_speed
     }),
     nested(
         "separation_speed_at_centroid",
@@ -356,7 +412,7 @@ pub const CASE: &[Field<Reconstruction>] = &[
             "2.6",
             Speed,
             Momentum,
-            |r| r.separation_speed_at_centroid_site,
+            |r| r.site.separation_speed_at_centroid,
         ),
     ),
     nested(
@@ -367,20 +423,20 @@ pub const CASE: &[Field<Reconstruction>] = &[
             "2.7",
             Ratio,
             Momentum,
-            |r| r.restitution_site,
+            |r| r.site.restitution,
         ),
     ),
     nested(
         "restitution",
         f("damage", "ε', restitution", "3.4", Ratio, Damage, |r| {
-            r.restitution_damage
+            r.damage.restitution
         }),
     ),
     f("scraping_factor", "R_s, scraping factor", "4.3b", Ratio, Damage, |r| {
-        r.scraping_factor
+        r.damage.scraping_factor
     }),
     f("rebound_factor", "rebound factor", "4.3b", Ratio, Damage, |r| {
-        r.rebound_factor
+        r.damage.rebound_factor
     }),
     f(
         "equivalent_energy",
@@ -388,7 +444,7 @@ pub const CASE: &[Field<Reconstruction>] = &[
         "4.3b",
         Energy,
         Damage,
-        |r| r.equivalent_energy,
+        |r| r.damage.equivalent_energy,
     ),
     nested(
         "separation_speed_at_centroid",
@@ -398,11 +454,11 @@ pub const CASE: &[Field<Reconstruction>] = &[
             "4.6d",
             Speed,
             Damage,
-            |r| r.separation_speed_at_centroid_damage,
+            |r| r.damage.separation_speed_at_centroid,
         ),
     ),
     f("closing_speed_damage", "closing speed", "2.2+5.1", Speed, Damage, |r| {
-        r.closing_speed_damage
+        r.damage.closing_speed
     }),
     f(
         "closing_speed_at_centroid_damage",
@@ -410,7 +466,7 @@ pub const CASE: &[Field<Reconstruction>] = &[
         "4.3a",
         Speed,
         Damage,
-        |r| r.closing_speed_at_centroid_damage,
+        |r| r.damage.closing_speed_at_centroid,
     ),
     f(
         "closing_direction",
@@ -418,7 +474,7 @@ pub const CASE: &[Field<Reconstruction>] = &[
         "2.2",
         Angle,
         Section::None,
-        |r| r.closing_direction,
+        |r| r.site.closing_direction,
     ),
     f(
         "closing_direction_damage",
@@ -426,7 +482,7 @@ pub const CASE: &[Field<Reconstruction>] = &[
         "2.2+5.1",
         Angle,
         Section::None,
-        |r| r.closing_direction_damage,
+        |r| r.damage.closing_direction,
     ),
     f(
         "common_velocity_check",
@@ -434,7 +490,7 @@ pub const CASE: &[Field<Reconstruction>] = &[
         "",
         Speed,
         Section::None,
-        |r| r.common_velocity_check,
+        |r| r.site.common_velocity_check,
     ),
 ];
 

@@ -5,7 +5,7 @@ use crate::quantities::{heading, input, Section, CASE, VEHICLE};
 use crate::units::Out;
 use crash_core::angle::clock;
 use crash_core::case::Case;
-use crash_core::reconstruct::{Reconstruction, VehicleResult};
+use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation};
 use crash_core::units::{Dimension, UnitSystem};
 use std::fmt::Write;
 
@@ -246,15 +246,15 @@ fn derived(t: &mut Table, case: &Case, o: Out) {
 /// One section of the results, from the field lists, with the rows that
 /// are not fields first.
 fn results(t: &mut Table, case: &Case, rec: &Reconstruction, o: Out, section: Section) {
-    let v = &rec.vehicles;
+    let (sep, site, v) = (&rec.separation, &rec.site.vehicles, &rec.damage.vehicles);
     t.heading(section.title(), Some(names(case)));
     match section {
-        Section::Separation => t.row(input::RUNOUT_METHOD, "", [0, 1].map(|i| runout_method(&v[i]))),
-        Section::Momentum => t.row(input::PDOF_CLOCK, "2.3", [0, 1].map(|i| pdof_text(v[i].pdof))),
+        Section::Separation => t.row(input::RUNOUT_METHOD, "", [0, 1].map(|i| runout_method(&sep[i]))),
+        Section::Momentum => t.row(input::PDOF_CLOCK, "2.3", [0, 1].map(|i| pdof_text(site[i].pdof))),
         Section::Damage => {
-            t.row(input::PDOF_USED, "", [0, 1].map(|i| pdof_text(v[i].pdof_damage)));
+            t.row(input::PDOF_USED, "", [0, 1].map(|i| pdof_text(v[i].pdof)));
             if v.iter().any(|x| x.reconstructed_crush.is_some()) {
-                let crush = |x: &VehicleResult| {
+                let crush = |x: &DamageVehicle| {
                     (x.reconstructed_crush.as_ref()).map_or("—".into(), |c| crate::inputs::short_list(o, c))
                 };
                 t.row(input::RECONSTRUCTED_CRUSH, "3.5", [crush(&v[0]), crush(&v[1])]);
@@ -268,11 +268,15 @@ fn results(t: &mut Table, case: &Case, rec: &Reconstruction, o: Out, section: Se
         t.row(
             field.label,
             field.eq,
-            [0, 1].map(|i| show(o.field(field, &v[i]), d, o.display(field.dim))),
+            [0, 1].map(|i| show(o.field(field, field.value(rec, i)), d, o.display(field.dim))),
         );
     }
     for field in CASE.iter().filter(|f| f.section == section) {
-        let value = show(o.field(field, rec), decimals(field.dim, o.0), o.display(field.dim));
+        let value = show(
+            o.field(field, field.value(rec)),
+            decimals(field.dim, o.0),
+            o.display(field.dim),
+        );
         t.single(field.label, field.eq, value);
     }
 }
@@ -313,14 +317,16 @@ fn warnings(t: &mut Table, rec: &Reconstruction) {
     }
 }
 
-fn runout_method(v: &VehicleResult) -> String {
+fn runout_method(v: &Separation) -> String {
     v.runout
         .map(|r| format!("{:?}", r.method).to_lowercase())
         .unwrap_or("—".into())
 }
 
-fn pdof_source(v: &VehicleResult) -> String {
-    v.pdof_source.map(|p| p.short().to_string()).unwrap_or("—".into())
+fn pdof_source(v: &DamageVehicle) -> String {
+    v.pdof_source
+        .map(|p| crate::quantities::pdof_source_short(p).to_string())
+        .unwrap_or("—".into())
 }
 
 fn pdof_text(p: Option<f64>) -> String {

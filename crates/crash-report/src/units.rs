@@ -31,8 +31,8 @@ impl Out {
     pub fn distance_symbol(self) -> &'static str {
         self.0.symbol(Dimension::Length, LengthKind::Ground)
     }
-    /// A field of a result in case units.
-    pub fn field<T>(self, field: &Field<T>, of: &T) -> Option<f64> {
-        (field.get)(of).map(|x| self.dim(x, field.dim))
+    /// A value of a field (SI) in case units.
+    pub fn field<G>(self, field: &Field<G>, si: Option<f64>) -> Option<f64> {
+        si.map(|x| self.dim(x, field.dim))
     }
 }

@@ -341,10 +341,10 @@ fn branch_values_of(
     q: Quantity,
     i: usize,
 ) -> (Option<f64>, Option<f64>) {
-    let v = &rec.vehicles[i];
+    let (v, d) = (&rec.site.vehicles[i], &rec.damage.vehicles[i]);
     match q {
-        Quantity::ImpactSpeed => (v.impact_speed, v.impact_speed_damage),
-        Quantity::DeltaV => (v.delta_v, v.delta_v_damage),
+        Quantity::ImpactSpeed => (v.impact_speed, d.impact_speed),
+        Quantity::DeltaV => (v.delta_v, d.delta_v),
         Quantity::Pdof => (v.pdof, case.vehicles[i].damage.as_ref().and_then(|d| d.pdof)),
     }
 }
@@ -454,11 +454,10 @@ pub fn run_case(options: &StudyOptions, index: usize) -> CaseResult {
                 Plant::Crush { vehicle, .. } => (vehicle, false),
             };
             let dv = |r: &crash_core::reconstruct::Reconstruction| {
-                let v = &r.vehicles[vehicle];
                 if site {
-                    v.delta_v
+                    r.site.vehicles[vehicle].delta_v
                 } else {
-                    v.delta_v_damage
+                    r.damage.vehicles[vehicle].delta_v
                 }
             };
             let effect = match (dv(&rec), dv(&reconstruct(&c))) {

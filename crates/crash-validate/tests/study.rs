@@ -48,10 +48,7 @@ fn the_measured_case_states_every_uncertainty_and_samples() {
     let d = case.vehicles[0].damage.as_ref().unwrap();
     assert!((d.stiffness.A - truth.vehicles[0].class_stiffness.A).abs() <= 0.05 * d.stiffness.A);
     let rec = reconstruct(&case);
-    assert!(rec
-        .vehicles
-        .iter()
-        .all(|v| v.delta_v.is_some() && v.delta_v_damage.is_some()));
+    assert!((0..2).all(|i| rec.site.vehicles[i].delta_v.is_some() && rec.damage.vehicles[i].delta_v.is_some()));
 }
 
 #[test]
@@ -75,8 +72,8 @@ fn planted_errors_move_the_value_and_keep_the_spread() {
         assert!((u.nominal - t.get(&p).unwrap()).abs() < 1e-12);
         assert!((u.distribution.sd() - e.crush).abs() < 1e-12);
     }
-    let before = reconstruct(&case).vehicles[1].crush_energy.unwrap();
-    let after = reconstruct(&p).vehicles[1].crush_energy.unwrap();
+    let before = reconstruct(&case).damage.vehicles[1].crush_energy.unwrap();
+    let after = reconstruct(&p).damage.vehicles[1].crush_energy.unwrap();
     assert!(after > 2.0 * before, "{before} → {after}");
     let p = planted(
         &case,

@@ -20,7 +20,7 @@ fn both_branches_reproduce_the_truth_from_the_true_inputs() {
         let rec = reconstruct(&case);
         for i in 0..2 {
             let t = &truth.vehicles[i];
-            let v = &rec.vehicles[i];
+            let (v, d) = (&rec.site.vehicles[i], &rec.damage.vehicles[i]);
             let close = |what: &str, x: Option<f64>, y: f64| {
                 let x = x.unwrap_or_else(|| panic!("case {index}, vehicle {}: no {what}: {:?}", i + 1, rec.warnings));
                 assert!(
@@ -31,20 +31,22 @@ fn both_branches_reproduce_the_truth_from_the_true_inputs() {
                 );
             };
             close("impact speed (2.1)", v.impact_speed, t.impact_speed);
-            close("impact speed (5.1)", v.impact_speed_damage, t.impact_speed);
+            close("impact speed (5.1)", d.impact_speed, t.impact_speed);
             close("delta-V (2.3)", v.delta_v, t.delta_v);
-            close("delta-V (4.6)", v.delta_v_damage, t.delta_v);
+            close("delta-V (4.6)", d.delta_v, t.delta_v);
             close("PDOF (2.3)", v.pdof, t.pdof);
-            close("PDOF used by the damage branch", v.pdof_damage, t.pdof);
-            close("crush energy (3.2b)", v.crush_energy, t.crush_energy);
-            close("yaw rate (4.6c)", v.yaw_rate_damage, t.separation_yaw_rate);
+            close("PDOF used by the damage branch", d.pdof, t.pdof);
+            close("crush energy (3.2b)", d.crush_energy, t.crush_energy);
+            close("yaw rate (4.6c)", d.yaw_rate, t.separation_yaw_rate);
         }
         let eps = truth.restitution;
-        let r = rec.restitution_site.unwrap();
+        let r = rec.site.restitution.unwrap();
         assert!(
             (r - eps).abs() < 1e-9,
             "case {index}: restitution 2.7 {r} against {eps}"
         );
-        assert!((rec.equivalent_energy.unwrap() - truth.equivalent_energy).abs() < 1e-6 * truth.equivalent_energy);
+        assert!(
+            (rec.damage.equivalent_energy.unwrap() - truth.equivalent_energy).abs() < 1e-6 * truth.equivalent_energy
+        );
     }
 }

@@ -1,7 +1,7 @@
 //! The damage branch: crush energies (3.2), restitution (3.4), E* (4.3b),
 //! effective mass (4.5), delta-V and yaw rates (4.6), approach speeds (5.1).
 
-use super::{heading, Notes, PdofSource, Reconstruction, VehicleResult};
+use super::{heading, DamageResult, DamageVehicle, Notes, PdofSource, Separation, SiteResult};
 use crate::angle::wrap;
 use crate::case::{Case, Damage, Mode, Oblique, ReboundFactor, Stiffness};
 use crate::units::DEGREE;
@@ -28,20 +28,16 @@ struct Crush {
 }
 
 /// The force direction adopted by the damage branch (body PDOF, source).
-fn adopted_pdofs(
-    case: &Case,
-    out: &[VehicleResult; 2],
-    rec: &Reconstruction,
-    notes: &mut Notes,
-) -> [(f64, PdofSource); 2] {
+fn adopted_pdofs(case: &Case, site: &SiteResult, notes: &mut Notes) -> [(f64, PdofSource); 2] {
     let limit = momentum::coulomb_limit(case.options.vehicle_friction);
     let mut adopted = [(0.0, PdofSource::Normal); 2];
     // The estimates (or face normals) before any limiting, for the message.
     let mut estimates = [0.0; 2];
     // The momentum PDOFs are credible when both satisfy Coulomb's law: they
     // are one force, so they are adopted or set aside together.
-    let credible = !rec.momentum_rejected
-        && out
+    let credible = !site.momentum_rejected
+        && site
+            .vehicles
             .iter()
             .all(|o| o.force_angle_from_normal.is_some_and(|xi_r| xi_r.abs() <= limit));
     for i in 0..2 {
@@ -71,7 +67,7 @@ fn adopted_pdofs(
         estimates[i] = estimate.0;
         adopted[i] = match case.mode {
             Mode::Crash3 => (estimate.0, PdofSource::Crash3Adjusted),
-            Mode::Revised => match out[i].pdof {
+            Mode::Revised => match site.vehicles[i].pdof {
                 Some(p) if credible => (p, PdofSource::Momentum),
                 _ => {
                     let xi_r = momentum::force_angle_from_normal(normal, estimate.0);
@@ -281,16 +277,31 @@ fn matching_contour(d: &Damage, other: &Damage, other_force: f64, crush_angle: f
 }
 
 /// The damage branch: crush energies, E*, ΔV, yaw rates, 5.1.
-pub(super) fn damage_branch(case: &Case, out: &mut [VehicleResult; 2], rec: &mut Reconstruction, notes: &mut Notes) {
-    let Some(movers) = movers(case, notes) else { return };
-    let adopted = adopted_pdofs(case, out, rec, notes);
-    let crushes = crush_all(case, movers, &adopted, out, notes);
-    if movers.iter().any(|&i| crushes[i].is_none()) {
-        return;
+///
+/// It reads the site branch's result only where the paper does: in revised
+/// mode the momentum PDOF (2.3) is the force direction when it is credible
+/// by Coulomb's law (2.4) and CRASH3's check did not reject it; and the
+/// separation velocities for 5.1.
+pub(super) fn damage_branch(
+    case: &Case,
+    separation: &[Separation; 2],
+    site: &SiteResult,
+    notes: &mut Notes,
+) -> DamageResult {
+    let mut rec = DamageResult::default();
+    for (i, o) in rec.vehicles.iter_mut().enumerate() {
+        o.crush_centroid = super::located_centroid(case, i);
     }
-    let (eps, e_star) = equivalent_energy(case, movers, &crushes, out, rec, notes);
-    let dvs = delta_vs(case, eps, e_star, out, rec);
-    approach_speeds(case, movers, dvs, out, rec, notes);
+    let Some(movers) = movers(case, notes) else { return rec };
+    let adopted = adopted_pdofs(case, site, notes);
+    let crushes = crush_all(case, movers, &adopted, &mut rec.vehicles, notes);
+    if movers.iter().any(|&i| crushes[i].is_none()) {
+        return rec;
+    }
+    let (eps, e_star) = equivalent_energy(case, movers, &crushes, &mut rec, notes);
+    let dvs = delta_vs(case, eps, e_star, &mut rec);
+    approach_speeds(case, movers, dvs, separation, &mut rec, notes);
+    rec
 }
 
 /// The vehicles in the impact (not a fixed object), when each has its
@@ -332,7 +343,7 @@ fn crush_all(
     case: &Case,
     movers: &[usize],
     adopted: &[(f64, PdofSource); 2],
-    out: &mut [VehicleResult; 2],
+    out: &mut [DamageVehicle; 2],
     notes: &mut Notes,
 ) -> [Option<Crush>; 2] {
     let with_crush = |i: usize| case.vehicles[i].damage.as_ref().is_some_and(|d| !d.crush.is_empty());
@@ -357,7 +368,7 @@ fn vehicle_crush(
     i: usize,
     (pdof, source): (f64, PdofSource),
     crushes: &[Option<Crush>; 2],
-    out: &mut [VehicleResult; 2],
+    out: &mut [DamageVehicle; 2],
     notes: &mut Notes,
 ) -> Option<Crush> {
     let factor_mode = case.mode == Mode::Crash3 || case.options.oblique == Oblique::Factor;
@@ -382,9 +393,9 @@ fn vehicle_crush(
     }
     {
         let o = &mut out[i];
-        o.pdof_damage = Some(pdof);
+        o.pdof = Some(pdof);
         o.pdof_source = Some(source);
-        o.delta_v_direction_damage = Some(wrap(pdof - PI - v.approach_sideslip));
+        o.delta_v_direction = Some(wrap(pdof - PI - v.approach_sideslip));
         o.force_angle_estimated = d.pdof.map(|p| momentum::force_angle_from_normal(d.surface_normal(), p));
         // ξ_c is the force's angle from the normal in either treatment;
         // the factor treatment does not convert the crush by it but
@@ -449,8 +460,7 @@ fn equivalent_energy(
     case: &Case,
     movers: &[usize],
     crushes: &[Option<Crush>; 2],
-    out: &[VehicleResult; 2],
-    rec: &mut Reconstruction,
+    rec: &mut DamageResult,
     notes: &mut Notes,
 ) -> (f64, f64) {
     let present = || crushes.iter().flatten();
@@ -467,7 +477,7 @@ fn equivalent_energy(
             .restitution
             .unwrap_or_else(|| damage::restitution_from_crush(mean_crush)),
     };
-    rec.restitution_damage = Some(eps);
+    rec.restitution = Some(eps);
     // Scraping: CRASH3 none.
     let r_s = match case.mode {
         Mode::Crash3 => 1.0,
@@ -477,7 +487,7 @@ fn equivalent_energy(
             for &i in movers {
                 let d = case.vehicles[i].damage.as_ref().expect("movers have damage");
                 scrape += d.scrape;
-                let xi_r = out[i].crush_angle.unwrap_or(0.0);
+                let xi_r = rec.vehicles[i].crush_angle.unwrap_or(0.0);
                 if d.scrape > 0.0 && xi_r.abs() < limit - SCRAPE_ANGLE_TOLERANCE {
                     notes.warn(
                         Code::ScrapeBelowFrictionLimit,
@@ -519,9 +529,9 @@ fn equivalent_energy(
 
 /// ΔV of each mover (4.6a,b) and the centroid speeds along the force line
 /// (4.6d, 4.3a).
-fn delta_vs(case: &Case, eps: f64, e_star: f64, out: &[VehicleResult; 2], rec: &mut Reconstruction) -> [f64; 2] {
+fn delta_vs(case: &Case, eps: f64, e_star: f64, rec: &mut DamageResult) -> [f64; 2] {
     let fixed = case.vehicles.iter().position(|v| v.fixed);
-    let gamma = [0, 1].map(|i| out[i].effective_mass_factor.unwrap_or(1.0));
+    let gamma = [0, 1].map(|i| rec.vehicles[i].effective_mass_factor.unwrap_or(1.0));
     // ΔV (4.6a,b). Against a fixed object the other mass is infinite: 1/(R γ) = 0.
     let (dvs, inverse_mass_sum) = match fixed {
         Some(j) => {
@@ -540,8 +550,8 @@ fn delta_vs(case: &Case, eps: f64, e_star: f64, out: &[VehicleResult; 2], rec: &
         }
     };
     // Δż at the centroids = U'_Δ1 (γ1⁻¹ + R⁻¹ γ2⁻¹); 4.6d is ε/(1+ε) of it, 4.3a's ż_o 1/(1+ε).
-    rec.separation_speed_at_centroid_damage = Some(eps * inverse_mass_sum / (1.0 + eps));
-    rec.closing_speed_at_centroid_damage = Some(inverse_mass_sum / (1.0 + eps));
+    rec.separation_speed_at_centroid = Some(eps * inverse_mass_sum / (1.0 + eps));
+    rec.closing_speed_at_centroid = Some(inverse_mass_sum / (1.0 + eps));
     dvs
 }
 
@@ -551,23 +561,22 @@ fn approach_speeds(
     case: &Case,
     movers: &[usize],
     dvs: [f64; 2],
-    out: &mut [VehicleResult; 2],
-    rec: &mut Reconstruction,
+    separation: &[Separation; 2],
+    rec: &mut DamageResult,
     notes: &mut Notes,
 ) {
     let fixed = case.vehicles.iter().position(|v| v.fixed);
     let mut approach = [None, None];
     for &i in movers {
         let v = &case.vehicles[i];
-        let o = &mut out[i];
-        o.delta_v_damage = Some(dvs[i]);
+        let o = &mut rec.vehicles[i];
+        o.delta_v = Some(dvs[i]);
         // Stuck together, the two cannot turn at their own rates (4.6c is for
         // each vehicle free after the impact): left out.
-        o.yaw_rate_damage = (!case.together).then(|| {
+        o.yaw_rate = (!case.together).then(|| {
             damage::yaw_rate_from_damage(dvs[i], o.lever_arm.unwrap_or(0.0), v.yaw_radius, v.approach_yaw_rate)
         });
-        let (Some(u_s), Some(nu_s), Some(xi)) = (o.separation_speed, o.separation_course, o.delta_v_direction_damage)
-        else {
+        let (Some(u_s), Some(nu_s), Some(xi)) = (separation[i].speed, separation[i].course, o.delta_v_direction) else {
             continue;
         };
         let xi = axial_rounding(case, xi, notes, i);
@@ -583,18 +592,18 @@ fn approach_speeds(
                 ),
             );
         }
-        o.impact_speed_damage = Some(u_o);
-        o.crosswise_residual_damage = Some(residual);
+        o.impact_speed = Some(u_o);
+        o.crosswise_residual = Some(residual);
         approach[i] = Some(u_o);
     }
     let [v1, v2] = &case.vehicles;
     match (fixed, approach) {
         (None, [Some(u1), Some(u2)]) => {
             let (c, dir) = momentum::closing_velocity(u1, v1.approach_course, u2, v2.approach_course);
-            rec.closing_speed_damage = Some(c);
-            rec.closing_direction_damage = Some(dir);
+            rec.closing_speed = Some(c);
+            rec.closing_direction = Some(dir);
         }
-        (Some(j), _) => rec.closing_speed_damage = approach[1 - j],
+        (Some(j), _) => rec.closing_speed = approach[1 - j],
         _ => {}
     }
 }

@@ -31,48 +31,30 @@ pub enum PdofSource {
     Crash3Adjusted,
 }
 
-impl PdofSource {
-    /// A few words for a table column.
-    pub fn short(self) -> &'static str {
-        match self {
-            PdofSource::Momentum => "momentum",
-            PdofSource::Estimated => "estimate",
-            PdofSource::EstimatedLimited => "limited estimate",
-            PdofSource::Normal => "face normal",
-            PdofSource::Crash3Adjusted => "CRASH3 adjusted",
-        }
-    }
-
-    /// Plain words for the report.
-    pub fn describe(self) -> &'static str {
-        match self {
-            PdofSource::Momentum => "momentum (2.3)",
-            PdofSource::Estimated => "estimated on the vehicle",
-            PdofSource::EstimatedLimited => "estimated, limited by Coulomb",
-            PdofSource::Normal => "face normal (no estimate given)",
-            PdofSource::Crash3Adjusted => "user's PDOF, CRASH3 colinearity adjustment",
-        }
-    }
-}
-
-/// Everything found for one vehicle. SI units; `None` where the case does
-/// not allow the value (the warnings say why).
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
-pub struct VehicleResult {
+/// The separation state of one vehicle from its trajectory (1.1–1.9) or
+/// the given values: the trajectory evidence that both branches read (the
+/// site branch for 2.1–2.7, the damage branch for 5.1). SI units; `None`
+/// where the case does not allow the value (the warnings say why).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Separation {
     /// The run-out solution (1.1–1.9), when a trajectory was given.
     pub runout: Option<spin::Runout>,
     /// U_s (m/s), given or 1.6a.
-    pub separation_speed: Option<f64>,
+    pub speed: Option<f64>,
     /// ψ̇_s (rad/s), given or 1.6b.
-    pub separation_yaw_rate: Option<f64>,
+    pub yaw_rate: Option<f64>,
     /// ν_s (rad) used: given, or vehicle 1's when the vehicles did not separate.
-    pub separation_course: Option<f64>,
+    pub course: Option<f64>,
+}
+
+/// What the site branch (`site.rs`: momentum, eqs. 2.1–2.7) found for one
+/// vehicle, from the separation velocities, the approach courses and the
+/// masses; the lever arm and peak force also read the damage location and
+/// width (the paper's 2.5–2.7 do), never the crush energy.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct SiteVehicle {
     /// U_o (m/s), 2.1.
     pub impact_speed: Option<f64>,
-    /// U'_o (m/s), 5.1.
-    pub impact_speed_damage: Option<f64>,
-    /// Crosswise residual of 5.1 (m/s), near 0 when consistent.
-    pub crosswise_residual_damage: Option<f64>,
     /// U_Δ (m/s), 2.3.
     pub delta_v: Option<f64>,
     /// ξ_Δ (rad) from the own approach course, 2.3.
@@ -81,16 +63,50 @@ pub struct VehicleResult {
     pub pdof: Option<f64>,
     /// ξ_r (rad), 2.4, from the momentum PDOF.
     pub force_angle_from_normal: Option<f64>,
+    /// h (m), 4.5a, with the momentum force direction (used in 2.6, 2.7).
+    pub lever_arm: Option<f64>,
+    /// F (N), 2.5.
+    pub peak_force: Option<f64>,
+}
+
+/// The site branch's result (`site.rs`, eqs. 2.1–2.7): the momentum
+/// solution from the separation velocities. Its checks (CRASH3's
+/// common-velocity check and its verdict) are here too: they judge the
+/// momentum solution with the site evidence alone.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct SiteResult {
+    /// What was found for vehicle 1 and vehicle 2.
+    pub vehicles: [SiteVehicle; 2],
+    /// U_Δo (m/s), the closing speed, 2.2 with the 2.1 speeds.
+    pub closing_speed: Option<f64>,
+    /// ξ_Δo (rad), the direction of the closing velocity from ν_o1, 2.2.
+    pub closing_direction: Option<f64>,
+    /// ε from the trajectories, 2.7.
+    pub restitution: Option<f64>,
+    /// U_Δs (m/s), 2.6.
+    pub separation_speed_at_centroid: Option<f64>,
+    /// CRASH3's separation speed of the mass centres along the force line (m/s).
+    pub common_velocity_check: Option<f64>,
+    /// True when CRASH3's common-velocity check rejected the momentum solution.
+    pub momentum_rejected: bool,
+}
+
+/// What the damage branch (`damage_branch.rs`: crush, energy and ΔV, eqs.
+/// 3.2–5.1) found for one vehicle, from the crush, the stiffness, the
+/// masses and the adopted force direction. The force direction is the
+/// momentum PDOF (2.3) where the paper adopts it (revised mode, credible by
+/// Coulomb's law: [`PdofSource::Momentum`]); the approach speed 5.1 also
+/// reads the separation velocity ([`Separation`]).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct DamageVehicle {
+    /// Adopted PDOF (rad, body axes).
+    pub pdof: Option<f64>,
+    /// Where the adopted PDOF came from.
+    pub pdof_source: Option<PdofSource>,
+    /// ξ_Δ (rad) of the adopted force direction, from the own approach course.
+    pub delta_v_direction: Option<f64>,
     /// ξ_n − estimated PDOF (rad): the examination half of the 2.4 pair.
     pub force_angle_estimated: Option<f64>,
-    /// U'_Δ (m/s), 4.6a/b.
-    pub delta_v_damage: Option<f64>,
-    /// ξ_Δ (rad) of the force direction adopted by the damage branch.
-    pub delta_v_direction_damage: Option<f64>,
-    /// Adopted PDOF (rad, body axes) of the damage branch.
-    pub pdof_damage: Option<f64>,
-    /// Where the damage branch's PDOF came from.
-    pub pdof_source: Option<PdofSource>,
     /// ξ_c (rad), the crush direction from the normal used for 3.2c,d and 3.5.
     pub crush_angle: Option<f64>,
     /// E_c (J), 3.2b over the profile as used (converted when oblique).
@@ -103,58 +119,62 @@ pub struct VehicleResult {
     pub mean_crush: Option<f64>,
     /// The crush profile reconstructed for a vehicle with no crush data (m).
     pub reconstructed_crush: Option<Vec<f64>>,
-    /// Crush centroid (x, y) in body axes (m).
+    /// Crush centroid (x, y) in body axes (m): from the damage location and
+    /// profile, for every damaged vehicle (the site branch reads the same
+    /// location for its lever arm), or from the reconstructed contour.
     pub crush_centroid: Option<(f64, f64)>,
-    /// h (m), 4.5a, with the damage branch's force direction.
+    /// h (m), 4.5a, with the adopted force direction.
     pub lever_arm: Option<f64>,
-    /// h (m), 4.5a, with the momentum force direction (used in 2.6, 2.7).
-    pub lever_arm_site: Option<f64>,
     /// γ, 4.5b.
     pub effective_mass_factor: Option<f64>,
+    /// U'_Δ (m/s), 4.6a/b.
+    pub delta_v: Option<f64>,
     /// ψ̇'_s (rad/s), 4.6c.
-    pub yaw_rate_damage: Option<f64>,
-    /// F (N), 2.5.
-    pub peak_force: Option<f64>,
+    pub yaw_rate: Option<f64>,
+    /// U'_o (m/s), 5.1.
+    pub impact_speed: Option<f64>,
+    /// Crosswise residual of 5.1 (m/s), near 0 when consistent.
+    pub crosswise_residual: Option<f64>,
     /// F_c' (N), 3.5.
     pub crush_force: Option<f64>,
 }
 
-/// The whole result of a reconstruction, SI units.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Reconstruction {
-    /// The mode the case was reconstructed in.
-    pub mode: Mode,
+/// The damage branch's result (`damage_branch.rs`, eqs. 3.2–5.1).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct DamageResult {
     /// What was found for vehicle 1 and vehicle 2.
-    pub vehicles: [VehicleResult; 2],
-    /// U_Δo (m/s), the closing speed, 2.2 with the 2.1 speeds.
-    pub closing_speed: Option<f64>,
-    /// ξ_Δo (rad), the direction of the closing velocity from ν_o1, 2.2.
-    pub closing_direction: Option<f64>,
+    pub vehicles: [DamageVehicle; 2],
     /// U_Δo (m/s), 2.2 with the 5.1 speeds.
-    pub closing_speed_damage: Option<f64>,
+    pub closing_speed: Option<f64>,
     /// ξ_Δo (rad) from ν_o1, 2.2 with the 5.1 speeds.
-    pub closing_direction_damage: Option<f64>,
+    pub closing_direction: Option<f64>,
     /// E* (J), 4.3b.
     pub equivalent_energy: Option<f64>,
     /// R_s, 4.3b.
     pub scraping_factor: Option<f64>,
     /// The rebound factor applied in 4.3b.
     pub rebound_factor: Option<f64>,
-    /// ε from the trajectories, 2.7.
-    pub restitution_site: Option<f64>,
     /// ε of the damage branch: 3.4, the user's, or CRASH3's 0.
-    pub restitution_damage: Option<f64>,
-    /// U_Δs (m/s), 2.6.
-    pub separation_speed_at_centroid_site: Option<f64>,
+    pub restitution: Option<f64>,
     /// U'_Δs (m/s), 4.6d.
-    pub separation_speed_at_centroid_damage: Option<f64>,
+    pub separation_speed_at_centroid: Option<f64>,
     /// ż_o (m/s), the closing speed of the crush centroids along the force
     /// line from damage alone, 4.3a with effective masses: Δż / (1 + ε).
-    pub closing_speed_at_centroid_damage: Option<f64>,
-    /// CRASH3's separation speed of the mass centres along the force line (m/s).
-    pub common_velocity_check: Option<f64>,
-    /// True when CRASH3's common-velocity check rejected the momentum solution.
-    pub momentum_rejected: bool,
+    pub closing_speed_at_centroid: Option<f64>,
+}
+
+/// The whole result of a reconstruction, SI units, typed by its evidence:
+/// the separation state both branches read, then each branch's own result.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Reconstruction {
+    /// The mode the case was reconstructed in.
+    pub mode: Mode,
+    /// The separation state of vehicle 1 and vehicle 2 (1.1–1.9).
+    pub separation: [Separation; 2],
+    /// The site branch (momentum, 2.1–2.7).
+    pub site: SiteResult,
+    /// The damage branch (crush → energy → ΔV, 3.2–5.1).
+    pub damage: DamageResult,
     /// The warnings raised, in the order found (plausibility of the inputs,
     /// the branches, plausibility of the results, then the pairs).
     pub warnings: Vec<Warning>,
@@ -213,8 +233,7 @@ impl Reconstruction {
     /// Clock direction of the PDOF reported for vehicle i: the momentum
     /// PDOF where there is one, else the damage branch's.
     pub fn pdof_clock(&self, i: usize) -> Option<f64> {
-        let v = &self.vehicles[i];
-        v.pdof.or(v.pdof_damage).map(clock)
+        self.site.vehicles[i].pdof.or(self.damage.vehicles[i].pdof).map(clock)
     }
 }
 
@@ -259,28 +278,32 @@ pub fn reconstruct_into(case: &Case, rec: &mut Reconstruction) {
     let mut list = std::mem::take(&mut rec.warnings);
     list.clear();
     list.extend(crate::plausibility::inputs(case));
-    *rec = Reconstruction::blank(case.mode);
     let mut notes = Notes {
         show: Show(case.units),
         list,
     };
-    let mut out: [VehicleResult; 2] = Default::default();
-    for (i, o) in out.iter_mut().enumerate() {
-        separation::separation(case, i, o, &mut notes);
-        // The damage location serves both branches (2.6/2.7 and 4.5).
-        let v = &case.vehicles[i];
-        o.crush_centroid = v.damage.as_ref().map(|d| crush::damage_centroid(v, d));
-    }
-    if case.together {
-        separation::together(case, &mut out, &mut notes);
-    }
-    site::site_branch(case, &mut out, rec, &mut notes);
-    damage_branch::damage_branch(case, &mut out, rec, &mut notes);
-    notes.list.extend(crate::plausibility::results(case, &out));
-    rec.vehicles = out;
+    let separation = separation::separation(case, &mut notes);
+    let site = site::site_branch(case, &separation, &mut notes);
+    let damage = damage_branch::damage_branch(case, &separation, &site, &mut notes);
+    notes.list.extend(crate::plausibility::results(case, &site, &damage));
+    *rec = Reconstruction {
+        mode: case.mode,
+        separation,
+        site,
+        damage,
+        warnings: Vec::new(),
+    };
     // Last: the pairs judged against the branches' model errors.
     crate::agreement::check(case, rec, &mut notes.list);
     rec.warnings = notes.list;
+}
+
+/// The crush centroid of vehicle i's damage as located and measured (body
+/// axes, m), for every damaged vehicle: the damage location serves both
+/// branches (2.6/2.7 and 4.5) and the combined run-out.
+pub(crate) fn located_centroid(case: &Case, i: usize) -> Option<(f64, f64)> {
+    let v = &case.vehicles[i];
+    v.damage.as_ref().map(|d| crush::damage_centroid(v, d))
 }
 
 impl Reconstruction {
@@ -288,21 +311,9 @@ impl Reconstruction {
     pub fn blank(mode: Mode) -> Reconstruction {
         Reconstruction {
             mode,
-            vehicles: Default::default(),
-            closing_speed: None,
-            closing_direction: None,
-            closing_speed_damage: None,
-            closing_direction_damage: None,
-            equivalent_energy: None,
-            scraping_factor: None,
-            rebound_factor: None,
-            restitution_site: None,
-            restitution_damage: None,
-            separation_speed_at_centroid_site: None,
-            separation_speed_at_centroid_damage: None,
-            closing_speed_at_centroid_damage: None,
-            common_velocity_check: None,
-            momentum_rejected: false,
+            separation: Default::default(),
+            site: SiteResult::default(),
+            damage: DamageResult::default(),
             warnings: Vec::new(),
         }
     }

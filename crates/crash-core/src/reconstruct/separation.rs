@@ -1,17 +1,30 @@
 //! Separation state of each vehicle from its run-out (eqs. 1.1–1.9).
 
-use super::{Notes, VehicleResult};
+use super::{Notes, Separation};
 use crate::case::{Case, Mode};
 use crate::spin;
 use crate::warning::Code;
 
+/// Separation state of both vehicles: run-out solution, U_s, ψ̇_s, ν_s
+/// (one combined run-out when they did not separate: see `together`).
+pub(super) fn separation(case: &Case, notes: &mut Notes) -> [Separation; 2] {
+    let mut out: [Separation; 2] = Default::default();
+    for (i, o) in out.iter_mut().enumerate() {
+        vehicle(case, i, o, notes);
+    }
+    if case.together {
+        together(case, &mut out, notes);
+    }
+    out
+}
+
 /// Separation state of one vehicle: run-out solution, U_s, ψ̇_s.
-pub(super) fn separation(case: &Case, i: usize, out: &mut VehicleResult, notes: &mut Notes) {
+fn vehicle(case: &Case, i: usize, out: &mut Separation, notes: &mut Notes) {
     let v = &case.vehicles[i];
     if v.fixed {
         return;
     }
-    out.separation_course = v.separation_course;
+    out.course = v.separation_course;
     if case.together {
         return; // one combined run-out: see `together`
     }
@@ -20,7 +33,7 @@ pub(super) fn separation(case: &Case, i: usize, out: &mut VehicleResult, notes: 
 }
 
 /// Solve vehicle i's trajectory with the given yaw radius and lever arm.
-fn runout(case: &Case, i: usize, yaw_radius: f64, lever: f64, out: &mut VehicleResult, notes: &mut Notes) {
+fn runout(case: &Case, i: usize, yaw_radius: f64, lever: f64, out: &mut Separation, notes: &mut Notes) {
     let v = &case.vehicles[i];
     let n = i + 1;
     if let Some(t) = &v.trajectory {
@@ -78,7 +91,7 @@ fn runout(case: &Case, i: usize, yaw_radius: f64, lever: f64, out: &mut VehicleR
             ),
         }
     }
-    out.separation_speed = v.separation_speed.or(out.runout.map(|r| r.separation_speed));
+    out.speed = v.separation_speed.or(out.runout.map(|r| r.separation_speed));
     if let (Some(given), Some(r)) = (v.separation_speed, out.runout) {
         notes.warn(
             Code::SeparationSpeedGiven,
@@ -89,7 +102,7 @@ fn runout(case: &Case, i: usize, yaw_radius: f64, lever: f64, out: &mut VehicleR
             ),
         );
     }
-    out.separation_yaw_rate = v.separation_yaw_rate.or(out.runout.map(|r| r.yaw_rate));
+    out.yaw_rate = v.separation_yaw_rate.or(out.runout.map(|r| r.yaw_rate));
 }
 
 /// Vehicles that did not separate: one combined run-out, vehicle 1's
@@ -102,17 +115,18 @@ fn runout(case: &Case, i: usize, yaw_radius: f64, lever: f64, out: &mut VehicleR
 /// Reference: the paper names non-separation (Fonda's ref. 8 has its
 /// auxiliary equations, not reproduced there); this is the rigid-body
 /// combination of the two vehicles, an approximation stated in a warning.
-pub(super) fn together(case: &Case, out: &mut [VehicleResult; 2], notes: &mut Notes) {
+fn together(case: &Case, out: &mut [Separation; 2], notes: &mut Notes) {
     let [v1, v2] = &case.vehicles;
     let m = v1.mass + v2.mass;
-    let placed = |v: &crate::case::Vehicle, o: &VehicleResult| {
-        o.crush_centroid.map(|(x, y)| {
+    let placed = |i: usize| {
+        let v = &case.vehicles[i];
+        super::located_centroid(case, i).map(|(x, y)| {
             let psi = super::heading(v);
             (x * psi.cos() - y * psi.sin(), x * psi.sin() + y * psi.cos())
         })
     };
     // Mass centre of vehicle 2 relative to vehicle 1's: c1 (in space) − c2 (in space).
-    let offset = match (placed(v1, &out[0]), placed(v2, &out[1])) {
+    let offset = match (placed(0), placed(1)) {
         (Some(c1), Some(c2)) => Some((c1.0 - c2.0, c1.1 - c2.1)),
         _ => None,
     };
@@ -138,13 +152,5 @@ pub(super) fn together(case: &Case, out: &mut [VehicleResult; 2], notes: &mut No
         );
     }
     runout(case, 0, k2.sqrt(), lever, &mut out[0], notes);
-    let (speed, course, yaw) = (
-        out[0].separation_speed,
-        out[0].separation_course,
-        out[0].separation_yaw_rate,
-    );
-    out[1].runout = out[0].runout;
-    out[1].separation_speed = speed;
-    out[1].separation_course = course;
-    out[1].separation_yaw_rate = yaw;
+    out[1] = out[0];
 }

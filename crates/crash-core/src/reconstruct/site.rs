@@ -1,7 +1,7 @@
 //! The site branch: momentum (2.1–2.3), force angle (2.4), peak force
 //! (2.5), separation at the crush centroids (2.6) and restitution (2.7).
 
-use super::{Notes, Reconstruction, VehicleResult};
+use super::{Notes, Separation, SiteResult, SiteVehicle};
 use crate::angle::wrap;
 use crate::case::{Case, Mode};
 use crate::units::DEGREE;
@@ -21,7 +21,7 @@ const NO_SPEED_CHANGE: f64 = 0.1 * crate::units::MPH;
 /// Units: m/s, rad, kg.
 /// Reference: conservation of linear momentum, as 2.1 (which it replaces
 /// when one speed is known; it holds for axial impacts too).
-fn stopped_solution(case: &Case, separation: [(f64, f64); 2], notes: &mut Notes) -> Option<(f64, f64)> {
+fn stopped_solution(case: &Case, separation: Velocities, notes: &mut Notes) -> Option<(f64, f64)> {
     let [v1, v2] = &case.vehicles;
     if v1.stopped && v2.stopped {
         notes.warn(
@@ -57,31 +57,33 @@ fn stopped_solution(case: &Case, separation: [(f64, f64); 2], notes: &mut Notes)
 const STOPPED_RESIDUAL: f64 = 2.0 * crate::units::MPH;
 
 /// The separation velocities (U_s, ν_s) of both vehicles.
-type Separation = [(f64, f64); 2];
+type Velocities = [(f64, f64); 2];
 
 /// The site branch: momentum (2.1–2.3), force angle (2.4), peak force (2.5),
 /// separation at the crush centroids (2.6) and restitution (2.7), in that
 /// order; each step stops the branch when its result is missing.
-pub(super) fn site_branch(case: &Case, out: &mut [VehicleResult; 2], rec: &mut Reconstruction, notes: &mut Notes) {
-    let Some(separation) = separation_state(case, out, notes) else {
-        return;
+pub(super) fn site_branch(case: &Case, separation: &[Separation; 2], notes: &mut Notes) -> SiteResult {
+    let mut rec = SiteResult::default();
+    let Some(velocities) = separation_state(case, separation, notes) else {
+        return rec;
     };
-    let Some(speeds) = impact_speeds(case, separation, notes) else {
-        return;
+    let Some(speeds) = impact_speeds(case, velocities, notes) else {
+        return rec;
     };
-    let Some(force_space) = speed_changes(case, separation, speeds, out, rec, notes) else {
-        return;
+    let Some(force_space) = speed_changes(case, velocities, speeds, &mut rec, notes) else {
+        return rec;
     };
-    if crash3_rejects(case, separation, force_space, out, rec, notes) {
-        return;
+    if crash3_rejects(case, velocities, force_space, &mut rec, notes) {
+        return rec;
     }
-    force_angles(case, out, notes);
-    centroids(case, separation, out, rec, notes);
+    force_angles(case, &mut rec.vehicles, notes);
+    centroids(case, velocities, separation, &mut rec, notes);
+    rec
 }
 
 /// The separation velocities (U_s, ν_s) of both vehicles, or why the
 /// momentum solution cannot be had (a fixed object, missing site data).
-fn separation_state(case: &Case, out: &[VehicleResult; 2], notes: &mut Notes) -> Option<Separation> {
+fn separation_state(case: &Case, out: &[Separation; 2], notes: &mut Notes) -> Option<Velocities> {
     if let Some(j) = case.vehicles.iter().position(|v| v.fixed) {
         notes.warn(
             Code::FixedObject,
@@ -92,11 +94,11 @@ fn separation_state(case: &Case, out: &[VehicleResult; 2], notes: &mut Notes) ->
         );
         return None;
     }
-    let (Some(u_s1), Some(u_s2)) = (out[0].separation_speed, out[1].separation_speed) else {
+    let (Some(u_s1), Some(u_s2)) = (out[0].speed, out[1].speed) else {
         notes.warn(Code::NoSiteData, "the momentum solution needs the separation speed of both vehicles (separation_speed or [vehicle.trajectory])".into());
         return None;
     };
-    let (Some(nu_s1), Some(nu_s2)) = (out[0].separation_course, out[1].separation_course) else {
+    let (Some(nu_s1), Some(nu_s2)) = (out[0].course, out[1].course) else {
         notes.warn(
             Code::NoSiteData,
             "the momentum solution needs the separation course of both vehicles".into(),
@@ -108,7 +110,7 @@ fn separation_state(case: &Case, out: &[VehicleResult; 2], notes: &mut Notes) ->
 
 /// Impact speeds U_o1, U_o2 from the separation velocities (2.1, or the
 /// stopped-vehicle solution), with the checks of the approach courses.
-fn impact_speeds(case: &Case, separation: Separation, notes: &mut Notes) -> Option<(f64, f64)> {
+fn impact_speeds(case: &Case, separation: Velocities, notes: &mut Notes) -> Option<(f64, f64)> {
     let [v1, v2] = &case.vehicles;
     let r = v2.mass / v1.mass;
     let (u_o1, u_o2) = if v1.stopped || v2.stopped {
@@ -155,12 +157,12 @@ fn impact_speeds(case: &Case, separation: Separation, notes: &mut Notes) -> Opti
 /// speed change to give one.
 fn speed_changes(
     case: &Case,
-    separation: Separation,
+    separation: Velocities,
     (u_o1, u_o2): (f64, f64),
-    out: &mut [VehicleResult; 2],
-    rec: &mut Reconstruction,
+    rec: &mut SiteResult,
     notes: &mut Notes,
 ) -> Option<[f64; 2]> {
+    let out = &mut rec.vehicles;
     let [v1, v2] = &case.vehicles;
     let r = v2.mass / v1.mass;
     let [(u_s1, nu_s1), (u_s2, nu_s2)] = separation;
@@ -218,10 +220,9 @@ fn speed_changes(
 /// set aside (true).
 fn crash3_rejects(
     case: &Case,
-    separation: Separation,
+    separation: Velocities,
     force_space: [f64; 2],
-    out: &mut [VehicleResult; 2],
-    rec: &mut Reconstruction,
+    rec: &mut SiteResult,
     notes: &mut Notes,
 ) -> bool {
     let [(u_s1, nu_s1), (u_s2, nu_s2)] = separation;
@@ -239,7 +240,7 @@ fn crash3_rejects(
             ),
         );
         rec.momentum_rejected = true;
-        for o in out.iter_mut() {
+        for o in rec.vehicles.iter_mut() {
             o.impact_speed = None;
             o.delta_v = None;
             o.delta_v_direction = None;
@@ -255,7 +256,7 @@ fn crash3_rejects(
 /// The force angle from the normal (2.4) with Coulomb's and the estimated
 /// PDOF's checks, the peak force (2.5) and the site lever arm of each
 /// damaged vehicle.
-fn force_angles(case: &Case, out: &mut [VehicleResult; 2], notes: &mut Notes) {
+fn force_angles(case: &Case, out: &mut [SiteVehicle; 2], notes: &mut Notes) {
     let limit = momentum::coulomb_limit(case.options.vehicle_friction);
     for (i, (v, o)) in case.vehicles.iter().zip(out.iter_mut()).enumerate() {
         let (Some(d), Some(pdof), Some(xi)) = (&v.damage, o.pdof, o.delta_v_direction) else {
@@ -295,20 +296,15 @@ fn force_angles(case: &Case, out: &mut [VehicleResult; 2], notes: &mut Notes) {
             .delta_v
             .map(|dv| momentum::peak_force(dv, d.stiffness_width(), 1.0, v.mass));
         // The site lever arm, with the momentum force direction.
-        o.lever_arm_site = o.crush_centroid.map(|c| damage::lever_arm(c, v.approach_sideslip + xi));
+        o.lever_arm = super::located_centroid(case, i).map(|c| damage::lever_arm(c, v.approach_sideslip + xi));
     }
 }
 
 /// The separation speed at the crush centroids (2.6) and the restitution
 /// from the trajectories (2.7), with the rebound check.
-fn centroids(
-    case: &Case,
-    separation: Separation,
-    out: &[VehicleResult; 2],
-    rec: &mut Reconstruction,
-    notes: &mut Notes,
-) {
-    let (Some(h1), Some(h2)) = (out[0].lever_arm_site, out[1].lever_arm_site) else {
+fn centroids(case: &Case, separation: Velocities, state: &[Separation; 2], rec: &mut SiteResult, notes: &mut Notes) {
+    let out = &rec.vehicles;
+    let (Some(h1), Some(h2)) = (out[0].lever_arm, out[1].lever_arm) else {
         notes.warn(
             Code::NoCentroid,
             "2.6 and 2.7 need the crush centroid (damage location) of both vehicles".into(),
@@ -321,7 +317,7 @@ fn centroids(
     for i in 0..2 {
         let v = &case.vehicles[i];
         let o = &out[i];
-        let yaw = match o.separation_yaw_rate {
+        let yaw = match state[i].yaw_rate {
             Some(y) => y,
             None => {
                 notes.warn(
@@ -341,12 +337,12 @@ fn centroids(
         // Vehicles that stayed together do not separate at the contact: 0 by
         // definition (each mass centre's own velocity on a rotating combined
         // body is not what the run-out gives, so 2.6 does not apply).
-        rec.separation_speed_at_centroid_site = Some(0.0);
-        rec.restitution_site = Some(0.0);
+        rec.separation_speed_at_centroid = Some(0.0);
+        rec.restitution = Some(0.0);
         return;
     }
-    rec.separation_speed_at_centroid_site = Some(sep);
-    rec.restitution_site = momentum::restitution_from_trajectories(sep, approach);
+    rec.separation_speed_at_centroid = Some(sep);
+    rec.restitution = momentum::restitution_from_trajectories(sep, approach);
     if case.mode == Mode::Revised && sep > case.options.rebound_limit {
         notes.warn(
             Code::ReboundExceeded,
@@ -357,7 +353,7 @@ fn centroids(
             ),
         );
     }
-    if let Some(e) = rec.restitution_site {
+    if let Some(e) = rec.restitution {
         if !(-0.005..=1.005).contains(&e) {
             notes.warn(Code::RestitutionImplausible, format!("the restitution from the trajectories (2.7) is {e:.3}, outside 0 to 1: the site data are inconsistent"));
         }

@@ -17,7 +17,7 @@ use crash_core::units::Dimension;
 /// factor (1 where there is none) when they were found, for E* (4.3b).
 pub(super) fn steps(x: &Ctx, i: usize, out: &mut Vec<Step>) -> Option<(f64, f64)> {
     let on = On { x, i };
-    let (pdof, source, d) = (on.r().pdof_damage?, on.r().pdof_source?, on.v().damage.as_ref()?);
+    let (pdof, source, d) = (on.dmg().pdof?, on.dmg().pdof_source?, on.v().damage.as_ref()?);
     x.walk(out, FORCE, Some(i), &Force { on, pdof, source });
     let parts = x.parts(i)?;
     let corner = parts.len() > 1;
@@ -29,7 +29,7 @@ pub(super) fn steps(x: &Ctx, i: usize, out: &mut Vec<Step>) -> Option<(f64, f64)
         x.walk(out, PART, Some(i), &c);
         energies.extend(c.energy.map(|e| (part.face, e, c.xi_c)));
     }
-    let total = on.r().crush_energy?;
+    let total = on.dmg().crush_energy?;
     let c = Crushed {
         on,
         pdof,
@@ -38,7 +38,7 @@ pub(super) fn steps(x: &Ctx, i: usize, out: &mut Vec<Step>) -> Option<(f64, f64)
         total,
     };
     x.walk(out, ENERGY, Some(i), &c);
-    Some((total, on.r().oblique_factor.unwrap_or(1.0)))
+    Some((total, on.dmg().oblique_factor.unwrap_or(1.0)))
 }
 
 /// The force direction the damage branch used.
@@ -62,14 +62,14 @@ const FORCE: &[Def<ForceFill>] = &[
                 "the paper: the momentum PDOF when it satisfies Coulomb's law, else the PDOF estimated on the vehicle, limited by it"
             };
             let result = format!("{} ({:.1} o'clock)", x.res(c.pdof, Dimension::Angle), clock(c.pdof));
-            Some(Fill::taken(result, note).with("source", c.source.describe()))
+            Some(Fill::taken(result, note).with("source", crate::quantities::pdof_source_words(c.source)))
         },
     },
     Def {
         formula: f::DELTA_V_DIRECTION_DAMAGE,
         quantity: Quantity::Vehicle("delta_v_direction_damage"),
         fill: |c| {
-            let (x, xi) = (c.on.x, c.on.r().delta_v_direction_damage?);
+            let (x, xi) = (c.on.x, c.on.dmg().delta_v_direction?);
             Some(Fill::new(
                 format!("{} − 180° − {}", x.ca(c.pdof), x.ga(c.on.v().approach_sideslip)),
                 x.res(xi, Dimension::Angle),
@@ -272,7 +272,11 @@ impl Crushed<'_> {
         } else {
             "along the crush direction"
         };
-        Some(Fill::new(sub, x.res(self.on.r().mean_crush?, Dimension::Length), note))
+        Some(Fill::new(
+            sub,
+            x.res(self.on.dmg().mean_crush?, Dimension::Length),
+            note,
+        ))
     }
 }
 
@@ -300,7 +304,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         formula: f::ENERGY_EQUIVALENT_SPEED,
         quantity: Quantity::Vehicle("energy_equivalent_speed"),
         fill: |c| {
-            let (x, ees) = (c.on.x, c.on.r().energy_equivalent_speed?);
+            let (x, ees) = (c.on.x, c.on.dmg().energy_equivalent_speed?);
             let (e, mass) = (x.energy_to_vehicle(&n(x.energy(c.total))), x.mass_expr(c.on.v().mass));
             Some(x.vehicle_speed(&format!("√(2 × {e} / ({mass}))"), ees))
         },
@@ -339,7 +343,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         formula: f::CRUSH_FORCE,
         quantity: Quantity::Vehicle("crush_force"),
         fill: |c| {
-            let (x, force) = (c.on.x, c.on.r().crush_force?);
+            let (x, force) = (c.on.x, c.on.dmg().crush_force?);
             let one = |part: &Part| {
                 let (l, s) = (c.width(part), part.stiffness);
                 format!(
@@ -368,7 +372,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         formula: f::LEVER_ARM,
         quantity: Quantity::Vehicle("lever_arm"),
         fill: |c| {
-            let (x, h, centroid) = (c.on.x, c.on.r().lever_arm?, c.on.r().crush_centroid?);
+            let (x, h, centroid) = (c.on.x, c.on.dmg().lever_arm?, c.on.dmg().crush_centroid?);
             let phi = format!("({} − 180°)", x.ca(c.pdof));
             let note = format!(
                 "crush centroid (x, y) = ({}, {}) {} in body axes, from the profile",
@@ -383,7 +387,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         formula: f::EFFECTIVE_MASS_FACTOR,
         quantity: Quantity::Vehicle("effective_mass_factor"),
         fill: |c| {
-            let (x, r) = (c.on.x, c.on.r());
+            let (x, r) = (c.on.x, c.on.dmg());
             let (h, _, gamma) = (r.lever_arm?, r.crush_centroid?, r.effective_mass_factor?);
             let kk = g(x.len(c.on.v().yaw_radius));
             Some(Fill::new(
@@ -406,7 +410,7 @@ fn oblique_factor(c: &Crushed) -> Fill {
     } else {
         factor(c.energies.first().map_or(0.0, |e| e.2))
     };
-    let result = show(Some(c.on.r().oblique_factor.unwrap_or(1.0)), 3, "");
+    let result = show(Some(c.on.dmg().oblique_factor.unwrap_or(1.0)), 3, "");
     Fill::new(
         sub,
         result,

@@ -13,17 +13,16 @@ use crash_core::units::Dimension;
 
 /// The damage steps: each moving vehicle's crush, then what both give.
 pub(super) fn steps(x: &Ctx, out: &mut Vec<Step>) {
-    let r = &x.rec.vehicles;
     let fixed = x.case.vehicles.iter().position(|v| v.fixed);
     let movers: Vec<usize> = (0..2).filter(|&i| Some(i) != fixed).collect();
-    if movers.iter().any(|&i| r[i].pdof_damage.is_none()) {
+    if movers.iter().any(|&i| x.rec.damage.vehicles[i].pdof.is_none()) {
         return;
     }
     let energies = movers.iter().filter_map(|&i| crush::steps(x, i, out)).collect();
-    if movers.iter().any(|&i| r[i].crush_energy.is_none()) {
+    if movers.iter().any(|&i| x.rec.damage.vehicles[i].crush_energy.is_none()) {
         return;
     }
-    let Some(eps) = x.rec.restitution_damage else { return };
+    let Some(eps) = x.rec.damage.restitution else { return };
     let b = Both::new(x, movers, fixed, energies, eps);
     x.walk(out, ENERGY, None, &b);
     if b.e_star().is_none() {
@@ -42,8 +41,8 @@ pub(super) fn steps(x: &Ctx, out: &mut Vec<Step>) {
         fixed,
         b.approach(0),
         b.approach(1),
-        x.rec.closing_speed_damage,
-        x.rec.closing_direction_damage,
+        x.rec.damage.closing_speed,
+        x.rec.damage.closing_direction,
     ) {
         let [v1, v2] = &x.case.vehicles;
         let c = Closing {
@@ -77,7 +76,10 @@ struct Both<'a> {
 
 impl<'a> Both<'a> {
     fn new(x: &'a Ctx<'a>, movers: Vec<usize>, fixed: Option<usize>, energies: Vec<(f64, f64)>, eps: f64) -> Self {
-        let means: Vec<f64> = movers.iter().filter_map(|&i| x.rec.vehicles[i].mean_crush).collect();
+        let means: Vec<f64> = movers
+            .iter()
+            .filter_map(|&i| x.rec.damage.vehicles[i].mean_crush)
+            .collect();
         let [v1, v2] = &x.case.vehicles;
         Both {
             x,
@@ -96,13 +98,13 @@ impl<'a> Both<'a> {
     }
     /// E*, where the scraping and rebound factors before it were found.
     fn e_star(&self) -> Option<f64> {
-        self.x.rec.scraping_factor?;
-        self.x.rec.rebound_factor?;
-        self.x.rec.equivalent_energy
+        self.x.rec.damage.scraping_factor?;
+        self.x.rec.damage.rebound_factor?;
+        self.x.rec.damage.equivalent_energy
     }
     /// γ of vehicle i, as substituted.
     fn gamma(&self, i: usize) -> String {
-        n(self.x.rec.vehicles[i].effective_mass_factor.unwrap_or(1.0))
+        n(self.x.rec.damage.vehicles[i].effective_mass_factor.unwrap_or(1.0))
     }
     /// 1/γ1 + 1/(R γ2), or 1/γ against a fixed object, as substituted.
     fn inverse_sum(&self) -> String {
@@ -114,21 +116,20 @@ impl<'a> Both<'a> {
     /// The speed change that 4.6a gives first, as substituted.
     fn lead_delta_v(&self) -> Option<String> {
         let lead = self.fixed.map_or(0, |j| 1 - j);
-        Some(n(self.x.speed(self.x.rec.vehicles[lead].delta_v_damage?)))
+        Some(n(self.x.speed(self.x.rec.damage.vehicles[lead].delta_v?)))
     }
     /// Vehicle i's approach speed from damage (5.1) as substituted, where
     /// its steps were written.
     fn approach(&self, i: usize) -> Option<String> {
-        let r = &self.x.rec.vehicles[i];
         if !self.movers.contains(&i) {
             return None;
         }
-        r.crosswise_residual_damage?;
-        r.separation_speed?;
-        r.separation_course?;
-        r.delta_v_damage?;
-        r.delta_v_direction_damage?;
-        Some(p(n(self.x.speed(r.impact_speed_damage?))))
+        self.x.rec.damage.vehicles[i].crosswise_residual?;
+        self.x.rec.separation[i].speed?;
+        self.x.rec.separation[i].course?;
+        self.x.rec.damage.vehicles[i].delta_v?;
+        self.x.rec.damage.vehicles[i].delta_v_direction?;
+        Some(p(n(self.x.speed(self.x.rec.damage.vehicles[i].impact_speed?))))
     }
 }
 
@@ -170,7 +171,7 @@ const ENERGY: &[Def<BothFill>] = &[
         formula: f::SCRAPING_CRASH3,
         quantity: SCRAPING,
         fill: |b| {
-            let r_s = b.x.rec.scraping_factor?;
+            let r_s = b.x.rec.damage.scraping_factor?;
             b.crash3().then(|| Fill::taken(show(Some(r_s), 3, ""), ""))
         },
     },
@@ -178,7 +179,7 @@ const ENERGY: &[Def<BothFill>] = &[
         formula: f::SCRAPING,
         quantity: SCRAPING,
         fill: |b| {
-            let r_s = b.x.rec.scraping_factor?;
+            let r_s = b.x.rec.damage.scraping_factor?;
             (!b.crash3()).then(|| scraping(b, r_s))
         },
     },
@@ -256,7 +257,7 @@ fn scraping(b: &Both, r_s: f64) -> Fill {
 
 /// The reading of the rebound factor, where R_s was found before it.
 fn rebound_reading(b: &Both) -> Option<ReboundFactor> {
-    b.x.rec.scraping_factor?;
+    b.x.rec.damage.scraping_factor?;
     Some(if b.crash3() {
         ReboundFactor::Barrier
     } else {
@@ -265,13 +266,13 @@ fn rebound_reading(b: &Both) -> Option<ReboundFactor> {
 }
 
 fn rebound(b: &Both, sub: String, note: &'static str) -> Option<Fill> {
-    Some(Fill::new(sub, n(b.x.rec.rebound_factor?), note))
+    Some(Fill::new(sub, n(b.x.rec.damage.rebound_factor?), note))
 }
 
 /// 4.3b: E* = R_s Σ E_c (× CRASH3's factor) × the rebound factor.
 fn equivalent_energy(b: &Both) -> Option<Fill> {
     let (x, e_star) = (b.x, b.e_star()?);
-    let (r_s, rebound) = (x.rec.scraping_factor?, x.rec.rebound_factor?);
+    let (r_s, rebound) = (x.rec.damage.scraping_factor?, x.rec.damage.rebound_factor?);
     let sum: Vec<String> = (b.energies.iter())
         .map(|(e, factor)| {
             let e = n(x.energy(*e));
@@ -312,7 +313,7 @@ const SPEED_CHANGE: &[Def<OfFill>] = &[
         fill: |o| {
             let (b, x) = (o.b, o.b.x);
             b.fixed?;
-            let (dv, es) = (x.rec.vehicles[o.i].delta_v_damage?, energy_text(b)?);
+            let (dv, es) = (x.rec.damage.vehicles[o.i].delta_v?, energy_text(b)?);
             let mass = x.mass_expr(x.case.vehicles[o.i].mass);
             Some(x.vehicle_speed(&format!("√(2 × {es} × {} / ({mass}))", b.gamma(o.i)), dv))
         },
@@ -352,8 +353,10 @@ fn both_delta_v(o: &Of, at: usize) -> Option<[f64; 2]> {
     if o.b.fixed.is_some() || o.i != at {
         return None;
     }
-    let r = &o.b.x.rec.vehicles;
-    Some([r[0].delta_v_damage?, r[1].delta_v_damage?])
+    Some([
+        o.b.x.rec.damage.vehicles[0].delta_v?,
+        o.b.x.rec.damage.vehicles[1].delta_v?,
+    ])
 }
 
 /// 4.6c: the separation yaw rate from damage.
@@ -362,8 +365,12 @@ const YAW_RATE: &[Def<OfFill>] = &[Def {
     quantity: Quantity::Vehicle("yaw_rate_damage"),
     fill: |o| {
         let x = o.b.x;
-        let (r, v) = (&x.rec.vehicles[o.i], &x.case.vehicles[o.i]);
-        let (y, dv, h) = (r.yaw_rate_damage?, r.delta_v_damage?, r.lever_arm?);
+        let v = &x.case.vehicles[o.i];
+        let (y, dv, h) = (
+            x.rec.damage.vehicles[o.i].yaw_rate?,
+            x.rec.damage.vehicles[o.i].delta_v?,
+            x.rec.damage.vehicles[o.i].lever_arm?,
+        );
         let sub = format!(
             "−{} × {} / {}² + {}",
             x.to_vehicle_rate(&n(x.speed(dv))),
@@ -411,7 +418,7 @@ const CENTROIDS: &[Def<BothFill>] = &[
 ];
 
 fn centroid_separation(b: &Both) -> Option<Fill> {
-    let (dv, sep) = (b.lead_delta_v()?, b.x.rec.separation_speed_at_centroid_damage?);
+    let (dv, sep) = (b.lead_delta_v()?, b.x.rec.damage.separation_speed_at_centroid?);
     let e = &b.e;
     Some(Fill::new(
         format!("{e} × {dv} × {} / (1 + {e})", b.inverse_sum()),
@@ -421,7 +428,7 @@ fn centroid_separation(b: &Both) -> Option<Fill> {
 }
 
 fn centroid_closing(b: &Both) -> Option<Fill> {
-    let (dv, z) = (b.lead_delta_v()?, b.x.rec.closing_speed_at_centroid_damage?);
+    let (dv, z) = (b.lead_delta_v()?, b.x.rec.damage.closing_speed_at_centroid?);
     Some(Fill::new(
         format!("{dv} × {} / (1 + {})", b.inverse_sum(), b.e),
         b.x.res(z, Dimension::Speed),
@@ -436,7 +443,7 @@ const APPROACH: &[Def<OfFill>] = &[
         quantity: Quantity::Vehicle("impact_speed_damage"),
         fill: |o| {
             let (along, _) = approach_terms(o)?;
-            let u = o.b.x.rec.vehicles[o.i].impact_speed_damage?;
+            let u = o.b.x.rec.damage.vehicles[o.i].impact_speed?;
             Some(Fill::new(along, o.b.x.res(u, Dimension::Speed), ""))
         },
     },
@@ -445,7 +452,7 @@ const APPROACH: &[Def<OfFill>] = &[
         quantity: Quantity::Words("crosswise residual"),
         fill: |o| {
             let (_, across) = approach_terms(o)?;
-            let residual = o.b.x.rec.vehicles[o.i].crosswise_residual_damage?;
+            let residual = o.b.x.rec.damage.vehicles[o.i].crosswise_residual?;
             Some(Fill::new(
                 across,
                 o.b.x.res(residual, Dimension::Speed),
@@ -460,13 +467,16 @@ const APPROACH: &[Def<OfFill>] = &[
 fn approach_terms(o: &Of) -> Option<(String, String)> {
     let x = o.b.x;
     o.b.approach(o.i)?;
-    let (r, v) = (&x.rec.vehicles[o.i], &x.case.vehicles[o.i]);
+    let v = &x.case.vehicles[o.i];
     let (us, ns, no) = (
-        n(x.speed(r.separation_speed?)),
-        x.ga(r.separation_course?),
+        n(x.speed(x.rec.separation[o.i].speed?)),
+        x.ga(x.rec.separation[o.i].course?),
         x.ga(v.approach_course),
     );
-    let (dvs, xs) = (n(x.speed(r.delta_v_damage?)), x.ca(r.delta_v_direction_damage?));
+    let (dvs, xs) = (
+        n(x.speed(x.rec.damage.vehicles[o.i].delta_v?)),
+        x.ca(x.rec.damage.vehicles[o.i].delta_v_direction?),
+    );
     Some((
         format!("{us} cos({ns} − {no}) − {dvs} × cos({xs})"),
         format!("{us} sin({ns} − {no}) − {dvs} × sin({xs})"),

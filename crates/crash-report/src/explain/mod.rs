@@ -30,7 +30,7 @@ use crate::quantities::{CASE, VEHICLE};
 use crate::units::Out;
 use crash_core::angle::clock;
 use crash_core::case::{Case, Vehicle};
-use crash_core::reconstruct::{Reconstruction, VehicleResult};
+use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation};
 use crash_core::units::UnitSystem;
 
 pub(crate) use values::main_profile;
@@ -170,8 +170,11 @@ impl<'a> On<'a> {
     fn v(&self) -> &'a Vehicle {
         &self.x.case.vehicles[self.i]
     }
-    fn r(&self) -> &'a VehicleResult {
-        &self.x.rec.vehicles[self.i]
+    fn sep(&self) -> &'a Separation {
+        &self.x.rec.separation[self.i]
+    }
+    fn dmg(&self) -> &'a DamageVehicle {
+        &self.x.rec.damage.vehicles[self.i]
     }
 }
 

@@ -8,7 +8,7 @@ use crate::text::show;
 use crash_core::angle::clock;
 use crash_core::case::{Damage, Vehicle};
 use crash_core::momentum::coulomb_limit;
-use crash_core::reconstruct::VehicleResult;
+use crash_core::reconstruct::{DamageVehicle, SiteVehicle};
 use crash_core::units::Dimension;
 
 /// The steps of the momentum solution, when both vehicles have their
@@ -29,7 +29,7 @@ pub(super) fn steps(x: &Ctx, out: &mut Vec<Step>) {
         }
     }
     let rec = x.rec;
-    if let (Some(speed), Some(direction)) = (rec.closing_speed, rec.closing_direction) {
+    if let (Some(speed), Some(direction)) = (rec.site.closing_speed, rec.site.closing_direction) {
         let c = Closing {
             x,
             u_o: s.u_o.clone(),
@@ -68,10 +68,12 @@ impl<'a> Site<'a> {
         if v1.fixed || v2.fixed {
             return None;
         }
-        let r = &x.rec.vehicles;
-        let us = [r[0].separation_speed?, r[1].separation_speed?];
-        let ns = [r[0].separation_course?, r[1].separation_course?];
-        let uo = [r[0].impact_speed?, r[1].impact_speed?];
+        let us = [x.rec.separation[0].speed?, x.rec.separation[1].speed?];
+        let ns = [x.rec.separation[0].course?, x.rec.separation[1].course?];
+        let uo = [
+            x.rec.site.vehicles[0].impact_speed?,
+            x.rec.site.vehicles[1].impact_speed?,
+        ];
         let ratio = v2.mass / v1.mass;
         Some(Site {
             x,
@@ -86,10 +88,9 @@ impl<'a> Site<'a> {
     }
     /// ξ_Δ of vehicle i, where its speed change and PDOF are known.
     fn xi(&self, i: usize) -> Option<f64> {
-        let r = &self.x.rec.vehicles[i];
-        r.delta_v?;
-        r.pdof?;
-        r.delta_v_direction
+        self.x.rec.site.vehicles[i].delta_v?;
+        self.x.rec.site.vehicles[i].pdof?;
+        self.x.rec.site.vehicles[i].delta_v_direction
     }
 }
 
@@ -106,8 +107,11 @@ impl<'a> Of<'a> {
     fn v(&self) -> &'a Vehicle {
         &self.s.x.case.vehicles[self.i]
     }
-    fn r(&self) -> &'a VehicleResult {
-        &self.s.x.rec.vehicles[self.i]
+    fn site(&self) -> &'a SiteVehicle {
+        &self.s.x.rec.site.vehicles[self.i]
+    }
+    fn dmg(&self) -> &'a DamageVehicle {
+        &self.s.x.rec.damage.vehicles[self.i]
     }
     fn damage(&self) -> Option<&'a Damage> {
         self.v().damage.as_ref()
@@ -313,7 +317,7 @@ const SPEED_CHANGE: &[Def<OfFill>] = &[
         formula: f::DELTA_V,
         quantity: Quantity::Vehicle("delta_v"),
         fill: |o| {
-            let dv = o.r().delta_v?;
+            let dv = o.site().delta_v?;
             o.s.xi(o.i)?;
             let (x, y) = o.components();
             Some(Fill::new(
@@ -340,7 +344,7 @@ const SPEED_CHANGE: &[Def<OfFill>] = &[
         formula: f::PDOF,
         quantity: Quantity::Words("PDOF from momentum"),
         fill: |o| {
-            let (xi, pdof, x) = (o.s.xi(o.i)?, o.r().pdof?, o.x());
+            let (xi, pdof, x) = (o.s.xi(o.i)?, o.site().pdof?, o.x());
             Some(Fill::new(
                 format!("{} + {} + 180°", x.ga(o.v().approach_sideslip), x.ca(xi)),
                 format!("{} ({:.1} o'clock)", x.res(pdof, Dimension::Angle), clock(pdof)),
@@ -352,7 +356,7 @@ const SPEED_CHANGE: &[Def<OfFill>] = &[
 
 /// 2.4: the force's angle from the damaged surface's normal.
 fn force_angle(o: &Of) -> Option<Fill> {
-    let (xr, pdof, d, x) = (o.r().force_angle_from_normal?, o.r().pdof?, o.damage()?, o.x());
+    let (xr, pdof, d, x) = (o.site().force_angle_from_normal?, o.site().pdof?, o.damage()?, o.x());
     let mu_v = x.case.options.vehicle_friction;
     Some(Fill::new(
         format!("{} − {}", x.normal_text(d), x.ca(pdof)),
@@ -368,7 +372,7 @@ fn force_angle(o: &Of) -> Option<Fill> {
 
 /// 4.5a with the momentum force direction.
 fn lever_arm(o: &Of) -> Option<Fill> {
-    let (h, xi, c, x) = (o.r().lever_arm_site?, o.s.xi(o.i)?, o.r().crush_centroid?, o.x());
+    let (h, xi, c, x) = (o.site().lever_arm?, o.s.xi(o.i)?, o.dmg().crush_centroid?, o.x());
     let phi = format!("({} + {})", x.ga(o.v().approach_sideslip), x.ca(xi));
     let note = "(x, y) the crush centroid in body axes (x forward, y right); the momentum force direction";
     Some(x.lever_arm(c, &phi, h, note))
@@ -376,7 +380,7 @@ fn lever_arm(o: &Of) -> Option<Fill> {
 
 /// 2.5: the peak force.
 fn peak_force(o: &Of) -> Option<Fill> {
-    let (force, dv, d, x) = (o.r().peak_force?, o.r().delta_v?, o.damage()?, o.x());
+    let (force, dv, d, x) = (o.site().peak_force?, o.site().delta_v?, o.damage()?, o.x());
     let b = |s| n(x.b_value(s));
     let bl = match &d.corner {
         None => format!("{} × {}", b(d.stiffness), g(x.len(d.width))),
@@ -415,7 +419,7 @@ const CENTROIDS: &[Def<SiteFill>] = &[
         formula: f::CENTROID_SEPARATION_TOGETHER,
         quantity: Quantity::Case(Some("separation_speed_at_centroid"), "site"),
         fill: |s| {
-            let sep = s.x.rec.separation_speed_at_centroid_site?;
+            let sep = s.x.rec.site.separation_speed_at_centroid?;
             s.x.case
                 .together
                 .then(|| Fill::taken(s.x.res(sep, Dimension::Speed), ""))
@@ -425,10 +429,10 @@ const CENTROIDS: &[Def<SiteFill>] = &[
         formula: f::CENTROID_SEPARATION,
         quantity: Quantity::Case(Some("separation_speed_at_centroid"), "site"),
         fill: |s| {
-            let (x, sep, arms) = (s.x, s.x.rec.separation_speed_at_centroid_site?, arms(s)?);
+            let (x, sep, arms) = (s.x, s.x.rec.site.separation_speed_at_centroid?, arms(s)?);
             let [t1, t2] = [0, 1].map(|i| {
                 let (h, xi) = arms[i];
-                let yaw = x.rec.vehicles[i].separation_yaw_rate.unwrap_or(0.0);
+                let yaw = x.rec.separation[i].yaw_rate.unwrap_or(0.0);
                 let course = format!("{} + {}", s.n_o[i], x.ca(xi));
                 format!("[{} cos({} − ({course})) − {}]", s.u_s[i], s.n_s[i], turning(x, h, yaw))
             });
@@ -446,8 +450,8 @@ const CENTROIDS: &[Def<SiteFill>] = &[
         formula: f::RESTITUTION_SITE,
         quantity: Quantity::Case(Some("restitution"), "site"),
         fill: |s| {
-            let (x, sep, arms) = (s.x, s.x.rec.separation_speed_at_centroid_site?, arms(s)?);
-            let e = x.rec.restitution_site?;
+            let (x, sep, arms) = (s.x, s.x.rec.site.separation_speed_at_centroid?, arms(s)?);
+            let e = x.rec.site.restitution?;
             let [t1, t2] = [0, 1].map(|i| {
                 let (h, xi) = arms[i];
                 let yaw = x.case.vehicles[i].approach_yaw_rate;
@@ -468,8 +472,10 @@ fn arms(s: &Site) -> Option<[(f64, f64); 2]> {
     if s.x.case.together {
         return None;
     }
-    let r = &s.x.rec.vehicles;
-    Some([(r[0].lever_arm_site?, s.xi(0)?), (r[1].lever_arm_site?, s.xi(1)?)])
+    Some([
+        (s.x.rec.site.vehicles[0].lever_arm?, s.xi(0)?),
+        (s.x.rec.site.vehicles[1].lever_arm?, s.xi(1)?),
+    ])
 }
 
 /// h ψ̇, the speed of the contact point from the yaw, in the case's speed unit.

@@ -19,7 +19,7 @@ pub(super) fn steps(x: &Ctx, i: usize, out: &mut Vec<Step>) {
         return;
     }
     x.walk(out, GIVEN, Some(i), &on);
-    if let (Some(t), Some(run)) = (&on.v().trajectory, on.r().runout) {
+    if let (Some(t), Some(run)) = (&on.v().trajectory, on.sep().runout) {
         x.walk(out, RUNOUT, Some(i), &Run::new(on, t, run));
     }
 }
@@ -32,7 +32,7 @@ const TOGETHER: &[Def<OnFill>] = &[Def {
     formula: f::SEPARATION_SPEED_TOGETHER,
     quantity: US,
     fill: |on| {
-        let u = on.r().separation_speed?;
+        let u = on.sep().speed?;
         Some(Fill::taken(
             on.x.res(u, Dimension::Speed),
             "one combined run-out: vehicle 1's trajectory",

@@ -60,7 +60,7 @@ pub(crate) fn main_profile(case: &Case, rec: &Reconstruction, i: usize) -> Optio
     if !d.crush.is_empty() {
         return Some((d.segment_widths.clone(), d.crush.clone()));
     }
-    let profile = rec.vehicles[i].reconstructed_crush.clone()?;
+    let profile = rec.damage.vehicles[i].reconstructed_crush.clone()?;
     let other = case.vehicles[1 - i].damage.as_ref()?;
     // The matching contour's widths: the other's segments, reversed, over
     // this vehicle's damage width (its shape is the other's, reversed).

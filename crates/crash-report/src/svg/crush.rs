@@ -9,7 +9,7 @@ use super::*;
 use crate::text::{decimals, show};
 use crate::units::Out;
 use crash_core::case::{Case, Damage, Face, Vehicle};
-use crash_core::reconstruct::{Reconstruction, VehicleResult};
+use crash_core::reconstruct::{DamageVehicle, Reconstruction};
 use crash_core::units::Dimension;
 
 /// Body axes (x forward, y right) to this diagram's world: y to the right,
@@ -78,7 +78,7 @@ struct ForceLine {
 struct Profile<'a> {
     i: usize,
     v: &'a Vehicle,
-    r: &'a VehicleResult,
+    r: &'a DamageVehicle,
     d: &'a Damage,
     o: Out,
     /// The case's length unit as the diagram writes it.
@@ -95,16 +95,16 @@ struct Profile<'a> {
 
 impl<'a> Profile<'a> {
     fn new(case: &'a Case, rec: &'a Reconstruction, i: usize, d: &'a Damage) -> Profile<'a> {
-        let (v, r, o) = (&case.vehicles[i], &rec.vehicles[i], Out(case.units));
+        let (v, o) = (&case.vehicles[i], Out(case.units));
         let up = |p: P| (o.dim(p.0, Dimension::Length), o.dim(p.1, Dimension::Length));
         let mut parts = super::scene::crush_parts(case, rec, i);
         if parts.is_empty() {
             // No crush and none reconstructed: the damage width on the surface.
             parts.push((d.face, d.offset, vec![d.width], vec![0.0, 0.0]));
         }
-        let pdof = r.pdof_damage.or(r.pdof);
+        let pdof = rec.damage.vehicles[i].pdof.or(rec.site.vehicles[i].pdof);
         // The force line: through the centroid along φ = PDOF − 180° (body axes).
-        let force = pdof.zip(r.crush_centroid).map(|(p, c)| {
+        let force = pdof.zip(rec.damage.vehicles[i].crush_centroid).map(|(p, c)| {
             let phi = p - std::f64::consts::PI;
             let (dx, dy) = (phi.cos(), phi.sin());
             let c = up(c);
@@ -125,7 +125,7 @@ impl<'a> Profile<'a> {
         Profile {
             i,
             v,
-            r,
+            r: &rec.damage.vehicles[i],
             d,
             o,
             lu: o.display(Dimension::Length),
@@ -303,7 +303,7 @@ impl<'a> Profile<'a> {
         );
         y += 14.0;
         if let Some(s) = r.pdof_source {
-            svg.text((side, y), s.describe(), 10.5, "start", MUTED);
+            svg.text((side, y), crate::quantities::pdof_source_words(s), 10.5, "start", MUTED);
         }
         y += 16.0;
         clock_face(svg, (side + 70.0, y + 62.0), 48.0, p, colour(self.i));

@@ -121,21 +121,21 @@ impl<'a> Diagram<'a> {
     fn new(case: &'a Case, rec: &'a Reconstruction) -> Option<Diagram<'a>> {
         let o = Out(case.units);
         let sp = |si: f64| o.dim(si, Dimension::Speed);
-        let (r, vs) = (&rec.vehicles, &case.vehicles);
+        let vs = &case.vehicles;
         let fixed = vs.iter().position(|v| v.fixed);
         let movers: Vec<usize> = (0..2).filter(|&i| Some(i) != fixed).collect();
         // Approach speeds: the momentum solution's, else the damage solution's.
-        let site = movers.iter().all(|&i| r[i].impact_speed.is_some());
+        let site = movers.iter().all(|&i| rec.site.vehicles[i].impact_speed.is_some());
         let approach = [0, 1].map(|i| {
             if site {
-                r[i].impact_speed
+                rec.site.vehicles[i].impact_speed
             } else {
-                r[i].impact_speed_damage
+                rec.damage.vehicles[i].impact_speed
             }
         });
         let ready = movers
             .iter()
-            .all(|&i| approach[i].is_some() && r[i].separation_speed.is_some() && r[i].separation_course.is_some());
+            .all(|&i| approach[i].is_some() && rec.separation[i].speed.is_some() && rec.separation[i].course.is_some());
         if !ready {
             return None;
         }
@@ -146,8 +146,8 @@ impl<'a> Diagram<'a> {
         let u_o = |i: usize| scale(dir(vs[i].approach_course), sp(approach[i].unwrap_or(0.0)) * w(i));
         let u_s = |i: usize| {
             scale(
-                dir(r[i].separation_course.unwrap_or(0.0)),
-                sp(r[i].separation_speed.unwrap_or(0.0)) * w(i),
+                dir(rec.separation[i].course.unwrap_or(0.0)),
+                sp(rec.separation[i].speed.unwrap_or(0.0)) * w(i),
             )
         };
         let (i_pt, s_pt) = (u_o(lead), u_s(lead));
@@ -155,7 +155,10 @@ impl<'a> Diagram<'a> {
             None => (add(i_pt, u_o(1)), add(s_pt, u_s(1))),
             Some(_) => (i_pt, s_pt),
         };
-        let damage_end = match (r[lead].delta_v_damage, r[lead].delta_v_direction_damage) {
+        let damage_end = match (
+            rec.damage.vehicles[lead].delta_v,
+            rec.damage.vehicles[lead].delta_v_direction,
+        ) {
             (Some(dv), Some(xi)) => Some(add(i_pt, scale(dir(vs[lead].approach_course + xi), sp(dv)))),
             _ => None,
         };
@@ -252,8 +255,10 @@ impl<'a> Diagram<'a> {
 
     /// The angle ξ_Δ at I, from the course produced beyond I to the speed change.
     fn angle(&self, svg: &mut Svg) {
-        let r = &self.rec.vehicles[self.lead];
-        let Some(xi) = r.delta_v_direction.or(r.delta_v_direction_damage) else {
+        let Some(xi) = self.rec.site.vehicles[self.lead]
+            .delta_v_direction
+            .or(self.rec.damage.vehicles[self.lead].delta_v_direction)
+        else {
             return;
         };
         let nu = self.case.vehicles[self.lead].approach_course;
@@ -292,7 +297,7 @@ impl<'a> Diagram<'a> {
 
     /// The points O, I, S, A and each vector's speed.
     fn labels(&self, svg: &mut Svg) {
-        let (lead, r) = (self.lead, &self.rec.vehicles);
+        let lead = self.lead;
         let (i_pt, s_pt, a_pt) = (self.i_pt, self.s_pt, self.a_pt);
         let mut points = vec![(ORIGIN, "O"), (i_pt, "I"), (s_pt, "S")];
         if self.fixed.is_none() {
@@ -306,17 +311,20 @@ impl<'a> Diagram<'a> {
         let k = lead + 1;
         let (uo, us) = (
             self.approach[lead].unwrap_or(0.0),
-            r[lead].separation_speed.unwrap_or(0.0),
+            self.rec.separation[lead].speed.unwrap_or(0.0),
         );
         self.mid_label(svg, ORIGIN, i_pt, &format!("U_o{k} {}", self.val(uo)), colour(lead));
         self.mid_label(svg, s_pt, ORIGIN, &format!("U_s{k} {}", self.val(us)), colour(lead));
         if self.fixed.is_none() {
-            let (uo2, us2) = (self.approach[1].unwrap_or(0.0), r[1].separation_speed.unwrap_or(0.0));
+            let (uo2, us2) = (
+                self.approach[1].unwrap_or(0.0),
+                self.rec.separation[1].speed.unwrap_or(0.0),
+            );
             let ratio = self.ratio;
             self.mid_label(svg, i_pt, a_pt, &format!("R·U_o2 {}", self.val(ratio * uo2)), C2);
             self.mid_label(svg, self.a2_pt, s_pt, &format!("R·U_s2 {}", self.val(ratio * us2)), C2);
         }
-        let dv = r[lead].delta_v.unwrap_or_else(|| {
+        let dv = self.rec.site.vehicles[lead].delta_v.unwrap_or_else(|| {
             (s_pt.0 - i_pt.0).hypot(s_pt.1 - i_pt.1) * self.o.0.factor(Dimension::Speed, LengthKind::Vehicle)
         });
         self.mid_label(svg, s_pt, i_pt, &format!("U_Δ{k} {}", self.val(dv)), INK);
@@ -324,12 +332,12 @@ impl<'a> Diagram<'a> {
 
     /// The PDOF of each vehicle, on clock faces in the side column.
     fn clocks(&self, svg: &mut Svg) {
-        let (side, r) = (self.side, &self.rec.vehicles);
+        let side = self.side;
         let mut y = TOP + 10.0;
         svg.title_text((side, y), "PDOF (force from, body axes)", 12.0);
         y += 14.0;
         for &i in &self.movers {
-            let (pdof, source) = match (r[i].pdof, r[i].pdof_damage) {
+            let (pdof, source) = match (self.rec.site.vehicles[i].pdof, self.rec.damage.vehicles[i].pdof) {
                 (Some(p), _) => (p, "momentum (2.3)"),
                 (None, Some(p)) => (p, "damage branch"),
                 _ => continue,

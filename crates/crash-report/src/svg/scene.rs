@@ -78,7 +78,11 @@ fn place(case: &Case, rec: &Reconstruction, surveyed: &Surveyed) -> [Option<Plac
     if out[other].is_none() && !vs[other].fixed {
         let a = out[anchor].as_ref().map(|p| p.impact).expect("placed");
         // The crush centroids meet (else the front faces' centres).
-        let contact_of = |i: usize| rec.vehicles[i].crush_centroid.unwrap_or((vs[i].front_face_x(), 0.0));
+        let contact_of = |i: usize| {
+            rec.damage.vehicles[i]
+                .crush_centroid
+                .unwrap_or((vs[i].front_face_x(), 0.0))
+        };
         let contact = to_scene(contact_of(anchor), a.heading, pt(&a));
         let h = heading(other);
         let c = to_scene(contact_of(other), h, (0.0, 0.0));
@@ -111,7 +115,7 @@ fn unsurveyed(case: &Case, rec: &Reconstruction, i: usize, impact: Pose) -> Plac
     } else {
         v.trajectory.as_ref()
     };
-    if let (Some(t), Some(nu)) = (trajectory, rec.vehicles[i].separation_course) {
+    if let (Some(t), Some(nu)) = (trajectory, rec.separation[i].course) {
         if !case.together {
             let d = dir(nu);
             let start = pt(&impact);
@@ -213,8 +217,8 @@ fn arrows(case: &Case, rec: &Reconstruction, placed: &[Option<Placed>; 2], o: Ou
     let mut arrows = Vec::new();
     for (i, p) in placed.iter().enumerate() {
         let Some(p) = p else { continue };
-        let (r, v) = (&rec.vehicles[i], &case.vehicles[i]);
-        let (approach, primed) = match (r.impact_speed, r.impact_speed_damage) {
+        let v = &case.vehicles[i];
+        let (approach, primed) = match (rec.site.vehicles[i].impact_speed, rec.damage.vehicles[i].impact_speed) {
             (Some(u), _) => (Some(u), ""),
             (None, Some(u)) => (Some(u), "'"),
             _ => (None, ""),
@@ -230,7 +234,7 @@ fn arrows(case: &Case, rec: &Reconstruction, placed: &[Option<Placed>; 2], o: Ou
                 text: format!("U{primed}_o{} {}", i + 1, speed(u)),
             });
         }
-        if let (Some(u), Some(nu)) = (r.separation_speed, r.separation_course) {
+        if let (Some(u), Some(nu)) = (rec.separation[i].speed, rec.separation[i].course) {
             if u > 0.0 && !(case.together && i == 1) {
                 let start = (ground(p.separation.at.x), ground(p.separation.at.y));
                 let (d, l) = (dir(nu), ground(u * ARROW_TIME));
@@ -467,7 +471,7 @@ impl<'a> Drawn<'a> {
             svg.mass_centre(self.px(pt(&p.impact)), 4.5);
         }
         if let Some((i, p)) = self.placed().next() {
-            if let Some(c) = self.rec.vehicles[i].crush_centroid {
+            if let Some(c) = self.rec.damage.vehicles[i].crush_centroid {
                 let q = self.body_px(c, &p.impact);
                 let pen = Pen::solid(INK, 2.2);
                 svg.line((q.0 - 6.0, q.1 - 6.0), (q.0 + 6.0, q.1 + 6.0), pen);
