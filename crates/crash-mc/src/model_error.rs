@@ -74,15 +74,24 @@ impl ModelErrors {
         };
         let site = |k: PairKind| (self.site[k.index()], draws.site[k.index()]);
         let damage = |k: PairKind| (self.damage[k.index()], draws.damage[k.index()]);
-        for v in rec.vehicles.iter_mut() {
+        let Reconstruction {
+            separation,
+            site: s,
+            damage: d,
+            ..
+        } = rec;
+        for (sep, (v, w)) in separation
+            .iter_mut()
+            .zip(s.vehicles.iter_mut().zip(d.vehicles.iter_mut()))
+        {
             let (e, z) = site(PairKind::SeparationYawRate);
-            shift(e, z, &mut v.separation_yaw_rate);
+            shift(e, z, &mut sep.yaw_rate);
             let (e, z) = damage(PairKind::SeparationYawRate);
-            shift(e, z, &mut v.yaw_rate_damage);
+            shift(e, z, &mut w.yaw_rate);
             let (e, z) = site(PairKind::ImpactForce);
             shift(e, z, &mut v.peak_force);
             let (e, z) = damage(PairKind::ImpactForce);
-            shift(e, z, &mut v.crush_force);
+            shift(e, z, &mut w.crush_force);
             let (e, z) = site(PairKind::ImpactSpeed);
             shift(e, z, &mut v.impact_speed);
             let (e, z) = site(PairKind::DeltaV);
@@ -96,41 +105,41 @@ impl ModelErrors {
             );
             // The damage branch's ΔV and force direction carry its model
             // error; 5.1 passes it on to the impact speed.
-            let before = v.delta_v_damage.zip(v.delta_v_direction_damage);
+            let before = w.delta_v.zip(w.delta_v_direction);
             let (e, z) = damage(PairKind::DeltaV);
-            shift(e, z, &mut v.delta_v_damage);
+            shift(e, z, &mut w.delta_v);
             let (e, z) = damage(PairKind::ForceAngle);
             angle(
                 e,
                 z,
-                &mut v.force_angle_estimated,
-                [&mut v.pdof_damage, &mut v.delta_v_direction_damage],
+                &mut w.force_angle_estimated,
+                [&mut w.pdof, &mut w.delta_v_direction],
             );
-            if let (Some(old), Some(new)) = (before, v.delta_v_damage.zip(v.delta_v_direction_damage)) {
+            if let (Some(old), Some(new)) = (before, w.delta_v.zip(w.delta_v_direction)) {
                 let (along, across) = (
                     |(dv, xi): (f64, f64)| dv * xi.cos(),
                     |(dv, xi): (f64, f64)| dv * xi.sin(),
                 );
-                if let Some(u) = v.impact_speed_damage.as_mut() {
+                if let Some(u) = w.impact_speed.as_mut() {
                     *u += along(old) - along(new);
                 }
-                if let Some(r) = v.crosswise_residual_damage.as_mut() {
+                if let Some(r) = w.crosswise_residual.as_mut() {
                     *r += across(old) - across(new);
                 }
             }
         }
         let (e, z) = site(PairKind::CentroidSeparationSpeed);
-        shift(e, z, &mut rec.separation_speed_at_centroid_site);
+        shift(e, z, &mut s.separation_speed_at_centroid);
         let (e, z) = damage(PairKind::CentroidSeparationSpeed);
-        shift(e, z, &mut rec.separation_speed_at_centroid_damage);
+        shift(e, z, &mut d.separation_speed_at_centroid);
         let (e, z) = site(PairKind::Restitution);
-        shift(e, z, &mut rec.restitution_site);
+        shift(e, z, &mut s.restitution);
         let (e, z) = damage(PairKind::Restitution);
-        shift(e, z, &mut rec.restitution_damage);
+        shift(e, z, &mut d.restitution);
         let (e, z) = site(PairKind::ClosingSpeed);
-        shift(e, z, &mut rec.closing_speed);
+        shift(e, z, &mut s.closing_speed);
         let (e, z) = damage(PairKind::ClosingSpeed);
-        shift(e, z, &mut rec.closing_speed_damage);
+        shift(e, z, &mut d.closing_speed);
     }
 }
 
@@ -164,25 +173,25 @@ mod tests {
     fn a_unit_draw_moves_each_half_by_its_prior() {
         let errors = ModelErrors::new(&options());
         let mut rec = Reconstruction::blank(Mode::Revised);
-        rec.vehicles[0].delta_v_damage = Some(10.0);
-        rec.vehicles[1].delta_v = Some(10.0);
-        rec.vehicles[1].delta_v_damage = Some(0.1);
-        rec.vehicles[1].delta_v_direction_damage = Some(0.0);
+        rec.damage.vehicles[0].delta_v = Some(10.0);
+        rec.site.vehicles[1].delta_v = Some(10.0);
+        rec.damage.vehicles[1].delta_v = Some(0.1);
+        rec.damage.vehicles[1].delta_v_direction = Some(0.0);
         let mut draws = Draws::default();
         draws.damage[PairKind::DeltaV.index()] = -1.0;
         draws.site[PairKind::ImpactSpeed.index()] = 1.0;
-        rec.vehicles[0].impact_speed = Some(20.0);
+        rec.site.vehicles[0].impact_speed = Some(20.0);
         errors.apply(&draws, &mut rec);
         // 15 % of 10 m/s (the default damage prior, given stiffness).
-        assert!((rec.vehicles[0].delta_v_damage.unwrap() - 8.5).abs() < 1e-12);
+        assert!((rec.damage.vehicles[0].delta_v.unwrap() - 8.5).abs() < 1e-12);
         // 5 % of 20 m/s, the site prior.
-        assert!((rec.vehicles[0].impact_speed.unwrap() - 21.0).abs() < 1e-12);
+        assert!((rec.site.vehicles[0].impact_speed.unwrap() - 21.0).abs() < 1e-12);
         // Site ΔV untouched (its z is 0).
-        assert_eq!(rec.vehicles[1].delta_v, Some(10.0));
+        assert_eq!(rec.site.vehicles[1].delta_v, Some(10.0));
         // The 1 mph floor below 1/0.15 mph.
-        assert!((rec.vehicles[1].delta_v_damage.unwrap() - (0.1 - MPH)).abs() < 1e-12);
+        assert!((rec.damage.vehicles[1].delta_v.unwrap() - (0.1 - MPH)).abs() < 1e-12);
         // No value stays no value.
-        assert_eq!(rec.vehicles[0].impact_speed_damage, None);
+        assert_eq!(rec.damage.vehicles[0].impact_speed, None);
     }
 
     #[test]
@@ -192,25 +201,20 @@ mod tests {
         let (u_s, nu_s, nu_o, dv, xi) = (12.0, 0.3, 0.1, 9.0, 2.5);
         let (u_o, residual) = approach_speed_from_damage(u_s, nu_s, nu_o, dv, xi);
         let mut rec = Reconstruction::blank(Mode::Revised);
-        let v = &mut rec.vehicles[0];
-        (v.delta_v_damage, v.delta_v_direction_damage) = (Some(dv), Some(xi));
-        (v.impact_speed_damage, v.crosswise_residual_damage) = (Some(u_o), Some(residual));
+        let v = &mut rec.damage.vehicles[0];
+        (v.delta_v, v.delta_v_direction) = (Some(dv), Some(xi));
+        (v.impact_speed, v.crosswise_residual) = (Some(u_o), Some(residual));
         v.force_angle_estimated = Some(0.2);
         let mut draws = Draws::default();
         draws.damage[PairKind::DeltaV.index()] = 0.7;
         draws.damage[PairKind::ForceAngle.index()] = -1.3;
         errors.apply(&draws, &mut rec);
-        let v = &rec.vehicles[0];
-        let (want, want_residual) = approach_speed_from_damage(
-            u_s,
-            nu_s,
-            nu_o,
-            v.delta_v_damage.unwrap(),
-            v.delta_v_direction_damage.unwrap(),
-        );
-        assert!((v.delta_v_damage.unwrap() - dv * (1.0 + 0.15 * 0.7)).abs() < 1e-12);
-        assert!((v.impact_speed_damage.unwrap() - want).abs() < 1e-12);
-        assert!((v.crosswise_residual_damage.unwrap() - want_residual).abs() < 1e-12);
+        let v = &rec.damage.vehicles[0];
+        let (want, want_residual) =
+            approach_speed_from_damage(u_s, nu_s, nu_o, v.delta_v.unwrap(), v.delta_v_direction.unwrap());
+        assert!((v.delta_v.unwrap() - dv * (1.0 + 0.15 * 0.7)).abs() < 1e-12);
+        assert!((v.impact_speed.unwrap() - want).abs() < 1e-12);
+        assert!((v.crosswise_residual.unwrap() - want_residual).abs() < 1e-12);
     }
 
     #[test]
@@ -222,19 +226,19 @@ mod tests {
         };
         let errors = ModelErrors::new(&o);
         let mut rec = Reconstruction::blank(Mode::Revised);
-        let v = &mut rec.vehicles[0];
+        let v = &mut rec.damage.vehicles[0];
         v.force_angle_estimated = Some(20.0 * DEGREE);
-        v.pdof_damage = Some(-20.0 * DEGREE);
-        v.delta_v_direction_damage = Some(175.0 * DEGREE);
+        v.pdof = Some(-20.0 * DEGREE);
+        v.delta_v_direction = Some(175.0 * DEGREE);
         let mut draws = Draws::default();
         draws.damage[PairKind::ForceAngle.index()] = 1.0;
         errors.apply(&draws, &mut rec);
-        let v = &rec.vehicles[0];
+        let v = &rec.damage.vehicles[0];
         assert!((v.force_angle_estimated.unwrap() - 30.0 * DEGREE).abs() < 1e-12);
-        assert!((v.pdof_damage.unwrap() + 30.0 * DEGREE).abs() < 1e-12);
+        assert!((v.pdof.unwrap() + 30.0 * DEGREE).abs() < 1e-12);
         // 165°: wrapped, still in (−180°, 180°].
-        assert!((v.delta_v_direction_damage.unwrap() - 165.0 * DEGREE).abs() < 1e-12);
+        assert!((v.delta_v_direction.unwrap() - 165.0 * DEGREE).abs() < 1e-12);
         // The relation of 2.4 holds after the move: ξ_r = ξ_n − PDOF, ξ_n = 0 here.
-        assert!((v.force_angle_estimated.unwrap() + v.pdof_damage.unwrap()).abs() < 1e-12);
+        assert!((v.force_angle_estimated.unwrap() + v.pdof.unwrap()).abs() < 1e-12);
     }
 }
