@@ -11,7 +11,7 @@
 
 use crate::measure::Plant;
 use crate::population::Evidence;
-use crate::study::{minus, Estimator, McOutput, Quantity, Study, Verdict};
+use crate::study::{minus, CaseResult, Estimator, McOutput, Quantity, Row, Study, StudyOptions, Verdict};
 use crash_core::units::{DEGREE, MPH};
 use serde::Serialize;
 
@@ -369,428 +369,493 @@ pub fn erf(x: f64) -> f64 {
     y.copysign(x)
 }
 
+/// Percentiles of the truth over the cases.
+fn truth_ranges(cases: &[CaseResult]) -> TruthRanges {
+    let mut angles = Vec::new();
+    let mut speeds = Vec::new();
+    let mut dvs = Vec::new();
+    let mut eps = Vec::new();
+    let mut a_ratio = Vec::new();
+    let mut b_ratio = Vec::new();
+    let (mut side, mut front, mut rear, mut axial, mut rejected) = (0, 0, 0, 0, 0usize);
+    for c in cases {
+        let t = &c.truth;
+        angles.push(t.course_line_angle / DEGREE);
+        eps.push(t.restitution);
+        rejected += t.rejected;
+        match t.configuration {
+            crate::generate::Configuration::FrontToSide => side += 1,
+            crate::generate::Configuration::FrontToFront => front += 1,
+            crate::generate::Configuration::FrontToRear => rear += 1,
+        }
+        axial += usize::from(t.near_axial);
+        for v in &t.vehicles {
+            speeds.push(v.impact_speed / MPH);
+            dvs.push(v.delta_v / MPH);
+            a_ratio.push(v.stiffness.A / v.class_stiffness.A);
+            b_ratio.push(v.stiffness.B / v.class_stiffness.B);
+        }
+    }
+    let p3 = |v: &[f64]| [percentile(v, 5.0), percentile(v, 50.0), percentile(v, 95.0)];
+    TruthRanges {
+        front_to_side: side,
+        front_to_front: front,
+        front_to_rear: rear,
+        near_axial: axial,
+        course_line_angle_deg: p3(&angles),
+        impact_speed_mph: p3(&speeds),
+        delta_v_mph: p3(&dvs),
+        restitution: p3(&eps),
+        a_over_class: p3(&a_ratio),
+        b_over_class: p3(&b_ratio),
+        rejected_per_case: rejected as f64 / cases.len().max(1) as f64,
+    }
+}
+
+/// The error rows of every quantity and estimator, with the signed errors
+/// for the histograms.
+#[allow(clippy::type_complexity)]
+fn errors_of(cases: &[CaseResult]) -> (Vec<ErrorRow>, Vec<(Quantity, Estimator, Vec<f64>)>) {
+    let mut errors = Vec::new();
+    let mut signed_errors = Vec::new();
+    for q in Quantity::ALL {
+        for e in Estimator::ALL {
+            let (row, signed) = error_row(cases, q, e);
+            errors.push(row);
+            signed_errors.push((q, e, signed));
+        }
+    }
+    (errors, signed_errors)
+}
+
+/// The error row of one quantity and estimator, and its signed errors.
+fn error_row(cases: &[CaseResult], q: Quantity, e: Estimator) -> (ErrorRow, Vec<f64>) {
+    let mut signed = Vec::new();
+    let mut absolute = Vec::new();
+    let mut missing = 0;
+    for c in cases {
+        for i in 0..2 {
+            let row = c.row(q, i);
+            match row.value(e) {
+                Some(x) if x.is_finite() => {
+                    signed.push(reported_error(q, x, row.truth));
+                    absolute.push(if q.is_angle() {
+                        minus(q, x, row.truth).abs() / DEGREE
+                    } else {
+                        (x - row.truth).abs() / MPH
+                    });
+                }
+                _ => missing += 1,
+            }
+        }
+    }
+    let abs: Vec<f64> = signed.iter().map(|x| x.abs()).collect();
+    let row = ErrorRow {
+        quantity: q.name(),
+        estimator: e.name(),
+        unit: unit_of(q),
+        n: signed.len(),
+        missing,
+        bias: mean(&signed),
+        mean_abs: mean(&abs),
+        mean_abs_se: sd(&abs) / (abs.len() as f64).sqrt(),
+        median_abs: median(&abs),
+        p90_abs: percentile(&abs, 90.0),
+        mean_abs_absolute: mean(&absolute),
+    };
+    (row, signed)
+}
+
+/// The combined estimate against the better branch, on common values.
+fn comparisons_of(cases: &[CaseResult]) -> Vec<Comparison> {
+    let mut comparisons = Vec::new();
+    for q in Quantity::ALL {
+        let mut trip = Vec::new();
+        for c in cases {
+            for i in 0..2 {
+                let row = c.row(q, i);
+                if let (Some(s), Some(d), Some(k)) = (
+                    row.value(Estimator::Site),
+                    row.value(Estimator::Damage),
+                    row.value(Estimator::Combined),
+                ) {
+                    let err = |x: f64| reported_error(q, x, row.truth).abs();
+                    trip.push((err(s), err(d), err(k)));
+                }
+            }
+        }
+        let site: Vec<f64> = trip.iter().map(|t| t.0).collect();
+        let damage: Vec<f64> = trip.iter().map(|t| t.1).collect();
+        let combined: Vec<f64> = trip.iter().map(|t| t.2).collect();
+        let site_better = mean(&site) <= mean(&damage);
+        let diffs: Vec<f64> = trip.iter().map(|t| t.2 - if site_better { t.0 } else { t.1 }).collect();
+        let d = mean(&diffs);
+        let se = sd(&diffs) / (diffs.len() as f64).sqrt();
+        comparisons.push(Comparison {
+            quantity: q.name(),
+            unit: unit_of(q),
+            n: trip.len(),
+            site_mean_abs: mean(&site),
+            damage_mean_abs: mean(&damage),
+            combined_mean_abs: mean(&combined),
+            better_branch: if site_better { "site" } else { "damage" },
+            difference: d,
+            difference_se: se,
+            no_worse: d <= 2.0 * se,
+            better: d < 0.0,
+        });
+    }
+    comparisons
+}
+
+/// Coverage of crash mc's 2.5–97.5 % intervals (none without samples).
+fn mc_coverage(o: &StudyOptions, cases: &[CaseResult]) -> Vec<CoverageRow> {
+    let mut coverage = Vec::new();
+    if o.mc_samples > 0 {
+        for out in McOutput::ALL {
+            let ivs: Vec<_> = cases
+                .iter()
+                .flat_map(|c| c.mc.iter().filter(|m| m.output == out))
+                .collect();
+            let covered = ivs.iter().filter(|m| m.covers()).count();
+            let (r, se) = rate(covered, ivs.len());
+            coverage.push(CoverageRow {
+                interval: "crash mc 2.5–97.5 %",
+                output: out.name().to_string(),
+                n: ivs.len(),
+                covered,
+                rate: r,
+                se,
+            });
+        }
+    }
+    coverage
+}
+
+/// Coverage and calibration of the combined estimate's sd and of each
+/// branch's total sd, with the combined speeds' z-scores for the figure.
+fn calibration_of(cases: &[CaseResult]) -> (Vec<CoverageRow>, Vec<Calibration>, Vec<f64>) {
+    let mut coverage = Vec::new();
+    let mut calibration = Vec::new();
+    let mut combined_z = Vec::new();
+    for (label, estimator) in [
+        ("combined ± 1.96 sd", Estimator::Combined),
+        ("site ± 1.96 total sd", Estimator::Site),
+        ("damage ± 1.96 total sd", Estimator::Damage),
+    ] {
+        for q in Quantity::ALL {
+            let z = z_scores(cases, q, estimator);
+            let covered = z.iter().filter(|z| z.abs() <= 1.96).count();
+            let (r, se) = rate(covered, z.len());
+            coverage.push(CoverageRow {
+                interval: label,
+                output: q.name().to_string(),
+                n: z.len(),
+                covered,
+                rate: r,
+                se,
+            });
+            let share = |k: f64| z.iter().filter(|z| z.abs() <= k).count() as f64 / z.len().max(1) as f64;
+            let curve = (1..=99)
+                .map(|p| {
+                    let level = p as f64 / 100.0;
+                    (level, share(z_of_level(level)))
+                })
+                .collect();
+            if estimator == Estimator::Combined && !q.is_angle() {
+                combined_z.extend(z.iter().copied());
+            }
+            calibration.push(Calibration {
+                estimator: estimator.name(),
+                quantity: q.name(),
+                n: z.len(),
+                z_sd: (mean(&z.iter().map(|z| z * z).collect::<Vec<_>>())).sqrt(),
+                within_1: share(1.0),
+                within_196: share(1.96),
+                within_258: share(2.576),
+                curve,
+            });
+        }
+    }
+    (coverage, calibration, combined_z)
+}
+
+/// z = error / stated sd of one estimator of one quantity, both vehicles.
+fn z_scores(cases: &[CaseResult], q: Quantity, estimator: Estimator) -> Vec<f64> {
+    let mut z = Vec::new();
+    for c in cases {
+        for i in 0..2 {
+            let row = c.row(q, i);
+            let sd = match estimator {
+                Estimator::Combined => row.combined_sd,
+                Estimator::Site => row.site_sd,
+                _ => row.damage_sd,
+            };
+            // The branch's value in the combination: the force
+            // angle pair's damage half is the examination PDOF.
+            if let (Some(x), Some(s)) = (row.value(estimator), sd) {
+                if s > 0.0 && x.is_finite() {
+                    z.push(minus(q, x, row.truth) / s);
+                }
+            }
+        }
+    }
+    z
+}
+
+/// Priors that would calibrate each branch's total sd: samples of
+/// (error, input variance, scale, floor), σ_model(r) = max(r · scale, floor):
+/// a speed's prior is relative with an absolute floor (scale |value|),
+/// an angle's absolute (scale 1, no floor).
+fn priors_of(o: &StudyOptions, cases: &[CaseResult]) -> Vec<PriorRow> {
+    let agreement = o.agreement();
+    let mut priors = Vec::new();
+    for (branch, estimator) in [("site", Estimator::Site), ("damage", Estimator::Damage)] {
+        for q in Quantity::ALL {
+            let tolerance = agreement.tolerance(q.pair());
+            let m = if estimator == Estimator::Site {
+                tolerance.site
+            } else {
+                tolerance.damage
+            };
+            let (present, floor) = if q.is_angle() {
+                (m.absolute, 0.0)
+            } else {
+                (m.relative, m.absolute)
+            };
+            let samples = prior_samples(cases, q, estimator, floor);
+            if samples.is_empty() {
+                continue;
+            }
+            let covered = |r: f64, floor_on: bool| {
+                samples
+                    .iter()
+                    .filter(|&&(e, vin, v, f)| {
+                        let model = if floor_on { (r * v).max(f) } else { r * v };
+                        e.abs() <= 1.96 * (vin + model * model).sqrt()
+                    })
+                    .count() as f64
+                    / samples.len() as f64
+            };
+            let unit = if q.is_angle() { 1.0 / DEGREE } else { 1.0 };
+            priors.push(PriorRow {
+                branch,
+                quantity: q.name(),
+                n: samples.len(),
+                present: present * unit,
+                coverage_present: covered(present, true),
+                coverage_inputs_only: covered(0.0, false),
+                for_95_coverage: fit_prior(&samples, false) * unit,
+                for_unit_z: fit_prior(&samples, true) * unit,
+            });
+        }
+    }
+    priors
+}
+
+/// The (error, input variance, scale, floor) samples of one branch and
+/// quantity for [`fit_prior`].
+fn prior_samples(cases: &[CaseResult], q: Quantity, estimator: Estimator, floor: f64) -> Vec<(f64, f64, f64, f64)> {
+    let mut samples = Vec::new();
+    for c in cases {
+        for i in 0..2 {
+            let row = c.row(q, i);
+            let (sd, model) = if estimator == Estimator::Site {
+                (row.site_sd, row.site_model_sd)
+            } else {
+                (row.damage_sd, row.damage_model_sd)
+            };
+            let (Some(x), Some(sd), Some(model)) = (row.value(estimator), sd, model) else {
+                continue;
+            };
+            let vin = (sd * sd - model * model).max(0.0);
+            let scale = if q.is_angle() { 1.0 } else { x.abs() };
+            samples.push((minus(q, x, row.truth), vin, scale, floor));
+        }
+    }
+    samples
+}
+
+/// Refine's verdicts on the clean cases and on each kind of planted case.
+fn verdicts_of(o: &StudyOptions, cases: &[CaseResult]) -> Vec<VerdictRow> {
+    let clean_phi: Vec<f64> = cases.iter().filter_map(|c| c.clean.objective_after).collect();
+    let clean_p99 = percentile(&clean_phi, 99.0);
+    let mut verdicts = Vec::new();
+    let clean: Vec<(Option<Plant>, &Verdict)> = cases.iter().map(|c| (None, &c.clean)).collect();
+    verdicts.push(verdict_row("clean (false alarm)", &clean, clean_p99));
+    if o.planted {
+        for (k, name) in [(0, "separation course ±30° (6 sd)"), (1, "crush profile doubled")] {
+            let effects: Vec<f64> = cases
+                .iter()
+                .filter_map(|c| c.planted.get(k).and_then(|p| p.effect))
+                .map(|e| 100.0 * e.abs())
+                .collect();
+            let v: Vec<(Option<Plant>, &Verdict)> = cases
+                .iter()
+                .filter_map(|c| c.planted.get(k).map(|p| (Some(p.plant), &p.verdict)))
+                .collect();
+            let mut row = verdict_row(name, &v, clean_p99);
+            if !effects.is_empty() {
+                row.effect_abs_percentiles = Some([
+                    percentile(&effects, 10.0),
+                    percentile(&effects, 50.0),
+                    percentile(&effects, 90.0),
+                ]);
+            }
+            verdicts.push(row);
+        }
+    }
+    verdicts
+}
+
+/// The verdict row of one kind of case; `clean_p99` is the clean cases'
+/// 99th percentile of Φ.
+fn verdict_row(name: &'static str, v: &[(Option<Plant>, &Verdict)], clean_p99: f64) -> VerdictRow {
+    let units = crash_core::units::UnitSystem::Us;
+    let ran: Vec<&(Option<Plant>, &Verdict)> = v.iter().filter(|(_, v)| v.reconciled.is_some()).collect();
+    let n = ran.len();
+    let flagged = ran.iter().filter(|(_, v)| v.reconciled == Some(false)).count();
+    let (r, se) = rate(flagged, n);
+    let moves: Vec<f64> = ran.iter().filter_map(|(_, v)| v.largest_move).collect();
+    let over = moves.iter().filter(|m| **m > 3.0).count();
+    let found = v.first().and_then(|(p, _)| p.as_ref()).map(|_| {
+        ran.iter()
+            .filter(|(p, v)| match (p, &v.most_moved) {
+                (Some(p), Some(path)) => p.moved(path, units),
+                _ => false,
+            })
+            .count()
+    });
+    let phi: Vec<f64> = ran.iter().filter_map(|(_, v)| v.objective_after).collect();
+    let limits: Vec<f64> = ran.iter().filter_map(|(_, v)| v.chi2_limit).collect();
+    let pair_z: Vec<f64> = ran.iter().filter_map(|(_, v)| v.largest_pair_z).collect();
+    VerdictRow {
+        objective_median: median(&phi),
+        objective_p95: percentile(&phi, 95.0),
+        objective_p99: percentile(&phi, 99.0),
+        limit_median: median(&limits),
+        over_clean_p99: phi.iter().filter(|x| **x > clean_p99).count() as f64 / phi.len().max(1) as f64,
+        median_pair_z: median(&pair_z),
+        effect_abs_percentiles: None,
+        cases: name,
+        n,
+        flagged,
+        rate: r,
+        se,
+        failed: v.len() - n,
+        moved_over_3sd: over,
+        moved_over_3sd_rate: rate(over, n).0,
+        median_largest_move: median(&moves),
+        planted_most_moved: found,
+        planted_most_moved_rate: found.map(|k| rate(k, n).0),
+    }
+}
+
+/// The site branch and the combination by the angle between the course lines.
+fn bands_of(cases: &[CaseResult]) -> Vec<BandRow> {
+    let mut bands = Vec::new();
+    for q in [Quantity::ImpactSpeed, Quantity::DeltaV] {
+        for (from, to) in [(0.0, 10.0), (10.0, 20.0), (20.0, 40.0), (40.0, 90.1)] {
+            let rows: Vec<_> = cases
+                .iter()
+                .filter(|c| {
+                    let a = c.truth.course_line_angle / DEGREE;
+                    a >= from && a < to
+                })
+                .flat_map(|c| (0..2).map(move |i| *c.row(q, i)))
+                .collect();
+            if rows.is_empty() {
+                continue;
+            }
+            bands.push(band_row(q, from, to, &rows));
+        }
+    }
+    bands
+}
+
+/// The band row of one quantity over the rows with a course-line angle in [from, to).
+fn band_row(q: Quantity, from: f64, to: f64, rows: &[Row]) -> BandRow {
+    let err = |r: &Row, e: Estimator| r.value(e).map(|x| reported_error(q, x, r.truth).abs());
+    let site: Vec<f64> = rows.iter().filter_map(|r| err(r, Estimator::Site)).collect();
+    let damage: Vec<f64> = rows.iter().filter_map(|r| err(r, Estimator::Damage)).collect();
+    let combined: Vec<f64> = rows.iter().filter_map(|r| err(r, Estimator::Combined)).collect();
+    let stated: Vec<f64> = rows
+        .iter()
+        .filter_map(|r| Some(100.0 * r.site_sd? / r.value(Estimator::Site)?.abs()))
+        .collect();
+    let covered = |e: Estimator| {
+        let z: Vec<bool> = rows
+            .iter()
+            .filter_map(|r| {
+                let sd = if e == Estimator::Site { r.site_sd } else { r.combined_sd }?;
+                Some((r.value(e)? - r.truth).abs() <= 1.96 * sd)
+            })
+            .collect();
+        z.iter().filter(|c| **c).count() as f64 / z.len().max(1) as f64
+    };
+    let weights: Vec<f64> = rows.iter().filter_map(|r| r.site_weight).collect();
+    BandRow {
+        quantity: q.name(),
+        from,
+        to: to.min(90.0),
+        n: rows.len(),
+        site_n: site.len(),
+        site_mean_abs: mean(&site),
+        site_stated_sd: median(&stated),
+        site_coverage: covered(Estimator::Site),
+        damage_mean_abs: mean(&damage),
+        combined_n: combined.len(),
+        combined_mean_abs: mean(&combined),
+        combined_coverage: covered(Estimator::Combined),
+        site_weight: median(&weights),
+    }
+}
+
+/// The priors the study's cases had, for the impact-speed, delta-V and
+/// force-angle pairs.
+fn priors_used(o: &StudyOptions) -> Vec<PriorUsed> {
+    let used = o.agreement();
+    [
+        crash_core::agreement::PairKind::ImpactSpeed,
+        crash_core::agreement::PairKind::DeltaV,
+        crash_core::agreement::PairKind::ForceAngle,
+    ]
+    .into_iter()
+    .map(|k| {
+        let t = used.tolerance(k);
+        let (f, unit) = if k == crash_core::agreement::PairKind::ForceAngle {
+            (DEGREE, "deg")
+        } else {
+            (MPH, "mph")
+        };
+        PriorUsed {
+            pair: k.key(),
+            site_relative: t.site.relative,
+            site_absolute: t.site.absolute / f,
+            damage_relative: t.damage.relative,
+            damage_absolute: t.damage.absolute / f,
+            unit,
+        }
+    })
+    .collect()
+}
+
 impl Summary {
     /// Compute the summary of a study.
     pub fn of(study: &Study, evidence: Evidence) -> Summary {
         let o = &study.options;
         let cases = &study.cases;
-
-        // Truth ranges.
-        let mut angles = Vec::new();
-        let mut speeds = Vec::new();
-        let mut dvs = Vec::new();
-        let mut eps = Vec::new();
-        let mut a_ratio = Vec::new();
-        let mut b_ratio = Vec::new();
-        let (mut side, mut front, mut rear, mut axial, mut rejected) = (0, 0, 0, 0, 0usize);
-        for c in cases {
-            let t = &c.truth;
-            angles.push(t.course_line_angle / DEGREE);
-            eps.push(t.restitution);
-            rejected += t.rejected;
-            match t.configuration {
-                crate::generate::Configuration::FrontToSide => side += 1,
-                crate::generate::Configuration::FrontToFront => front += 1,
-                crate::generate::Configuration::FrontToRear => rear += 1,
-            }
-            axial += usize::from(t.near_axial);
-            for v in &t.vehicles {
-                speeds.push(v.impact_speed / MPH);
-                dvs.push(v.delta_v / MPH);
-                a_ratio.push(v.stiffness.A / v.class_stiffness.A);
-                b_ratio.push(v.stiffness.B / v.class_stiffness.B);
-            }
-        }
-        let p3 = |v: &[f64]| [percentile(v, 5.0), percentile(v, 50.0), percentile(v, 95.0)];
-        let truth = TruthRanges {
-            front_to_side: side,
-            front_to_front: front,
-            front_to_rear: rear,
-            near_axial: axial,
-            course_line_angle_deg: p3(&angles),
-            impact_speed_mph: p3(&speeds),
-            delta_v_mph: p3(&dvs),
-            restitution: p3(&eps),
-            a_over_class: p3(&a_ratio),
-            b_over_class: p3(&b_ratio),
-            rejected_per_case: rejected as f64 / cases.len().max(1) as f64,
-        };
-
-        // Errors.
-        let mut errors = Vec::new();
-        let mut signed_errors = Vec::new();
-        for q in Quantity::ALL {
-            for e in Estimator::ALL {
-                let mut signed = Vec::new();
-                let mut absolute = Vec::new();
-                let mut missing = 0;
-                for c in cases {
-                    for i in 0..2 {
-                        let row = c.row(q, i);
-                        match row.value(e) {
-                            Some(x) if x.is_finite() => {
-                                signed.push(reported_error(q, x, row.truth));
-                                absolute.push(if q.is_angle() {
-                                    minus(q, x, row.truth).abs() / DEGREE
-                                } else {
-                                    (x - row.truth).abs() / MPH
-                                });
-                            }
-                            _ => missing += 1,
-                        }
-                    }
-                }
-                let abs: Vec<f64> = signed.iter().map(|x| x.abs()).collect();
-                errors.push(ErrorRow {
-                    quantity: q.name(),
-                    estimator: e.name(),
-                    unit: unit_of(q),
-                    n: signed.len(),
-                    missing,
-                    bias: mean(&signed),
-                    mean_abs: mean(&abs),
-                    mean_abs_se: sd(&abs) / (abs.len() as f64).sqrt(),
-                    median_abs: median(&abs),
-                    p90_abs: percentile(&abs, 90.0),
-                    mean_abs_absolute: mean(&absolute),
-                });
-                signed_errors.push((q, e, signed));
-            }
-        }
-
-        // Combined against the better branch, on common values.
-        let mut comparisons = Vec::new();
-        for q in Quantity::ALL {
-            let mut trip = Vec::new();
-            for c in cases {
-                for i in 0..2 {
-                    let row = c.row(q, i);
-                    if let (Some(s), Some(d), Some(k)) = (
-                        row.value(Estimator::Site),
-                        row.value(Estimator::Damage),
-                        row.value(Estimator::Combined),
-                    ) {
-                        let err = |x: f64| reported_error(q, x, row.truth).abs();
-                        trip.push((err(s), err(d), err(k)));
-                    }
-                }
-            }
-            let site: Vec<f64> = trip.iter().map(|t| t.0).collect();
-            let damage: Vec<f64> = trip.iter().map(|t| t.1).collect();
-            let combined: Vec<f64> = trip.iter().map(|t| t.2).collect();
-            let site_better = mean(&site) <= mean(&damage);
-            let diffs: Vec<f64> = trip.iter().map(|t| t.2 - if site_better { t.0 } else { t.1 }).collect();
-            let d = mean(&diffs);
-            let se = sd(&diffs) / (diffs.len() as f64).sqrt();
-            comparisons.push(Comparison {
-                quantity: q.name(),
-                unit: unit_of(q),
-                n: trip.len(),
-                site_mean_abs: mean(&site),
-                damage_mean_abs: mean(&damage),
-                combined_mean_abs: mean(&combined),
-                better_branch: if site_better { "site" } else { "damage" },
-                difference: d,
-                difference_se: se,
-                no_worse: d <= 2.0 * se,
-                better: d < 0.0,
-            });
-        }
-
-        // Coverage: crash mc, the combined estimate, and each branch's total sd.
-        let mut coverage = Vec::new();
-        if o.mc_samples > 0 {
-            for out in McOutput::ALL {
-                let ivs: Vec<_> = cases
-                    .iter()
-                    .flat_map(|c| c.mc.iter().filter(|m| m.output == out))
-                    .collect();
-                let covered = ivs.iter().filter(|m| m.covers()).count();
-                let (r, se) = rate(covered, ivs.len());
-                coverage.push(CoverageRow {
-                    interval: "crash mc 2.5–97.5 %",
-                    output: out.name().to_string(),
-                    n: ivs.len(),
-                    covered,
-                    rate: r,
-                    se,
-                });
-            }
-        }
-        let mut calibration = Vec::new();
-        let mut combined_z = Vec::new();
-        for (label, estimator) in [
-            ("combined ± 1.96 sd", Estimator::Combined),
-            ("site ± 1.96 total sd", Estimator::Site),
-            ("damage ± 1.96 total sd", Estimator::Damage),
-        ] {
-            for q in Quantity::ALL {
-                let mut z = Vec::new();
-                for c in cases {
-                    for i in 0..2 {
-                        let row = c.row(q, i);
-                        let sd = match estimator {
-                            Estimator::Combined => row.combined_sd,
-                            Estimator::Site => row.site_sd,
-                            _ => row.damage_sd,
-                        };
-                        // The branch's value in the combination: the force
-                        // angle pair's damage half is the examination PDOF.
-                        if let (Some(x), Some(s)) = (row.value(estimator), sd) {
-                            if s > 0.0 && x.is_finite() {
-                                z.push(minus(q, x, row.truth) / s);
-                            }
-                        }
-                    }
-                }
-                let covered = z.iter().filter(|z| z.abs() <= 1.96).count();
-                let (r, se) = rate(covered, z.len());
-                coverage.push(CoverageRow {
-                    interval: label,
-                    output: q.name().to_string(),
-                    n: z.len(),
-                    covered,
-                    rate: r,
-                    se,
-                });
-                let share = |k: f64| z.iter().filter(|z| z.abs() <= k).count() as f64 / z.len().max(1) as f64;
-                let curve = (1..=99)
-                    .map(|p| {
-                        let level = p as f64 / 100.0;
-                        (level, share(z_of_level(level)))
-                    })
-                    .collect();
-                if estimator == Estimator::Combined && !q.is_angle() {
-                    combined_z.extend(z.iter().copied());
-                }
-                calibration.push(Calibration {
-                    estimator: estimator.name(),
-                    quantity: q.name(),
-                    n: z.len(),
-                    z_sd: (mean(&z.iter().map(|z| z * z).collect::<Vec<_>>())).sqrt(),
-                    within_1: share(1.0),
-                    within_196: share(1.96),
-                    within_258: share(2.576),
-                    curve,
-                });
-            }
-        }
-
-        // Priors that would calibrate each branch's total sd: samples of
-        // (error, input variance, scale, floor), σ_model(r) = max(r · scale, floor):
-        // a speed's prior is relative with an absolute floor (scale |value|),
-        // an angle's absolute (scale 1, no floor).
-        let agreement = o.agreement();
-        let mut priors = Vec::new();
-        for (branch, estimator) in [("site", Estimator::Site), ("damage", Estimator::Damage)] {
-            for q in Quantity::ALL {
-                let tolerance = agreement.tolerance(q.pair());
-                let m = if estimator == Estimator::Site {
-                    tolerance.site
-                } else {
-                    tolerance.damage
-                };
-                let (present, floor) = if q.is_angle() {
-                    (m.absolute, 0.0)
-                } else {
-                    (m.relative, m.absolute)
-                };
-                let mut samples = Vec::new();
-                for c in cases {
-                    for i in 0..2 {
-                        let row = c.row(q, i);
-                        let (sd, model) = if estimator == Estimator::Site {
-                            (row.site_sd, row.site_model_sd)
-                        } else {
-                            (row.damage_sd, row.damage_model_sd)
-                        };
-                        let (Some(x), Some(sd), Some(model)) = (row.value(estimator), sd, model) else {
-                            continue;
-                        };
-                        let vin = (sd * sd - model * model).max(0.0);
-                        let scale = if q.is_angle() { 1.0 } else { x.abs() };
-                        samples.push((minus(q, x, row.truth), vin, scale, floor));
-                    }
-                }
-                if samples.is_empty() {
-                    continue;
-                }
-                let covered = |r: f64, floor_on: bool| {
-                    samples
-                        .iter()
-                        .filter(|&&(e, vin, v, f)| {
-                            let model = if floor_on { (r * v).max(f) } else { r * v };
-                            e.abs() <= 1.96 * (vin + model * model).sqrt()
-                        })
-                        .count() as f64
-                        / samples.len() as f64
-                };
-                let unit = if q.is_angle() { 1.0 / DEGREE } else { 1.0 };
-                priors.push(PriorRow {
-                    branch,
-                    quantity: q.name(),
-                    n: samples.len(),
-                    present: present * unit,
-                    coverage_present: covered(present, true),
-                    coverage_inputs_only: covered(0.0, false),
-                    for_95_coverage: fit_prior(&samples, false) * unit,
-                    for_unit_z: fit_prior(&samples, true) * unit,
-                });
-            }
-        }
-
-        // Verdicts.
-        let units = crash_core::units::UnitSystem::Us;
-        let clean_phi: Vec<f64> = cases.iter().filter_map(|c| c.clean.objective_after).collect();
-        let clean_p99 = percentile(&clean_phi, 99.0);
-        let verdict_row = |name: &'static str, v: &[(Option<Plant>, &Verdict)]| {
-            let ran: Vec<&(Option<Plant>, &Verdict)> = v.iter().filter(|(_, v)| v.reconciled.is_some()).collect();
-            let n = ran.len();
-            let flagged = ran.iter().filter(|(_, v)| v.reconciled == Some(false)).count();
-            let (r, se) = rate(flagged, n);
-            let moves: Vec<f64> = ran.iter().filter_map(|(_, v)| v.largest_move).collect();
-            let over = moves.iter().filter(|m| **m > 3.0).count();
-            let found = v.first().and_then(|(p, _)| p.as_ref()).map(|_| {
-                ran.iter()
-                    .filter(|(p, v)| match (p, &v.most_moved) {
-                        (Some(p), Some(path)) => p.moved(path, units),
-                        _ => false,
-                    })
-                    .count()
-            });
-            let phi: Vec<f64> = ran.iter().filter_map(|(_, v)| v.objective_after).collect();
-            let limits: Vec<f64> = ran.iter().filter_map(|(_, v)| v.chi2_limit).collect();
-            let pair_z: Vec<f64> = ran.iter().filter_map(|(_, v)| v.largest_pair_z).collect();
-            VerdictRow {
-                objective_median: median(&phi),
-                objective_p95: percentile(&phi, 95.0),
-                objective_p99: percentile(&phi, 99.0),
-                limit_median: median(&limits),
-                over_clean_p99: phi.iter().filter(|x| **x > clean_p99).count() as f64 / phi.len().max(1) as f64,
-                median_pair_z: median(&pair_z),
-                effect_abs_percentiles: None,
-                cases: name,
-                n,
-                flagged,
-                rate: r,
-                se,
-                failed: v.len() - n,
-                moved_over_3sd: over,
-                moved_over_3sd_rate: rate(over, n).0,
-                median_largest_move: median(&moves),
-                planted_most_moved: found,
-                planted_most_moved_rate: found.map(|k| rate(k, n).0),
-            }
-        };
-        let mut verdicts = Vec::new();
-        let clean: Vec<(Option<Plant>, &Verdict)> = cases.iter().map(|c| (None, &c.clean)).collect();
-        verdicts.push(verdict_row("clean (false alarm)", &clean));
-        if o.planted {
-            for (k, name) in [(0, "separation course ±30° (6 sd)"), (1, "crush profile doubled")] {
-                let effects: Vec<f64> = cases
-                    .iter()
-                    .filter_map(|c| c.planted.get(k).and_then(|p| p.effect))
-                    .map(|e| 100.0 * e.abs())
-                    .collect();
-                let v: Vec<(Option<Plant>, &Verdict)> = cases
-                    .iter()
-                    .filter_map(|c| c.planted.get(k).map(|p| (Some(p.plant), &p.verdict)))
-                    .collect();
-                let mut row = verdict_row(name, &v);
-                if !effects.is_empty() {
-                    row.effect_abs_percentiles = Some([
-                        percentile(&effects, 10.0),
-                        percentile(&effects, 50.0),
-                        percentile(&effects, 90.0),
-                    ]);
-                }
-                verdicts.push(row);
-            }
-        }
-
-        // By the angle between the course lines.
-        let mut bands = Vec::new();
-        for q in [Quantity::ImpactSpeed, Quantity::DeltaV] {
-            for (from, to) in [(0.0, 10.0), (10.0, 20.0), (20.0, 40.0), (40.0, 90.1)] {
-                let rows: Vec<_> = cases
-                    .iter()
-                    .filter(|c| {
-                        let a = c.truth.course_line_angle / DEGREE;
-                        a >= from && a < to
-                    })
-                    .flat_map(|c| (0..2).map(move |i| *c.row(q, i)))
-                    .collect();
-                if rows.is_empty() {
-                    continue;
-                }
-                let err = |r: &crate::study::Row, e: Estimator| r.value(e).map(|x| reported_error(q, x, r.truth).abs());
-                let site: Vec<f64> = rows.iter().filter_map(|r| err(r, Estimator::Site)).collect();
-                let damage: Vec<f64> = rows.iter().filter_map(|r| err(r, Estimator::Damage)).collect();
-                let combined: Vec<f64> = rows.iter().filter_map(|r| err(r, Estimator::Combined)).collect();
-                let stated: Vec<f64> = rows
-                    .iter()
-                    .filter_map(|r| Some(100.0 * r.site_sd? / r.value(Estimator::Site)?.abs()))
-                    .collect();
-                let covered = |e: Estimator| {
-                    let z: Vec<bool> = rows
-                        .iter()
-                        .filter_map(|r| {
-                            let sd = if e == Estimator::Site { r.site_sd } else { r.combined_sd }?;
-                            Some((r.value(e)? - r.truth).abs() <= 1.96 * sd)
-                        })
-                        .collect();
-                    z.iter().filter(|c| **c).count() as f64 / z.len().max(1) as f64
-                };
-                let weights: Vec<f64> = rows.iter().filter_map(|r| r.site_weight).collect();
-                bands.push(BandRow {
-                    quantity: q.name(),
-                    from,
-                    to: to.min(90.0),
-                    n: rows.len(),
-                    site_n: site.len(),
-                    site_mean_abs: mean(&site),
-                    site_stated_sd: median(&stated),
-                    site_coverage: covered(Estimator::Site),
-                    damage_mean_abs: mean(&damage),
-                    combined_n: combined.len(),
-                    combined_mean_abs: mean(&combined),
-                    combined_coverage: covered(Estimator::Combined),
-                    site_weight: median(&weights),
-                });
-            }
-        }
-
+        let (errors, signed_errors) = errors_of(cases);
+        let mut coverage = mc_coverage(o, cases);
+        let (interval_coverage, calibration, combined_z) = calibration_of(cases);
+        coverage.extend(interval_coverage);
         let failures: Vec<String> = cases
             .iter()
             .flat_map(|c| c.failures.iter().map(move |f| format!("case {}: {f}", c.index)))
             .collect();
-        let used = o.agreement();
-        let priors_used = [
-            crash_core::agreement::PairKind::ImpactSpeed,
-            crash_core::agreement::PairKind::DeltaV,
-            crash_core::agreement::PairKind::ForceAngle,
-        ]
-        .into_iter()
-        .map(|k| {
-            let t = used.tolerance(k);
-            let (f, unit) = if k == crash_core::agreement::PairKind::ForceAngle {
-                (DEGREE, "deg")
-            } else {
-                (MPH, "mph")
-            };
-            PriorUsed {
-                pair: k.key(),
-                site_relative: t.site.relative,
-                site_absolute: t.site.absolute / f,
-                damage_relative: t.damage.relative,
-                damage_absolute: t.damage.absolute / f,
-                unit,
-            }
-        })
-        .collect();
         Summary {
             default_priors: o.priors.is_none(),
-            priors_used,
+            priors_used: priors_used(o),
             cases: cases.len(),
             seed: o.seed,
             mc_samples: o.mc_samples,
@@ -798,14 +863,14 @@ impl Summary {
             restitution_sd: o.generate.restitution_sd,
             stiffness_line_sigma: [o.generate.population.intercept_sigma, o.generate.population.slope_sigma],
             evidence,
-            truth,
+            truth: truth_ranges(cases),
             errors,
-            comparisons,
+            comparisons: comparisons_of(cases),
             coverage,
             calibration,
-            priors,
-            verdicts,
-            bands,
+            priors: priors_of(o, cases),
+            verdicts: verdicts_of(o, cases),
+            bands: bands_of(cases),
             failure_count: failures.len(),
             failures: failures.into_iter().take(10).collect(),
             seconds: study.seconds,
