@@ -32,8 +32,6 @@ fn pct(x: f64) -> String {
 /// The markdown report of a summary.
 pub fn markdown(s: &Summary) -> String {
     let mut m = String::new();
-    let t = &s.truth;
-    let e = &s.evidence;
     let _ = writeln!(
         m,
         "{} synthetic cases (seed {}), {} Monte Carlo samples per case{}; {:.1} s on {} thread{} ({:.3} s per case on one).\n",
@@ -50,6 +48,45 @@ pub fn markdown(s: &Summary) -> String {
         if s.threads == 1 { "" } else { "s" },
         s.seconds_per_case
     );
+    collisions_section(&mut m, s);
+    priors_used_section(&mut m, s);
+    errors_section(&mut m, s);
+    comparisons_section(&mut m, s);
+    coverage_section(&mut m, s);
+    calibration_section(&mut m, s);
+    priors_section(&mut m, s);
+    verdicts_section(&mut m, s);
+    bands_section(&mut m, s);
+    if s.failure_count > 0 {
+        let _ = writeln!(m, "\n{} failures, first: {}", s.failure_count, s.failures.join("; "));
+    }
+    m
+}
+
+/// A section's heading, after a blank line, and its intro paragraph if any.
+fn heading(m: &mut String, title: &str, intro: Option<&str>) {
+    let _ = writeln!(m, "\n### {title}\n");
+    if let Some(intro) = intro {
+        let _ = writeln!(m, "{intro}\n");
+    }
+}
+
+/// A markdown table: the header's cells (separated by " | "), `align` one
+/// letter per column ('r' right, anything else left), then one line per row
+/// of cells.
+fn table(m: &mut String, header: &str, align: &str, rows: impl IntoIterator<Item = Vec<String>>) {
+    let _ = writeln!(m, "| {header} |");
+    let separator: String = align.chars().map(|a| if a == 'r' { "---:|" } else { "---|" }).collect();
+    let _ = writeln!(m, "|{separator}");
+    for row in rows {
+        let _ = writeln!(m, "| {} |", row.join(" | "));
+    }
+}
+
+/// The synthetic collisions: configurations, truth ranges, the evidence for the spread.
+fn collisions_section(m: &mut String, s: &Summary) {
+    let t = &s.truth;
+    let e = &s.evidence;
     let _ = writeln!(m, "### The synthetic collisions\n");
     let _ = writeln!(
         m,
@@ -72,7 +109,10 @@ pub fn markdown(s: &Summary) -> String {
         "- Evidence for the spread ({} NHTSA tests): barrier speed from the crush with the mass group's median line off by sd {:.3} (ln); between tests of one vehicle sd {:.3} in ln dV/dC; median mean crush {:.2} m; σ that reproduces it {:.3} (A {:.2}, B {:.2} lognormal sd).\n",
         e.tests, e.speed_spread, e.within_vehicle_slope_spread, e.median_crush, e.line_sigma, e.a_log_sd, e.b_log_sd
     );
+}
 
+/// The model-error priors the cases had.
+fn priors_used_section(m: &mut String, s: &Summary) {
     let _ = writeln!(
         m,
         "Model-error priors of the cases ({}):\n",
@@ -82,9 +122,7 @@ pub fn markdown(s: &Summary) -> String {
             "set by the study, as a case file's `[options.model_error]` would"
         }
     );
-    let _ = writeln!(m, "| pair | site | damage |");
-    let _ = writeln!(m, "|---|---|---|");
-    for p in &s.priors_used {
+    let rows = s.priors_used.iter().map(|p| {
         let part = |r: f64, a: f64| {
             if r > 0.0 {
                 format!("{:.1} %, ≥ {:.1} {}", 100.0 * r, a, p.unit)
@@ -92,114 +130,118 @@ pub fn markdown(s: &Summary) -> String {
                 format!("{:.1} {}", a, p.unit)
             }
         };
-        let _ = writeln!(
-            m,
-            "| {} | {} | {} |",
-            p.pair,
+        vec![
+            p.pair.to_string(),
             part(p.site_relative, p.site_absolute),
-            part(p.damage_relative, p.damage_absolute)
-        );
-    }
-    let _ = writeln!(m);
-    let _ = writeln!(m, "### Errors against the truth\n");
-    let _ = writeln!(m, "Speeds in % of the truth, PDOF in degrees; both vehicles pooled.\n");
-    let _ = writeln!(
+            part(p.damage_relative, p.damage_absolute),
+        ]
+    });
+    table(m, "pair | site | damage", "lll", rows);
+}
+
+/// Errors against the truth.
+fn errors_section(m: &mut String, s: &Summary) {
+    heading(
         m,
-        "| quantity | estimator | n | missing | bias | mean \\|error\\| (± se) | median \\|error\\| | 90th pct \\|error\\| | mean \\|error\\| (mph or deg) |"
+        "Errors against the truth",
+        Some("Speeds in % of the truth, PDOF in degrees; both vehicles pooled."),
     );
-    let _ = writeln!(m, "|---|---|---:|---:|---:|---:|---:|---:|---:|");
-    for r in &s.errors {
-        let _ = writeln!(
-            m,
-            "| {} | {} | {} | {} | {:+.1} {} | {} ± {} {} | {} {} | {} {} | {} |",
-            r.quantity,
-            r.estimator,
-            r.n,
-            r.missing,
-            r.bias,
-            r.unit,
-            f1(r.mean_abs),
-            f1(r.mean_abs_se),
-            r.unit,
-            f1(r.median_abs),
-            r.unit,
-            f1(r.p90_abs),
-            r.unit,
-            f2(r.mean_abs_absolute)
-        );
-    }
-    let _ = writeln!(m, "\n### The combined estimate against the better branch\n");
-    let _ = writeln!(
+    let rows = s.errors.iter().map(|r| {
+        let u = r.unit;
+        vec![
+            r.quantity.to_string(),
+            r.estimator.to_string(),
+            r.n.to_string(),
+            r.missing.to_string(),
+            format!("{:+.1} {u}", r.bias),
+            format!("{} ± {} {u}", f1(r.mean_abs), f1(r.mean_abs_se)),
+            format!("{} {u}", f1(r.median_abs)),
+            format!("{} {u}", f1(r.p90_abs)),
+            f2(r.mean_abs_absolute),
+        ]
+    });
+    table(
         m,
-        "Mean |error| on the values where both branches and the combination exist; the difference is combined − better branch, paired, with its standard error.\n"
+        "quantity | estimator | n | missing | bias | mean \\|error\\| (± se) | median \\|error\\| | 90th pct \\|error\\| | mean \\|error\\| (mph or deg)",
+        "llrrrrrrr",
+        rows,
     );
-    let _ = writeln!(
+}
+
+/// The combined estimate against the better branch.
+fn comparisons_section(m: &mut String, s: &Summary) {
+    heading(
         m,
-        "| quantity | n | site | damage | combined | better branch | difference (± se) | no worse (≤ 2 se) | better |"
+        "The combined estimate against the better branch",
+        Some("Mean |error| on the values where both branches and the combination exist; the difference is combined − better branch, paired, with its standard error."),
     );
-    let _ = writeln!(m, "|---|---:|---:|---:|---:|---|---:|---|---|");
-    for c in &s.comparisons {
-        let _ = writeln!(
-            m,
-            "| {} | {} | {} {u} | {} {u} | {} {u} | {} | {:+.2} ± {:.2} {u} | {} | {} |",
-            c.quantity,
-            c.n,
-            f1(c.site_mean_abs),
-            f1(c.damage_mean_abs),
-            f1(c.combined_mean_abs),
-            c.better_branch,
-            c.difference,
-            c.difference_se,
-            if c.no_worse { "yes" } else { "**no**" },
-            if c.better { "yes" } else { "no" },
-            u = c.unit
-        );
-    }
-    let _ = writeln!(m, "\n### Coverage of the stated 95 % intervals\n");
-    let _ = writeln!(m, "| interval | output | n | covered | coverage ± se |");
-    let _ = writeln!(m, "|---|---|---:|---:|---:|");
-    for c in &s.coverage {
-        let _ = writeln!(
-            m,
-            "| {} | {} | {} | {} | {} ± {} |",
-            c.interval,
-            c.output,
-            c.n,
-            c.covered,
-            pct(c.rate),
-            pct(c.se)
-        );
-    }
-    let _ = writeln!(m, "\n### Calibration of the stated sds (z = error / sd)\n");
-    let _ = writeln!(
+    let rows = s.comparisons.iter().map(|c| {
+        let u = c.unit;
+        vec![
+            c.quantity.to_string(),
+            c.n.to_string(),
+            format!("{} {u}", f1(c.site_mean_abs)),
+            format!("{} {u}", f1(c.damage_mean_abs)),
+            format!("{} {u}", f1(c.combined_mean_abs)),
+            c.better_branch.to_string(),
+            format!("{:+.2} ± {:.2} {u}", c.difference, c.difference_se),
+            (if c.no_worse { "yes" } else { "**no**" }).to_string(),
+            (if c.better { "yes" } else { "no" }).to_string(),
+        ]
+    });
+    table(
         m,
-        "| estimator | quantity | n | rms z | \\|z\\| ≤ 1 (68.3 %) | ≤ 1.96 (95 %) | ≤ 2.58 (99 %) |"
+        "quantity | n | site | damage | combined | better branch | difference (± se) | no worse (≤ 2 se) | better",
+        "lrrrrlrll",
+        rows,
     );
-    let _ = writeln!(m, "|---|---|---:|---:|---:|---:|---:|");
-    for c in &s.calibration {
-        let _ = writeln!(
-            m,
-            "| {} | {} | {} | {} | {} | {} | {} |",
-            c.estimator,
-            c.quantity,
-            c.n,
+}
+
+/// Coverage of the stated 95 % intervals.
+fn coverage_section(m: &mut String, s: &Summary) {
+    heading(m, "Coverage of the stated 95 % intervals", None);
+    let rows = s.coverage.iter().map(|c| {
+        vec![
+            c.interval.to_string(),
+            c.output.clone(),
+            c.n.to_string(),
+            c.covered.to_string(),
+            format!("{} ± {}", pct(c.rate), pct(c.se)),
+        ]
+    });
+    table(m, "interval | output | n | covered | coverage ± se", "llrrr", rows);
+}
+
+/// Calibration of the stated sds.
+fn calibration_section(m: &mut String, s: &Summary) {
+    heading(m, "Calibration of the stated sds (z = error / sd)", None);
+    let rows = s.calibration.iter().map(|c| {
+        vec![
+            c.estimator.to_string(),
+            c.quantity.to_string(),
+            c.n.to_string(),
             f2(c.z_sd),
             pct(c.within_1),
             pct(c.within_196),
-            pct(c.within_258)
-        );
-    }
-    let _ = writeln!(m, "\n### Model-error priors that would calibrate each branch\n");
-    let _ = writeln!(
+            pct(c.within_258),
+        ]
+    });
+    table(
         m,
-        "Each branch's total sd in the combination is √(input spread² + prior²); the prior is relative with a 1 mph floor for the speeds, absolute for the force angle (deg). The fits keep the input spread as the combination propagates it.\n"
+        "estimator | quantity | n | rms z | \\|z\\| ≤ 1 (68.3 %) | ≤ 1.96 (95 %) | ≤ 2.58 (99 %)",
+        "llrrrrr",
+        rows,
     );
-    let _ = writeln!(
+}
+
+/// The model-error priors that would calibrate each branch.
+fn priors_section(m: &mut String, s: &Summary) {
+    heading(
         m,
-        "| branch | quantity | n | present prior | coverage with it | with the inputs alone | prior for 95 % coverage | prior for rms z = 1 |"
+        "Model-error priors that would calibrate each branch",
+        Some("Each branch's total sd in the combination is √(input spread² + prior²); the prior is relative with a 1 mph floor for the speeds, absolute for the force angle (deg). The fits keep the input spread as the combination propagates it."),
     );
-    let _ = writeln!(m, "|---|---|---:|---:|---:|---:|---:|---:|");
-    for r in &s.priors {
+    let rows = s.priors.iter().map(|r| {
         let show = |x: f64| {
             if r.quantity == Quantity::Pdof.name() {
                 format!("{} deg", f1(x))
@@ -207,54 +249,53 @@ pub fn markdown(s: &Summary) -> String {
                 pct(x)
             }
         };
-        let _ = writeln!(
-            m,
-            "| {} | {} | {} | {} | {} | {} | {} | {} |",
-            r.branch,
-            r.quantity,
-            r.n,
+        vec![
+            r.branch.to_string(),
+            r.quantity.to_string(),
+            r.n.to_string(),
             show(r.present),
             pct(r.coverage_present),
             pct(r.coverage_inputs_only),
             show(r.for_95_coverage),
-            show(r.for_unit_z)
-        );
-    }
-    let _ = writeln!(m, "\n### Refine's verdict\n");
-    let _ = writeln!(
+            show(r.for_unit_z),
+        ]
+    });
+    table(
         m,
-        "| cases | n | \"cannot be reconciled\" | rate ± se | an input moved > 3 sd | median largest move | the planted input moved most | refine failed |"
+        "branch | quantity | n | present prior | coverage with it | with the inputs alone | prior for 95 % coverage | prior for rms z = 1",
+        "llrrrrrr",
+        rows,
     );
-    let _ = writeln!(m, "|---|---:|---:|---:|---:|---:|---:|---:|");
-    for v in &s.verdicts {
-        let _ = writeln!(
-            m,
-            "| {} | {} | {} | {} ± {} | {} | {} sd | {} | {} |",
-            v.cases,
-            v.n,
-            v.flagged,
-            pct(v.rate),
-            pct(v.se),
+}
+
+/// Refine's verdicts, and Φ against the limits.
+fn verdicts_section(m: &mut String, s: &Summary) {
+    heading(m, "Refine's verdict", None);
+    let rows = s.verdicts.iter().map(|v| {
+        vec![
+            v.cases.to_string(),
+            v.n.to_string(),
+            v.flagged.to_string(),
+            format!("{} ± {}", pct(v.rate), pct(v.se)),
             pct(v.moved_over_3sd_rate),
-            f1(v.median_largest_move),
+            format!("{} sd", f1(v.median_largest_move)),
             v.planted_most_moved_rate.map_or("—".into(), pct),
-            v.failed
-        );
-    }
+            v.failed.to_string(),
+        ]
+    });
+    table(
+        m,
+        "cases | n | \"cannot be reconciled\" | rate ± se | an input moved > 3 sd | median largest move | the planted input moved most | refine failed",
+        "lrrrrrrr",
+        rows,
+    );
     let _ = writeln!(
         m,
         "\nΦ after refinement against refine's limit (the 99 % point of χ² with one degree of freedom per kind of pair reconciled), and what a limit at the clean cases' own 99th percentile of Φ would flag:\n"
     );
-    let _ = writeln!(
-        m,
-        "| cases | the planted vehicle's delta-V moved (\\|change\\| 10th / 50th / 90th pct) | largest pair \\|difference\\|/σ before (median) | Φ median | Φ 95th pct | Φ 99th pct | limit (median) | flagged at the clean 99th pct of Φ |"
-    );
-    let _ = writeln!(m, "|---|---:|---:|---:|---:|---:|---:|---:|");
-    for v in &s.verdicts {
-        let _ = writeln!(
-            m,
-            "| {} | {} | {} | {} | {} | {} | {} | {} |",
-            v.cases,
+    let rows = s.verdicts.iter().map(|v| {
+        vec![
+            v.cases.to_string(),
             v.effect_abs_percentiles
                 .map_or("—".into(), |p| format!("{:.0} / {:.0} / {:.0} %", p[0], p[1], p[2])),
             f2(v.median_pair_z),
@@ -262,42 +303,46 @@ pub fn markdown(s: &Summary) -> String {
             f1(v.objective_p95),
             f1(v.objective_p99),
             f1(v.limit_median),
-            pct(v.over_clean_p99)
-        );
-    }
-    let _ = writeln!(m, "\n### By the angle between the course lines\n");
-    let _ = writeln!(
+            pct(v.over_clean_p99),
+        ]
+    });
+    table(
         m,
-        "The site branch's conditioning (2.1 divides by the sine of the angle between the approach courses; below `options.axial_limit` it gives no value). Mean |error| in %; the stated sd is the site branch's total sd in the combination, in % of its value (median).\n"
+        "cases | the planted vehicle's delta-V moved (\\|change\\| 10th / 50th / 90th pct) | largest pair \\|difference\\|/σ before (median) | Φ median | Φ 95th pct | Φ 99th pct | limit (median) | flagged at the clean 99th pct of Φ",
+        "lrrrrrrr",
+        rows,
     );
-    let _ = writeln!(
+}
+
+/// The site branch and the combination by the angle between the course lines.
+fn bands_section(m: &mut String, s: &Summary) {
+    heading(
         m,
-        "| quantity | course lines apart | values | site: n | site mean \\|error\\| | site stated sd | site coverage | damage mean \\|error\\| | combined: n | combined mean \\|error\\| | combined coverage | site weight |"
+        "By the angle between the course lines",
+        Some("The site branch's conditioning (2.1 divides by the sine of the angle between the approach courses; below `options.axial_limit` it gives no value). Mean |error| in %; the stated sd is the site branch's total sd in the combination, in % of its value (median)."),
     );
-    let _ = writeln!(m, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
-    for b in &s.bands {
-        let _ = writeln!(
-            m,
-            "| {} | {:.0}–{:.0}° | {} | {} | {} % | {} % | {} | {} % | {} | {} % | {} | {} |",
-            b.quantity,
-            b.from,
-            b.to,
-            b.n,
-            b.site_n,
-            f1(b.site_mean_abs),
-            f1(b.site_stated_sd),
+    let rows = s.bands.iter().map(|b| {
+        vec![
+            b.quantity.to_string(),
+            format!("{:.0}–{:.0}°", b.from, b.to),
+            b.n.to_string(),
+            b.site_n.to_string(),
+            format!("{} %", f1(b.site_mean_abs)),
+            format!("{} %", f1(b.site_stated_sd)),
             pct(b.site_coverage),
-            f1(b.damage_mean_abs),
-            b.combined_n,
-            f1(b.combined_mean_abs),
+            format!("{} %", f1(b.damage_mean_abs)),
+            b.combined_n.to_string(),
+            format!("{} %", f1(b.combined_mean_abs)),
             pct(b.combined_coverage),
-            f2(b.site_weight)
-        );
-    }
-    if s.failure_count > 0 {
-        let _ = writeln!(m, "\n{} failures, first: {}", s.failure_count, s.failures.join("; "));
-    }
-    m
+            f2(b.site_weight),
+        ]
+    });
+    table(
+        m,
+        "quantity | course lines apart | values | site: n | site mean \\|error\\| | site stated sd | site coverage | damage mean \\|error\\| | combined: n | combined mean \\|error\\| | combined coverage | site weight",
+        "llrrrrrrrrrr",
+        rows,
+    );
 }
 
 /// A minimal SVG canvas.
