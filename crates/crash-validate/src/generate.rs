@@ -251,9 +251,118 @@ pub fn generate<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Truth {
     }
 }
 
+/// The approach courses of one attempt.
+struct Courses {
+    near_axial: bool,
+    /// |δ|, the unsigned angle between the headings.
+    magnitude: f64,
+    /// δ, vehicle 2's heading from vehicle 1's.
+    delta: f64,
+    psi: [f64; 2],
+}
+
+/// The crush of both vehicles and the true stiffness of the damaged faces.
+struct Crush {
+    stiffness: [Stiffness; 2],
+    class_stiffness: [Stiffness; 2],
+    widths: [Vec<f64>; 2],
+    profiles: [Vec<f64>; 2],
+    offsets: [f64; 2],
+}
+
+/// Energies, restitution, E*, lever arms, effective masses, ΔV and the
+/// closing speed along the force line.
+struct Exchange {
+    energy: [f64; 2],
+    eps: f64,
+    e_star: f64,
+    h: [f64; 2],
+    gamma: [f64; 2],
+    dv: [f64; 2],
+    closing: f64,
+}
+
+/// Impact speeds, separation (speed, course) and yaw rates.
+struct Motion {
+    u: [f64; 2],
+    sep: [(f64, f64); 2],
+    yaw: [f64; 2],
+}
+
 fn attempt<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Option<Truth> {
     let bodies = [body(rng), body(rng)];
-    // Courses.
+    let courses = courses(rng, options);
+    let (configuration, face2) = configuration(rng, &courses);
+    // Force line: t = θ − ψ1 within MAX_FORCE_ANGLE of vehicle 1's front
+    // normal (0) and of the direction opposite vehicle 2's face normal.
+    let c = wrap(courses.delta + face2.normal() + PI);
+    let (lo, hi) = (
+        (c - MAX_FORCE_ANGLE).max(-MAX_FORCE_ANGLE),
+        (c + MAX_FORCE_ANGLE).min(MAX_FORCE_ANGLE),
+    );
+    if lo >= hi {
+        return None;
+    }
+    let t = uniform(rng, lo, hi);
+    let [psi1, psi2] = courses.psi;
+    let theta = psi1 + t; // the force on 1 comes from θ; the force on 2 acts along θ
+    let pdof = [wrap(t), wrap(theta + PI - psi2)];
+    let faces = [Face::Front, face2];
+    let force_angle = [wrap(faces[0].normal() - pdof[0]), wrap(faces[1].normal() - pdof[1])];
+    let crush = crush_of(rng, options, &bodies, faces, force_angle)?;
+    let exchange = exchange(rng, options, &bodies, faces, &crush, force_angle, pdof)?;
+    let motion = motion(rng, &bodies, &courses, theta, &exchange)?;
+    let between = wrap(psi1 - psi2).abs();
+    let vehicles = [0, 1].map(|i| {
+        let b = &bodies[i];
+        TrueVehicle {
+            class: b.class,
+            mass: b.mass,
+            front_axle: b.a,
+            rear_axle: b.b,
+            yaw_radius: b.k,
+            length: b.length,
+            width: b.width,
+            front_overhang: b.front_overhang,
+            approach_course: courses.psi[i],
+            impact_speed: motion.u[i],
+            separation_speed: motion.sep[i].0,
+            separation_course: motion.sep[i].1,
+            separation_yaw_rate: motion.yaw[i],
+            delta_v: exchange.dv[i],
+            delta_v_direction: wrap(along(theta)[i] - courses.psi[i]),
+            pdof: pdof[i],
+            force_angle: force_angle[i],
+            face: faces[i],
+            damage_width: crush.widths[i].iter().sum(),
+            offset: crush.offsets[i],
+            segment_widths: crush.widths[i].clone(),
+            crush: crush.profiles[i].clone(),
+            stiffness: crush.stiffness[i],
+            class_stiffness: crush.class_stiffness[i],
+            crush_energy: exchange.energy[i],
+            lever_arm: exchange.h[i],
+            effective_mass_factor: exchange.gamma[i],
+        }
+    });
+    Some(Truth {
+        vehicles,
+        configuration,
+        course_line_angle: between.min(PI - between),
+        near_axial: courses.near_axial,
+        restitution: exchange.eps,
+        equivalent_energy: exchange.e_star,
+        rejected: 0,
+    })
+}
+
+/// The directions the forces act along: on 1 along θ + π, on 2 along θ.
+fn along(theta: f64) -> [f64; 2] {
+    [theta + PI, theta]
+}
+
+/// Vehicle 1's heading uniform, vehicle 2's at a signed angle δ from it.
+fn courses<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Courses {
     let near_axial = unit(rng) < options.near_axial_share;
     let magnitude = if near_axial {
         if unit(rng) < 0.5 {
@@ -267,12 +376,22 @@ fn attempt<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Option<Truth> 
     let delta = if unit(rng) < 0.5 { magnitude } else { -magnitude };
     let psi1 = uniform(rng, -PI, PI);
     let psi2 = wrap(psi1 + delta);
+    Courses {
+        near_axial,
+        magnitude,
+        delta,
+        psi: [psi1, psi2],
+    }
+}
+
+/// The configuration and vehicle 2's face, among those that fit the courses.
+fn configuration<R: Rng + ?Sized>(rng: &mut R, courses: &Courses) -> (Configuration, Face) {
     let mut faces = Vec::with_capacity(3);
-    let deg = magnitude / DEGREE;
+    let deg = courses.magnitude / DEGREE;
     if (40.0..=140.0).contains(&deg) {
         faces.push((
             Configuration::FrontToSide,
-            if delta > 0.0 { Face::Right } else { Face::Left },
+            if courses.delta > 0.0 { Face::Right } else { Face::Left },
         ));
     }
     if deg >= 130.0 {
@@ -281,24 +400,19 @@ fn attempt<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Option<Truth> 
     if deg <= 50.0 {
         faces.push((Configuration::FrontToRear, Face::Rear));
     }
-    let (configuration, face2) = faces[(unit(rng) * faces.len() as f64).min(faces.len() as f64 - 1.0) as usize];
-    // Force line: t = θ − ψ1 within MAX_FORCE_ANGLE of vehicle 1's front
-    // normal (0) and of the direction opposite vehicle 2's face normal.
-    let c = wrap(delta + face2.normal() + PI);
-    let (lo, hi) = (
-        (c - MAX_FORCE_ANGLE).max(-MAX_FORCE_ANGLE),
-        (c + MAX_FORCE_ANGLE).min(MAX_FORCE_ANGLE),
-    );
-    if lo >= hi {
-        return None;
-    }
-    let t = uniform(rng, lo, hi);
-    let theta = psi1 + t; // the force on 1 comes from θ; the force on 2 acts along θ
-    let pdof = [wrap(t), wrap(theta + PI - psi2)];
-    let faces = [Face::Front, face2];
-    let force_angle = [wrap(faces[0].normal() - pdof[0]), wrap(faces[1].normal() - pdof[1])];
+    faces[(unit(rng) * faces.len() as f64).min(faces.len() as f64 - 1.0) as usize]
+}
 
-    // Vehicle 1's profile and the true stiffness of both faces.
+/// Vehicle 1's profile and the true stiffness of both faces; vehicle 2's
+/// profile with its own shape and its mean crush from the same force (3.5),
+/// or none when that mean crush is implausible.
+fn crush_of<R: Rng + ?Sized>(
+    rng: &mut R,
+    options: &GenOptions,
+    bodies: &[Body; 2],
+    faces: [Face; 2],
+    force_angle: [f64; 2],
+) -> Option<Crush> {
     let lines = [
         options.population.draw(face_line(bodies[0].class, faces[0]), rng),
         options.population.draw(face_line(bodies[1].class, faces[1]), rng),
@@ -332,16 +446,30 @@ fn attempt<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Option<Truth> 
         _ => 0.5 * (bodies[1].width - width2),
     };
     let offset2 = uniform(rng, -room2, room2);
-    let widths = [seg1, seg2];
-    let profiles = [crush1, crush2];
-    let offsets = [offset1, offset2];
+    Some(Crush {
+        stiffness,
+        class_stiffness,
+        widths: [seg1, seg2],
+        profiles: [crush1, crush2],
+        offsets: [offset1, offset2],
+    })
+}
 
-    // Energies, restitution, E*, effective masses, ΔV.
+/// Energies, restitution, E*, effective masses, ΔV (none when an energy fails).
+fn exchange<R: Rng + ?Sized>(
+    rng: &mut R,
+    options: &GenOptions,
+    bodies: &[Body; 2],
+    faces: [Face; 2],
+    c: &Crush,
+    force_angle: [f64; 2],
+    pdof: [f64; 2],
+) -> Option<Exchange> {
     let mut energy = [0.0; 2];
     let mut mean_crush = [0.0; 2];
     for i in 0..2 {
-        energy[i] = crush::oblique_crush_energy(stiffness[i], &widths[i], &profiles[i], force_angle[i]).ok()?;
-        mean_crush[i] = crush::mean_crush(&widths[i], &profiles[i], force_angle[i]);
+        energy[i] = crush::oblique_crush_energy(c.stiffness[i], &c.widths[i], &c.profiles[i], force_angle[i]).ok()?;
+        mean_crush[i] = crush::mean_crush(&c.widths[i], &c.profiles[i], force_angle[i]);
     }
     let eps_line = damage::restitution_from_crush(0.5 * (mean_crush[0] + mean_crush[1]));
     let eps = (eps_line + options.restitution_sd * normal(rng)).clamp(0.0, 0.6);
@@ -350,7 +478,7 @@ fn attempt<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Option<Truth> 
     let mut gamma = [0.0; 2];
     for i in 0..2 {
         let v = vehicle_of(&bodies[i], 0.0);
-        let centroid = crush::centroid_in_body(&v, faces[i], offsets[i], &widths[i], &profiles[i]);
+        let centroid = crush::centroid_in_body(&v, faces[i], c.offsets[i], &c.widths[i], &c.profiles[i]);
         h[i] = damage::lever_arm(centroid, pdof[i] - PI);
         gamma[i] = damage::effective_mass_factor(h[i], bodies[i].k);
     }
@@ -358,25 +486,45 @@ fn attempt<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Option<Truth> 
     let dv1 = damage::delta_v_from_energy(e_star, bodies[0].mass, ratio, gamma);
     let dv = [dv1, dv1 / ratio];
     let closing = dv1 * (1.0 / gamma[0] + 1.0 / (ratio * gamma[1])) / (1.0 + eps);
+    Some(Exchange {
+        energy,
+        eps,
+        e_star,
+        h,
+        gamma,
+        dv,
+        closing,
+    })
+}
 
-    // Speeds from the closing speed along the force line.
+/// Speeds from the closing speed along the force line, and the separation;
+/// none when the collision is implausible.
+fn motion<R: Rng + ?Sized>(
+    rng: &mut R,
+    bodies: &[Body; 2],
+    courses: &Courses,
+    theta: f64,
+    x: &Exchange,
+) -> Option<Motion> {
+    let [psi1, psi2] = courses.psi;
     let rho = uniform(rng, 0.3, 1.3);
     let denominator = (psi1 - theta).cos() - rho * (psi2 - theta).cos();
     if denominator < 0.2 {
         return None;
     }
-    let u1 = closing / denominator;
+    let u1 = x.closing / denominator;
     let u = [u1, rho * u1];
     // Separation: the force on 1 acts along θ + π, on 2 along θ.
-    let along = [theta + PI, theta];
-    let course = [psi1, psi2];
+    let along = along(theta);
+    let course = courses.psi;
+    let dv = x.dv;
     let mut sep = [(0.0, 0.0); 2];
     let mut yaw = [0.0; 2];
     for i in 0..2 {
         let vx = u[i] * course[i].cos() + dv[i] * along[i].cos();
         let vy = u[i] * course[i].sin() + dv[i] * along[i].sin();
         sep[i] = pol(vx, vy);
-        yaw[i] = damage::yaw_rate_from_damage(dv[i], h[i], bodies[i].k, 0.0);
+        yaw[i] = damage::yaw_rate_from_damage(dv[i], x.h[i], bodies[i].k, 0.0);
     }
     let plausible = (10.0 * MPH..=75.0 * MPH).contains(&u[0])
         && (5.0 * MPH..=75.0 * MPH).contains(&u[1])
@@ -385,46 +533,5 @@ fn attempt<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Option<Truth> 
     if !plausible {
         return None;
     }
-    let between = wrap(psi1 - psi2).abs();
-    let vehicles = [0, 1].map(|i| {
-        let b = &bodies[i];
-        TrueVehicle {
-            class: b.class,
-            mass: b.mass,
-            front_axle: b.a,
-            rear_axle: b.b,
-            yaw_radius: b.k,
-            length: b.length,
-            width: b.width,
-            front_overhang: b.front_overhang,
-            approach_course: course[i],
-            impact_speed: u[i],
-            separation_speed: sep[i].0,
-            separation_course: sep[i].1,
-            separation_yaw_rate: yaw[i],
-            delta_v: dv[i],
-            delta_v_direction: wrap(along[i] - course[i]),
-            pdof: pdof[i],
-            force_angle: force_angle[i],
-            face: faces[i],
-            damage_width: widths[i].iter().sum(),
-            offset: offsets[i],
-            segment_widths: widths[i].clone(),
-            crush: profiles[i].clone(),
-            stiffness: stiffness[i],
-            class_stiffness: class_stiffness[i],
-            crush_energy: energy[i],
-            lever_arm: h[i],
-            effective_mass_factor: gamma[i],
-        }
-    });
-    Some(Truth {
-        vehicles,
-        configuration,
-        course_line_angle: between.min(PI - between),
-        near_axial,
-        restitution: eps,
-        equivalent_energy: e_star,
-        rejected: 0,
-    })
+    Some(Motion { u, sep, yaw })
 }
