@@ -403,23 +403,61 @@ pub fn run_case(options: &StudyOptions, index: usize) -> CaseResult {
             None
         }
     });
-    let refined_rec = refined_case.as_ref().map(reconstruct);
+    let refined = refined_case.map(|c| {
+        let r = reconstruct(&c);
+        (c, r)
+    });
+    let rows = rows_of(&case, &truth, &rec, combination.as_ref(), refined.as_ref());
+
+    let clean = refinement.as_ref().map_or_else(Verdict::failed, Verdict::of);
+    let mut planted_verdicts = Vec::new();
+    if options.planted {
+        for p in plants {
+            planted_verdicts.push(planted_verdict(&case, &rec, p, &mut failures));
+        }
+    }
+    let mc = if options.mc_samples > 0 {
+        mc_intervals(options, &case, &truth, mc_seed, &mut failures)
+    } else {
+        Vec::new()
+    };
+    CaseResult {
+        index,
+        truth,
+        rows,
+        mc,
+        clean,
+        planted: planted_verdicts,
+        failures,
+        seconds: start.elapsed().as_secs_f64(),
+    }
+}
+
+/// The rows of every quantity and vehicle: the truth, the branches' values
+/// before and after refinement (`refined`, the refined case and its
+/// reconstruction), the combination's value and sds.
+fn rows_of(
+    case: &Case,
+    truth: &Truth,
+    rec: &crash_core::reconstruct::Reconstruction,
+    combination: Option<&crash_mc::combine::Combination>,
+    refined: Option<&(Case, crash_core::reconstruct::Reconstruction)>,
+) -> [[Row; 2]; 3] {
     // The priors the combination and refine weigh with (crash-mc).
-    let priors = crash_core::agreement::priors_with_stated(&case);
-    let options_agreement = &priors;
+    let priors = crash_core::agreement::priors_with_stated(case);
     let mut rows = [[Row::default(); 2]; 3];
     for q in Quantity::ALL {
         for (i, t) in truth.vehicles.iter().enumerate() {
-            let (site, damage) = branch_values_of(&case, &rec, q, i);
-            let (rsite, rdamage) = match (&refined_case, &refined_rec) {
-                (Some(c), Some(r)) => branch_values_of(c, r, q, i),
+            let (site, damage) = branch_values_of(case, rec, q, i);
+            let (rsite, rdamage) = match refined {
+                Some((c, r)) => branch_values_of(c, r, q, i),
                 _ => (None, None),
             };
-            let combined = combination.as_ref().and_then(|c| c.get(q.pair(), Some(i)));
+            let combined = combination.and_then(|c| c.get(q.pair(), Some(i)));
             let normal = t.face.normal();
             // The force-angle pair is ξ_n − PDOF: back to a PDOF.
             let to_q = |x: f64| if q.is_angle() { wrap(normal - x) } else { x };
-            let tolerance = options_agreement.tolerance(q.pair());
+            let tolerance = priors.tolerance(q.pair());
             rows[q.index()][i] = Row {
                 truth: match q {
                     Quantity::ImpactSpeed => t.impact_speed,
@@ -436,92 +474,96 @@ pub fn run_case(options: &StudyOptions, index: usize) -> CaseResult {
             };
         }
     }
+    rows
+}
 
-    let clean = refinement.as_ref().map_or_else(Verdict::failed, Verdict::of);
-    let mut planted_verdicts = Vec::new();
-    if options.planted {
-        for p in plants {
-            let c = planted(&case, p);
-            let v = match crash_mc::refine(&c) {
-                Ok(r) => Verdict::of(&r),
-                Err(e) => {
-                    failures.push(format!("refine, {}: {e}", p.name()));
-                    Verdict::failed()
-                }
+/// Refine's verdict on the case with plant `p`, and the plant's effect on
+/// the planted vehicle's delta-V in the branch it acts on.
+fn planted_verdict(
+    case: &Case,
+    rec: &crash_core::reconstruct::Reconstruction,
+    p: Plant,
+    failures: &mut Vec<String>,
+) -> Planted {
+    let c = planted(case, p);
+    let v = match crash_mc::refine(&c) {
+        Ok(r) => Verdict::of(&r),
+        Err(e) => {
+            failures.push(format!("refine, {}: {e}", p.name()));
+            Verdict::failed()
+        }
+    };
+    let (vehicle, site) = match p {
+        Plant::SeparationCourse { vehicle, .. } => (vehicle, true),
+        Plant::Crush { vehicle, .. } => (vehicle, false),
+    };
+    let dv = |r: &crash_core::reconstruct::Reconstruction| {
+        if site {
+            r.site.vehicles[vehicle].delta_v
+        } else {
+            r.damage.vehicles[vehicle].delta_v
+        }
+    };
+    let effect = match (dv(rec), dv(&reconstruct(&c))) {
+        (Some(a), Some(b)) if a > 0.0 => Some(b / a - 1.0),
+        _ => None,
+    };
+    Planted {
+        plant: p,
+        effect,
+        verdict: v,
+    }
+}
+
+/// crash mc's 2.5–97.5 % intervals of the case against the truth.
+fn mc_intervals(
+    options: &StudyOptions,
+    case: &Case,
+    truth: &Truth,
+    mc_seed: u64,
+    failures: &mut Vec<String>,
+) -> Vec<McInterval> {
+    let mut mc = Vec::new();
+    let run = crash_mc::run(
+        case,
+        &crash_mc::McOptions {
+            samples: options.mc_samples,
+            seed: mc_seed,
+            threads: Some(1),
+            model_error: true,
+        },
+    );
+    let result = match run {
+        Ok(result) => result,
+        Err(e) => {
+            failures.push(format!("mc: {e}"));
+            return mc;
+        }
+    };
+    for i in 0..2 {
+        let t = &truth.vehicles[i];
+        for o in McOutput::ALL {
+            let name = format!("vehicle[{}].{}", i + 1, o.key());
+            let Some(summary) = result.output(&name) else { continue };
+            let (Some(lo), Some(hi)) = (summary.percentile(2.5), summary.percentile(97.5)) else {
+                continue;
             };
-            let (vehicle, site) = match p {
-                Plant::SeparationCourse { vehicle, .. } => (vehicle, true),
-                Plant::Crush { vehicle, .. } => (vehicle, false),
+            let factor = case.units.factor(o.dimension(), LengthKind::Vehicle);
+            let truth_value = match o {
+                McOutput::ImpactSpeedSite | McOutput::ImpactSpeedDamage => t.impact_speed,
+                McOutput::DeltaVSite | McOutput::DeltaVDamage => t.delta_v,
+                McOutput::ForceAngleSite => t.force_angle,
             };
-            let dv = |r: &crash_core::reconstruct::Reconstruction| {
-                if site {
-                    r.site.vehicles[vehicle].delta_v
-                } else {
-                    r.damage.vehicles[vehicle].delta_v
-                }
-            };
-            let effect = match (dv(&rec), dv(&reconstruct(&c))) {
-                (Some(a), Some(b)) if a > 0.0 => Some(b / a - 1.0),
-                _ => None,
-            };
-            planted_verdicts.push(Planted {
-                plant: p,
-                effect,
-                verdict: v,
+            mc.push(McInterval {
+                output: o,
+                vehicle: i,
+                low: lo.value * factor,
+                high: hi.value * factor,
+                truth: truth_value,
             });
         }
     }
-
-    let mut mc = Vec::new();
-    if options.mc_samples > 0 {
-        let run = crash_mc::run(
-            &case,
-            &crash_mc::McOptions {
-                samples: options.mc_samples,
-                seed: mc_seed,
-                threads: Some(1),
-                model_error: true,
-            },
-        );
-        match run {
-            Ok(result) => {
-                for i in 0..2 {
-                    let t = &truth.vehicles[i];
-                    for o in McOutput::ALL {
-                        let name = format!("vehicle[{}].{}", i + 1, o.key());
-                        let Some(summary) = result.output(&name) else { continue };
-                        let (Some(lo), Some(hi)) = (summary.percentile(2.5), summary.percentile(97.5)) else {
-                            continue;
-                        };
-                        let factor = case.units.factor(o.dimension(), LengthKind::Vehicle);
-                        let truth_value = match o {
-                            McOutput::ImpactSpeedSite | McOutput::ImpactSpeedDamage => t.impact_speed,
-                            McOutput::DeltaVSite | McOutput::DeltaVDamage => t.delta_v,
-                            McOutput::ForceAngleSite => t.force_angle,
-                        };
-                        mc.push(McInterval {
-                            output: o,
-                            vehicle: i,
-                            low: lo.value * factor,
-                            high: hi.value * factor,
-                            truth: truth_value,
-                        });
-                    }
-                }
-            }
-            Err(e) => failures.push(format!("mc: {e}")),
-        }
-    }
-    CaseResult {
-        index,
-        truth,
-        rows,
-        mc,
-        clean,
-        planted: planted_verdicts,
-        failures,
-        seconds: start.elapsed().as_secs_f64(),
-    }
+    mc
 }
 
 /// Run the study: every case, in parallel over `threads` (plain threads
