@@ -1,5 +1,5 @@
 //! The output columns: every input column, then the result of the
-//! contract's JSON flattened (`crash_report::quantities`, the lists the
+//! contract's JSON flattened (`crash_outputs::quantities`, the lists the
 //! JSON itself walks), then `warnings` and `error`.
 //!
 //! A result column is named like its JSON key, flattened with `_`, with its
@@ -16,7 +16,7 @@ use std::sync::OnceLock;
 use crash_core::reconstruct::{PdofSource, Reconstruction};
 use crash_core::spin::RunoutMethod;
 use crash_core::units::{LengthKind, UnitSystem};
-use crash_report::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
+use crash_outputs::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
 
 use crate::error::RowError;
 use crate::num::Digits;

@@ -28,7 +28,7 @@ use crash_core::reconstruct::Reconstruction;
 use crash_core::uncertain::{Distribution, Target, Uncertain};
 use crash_core::units::{Dimension, LengthKind, UnitSystem, DEGREE, FOOT, INCH};
 use crash_core::warning::Warning;
-use crash_report::agreement::{AgreementNotes, Basis, Driver, PairNote};
+use crash_outputs::agreement::{AgreementNotes, Basis, Driver, PairNote};
 
 /// Finite-difference step, in sd of the input (as the sensitivities).
 const STEP: f64 = crate::sensitivity::STEP;

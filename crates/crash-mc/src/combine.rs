@@ -76,7 +76,7 @@ pub struct Combination {
 }
 
 /// One combined estimate in the case's units, for the reports and JSON.
-pub use crash_report::agreement::CombinedRow as CombinedShown;
+pub use crash_outputs::agreement::CombinedRow as CombinedShown;
 
 impl Combination {
     /// The estimates in the case's units, the paired quantities that answer

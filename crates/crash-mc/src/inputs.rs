@@ -340,7 +340,7 @@ impl InputSummary {
 
     /// "normal (mean 0.75, sd 0.05, ≥ 0)" and the like, for the text report.
     pub fn describe(&self) -> String {
-        let g = |x: f64| crate::report::num(x);
+        let g = |x: f64| crate::num(x);
         let u = if self.unit.is_empty() {
             String::new()
         } else {

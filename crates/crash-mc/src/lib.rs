@@ -20,7 +20,7 @@
 //! worker is cloned once, the sampled values are written into it with
 //! [`crash_core::uncertain::Target::set`], it is reconstructed, and the
 //! outputs are read through the getter fn pointers of
-//! [`crash_report::quantities`] into the accumulators of [`stats`].
+//! [`crash_outputs::quantities`] into the accumulators of [`stats`].
 //!
 //! [`Case`]: crash_core::case::Case
 #![forbid(unsafe_code)]
@@ -36,7 +36,6 @@ pub mod model_error;
 pub mod normal;
 pub mod outputs;
 pub mod refine;
-pub mod report;
 pub mod rewrite;
 pub mod sensitivity;
 pub mod solve;
@@ -46,3 +45,9 @@ pub use error::Error;
 pub use mc::{run, McOptions, MonteCarlo};
 pub use refine::{refine, Refinement};
 pub use sensitivity::{sensitivity, Sensitivity};
+
+/// A number to four significant digits ("0.7512", "25.21", "33038"):
+/// [`crash_core::format::significant`], as the reports write numbers.
+pub(crate) fn num(x: f64) -> String {
+    crash_core::format::significant(x, 4)
+}

@@ -1,13 +1,13 @@
 //! The outputs an analysis tracks: every quantity of
-//! [`crash_report::quantities::VEHICLE`] for each vehicle, then every
-//! quantity of [`crash_report::quantities::CASE`], with the names, labels,
+//! [`crash_outputs::quantities::VEHICLE`] for each vehicle, then every
+//! quantity of [`crash_outputs::quantities::CASE`], with the names, labels,
 //! equations and units those lists give, read through their getter fn
-//! pointers. Values go to case units as `crash_report`'s (private) `Out`
+//! pointers. Values go to case units as [`crash_outputs::Out`]
 //! converts them: v / factor(dimension, vehicle length).
 
 use crash_core::reconstruct::Reconstruction;
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
-use crash_report::quantities::{CaseGet, VehicleGet, CASE, VEHICLE};
+use crash_outputs::quantities::{CaseGet, VehicleGet, CASE, VEHICLE};
 
 /// How to read an output from a result (SI).
 #[derive(Clone, Copy)]
@@ -82,7 +82,7 @@ fn name(vehicle: Option<usize>, group: Option<&str>, key: &str) -> String {
 
 /// Every output, in the report's order: vehicle 1's quantities, vehicle
 /// 2's, then the whole case's; values converted to `units` by
-/// [`crash_report::units::Out`].
+/// [`crash_outputs::Out`].
 pub fn outputs(units: UnitSystem) -> Vec<Output> {
     let factor = |dim| units.factor(dim, LengthKind::Vehicle);
     let symbol = |dim| units.symbol(dim, LengthKind::Vehicle);

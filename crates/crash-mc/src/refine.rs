@@ -425,7 +425,7 @@ fn findings(
     worst: &[(String, f64)],
     moves: &[InputMove],
 ) -> (bool, Vec<String>) {
-    let num = crate::report::num;
+    let num = crate::num;
     let reconciled = phi <= limit && !moves.iter().any(|mv| mv.pinned);
     let mut out = Vec::new();
     if reconciled {

@@ -7,7 +7,7 @@ use approx::assert_relative_eq;
 use crash_core::agreement::CODE;
 use crash_core::reconstruct::reconstruct;
 use crash_mc::agreement::{assess, typical_uncertainties};
-use crash_report::agreement::Basis;
+use crash_outputs::agreement::Basis;
 
 const UNCERTAIN: &str = include_str!("../../../examples/uncertain-intersection.toml");
 

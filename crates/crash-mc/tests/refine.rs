@@ -93,7 +93,7 @@ fn refinement_recovers_a_planted_friction_error() {
         m.refined
     );
     assert!(m.moved_sd > 0.7, "moved {} sd", m.moved_sd);
-    assert_eq!(r.most_moved, Some(k), "{}", crash_mc::report::refine_text(&r));
+    assert_eq!(r.most_moved, Some(k), "{r:#?}");
     assert!(r.objective_after < r.objective_before);
     assert!(r.converged);
     assert!(r.reconciled);
@@ -152,7 +152,7 @@ fn an_input_that_cannot_explain_the_pairs_is_reported() {
         }
     }
     let r = refine(&case).unwrap();
-    assert!(!r.reconciled, "{}", crash_mc::report::refine_text(&r));
+    assert!(!r.reconciled, "{r:#?}");
     assert!(r.objective_after > r.chi2_limit || r.inputs.iter().any(|m| m.pinned));
     assert!(r.findings[0].contains("cannot be reconciled"), "{:?}", r.findings);
 }
@@ -258,11 +258,7 @@ fn a_refined_file_with_g_implicit_reproduces_refines_results() {
     let case = crash_case::parse_case(&text, crash_case::Format::Toml).unwrap();
     let r = refine(&case).unwrap();
     let moved = |p: &str| r.inputs.iter().find(|m| m.path == p).unwrap().moved_sd.abs();
-    assert!(
-        moved("vehicle[2].damage.stiffness.B") > 0.01,
-        "{}",
-        crash_mc::report::refine_text(&r)
-    );
+    assert!(moved("vehicle[2].damage.stiffness.B") > 0.01, "{r:#?}");
     let out = crash_mc::rewrite::refined_text(&text, crash_case::Format::Toml, &case, &r).unwrap();
     assert!(out.text.contains(", G = "), "{}", out.text);
     let parsed = crash_case::parse_case(&out.text, crash_case::Format::Toml).unwrap();

@@ -2,10 +2,10 @@
 
 use crate::quantities::{CASE, VEHICLE};
 use crate::text::{decimals, pad, show, Style};
-use crate::units::Out;
 use crash_core::case::Case;
 use crash_core::reconstruct::Reconstruction;
 use crash_core::units::Dimension;
+use crash_outputs::Out;
 use serde_json::{json, Value};
 use std::fmt::Write;
 

@@ -11,12 +11,12 @@ use crate::explain::{steps, Step};
 use crate::quantities::{heading, input, mode_text, Section, CASE, VEHICLE};
 use crate::svg::{agreement_bar, histogram, inline_svg, tornado, Plot, Surveyed};
 use crate::text::{decimals, show};
-use crate::units::Out;
 use crash_core::angle::clock;
 use crash_core::case::{Case, Mode};
 use crash_core::reconstruct::Reconstruction;
 use crash_core::uncertain::{Distribution, Target};
 use crash_core::units::{Dimension, LengthKind};
+use crash_outputs::Out;
 use std::fmt::Write;
 
 /// What the report shows besides the case and its reconstruction: the
@@ -804,7 +804,7 @@ impl Report<'_> {
         let _ = writeln!(
             s,
             "<br><b>The inputs that would move them most.</b> {}:<ul>",
-            esc(notes.basis_text())
+            esc(crate::agreement::basis_text(notes))
         );
         for p in notes.disagreeing() {
             let list: Vec<String> = p
@@ -823,7 +823,7 @@ impl Report<'_> {
                 }
             );
         }
-        let _ = writeln!(s, "</ul><b>Next:</b> {}", esc(&notes.next_step()));
+        let _ = writeln!(s, "</ul><b>Next:</b> {}", esc(&crate::agreement::next_step(notes)));
     }
 
     /// The case has uncertain inputs, or Monte Carlo results were passed.

@@ -4,9 +4,9 @@
 
 use crate::quantities::input;
 use crate::text::{decimals, show, FIXED_OBJECT};
-use crate::units::Out;
 use crash_core::case::{Case, Damage, DamagePart, Derived, Trajectory, Vehicle};
 use crash_core::units::Dimension::{self, Angle, Force, ForcePerArea, ForcePerLength, Length, Mass, Speed};
+use crash_outputs::Out;
 
 /// One input, both vehicles' values.
 pub(crate) struct Row {

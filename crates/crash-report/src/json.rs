@@ -1,10 +1,10 @@
 //! The JSON result of `crash run CASE --json` (CONTRACT.md), in case units.
 
 use crate::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
-use crate::units::Out;
 use crash_core::case::{Case, Mode};
 use crash_core::reconstruct::Reconstruction;
 use crash_core::units::Dimension;
+use crash_outputs::Out;
 use serde_json::{json, Map, Value};
 
 /// A number, or null for a missing or non-finite value.

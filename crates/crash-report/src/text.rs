@@ -2,11 +2,11 @@
 //! their equation numbers, the paired table, the warnings.
 
 use crate::quantities::{heading, input, Section, CASE, VEHICLE};
-use crate::units::Out;
 use crash_core::angle::clock;
 use crash_core::case::Case;
 use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation};
 use crash_core::units::{Dimension, UnitSystem};
+use crash_outputs::Out;
 use std::fmt::Write;
 
 /// Text styling: ANSI colour and bold, or plain.

@@ -203,7 +203,7 @@ fn judged(case: &Case, drivers: bool) -> (Reconstruction, Value) {
     let mut v = serde_json::to_value(notes).unwrap_or(Value::Null);
     if let Some(o) = v.as_object_mut() {
         o.remove("case_path");
-        o.insert("next_step".into(), json!(notes.next_step()));
+        o.insert("next_step".into(), json!(crash_report::agreement::next_step(notes)));
     }
     (rec, v)
 }

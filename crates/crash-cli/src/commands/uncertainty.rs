@@ -61,13 +61,13 @@ pub(crate) fn monte_carlo(
             &serde_json::to_value(&mc).map_err(|e| Failure::Other(e.to_string()))?,
         )?)
     } else {
-        let timing = crash_mc::report::Timing {
+        let timing = crash_report::analysis::Timing {
             seconds: start.elapsed().as_secs_f64(),
             threads: options
                 .threads
                 .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
         };
-        print(&crash_mc::report::mc_text(&mc, Some(timing)))
+        print(&crash_report::analysis::mc_text(&mc, Some(timing)))
     }
 }
 
@@ -79,7 +79,7 @@ pub(crate) fn sensitivity(path: &str, json: bool) -> Result<(), Failure> {
             &serde_json::to_value(&sens).map_err(|e| Failure::Other(e.to_string()))?,
         )?)
     } else {
-        print(&crash_mc::report::sensitivity_text(&sens))
+        print(&crash_report::analysis::sensitivity_text(&sens))
     }
 }
 
@@ -128,7 +128,7 @@ pub(crate) fn refine(path: &str, json: bool, output: Option<String>) -> Result<(
         }
         print(&json_text(&value)?)
     } else {
-        let mut report = crash_mc::report::refine_text(&refinement);
+        let mut report = crash_report::analysis::refine_text(&refinement);
         if let Some((out, r)) = &written {
             report.push_str(&format!(
                 "\nRefined case written to {out}{}.\n",

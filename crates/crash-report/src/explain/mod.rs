@@ -27,11 +27,11 @@ mod values;
 
 use crate::formulas::{self, Formula};
 use crate::quantities::{CASE, VEHICLE};
-use crate::units::Out;
 use crash_core::angle::clock;
 use crash_core::case::{Case, Vehicle};
 use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation};
 use crash_core::units::UnitSystem;
+use crash_outputs::Out;
 
 pub(crate) use values::main_profile;
 use values::{g, n, p};

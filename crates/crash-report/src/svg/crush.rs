@@ -7,10 +7,10 @@ use super::momentum::message;
 use super::scene::title_of;
 use super::*;
 use crate::text::{decimals, show};
-use crate::units::Out;
 use crash_core::case::{Case, Damage, Face, Vehicle};
 use crash_core::reconstruct::{DamageVehicle, Reconstruction};
 use crash_core::units::Dimension;
+use crash_outputs::Out;
 
 /// Body axes (x forward, y right) to this diagram's world: y to the right,
 /// x up (the world's Y grows downward, so Y = −x).

@@ -6,10 +6,10 @@
 use super::scene::title_of;
 use super::*;
 use crate::text::show;
-use crate::units::Out;
 use crash_core::case::Case;
 use crash_core::reconstruct::Reconstruction;
 use crash_core::units::{Dimension, LengthKind};
+use crash_outputs::Out;
 
 fn dir(a: f64) -> P {
     (a.cos(), a.sin())

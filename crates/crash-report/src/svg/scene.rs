@@ -10,11 +10,11 @@
 
 use super::*;
 use crate::text::show;
-use crate::units::Out;
 use crash_core::case::Case;
 use crash_core::reconstruct::Reconstruction;
 use crash_core::scene::Pose;
 use crash_core::units::Dimension;
+use crash_outputs::Out;
 
 /// Velocity arrows show the distance covered in this time (s).
 const ARROW_TIME: f64 = 0.5;

@@ -1,10 +1,11 @@
-//! The readable reports of the three analyses (the JSON is the results'
-//! `Serialize`).
+//! The readable reports of `crash-mc`'s three analyses: the Monte Carlo
+//! (`crash mc`), the sensitivities (`crash sensitivity`) and the refinement
+//! (`crash refine`). The JSON is the results' `Serialize`.
 
-use crate::mc::MonteCarlo;
-use crate::refine::Refinement;
-use crate::sensitivity::Sensitivity;
-use crate::stats::OutputSummary;
+use crash_mc::mc::MonteCarlo;
+use crash_mc::refine::Refinement;
+use crash_mc::sensitivity::Sensitivity;
+use crash_mc::stats::OutputSummary;
 use std::fmt::Write;
 
 /// What the spread line adds to the run's `spread`.
@@ -51,7 +52,9 @@ fn title(o: &OutputSummary) -> String {
 /// Timing of a run, for the report's first line.
 #[derive(Clone, Copy, Debug)]
 pub struct Timing {
+    /// Wall-clock time of the run.
     pub seconds: f64,
+    /// Worker threads used.
     pub threads: usize,
 }
 
@@ -250,13 +253,13 @@ pub fn sensitivity_text(sens: &Sensitivity) -> String {
 /// The readable refinement report: the combined estimates first (the
 /// answer), then how the inputs were refined.
 pub fn refine_text(r: &Refinement) -> String {
-    let notes = crash_report::agreement::AgreementNotes {
+    let notes = crate::agreement::AgreementNotes {
         combined: r.combined_estimates.clone(),
         combined_inputs_exact: r.combined.inputs_exact,
         ..Default::default()
     };
     let mut s = String::new();
-    crash_report::agreement::combined_text(&mut s, &notes, crash_report::text::Style { color: false });
+    crate::agreement::combined_text(&mut s, &notes, crate::text::Style { color: false });
     let _ = writeln!(
         s,
         "Refinement: Levenberg–Marquardt within the inputs' bounds, {} iteration{}{}",

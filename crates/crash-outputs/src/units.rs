@@ -5,7 +5,10 @@ use crash_core::units::{Dimension, LengthKind, UnitSystem};
 
 /// Converts SI values to the case's unit system.
 #[derive(Clone, Copy, Debug)]
-pub struct Out(pub UnitSystem);
+pub struct Out(
+    /// The case's unit system.
+    pub UnitSystem,
+);
 
 impl Out {
     /// A value of `dim` in case units (lengths as vehicle lengths; angles in degrees).
@@ -28,6 +31,7 @@ impl Out {
     pub fn distance(self, v: f64) -> f64 {
         self.0.from_si(v, Dimension::Length, LengthKind::Ground)
     }
+    /// The unit of ground distances ("ft" or "m").
     pub fn distance_symbol(self) -> &'static str {
         self.0.symbol(Dimension::Length, LengthKind::Ground)
     }
