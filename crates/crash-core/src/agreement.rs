@@ -135,24 +135,6 @@ impl PairKind {
         }
     }
 
-    /// The plain name of a row, e.g. "impact speed, vehicle 1".
-    pub fn quantity(self, vehicle: Option<usize>) -> String {
-        let name = match self {
-            PairKind::SeparationYawRate => "separation yaw rate",
-            PairKind::ImpactForce => "impact force",
-            PairKind::CentroidSeparationSpeed => "separation speed at the crush centroids",
-            PairKind::Restitution => "coefficient of restitution",
-            PairKind::ImpactSpeed => "impact speed",
-            PairKind::ClosingSpeed => "closing speed",
-            PairKind::DeltaV => "delta-V",
-            PairKind::ForceAngle => "force angle from normal",
-        };
-        match vehicle {
-            Some(i) => format!("{name}, vehicle {}", i + 1),
-            None => name.to_string(),
-        }
-    }
-
     /// The equation of the site half.
     pub const fn site_equation(self) -> &'static str {
         match self {
@@ -638,14 +620,35 @@ fn show(units: UnitSystem, dim: Dimension, si: f64) -> String {
     }
 }
 
+/// The name of a row in the `pairs_disagree` message, e.g. "impact speed,
+/// vehicle 1". The public label is `crash_outputs::pair_quantity`; this
+/// private copy keeps the warning's text where the warning is raised (a
+/// test in crash-outputs holds the two equal for every row).
+fn row_name(kind: PairKind, vehicle: Option<usize>) -> String {
+    let name = match kind {
+        PairKind::SeparationYawRate => "separation yaw rate",
+        PairKind::ImpactForce => "impact force",
+        PairKind::CentroidSeparationSpeed => "separation speed at the crush centroids",
+        PairKind::Restitution => "coefficient of restitution",
+        PairKind::ImpactSpeed => "impact speed",
+        PairKind::ClosingSpeed => "closing speed",
+        PairKind::DeltaV => "delta-V",
+        PairKind::ForceAngle => "force angle from normal",
+    };
+    match vehicle {
+        Some(i) => format!("{name}, vehicle {}", i + 1),
+        None => name.to_string(),
+    }
+}
+
 /// One disagreeing pair in words: "impact force, vehicle 1: 61344 lb (2.5)
 /// against 31130 lb (3.5), difference -30214 lb beyond ±27516 lb (2.2 σ)".
-pub fn describe(units: UnitSystem, v: &Verdict) -> String {
+fn describe(units: UnitSystem, v: &Verdict) -> String {
     let dim = v.kind.dimension();
     let s = |x: f64| show(units, dim, x);
     format!(
         "{}: {} ({}) against {} ({}), difference {} beyond ±{} ({:.1} σ)",
-        v.kind.quantity(v.vehicle),
+        row_name(v.kind, v.vehicle),
         s(v.site),
         v.kind.site_equation(),
         s(v.damage),
@@ -828,7 +831,7 @@ mod tests {
         assert_eq!(PairKind::from_key("delta-v"), None);
         assert_eq!(PAIR_ROWS.iter().filter(|(_, v)| v.is_none()).count(), 3);
         assert_eq!(PairKind::DeltaV.damage_equation(Some(1)), "4.6b");
-        assert_eq!(PairKind::ImpactSpeed.quantity(Some(1)), "impact speed, vehicle 2");
+        assert_eq!(row_name(PairKind::ImpactSpeed, Some(1)), "impact speed, vehicle 2");
     }
 
     #[test]

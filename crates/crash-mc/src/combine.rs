@@ -209,7 +209,7 @@ fn weigh_pairs(case: &Case, nominal: &Reconstruction, slopes: &[[Vec<f64>; 2]], 
         estimates.push(Combined {
             kind: row.kind,
             vehicle: row.vehicle,
-            quantity: row.kind.quantity(row.vehicle),
+            quantity: crash_outputs::pair_quantity(row.kind, row.vehicle),
             site: a,
             site_sd: va.sqrt(),
             damage: b,

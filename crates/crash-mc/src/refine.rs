@@ -399,7 +399,7 @@ fn pair_changes(case: &Case, s: &SetUp, after: &Reconstruction, d_after: &[Optio
             let c = |v: f64| units.from_si(v, dim, LengthKind::Vehicle);
             let (site, damage) = (before.site.unwrap_or(f64::NAN), before.damage.unwrap_or(f64::NAN));
             PairChange {
-                quantity: before.quantity.clone(),
+                quantity: crash_outputs::pair_quantity(before.kind, before.vehicle),
                 unit: units.symbol(dim, LengthKind::Vehicle),
                 site_equation: before.site_equation,
                 damage_equation: before.damage_equation,

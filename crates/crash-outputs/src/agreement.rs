@@ -119,7 +119,7 @@ impl PairNote {
         let dim = v.kind.dimension();
         let c = |x: f64| units.from_si(x, dim, LengthKind::Vehicle);
         PairNote {
-            quantity: v.kind.quantity(v.vehicle),
+            quantity: crate::pair_quantity(v.kind, v.vehicle),
             unit: units.symbol(dim, LengthKind::Vehicle).to_string(),
             site: c(v.site),
             damage: c(v.damage),

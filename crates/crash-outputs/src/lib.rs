@@ -14,4 +14,5 @@ pub mod agreement;
 pub mod quantities;
 pub mod units;
 
+pub use quantities::pair_quantity;
 pub use units::Out;

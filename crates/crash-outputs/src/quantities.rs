@@ -4,6 +4,7 @@
 //! a quantity cannot be labelled one way in one output and another in the
 //! next.
 
+use crash_core::agreement::PairKind;
 use crash_core::angle::clock;
 use crash_core::reconstruct::Reconstruction;
 use crash_core::units::Dimension;
@@ -413,6 +414,27 @@ pub const CASE: &[Field<CaseGet>] = &[
     ),
 ];
 
+/// The plain name of a row of the paired outputs
+/// (`crash_core::agreement::PAIR_ROWS`), e.g. "impact speed, vehicle 1":
+/// the JSON's `pairs[].quantity`, the reports' pair rows, refine's and
+/// combine's rows.
+pub fn pair_quantity(kind: PairKind, vehicle: Option<usize>) -> String {
+    let name = match kind {
+        PairKind::SeparationYawRate => "separation yaw rate",
+        PairKind::ImpactForce => "impact force",
+        PairKind::CentroidSeparationSpeed => "separation speed at the crush centroids",
+        PairKind::Restitution => "coefficient of restitution",
+        PairKind::ImpactSpeed => "impact speed",
+        PairKind::ClosingSpeed => "closing speed",
+        PairKind::DeltaV => "delta-V",
+        PairKind::ForceAngle => "force angle from normal",
+    };
+    match vehicle {
+        Some(i) => format!("{name}, vehicle {}", i + 1),
+        None => name.to_string(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -428,5 +450,11 @@ mod tests {
         for f in CASE.iter().filter(|f| f.group.is_none()) {
             assert!(seen.insert(f.key), "duplicate {}", f.key);
         }
+    }
+
+    #[test]
+    fn pair_names() {
+        assert_eq!(pair_quantity(PairKind::ImpactSpeed, Some(1)), "impact speed, vehicle 2");
+        assert_eq!(pair_quantity(PairKind::Restitution, None), "coefficient of restitution");
     }
 }

@@ -683,9 +683,10 @@ impl Report<'_> {
             "<table>\n<tr><th>quantity</th><th>site</th><th class=\"eq\">eq.</th><th>damage</th><th class=\"eq\">eq.</th><th>difference</th><th>tolerance</th><th>agreement</th></tr>"
         );
         for p in self.rec.pairs() {
+            let quantity = crash_outputs::pair_quantity(p.kind, p.vehicle);
             let conv = |x: Option<f64>| x.map(|x| o.dim(x, p.dimension));
             let (d, unit) = (decimals(p.dimension, o.0), o.display(p.dimension));
-            let judged = notes.pairs.iter().find(|n| n.quantity == p.quantity);
+            let judged = notes.pairs.iter().find(|n| n.quantity == quantity);
             let ratio = judged.map(|n| {
                 if n.limit > 0.0 {
                     n.difference.abs() / n.limit
@@ -705,7 +706,7 @@ impl Report<'_> {
             let _ = writeln!(
                 s,
                 "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"eq\">({})</td><td class=\"num\">{}</td><td class=\"eq\">({})</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td>{}{}</td></tr>",
-                esc(&p.quantity),
+                esc(&quantity),
                 esc(&show(conv(p.site), d, unit)),
                 esc(p.site_equation),
                 esc(&show(conv(p.damage), d, unit)),

@@ -71,7 +71,7 @@ pub fn result(case: &Case, rec: &Reconstruction) -> Value {
         .map(|p| {
             let conv = |x: Option<f64>| num(x.map(|x| out.dim(x, p.dimension)));
             json!({
-                "quantity": p.quantity,
+                "quantity": crash_outputs::pair_quantity(p.kind, p.vehicle),
                 "site": conv(p.site),
                 "damage": conv(p.damage),
                 "difference": conv(p.difference()),

@@ -298,7 +298,7 @@ fn pairs(t: &mut Table, rec: &Reconstruction, o: Out) {
         let _ = writeln!(
             t.out,
             "  {}{:>22}{:>22}{:>14}",
-            pad(&p.quantity, 38),
+            pad(&crash_outputs::pair_quantity(p.kind, p.vehicle), 38),
             format!("{} ({})", show(conv(p.site), d, unit), p.site_equation),
             format!("{} ({})", show(conv(p.damage), d, unit), p.damage_equation),
             show(conv(p.difference()), d, "")

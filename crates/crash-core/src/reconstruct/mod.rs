@@ -183,8 +183,6 @@ pub struct Reconstruction {
 /// One quantity found from site data and from damage data.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Pair {
-    /// Plain name, e.g. "impact speed, vehicle 1".
-    pub quantity: String,
     /// Which unit the values are in.
     #[serde(skip)]
     pub dimension: Dimension,
@@ -218,7 +216,6 @@ impl Reconstruction {
         crate::agreement::pair_values(self)
             .iter()
             .map(|p| Pair {
-                quantity: p.kind.quantity(p.vehicle),
                 dimension: p.kind.dimension(),
                 site: p.site,
                 damage: p.damage,
