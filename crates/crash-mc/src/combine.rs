@@ -76,7 +76,7 @@ pub struct Combination {
 }
 
 /// One combined estimate in the case's units, for the reports and JSON.
-pub use crash_report::agreement::CombinedRow as CombinedShown;
+pub use crash_outputs::agreement::CombinedRow as CombinedShown;
 
 impl Combination {
     /// The estimates in the case's units, the paired quantities that answer
@@ -209,7 +209,7 @@ fn weigh_pairs(case: &Case, nominal: &Reconstruction, slopes: &[[Vec<f64>; 2]], 
         estimates.push(Combined {
             kind: row.kind,
             vehicle: row.vehicle,
-            quantity: row.kind.quantity(row.vehicle),
+            quantity: crash_outputs::pair_quantity(row.kind, row.vehicle),
             site: a,
             site_sd: va.sqrt(),
             damage: b,

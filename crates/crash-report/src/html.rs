@@ -11,12 +11,12 @@ use crate::explain::{steps, Step};
 use crate::quantities::{heading, input, mode_text, Section, CASE, VEHICLE};
 use crate::svg::{agreement_bar, histogram, inline_svg, tornado, Plot, Surveyed};
 use crate::text::{decimals, show};
-use crate::units::Out;
 use crash_core::angle::clock;
 use crash_core::case::{Case, Mode};
 use crash_core::reconstruct::Reconstruction;
 use crash_core::uncertain::{Distribution, Target};
 use crash_core::units::{Dimension, LengthKind};
+use crash_outputs::Out;
 use std::fmt::Write;
 
 /// What the report shows besides the case and its reconstruction: the
@@ -683,9 +683,10 @@ impl Report<'_> {
             "<table>\n<tr><th>quantity</th><th>site</th><th class=\"eq\">eq.</th><th>damage</th><th class=\"eq\">eq.</th><th>difference</th><th>tolerance</th><th>agreement</th></tr>"
         );
         for p in self.rec.pairs() {
+            let quantity = crash_outputs::pair_quantity(p.kind, p.vehicle);
             let conv = |x: Option<f64>| x.map(|x| o.dim(x, p.dimension));
             let (d, unit) = (decimals(p.dimension, o.0), o.display(p.dimension));
-            let judged = notes.pairs.iter().find(|n| n.quantity == p.quantity);
+            let judged = notes.pairs.iter().find(|n| n.quantity == quantity);
             let ratio = judged.map(|n| {
                 if n.limit > 0.0 {
                     n.difference.abs() / n.limit
@@ -705,7 +706,7 @@ impl Report<'_> {
             let _ = writeln!(
                 s,
                 "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"eq\">({})</td><td class=\"num\">{}</td><td class=\"eq\">({})</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td>{}{}</td></tr>",
-                esc(&p.quantity),
+                esc(&quantity),
                 esc(&show(conv(p.site), d, unit)),
                 esc(p.site_equation),
                 esc(&show(conv(p.damage), d, unit)),
@@ -804,7 +805,7 @@ impl Report<'_> {
         let _ = writeln!(
             s,
             "<br><b>The inputs that would move them most.</b> {}:<ul>",
-            esc(notes.basis_text())
+            esc(crate::agreement::basis_text(notes))
         );
         for p in notes.disagreeing() {
             let list: Vec<String> = p
@@ -823,7 +824,7 @@ impl Report<'_> {
                 }
             );
         }
-        let _ = writeln!(s, "</ul><b>Next:</b> {}", esc(&notes.next_step()));
+        let _ = writeln!(s, "</ul><b>Next:</b> {}", esc(&crate::agreement::next_step(notes)));
     }
 
     /// The case has uncertain inputs, or Monte Carlo results were passed.

@@ -1,10 +1,10 @@
 //! The JSON result of `crash run CASE --json` (CONTRACT.md), in case units.
 
 use crate::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
-use crate::units::Out;
 use crash_core::case::{Case, Mode};
 use crash_core::reconstruct::Reconstruction;
 use crash_core::units::Dimension;
+use crash_outputs::Out;
 use serde_json::{json, Map, Value};
 
 /// A number, or null for a missing or non-finite value.
@@ -71,7 +71,7 @@ pub fn result(case: &Case, rec: &Reconstruction) -> Value {
         .map(|p| {
             let conv = |x: Option<f64>| num(x.map(|x| out.dim(x, p.dimension)));
             json!({
-                "quantity": p.quantity,
+                "quantity": crash_outputs::pair_quantity(p.kind, p.vehicle),
                 "site": conv(p.site),
                 "damage": conv(p.damage),
                 "difference": conv(p.difference()),

@@ -2,11 +2,11 @@
 //! their equation numbers, the paired table, the warnings.
 
 use crate::quantities::{heading, input, Section, CASE, VEHICLE};
-use crate::units::Out;
 use crash_core::angle::clock;
 use crash_core::case::Case;
 use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation};
 use crash_core::units::{Dimension, UnitSystem};
+use crash_outputs::Out;
 use std::fmt::Write;
 
 /// Text styling: ANSI colour and bold, or plain.
@@ -298,7 +298,7 @@ fn pairs(t: &mut Table, rec: &Reconstruction, o: Out) {
         let _ = writeln!(
             t.out,
             "  {}{:>22}{:>22}{:>14}",
-            pad(&p.quantity, 38),
+            pad(&crash_outputs::pair_quantity(p.kind, p.vehicle), 38),
             format!("{} ({})", show(conv(p.site), d, unit), p.site_equation),
             format!("{} ({})", show(conv(p.damage), d, unit), p.damage_equation),
             show(conv(p.difference()), d, "")
