@@ -710,6 +710,12 @@ pub fn check(case: &Case, rec: &Reconstruction, list: &mut Vec<Warning>) {
     }
 }
 
+/// True when [`check`] would raise its warning (nothing formatted).
+pub(crate) fn any_disagree(case: &Case, rec: &Reconstruction) -> bool {
+    let options = &case.options.agreement;
+    !options.is_off() && verdicts(rec, options, None).iter().flatten().any(|v| v.disagrees)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -4,11 +4,12 @@
 //! case invalid are checked when it is read.
 
 use crate::case::{Case, Face, ReboundFactor};
+use crate::reconstruct::Notes;
 use crate::reconstruct::{DamageResult, SiteResult};
 use crate::stiffness::square_completing_G;
 use crate::units::{INCH, MPH, POUND_MASS};
 use crate::warning::Code;
-use crate::warning::{Show, Warning};
+use crate::warning::Show;
 
 /// Weights outside 1,000–80,000 lb (a small car to a loaded truck).
 const MASS_RANGE: (f64, f64) = (1_000.0 * POUND_MASS, 80_000.0 * POUND_MASS);
@@ -26,71 +27,62 @@ const HIGH_RESTITUTION: f64 = 0.6;
 const FAST: f64 = 150.0 * MPH;
 const LARGE_DELTA_V: f64 = 100.0 * MPH;
 
-fn warn(list: &mut Vec<Warning>, message: String) {
-    list.push(Warning {
-        code: Code::ImplausibleInput,
-        message,
-    });
+fn warn(notes: &mut Notes, message: impl FnOnce() -> String) {
+    notes.warn(Code::ImplausibleInput, |_| message());
 }
 
 /// Warnings for valid but implausible inputs.
-pub fn inputs(case: &Case) -> Vec<Warning> {
+pub(crate) fn inputs(case: &Case, notes: &mut Notes) {
     let show = Show(case.units);
-    let mut list = Vec::new();
     for (i, v) in case.vehicles.iter().enumerate() {
         if v.fixed {
             continue; // a fixed object has no mass or geometry to check
         }
         let n = i + 1;
         if !(MASS_RANGE.0..=MASS_RANGE.1).contains(&v.mass) {
-            warn(
-                &mut list,
+            warn(notes, || {
                 format!(
                     "vehicle {n}: a mass of {:.0} kg ({:.0} lb) is outside 1,000–80,000 lb",
                     v.mass,
                     v.mass / POUND_MASS
-                ),
-            );
+                )
+            });
         }
         let geometric = (v.front_axle * v.rear_axle).sqrt();
         let ratio = v.yaw_radius / geometric;
         if !(YAW_RADIUS_RANGE.0..=YAW_RADIUS_RANGE.1).contains(&ratio) {
-            warn(
-                &mut list,
+            warn(notes, || {
                 format!(
                     "vehicle {n}: the yaw radius {} is {ratio:.2} × √(ab); vehicles have about 0.9–1.3",
                     show.length(v.yaw_radius)
-                ),
-            );
+                )
+            });
         }
         if let Some(t) = &v.trajectory {
             if t.friction > HIGH_FRICTION {
-                warn(
-                    &mut list,
+                warn(notes, || {
                     format!(
                         "vehicle {n}: tyre–road friction {:.2} is above {HIGH_FRICTION} (dry asphalt 0.7–0.9)",
                         t.friction
-                    ),
-                );
+                    )
+                });
             }
         }
         if let Some(d) = &v.damage {
             let deepest = d.crush.iter().cloned().fold(0.0, f64::max);
             if deepest > DEEP_CRUSH {
-                warn(
-                    &mut list,
+                warn(notes, || {
                     format!(
                         "vehicle {n}: a crush of {} is beyond the range of barrier data (0–30 in typical)",
                         show.length(deepest)
-                    ),
-                );
+                    )
+                });
             }
             let g0 = square_completing_G(d.stiffness.A, d.stiffness.B);
             if d.stiffness.G > G_RATIO * g0 || d.stiffness.G < g0 / G_RATIO {
-                warn(
-                    &mut list,
-                    format!("vehicle {n}: G is {:.2} × A²/2B: A, B and G do not describe one barrier line (check the units of each)", d.stiffness.G / g0),
-                );
+                warn(notes, || {
+                    format!("vehicle {n}: G is {:.2} × A²/2B: A, B and G do not describe one barrier line (check the units of each)", d.stiffness.G / g0)
+                });
             }
             let face = if matches!(d.face, Face::Front | Face::Rear) {
                 v.width
@@ -98,13 +90,12 @@ pub fn inputs(case: &Case) -> Vec<Warning> {
                 v.length
             };
             if d.scrape > v.length.max(face) {
-                warn(
-                    &mut list,
+                warn(notes, || {
                     format!(
                         "vehicle {n}: a scrape of {} is longer than the vehicle",
                         show.length(d.scrape)
-                    ),
-                );
+                    )
+                });
             }
         }
     }
@@ -115,19 +106,16 @@ pub fn inputs(case: &Case) -> Vec<Warning> {
             } else {
                 ""
             };
-            warn(
-                &mut list,
-                format!("restitution {e:.3} is above {HIGH_RESTITUTION}{full}: car impacts rebound 0–0.3"),
-            );
+            warn(notes, || {
+                format!("restitution {e:.3} is above {HIGH_RESTITUTION}{full}: car impacts rebound 0–0.3")
+            });
         }
     }
-    list
 }
 
-/// Warnings for implausible results (none allocated when all is plausible).
-pub fn results(case: &Case, site: &SiteResult, damage: &DamageResult) -> Vec<Warning> {
+/// Warnings for implausible results.
+pub(crate) fn results(case: &Case, site: &SiteResult, damage: &DamageResult, notes: &mut Notes) {
     let show = Show(case.units);
-    let mut list = Vec::new();
     for (i, (s, d)) in site.vehicles.iter().zip(&damage.vehicles).enumerate() {
         for (what, value, limit) in [
             ("impact speed (2.1)", s.impact_speed, FAST),
@@ -136,17 +124,15 @@ pub fn results(case: &Case, site: &SiteResult, damage: &DamageResult) -> Vec<War
             ("delta-V (4.6)", d.delta_v, LARGE_DELTA_V),
         ] {
             if let Some(x) = value.filter(|x| x.abs() > limit) {
-                list.push(Warning {
-                    code: Code::ImplausibleResult,
-                    message: format!(
+                notes.warn(Code::ImplausibleResult, |_| {
+                    format!(
                         "vehicle {}: {what} of {} is beyond {}: check the inputs",
                         i + 1,
                         show.speed(x),
                         show.speed(limit)
-                    ),
+                    )
                 });
             }
         }
     }
-    list
 }

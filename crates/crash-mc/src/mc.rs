@@ -25,7 +25,7 @@ use crate::stats::{Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
-use crash_core::reconstruct::{reconstruct_into, Reconstruction};
+use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use rand_core::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rayon::prelude::*;
@@ -167,7 +167,7 @@ fn sample(
     rec: &mut Reconstruction,
 ) {
     inputs.sample_into(rng, case);
-    reconstruct_into(case, rec);
+    reconstruct_codes_into(case, rec);
     if let Some(m) = model_errors {
         m.apply(&ModelErrors::draw(rng), rec);
     }

@@ -139,3 +139,45 @@ fn a_different_seed_gives_different_samples() {
     .unwrap();
     assert_ne!(a.outputs, b.outputs);
 }
+
+/// The samplers' path (warnings as codes alone) against the full
+/// reconstruction, on sampled inputs of every example case with uncertain
+/// inputs and of the ten-input intersection: equal values, the same codes
+/// in the same order, and no message formatted.
+#[test]
+fn the_codes_path_equals_the_full_reconstruction() {
+    use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
+    let mut cases = vec![common::intersection_ten_inputs()];
+    for entry in std::fs::read_dir(root).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let case = crash_case::load_case(path.to_str().unwrap()).unwrap();
+            if !case.uncertain.is_empty() {
+                cases.push(case);
+            }
+        }
+    }
+    assert!(cases.len() >= 2, "an example with uncertain inputs");
+    let mut warned = 0;
+    for case in &cases {
+        let plan = Plan::new(case, SEED, false).unwrap();
+        let mut rng = chunk_rng(SEED, 0);
+        let mut work = case.clone();
+        let mut fast = Reconstruction::blank(case.mode);
+        for _ in 0..2000 {
+            plan.inputs.sample_into(&mut rng, &mut work);
+            let full = reconstruct(&work);
+            reconstruct_codes_into(&work, &mut fast);
+            let codes = |r: &Reconstruction| r.warnings.iter().map(|w| w.code).collect::<Vec<_>>();
+            assert_eq!(codes(&full), codes(&fast));
+            assert!(fast.warnings.iter().all(|w| w.message.is_empty()));
+            warned += usize::from(!full.warnings.is_empty());
+            let mut without = full.clone();
+            without.warnings = fast.warnings.clone();
+            assert_eq!(without, fast);
+        }
+    }
+    // The check means something only if warnings were raised.
+    assert!(warned > 0, "no sample raised a warning");
+}

@@ -50,11 +50,11 @@ fn adopted_pdofs(case: &Case, site: &SiteResult, notes: &mut Notes) -> [(f64, Pd
             if xi_r.abs() > 0.5 * PI {
                 notes.warn(
                     Code::PdofFromUndamagedSide,
-                    format!(
+                    |show| format!(
                         "vehicle {}: the estimated PDOF {} is {} from the outward normal of the damaged {} face, more than 90°: a force that crushed this face must come from outside it (within 90° of its normal). Check the PDOF's sign convention (from dead ahead, clockwise positive) and the face",
                         i + 1,
-                        notes.show.angle(p),
-                        notes.show.angle(xi_r.abs()),
+                        show.angle(p),
+                        show.angle(xi_r.abs()),
                         d.face.name()
                     ),
                 );
@@ -75,13 +75,13 @@ fn adopted_pdofs(case: &Case, site: &SiteResult, notes: &mut Notes) -> [(f64, Pd
                         let limited = wrap(normal - limit.copysign(xi_r));
                         notes.warn(
                                 Code::PdofLimited,
-                                format!(
+                                |show| format!(
                                     "vehicle {}: the estimated PDOF {} is {} from the normal, beyond Coulomb's limit {}; {} is used",
                                     i + 1,
-                                    notes.show.angle(estimate.0),
-                                    notes.show.angle(xi_r),
-                                    notes.show.angle(limit),
-                                    notes.show.angle(limited)
+                                    show.angle(estimate.0),
+                                    show.angle(xi_r),
+                                    show.angle(limit),
+                                    show.angle(limited)
                                 ),
                             );
                         (limited, PdofSource::EstimatedLimited)
@@ -128,13 +128,12 @@ fn adopted_pdofs(case: &Case, site: &SiteResult, notes: &mut Notes) -> [(f64, Pd
             ),
             None => "the estimated PDOFs are inconsistent with each other and the headings".to_string(),
         };
-        notes.warn(
-            Code::PdofNotColinear,
+        notes.warn(Code::PdofNotColinear, |show| {
             format!(
                 "the force directions used for the two vehicles are {} from opposed in space: {cause}",
-                notes.show.angle(left.abs())
-            ),
-        );
+                show.angle(left.abs())
+            )
+        });
     }
     adopted
 }
@@ -217,10 +216,10 @@ fn crush_of(
                 Err(j) => {
                     notes.warn(
                         Code::ObliqueProfileInvalid,
-                        format!(
+                        |show| format!(
                             "vehicle {}: converting the crush to the force direction ({} from the normal) gives a zero or negative width in segment {j} (3.2d): the profile is too steep for that angle",
                             i + 1,
-                            notes.show.angle(xi_r)
+                            show.angle(xi_r)
                         ),
                     );
                     return None;
@@ -320,18 +319,16 @@ fn movers(case: &Case, notes: &mut Notes) -> Option<&'static [usize]> {
             2 => "vehicles 1 and 2 have".to_string(),
             _ => format!("vehicle {} has", movers.iter().find(missing).map_or(0, |i| i + 1)),
         };
-        notes.warn(
-            Code::NoDamageData,
-            format!("{which} no damage data: the damage solution (3–5) needs the crush of every vehicle in the impact"),
-        );
+        notes.warn(Code::NoDamageData, |_| {
+            format!("{which} no damage data: the damage solution (3–5) needs the crush of every vehicle in the impact")
+        });
         return None;
     }
     let with_crush = |i: usize| case.vehicles[i].damage.as_ref().is_some_and(|d| !d.crush.is_empty());
     if movers.iter().all(|&i| !with_crush(i)) {
-        notes.warn(
-            Code::NoDamageData,
-            "no crush was measured on any vehicle: the damage solution (3–5) needs at least one profile".into(),
-        );
+        notes.warn(Code::NoDamageData, |_| {
+            "no crush was measured on any vehicle: the damage solution (3–5) needs at least one profile".into()
+        });
         return None;
     }
     Some(movers)
@@ -381,11 +378,11 @@ fn vehicle_crush(
         if (given - g).abs() > CRASH3_G_TOLERANCE * g {
             notes.warn(
                 Code::Crash3GReplaced,
-                format!(
+                |show| format!(
                     "vehicle {}: CRASH3 mode takes G = A²/(2B) = {} as CRASH3 did, not the G of {} given ({:.2} × A²/2B); revised mode uses the given G",
                     i + 1,
-                    notes.show.force(g),
-                    notes.show.force(given),
+                    show.force(g),
+                    show.force(given),
                     given / g
                 ),
             );
@@ -411,12 +408,12 @@ fn vehicle_crush(
         let (widths, profile) = matching_contour(d, od, oc.force, angle);
         notes.warn(
             Code::ContourReconstructed,
-            format!(
+            |show| format!(
                 "vehicle {} has no crush data: its contour was reconstructed from vehicle {}'s, matching its crush force (3.5) of {}, as the paper suggests; mean crush {}",
                 i + 1,
                 other + 1,
-                notes.show.force(oc.force),
-                notes.show.length(crush::mean_crush_measured(&widths, &profile))
+                show.force(oc.force),
+                show.length(crush::mean_crush_measured(&widths, &profile))
             ),
         );
         out[i].crush_centroid = Some(crush::centroid_in_body(v, d.face, d.offset, &widths, &profile));
@@ -491,12 +488,12 @@ fn equivalent_energy(
                 if d.scrape > 0.0 && xi_r.abs() < limit - SCRAPE_ANGLE_TOLERANCE {
                     notes.warn(
                         Code::ScrapeBelowFrictionLimit,
-                        format!(
+                        |show| format!(
                             "vehicle {}: scraping of {} is given but the force is only {} from the normal, below the friction angle {}: scraping means the friction limit was reached",
                             i + 1,
-                            notes.show.length(d.scrape),
-                            notes.show.angle(xi_r.abs()),
-                            notes.show.angle(limit)
+                            show.length(d.scrape),
+                            show.angle(xi_r.abs()),
+                            show.angle(limit)
                         ),
                     );
                 }
@@ -508,7 +505,7 @@ fn equivalent_energy(
     if r_s > SCRAPE_DOMINANT {
         notes.warn(
             Code::ScrapeDominates,
-            format!(
+            |_| format!(
                 "R_s = {r_s:.2} (4.3b): the scraping term is {:.1} × the crush term, so the energy (and ΔV) rests mostly on the scrape lengths and μ_v rather than on the crush; R_s = 1 + z_s/z_c grows without bound as the mean crush goes to 0. Check the scrape lengths, and compare ΔV with the site branch",
                 r_s - 1.0
             ),
@@ -584,10 +581,10 @@ fn approach_speeds(
         if u_o < -NEGATIVE_SPEED_FLOOR {
             notes.warn(
                 Code::NegativeImpactSpeed,
-                format!(
+                |show| format!(
                     "vehicle {}: the damage solution (5.1) gives a negative impact speed ({}): the crush ΔV exceeds what the separation velocity allows along its direction{}",
                     i + 1,
-                    notes.show.speed(u_o),
+                    show.speed(u_o),
                     if v.stopped { " (this vehicle is marked stopped: 5.1 should give about 0)" } else { "" }
                 ),
             );
@@ -628,14 +625,13 @@ fn axial_rounding(case: &Case, xi: f64, notes: &mut Notes, i: usize) -> f64 {
     } else {
         return xi;
     };
-    notes.warn(
-        Code::AxialSimplification,
+    notes.warn(Code::AxialSimplification, |show| {
         format!(
             "vehicle {}: ξ_Δ = {} taken as {} in 5.1 (nearly axial impact)",
             i + 1,
-            notes.show.angle(xi),
-            notes.show.angle(rounded)
-        ),
-    );
+            show.angle(xi),
+            show.angle(rounded)
+        )
+    });
     rounded
 }

@@ -238,10 +238,19 @@ impl Reconstruction {
 pub(crate) struct Notes {
     pub(crate) show: Show,
     pub(crate) list: Vec<Warning>,
+    /// Write each warning's message; `false`: the code alone (a sampler
+    /// reads only codes, and a message costs more than many equations).
+    pub(crate) messages: bool,
 }
 
 impl Notes {
-    pub(crate) fn warn(&mut self, code: Code, message: String) {
+    /// Raise `code`; its message is formatted only when messages are kept.
+    pub(crate) fn warn(&mut self, code: Code, message: impl FnOnce(&Show) -> String) {
+        let message = if self.messages {
+            message(&self.show)
+        } else {
+            String::new()
+        };
         self.list.push(Warning { code, message });
     }
 }
@@ -268,21 +277,32 @@ pub fn reconstruct(case: &Case) -> Reconstruction {
     rec
 }
 
-/// [`reconstruct`] into an existing result, reusing its warnings' storage:
-/// the sampler's path, which then allocates nothing unless a warning is
-/// raised.
+/// [`reconstruct`] into an existing result, reusing its warnings' storage,
+/// which then allocates nothing unless a warning is raised.
 pub fn reconstruct_into(case: &Case, rec: &mut Reconstruction) {
+    reconstruct_with(case, rec, true);
+}
+
+/// [`reconstruct_into`] with warnings as codes alone (every `message`
+/// empty): the samplers' path. The values and the codes, in their order,
+/// are those of [`reconstruct`] (tested); no warning text is formatted.
+pub fn reconstruct_codes_into(case: &Case, rec: &mut Reconstruction) {
+    reconstruct_with(case, rec, false);
+}
+
+fn reconstruct_with(case: &Case, rec: &mut Reconstruction, messages: bool) {
     let mut list = std::mem::take(&mut rec.warnings);
     list.clear();
-    list.extend(crate::plausibility::inputs(case));
     let mut notes = Notes {
         show: Show(case.units),
         list,
+        messages,
     };
+    crate::plausibility::inputs(case, &mut notes);
     let separation = separation::separation(case, &mut notes);
     let site = site::site_branch(case, &separation, &mut notes);
     let damage = damage_branch::damage_branch(case, &separation, &site, &mut notes);
-    notes.list.extend(crate::plausibility::results(case, &site, &damage));
+    crate::plausibility::results(case, &site, &damage, &mut notes);
     *rec = Reconstruction {
         mode: case.mode,
         separation,
@@ -291,7 +311,14 @@ pub fn reconstruct_into(case: &Case, rec: &mut Reconstruction) {
         warnings: Vec::new(),
     };
     // Last: the pairs judged against the branches' model errors.
-    crate::agreement::check(case, rec, &mut notes.list);
+    if messages {
+        crate::agreement::check(case, rec, &mut notes.list);
+    } else if crate::agreement::any_disagree(case, rec) {
+        notes.list.push(Warning {
+            code: crate::agreement::CODE,
+            message: String::new(),
+        });
+    }
     rec.warnings = notes.list;
 }
 

@@ -44,18 +44,17 @@ fn runout(case: &Case, i: usize, yaw_radius: f64, lever: f64, out: &mut Separati
         match solved {
             Ok(r) => {
                 if !r.converged {
-                    notes.warn(
-                        Code::SpinNotConverged,
+                    notes.warn(Code::SpinNotConverged, |_| {
                         format!(
                             "vehicle {n}: the ρ* iteration did not converge in {} rounds; result kept",
                             r.iterations
-                        ),
-                    );
+                        )
+                    });
                 }
                 if r.method == spin::RunoutMethod::Spin && r.spin_time < r.endwise_time {
                     notes.warn(
                         Code::SpinOutsideFit,
-                        format!(
+                        |_| format!(
                             "vehicle {n}: endwise time t1 = {:.2} s exceeds the spin time T = {:.2} s (t2 < 0): a large spin with heavy braking lies outside the SMAC fit (1.4–1.6)",
                             r.endwise_time, r.spin_time
                         ),
@@ -71,12 +70,12 @@ fn runout(case: &Case, i: usize, yaw_radius: f64, lever: f64, out: &mut Separati
                     let slide = spin::slide_speed(r.post_spin_speed, t.braking, t.friction, t.spin_distance);
                     notes.warn(
                         Code::SpinBelowFit,
-                        format!(
+                        |show| format!(
                             "vehicle {n}: a spin of only {} is below the range of the spin fit (20°–720°); with braking θ = {:.2} the spin solution gives {} but a slide at θμg over the same distance gives {}: the polynomials take the vehicle as sliding sideways whatever θ is. Check the spin angle and θ",
-                            notes.show.angle(t.spin_angle.abs()),
+                            show.angle(t.spin_angle.abs()),
                             t.braking,
-                            notes.show.speed(r.separation_speed),
-                            notes.show.speed(slide)
+                            show.speed(r.separation_speed),
+                            show.speed(slide)
                         ),
                     );
                 }
@@ -87,20 +86,19 @@ fn runout(case: &Case, i: usize, yaw_radius: f64, lever: f64, out: &mut Separati
                     spin::RunoutError::NoRealRoot | spin::RunoutError::NegativeSpeed => Code::NoSpinSolution,
                     spin::RunoutError::NoFinalDeceleration => Code::NoFinalDeceleration,
                 },
-                format!("vehicle {n}: {e}; no separation speed from the trajectory"),
+                |_| format!("vehicle {n}: {e}; no separation speed from the trajectory"),
             ),
         }
     }
     out.speed = v.separation_speed.or(out.runout.map(|r| r.separation_speed));
     if let (Some(given), Some(r)) = (v.separation_speed, out.runout) {
-        notes.warn(
-            Code::SeparationSpeedGiven,
+        notes.warn(Code::SeparationSpeedGiven, |show| {
             format!(
                 "vehicle {n}: the given separation speed {} is used; the trajectory gives {} (1.6a)",
-                notes.show.speed(given),
-                notes.show.speed(r.separation_speed)
-            ),
-        );
+                show.speed(given),
+                show.speed(r.separation_speed)
+            )
+        });
     }
     out.yaw_rate = v.separation_yaw_rate.or(out.runout.map(|r| r.yaw_rate));
 }
@@ -138,18 +136,17 @@ fn together(case: &Case, out: &mut [Separation; 2], notes: &mut Notes) {
         / m;
     notes.warn(
         Code::CombinedRunout,
-        format!(
+        |show| format!(
             "the vehicles did not separate: vehicle 1's trajectory is solved for the combined body (yaw radius {}{}, lever arm {}), an approximation of the paper's non-separation case; both take its separation velocity, and 4.6c (each vehicle's own yaw rate) does not apply",
-            notes.show.length(k2.sqrt()),
+            show.length(k2.sqrt()),
             if offset.is_none() { ", mass centres taken as coincident for want of both crush centroids" } else { "" },
-            notes.show.length(lever)
+            show.length(lever)
         ),
     );
     if v2.trajectory.is_some() || v2.separation_speed.is_some() || v2.separation_course.is_some() {
-        notes.warn(
-            Code::SecondRunoutIgnored,
-            "the vehicles did not separate: vehicle 2's own trajectory or separation data are not used".into(),
-        );
+        notes.warn(Code::SecondRunoutIgnored, |_| {
+            "the vehicles did not separate: vehicle 2's own trajectory or separation data are not used".into()
+        });
     }
     runout(case, 0, k2.sqrt(), lever, &mut out[0], notes);
     out[1] = out[0];

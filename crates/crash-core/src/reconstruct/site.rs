@@ -24,10 +24,9 @@ const NO_SPEED_CHANGE: f64 = 0.1 * crate::units::MPH;
 fn stopped_solution(case: &Case, separation: Velocities, notes: &mut Notes) -> Option<(f64, f64)> {
     let [v1, v2] = &case.vehicles;
     if v1.stopped && v2.stopped {
-        notes.warn(
-            Code::BothStopped,
-            "both vehicles are marked stopped: there was no impact to reconstruct".into(),
-        );
+        notes.warn(Code::BothStopped, |_| {
+            "both vehicles are marked stopped: there was no impact to reconstruct".into()
+        });
         return None;
     }
     let a = if v1.stopped { 1 } else { 0 };
@@ -41,12 +40,12 @@ fn stopped_solution(case: &Case, separation: Velocities, notes: &mut Notes) -> O
     if across.abs() > STOPPED_RESIDUAL.max(0.1 * along.abs()) {
         notes.warn(
             Code::StoppedResidual,
-            format!(
+            |show| format!(
                 "vehicle {}: with vehicle {} stopped, the momentum across vehicle {}'s course is {} (as a speed), more than 10 % of its impact speed: the separation data and the approach course disagree",
                 a + 1,
                 2 - a,
                 a + 1,
-                notes.show.speed(across.abs())
+                show.speed(across.abs())
             ),
         );
     }
@@ -87,7 +86,7 @@ fn separation_state(case: &Case, out: &[Separation; 2], notes: &mut Notes) -> Op
     if let Some(j) = case.vehicles.iter().position(|v| v.fixed) {
         notes.warn(
             Code::FixedObject,
-            format!(
+            |_| format!(
                 "vehicle {} is a fixed object: momentum is not conserved between the two, so there is no momentum solution; the impact speed comes from the damage (5.1)",
                 j + 1
             ),
@@ -95,14 +94,13 @@ fn separation_state(case: &Case, out: &[Separation; 2], notes: &mut Notes) -> Op
         return None;
     }
     let (Some(u_s1), Some(u_s2)) = (out[0].speed, out[1].speed) else {
-        notes.warn(Code::NoSiteData, "the momentum solution needs the separation speed of both vehicles (separation_speed or [vehicle.trajectory])".into());
+        notes.warn(Code::NoSiteData, |_| "the momentum solution needs the separation speed of both vehicles (separation_speed or [vehicle.trajectory])".into());
         return None;
     };
     let (Some(nu_s1), Some(nu_s2)) = (out[0].course, out[1].course) else {
-        notes.warn(
-            Code::NoSiteData,
-            "the momentum solution needs the separation course of both vehicles".into(),
-        );
+        notes.warn(Code::NoSiteData, |_| {
+            "the momentum solution needs the separation course of both vehicles".into()
+        });
         return None;
     };
     Some([(u_s1, nu_s1), (u_s2, nu_s2)])
@@ -121,10 +119,10 @@ fn impact_speeds(case: &Case, separation: Velocities, notes: &mut Notes) -> Opti
         if apart < case.options.axial_limit {
             notes.warn(
                 Code::AxialImpact,
-                format!(
+                |show| format!(
                     "approach courses within {} of parallel or opposed (the axial limit is {}): an axial impact has no momentum solution (2.1); the damage solution (5.1) applies",
-                    notes.show.angle(apart.max(0.05 * DEGREE)),
-                    notes.show.angle(case.options.axial_limit)
+                    show.angle(apart.max(0.05 * DEGREE)),
+                    show.angle(case.options.axial_limit)
                 ),
             );
             return None;
@@ -132,9 +130,9 @@ fn impact_speeds(case: &Case, separation: Velocities, notes: &mut Notes) -> Opti
         if apart < 20.0 * DEGREE {
             notes.warn(
                 Code::CoursesClose,
-                format!(
+                |show| format!(
                     "approach courses only {} from parallel or opposed (less than 20°): the momentum solution (2.1) is a ratio of small quantities, and errors of the separation velocities reach the impact speeds {:.1} times larger (1/sin); the pairs and the combined estimates weigh it accordingly",
-                    notes.show.angle(apart),
+                    show.angle(apart),
                     crate::agreement::conditioning(v1.approach_course, v2.approach_course)
                 ),
             );
@@ -145,7 +143,7 @@ fn impact_speeds(case: &Case, separation: Velocities, notes: &mut Notes) -> Opti
         if u < 0.0 {
             notes.warn(
                 Code::NegativeImpactSpeed,
-                format!("vehicle {n}: the momentum solution gives a negative impact speed ({}): the site data are inconsistent with the approach courses", notes.show.speed(u)),
+                |show| format!("vehicle {n}: the momentum solution gives a negative impact speed ({}): the site data are inconsistent with the approach courses", show.speed(u)),
             );
         }
     }
@@ -171,7 +169,7 @@ fn speed_changes(
     if change_1.0 < NO_SPEED_CHANGE {
         notes.warn(
             Code::NoSpeedChange,
-            "the momentum solution gives no speed change (the separation velocities equal the approach velocities): no force direction can be found".into(),
+            |_| "the momentum solution gives no speed change (the separation velocities equal the approach velocities): no force direction can be found".into(),
         );
         out[0].impact_speed = Some(u_o1);
         out[1].impact_speed = Some(u_o2);
@@ -201,13 +199,12 @@ fn speed_changes(
     let (dv1, dv2) = (out[0].delta_v.unwrap_or(0.0), out[1].delta_v.unwrap_or(0.0));
     let stopped = v1.stopped || v2.stopped;
     if !stopped && (misalign > 1e-6 || (dv1 - r * dv2).abs() > 1e-9 * dv1.max(1.0)) {
-        notes.warn(
-            Code::MomentumInconsistent,
+        notes.warn(Code::MomentumInconsistent, |show| {
             format!(
                 "the speed-change vectors are {} from opposed or not in the mass ratio",
-                notes.show.angle(misalign.abs())
-            ),
-        );
+                show.angle(misalign.abs())
+            )
+        });
     }
     let (closing, closing_dir) = momentum::closing_velocity(u_o1, v1.approach_course, u_o2, v2.approach_course);
     rec.closing_speed = Some(closing);
@@ -232,11 +229,11 @@ fn crash3_rejects(
     if case.mode == Mode::Crash3 && sep_cm.abs() > case.options.common_velocity_limit {
         notes.warn(
             Code::MomentumRejected,
-            format!(
+            |show| format!(
                 "CRASH3's common-velocity check: the mass centres {} {} along the force line, more than {}; CRASH3 rejects the momentum solution",
                 if sep_cm >= 0.0 { "separate at" } else { "are still closing at" },
-                notes.show.speed(sep_cm.abs()),
-                notes.show.speed(case.options.common_velocity_limit)
+                show.speed(sep_cm.abs()),
+                show.speed(case.options.common_velocity_limit)
             ),
         );
         rec.momentum_rejected = true;
@@ -267,29 +264,28 @@ fn force_angles(case: &Case, out: &mut [SiteVehicle; 2], notes: &mut Notes) {
         if xi_r.abs() > limit {
             notes.warn(
                 Code::CoulombExceeded,
-                format!(
+                |show| format!(
                     "vehicle {}: the momentum PDOF is {} from the normal of the {} face, beyond Coulomb's limit arctan {:.2} = {}: reconsider the inputs (courses, separation speeds, masses)",
                     i + 1,
-                    notes.show.angle(xi_r),
+                    show.angle(xi_r),
                     d.face.name(),
                     case.options.vehicle_friction,
-                    notes.show.angle(limit)
+                    show.angle(limit)
                 ),
             );
         }
         if let Some(est) = d.pdof {
             let diff = wrap(pdof - est);
             if diff.abs() > case.options.pdof_tolerance {
-                notes.warn(
-                    Code::PdofDisagrees,
+                notes.warn(Code::PdofDisagrees, |show| {
                     format!(
                         "vehicle {}: the momentum PDOF {} differs from the PDOF estimated on the vehicle {} by {}",
                         i + 1,
-                        notes.show.angle(pdof),
-                        notes.show.angle(est),
-                        notes.show.angle(diff)
-                    ),
-                );
+                        show.angle(pdof),
+                        show.angle(est),
+                        show.angle(diff)
+                    )
+                });
             }
         }
         o.peak_force = o
@@ -305,10 +301,9 @@ fn force_angles(case: &Case, out: &mut [SiteVehicle; 2], notes: &mut Notes) {
 fn centroids(case: &Case, separation: Velocities, state: &[Separation; 2], rec: &mut SiteResult, notes: &mut Notes) {
     let out = &rec.vehicles;
     let (Some(h1), Some(h2)) = (out[0].lever_arm, out[1].lever_arm) else {
-        notes.warn(
-            Code::NoCentroid,
-            "2.6 and 2.7 need the crush centroid (damage location) of both vehicles".into(),
-        );
+        notes.warn(Code::NoCentroid, |_| {
+            "2.6 and 2.7 need the crush centroid (damage location) of both vehicles".into()
+        });
         return;
     };
     let hs = [h1, h2];
@@ -322,7 +317,7 @@ fn centroids(case: &Case, separation: Velocities, state: &[Separation; 2], rec: 
             None => {
                 notes.warn(
                     Code::YawRateAssumedZero,
-                    format!("vehicle {}: no trajectory or separation_yaw_rate; its separation yaw rate is taken as 0 in 2.6", i + 1),
+                    |_| format!("vehicle {}: no trajectory or separation_yaw_rate; its separation yaw rate is taken as 0 in 2.6", i + 1),
                 );
                 0.0
             }
@@ -346,16 +341,16 @@ fn centroids(case: &Case, separation: Velocities, state: &[Separation; 2], rec: 
     if case.mode == Mode::Revised && sep > case.options.rebound_limit {
         notes.warn(
             Code::ReboundExceeded,
-            format!(
+            |show| format!(
                 "the crush centroids separate at {} (2.6), above the rebound limit {}: check the separation speeds and courses",
-                notes.show.speed(sep),
-                notes.show.speed(case.options.rebound_limit)
+                show.speed(sep),
+                show.speed(case.options.rebound_limit)
             ),
         );
     }
     if let Some(e) = rec.restitution {
         if !(-0.005..=1.005).contains(&e) {
-            notes.warn(Code::RestitutionImplausible, format!("the restitution from the trajectories (2.7) is {e:.3}, outside 0 to 1: the site data are inconsistent"));
+            notes.warn(Code::RestitutionImplausible, |_| format!("the restitution from the trajectories (2.7) is {e:.3}, outside 0 to 1: the site data are inconsistent"));
         }
     }
 }
