@@ -25,7 +25,7 @@
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
-use crash_core::case::{ReboundFactor, Stiffness};
+use crash_core::case::{CrushProfile, ReboundFactor, Stiffness};
 use crash_core::crush::{crush_energy, mean_crush_measured};
 use crash_core::damage::{delta_v_from_energy, equivalent_energy, rebound_factor, restitution_from_crush};
 use crash_core::units::{KMH, MPH};
@@ -64,7 +64,10 @@ impl Default for AccuracyOptions {
 /// Units: SI; returns m/s.
 /// Reference: Fonda, CRASH Revisited, eqs. 3.2b, 3.4, 4.3a,b, 4.6a.
 pub(crate) fn barrier_speed(test: &BarrierTest, stiffness: Stiffness, reading: ReboundFactor) -> f64 {
-    let energy = crush_energy(stiffness, &test.segment_widths, &test.crush);
+    // A test's profile is checked when the records are read; one that is
+    // not a profile has no energy.
+    let energy = CrushProfile::new(test.segment_widths.clone(), test.crush.clone())
+        .map_or(f64::NAN, |profile| crush_energy(stiffness, &profile));
     let eps = restitution_from_crush(mean_crush_measured(&test.segment_widths, &test.crush));
     let e_star = equivalent_energy(energy, 1.0, rebound_factor(eps, reading));
     let dv = delta_v_from_energy(e_star, test.mass, f64::INFINITY, [1.0, 1.0]);
@@ -530,9 +533,7 @@ mod tests {
             v.front_overhang = 0.9;
             v.damage = Some(Damage {
                 face: Face::Front,
-                width: t.width,
-                crush: t.crush.clone(),
-                segment_widths: t.segment_widths.clone(),
+                profile: CrushProfile::new(t.segment_widths.clone(), t.crush.clone()).unwrap(),
                 offset: 0.0,
                 pdof: Some(0.0),
                 stiffness: s,
@@ -547,7 +548,10 @@ mod tests {
             assert!((via - direct).abs() < 1e-9 * direct, "{via} vs {direct}");
         }
         // With the barrier reading ε cancels: √(2E/M).
-        let e = crush_energy(s, &t.segment_widths, &t.crush);
+        let e = crush_energy(
+            s,
+            &CrushProfile::new(t.segment_widths.clone(), t.crush.clone()).unwrap(),
+        );
         let direct = barrier_speed(&t, s, ReboundFactor::Barrier);
         assert!(((2.0 * e / t.mass).sqrt() - direct).abs() < 1e-9 * direct);
     }

@@ -14,7 +14,7 @@ use std::collections::HashMap;
 use std::f64::consts::{PI, TAU};
 use std::sync::RwLock;
 
-use crash_core::case::{Case, Damage, Face, Mode, Stiffness, StiffnessSource, Trajectory, Vehicle};
+use crash_core::case::{Case, CrushProfile, Damage, Face, Mode, Stiffness, StiffnessSource, Trajectory, Vehicle};
 use crash_core::stiffness::square_completing_G;
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
 use crash_stiffness::classes::{class_stiffness, default_test_width, ClassFace};
@@ -26,7 +26,11 @@ use crate::error::{shorten, ErrorKind, RowError};
 
 // Angles beyond MAX_TURNS turns and damage beyond the face by more than
 // FACE_ALLOWANCE are refused, as in a case file: the same constants.
-use crash_core::rules::{self, Interval, Word, FACE_ALLOWANCE, MAX_TURNS};
+use crash_core::rules::{self, Interval, Word, MAX_TURNS};
+
+// The rules a row shares with a case file are built once, in crash-case,
+// over the row as a field source.
+use crash_case::source::{self, Fault, Fields, Key};
 
 /// Distinct NHTSA queries remembered per intercept (memory stays bounded).
 const CACHE_LIMIT: usize = 100_000;
@@ -429,6 +433,71 @@ impl Check<'_, '_> {
     }
 }
 
+/// One vehicle of a row as a field source of the shared rules
+/// ([`crash_case::source`]): keys by their columns, numbers as read from
+/// the bytes (SI, [`read_values`]), messages in the row's words.
+struct RowFields<'c, 'r, 'a> {
+    c: &'c mut Check<'r, 'a>,
+    v: usize,
+}
+
+/// The column slot of a shared key.
+fn slot_of(key: Key) -> Slot {
+    match key {
+        Key::FrontAxle => Slot::FrontAxle,
+        Key::RearAxle => Slot::RearAxle,
+        Key::Length => Slot::Length,
+        Key::Width => Slot::Width,
+        Key::FrontOverhang => Slot::FrontOverhang,
+        Key::SpinAngle => Slot::SpinAngle,
+        Key::SpinDistance => Slot::SpinDistance,
+        Key::FinalDistance => Slot::FinalDistance,
+        Key::DamageWidth => Slot::DamageWidth,
+        Key::Offset => Slot::Offset,
+        Key::Pdof => Slot::Pdof,
+        Key::Crush(k) => CRUSH[k],
+    }
+}
+
+impl Fields for RowFields<'_, '_, '_> {
+    type Reported = ();
+
+    fn number(&mut self, key: Key, range: Interval) -> Result<Option<f64>, ()> {
+        let slot = slot_of(key);
+        match self.c.val(self.v, slot) {
+            Val::Blank => Ok(None),
+            Val::Num { si, .. } if range.contains(si) => Ok(Some(si)),
+            Val::Num { .. } => {
+                self.c.error(self.v, slot, range.describe(), ErrorKind::OutOfRange);
+                Err(())
+            }
+            Val::Broken => Err(()),
+            Val::Text { .. } => unreachable!("a numeric column holds numbers"),
+        }
+    }
+
+    fn missing(&mut self, key: Key, what: &str) {
+        // A row's run-out columns are optional together: say so.
+        let when = match key {
+            Key::SpinAngle | Key::SpinDistance | Key::FinalDistance => " (with a run-out)",
+            _ => "",
+        };
+        self.c.missing(self.v, slot_of(key), &format!("{what}{when}"));
+    }
+
+    fn broken(&mut self, key: Key, rule: String, fault: Fault) {
+        let kind = match fault {
+            Fault::OutOfRange => ErrorKind::OutOfRange,
+            Fault::Inconsistent => ErrorKind::Inconsistent,
+        };
+        self.c.error(self.v, slot_of(key), rule, kind);
+    }
+
+    fn show(&self, si: f64, dim: Dimension) -> String {
+        self.c.show(si, dim)
+    }
+}
+
 /// Both results of a check, or the first failure, keeping every error reported.
 macro_rules! all {
     ($($x:expr),+ $(,)?) => {
@@ -452,16 +521,7 @@ fn vehicle(c: &mut Check, v: usize, ctx: &Context) -> Result<VehicleIn, ()> {
     let length = outline(c, Slot::Length, Rule::Positive, "overall length");
     let width = outline(c, Slot::Width, Rule::Positive, "overall width");
     let overhang = outline(c, Slot::FrontOverhang, Rule::NonNegative, "front axle to front face");
-    if let (Ok(Some(l)), Ok(a), Ok(b), Ok(o)) = (length, a, b, overhang) {
-        let body = o.unwrap_or(0.0) + a + b;
-        if body >= l {
-            let rule = format!(
-                "must exceed front_overhang + front_axle + rear_axle = {}",
-                c.show(body, Dimension::Length)
-            );
-            c.error(v, Slot::Length, rule, ErrorKind::Inconsistent);
-        }
-    }
+    source::outline_rule(&mut RowFields { c, v }, &length, (&a, &b), &overhang);
     let sideslip = c.or(v, Slot::ApproachSideslip, Rule::Any, 0.0);
     let separation_course = c.opt(v, Slot::SeparationCourse, Rule::Any);
     let separation_speed = c.opt(v, Slot::SeparationSpeed, Rule::NonNegative);
@@ -508,24 +568,8 @@ fn vehicle(c: &mut Check, v: usize, ctx: &Context) -> Result<VehicleIn, ()> {
 }
 
 fn trajectory(c: &mut Check, v: usize) -> Result<Trajectory, ()> {
-    let spin_angle = c.or(v, Slot::SpinAngle, Rule::Any, 0.0);
-    let spin_distance = c.req(
-        v,
-        Slot::SpinDistance,
-        Rule::NonNegative,
-        "travel of the mass centre while spinning (with a run-out)",
-    );
-    let final_distance = c.or(v, Slot::FinalDistance, Rule::NonNegative, 0.0);
-    if let (Ok(psi), Ok(s)) = (spin_angle, spin_distance) {
-        if psi.abs() > 0.0 && s <= 0.0 {
-            c.error(
-                v,
-                Slot::SpinDistance,
-                "a spin needs a spin distance > 0",
-                ErrorKind::Inconsistent,
-            );
-        }
-    }
+    let (spin_angle, spin_distance, final_distance) =
+        source::run_out(&mut RowFields { c, v }, "travel of the mass centre while spinning");
     let friction = c.req(
         v,
         Slot::Friction,
@@ -769,56 +813,16 @@ fn damage(
     };
     let stiffness = stiffness(c, v, face, mass, width, length, ctx);
 
-    // The damage must fit on the face.
-    let face_size = face.and_then(|f| match f {
-        Face::Front | Face::Rear => width,
-        Face::Left | Face::Right => length,
-    });
-    if let (Ok(f), Ok(size), Ok(l), Ok(d)) = (face, face_size, l, offset) {
-        let (size_key, along) = match f {
-            Face::Front | Face::Rear => ("width", "width"),
-            Face::Left | Face::Right => ("length", "length"),
-        };
-        if l > size * FACE_ALLOWANCE {
-            let rule = format!(
-                "the damage is wider than the {} face: vehicle {size_key} is {}",
-                f.name(),
-                c.show(size, Dimension::Length)
-            );
-            c.error(v, Slot::DamageWidth, rule, ErrorKind::Inconsistent);
-        } else if d.abs() + l / 2.0 > size / 2.0 * FACE_ALLOWANCE {
-            let rule = format!(
-                "the damage reaches past the end of the {} face: |offset| + width/2 = {} exceeds half the vehicle {along} ({})",
-                f.name(),
-                c.show(d.abs() + l / 2.0, Dimension::Length),
-                c.show(size / 2.0, Dimension::Length)
-            );
-            c.error(v, Slot::Offset, rule, ErrorKind::Inconsistent);
-        }
-    }
-    // Crush cannot be deeper than the vehicle.
+    // The damage on its face, its crush within the vehicle and its force
+    // from the damaged side: the case file's rules (`crash_case::source`).
+    let outline = source::Outline { length, width };
+    let mut fields = RowFields { c, v };
+    source::placement_rule(&mut fields, &face, &outline, &l, &offset);
     if let (Ok(f), Ok((depths, n))) = (face, crush) {
-        let (depth, what) = match f {
-            Face::Front | Face::Rear => (length, "length"),
-            Face::Left | Face::Right => (width, "width"),
-        };
-        if let Ok(depth) = depth {
-            if depth > 0.0 {
-                if let Some(k) = depths[..n].iter().position(|&x| x >= depth) {
-                    let rule = format!(
-                        "deeper than the vehicle's {what} ({}): crush cannot pass through the vehicle",
-                        c.show(depth, Dimension::Length)
-                    );
-                    c.error(v, CRUSH[k], rule, ErrorKind::Inconsistent);
-                }
-            }
-        }
+        source::depth_rule(&mut fields, f, &depths[..n], &outline);
     }
-    // The estimated PDOF on the damaged side (the rule of the case layer).
     if let (Ok(f), Ok(Some(p))) = (face, pdof) {
-        if let Some(rule) = crash_core::case::pdof_side_rule(p, f.normal(), f.name()) {
-            c.error(v, Slot::Pdof, rule, ErrorKind::Inconsistent);
-        }
+        let _ = source::pdof_rule(&mut fields, p, f.normal(), f.name());
     }
     let (face, (crush, points), width, offset, pdof, scrape, stiffness) =
         all!(face, crush, l, offset, pdof, scrape, stiffness)?;
@@ -1010,9 +1014,7 @@ pub(crate) fn build(
                     .or_else(|| spare.damage[i].take())
                     .unwrap_or_else(|| Damage {
                         face: Face::Front,
-                        width: 0.0,
-                        crush: Vec::with_capacity(6),
-                        segment_widths: Vec::with_capacity(5),
+                        profile: CrushProfile::unmeasured(0.0).expect("0 is a width"),
                         offset: 0.0,
                         pdof: None,
                         stiffness: d.stiffness,
@@ -1020,13 +1022,11 @@ pub(crate) fn build(
                         corner: None,
                         stiffness_source: d.stiffness_source,
                     });
-                let n = d.points - 1;
                 out.face = d.face;
-                out.width = d.width;
-                out.crush.clear();
-                out.crush.extend_from_slice(&d.crush[..d.points]);
-                out.segment_widths.clear();
-                out.segment_widths.resize(n, d.width / n as f64);
+                // Checked above: 2, 4 or 6 depths ≥ 0 over a width > 0.
+                if out.profile.refill_even(d.width, &d.crush[..d.points]).is_err() {
+                    return false;
+                }
                 out.offset = d.offset;
                 out.pdof = d.pdof;
                 out.stiffness = d.stiffness;

@@ -394,6 +394,79 @@ fn example(dim: Dimension) -> &'static str {
     }
 }
 
+/// A table of a case file as a field source of the shared rules
+/// ([`crate::source`]): keys by their path in the table, values rendered as
+/// written, quantities in the case's units.
+pub(crate) struct TreeFields<'c, 'a> {
+    pub(crate) ctx: &'c mut Ctx,
+    pub(crate) section: &'c Section<'a>,
+}
+
+impl TreeFields<'_, '_> {
+    /// The key's name in its table.
+    fn name(&self, key: crate::source::Key) -> &'static str {
+        use crate::source::Key::*;
+        match key {
+            FrontAxle => "front_axle",
+            RearAxle => "rear_axle",
+            Length => "length",
+            Width => "width",
+            FrontOverhang => "front_overhang",
+            SpinAngle => "spin_angle",
+            SpinDistance => "spin_distance",
+            FinalDistance => "final_distance",
+            // The damage width is `width`, or the `segments` it sums.
+            DamageWidth if !self.section.has("width") && self.section.has("segments") => "segments",
+            DamageWidth => "width",
+            Offset => "offset",
+            Pdof => "pdof",
+            Crush(_) => "crush",
+        }
+    }
+
+    /// The key's path and its value as written.
+    fn locate(&self, key: crate::source::Key) -> (String, String) {
+        let name = self.name(key);
+        let path = self.section.path_of(name);
+        let node = self.section.get(name);
+        match key {
+            crate::source::Key::Crush(k) => {
+                let value = match node {
+                    Some(Node::Array(items)) => items.get(k).map(Node::render).unwrap_or_default(),
+                    _ => String::new(),
+                };
+                (format!("{path}[{}]", k + 1), value)
+            }
+            _ => (path, node.map(Node::render).unwrap_or_default()),
+        }
+    }
+}
+
+impl crate::source::Fields for TreeFields<'_, '_> {
+    type Reported = Reported;
+
+    fn number(&mut self, key: crate::source::Key, range: Range) -> Checked<Option<f64>> {
+        let (dim, kind) = key.dimension();
+        self.ctx.opt_quantity(self.section, self.name(key), dim, kind, range)
+    }
+
+    fn missing(&mut self, key: crate::source::Key, what: &str) -> Reported {
+        let (dim, kind) = key.dimension();
+        let what = self.ctx.with_unit(what, dim, kind);
+        let path = self.section.path_of(self.name(key));
+        self.ctx.missing(path, &what)
+    }
+
+    fn broken(&mut self, key: crate::source::Key, rule: String, _: crate::source::Fault) -> Reported {
+        let (path, value) = self.locate(key);
+        self.ctx.error(path, value, rule)
+    }
+
+    fn show(&self, si: f64, dim: Dimension) -> String {
+        self.ctx.show(si, dim, LengthKind::Vehicle)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

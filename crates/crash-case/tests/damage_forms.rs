@@ -34,7 +34,7 @@ stiffness = { A = 143, B = 50, G = 203 }
     let d = case.vehicles[1].damage.as_ref().unwrap();
     let c = d.corner.as_ref().expect("corner part");
     assert_eq!(c.face, Face::Right);
-    assert_eq!(c.crush.len(), 3);
+    assert_eq!(c.crush().len(), 3);
     // Default offset: the part ends at the front-right corner. The SUV is
     // 192 in long: + forward (192 − 20)/2 = 86 in from the middle of the side.
     assert!((c.offset / INCH - 86.0).abs() < 1e-9, "{}", c.offset / INCH);
@@ -71,7 +71,7 @@ stiffness = { A = 356, B = 34, G = 1874 }
 "#,
     ));
     let d = case.vehicles[1].damage.as_ref().unwrap();
-    assert!(d.crush.is_empty() && d.segment_widths.is_empty());
+    assert!(d.crush().is_empty() && d.segment_widths().is_empty());
     let r = crash_core::reconstruct::reconstruct(&case);
     assert!(
         r.warnings.iter().any(|w| w.code == "contour_reconstructed"),

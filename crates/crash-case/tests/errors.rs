@@ -371,8 +371,8 @@ fn segments_must_match_the_crush_points() {
         ("# segments = [14, 14, 14, 14, 16]", "segments = [10, 20, 20, 20, 10]"),
     ]));
     let d = c.vehicles[0].damage.as_ref().unwrap();
-    assert!((d.width - 80.0 * 0.0254).abs() < 1e-12);
-    assert!((d.segment_widths[1] - 20.0 * 0.0254).abs() < 1e-12);
+    assert!((d.width() - 80.0 * 0.0254).abs() < 1e-12);
+    assert!((d.segment_widths()[1] - 20.0 * 0.0254).abs() < 1e-12);
 }
 
 #[test]

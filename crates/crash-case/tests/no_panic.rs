@@ -38,10 +38,17 @@ fn numbers(case: &Case) -> Vec<f64> {
             out.extend([t.spin_angle, t.spin_distance, t.final_distance, t.friction, t.braking]);
         }
         if let Some(d) = &v.damage {
-            out.extend([d.width, d.offset, d.scrape, d.stiffness.A, d.stiffness.B, d.stiffness.G]);
+            out.extend([
+                d.width(),
+                d.offset,
+                d.scrape,
+                d.stiffness.A,
+                d.stiffness.B,
+                d.stiffness.G,
+            ]);
             out.extend(d.pdof);
-            out.extend(&d.crush);
-            out.extend(&d.segment_widths);
+            out.extend(d.crush());
+            out.extend(d.segment_widths());
         }
     }
     out

@@ -24,7 +24,7 @@ fn template_parses_to_the_intersection_case() {
         let t = v.trajectory.as_ref().expect("trajectory");
         assert!(t.spin_angle.abs() > 0.0 && t.spin_distance > 0.0);
         let d = v.damage.as_ref().expect("damage");
-        assert_eq!(d.crush.len(), 6);
+        assert_eq!(d.crush().len(), 6);
         assert!(d.pdof.is_some());
     }
     assert_relative_eq!(
@@ -49,7 +49,7 @@ fn template_dimensions_are_plausible() {
         let lb = v.mass / POUND_MASS;
         assert!((1500.0..=7000.0).contains(&lb));
         let d = v.damage.as_ref().unwrap();
-        assert!(d.crush.iter().all(|c| *c <= 30.0 * INCH));
+        assert!(d.crush().iter().all(|c| *c <= 30.0 * INCH));
     }
     let front = c.vehicles[1].damage.as_ref().unwrap().stiffness;
     let a = crash_core::stiffness::us::a(1.0);

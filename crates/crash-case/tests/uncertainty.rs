@@ -368,7 +368,7 @@ fn crush_points_inside_arrays() {
     assert_eq!(b.target, Target::Crush(0, 4));
     same_distribution(b.distribution, Distribution::Uniform { min: 0.2032, max: 0.25 }, 1e-12);
     // The nominal crush as if plain: the midpoint 0.2266 m.
-    let crush = &c.vehicles[0].damage.as_ref().unwrap().crush;
+    let crush = &c.vehicles[0].damage.as_ref().unwrap().crush();
     assert_relative_eq!(crush[2], 0.3048, max_relative = 1e-12);
     assert_relative_eq!(crush[4], 0.2266, max_relative = 1e-12);
 }
@@ -547,7 +547,11 @@ fn damage_width_scales_its_segments() {
     let mut sampled = c.clone();
     assert!(Target::DamageWidth(0).set(&mut sampled, 80.0 * INCH));
     let d = sampled.vehicles[0].damage.as_ref().unwrap();
-    assert_relative_eq!(d.segment_widths.iter().sum::<f64>(), 80.0 * INCH, max_relative = 1e-12);
+    assert_relative_eq!(
+        d.segment_widths().iter().sum::<f64>(),
+        80.0 * INCH,
+        max_relative = 1e-12
+    );
 }
 
 #[test]

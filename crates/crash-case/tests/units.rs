@@ -47,13 +47,13 @@ fn us_case_values_in_si() {
     let d = v1.damage.as_ref().unwrap();
     assert_eq!(d.face, Face::Right);
     // Width from the segments: 14 × 4 + 16 = 72 in = 1.8288 m.
-    assert_relative_eq!(d.width, 1.8288, max_relative = 1e-12);
-    assert_eq!(d.segment_widths.len(), 5);
+    assert_relative_eq!(d.width(), 1.8288, max_relative = 1e-12);
+    assert_eq!(d.segment_widths().len(), 5);
     assert_relative_eq!(d.scrape, 0.0762, max_relative = 1e-12);
     assert_relative_eq!(d.stiffness.G, 489.304_377_678_655, max_relative = 1e-12);
     // Equal segments from width: 66 in / 5 = 13.2 in = 0.335 28 m.
     let d2 = v2.damage.as_ref().unwrap();
-    assert!(d2.segment_widths.iter().all(|w| (w - 0.33528).abs() < 1e-12));
+    assert!(d2.segment_widths().iter().all(|w| (w - 0.33528).abs() < 1e-12));
     // Barrier line (3.1b–d): V_o = 7.7 mph = 3.442 208 m/s, dV/dC = 21.12 /s,
     // M/w_T = 1723.651 006 kg / 1.8796 m.
     let per_width = 1723.651006 / 1.8796;

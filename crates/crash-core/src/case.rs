@@ -124,13 +124,10 @@ pub enum StiffnessSource {
 pub struct Damage {
     /// The damaged face.
     pub face: Face,
-    /// L, damage width (m). Equals the sum of `segment_widths`.
-    pub width: f64,
-    /// Crush depths C_0 … C_n at the segment ends (m), ordered clockwise
-    /// around the vehicle seen from above.
-    pub crush: Vec<f64>,
-    /// w_j, widths of the n segments between crush points (m).
-    pub segment_widths: Vec<f64>,
+    /// L, the crush depths C_0 … C_n and the segment widths w_j, held
+    /// together so that they always agree ([`CrushProfile`]).
+    #[serde(flatten)]
+    pub profile: CrushProfile,
     /// D, damage centre from the centre of the face (m): + toward the right
     /// (front and rear faces), + forward (side faces).
     pub offset: f64,
@@ -148,6 +145,216 @@ pub struct Damage {
     pub corner: Option<DamagePart>,
 }
 
+/// A crush profile: n + 1 crush depths C_0 … C_n over n segment widths
+/// w_1 … w_n, and the damage width L they span.
+///
+/// Invariant, kept by every constructor and method (the fields are
+/// private): either crush was measured, and then there are n + 1 ≥ 2 depths,
+/// each finite and ≥ 0, over exactly n segment widths, each finite and > 0,
+/// and L = Σ w_j (to a relative [`CrushProfile::SPAN_AGREEMENT`]: a width
+/// as given is kept, not rounded to the sum); or none was measured ([`CrushProfile::unmeasured`]), and
+/// then there are no depths and no segments and L (finite, ≥ 0) is the
+/// width alone (0: the other vehicle's). The crush functions
+/// ([`crate::crush::crush_energy`]) pair w_j with (C_{j−1}, C_j) and can
+/// trust the lengths; the Monte Carlo sampler changes one depth or the
+/// width in place ([`CrushProfile::set_depth`], [`CrushProfile::set_width`]),
+/// which can never change how many there are.
+/// Units: m.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CrushProfile {
+    /// L (m).
+    width: f64,
+    /// C_0 … C_n (m).
+    #[serde(rename = "crush")]
+    depths: Vec<f64>,
+    /// w_1 … w_n (m).
+    segment_widths: Vec<f64>,
+}
+
+/// L agrees with Σ w_j.
+fn spans(width: f64, widths: &[f64]) -> Result<(), ProfileError> {
+    let sum: f64 = widths.iter().sum();
+    if good_width(width) && (width - sum).abs() <= CrushProfile::SPAN_AGREEMENT * width.max(sum) {
+        Ok(())
+    } else {
+        Err(ProfileError::Span)
+    }
+}
+
+fn good_width(w: f64) -> bool {
+    w.is_finite() && w > 0.0
+}
+
+fn good_depth(c: f64) -> bool {
+    c.is_finite() && c >= 0.0
+}
+
+impl CrushProfile {
+    /// The relative difference allowed between a width as given and the
+    /// sum of its segment widths.
+    pub const SPAN_AGREEMENT: f64 = 1e-6;
+
+    /// A measured profile, checked: n + 1 ≥ 2 depths over n widths, the
+    /// widths > 0 and the depths ≥ 0, all finite; L = Σ w_j.
+    /// Units: m.
+    pub fn new(segment_widths: Vec<f64>, depths: Vec<f64>) -> Result<CrushProfile, ProfileError> {
+        let width = segment_widths.iter().sum();
+        CrushProfile::spanning(width, segment_widths, depths)
+    }
+
+    /// [`CrushProfile::new`] with L given: it must agree with Σ w_j to
+    /// [`CrushProfile::SPAN_AGREEMENT`] ([`ProfileError::Span`]) and is kept
+    /// as given.
+    pub fn spanning(width: f64, segment_widths: Vec<f64>, depths: Vec<f64>) -> Result<CrushProfile, ProfileError> {
+        let profile = CrushProfile {
+            width,
+            depths,
+            segment_widths,
+        };
+        profile.check()?;
+        Ok(profile)
+    }
+
+    /// [`CrushProfile::new`] with the depths equally spaced over `width`
+    /// (n = depths − 1 segments of width / n; L = `width` as given).
+    pub fn even(width: f64, depths: Vec<f64>) -> Result<CrushProfile, ProfileError> {
+        let n = depths.len().max(2) - 1;
+        CrushProfile::spanning(width, vec![width / n as f64; n], depths)
+    }
+
+    /// No crush measured: only the damage width (finite, ≥ 0; 0 = take the
+    /// other vehicle's), no depths, no segments.
+    pub fn unmeasured(width: f64) -> Result<CrushProfile, ProfileError> {
+        if !good_depth(width) {
+            return Err(ProfileError::Value);
+        }
+        Ok(CrushProfile {
+            width,
+            depths: Vec::new(),
+            segment_widths: Vec::new(),
+        })
+    }
+
+    /// Refill this profile in place with `depths` equally spaced over
+    /// `width`, reusing its storage (the batch's rows); checked as
+    /// [`CrushProfile::even`]. On an error the profile is left unmeasured.
+    pub fn refill_even(&mut self, width: f64, depths: &[f64]) -> Result<(), ProfileError> {
+        let n = depths.len().max(2) - 1;
+        self.depths.clear();
+        self.depths.extend_from_slice(depths);
+        self.segment_widths.clear();
+        self.segment_widths.resize(n, width / n as f64);
+        self.width = width;
+        match self.check() {
+            Ok(()) => Ok(()),
+            Err(e) => {
+                self.depths.clear();
+                self.segment_widths.clear();
+                self.width = 0.0;
+                Err(e)
+            }
+        }
+    }
+
+    fn check(&self) -> Result<(), ProfileError> {
+        if self.depths.len() < 2 {
+            return Err(ProfileError::TooFewPoints);
+        }
+        if self.segment_widths.len() + 1 != self.depths.len() {
+            return Err(ProfileError::Lengths {
+                points: self.depths.len(),
+                segments: self.segment_widths.len(),
+            });
+        }
+        if !self.segment_widths.iter().all(|w| good_width(*w)) || !self.depths.iter().all(|c| good_depth(*c)) {
+            return Err(ProfileError::Value);
+        }
+        spans(self.width, &self.segment_widths)
+    }
+
+    /// L, the damage width (m).
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+
+    /// C_0 … C_n (m); empty when none was measured.
+    pub fn depths(&self) -> &[f64] {
+        &self.depths
+    }
+
+    /// w_1 … w_n (m); one fewer than the depths (none when unmeasured).
+    pub fn segment_widths(&self) -> &[f64] {
+        &self.segment_widths
+    }
+
+    /// Whether crush depths were measured.
+    pub fn is_measured(&self) -> bool {
+        !self.depths.is_empty()
+    }
+
+    /// Set depth C_k (m, finite and ≥ 0) in place; the number of depths
+    /// cannot change. Never allocates.
+    pub fn set_depth(&mut self, k: usize, depth: f64) -> Result<(), ProfileError> {
+        let len = self.depths.len();
+        let slot = self.depths.get_mut(k).ok_or(ProfileError::Index { index: k, len })?;
+        if !good_depth(depth) {
+            return Err(ProfileError::Value);
+        }
+        *slot = depth;
+        Ok(())
+    }
+
+    /// Set L (m) in place, every segment width scaled with it (their
+    /// proportions kept); for an unmeasured profile, L alone. A measured
+    /// profile needs L > 0, an unmeasured one L ≥ 0, finite. Never allocates.
+    pub fn set_width(&mut self, width: f64) -> Result<(), ProfileError> {
+        if self.is_measured() {
+            if !good_width(width) {
+                return Err(ProfileError::Value);
+            }
+            let scale = width / self.width;
+            for w in &mut self.segment_widths {
+                *w *= scale;
+            }
+            if !self.segment_widths.iter().all(|w| good_width(*w)) {
+                return Err(ProfileError::Value);
+            }
+        } else if !good_depth(width) {
+            return Err(ProfileError::Value);
+        }
+        self.width = width;
+        Ok(())
+    }
+
+    /// Set L and the segment widths (m, each > 0, L their sum as
+    /// [`CrushProfile::spanning`] checks it) in place, keeping their number:
+    /// the sampler restores a nominal profile with it. For an unmeasured
+    /// profile, `widths` is empty and L ≥ 0. Never allocates.
+    pub fn set_span(&mut self, width: f64, widths: &[f64]) -> Result<(), ProfileError> {
+        if widths.len() != self.segment_widths.len() {
+            return Err(ProfileError::Lengths {
+                points: self.depths.len(),
+                segments: widths.len(),
+            });
+        }
+        if !self.is_measured() {
+            return self.set_width(width);
+        }
+        if !widths.iter().all(|w| good_width(*w)) {
+            return Err(ProfileError::Value);
+        }
+        spans(width, widths)?;
+        self.segment_widths.copy_from_slice(widths);
+        self.width = width;
+        Ok(())
+    }
+
+    /// The segment widths and the depths, taken apart.
+    pub fn into_parts(self) -> (Vec<f64>, Vec<f64>) {
+        (self.segment_widths, self.depths)
+    }
+}
+
 /// Why a crush profile cannot be one.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ProfileError {
@@ -162,6 +369,15 @@ pub enum ProfileError {
     },
     /// A width ≤ 0, a depth < 0, or a value not finite.
     Value,
+    /// A width L that is not the sum of the segment widths.
+    Span,
+    /// A crush point or segment that the profile does not have.
+    Index {
+        /// The 0-based index asked for.
+        index: usize,
+        /// How many there are.
+        len: usize,
+    },
 }
 
 impl std::fmt::Display for ProfileError {
@@ -174,6 +390,8 @@ impl std::fmt::Display for ProfileError {
                 points.saturating_sub(1)
             ),
             ProfileError::Value => write!(f, "segment widths must be > 0 and depths ≥ 0, all finite"),
+            ProfileError::Span => write!(f, "the damage width must be the sum of the segment widths"),
+            ProfileError::Index { index, len } => write!(f, "no item {index} in a profile of {len}"),
         }
     }
 }
@@ -193,38 +411,45 @@ impl Damage {
         crush: Vec<f64>,
         stiffness: Stiffness,
     ) -> Result<Damage, ProfileError> {
-        if crush.len() < 2 {
-            return Err(ProfileError::TooFewPoints);
-        }
-        if segment_widths.len() + 1 != crush.len() {
-            return Err(ProfileError::Lengths {
-                points: crush.len(),
-                segments: segment_widths.len(),
-            });
-        }
-        let good_width = |w: &f64| w.is_finite() && *w > 0.0;
-        let good_depth = |c: &f64| c.is_finite() && *c >= 0.0;
-        if !segment_widths.iter().all(good_width) || !crush.iter().all(good_depth) {
-            return Err(ProfileError::Value);
-        }
-        Ok(Damage {
+        Ok(Damage::on(face, CrushProfile::new(segment_widths, crush)?, stiffness))
+    }
+
+    /// A damage on `face` with a checked `profile`, otherwise as
+    /// [`Damage::new`]: centred, no estimated PDOF, no scraping, no corner,
+    /// its stiffness given.
+    pub fn on(face: Face, profile: CrushProfile, stiffness: Stiffness) -> Damage {
+        Damage {
             face,
-            width: segment_widths.iter().sum(),
-            crush,
-            segment_widths,
+            profile,
             offset: 0.0,
             pdof: None,
             stiffness,
             scrape: 0.0,
             corner: None,
             stiffness_source: StiffnessSource::Given,
-        })
+        }
     }
 
     /// [`Damage::new`] with n + 1 depths equally spaced over `width`.
     pub fn even(face: Face, width: f64, crush: Vec<f64>, stiffness: Stiffness) -> Result<Damage, ProfileError> {
-        let n = crush.len().max(2) - 1;
-        Damage::new(face, vec![width / n as f64; n], crush, stiffness)
+        Ok(Damage::on(face, CrushProfile::even(width, crush)?, stiffness))
+    }
+
+    /// L, damage width (m): the sum of the segment widths when crush was
+    /// measured ([`CrushProfile::width`]).
+    pub fn width(&self) -> f64 {
+        self.profile.width()
+    }
+
+    /// Crush depths C_0 … C_n (m), clockwise seen from above; empty when
+    /// none was measured.
+    pub fn crush(&self) -> &[f64] {
+        self.profile.depths()
+    }
+
+    /// w_j, the widths of the n segments between crush points (m).
+    pub fn segment_widths(&self) -> &[f64] {
+        self.profile.segment_widths()
     }
 
     /// ξ_n, the outward normal of the developed damaged surface (rad): the
@@ -235,7 +460,7 @@ impl Damage {
         let n = self.face.normal();
         let Some(c) = &self.corner else { return n };
         let m = c.face.normal();
-        let (w1, w2) = (self.width, c.width);
+        let (w1, w2) = (self.width(), c.width());
         let (x, y) = (w1 * n.cos() + w2 * m.cos(), w1 * n.sin() + w2 * m.sin());
         y.atan2(x)
     }
@@ -243,7 +468,7 @@ impl Damage {
     /// Σ B L over the parts: the structure's stiffness across the damage
     /// width (N/m), for the peak force 2.5.
     pub fn stiffness_width(&self) -> f64 {
-        self.stiffness.B * self.width + self.corner.as_ref().map_or(0.0, |c| c.stiffness.B * c.width)
+        self.stiffness.B * self.width() + self.corner.as_ref().map_or(0.0, |c| c.stiffness.B * c.width())
     }
 }
 
@@ -274,16 +499,31 @@ pub fn pdof_side_rule(pdof: f64, surface_normal: f64, surface: &str) -> Option<S
 pub struct DamagePart {
     /// The adjoining face this part lies on.
     pub face: Face,
-    /// Width of this part along its face (m).
-    pub width: f64,
-    /// Crush depths (m), clockwise seen from above.
-    pub crush: Vec<f64>,
-    /// Segment widths (m).
-    pub segment_widths: Vec<f64>,
+    /// Its width along its face, crush depths (clockwise seen from above)
+    /// and segment widths, in agreement ([`CrushProfile`]).
+    #[serde(flatten)]
+    pub profile: CrushProfile,
     /// Centre of this part from the centre of its face (m), as `Damage::offset`.
     pub offset: f64,
     /// A, B, G of the adjoining face.
     pub stiffness: Stiffness,
+}
+
+impl DamagePart {
+    /// Width of this part along its face (m).
+    pub fn width(&self) -> f64 {
+        self.profile.width()
+    }
+
+    /// Crush depths (m), clockwise seen from above.
+    pub fn crush(&self) -> &[f64] {
+        self.profile.depths()
+    }
+
+    /// Segment widths (m).
+    pub fn segment_widths(&self) -> &[f64] {
+        self.profile.segment_widths()
+    }
 }
 
 /// One vehicle, validated, SI.
@@ -559,7 +799,7 @@ mod tests {
         // Issue 11: `crush_energy` paired widths and depths with a `zip`,
         // silently dropping the extra ones; the constructor refuses them.
         let d = Damage::new(Face::Front, vec![0.5, 0.5], vec![0.2, 0.3, 0.2], steel()).unwrap();
-        assert!((d.width - 1.0).abs() < 1e-15);
+        assert!((d.width() - 1.0).abs() < 1e-15);
         assert_eq!(
             Damage::new(Face::Front, vec![0.5, 0.5, 0.5], vec![0.2, 0.3, 0.2], steel()),
             Err(ProfileError::Lengths { points: 3, segments: 3 })
@@ -577,6 +817,31 @@ mod tests {
             Err(ProfileError::Value)
         );
         let even = Damage::even(Face::Rear, 1.5, vec![0.1, 0.2, 0.3, 0.2], steel()).unwrap();
-        assert_eq!(even.segment_widths, vec![0.5, 0.5, 0.5]);
+        assert_eq!(even.segment_widths(), &[0.5, 0.5, 0.5]);
+    }
+
+    #[test]
+    fn a_profile_keeps_its_lengths_when_changed() {
+        // Issue 11: the sampler sets one depth or the width in place; the
+        // number of points never changes and the width stays the sum.
+        let mut p = CrushProfile::new(vec![0.5, 0.5], vec![0.2, 0.3, 0.2]).unwrap();
+        p.set_depth(1, 0.4).unwrap();
+        assert_eq!(p.depths(), &[0.2, 0.4, 0.2]);
+        assert_eq!(p.set_depth(3, 0.1), Err(ProfileError::Index { index: 3, len: 3 }));
+        assert_eq!(p.set_depth(0, -0.1), Err(ProfileError::Value));
+        p.set_width(2.0).unwrap();
+        assert_eq!(p.segment_widths(), &[1.0, 1.0]);
+        assert!((p.width() - 2.0).abs() < 1e-15);
+        assert!(p.set_span(1.0, &[1.0]).is_err());
+        assert_eq!(p.set_span(2.0, &[0.25, 0.75]), Err(ProfileError::Span));
+        p.set_span(1.0, &[0.25, 0.75]).unwrap();
+        assert!((p.width() - 1.0).abs() < 1e-15);
+        assert!(p.refill_even(1.0, &[0.1]).is_err());
+        assert!(!p.is_measured());
+        p.refill_even(1.2, &[0.1, 0.2, 0.3, 0.4]).unwrap();
+        assert_eq!(p.segment_widths().len(), 3);
+        let none = CrushProfile::unmeasured(0.0).unwrap();
+        assert!(none.depths().is_empty() && none.segment_widths().is_empty());
+        assert_eq!(CrushProfile::unmeasured(-1.0), Err(ProfileError::Value));
     }
 }

@@ -1,7 +1,7 @@
 //! Crush: energy over any profile (3.2b), oblique conversion (3.2c,d), mean
 //! crush (3.3), crush force (3.5) and the crush centroid.
 
-use crate::case::{Face, Stiffness, Vehicle};
+use crate::case::{CrushProfile, Face, Stiffness, Vehicle};
 
 /// Crush energy over n trapezoidal segments of any widths.
 ///
@@ -17,7 +17,7 @@ use crate::case::{Face, Stiffness, Vehicle};
 /// 12 × (6371.333 + 8875.333 + 9331.833 + 7568.5 + 4921.333) = 444 820 in·lb.
 ///
 /// ```
-/// use crash_core::case::Stiffness;
+/// use crash_core::case::{CrushProfile, Stiffness};
 /// use crash_core::crush::crush_energy;
 /// use crash_core::stiffness::us;
 /// use crash_core::units::{FOOT_POUND, INCH};
@@ -26,22 +26,20 @@ use crate::case::{Face, Stiffness, Vehicle};
 /// let inches = |v: &[f64]| v.iter().map(|x| x * INCH).collect::<Vec<_>>();
 /// let widths = inches(&[12.0; 5]);
 /// let crush = inches(&[8.0, 12.0, 14.0, 13.0, 10.0, 6.0]);
-/// let energy = crush_energy(stiffness, &widths, &crush); // J
+/// let profile = CrushProfile::new(widths, crush).unwrap(); // 6 depths over 5 widths
+/// let energy = crush_energy(stiffness, &profile); // J
 /// let in_lb = energy / (FOOT_POUND / 12.0);
 /// assert!((in_lb / 444_820.0 - 1.0).abs() < 1e-9);
 /// ```
 #[allow(non_snake_case)]
-pub fn crush_energy(stiffness: Stiffness, widths: &[f64], crush: &[f64]) -> f64 {
-    // A profile is n + 1 depths over n widths (`Damage::new` checks it).
-    debug_assert_eq!(
-        crush.len(),
-        widths.len() + 1,
-        "crush depths and segment widths disagree"
-    );
+pub fn crush_energy(stiffness: Stiffness, profile: &CrushProfile) -> f64 {
+    // n + 1 depths over n widths: the profile's invariant, so the pairing
+    // below takes every segment.
     let Stiffness { A, B, G } = stiffness;
-    widths
+    profile
+        .segment_widths()
         .iter()
-        .zip(crush.windows(2))
+        .zip(profile.depths().windows(2))
         .map(|(&w, c)| {
             let (c0, c1) = (c[0], c[1]);
             w * (G + 0.5 * A * (c0 + c1) + B / 6.0 * (c0 * c0 + c0 * c1 + c1 * c1))
@@ -263,12 +261,12 @@ pub fn crushed_area(widths: &[f64], crush: &[f64]) -> f64 {
 /// Units: m; returns (x, y) in m.
 /// Reference: the paper's Figure 2c (corner damage divided along the corner trace).
 pub fn damage_centroid(vehicle: &Vehicle, d: &crate::case::Damage) -> (f64, f64) {
-    let main = centroid_in_body(vehicle, d.face, d.offset, &d.segment_widths, &d.crush);
+    let main = centroid_in_body(vehicle, d.face, d.offset, d.segment_widths(), d.crush());
     let Some(c) = &d.corner else { return main };
-    let corner = centroid_in_body(vehicle, c.face, c.offset, &c.segment_widths, &c.crush);
+    let corner = centroid_in_body(vehicle, c.face, c.offset, c.segment_widths(), c.crush());
     let (a1, a2) = (
-        crushed_area(&d.segment_widths, &d.crush),
-        crushed_area(&c.segment_widths, &c.crush),
+        crushed_area(d.segment_widths(), d.crush()),
+        crushed_area(c.segment_widths(), c.crush()),
     );
     if a1 + a2 <= 0.0 {
         return main;
@@ -322,8 +320,12 @@ mod tests {
     }
 
     /// Energy in in·lb from US-unit inputs.
+    fn profile(widths: &[f64], crush: &[f64]) -> CrushProfile {
+        CrushProfile::new(widths.to_vec(), crush.to_vec()).unwrap()
+    }
+
     fn energy_in_lb(s: Stiffness, w: &[f64], c: &[f64]) -> f64 {
-        crush_energy(s, &inches(w), &inches(c)) / (FOOT_POUND / 12.0)
+        crush_energy(s, &profile(&inches(w), &inches(c))) / (FOOT_POUND / 12.0)
     }
 
     #[test]
@@ -391,7 +393,7 @@ mod tests {
         // seg 2: 19.320508 {900 + 150·9.237604 + (50/6)(48 + 16 + 5.3333)}
         //      = 19.320508 {900 + 1385.6406 + 577.7778} = 19.320508 × 2863.4184 = 55 322.7
         // Sum 168 329.5 in·lb.
-        let e = crush_energy(stiff(300.0, 50.0, 900.0), &p.widths, &p.crush) / (FOOT_POUND / 12.0);
+        let e = crush_energy(stiff(300.0, 50.0, 900.0), &profile(&p.widths, &p.crush)) / (FOOT_POUND / 12.0);
         assert_relative_eq!(e, 168_329.5, max_relative = 1e-6);
         // A steep profile against the angle fails: w' = 5 cos 60° + (0 − 10) sin 60° < 0.
         assert_eq!(
@@ -407,7 +409,7 @@ mod tests {
         let c = inches(&[8.0, 12.0, 14.0, 13.0, 10.0, 6.0]);
         for deg in [-40.0f64, -25.0, -5.0, 0.0, 10.0, 28.8, 45.0] {
             let p = oblique_profile(&w, &c, deg.to_radians()).unwrap();
-            let slow = crush_energy(s, &p.widths, &p.crush);
+            let slow = crush_energy(s, &profile(&p.widths, &p.crush));
             let fast = oblique_crush_energy(s, &w, &c, deg.to_radians()).unwrap();
             assert_relative_eq!(fast, slow, max_relative = 1e-14);
         }

@@ -199,12 +199,14 @@
 //! answer of the site branch is known; the crush is of the depth that such
 //! an impact leaves, and the damage branch finds nearly the same speeds from
 //! it. A [`case::Case`] built in code is trusted as a validated one:
-//! keep the rules of the case format yourself (`docs/case-format.md`: here,
-//! one more crush depth than segments, and the damage width their sum), or
-//! build it from a case file with the `crash-case` crate, which checks them.
+//! keep the rules of the case format yourself (`docs/case-format.md`; the
+//! crush profile's own, one more depth than segments and the damage width
+//! their sum, are kept by [`case::CrushProfile`], which cannot be built
+//! otherwise), or build it from a case file with the `crash-case` crate,
+//! which checks them all.
 //!
 //! ```
-//! use crash_core::case::{Case, Damage, Face, Mode, Options, Stiffness, Vehicle};
+//! use crash_core::case::{Case, CrushProfile, Damage, Face, Mode, Options, Stiffness, Vehicle};
 //! use crash_core::reconstruct::reconstruct;
 //! use crash_core::stiffness::us;
 //! use crash_core::units::{DEGREE, INCH, MPH, POUND_MASS};
@@ -236,13 +238,10 @@
 //! // Crush depths (in) evenly over 60 in of one face, the PDOF estimated on
 //! // the vehicle (deg), and the face's A, B, G (lb/in, lb/in², lb).
 //! fn damage(face: Face, crush_in: &[f64], pdof_deg: f64, [a, b, g]: [f64; 3]) -> Damage {
-//!     let n = crush_in.len() - 1;
-//!     let width = 60.0 * INCH;
+//!     let depths = crush_in.iter().map(|c| c * INCH).collect();
 //!     Damage {
 //!         face,
-//!         width,
-//!         crush: crush_in.iter().map(|c| c * INCH).collect(),
-//!         segment_widths: vec![width / n as f64; n],
+//!         profile: CrushProfile::even(60.0 * INCH, depths).unwrap(),
 //!         offset: 0.0,
 //!         pdof: Some(pdof_deg * DEGREE),
 //!         stiffness: Stiffness { A: us::a(a), B: us::b(b), G: us::g(g) },

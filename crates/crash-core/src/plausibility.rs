@@ -75,7 +75,7 @@ pub fn inputs(case: &Case) -> Vec<Warning> {
             }
         }
         if let Some(d) = &v.damage {
-            let deepest = d.crush.iter().cloned().fold(0.0, f64::max);
+            let deepest = d.crush().iter().cloned().fold(0.0, f64::max);
             if deepest > DEEP_CRUSH {
                 warn(
                     &mut list,

@@ -198,8 +198,8 @@ impl Target {
             FinalDistance(_) => t(v).map(|t| t.final_distance),
             Friction(_) => t(v).map(|t| t.friction),
             Braking(_) => t(v).map(|t| t.braking),
-            DamageWidth(_) => d(v).map(|d| d.width),
-            Crush(_, k) => d(v).and_then(|d| d.crush.get(k).copied()),
+            DamageWidth(_) => d(v).map(|d| d.width()),
+            Crush(_, k) => d(v).and_then(|d| d.crush().get(k).copied()),
             DamageOffset(_) => d(v).map(|d| d.offset),
             Pdof(_) => d(v).and_then(|d| d.pdof),
             StiffnessA(_) => d(v).map(|d| d.stiffness.A),
@@ -237,17 +237,10 @@ impl Target {
             FinalDistance(i) => traj(case, i).map(|t| &mut t.final_distance),
             Friction(i) => traj(case, i).map(|t| &mut t.friction),
             Braking(i) => traj(case, i).map(|t| &mut t.braking),
-            DamageWidth(i) => {
-                let Some(d) = dmg(case, i) else { return false };
-                if d.width > 0.0 {
-                    let scale = value / d.width;
-                    for w in d.segment_widths.iter_mut() {
-                        *w *= scale;
-                    }
-                }
-                Some(&mut d.width)
-            }
-            Crush(i, k) => dmg(case, i).and_then(|d| d.crush.get_mut(k)),
+            // The profile keeps its widths and depths in agreement: set
+            // through it (its number of points cannot change).
+            DamageWidth(i) => return dmg(case, i).is_some_and(|d| d.profile.set_width(value).is_ok()),
+            Crush(i, k) => return dmg(case, i).is_some_and(|d| d.profile.set_depth(k, value).is_ok()),
             DamageOffset(i) => dmg(case, i).map(|d| &mut d.offset),
             Pdof(i) => dmg(case, i).and_then(|d| d.pdof.as_mut()),
             StiffnessA(i) => dmg(case, i).map(|d| &mut d.stiffness.A),

@@ -26,7 +26,9 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
-use crash_core::case::{Damage, DamagePart, Face, LeverArm, ReboundFactor, Stiffness, Trajectory, Vehicle};
+use crash_core::case::{
+    CrushProfile, Damage, DamagePart, Face, LeverArm, ReboundFactor, Stiffness, Trajectory, Vehicle,
+};
 use crash_core::spin::{Runout, RunoutError, RunoutMethod};
 use crash_core::{crush, damage, momentum, spin};
 use rand_core::{Rng, SeedableRng};
@@ -1519,18 +1521,14 @@ fn corner_damage_centroid_matches_polygon_integration() {
         let inputs = || format!("main {main:?}, corner {corner:?} (used: {with_corner})");
         let d = Damage {
             face: main.face,
-            width: main.widths.iter().sum(),
-            crush: main.crush.clone(),
-            segment_widths: main.widths.clone(),
+            profile: CrushProfile::new(main.widths.clone(), main.crush.clone()).unwrap(),
             offset: main.offset,
             pdof: None,
             stiffness,
             scrape: 0.0,
             corner: with_corner.then(|| DamagePart {
                 face: corner.face,
-                width: corner.widths.iter().sum(),
-                crush: corner.crush.clone(),
-                segment_widths: corner.widths.clone(),
+                profile: CrushProfile::new(corner.widths.clone(), corner.crush.clone()).unwrap(),
                 offset: corner.offset,
                 stiffness,
             }),
@@ -1672,7 +1670,10 @@ fn crush_energy_matches_quadrature() {
             B: s[1],
             G: s[2],
         };
-        let prod = crush::crush_energy(stiffness, &x.widths, &x.crush);
+        let prod = crush::crush_energy(
+            stiffness,
+            &CrushProfile::new(x.widths.clone(), x.crush.clone()).unwrap(),
+        );
         // All terms are positive (A, B, G, c ≥ 0): no cancellation, pure
         // relative comparison.
         c.close(

@@ -129,7 +129,9 @@ fn scraping_that_dominates_the_energy_is_reported() {
     // Deep crush with the same scrape: R_s < 2, no warning.
     for v in [&mut v1, &mut v2] {
         let d = v.damage.as_mut().unwrap();
-        d.crush = vec![12.0 * INCH, 14.0 * INCH, 12.0 * INCH];
+        for (k, c) in [12.0, 14.0, 12.0].into_iter().enumerate() {
+            d.profile.set_depth(k, c * INCH).unwrap();
+        }
     }
     let r = reconstruct(&case(v1, v2));
     assert!(r.scraping_factor.unwrap() < 2.0);

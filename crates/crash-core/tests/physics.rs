@@ -297,9 +297,7 @@ proptest! {
         let mut rc = rear_impact(pdof, 180.0 - pdof);
         rc.options.restitution = Some(eps);
         if let Some(d) = rc.vehicles[0].damage.as_mut() {
-            let n = c.len() - 1;
-            d.crush = c.iter().map(|x| x * INCH).collect();
-            d.segment_widths = vec![d.width / n as f64; n];
+            d.profile = CrushProfile::even(d.width(), c.iter().map(|x| x * INCH).collect()).unwrap();
             d.scrape = scrape * INCH;
         }
         let r = reconstruct(&rc);

@@ -15,12 +15,10 @@ fn damage(face: Face, crush_in: &[f64], stiffness: Stiffness) -> Damage {
     let n = crush_in.len().max(2) - 1;
     Damage {
         face,
-        width,
-        crush: crush_in.iter().map(|c| c * INCH).collect(),
-        segment_widths: if crush_in.is_empty() {
-            Vec::new()
+        profile: if crush_in.is_empty() {
+            CrushProfile::unmeasured(width).unwrap()
         } else {
-            vec![width / n as f64; n]
+            CrushProfile::new(vec![width / n as f64; n], crush_in.iter().map(|c| c * INCH).collect()).unwrap()
         },
         offset: 0.0,
         pdof: None,
@@ -253,15 +251,12 @@ fn corner_damage_is_the_sum_of_its_parts() {
         G: us::g(203.0),
     };
     let mut front = damage(Face::Front, &[0.0, 6.0, 12.0], steel());
-    front.width = 30.0 * INCH;
-    front.segment_widths = vec![15.0 * INCH; 2];
+    front.profile.set_span(30.0 * INCH, &[15.0 * INCH; 2]).unwrap();
     front.offset = 20.0 * INCH;
     front.pdof = Some(45.0 * DEGREE);
     let part = DamagePart {
         face: Face::Right,
-        width: 20.0 * INCH,
-        crush: vec![12.0 * INCH, 5.0 * INCH, 0.0],
-        segment_widths: vec![10.0 * INCH; 2],
+        profile: CrushProfile::new(vec![10.0 * INCH; 2], vec![12.0 * INCH, 5.0 * INCH, 0.0]).unwrap(),
         offset: 80.0 * INCH,
         stiffness: side,
     };
@@ -270,13 +265,11 @@ fn corner_damage_is_the_sum_of_its_parts() {
     // Hand: the unit normals 0° and 90° weighted 30 and 20: atan2(20, 30) = 33.69°.
     assert_relative_eq!(corner.surface_normal() / DEGREE, 33.690_07, max_relative = 1e-6);
     let energy = |d: &Damage, xi_c_deg: f64| -> f64 {
-        crash_core::crush::oblique_crush_energy(d.stiffness, &d.segment_widths, &d.crush, xi_c_deg * DEGREE).unwrap()
+        crash_core::crush::oblique_crush_energy(d.stiffness, d.segment_widths(), d.crush(), xi_c_deg * DEGREE).unwrap()
     };
     let side_as_damage = Damage {
         face: Face::Right,
-        width: part.width,
-        crush: part.crush.clone(),
-        segment_widths: part.segment_widths.clone(),
+        profile: part.profile.clone(),
         offset: part.offset,
         pdof: Some(45.0 * DEGREE),
         stiffness: side,

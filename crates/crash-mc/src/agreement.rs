@@ -189,7 +189,7 @@ pub fn typical_uncertainties(case: &Case) -> Vec<Uncertain> {
             DamageWidth(i),
         ]);
         if let Some(d) = &v.damage {
-            targets.extend((0..d.crush.len()).map(|k| Crush(i, k)));
+            targets.extend((0..d.crush().len()).map(|k| Crush(i, k)));
         }
         targets.extend([DamageOffset(i), Pdof(i), StiffnessA(i), StiffnessB(i), Scrape(i)]);
     }

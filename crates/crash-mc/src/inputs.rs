@@ -122,8 +122,8 @@ impl Input {
     pub fn set(&self, case: &mut Case, value: f64) {
         if let (Some(seg), Target::DamageWidth(i)) = (&self.segments, self.uncertain.target) {
             if let Some(d) = case.vehicles[i].damage.as_mut() {
-                d.segment_widths.copy_from_slice(seg);
-                d.width = self.uncertain.nominal;
+                // The nominal profile (the width below scales it).
+                let _ = d.profile.set_span(self.uncertain.nominal, seg);
             }
         }
         self.uncertain.target.set(case, value);
@@ -246,7 +246,7 @@ impl Inputs {
             let sampler = check(u)?;
             let (min, max) = u.distribution.bounds();
             let segments = match u.target {
-                Target::DamageWidth(i) => case.vehicles[i].damage.as_ref().map(|d| d.segment_widths.clone()),
+                Target::DamageWidth(i) => case.vehicles[i].damage.as_ref().map(|d| d.segment_widths().to_vec()),
                 _ => None,
             };
             list.push(Input {

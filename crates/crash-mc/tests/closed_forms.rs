@@ -4,7 +4,7 @@
 
 mod common;
 
-use crash_core::case::{Case, Trajectory};
+use crash_core::case::{Case, CrushProfile, Trajectory};
 use crash_core::uncertain::{Distribution, Target};
 use crash_core::units::{Dimension, LengthKind, FOOT, FOOT_POUND, G, INCH, MPH};
 use crash_mc::{run, McOptions};
@@ -125,9 +125,8 @@ fn crush_energy_with_normal_crush_depths() {
     let mut case = crash_case::parse_case(text, crash_case::Format::Toml).unwrap();
     let (c, s) = (14.0 * INCH, 1.5 * INCH);
     let d = case.vehicles[0].damage.as_mut().unwrap();
-    d.crush = vec![c, c];
-    d.segment_widths = vec![d.width];
-    let (l, st) = (d.width, d.stiffness);
+    d.profile = CrushProfile::even(d.width(), vec![c, c]).unwrap();
+    let (l, st) = (d.width(), d.stiffness);
     for k in 0..2 {
         let t = Target::Crush(0, k);
         common::give(

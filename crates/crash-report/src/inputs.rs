@@ -101,16 +101,16 @@ pub(crate) fn damage(case: &Case, o: Out, lists: Lists) -> Vec<Row> {
         |label, eq, f: &dyn Fn(&Damage) -> String| row(label, eq, case, |x| x.damage.as_ref().map_or("—".into(), f));
     let mut rows = vec![
         dm(input::FACE, "", &|d| d.face.name().to_string()),
-        dm(input::DAMAGE_WIDTH, "", &|d| val(o, d.width, Length)),
+        dm(input::DAMAGE_WIDTH, "", &|d| val(o, d.width(), Length)),
     ];
     if lists == Lists::Short {
-        rows.push(dm(input::CRUSH_POINTS, "", &|d| format!("{}", d.crush.len())));
+        rows.push(dm(input::CRUSH_POINTS, "", &|d| format!("{}", d.crush().len())));
     }
     rows.extend([
         dm(input::CRUSH, "", &|d| match lists {
-            Lists::Short => short_list(o, &d.crush),
-            Lists::Full if d.crush.is_empty() => "none measured".to_string(),
-            Lists::Full => format!("{} {}", full_list(o, &d.crush), o.display(Length)),
+            Lists::Short => short_list(o, d.crush()),
+            Lists::Full if d.crush().is_empty() => "none measured".to_string(),
+            Lists::Full => format!("{} {}", full_list(o, d.crush()), o.display(Length)),
         }),
         dm(input::OFFSET, "", &|d| val(o, d.offset, Length)),
         dm(input::PDOF, "", &|d| opt(o, d.pdof, Angle)),
@@ -142,10 +142,10 @@ pub(crate) fn corner(case: &Case, o: Out, lists: Lists) -> Vec<Row> {
     };
     let mut rows = vec![
         cr(input::CORNER_FACE, "Fig. 2c", &|c| c.face.name().to_string()),
-        cr("  width", "", &|c| val(o, c.width, Length)),
+        cr("  width", "", &|c| val(o, c.width(), Length)),
         cr("  crush depths", "", &|c| match lists {
-            Lists::Short => short_list(o, &c.crush),
-            Lists::Full => full_list(o, &c.crush),
+            Lists::Short => short_list(o, c.crush()),
+            Lists::Full => full_list(o, c.crush()),
         }),
     ];
     let (a, b, g) = (ForcePerLength, ForcePerArea, Force);

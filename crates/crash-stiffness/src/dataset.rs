@@ -309,7 +309,10 @@ mod tests {
             let d = Dataset::nhtsa(v0_mph * MPH).unwrap();
             assert!(d.tests.len() > 700, "{}", d.tests.len());
             for t in &d.tests {
-                let e = crush_energy(t.stiffness, &t.test.segment_widths, &t.test.crush);
+                let e = crush_energy(
+                    t.stiffness,
+                    &crash_core::case::CrushProfile::new(t.test.segment_widths.clone(), t.test.crush.clone()).unwrap(),
+                );
                 let rel = (e - t.kinetic_energy).abs() / t.kinetic_energy;
                 assert!(
                     rel < 1e-9,

@@ -159,7 +159,10 @@ mod tests {
             for v0_mph in [0.0, 2.0, 5.0, 8.0] {
                 let (v, v0) = (v_kmh / 3.6, v0_mph * MPH);
                 let s = slope_for_energy(v, v0, profile_moments(&widths, &crush)).unwrap();
-                let e = crush_energy(from_barrier_line(v0, s, mass, w), &widths, &crush);
+                let e = crush_energy(
+                    from_barrier_line(v0, s, mass, w),
+                    &crash_core::case::CrushProfile::new(widths.to_vec(), crush.to_vec()).unwrap(),
+                );
                 assert!(close(e, 0.5 * mass * v * v, 1e-12), "{v_kmh} km/h, V_o {v0_mph} mph");
             }
         }
@@ -179,7 +182,7 @@ mod tests {
             proptest::prop_assume!(m.mean_square > 1e-6);
             let v = v0 + excess;
             let s = slope_for_energy(v, v0, m).unwrap();
-            let e = crush_energy(from_barrier_line(v0, s, mass, m.width), widths, &crush);
+            let e = crush_energy(from_barrier_line(v0, s, mass, m.width), &crash_core::case::CrushProfile::new(widths.to_vec(), crush.clone()).unwrap());
             let ke = 0.5 * mass * v * v;
             proptest::prop_assert!((e - ke).abs() <= 1e-10 * ke, "{} vs {}", e, ke);
         }

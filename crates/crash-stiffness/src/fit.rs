@@ -343,7 +343,11 @@ mod tests {
 
     /// The speed at which a profile's crush energy (3.2b) is the kinetic energy.
     fn speed_for(s: Stiffness, mass: f64, widths: &[f64], crush: &[f64]) -> f64 {
-        (2.0 * crush_energy(s, widths, crush) / mass).sqrt()
+        (2.0 * crush_energy(
+            s,
+            &crash_core::case::CrushProfile::new(widths.to_vec(), crush.to_vec()).unwrap(),
+        ) / mass)
+            .sqrt()
     }
 
     /// A profile of a given shape scaled so that its energy under `s`
@@ -435,7 +439,10 @@ mod tests {
         assert!(f.rms_residual < 1e-9);
         // Each test's own energy is reproduced by the fitted coefficients.
         for (test, r) in tests.iter().zip(&f.residuals) {
-            let e = crush_energy(f.stiffness, &test.segment_widths, &test.crush);
+            let e = crush_energy(
+                f.stiffness,
+                &crash_core::case::CrushProfile::new(test.segment_widths.clone(), test.crush.clone()).unwrap(),
+            );
             assert!(close(e, 0.5 * test.mass * test.speed * test.speed, 1e-9), "{}", r.label);
         }
     }

@@ -677,7 +677,7 @@ mod tests {
             String::from("# my tests\ntest_no,mass_kg,speed_kmh,damage_width_mm,c1_mm,c2_mm,c3_mm,c4_mm,remark\n");
         for (i, c_mm) in [250.0, 400.0, 550.0].iter().enumerate() {
             let c = c_mm / 1000.0;
-            let e = crush_energy(s, &[1.6], &[c, c]);
+            let e = crush_energy(s, &crash_core::case::CrushProfile::new(vec![1.6], vec![c, c]).unwrap());
             let v_kmh = (2.0 * e / 1500.0).sqrt() * 3.6;
             text.push_str(&format!("{},1500,{v_kmh:.12},1600,{c_mm},{c_mm},,,ok\n", i + 1));
         }

@@ -26,7 +26,7 @@
 use crate::generate::{TrueVehicle, Truth};
 use crate::population::{face_line, normal, stiffness_of};
 use crash_core::agreement::AgreementOptions;
-use crash_core::case::{Case, Damage, Mode, Options, Stiffness, StiffnessSource, Vehicle};
+use crash_core::case::{Case, CrushProfile, Damage, Mode, Options, Stiffness, StiffnessSource, Vehicle};
 use crash_core::uncertain::{Distribution, Target, Uncertain};
 use crash_core::units::{Dimension, LengthKind, UnitSystem, DEGREE};
 use rand_core::Rng;
@@ -131,9 +131,9 @@ fn vehicle(t: &TrueVehicle, name: &str, mass: f64, damage: Damage) -> Vehicle {
 fn damage(t: &TrueVehicle, crush: Vec<f64>, pdof: f64, stiffness: Stiffness, source: StiffnessSource) -> Damage {
     Damage {
         face: t.face,
-        width: t.damage_width,
-        crush,
-        segment_widths: t.segment_widths.clone(),
+        // The generator's profiles are n + 1 depths ≥ 0 over n widths > 0.
+        profile: CrushProfile::spanning(t.damage_width, t.segment_widths.clone(), crush)
+            .expect("a generated crush profile"),
         offset: t.offset,
         pdof: Some(pdof),
         stiffness,
@@ -335,7 +335,7 @@ pub fn planted(case: &Case, plant: Plant) -> Case {
             vec![(t, crash_core::angle::wrap(t.get(&c).unwrap_or(0.0) + offset))]
         }
         Plant::Crush { vehicle, factor } => {
-            let n = c.vehicles[vehicle].damage.as_ref().map_or(0, |d| d.crush.len());
+            let n = c.vehicles[vehicle].damage.as_ref().map_or(0, |d| d.crush().len());
             (0..n)
                 .map(|k| {
                     let t = Target::Crush(vehicle, k);

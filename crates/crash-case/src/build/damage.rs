@@ -1,6 +1,6 @@
 //! `[vehicle.damage]`: the crush profile and the stiffness of the face.
 
-use crash_core::case::{Damage, DamagePart, Face, Stiffness, StiffnessSource};
+use crash_core::case::{CrushProfile, Damage, DamagePart, Face, Stiffness, StiffnessSource};
 use crash_core::stiffness::{from_barrier_line, square_completing_G};
 use crash_core::units::Dimension::{Angle, Force, ForcePerArea, ForcePerLength, Length, Speed, SpeedPerLength};
 use crash_core::units::LengthKind::Vehicle as Body;
@@ -9,7 +9,8 @@ use crash_stiffness::dataset::{check_intercept, Dataset};
 use crash_stiffness::derive::DEFAULT_INTERCEPT;
 
 use super::vehicle::{TRAJECTORY_KEYS, VEHICLE_KEYS};
-use crate::fields::{Checked, Ctx, Range, Section};
+use crate::fields::{Checked, Ctx, Range, Section, TreeFields};
+use crate::source;
 use crate::tree::Node;
 
 /// Keys of `[vehicle.damage]`.
@@ -65,7 +66,6 @@ const BARRIER_LINE: &[&str] = &["intercept", "slope", "test_width"];
 const CLASS: &[&str] = &["class", "rear_adjusted"];
 const NHTSA: &[&str] = &["vehicle"];
 
-use crash_core::rules::FACE_ALLOWANCE;
 /// Relative agreement required between `width` and the sum of `segments`.
 const WIDTH_AGREEMENT: f64 = 1e-6;
 
@@ -74,6 +74,16 @@ pub(crate) struct Outline {
     pub(crate) mass: Checked<f64>,
     pub(crate) length: Checked<f64>,
     pub(crate) width: Checked<f64>,
+}
+
+impl Outline {
+    /// The length and width, for the shared rules.
+    fn outline(&self) -> source::Outline<crate::fields::Reported> {
+        source::Outline {
+            length: self.length,
+            width: self.width,
+        }
+    }
 }
 
 /// The damage table at `path` of a vehicle.
@@ -121,39 +131,12 @@ pub(crate) fn damage(ctx: &mut Ctx, path: &str, node: &Node, body: Outline) -> C
         Some(node) => stiffness(ctx, &d.path_of("stiffness"), node, face, &body),
     };
 
-    // The damage must fit on the face.
-    let face_size = face.and_then(|f| match f {
-        Face::Front | Face::Rear => body.width,
-        Face::Left | Face::Right => body.length,
-    });
-    if let (Ok(f), Ok(size), Ok(l), Ok(dd)) = (face, face_size, width, offset) {
-        let (size_key, along) = match f {
-            Face::Front | Face::Rear => ("width", "width"),
-            Face::Left | Face::Right => ("length", "length"),
-        };
-        if l > size * FACE_ALLOWANCE {
-            let key = if d.has("width") { "width" } else { "segments" };
-            let value = d.get(key).map(Node::render).unwrap_or_default();
-            let rule = format!(
-                "the damage is wider than the {} face: vehicle {size_key} is {}",
-                f.name(),
-                ctx.show(size, Length, Body)
-            );
-            ctx.error(d.path_of(key), value, rule);
-        } else if dd.abs() + l / 2.0 > size / 2.0 * FACE_ALLOWANCE {
-            let value = d.get("offset").map(Node::render).unwrap_or_default();
-            let rule = format!(
-                "the damage reaches past the end of the {} face: |offset| + width/2 = {} exceeds half the vehicle {along} ({})",
-                f.name(),
-                ctx.show(dd.abs() + l / 2.0, Length, Body),
-                ctx.show(size / 2.0, Length, Body)
-            );
-            ctx.error(d.path_of("offset"), value, rule);
-        }
-    }
-
+    // The damage must fit on the face, its crush within the vehicle.
+    let outline = body.outline();
+    let mut fields = TreeFields { ctx, section: &d };
+    source::placement_rule(&mut fields, &face, &outline, &width, &offset);
     if let (Ok(f), Ok(c)) = (&face, &crush) {
-        depth_rule(ctx, &d, *f, c, &body);
+        source::depth_rule(&mut fields, *f, c, &outline);
     }
     let corner = match d.get("corner") {
         None => Ok(None),
@@ -164,9 +147,7 @@ pub(crate) fn damage(ctx: &mut Ctx, path: &str, node: &Node, body: Outline) -> C
 
     let damage = Damage {
         face: face?,
-        width: width?,
-        crush: crush?,
-        segment_widths: segment_widths?,
+        profile: profile(ctx, &d, width?, segment_widths?, crush?)?,
         offset: offset?,
         pdof: pdof?,
         stiffness: stiffness?,
@@ -187,35 +168,7 @@ fn pdof_rule(ctx: &mut Ctx, d: &Section, damage: &Damage) -> Checked<()> {
     } else {
         damage.face.name()
     };
-    let Some(rule) = crash_core::case::pdof_side_rule(p, damage.surface_normal(), surface) else {
-        return Ok(());
-    };
-    let value = d.get("pdof").map(Node::render).unwrap_or_default();
-    Err(ctx.error(d.path_of("pdof"), value, rule))
-}
-
-/// Crush cannot be deeper than the vehicle: its length for the front and
-/// rear faces, its width for the sides.
-fn depth_rule(ctx: &mut Ctx, d: &Section, face: Face, crush: &[f64], body: &Outline) {
-    let (depth, what) = match face {
-        Face::Front | Face::Rear => (body.length, "length"),
-        Face::Left | Face::Right => (body.width, "width"),
-    };
-    let Ok(depth) = depth else { return };
-    if depth <= 0.0 {
-        return;
-    }
-    if let Some(k) = crush.iter().position(|&c| c >= depth) {
-        let value = match d.get("crush") {
-            Some(Node::Array(items)) => items.get(k).map(Node::render).unwrap_or_default(),
-            _ => String::new(),
-        };
-        let rule = format!(
-            "deeper than the vehicle's {what} ({}): crush cannot pass through the vehicle",
-            ctx.show(depth, Length, Body)
-        );
-        ctx.error(format!("{}[{}]", d.path_of("crush"), k + 1), value, rule);
-    }
+    source::pdof_rule(&mut TreeFields { ctx, section: d }, p, damage.surface_normal(), surface)
 }
 
 /// `[vehicle.damage.corner]`: the part of a corner damage on the face
@@ -256,7 +209,7 @@ fn corner(ctx: &mut Ctx, path: &str, node: &Node, main: Face, body: &Outline) ->
     let segments = segments(ctx, &c, points);
     let (width, segment_widths) = damage_width(ctx, &c, &crush, segments);
     if let (Ok(f), Ok(cr)) = (&face, &crush) {
-        depth_rule(ctx, &c, *f, cr, body);
+        source::depth_rule(&mut TreeFields { ctx, section: &c }, *f, cr, &body.outline());
     }
     let stiffness = match (c.get("stiffness"), &face) {
         (None, _) => Err(ctx.missing(c.path_of("stiffness"), "the coefficients of the adjoining face")),
@@ -284,11 +237,25 @@ fn corner(ctx: &mut Ctx, path: &str, node: &Node, main: Face, body: &Outline) ->
     let offset = ctx.quantity_or(&c, "offset", Length, Body, Range::ANY, default);
     Ok(DamagePart {
         face: face?,
-        width: width?,
-        crush: crush?,
-        segment_widths: segment_widths?,
+        profile: profile(ctx, &c, width?, segment_widths?, crush?)?,
         offset: offset?,
         stiffness: stiffness?,
+    })
+}
+
+/// The checked profile of a damage or corner part from its read width,
+/// segments and depths: none measured when there are no depths. The rules
+/// above have been checked, so [`CrushProfile::new`] agrees; its error is
+/// reported at `crush` should it not.
+fn profile(ctx: &mut Ctx, d: &Section, width: f64, segments: Vec<f64>, crush: Vec<f64>) -> Checked<CrushProfile> {
+    let built = if crush.is_empty() {
+        CrushProfile::unmeasured(width)
+    } else {
+        CrushProfile::spanning(width, segments, crush)
+    };
+    built.map_err(|e| {
+        let value = d.get("crush").map(Node::render).unwrap_or_default();
+        ctx.error(d.path_of("crush"), value, e.to_string())
     })
 }
 

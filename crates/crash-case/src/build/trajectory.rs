@@ -12,7 +12,7 @@ use crash_core::units::LengthKind::{Ground, Vehicle as Body};
 use super::scene::{SceneRead, SCENE_KEYS};
 use super::vehicle::VEHICLE_KEYS;
 use crate::build::damage::DAMAGE_KEYS;
-use crate::fields::{plain, Checked, Ctx, Range, Reported, Section};
+use crate::fields::{plain, Checked, Ctx, Range, Reported, Section, TreeFields};
 use crate::tree::Node;
 
 /// Keys of `[vehicle.trajectory]`.
@@ -99,23 +99,8 @@ fn run_out(ctx: &mut Ctx, t: &Section, geometry: Geometry) -> (Checked<f64>, Che
     let keys = ["spin_angle", "spin_distance", "final_distance"];
     match geometry {
         Geometry::Keys => {
-            let spin_angle = ctx.quantity_or(t, "spin_angle", Angle, Body, Range::ANY, 0.0);
-            let spin_distance = ctx.req_quantity(
-                t,
-                "spin_distance",
-                Length,
-                Ground,
-                Range::NON_NEGATIVE,
-                "travel of the mass centre while spinning",
-            );
-            let final_distance = ctx.quantity_or(t, "final_distance", Length, Ground, Range::NON_NEGATIVE, 0.0);
-            if let (Ok(psi), Ok(s)) = (spin_angle, spin_distance) {
-                if psi.abs() > 0.0 && s <= 0.0 {
-                    let value = t.get("spin_distance").map(Node::render).unwrap_or_default();
-                    ctx.error(t.path_of("spin_distance"), value, "a spin needs a spin distance > 0");
-                }
-            }
-            (spin_angle, spin_distance, final_distance)
+            let mut fields = TreeFields { ctx, section: t };
+            crate::source::run_out(&mut fields, "travel of the mass centre while spinning")
         }
         Geometry::Failed(reported) => (Err(reported), Err(reported), Err(reported)),
         Geometry::Scene(scene) => {

@@ -6,7 +6,7 @@ use crash_core::units::Dimension::{self, Angle, Inertia, Length, Mass, Speed, Ya
 use crash_core::units::LengthKind::Vehicle as Body;
 
 use super::damage::{self, DAMAGE_KEYS, STIFFNESS_KEYS};
-use crate::fields::{Checked, Ctx, Range, Section};
+use crate::fields::{Checked, Ctx, Range, Section, TreeFields};
 use crate::tree::Node;
 
 // The scene and trajectory readers are children of this module, in files
@@ -120,17 +120,8 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
     let length = outline(ctx, "length", Range::POSITIVE, "overall length");
     let width = outline(ctx, "width", Range::POSITIVE, "overall width");
     let front_overhang = outline(ctx, "front_overhang", Range::NON_NEGATIVE, "front axle to front face");
-    if let (Ok(Some(l)), Ok(a), Ok(b), Ok(o)) = (length, a, b, front_overhang) {
-        let body = o.unwrap_or(0.0) + a + b;
-        if body >= l {
-            let value = v.get("length").map(Node::render).unwrap_or_default();
-            let rule = format!(
-                "must exceed front_overhang + front_axle + rear_axle = {}",
-                ctx.show(body, Length, Body)
-            );
-            ctx.error(v.path_of("length"), value, rule);
-        }
-    }
+    let mut fields = TreeFields { ctx, section: &v };
+    crate::source::outline_rule(&mut fields, &length, (&a, &b), &front_overhang);
 
     let is_stopped = stopped.unwrap_or(false);
     let scene = v

@@ -3,7 +3,7 @@
 
 use super::{heading, Notes, PdofSource, Reconstruction, VehicleResult};
 use crate::angle::wrap;
-use crate::case::{Case, Damage, Mode, Oblique, ReboundFactor, Stiffness};
+use crate::case::{Case, CrushProfile, Damage, Mode, Oblique, ReboundFactor, Stiffness};
 use crate::units::DEGREE;
 use crate::warning::Code;
 use crate::{crush, damage, momentum};
@@ -159,8 +159,7 @@ const CRASH3_G_TOLERANCE: f64 = 0.02;
 /// One part of a damage profile: its face normal, profile and coefficients.
 struct Part<'a> {
     normal: f64,
-    widths: &'a [f64],
-    crush: &'a [f64],
+    profile: &'a CrushProfile,
     stiffness: Stiffness,
 }
 
@@ -168,21 +167,19 @@ struct Part<'a> {
 /// the corner part on the adjoining face if there is one.
 ///
 /// In CRASH3 mode each part's G is A²/(2B), as CRASH3 always took it.
-fn parts<'a>(d: &'a Damage, widths: &'a [f64], crush: &'a [f64], mode: Mode) -> [Option<Part<'a>>; 2] {
+fn parts<'a>(d: &'a Damage, profile: &'a CrushProfile, mode: Mode) -> [Option<Part<'a>>; 2] {
     let coefficients = |k: Stiffness| match mode {
         Mode::Revised => k,
         Mode::Crash3 => crash3_stiffness(k),
     };
     let main = Part {
         normal: d.face.normal(),
-        widths,
-        crush,
+        profile,
         stiffness: coefficients(d.stiffness),
     };
     let corner = d.corner.as_ref().map(|c| Part {
         normal: c.face.normal(),
-        widths: &c.segment_widths,
-        crush: &c.crush,
+        profile: &c.profile,
         stiffness: coefficients(c.stiffness),
     });
     [Some(main), corner]
@@ -207,16 +204,17 @@ fn crush_of(
     let (mut energy, mut factored, mut depth_area, mut width, mut force) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for p in parts.iter().flatten() {
         let xi_r = momentum::force_angle_from_normal(p.normal, pdof);
-        let part_width: f64 = p.widths.iter().sum();
+        let (widths, crush) = (p.profile.segment_widths(), p.profile.depths());
+        let part_width: f64 = widths.iter().sum();
         let (e, f, cos) = if factor_mode {
-            let e = crush::crush_energy(p.stiffness, p.widths, p.crush);
+            let e = crush::crush_energy(p.stiffness, p.profile);
             (
                 e,
                 crush::crash3_oblique_factor(xi_r, case.options.oblique_factor_cap),
                 1.0,
             )
         } else {
-            match crush::oblique_crush_energy(p.stiffness, p.widths, p.crush, xi_r) {
+            match crush::oblique_crush_energy(p.stiffness, widths, crush, xi_r) {
                 Ok(e) => (e, 1.0, xi_r.cos()),
                 Err(j) => {
                     notes.warn(
@@ -233,9 +231,9 @@ fn crush_of(
         };
         energy += e;
         factored += e * f;
-        depth_area += crush::crushed_area(p.widths, p.crush) / cos;
+        depth_area += crush::crushed_area(widths, crush) / cos;
         width += part_width;
-        force += crush::crush_force(p.stiffness, p.widths, p.crush, if factor_mode { 0.0 } else { xi_r });
+        force += crush::crush_force(p.stiffness, widths, crush, if factor_mode { 0.0 } else { xi_r });
     }
     Some(Crush {
         energy,
@@ -255,16 +253,16 @@ fn crush_of(
 /// Units: N, m, N/m, N/m²; returns (segment widths, crush depths) in m.
 /// Reference: Fonda, CRASH Revisited, text after eq. 3.5 ("reconstruct crush
 /// data for the missing vehicle by assuming a matching contour and peak force").
-fn matching_contour(d: &Damage, other: &Damage, other_force: f64, crush_angle: f64) -> (Vec<f64>, Vec<f64>) {
-    let width = if d.width > 0.0 { d.width } else { other.width };
-    let n = other.crush.len() - 1;
+fn matching_contour(d: &Damage, other: &Damage, other_force: f64, crush_angle: f64) -> Option<CrushProfile> {
+    let width = if d.width() > 0.0 { d.width() } else { other.width() };
+    let n = other.crush().len() - 1;
     let widths: Vec<f64> = other
-        .segment_widths
+        .segment_widths()
         .iter()
         .rev()
-        .map(|w| w * width / other.width)
+        .map(|w| w * width / other.width())
         .collect();
-    let shape: Vec<f64> = other.crush.iter().rev().cloned().collect();
+    let shape: Vec<f64> = other.crush().iter().rev().cloned().collect();
     let mean_shape = crush::mean_crush_measured(&widths, &shape);
     let cos = if crush_angle.cos() > 0.0 {
         crush_angle.cos()
@@ -277,7 +275,7 @@ fn matching_contour(d: &Damage, other: &Damage, other_force: f64, crush_angle: f
     } else {
         vec![mean; n + 1]
     };
-    (widths, crush)
+    CrushProfile::new(widths, crush).ok()
 }
 
 /// The damage branch: crush energies, E*, ΔV, yaw rates, 5.1.
@@ -315,7 +313,12 @@ fn movers(case: &Case, notes: &mut Notes) -> Option<&'static [usize]> {
         );
         return None;
     }
-    let with_crush = |i: usize| case.vehicles[i].damage.as_ref().is_some_and(|d| !d.crush.is_empty());
+    let with_crush = |i: usize| {
+        case.vehicles[i]
+            .damage
+            .as_ref()
+            .is_some_and(|d| d.profile.is_measured())
+    };
     if movers.iter().all(|&i| !with_crush(i)) {
         notes.warn(
             Code::NoDamageData,
@@ -335,7 +338,12 @@ fn crush_all(
     out: &mut [VehicleResult; 2],
     notes: &mut Notes,
 ) -> [Option<Crush>; 2] {
-    let with_crush = |i: usize| case.vehicles[i].damage.as_ref().is_some_and(|d| !d.crush.is_empty());
+    let with_crush = |i: usize| {
+        case.vehicles[i]
+            .damage
+            .as_ref()
+            .is_some_and(|d| d.profile.is_measured())
+    };
     let mut crushes: [Option<Crush>; 2] = [None, None];
     let order: [usize; 2] = match movers {
         [a, b] if !with_crush(*a) => [*b, *a],
@@ -391,13 +399,14 @@ fn vehicle_crush(
         // applies (1 + tan² ξ_c) to the energy.
         o.crush_angle = Some(xi_r);
     }
-    let c = if d.crush.is_empty() {
+    let c = if !d.profile.is_measured() {
         let other = 1 - i;
         let (Some(od), Some(oc)) = (case.vehicles[other].damage.as_ref(), crushes[other].as_ref()) else {
             return None;
         };
         let angle = if factor_mode { 0.0 } else { xi_r };
-        let (widths, profile) = matching_contour(d, od, oc.force, angle);
+        let contour = matching_contour(d, od, oc.force, angle)?;
+        let (widths, profile) = (contour.segment_widths(), contour.depths());
         notes.warn(
             Code::ContourReconstructed,
             format!(
@@ -405,29 +414,15 @@ fn vehicle_crush(
                 i + 1,
                 other + 1,
                 notes.show.force(oc.force),
-                notes.show.length(crush::mean_crush_measured(&widths, &profile))
+                notes.show.length(crush::mean_crush_measured(widths, profile))
             ),
         );
-        out[i].crush_centroid = Some(crush::centroid_in_body(v, d.face, d.offset, &widths, &profile));
-        let c = crush_of(
-            case,
-            i,
-            &parts(d, &widths, &profile, case.mode),
-            pdof,
-            factor_mode,
-            notes,
-        );
-        out[i].reconstructed_crush = Some(profile);
+        out[i].crush_centroid = Some(crush::centroid_in_body(v, d.face, d.offset, widths, profile));
+        let c = crush_of(case, i, &parts(d, &contour, case.mode), pdof, factor_mode, notes);
+        out[i].reconstructed_crush = Some(profile.to_vec());
         c
     } else {
-        crush_of(
-            case,
-            i,
-            &parts(d, &d.segment_widths, &d.crush, case.mode),
-            pdof,
-            factor_mode,
-            notes,
-        )
+        crush_of(case, i, &parts(d, &d.profile, case.mode), pdof, factor_mode, notes)
     };
     let o = &mut out[i];
     let centroid = o.crush_centroid.expect("set for every damaged vehicle");

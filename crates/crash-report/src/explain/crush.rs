@@ -107,7 +107,11 @@ impl<'a> OnPart<'a> {
         let energy = if convert {
             crush::oblique_crush_energy(part.stiffness, &part.widths, &part.crush, xi_c).ok()
         } else {
-            Some(crush::crush_energy(part.stiffness, &part.widths, &part.crush))
+            // The part's lengths agree (it is the case's or the damage
+            // branch's profile), so the profile is always built.
+            crash_core::case::CrushProfile::new(part.widths.clone(), part.crush.clone())
+                .ok()
+                .map(|p| crush::crush_energy(part.stiffness, &p))
         };
         Some(OnPart {
             on,
@@ -165,7 +169,7 @@ impl<'a> OnPart<'a> {
             self.part.face.name(),
             x.given_lengths(&self.part.crush),
             x.given_lengths(&self.part.widths),
-            if self.d.crush.is_empty() && self.part.face == self.d.face {
+            if !self.d.profile.is_measured() && self.part.face == self.d.face {
                 "; contour reconstructed to match the other vehicle's crush force (3.5)"
             } else {
                 ""

@@ -379,13 +379,13 @@ fn peak_force(o: &Of) -> Option<Fill> {
     let (force, dv, d, x) = (o.r().peak_force?, o.r().delta_v?, o.damage()?, o.x());
     let b = |s| n(x.b_value(s));
     let bl = match &d.corner {
-        None => format!("{} × {}", b(d.stiffness), g(x.len(d.width))),
+        None => format!("{} × {}", b(d.stiffness), g(x.len(d.width()))),
         Some(c) => format!(
             "({} × {} + {} × {})",
             b(d.stiffness),
-            g(x.len(d.width)),
+            g(x.len(d.width())),
             b(c.stiffness),
-            g(x.len(c.width))
+            g(x.len(c.width()))
         ),
     };
     let (dv, m) = (n(x.speed(dv)), g(x.mass(o.v().mass)));

@@ -57,19 +57,19 @@ pub(super) struct Part {
 /// (segment widths, depths), measured or reconstructed (m).
 pub(crate) fn main_profile(case: &Case, rec: &Reconstruction, i: usize) -> Option<(Vec<f64>, Vec<f64>)> {
     let d = case.vehicles[i].damage.as_ref()?;
-    if !d.crush.is_empty() {
-        return Some((d.segment_widths.clone(), d.crush.clone()));
+    if d.profile.is_measured() {
+        return Some((d.segment_widths().to_vec(), d.crush().to_vec()));
     }
     let profile = rec.vehicles[i].reconstructed_crush.clone()?;
     let other = case.vehicles[1 - i].damage.as_ref()?;
     // The matching contour's widths: the other's segments, reversed, over
     // this vehicle's damage width (its shape is the other's, reversed).
-    let width = if d.width > 0.0 { d.width } else { other.width };
+    let width = if d.width() > 0.0 { d.width() } else { other.width() };
     let widths = other
-        .segment_widths
+        .segment_widths()
         .iter()
         .rev()
-        .map(|w| w * width / other.width)
+        .map(|w| w * width / other.width())
         .collect();
     Some((widths, profile))
 }
@@ -236,8 +236,8 @@ impl Ctx<'_> {
         if let Some(c) = &d.corner {
             parts.push(Part {
                 face: c.face,
-                widths: c.segment_widths.clone(),
-                crush: c.crush.clone(),
+                widths: c.segment_widths().to_vec(),
+                crush: c.crush().to_vec(),
                 stiffness: c.stiffness,
             });
         }

@@ -100,7 +100,7 @@ impl<'a> Profile<'a> {
         let mut parts = super::scene::crush_parts(case, rec, i);
         if parts.is_empty() {
             // No crush and none reconstructed: the damage width on the surface.
-            parts.push((d.face, d.offset, vec![d.width], vec![0.0, 0.0]));
+            parts.push((d.face, d.offset, vec![d.width()], vec![0.0, 0.0]));
         }
         let pdof = r.pdof_damage.or(r.pdof);
         // The force line: through the centroid along φ = PDOF − 180° (body axes).
@@ -270,13 +270,13 @@ impl<'a> Profile<'a> {
             .collect();
         let mut lines = vec![
             format!("C = {} {}", crush_list.join(", "), self.lu),
-            format!("L = {}, D = {}", self.len(d.width), self.len(d.offset)),
+            format!("L = {}, D = {}", self.len(d.width()), self.len(d.offset)),
         ];
         if let Some(c) = &d.corner {
             lines.push(format!(
                 "corner part on the {} face, L = {}",
                 c.face.name(),
-                self.len(c.width)
+                self.len(c.width())
             ));
         }
         lines.extend(

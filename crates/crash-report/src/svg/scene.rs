@@ -184,7 +184,7 @@ fn barrier(case: &Case, mover: usize, at: &Pose) -> Option<Vec<P>> {
     let n = d.face.normal();
     let (nx, ny) = (n.cos(), n.sin());
     let (tx, ty) = (-ny, nx);
-    let half = 0.5 * d.width + 0.3;
+    let half = 0.5 * d.width() + 0.3;
     let depth = 0.8;
     let corners = [
         (c.0 + tx * half, c.1 + ty * half),
@@ -565,7 +565,7 @@ pub(crate) fn crush_parts(
         parts.push((d.face, d.offset, widths, crush));
     }
     if let Some(c) = &d.corner {
-        parts.push((c.face, c.offset, c.segment_widths.clone(), c.crush.clone()));
+        parts.push((c.face, c.offset, c.segment_widths().to_vec(), c.crush().to_vec()));
     }
     parts
 }
