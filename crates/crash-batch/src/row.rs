@@ -15,11 +15,9 @@ use std::f64::consts::{PI, TAU};
 use std::sync::RwLock;
 
 use crash_core::case::{Case, CrushProfile, Damage, Face, Mode, Stiffness, StiffnessSource, Trajectory, Vehicle};
-use crash_core::stiffness::square_completing_G;
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
 use crash_stiffness::classes::{class_stiffness, default_test_width, ClassFace};
-use crash_stiffness::dataset::{check_intercept, Dataset};
-use crash_stiffness::derive::DEFAULT_INTERCEPT;
+use crash_stiffness::dataset::Dataset;
 
 use crate::columns::{CaseColumn, Class, Role, Schema, Slot, CRUSH, SLOTS};
 use crate::error::{shorten, ErrorKind, RowError};
@@ -146,16 +144,6 @@ impl Rule {
     }
     fn describe(self) -> String {
         self.interval().describe()
-    }
-}
-
-/// An angle wrapped to (−π, π], exactly as a case file's PDOF is.
-fn wrap_angle(x: f64) -> f64 {
-    let w = x.rem_euclid(TAU);
-    if w > PI {
-        w - TAU
-    } else {
-        w
     }
 }
 
@@ -454,8 +442,15 @@ fn slot_of(key: Key) -> Slot {
         Key::FinalDistance => Slot::FinalDistance,
         Key::DamageWidth => Slot::DamageWidth,
         Key::Offset => Slot::Offset,
+        Key::SeparationSpeed => Slot::SeparationSpeed,
+        Key::SeparationYawRate => Slot::SeparationYawRate,
         Key::Pdof => Slot::Pdof,
+        Key::Scrape => Slot::Scrape,
         Key::Crush(k) => CRUSH[k],
+        Key::StiffnessA => Slot::A,
+        Key::StiffnessB => Slot::B,
+        Key::StiffnessG => Slot::G,
+        Key::TestsIntercept => Slot::NhtsaIntercept,
     }
 }
 
@@ -477,12 +472,20 @@ impl Fields for RowFields<'_, '_, '_> {
     }
 
     fn missing(&mut self, key: Key, what: &str) {
-        // A row's run-out columns are optional together: say so.
-        let when = match key {
-            Key::SpinAngle | Key::SpinDistance | Key::FinalDistance => " (with a run-out)",
-            _ => "",
+        // A row's run-out columns are optional together: say so; its
+        // stiffness columns are named by their letter.
+        let (name, when) = match key {
+            Key::SpinAngle | Key::SpinDistance | Key::FinalDistance => ("", " (with a run-out)"),
+            Key::StiffnessA => ("stiffness A, ", ""),
+            Key::StiffnessB => ("stiffness B, ", ""),
+            _ => ("", ""),
         };
-        self.c.missing(self.v, slot_of(key), &format!("{what}{when}"));
+        self.c.missing(self.v, slot_of(key), &format!("{name}{what}{when}"));
+    }
+
+    fn missing_with_damage(&mut self, key: Key, what: &str) {
+        self.c
+            .missing(self.v, slot_of(key), &format!("{what}; needed with damage"));
     }
 
     fn broken(&mut self, key: Key, rule: String, fault: Fault) {
@@ -507,25 +510,13 @@ macro_rules! all {
 
 fn vehicle(c: &mut Check, v: usize, ctx: &Context) -> Result<VehicleIn, ()> {
     let mass = c.req(v, Slot::Mass, Rule::Positive, "the vehicle's weight or mass");
-    let a = c.req(v, Slot::FrontAxle, Rule::Positive, "a, mass centre to front axle");
-    let b = c.req(v, Slot::RearAxle, Rule::Positive, "b, mass centre to rear axle");
+    let (a, b) = source::axles(&mut RowFields { c, v });
     let k = c.req(v, Slot::YawRadius, Rule::Positive, "k, yaw radius of gyration");
     let has_damage = c.any(v, DAMAGE_SLOTS);
-    let outline = |c: &mut Check, slot: Slot, rule: Rule, what: &str| match c.opt(v, slot, rule) {
-        Ok(None) if has_damage => {
-            c.missing(v, slot, &format!("{what}; needed with damage"));
-            Err(())
-        }
-        other => other,
-    };
-    let length = outline(c, Slot::Length, Rule::Positive, "overall length");
-    let width = outline(c, Slot::Width, Rule::Positive, "overall width");
-    let overhang = outline(c, Slot::FrontOverhang, Rule::NonNegative, "front axle to front face");
-    source::outline_rule(&mut RowFields { c, v }, &length, (&a, &b), &overhang);
+    let (length, width, overhang) = source::outline(&mut RowFields { c, v }, has_damage, (&a, &b));
     let sideslip = c.or(v, Slot::ApproachSideslip, Rule::Any, 0.0);
     let separation_course = c.opt(v, Slot::SeparationCourse, Rule::Any);
-    let separation_speed = c.opt(v, Slot::SeparationSpeed, Rule::NonNegative);
-    let separation_yaw_rate = c.opt(v, Slot::SeparationYawRate, Rule::Any);
+    let (separation_speed, separation_yaw_rate) = source::separation(&mut RowFields { c, v });
     let trajectory = if c.any(v, TRAJECTORY_SLOTS) {
         trajectory(c, v).map(Some)
     } else {
@@ -688,20 +679,7 @@ fn stiffness(
         return Err(());
     }
     let found = if campbell {
-        let A = c.req(
-            v,
-            Slot::A,
-            Rule::Positive,
-            "stiffness A, threshold force per unit width",
-        );
-        let B = c.req(v, Slot::B, Rule::Positive, "stiffness B, stiffness per unit width");
-        let G = c.opt(v, Slot::G, Rule::NonNegative);
-        let (A, B, G) = all!(A, B, G)?;
-        Stiffness {
-            A,
-            B,
-            G: G.unwrap_or_else(|| square_completing_G(A, B)),
-        }
+        source::campbell(&mut RowFields { c, v })?
     } else if class {
         let word = c.word(v, Slot::Class).unwrap_or_default();
         let number = match word.parse::<i64>() {
@@ -735,13 +713,7 @@ fn stiffness(
             }
         }
     } else if nhtsa {
-        let intercept = c
-            .or(v, Slot::NhtsaIntercept, Rule::NonNegative, DEFAULT_INTERCEPT)
-            .and_then(|x| {
-                check_intercept(x).map(|()| x).map_err(|e| {
-                    c.error(v, Slot::NhtsaIntercept, e.to_string(), ErrorKind::OutOfRange);
-                })
-            });
+        let intercept = source::tests_intercept(&mut RowFields { c, v });
         let query = match c.word(v, Slot::NhtsaVehicle) {
             Some(q) => Ok(q),
             None => {
@@ -801,9 +773,7 @@ fn damage(
     let face = face(c, v);
     let crush = crush(c, v);
     let l = c.req(v, Slot::DamageWidth, Rule::Positive, "L, the damage width");
-    let offset = c.or(v, Slot::Offset, Rule::Any, 0.0);
-    let pdof = c.opt(v, Slot::Pdof, Rule::Any).map(|p| p.map(wrap_angle));
-    let scrape = c.or(v, Slot::Scrape, Rule::NonNegative, 0.0);
+    let (offset, pdof, scrape) = source::damage_values(&mut RowFields { c, v });
     let stiffness_source = if c.has(v, Slot::Class) {
         StiffnessSource::Class
     } else if c.any(v, &[Slot::NhtsaVehicle, Slot::NhtsaIntercept]) {

@@ -419,8 +419,15 @@ impl TreeFields<'_, '_> {
             DamageWidth if !self.section.has("width") && self.section.has("segments") => "segments",
             DamageWidth => "width",
             Offset => "offset",
+            SeparationSpeed => "separation_speed",
+            SeparationYawRate => "separation_yaw_rate",
             Pdof => "pdof",
+            Scrape => "scrape",
             Crush(_) => "crush",
+            StiffnessA => "A",
+            StiffnessB => "B",
+            StiffnessG => "G",
+            TestsIntercept => "intercept",
         }
     }
 
@@ -453,6 +460,13 @@ impl crate::source::Fields for TreeFields<'_, '_> {
     fn missing(&mut self, key: crate::source::Key, what: &str) -> Reported {
         let (dim, kind) = key.dimension();
         let what = self.ctx.with_unit(what, dim, kind);
+        let path = self.section.path_of(self.name(key));
+        self.ctx.missing(path, &what)
+    }
+
+    fn missing_with_damage(&mut self, key: crate::source::Key, what: &str) -> Reported {
+        let (dim, kind) = key.dimension();
+        let what = format!("{}; needed with [vehicle.damage]", self.ctx.with_unit(what, dim, kind));
         let path = self.section.path_of(self.name(key));
         self.ctx.missing(path, &what)
     }

@@ -12,9 +12,12 @@
 //! the keys (its own column set); what it shares is built here and nowhere
 //! else.
 
-use crash_core::case::Face;
+use crash_core::case::{Face, Stiffness};
 use crash_core::rules::{Interval, FACE_ALLOWANCE};
+use crash_core::stiffness::square_completing_G;
 use crash_core::units::{Dimension, LengthKind};
+use crash_stiffness::dataset::check_intercept;
+use crash_stiffness::derive::DEFAULT_INTERCEPT;
 
 /// A field that the shared rules read or report, named as a case file
 /// names it (the batch maps each to its column).
@@ -40,10 +43,25 @@ pub enum Key {
     DamageWidth,
     /// `damage.offset`: D.
     Offset,
+    /// `separation_speed`: U_s given directly.
+    SeparationSpeed,
+    /// `separation_yaw_rate`: ψ̇_s given directly.
+    SeparationYawRate,
     /// `damage.pdof`: the estimated PDOF.
     Pdof,
+    /// `damage.scrape`: s_v.
+    Scrape,
     /// `damage.crush[k + 1]`: crush depth C_k (0-based here).
     Crush(usize),
+    /// `damage.stiffness.A`.
+    StiffnessA,
+    /// `damage.stiffness.B`.
+    StiffnessB,
+    /// `damage.stiffness.G`.
+    StiffnessG,
+    /// `damage.stiffness.intercept` of the NHTSA vehicle form: the assumed
+    /// intercept of its tests.
+    TestsIntercept,
 }
 
 impl Key {
@@ -55,6 +73,11 @@ impl Key {
         match self {
             Key::SpinAngle | Key::Pdof => (Angle, Vehicle),
             Key::SpinDistance | Key::FinalDistance => (Length, Ground),
+            Key::SeparationSpeed | Key::TestsIntercept => (Dimension::Speed, Vehicle),
+            Key::SeparationYawRate => (Dimension::YawRate, Vehicle),
+            Key::StiffnessA => (Dimension::ForcePerLength, Vehicle),
+            Key::StiffnessB => (Dimension::ForcePerArea, Vehicle),
+            Key::StiffnessG => (Dimension::Force, Vehicle),
             _ => (Length, Vehicle),
         }
     }
@@ -88,6 +111,11 @@ pub trait Fields {
     /// (the source may add its unit or where it belongs).
     fn missing(&mut self, key: Key, what: &str) -> Self::Reported;
 
+    /// Report that `key`, a part of the vehicle's outline, is missing
+    /// although the vehicle has damage (which needs it to place the damage
+    /// on a face).
+    fn missing_with_damage(&mut self, key: Key, what: &str) -> Self::Reported;
+
     /// Report that the value at `key` breaks `rule`.
     fn broken(&mut self, key: Key, rule: String, fault: Fault) -> Self::Reported;
 
@@ -110,6 +138,87 @@ pub trait Fields {
 
 /// A value, or the proof that its error is recorded.
 pub type Read<T, F> = Result<T, <F as Fields>::Reported>;
+
+/// a and b, mass centre to the front and rear axles: required, > 0.
+pub fn axles<F: Fields>(f: &mut F) -> (Read<f64, F>, Read<f64, F>) {
+    let a = f.required(Key::FrontAxle, Interval::POSITIVE, "a, mass centre to front axle");
+    let b = f.required(Key::RearAxle, Interval::POSITIVE, "b, mass centre to rear axle");
+    (a, b)
+}
+
+/// Overall length and width (> 0) and front overhang (≥ 0): optional, but
+/// needed when the vehicle has damage; the body longer than its overhang
+/// and axles ([`outline_rule`]).
+#[allow(clippy::type_complexity)] // three values, each read or reported
+pub fn outline<F: Fields>(
+    f: &mut F,
+    has_damage: bool,
+    axles: (&Read<f64, F>, &Read<f64, F>),
+) -> (Read<Option<f64>, F>, Read<Option<f64>, F>, Read<Option<f64>, F>) {
+    let mut part = |key: Key, range: Interval, what: &str| match f.number(key, range) {
+        Ok(None) if has_damage => Err(f.missing_with_damage(key, what)),
+        other => other,
+    };
+    let length = part(Key::Length, Interval::POSITIVE, "overall length");
+    let width = part(Key::Width, Interval::POSITIVE, "overall width");
+    let overhang = part(Key::FrontOverhang, Interval::NON_NEGATIVE, "front axle to front face");
+    outline_rule(f, &length, axles, &overhang);
+    (length, width, overhang)
+}
+
+/// U_s (≥ 0) and ψ̇_s given directly, both optional.
+pub fn separation<F: Fields>(f: &mut F) -> (Read<Option<f64>, F>, Read<Option<f64>, F>) {
+    let speed = f.number(Key::SeparationSpeed, Interval::NON_NEGATIVE);
+    let yaw_rate = f.number(Key::SeparationYawRate, Interval::ANY);
+    (speed, yaw_rate)
+}
+
+/// The damage's offset D (default 0), estimated PDOF (optional, wrapped to
+/// (−180°, 180°]) and scrape s_v (≥ 0, default 0).
+#[allow(clippy::type_complexity)] // three values, each read or reported
+pub fn damage_values<F: Fields>(f: &mut F) -> (Read<f64, F>, Read<Option<f64>, F>, Read<f64, F>) {
+    let offset = f.number_or(Key::Offset, Interval::ANY, 0.0);
+    let pdof = f.number(Key::Pdof, Interval::ANY).map(|p| p.map(wrap_angle));
+    let scrape = f.number_or(Key::Scrape, Interval::NON_NEGATIVE, 0.0);
+    (offset, pdof, scrape)
+}
+
+/// An angle wrapped to (−π, π].
+pub fn wrap_angle(x: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let w = x.rem_euclid(TAU);
+    if w > PI {
+        w - TAU
+    } else {
+        w
+    }
+}
+
+/// Campbell's A, B (required, > 0) and G (≥ 0, default the
+/// square-completing A²/(2B), as CRASH3 took it).
+#[allow(non_snake_case)]
+pub fn campbell<F: Fields>(f: &mut F) -> Read<Stiffness, F> {
+    let A = f.required(Key::StiffnessA, Interval::POSITIVE, "threshold force per unit width");
+    let B = f.required(Key::StiffnessB, Interval::POSITIVE, "stiffness per unit width");
+    let G = f.number(Key::StiffnessG, Interval::NON_NEGATIVE);
+    let (A, B, G) = (A?, B?, G?);
+    Ok(Stiffness {
+        A,
+        B,
+        G: G.unwrap_or_else(|| square_completing_G(A, B)),
+    })
+}
+
+/// The intercept assumed for a vehicle's NHTSA tests: ≥ 0, default
+/// [`DEFAULT_INTERCEPT`], within what the tests can be derived for
+/// (`crash_stiffness::dataset::check_intercept`).
+pub fn tests_intercept<F: Fields>(f: &mut F) -> Read<f64, F> {
+    let x = f.number_or(Key::TestsIntercept, Interval::NON_NEGATIVE, DEFAULT_INTERCEPT)?;
+    match check_intercept(x) {
+        Ok(()) => Ok(x),
+        Err(e) => Err(f.broken(Key::TestsIntercept, e.to_string(), Fault::OutOfRange)),
+    }
+}
 
 /// The body must be longer than its front overhang and wheelbase:
 /// reported at `length` when it is not.

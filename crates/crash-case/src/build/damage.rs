@@ -1,12 +1,11 @@
 //! `[vehicle.damage]`: the crush profile and the stiffness of the face.
 
 use crash_core::case::{CrushProfile, Damage, DamagePart, Face, Stiffness, StiffnessSource};
-use crash_core::stiffness::{from_barrier_line, square_completing_G};
-use crash_core::units::Dimension::{Angle, Force, ForcePerArea, ForcePerLength, Length, Speed, SpeedPerLength};
+use crash_core::stiffness::from_barrier_line;
+use crash_core::units::Dimension::{Force, ForcePerArea, ForcePerLength, Length, Speed, SpeedPerLength};
 use crash_core::units::LengthKind::Vehicle as Body;
 use crash_stiffness::classes::{default_test_width, rear_adjusted, rotated_class_stiffness, ClassFace};
-use crash_stiffness::dataset::{check_intercept, Dataset};
-use crash_stiffness::derive::DEFAULT_INTERCEPT;
+use crash_stiffness::dataset::Dataset;
 
 use super::vehicle::{TRAJECTORY_KEYS, VEHICLE_KEYS};
 use crate::fields::{Checked, Ctx, Range, Section, TreeFields};
@@ -111,11 +110,7 @@ pub(crate) fn damage(ctx: &mut Ctx, path: &str, node: &Node, body: Outline) -> C
     };
     let segments = segments(ctx, &d, points);
     let (width, segment_widths) = damage_width(ctx, &d, &crush, segments);
-    let offset = ctx.quantity_or(&d, "offset", Length, Body, Range::ANY, 0.0);
-    let pdof = ctx
-        .opt_quantity(&d, "pdof", Angle, Body, Range::ANY)
-        .map(|p| p.map(wrap_angle));
-    let scrape = ctx.quantity_or(&d, "scrape", Length, Body, Range::NON_NEGATIVE, 0.0);
+    let (offset, pdof, scrape) = source::damage_values(&mut TreeFields { ctx, section: &d });
     let stiffness_source = match d.get("stiffness") {
         Some(Node::Table(keys)) if keys.iter().any(|(k, _)| CLASS.contains(&k.as_str())) => StiffnessSource::Class,
         Some(Node::Table(keys)) if keys.iter().any(|(k, _)| NHTSA.contains(&k.as_str())) => {
@@ -257,17 +252,6 @@ fn profile(ctx: &mut Ctx, d: &Section, width: f64, segments: Vec<f64>, crush: Ve
         let value = d.get("crush").map(Node::render).unwrap_or_default();
         ctx.error(d.path_of("crush"), value, e.to_string())
     })
-}
-
-/// An angle wrapped to (−π, π].
-fn wrap_angle(x: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let w = x.rem_euclid(TAU);
-    if w > PI {
-        w - TAU
-    } else {
-        w
-    }
 }
 
 /// Every element of an array key as a vehicle length in `range`.
@@ -433,25 +417,7 @@ fn stiffness_form(ctx: &mut Ctx, path: &str, node: &Node, face: Checked<Face>, b
                 "expected { A, B, G } or { intercept, slope, test_width }",
             ))
         }
-        (true, false) => {
-            let A = ctx.req_quantity(
-                &s,
-                "A",
-                ForcePerLength,
-                Body,
-                Range::POSITIVE,
-                "threshold force per unit width",
-            );
-            let B = ctx.req_quantity(&s, "B", ForcePerArea, Body, Range::POSITIVE, "stiffness per unit width");
-            let G = ctx.opt_quantity(&s, "G", Force, Body, Range::NON_NEGATIVE);
-            let (A, B, G) = (A?, B?, G?);
-            // G defaults to the square-completing A²/(2B), as CRASH3 took it.
-            Stiffness {
-                A,
-                B,
-                G: G.unwrap_or_else(|| square_completing_G(A, B)),
-            }
-        }
+        (true, false) => source::campbell(&mut TreeFields { ctx, section: &s })?,
         (false, true) => {
             let intercept = ctx.req_quantity(
                 &s,
@@ -635,14 +601,7 @@ fn vehicle_stiffness(ctx: &mut Ctx, s: &Section, face: Checked<Face>) -> Checked
         )),
         None => Ok(()),
     };
-    let intercept = ctx.quantity_or(s, "intercept", Speed, Body, Range::NON_NEGATIVE, DEFAULT_INTERCEPT);
-    let intercept = intercept.and_then(|v| match check_intercept(v) {
-        Ok(()) => Ok(v),
-        Err(e) => {
-            let value = s.get("intercept").map(Node::render).unwrap_or_default();
-            Err(ctx.error(s.path_of("intercept"), value, e.to_string()))
-        }
-    });
+    let intercept = source::tests_intercept(&mut TreeFields { ctx, section: s });
     let (query, (), intercept) = (query?, width?, intercept?);
     let f = face?;
     if f != Face::Front {
@@ -665,7 +624,7 @@ fn vehicle_stiffness(ctx: &mut Ctx, s: &Section, face: Checked<Face>) -> Checked
 
 #[cfg(test)]
 mod tests {
-    use super::wrap_angle;
+    use crate::source::wrap_angle;
     use approx::assert_relative_eq;
     use std::f64::consts::PI;
 

@@ -2,11 +2,12 @@
 //! with its `[vehicle.scene]` and `[vehicle.trajectory]`.
 
 use crash_core::case::Vehicle;
-use crash_core::units::Dimension::{self, Angle, Inertia, Length, Mass, Speed, YawRate};
+use crash_core::units::Dimension::{self, Angle, Inertia, Length, Mass, YawRate};
 use crash_core::units::LengthKind::Vehicle as Body;
 
 use super::damage::{self, DAMAGE_KEYS, STIFFNESS_KEYS};
 use crate::fields::{Checked, Ctx, Range, Section, TreeFields};
+use crate::source;
 use crate::tree::Node;
 
 // The scene and trajectory readers are children of this module, in files
@@ -77,22 +78,7 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
         .opt_string(&v, "name")
         .map(|s| s.map_or_else(|| format!("Vehicle {n}"), str::to_string));
     let mass = one_of(ctx, &v, [("weight", Mass), ("mass", Mass)], "vehicle weight").map(|(_, m)| m);
-    let a = ctx.req_quantity(
-        &v,
-        "front_axle",
-        Length,
-        Body,
-        Range::POSITIVE,
-        "a, mass centre to front axle",
-    );
-    let b = ctx.req_quantity(
-        &v,
-        "rear_axle",
-        Length,
-        Body,
-        Range::POSITIVE,
-        "b, mass centre to rear axle",
-    );
+    let (a, b) = source::axles(&mut TreeFields { ctx, section: &v });
     let yaw = one_of(
         ctx,
         &v,
@@ -107,21 +93,8 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
     };
 
     // The body outline: needed to place damage on a face.
-    let has_damage = v.has("damage");
-    let outline = |ctx: &mut Ctx, key: &str, range: Range, what: &str| -> Checked<Option<f64>> {
-        match ctx.opt_quantity(&v, key, Length, Body, range)? {
-            None if has_damage => {
-                let what = format!("{}; needed with [vehicle.damage]", ctx.with_unit(what, Length, Body));
-                Err(ctx.missing(v.path_of(key), &what))
-            }
-            given => Ok(given),
-        }
-    };
-    let length = outline(ctx, "length", Range::POSITIVE, "overall length");
-    let width = outline(ctx, "width", Range::POSITIVE, "overall width");
-    let front_overhang = outline(ctx, "front_overhang", Range::NON_NEGATIVE, "front axle to front face");
-    let mut fields = TreeFields { ctx, section: &v };
-    crate::source::outline_rule(&mut fields, &length, (&a, &b), &front_overhang);
+    let (length, width, front_overhang) =
+        source::outline(&mut TreeFields { ctx, section: &v }, v.has("damage"), (&a, &b));
 
     let is_stopped = stopped.unwrap_or(false);
     let scene = v
@@ -129,8 +102,7 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
         .map(|node| scene::read(ctx, v.path_of("scene"), node, is_stopped));
     let courses = scene::courses(ctx, &v, scene.as_ref().map(|s| s.as_ref().map_err(|e| *e)), is_stopped);
     let approach_yaw_rate = ctx.quantity_or(&v, "approach_yaw_rate", YawRate, Body, Range::ANY, 0.0);
-    let separation_speed = ctx.opt_quantity(&v, "separation_speed", Speed, Body, Range::NON_NEGATIVE);
-    let separation_yaw_rate = ctx.opt_quantity(&v, "separation_yaw_rate", YawRate, Body, Range::ANY);
+    let (separation_speed, separation_yaw_rate) = source::separation(&mut TreeFields { ctx, section: &v });
 
     let trajectory = match v.get("trajectory") {
         None => Ok(None),
