@@ -16,7 +16,7 @@ use std::sync::RwLock;
 
 use crash_core::case::{Case, CrushProfile, Damage, Face, Mode, Stiffness, StiffnessSource, Trajectory, Vehicle};
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
-use crash_stiffness::classes::{class_stiffness, default_test_width, ClassFace};
+use crash_stiffness::classes::default_test_width;
 use crash_stiffness::dataset::Dataset;
 
 use crate::columns::{CaseColumn, Class, Role, Schema, Slot, CRUSH, SLOTS};
@@ -24,7 +24,7 @@ use crate::error::{shorten, ErrorKind, RowError};
 
 // Angles beyond MAX_TURNS turns and damage beyond the face by more than
 // FACE_ALLOWANCE are refused, as in a case file: the same constants.
-use crash_core::rules::{self, Interval, Word, MAX_TURNS};
+use crash_core::rules::{Interval, Word, MAX_TURNS};
 
 // The rules a row shares with a case file are built once, in crash-case,
 // over the row as a field source.
@@ -113,38 +113,6 @@ pub(crate) struct Context<'s> {
     pub(crate) schema: &'s Schema,
     pub(crate) mode: Mode,
     pub(crate) nhtsa: &'s NhtsaCache,
-}
-
-/// A value range, worded as the case file words it.
-#[derive(Clone, Copy)]
-enum Rule {
-    Any,
-    Positive,
-    NonNegative,
-    /// (0, 2]
-    Friction,
-    /// [0, 1]
-    Fraction,
-}
-
-impl Rule {
-    /// The rule as the case layer writes it (`crash_core::rules`): one
-    /// source for both, so a row and a case file are refused alike.
-    const fn interval(self) -> Interval {
-        match self {
-            Rule::Any => Interval::ANY,
-            Rule::Positive => Interval::POSITIVE,
-            Rule::NonNegative => Interval::NON_NEGATIVE,
-            Rule::Friction => rules::FRICTION,
-            Rule::Fraction => rules::FRACTION,
-        }
-    }
-    fn holds(self, x: f64) -> bool {
-        self.interval().contains(x)
-    }
-    fn describe(self) -> String {
-        self.interval().describe()
-    }
 }
 
 /// Decode one field: trimmed text, or `None` when it is not UTF-8.
@@ -342,8 +310,8 @@ struct Check<'r, 'a> {
     errors: &'r mut Vec<RowError>,
 }
 
-impl Check<'_, '_> {
-    fn val(&self, v: usize, slot: Slot) -> Val<'_> {
+impl<'a> Check<'_, 'a> {
+    fn val(&self, v: usize, slot: Slot) -> Val<'a> {
         self.values.v[v][slot as usize]
     }
 
@@ -379,10 +347,10 @@ impl Check<'_, '_> {
     }
 
     /// A number in `rule`, or `None` (blank, or broken and reported).
-    fn opt(&mut self, v: usize, slot: Slot, rule: Rule) -> Result<Option<f64>, ()> {
+    fn opt(&mut self, v: usize, slot: Slot, rule: Interval) -> Result<Option<f64>, ()> {
         match self.val(v, slot) {
             Val::Blank => Ok(None),
-            Val::Num { si, .. } if rule.holds(si) => Ok(Some(si)),
+            Val::Num { si, .. } if rule.contains(si) => Ok(Some(si)),
             Val::Num { .. } => {
                 self.error(v, slot, rule.describe(), ErrorKind::OutOfRange);
                 Err(())
@@ -392,11 +360,11 @@ impl Check<'_, '_> {
         }
     }
 
-    fn or(&mut self, v: usize, slot: Slot, rule: Rule, default: f64) -> Result<f64, ()> {
+    fn or(&mut self, v: usize, slot: Slot, rule: Interval, default: f64) -> Result<f64, ()> {
         self.opt(v, slot, rule).map(|x| x.unwrap_or(default))
     }
 
-    fn req(&mut self, v: usize, slot: Slot, rule: Rule, what: &str) -> Result<f64, ()> {
+    fn req(&mut self, v: usize, slot: Slot, rule: Interval, what: &str) -> Result<f64, ()> {
         match self.opt(v, slot, rule)? {
             Some(x) => Ok(x),
             None => {
@@ -406,7 +374,7 @@ impl Check<'_, '_> {
         }
     }
 
-    fn word(&self, v: usize, slot: Slot) -> Option<&str> {
+    fn word(&self, v: usize, slot: Slot) -> Option<&'a str> {
         match self.val(v, slot) {
             Val::Text { text, .. } => Some(text),
             _ => None,
@@ -427,6 +395,19 @@ impl Check<'_, '_> {
 struct RowFields<'c, 'r, 'a> {
     c: &'c mut Check<'r, 'a>,
     v: usize,
+}
+
+impl RowFields<'_, '_, '_> {
+    /// The column of a shared key: the stiffness as a whole is its class,
+    /// its NHTSA vehicle or its A, whichever form the row gives.
+    fn slot(&self, key: Key) -> Slot {
+        match key {
+            Key::Stiffness if self.c.has(self.v, Slot::Class) => Slot::Class,
+            Key::Stiffness if self.c.any(self.v, &[Slot::NhtsaVehicle, Slot::NhtsaIntercept]) => Slot::NhtsaVehicle,
+            Key::Stiffness => Slot::A,
+            _ => slot_of(key),
+        }
+    }
 }
 
 /// The column slot of a shared key.
@@ -451,6 +432,11 @@ fn slot_of(key: Key) -> Slot {
         Key::StiffnessB => Slot::B,
         Key::StiffnessG => Slot::G,
         Key::TestsIntercept => Slot::NhtsaIntercept,
+        Key::Friction => Slot::Friction,
+        Key::Braking => Slot::Braking,
+        Key::Face => Slot::Face,
+        Key::Class => Slot::Class,
+        Key::TestsVehicle | Key::Stiffness => Slot::NhtsaVehicle,
     }
 }
 
@@ -458,7 +444,7 @@ impl Fields for RowFields<'_, '_, '_> {
     type Reported = ();
 
     fn number(&mut self, key: Key, range: Interval) -> Result<Option<f64>, ()> {
-        let slot = slot_of(key);
+        let slot = self.slot(key);
         match self.c.val(self.v, slot) {
             Val::Blank => Ok(None),
             Val::Num { si, .. } if range.contains(si) => Ok(Some(si)),
@@ -475,25 +461,50 @@ impl Fields for RowFields<'_, '_, '_> {
         // A row's run-out columns are optional together: say so; its
         // stiffness columns are named by their letter.
         let (name, when) = match key {
-            Key::SpinAngle | Key::SpinDistance | Key::FinalDistance => ("", " (with a run-out)"),
+            Key::SpinAngle | Key::SpinDistance | Key::FinalDistance | Key::Friction => ("", " (with a run-out)"),
             Key::StiffnessA => ("stiffness A, ", ""),
             Key::StiffnessB => ("stiffness B, ", ""),
             _ => ("", ""),
         };
-        self.c.missing(self.v, slot_of(key), &format!("{name}{what}{when}"));
+        self.c.missing(self.v, self.slot(key), &format!("{name}{what}{when}"));
+    }
+
+    fn word<T: Word>(&mut self, key: Key) -> Result<Option<T>, ()> {
+        let slot = self.slot(key);
+        match self.c.val(self.v, slot) {
+            Val::Blank | Val::Num { .. } => Ok(None),
+            Val::Broken => Err(()),
+            Val::Text { text, .. } => match T::WORDS.iter().find(|(w, _)| text.eq_ignore_ascii_case(w)) {
+                Some((_, value)) => Ok(Some(*value)),
+                None => {
+                    let rule = format!("expected {}", self.alternatives(&T::words()));
+                    self.c.error(self.v, slot, rule, ErrorKind::UnknownWord);
+                    Err(())
+                }
+            },
+        }
+    }
+
+    fn alternatives(&self, words: &[&str]) -> String {
+        match words.split_last() {
+            Some((last, [])) => last.to_string(),
+            Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+            None => String::new(),
+        }
     }
 
     fn missing_with_damage(&mut self, key: Key, what: &str) {
         self.c
-            .missing(self.v, slot_of(key), &format!("{what}; needed with damage"));
+            .missing(self.v, self.slot(key), &format!("{what}; needed with damage"));
     }
 
     fn broken(&mut self, key: Key, rule: String, fault: Fault) {
         let kind = match fault {
             Fault::OutOfRange => ErrorKind::OutOfRange,
             Fault::Inconsistent => ErrorKind::Inconsistent,
+            Fault::Unknown => ErrorKind::UnknownVehicle,
         };
-        self.c.error(self.v, slot_of(key), rule, kind);
+        self.c.error(self.v, self.slot(key), rule, kind);
     }
 
     fn show(&self, si: f64, dim: Dimension) -> String {
@@ -509,13 +520,13 @@ macro_rules! all {
 }
 
 fn vehicle(c: &mut Check, v: usize, ctx: &Context) -> Result<VehicleIn, ()> {
-    let mass = c.req(v, Slot::Mass, Rule::Positive, "the vehicle's weight or mass");
+    let mass = c.req(v, Slot::Mass, Interval::POSITIVE, "the vehicle's weight or mass");
     let (a, b) = source::axles(&mut RowFields { c, v });
-    let k = c.req(v, Slot::YawRadius, Rule::Positive, "k, yaw radius of gyration");
+    let k = c.req(v, Slot::YawRadius, Interval::POSITIVE, "k, yaw radius of gyration");
     let has_damage = c.any(v, DAMAGE_SLOTS);
     let (length, width, overhang) = source::outline(&mut RowFields { c, v }, has_damage, (&a, &b));
-    let sideslip = c.or(v, Slot::ApproachSideslip, Rule::Any, 0.0);
-    let separation_course = c.opt(v, Slot::SeparationCourse, Rule::Any);
+    let sideslip = c.or(v, Slot::ApproachSideslip, Interval::ANY, 0.0);
+    let separation_course = c.opt(v, Slot::SeparationCourse, Interval::ANY);
     let (separation_speed, separation_yaw_rate) = source::separation(&mut RowFields { c, v });
     let trajectory = if c.any(v, TRAJECTORY_SLOTS) {
         trajectory(c, v).map(Some)
@@ -561,13 +572,15 @@ fn vehicle(c: &mut Check, v: usize, ctx: &Context) -> Result<VehicleIn, ()> {
 fn trajectory(c: &mut Check, v: usize) -> Result<Trajectory, ()> {
     let (spin_angle, spin_distance, final_distance) =
         source::run_out(&mut RowFields { c, v }, "travel of the mass centre while spinning");
-    let friction = c.req(
-        v,
-        Slot::Friction,
-        Rule::Friction,
-        "tyre-road friction μ, about 0.7 on dry asphalt (with a run-out)",
-    );
-    let braking = c.or(v, Slot::Braking, Rule::Fraction, 1.0);
+    let mut f = RowFields { c, v };
+    let friction = match source::friction(&mut f) {
+        Ok(None) => {
+            f.missing(Key::Friction, source::FRICTION_WHAT);
+            Err(())
+        }
+        other => other.map(Option::unwrap_or_default),
+    };
+    let braking = source::braking(&mut f).map(|x| x.unwrap_or(1.0));
     let (spin_angle, spin_distance, final_distance, friction, braking) =
         all!(spin_angle, spin_distance, final_distance, friction, braking)?;
     Ok(Trajectory {
@@ -581,28 +594,8 @@ fn trajectory(c: &mut Check, v: usize) -> Result<Trajectory, ()> {
 }
 
 fn face(c: &mut Check, v: usize) -> Result<Face, ()> {
-    if matches!(c.val(v, Slot::Face), Val::Broken) {
-        return Err(());
-    }
-    match c.word(v, Slot::Face) {
-        None => {
-            c.missing(v, Slot::Face, "the damaged face: front, rear, left or right");
-            Err(())
-        }
-        // The words of the case layer (`crash_core::rules::Word`).
-        Some(w) => match Face::WORDS.iter().find(|(name, _)| w.eq_ignore_ascii_case(name)) {
-            Some((_, f)) => Ok(*f),
-            None => {
-                c.error(
-                    v,
-                    Slot::Face,
-                    "expected front, rear, left or right",
-                    ErrorKind::UnknownWord,
-                );
-                Err(())
-            }
-        },
-    }
+    // The words of the case layer (`crash_core::rules::Word`).
+    source::face(&mut RowFields { c, v })
 }
 
 /// C1 … Cn, no gaps, n = 2, 4 or 6.
@@ -615,7 +608,7 @@ fn crush(c: &mut Check, v: usize) -> Result<([f64; 6], usize), ()> {
         return Err(());
     };
     for (k, slot) in CRUSH.iter().enumerate().take(last + 1) {
-        match c.opt(v, *slot, Rule::NonNegative) {
+        match c.opt(v, *slot, Interval::NON_NEGATIVE) {
             Ok(Some(x)) => depths[k] = x,
             Ok(None) => {
                 let rule = format!(
@@ -705,13 +698,7 @@ fn stiffness(
         };
         let (number, f, mass, width, length) = all!(number, face, mass, width, length)?;
         let w = default_test_width(f, width, length);
-        match class_stiffness(number, ClassFace::of(f), mass, w) {
-            Ok(s) => s,
-            Err(e) => {
-                c.error(v, Slot::Class, e.to_string(), ErrorKind::OutOfRange);
-                return Err(());
-            }
-        }
+        source::class_line(&mut RowFields { c, v }, number, f, mass, w)?
     } else if nhtsa {
         let intercept = source::tests_intercept(&mut RowFields { c, v });
         let query = match c.word(v, Slot::NhtsaVehicle) {
@@ -726,21 +713,10 @@ fn stiffness(
             }
         };
         let (intercept, query, f) = all!(intercept, query, face)?;
-        if f != Face::Front {
-            let rule = format!(
-                "the NHTSA tests are full-width frontal: they give the front face only; this damage is on the {} face",
-                f.name()
-            );
-            c.error(v, Slot::NhtsaVehicle, rule, ErrorKind::Inconsistent);
-            return Err(());
-        }
-        match ctx.nhtsa.stiffness(query, intercept) {
-            Ok(s) => s,
-            Err(e) => {
-                c.error(v, Slot::NhtsaVehicle, e, ErrorKind::UnknownVehicle);
-                return Err(());
-            }
-        }
+        // The same tests as a case file's, remembered across rows.
+        source::vehicle_tests(&mut RowFields { c, v }, query, intercept, f, |q, i| {
+            ctx.nhtsa.stiffness(q, i)
+        })?
     } else {
         c.missing(
             v,
@@ -749,19 +725,7 @@ fn stiffness(
         );
         return Err(());
     };
-    if [found.A, found.B, found.G].iter().all(|x| x.is_finite()) {
-        Ok(found)
-    } else {
-        let at = if class {
-            Slot::Class
-        } else if nhtsa {
-            Slot::NhtsaVehicle
-        } else {
-            Slot::A
-        };
-        c.error(v, at, "gives A, B or G out of range", ErrorKind::OutOfRange);
-        Err(())
-    }
+    source::finite_stiffness(&mut RowFields { c, v }, found)
 }
 
 fn damage(
@@ -772,7 +736,7 @@ fn damage(
 ) -> Result<DamageIn, ()> {
     let face = face(c, v);
     let crush = crush(c, v);
-    let l = c.req(v, Slot::DamageWidth, Rule::Positive, "L, the damage width");
+    let l = c.req(v, Slot::DamageWidth, Interval::POSITIVE, "L, the damage width");
     let (offset, pdof, scrape) = source::damage_values(&mut RowFields { c, v });
     let stiffness_source = if c.has(v, Slot::Class) {
         StiffnessSource::Class
@@ -813,7 +777,7 @@ fn damage(
 /// that the two estimated forces are opposed (vehicle 1's course 0 when
 /// neither is given).
 fn courses(c: &mut Check, vehicles: &[Result<VehicleIn, ()>; 2]) -> Result<[f64; 2], ()> {
-    let given = [0, 1].map(|v| c.opt(v, Slot::ApproachCourse, Rule::Any));
+    let given = [0, 1].map(|v| c.opt(v, Slot::ApproachCourse, Interval::ANY));
     let site = (0..2).any(|v| c.any(v, SITE_SLOTS));
     let mut out = [None, None];
     let mut ok = true;

@@ -428,6 +428,12 @@ impl TreeFields<'_, '_> {
             StiffnessB => "B",
             StiffnessG => "G",
             TestsIntercept => "intercept",
+            Friction => "friction",
+            Braking => "braking",
+            Face => "face",
+            Class => "class",
+            TestsVehicle => "vehicle",
+            Stiffness => "",
         }
     }
 
@@ -437,6 +443,16 @@ impl TreeFields<'_, '_> {
         let path = self.section.path_of(name);
         let node = self.section.get(name);
         match key {
+            // The stiffness table itself.
+            crate::source::Key::Stiffness => (
+                self.section.path.to_string(),
+                Node::Table(self.section.entries.to_vec()).render(),
+            ),
+            // The vehicle named in full.
+            crate::source::Key::TestsVehicle => match node {
+                Some(Node::Str(q)) => (path, format!("{q:?}")),
+                other => (path, other.map(Node::render).unwrap_or_default()),
+            },
             crate::source::Key::Crush(k) => {
                 let value = match node {
                     Some(Node::Array(items)) => items.get(k).map(Node::render).unwrap_or_default(),
@@ -462,6 +478,19 @@ impl crate::source::Fields for TreeFields<'_, '_> {
         let what = self.ctx.with_unit(what, dim, kind);
         let path = self.section.path_of(self.name(key));
         self.ctx.missing(path, &what)
+    }
+
+    fn word<T: crash_core::rules::Word>(&mut self, key: crate::source::Key) -> Checked<Option<T>> {
+        self.ctx.opt_enum::<T>(self.section, self.name(key))
+    }
+
+    fn alternatives(&self, words: &[&str]) -> String {
+        let quoted: Vec<String> = words.iter().map(|w| format!("{w:?}")).collect();
+        match quoted.split_last() {
+            Some((last, [])) => last.clone(),
+            Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+            None => String::new(),
+        }
     }
 
     fn missing_with_damage(&mut self, key: crate::source::Key, what: &str) -> Reported {

@@ -62,6 +62,18 @@ pub enum Key {
     /// `damage.stiffness.intercept` of the NHTSA vehicle form: the assumed
     /// intercept of its tests.
     TestsIntercept,
+    /// `trajectory.friction`: μ.
+    Friction,
+    /// `trajectory.braking`: θ.
+    Braking,
+    /// `damage.face`.
+    Face,
+    /// `damage.stiffness.class`: a CRASH3 size class.
+    Class,
+    /// `damage.stiffness.vehicle`: the vehicle whose NHTSA tests give A, B.
+    TestsVehicle,
+    /// `damage.stiffness`: the stiffness as a whole, in whichever form.
+    Stiffness,
 }
 
 impl Key {
@@ -78,6 +90,9 @@ impl Key {
             Key::StiffnessA => (Dimension::ForcePerLength, Vehicle),
             Key::StiffnessB => (Dimension::ForcePerArea, Vehicle),
             Key::StiffnessG => (Dimension::Force, Vehicle),
+            Key::Friction | Key::Braking | Key::Face | Key::Class | Key::TestsVehicle | Key::Stiffness => {
+                (Dimension::Ratio, Vehicle)
+            }
             _ => (Length, Vehicle),
         }
     }
@@ -91,6 +106,8 @@ pub enum Fault {
     OutOfRange,
     /// Inconsistent with another value of the same input.
     Inconsistent,
+    /// A name that the bundled data do not know.
+    Unknown,
 }
 
 /// A source of fields: a parsed case file, or a batch row.
@@ -110,6 +127,15 @@ pub trait Fields {
     /// Report that `key` is required and missing; `what` says what it is
     /// (the source may add its unit or where it belongs).
     fn missing(&mut self, key: Key, what: &str) -> Self::Reported;
+
+    /// The value of `key` as one of the words of `T` (letter case
+    /// ignored); `None` when not given. A word that is not one of them is
+    /// reported by the source, in its words.
+    fn word<T: crash_core::rules::Word>(&mut self, key: Key) -> Result<Option<T>, Self::Reported>;
+
+    /// Words listed as alternatives, as the source writes them:
+    /// `"front", "rear", "left" or "right"` or `front, rear, left or right`.
+    fn alternatives(&self, words: &[&str]) -> String;
 
     /// Report that `key`, a part of the vehicle's outline, is missing
     /// although the vehicle has damage (which needs it to place the damage
@@ -217,6 +243,84 @@ pub fn tests_intercept<F: Fields>(f: &mut F) -> Read<f64, F> {
     match check_intercept(x) {
         Ok(()) => Ok(x),
         Err(e) => Err(f.broken(Key::TestsIntercept, e.to_string(), Fault::OutOfRange)),
+    }
+}
+
+/// μ of a run-out given as one number: 0 < μ ≤ 2 (`crash_core::rules::FRICTION`).
+pub fn friction<F: Fields>(f: &mut F) -> Read<Option<f64>, F> {
+    f.number(Key::Friction, crash_core::rules::FRICTION)
+}
+
+/// What μ is, for the message when it is missing.
+pub const FRICTION_WHAT: &str = "tyre-road friction μ, about 0.7 on dry asphalt";
+
+/// θ given as one number: 0 ≤ θ ≤ 1 (`crash_core::rules::FRACTION`).
+pub fn braking<F: Fields>(f: &mut F) -> Read<Option<f64>, F> {
+    f.number(Key::Braking, crash_core::rules::FRACTION)
+}
+
+/// The damaged face: required, one of its words.
+pub fn face<F: Fields>(f: &mut F) -> Read<Face, F> {
+    use crash_core::rules::Word;
+    match f.word::<Face>(Key::Face)? {
+        Some(face) => Ok(face),
+        None => {
+            let what = format!("the damaged face: {}", f.alternatives(&Face::words()));
+            Err(f.missing(Key::Face, &what))
+        }
+    }
+}
+
+/// A, B, G of CRASH3 size class `class` (1 to 5, Table 1) on `face`,
+/// through eq. 3.1 with the vehicle's `mass` and the test width `width`
+/// (`crash_stiffness::classes::class_stiffness`); its error at the class.
+/// Units: kg, m; returns N/m, N/m², N.
+pub fn class_line<F: Fields>(f: &mut F, class: u8, face: Face, mass: f64, width: f64) -> Read<Stiffness, F> {
+    use crash_stiffness::classes::{class_stiffness, ClassFace};
+    class_stiffness(class, ClassFace::of(face), mass, width)
+        .map_err(|e| f.broken(Key::Class, e.to_string(), Fault::OutOfRange))
+}
+
+/// The mean A, B (G = A²/2B) of the NHTSA tests of the vehicle `query`
+/// derived for `intercept`, as `lookup` finds them (a source may remember
+/// them), or why not, reported at the vehicle: the tests are full-width
+/// frontal, so the front face only.
+pub fn vehicle_tests<F: Fields>(
+    f: &mut F,
+    query: &str,
+    intercept: f64,
+    face: Face,
+    lookup: impl FnOnce(&str, f64) -> Result<Stiffness, String>,
+) -> Read<Stiffness, F> {
+    if face != Face::Front {
+        let rule = format!(
+            "the NHTSA tests are full-width frontal: they give the front face only; this damage is on the {} face",
+            face.name()
+        );
+        return Err(f.broken(Key::TestsVehicle, rule, Fault::Inconsistent));
+    }
+    lookup(query, intercept).map_err(|e| f.broken(Key::TestsVehicle, e, Fault::Unknown))
+}
+
+/// The stiffness found, each of A, B and G finite, or reported at the
+/// stiffness.
+pub fn finite_stiffness<F: Fields>(f: &mut F, s: Stiffness) -> Read<Stiffness, F> {
+    if [s.A, s.B, s.G].iter().all(|x| x.is_finite()) {
+        Ok(s)
+    } else {
+        Err(f.broken(Key::Stiffness, "gives A, B or G out of range".into(), Fault::OutOfRange))
+    }
+}
+
+/// The mean A and B of a vehicle's bundled NHTSA tests (G = A²/2B), as a
+/// case file's `stiffness = { vehicle = "…" }` gives them, or why not.
+pub fn nhtsa_lookup(query: &str, intercept: f64) -> Result<Stiffness, String> {
+    use crash_stiffness::dataset::Dataset;
+    let found = Dataset::nhtsa(intercept).and_then(|d| d.resolve(query));
+    match found.map(|v| v.summary.map(|sum| sum.case_stiffness())) {
+        Ok(Some(stiffness)) => Ok(stiffness),
+        Ok(None) => Err("has no usable NHTSA test".into()),
+        Err(e) => Err(e.to_string()),
     }
 }
 

@@ -5,7 +5,6 @@ use crash_core::stiffness::from_barrier_line;
 use crash_core::units::Dimension::{Force, ForcePerArea, ForcePerLength, Length, Speed, SpeedPerLength};
 use crash_core::units::LengthKind::Vehicle as Body;
 use crash_stiffness::classes::{default_test_width, rear_adjusted, rotated_class_stiffness, ClassFace};
-use crash_stiffness::dataset::Dataset;
 
 use super::vehicle::{TRAJECTORY_KEYS, VEHICLE_KEYS};
 use crate::fields::{Checked, Ctx, Range, Section, TreeFields};
@@ -94,14 +93,7 @@ pub(crate) fn damage(ctx: &mut Ctx, path: &str, node: &Node, body: Outline) -> C
     ];
     let d = ctx.section(path, node, DAMAGE_KEYS, elsewhere)?;
 
-    let face = match ctx.opt_enum::<Face>(&d, "face") {
-        Ok(Some(f)) => Ok(f),
-        Ok(None) => Err(ctx.missing(
-            d.path_of("face"),
-            "the damaged face: \"front\", \"rear\", \"left\" or \"right\"",
-        )),
-        Err(e) => Err(e),
-    };
+    let face = source::face(&mut TreeFields { ctx, section: &d });
     let crush = crush(ctx, &d, true);
     // The number of crush points as written, even if some are invalid.
     let points = match d.get("crush") {
@@ -439,11 +431,7 @@ fn stiffness_form(ctx: &mut Ctx, path: &str, node: &Node, face: Checked<Face>, b
             from_barrier_line(intercept?, slope?, body.mass?, test_width?)
         }
     };
-    if [stiffness.A, stiffness.B, stiffness.G].iter().all(|x| x.is_finite()) {
-        Ok(stiffness)
-    } else {
-        Err(ctx.error(path, node.render(), "gives A, B or G out of range"))
-    }
+    source::finite_stiffness(&mut TreeFields { ctx, section: &s }, stiffness)
 }
 
 /// The involved test width of a barrier line: `test_width`, or the face.
@@ -566,7 +554,7 @@ fn class_stiffness(ctx: &mut Ctx, s: &Section, face: Checked<Face>, body: &Outli
     let (intercept, f, width, mass) = (intercept?, face?, width?, body.mass?);
     let class_face = ClassFace::of(f);
     let result = match intercept {
-        None => crash_stiffness::classes::class_stiffness(class, class_face, mass, width),
+        None => return source::class_line(&mut TreeFields { ctx, section: s }, class, f, mass, width),
         Some(v) => rotated_class_stiffness(class, class_face, v, mass, width),
     };
     match result {
@@ -604,22 +592,13 @@ fn vehicle_stiffness(ctx: &mut Ctx, s: &Section, face: Checked<Face>) -> Checked
     let intercept = source::tests_intercept(&mut TreeFields { ctx, section: s });
     let (query, (), intercept) = (query?, width?, intercept?);
     let f = face?;
-    if f != Face::Front {
-        return Err(ctx.error(
-            s.path_of("vehicle"),
-            format!("{query:?}"),
-            format!(
-                "the NHTSA tests are full-width frontal: they give the front face only; this damage is on the {} face",
-                f.name()
-            ),
-        ));
-    }
-    let found = Dataset::nhtsa(intercept).and_then(|d| d.resolve(query));
-    match found.map(|v| v.summary.map(|sum| sum.case_stiffness())) {
-        Ok(Some(stiffness)) => Ok(stiffness),
-        Ok(None) => Err(ctx.error(s.path_of("vehicle"), format!("{query:?}"), "has no usable NHTSA test")),
-        Err(e) => Err(ctx.error(s.path_of("vehicle"), format!("{query:?}"), e.to_string())),
-    }
+    source::vehicle_tests(
+        &mut TreeFields { ctx, section: s },
+        query,
+        intercept,
+        f,
+        source::nhtsa_lookup,
+    )
 }
 
 #[cfg(test)]

@@ -13,6 +13,7 @@ use super::scene::{SceneRead, SCENE_KEYS};
 use super::vehicle::VEHICLE_KEYS;
 use crate::build::damage::DAMAGE_KEYS;
 use crate::fields::{plain, Checked, Ctx, Range, Reported, Section, TreeFields};
+use crate::source;
 use crate::tree::Node;
 
 /// Keys of `[vehicle.trajectory]`.
@@ -135,7 +136,7 @@ fn run_out(ctx: &mut Ctx, t: &Section, geometry: Geometry) -> (Checked<f64>, Che
 
 /// `friction` or `surfaces`, as a list of surfaces (one open-ended for `friction`).
 fn surfaces(ctx: &mut Ctx, t: &Section, grade: Checked<f64>) -> Checked<Vec<Surface>> {
-    let friction = ctx.opt_quantity(t, "friction", Ratio, Body, FRICTION);
+    let friction = source::friction(&mut TreeFields { ctx, section: t });
     let list = ctx.opt_array(t, "surfaces");
     let grade_or = grade.unwrap_or(0.0);
     match (friction?, list?) {
@@ -149,7 +150,10 @@ fn surfaces(ctx: &mut Ctx, t: &Section, grade: Checked<f64>) -> Checked<Vec<Surf
         }
         (None, None) => Err(ctx.missing(
             t.path_of("friction"),
-            "tyre-road friction μ, about 0.7 on dry asphalt; or surfaces = [{ distance, friction }, ...]",
+            &format!(
+                "{}; or surfaces = [{{ distance, friction }}, ...]",
+                source::FRICTION_WHAT
+            ),
         )),
         (Some(mu), None) => {
             grade?;
@@ -209,7 +213,7 @@ fn one_surface(ctx: &mut Ctx, path: &str, node: &Node, last: bool, grade: f64) -
 
 /// `braking` or `wheels` (with `rolling_resistance`).
 fn braking(ctx: &mut Ctx, t: &Section, axles: Checked<(f64, f64)>) -> Checked<Braking> {
-    let theta = ctx.opt_quantity(t, "braking", Ratio, Body, FRACTION);
+    let theta = source::braking(&mut TreeFields { ctx, section: t });
     let rolling = ctx.opt_quantity(
         t,
         "rolling_resistance",
