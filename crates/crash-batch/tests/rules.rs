@@ -70,3 +70,25 @@ fn the_braking_fraction_is_one_rule_for_rows_and_case_files() {
     ]);
     assert!(in_row.contains(&format!("v1_braking = \"1.5\": {rule}")), "{in_row}");
 }
+
+#[test]
+fn a_spin_without_spin_distance_is_one_rule_for_rows_and_case_files() {
+    // Issue 11: the run-out's rules are built once (`crash_case::source::run_out`).
+    let rule = "a spin needs a spin distance > 0";
+    let in_case = case_rule(
+        "spin_distance = 45 ",
+        "spin_distance = 0 ",
+        "vehicle[1].trajectory.spin_distance",
+    );
+    assert_eq!(in_case, rule);
+    let in_row = row_error(&[
+        ("v1_separation_course_deg", "30"),
+        ("v1_spin_angle_deg", "90"),
+        ("v1_spin_distance_ft", "0"),
+        ("v1_friction", "0.7"),
+    ]);
+    assert!(
+        in_row.contains(&format!("v1_spin_distance_ft = \"0\": {rule}")),
+        "{in_row}"
+    );
+}

@@ -115,6 +115,70 @@ pub enum Fault {
 /// Every method that reports returns the source's proof that the error is
 /// recorded (`Self::Reported`); a rule that fails returns it so that the
 /// caller keeps going and collects every error of the input.
+///
+/// # Examples
+///
+/// A source of plain SI numbers by key that lists its errors, read by the
+/// run-out's rules:
+///
+/// ```
+/// use crash_case::source::{self, Fault, Fields, Key};
+/// use crash_core::rules::{Interval, Word};
+/// use crash_core::units::Dimension;
+///
+/// struct Plain {
+///     values: Vec<(Key, f64)>,
+///     errors: Vec<String>,
+/// }
+///
+/// impl Fields for Plain {
+///     type Reported = ();
+///     fn number(&mut self, key: Key, range: Interval) -> Result<Option<f64>, ()> {
+///         match self.values.iter().find(|(k, _)| *k == key) {
+///             None => Ok(None),
+///             Some(&(_, x)) if range.contains(x) => Ok(Some(x)),
+///             Some(_) => Err(self.errors.push(format!("{key:?}: {}", range.describe()))),
+///         }
+///     }
+///     fn word<T: Word>(&mut self, _: Key) -> Result<Option<T>, ()> {
+///         Ok(None)
+///     }
+///     fn alternatives(&self, words: &[&str]) -> String {
+///         words.join(" | ")
+///     }
+///     fn missing(&mut self, key: Key, what: &str) {
+///         self.errors.push(format!("{key:?}: missing ({what})"))
+///     }
+///     fn missing_with_damage(&mut self, key: Key, what: &str) {
+///         self.missing(key, what)
+///     }
+///     fn broken(&mut self, key: Key, rule: String, _: Fault) {
+///         self.errors.push(format!("{key:?}: {rule}"))
+///     }
+///     fn show(&self, si: f64, _: Dimension) -> String {
+///         format!("{si} m")
+///     }
+/// }
+///
+/// // A spin of 90° (1.57 rad) with no spin distance breaks the run-out's rule.
+/// let values = vec![(Key::SpinAngle, 1.57), (Key::SpinDistance, 0.0)];
+/// let mut input = Plain { values, errors: Vec::new() };
+/// let (psi, s_s, s_f) = source::run_out(&mut input, "travel while spinning");
+/// assert_eq!((psi, s_s, s_f), (Ok(1.57), Ok(0.0), Ok(0.0)));
+/// assert_eq!(input.errors, ["SpinDistance: a spin needs a spin distance > 0"]);
+///
+/// // A friction out of its range, and a missing face.
+/// let mut input = Plain { values: vec![(Key::Friction, 2.5)], errors: Vec::new() };
+/// assert!(source::friction(&mut input).is_err());
+/// assert!(source::face(&mut input).is_err());
+/// assert_eq!(
+///     input.errors,
+///     [
+///         "Friction: must be > 0 and ≤ 2",
+///         "Face: missing (the damaged face: front | rear | left | right)"
+///     ]
+/// );
+/// ```
 pub trait Fields {
     /// Proof that an error has been recorded.
     type Reported: Copy;
