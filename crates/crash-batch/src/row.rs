@@ -410,7 +410,9 @@ impl RowFields<'_, '_, '_> {
     }
 }
 
-/// The column slot of a shared key.
+/// The column slot of a shared key (the stiffness as a whole: see
+/// [`RowFields::slot`]).
+#[inline]
 fn slot_of(key: Key) -> Slot {
     match key {
         Key::FrontAxle => Slot::FrontAxle,
@@ -443,8 +445,9 @@ fn slot_of(key: Key) -> Slot {
 impl Fields for RowFields<'_, '_, '_> {
     type Reported = ();
 
+    #[inline]
     fn number(&mut self, key: Key, range: Interval) -> Result<Option<f64>, ()> {
-        let slot = self.slot(key);
+        let slot = slot_of(key);
         match self.c.val(self.v, slot) {
             Val::Blank => Ok(None),
             Val::Num { si, .. } if range.contains(si) => Ok(Some(si)),
@@ -469,8 +472,9 @@ impl Fields for RowFields<'_, '_, '_> {
         self.c.missing(self.v, self.slot(key), &format!("{name}{what}{when}"));
     }
 
+    #[inline]
     fn word<T: Word>(&mut self, key: Key) -> Result<Option<T>, ()> {
-        let slot = self.slot(key);
+        let slot = slot_of(key);
         match self.c.val(self.v, slot) {
             Val::Blank | Val::Num { .. } => Ok(None),
             Val::Broken => Err(()),

@@ -230,6 +230,7 @@ pub trait Fields {
 pub type Read<T, F> = Result<T, <F as Fields>::Reported>;
 
 /// a and b, mass centre to the front and rear axles: required, > 0.
+#[inline]
 pub fn axles<F: Fields>(f: &mut F) -> (Read<f64, F>, Read<f64, F>) {
     let a = f.required(Key::FrontAxle, Interval::POSITIVE, "a, mass centre to front axle");
     let b = f.required(Key::RearAxle, Interval::POSITIVE, "b, mass centre to rear axle");
@@ -240,6 +241,7 @@ pub fn axles<F: Fields>(f: &mut F) -> (Read<f64, F>, Read<f64, F>) {
 /// needed when the vehicle has damage; the body longer than its overhang
 /// and axles ([`outline_rule`]).
 #[allow(clippy::type_complexity)] // three values, each read or reported
+#[inline]
 pub fn outline<F: Fields>(
     f: &mut F,
     has_damage: bool,
@@ -257,6 +259,7 @@ pub fn outline<F: Fields>(
 }
 
 /// U_s (≥ 0) and ψ̇_s given directly, both optional.
+#[inline]
 pub fn separation<F: Fields>(f: &mut F) -> (Read<Option<f64>, F>, Read<Option<f64>, F>) {
     let speed = f.number(Key::SeparationSpeed, Interval::NON_NEGATIVE);
     let yaw_rate = f.number(Key::SeparationYawRate, Interval::ANY);
@@ -266,6 +269,7 @@ pub fn separation<F: Fields>(f: &mut F) -> (Read<Option<f64>, F>, Read<Option<f6
 /// The damage's offset D (default 0), estimated PDOF (optional, wrapped to
 /// (−180°, 180°]) and scrape s_v (≥ 0, default 0).
 #[allow(clippy::type_complexity)] // three values, each read or reported
+#[inline]
 pub fn damage_values<F: Fields>(f: &mut F) -> (Read<f64, F>, Read<Option<f64>, F>, Read<f64, F>) {
     let offset = f.number_or(Key::Offset, Interval::ANY, 0.0);
     let pdof = f.number(Key::Pdof, Interval::ANY).map(|p| p.map(wrap_angle));
@@ -287,6 +291,7 @@ pub fn wrap_angle(x: f64) -> f64 {
 /// Campbell's A, B (required, > 0) and G (≥ 0, default the
 /// square-completing A²/(2B), as CRASH3 took it).
 #[allow(non_snake_case)]
+#[inline]
 pub fn campbell<F: Fields>(f: &mut F) -> Read<Stiffness, F> {
     let A = f.required(Key::StiffnessA, Interval::POSITIVE, "threshold force per unit width");
     let B = f.required(Key::StiffnessB, Interval::POSITIVE, "stiffness per unit width");
@@ -302,6 +307,7 @@ pub fn campbell<F: Fields>(f: &mut F) -> Read<Stiffness, F> {
 /// The intercept assumed for a vehicle's NHTSA tests: ≥ 0, default
 /// [`DEFAULT_INTERCEPT`], within what the tests can be derived for
 /// (`crash_stiffness::dataset::check_intercept`).
+#[inline]
 pub fn tests_intercept<F: Fields>(f: &mut F) -> Read<f64, F> {
     let x = f.number_or(Key::TestsIntercept, Interval::NON_NEGATIVE, DEFAULT_INTERCEPT)?;
     match check_intercept(x) {
@@ -311,6 +317,7 @@ pub fn tests_intercept<F: Fields>(f: &mut F) -> Read<f64, F> {
 }
 
 /// μ of a run-out given as one number: 0 < μ ≤ 2 (`crash_core::rules::FRICTION`).
+#[inline]
 pub fn friction<F: Fields>(f: &mut F) -> Read<Option<f64>, F> {
     f.number(Key::Friction, crash_core::rules::FRICTION)
 }
@@ -319,11 +326,13 @@ pub fn friction<F: Fields>(f: &mut F) -> Read<Option<f64>, F> {
 pub const FRICTION_WHAT: &str = "tyre-road friction μ, about 0.7 on dry asphalt";
 
 /// θ given as one number: 0 ≤ θ ≤ 1 (`crash_core::rules::FRACTION`).
+#[inline]
 pub fn braking<F: Fields>(f: &mut F) -> Read<Option<f64>, F> {
     f.number(Key::Braking, crash_core::rules::FRACTION)
 }
 
 /// The damaged face: required, one of its words.
+#[inline]
 pub fn face<F: Fields>(f: &mut F) -> Read<Face, F> {
     use crash_core::rules::Word;
     match f.word::<Face>(Key::Face)? {
@@ -368,6 +377,7 @@ pub fn vehicle_tests<F: Fields>(
 
 /// The stiffness found, each of A, B and G finite, or reported at the
 /// stiffness.
+#[inline]
 pub fn finite_stiffness<F: Fields>(f: &mut F, s: Stiffness) -> Read<Stiffness, F> {
     if [s.A, s.B, s.G].iter().all(|x| x.is_finite()) {
         Ok(s)
@@ -393,6 +403,7 @@ pub fn nhtsa_lookup(query: &str, intercept: f64) -> Result<Stiffness, String> {
 ///
 /// Formula: length > front_overhang + a + b.
 /// Units: m.
+#[inline]
 pub fn outline_rule<F: Fields>(
     f: &mut F,
     length: &Read<Option<f64>, F>,
@@ -414,6 +425,7 @@ pub fn outline_rule<F: Fields>(
 /// ψ_s, s_s and s_f of a run-out given by its keys: ψ_s default 0, s_s
 /// required (≥ 0; > 0 with a spin), s_f ≥ 0 default 0. `what` says what s_s
 /// is when it is missing.
+#[inline]
 pub fn run_out<F: Fields>(f: &mut F, what: &str) -> (Read<f64, F>, Read<f64, F>, Read<f64, F>) {
     let spin_angle = f.number_or(Key::SpinAngle, Interval::ANY, 0.0);
     let spin_distance = f.required(Key::SpinDistance, Interval::NON_NEGATIVE, what);
@@ -441,6 +453,7 @@ pub struct Outline<R> {
 /// The damage must fit on its face: L no wider than the face, and
 /// |D| + L/2 within half of it (each with [`FACE_ALLOWANCE`]); reported at
 /// the damage width or at the offset.
+#[inline]
 pub fn placement_rule<F: Fields>(
     f: &mut F,
     face: &Read<Face, F>,
@@ -479,6 +492,7 @@ pub fn placement_rule<F: Fields>(
 
 /// Crush cannot be deeper than the vehicle: its length for the front and
 /// rear faces, its width for the sides; reported at the first depth that is.
+#[inline]
 pub fn depth_rule<F: Fields>(f: &mut F, face: Face, crush: &[f64], body: &Outline<F::Reported>) {
     let (depth, what) = match face {
         Face::Front | Face::Rear => (&body.length, "length"),

@@ -172,6 +172,7 @@ pub struct CrushProfile {
 }
 
 /// L agrees with Σ w_j.
+#[inline]
 fn spans(width: f64, widths: &[f64]) -> Result<(), ProfileError> {
     let sum: f64 = widths.iter().sum();
     if good_width(width) && (width - sum).abs() <= CrushProfile::SPAN_AGREEMENT * width.max(sum) {
@@ -181,10 +182,12 @@ fn spans(width: f64, widths: &[f64]) -> Result<(), ProfileError> {
     }
 }
 
+#[inline]
 fn good_width(w: f64) -> bool {
     w.is_finite() && w > 0.0
 }
 
+#[inline]
 fn good_depth(c: f64) -> bool {
     c.is_finite() && c >= 0.0
 }
@@ -238,6 +241,7 @@ impl CrushProfile {
     /// Refill this profile in place with `depths` equally spaced over
     /// `width`, reusing its storage (the batch's rows); checked as
     /// [`CrushProfile::even`]. On an error the profile is left unmeasured.
+    #[inline]
     pub fn refill_even(&mut self, width: f64, depths: &[f64]) -> Result<(), ProfileError> {
         let n = depths.len().max(2) - 1;
         self.depths.clear();
@@ -256,6 +260,7 @@ impl CrushProfile {
         }
     }
 
+    #[inline]
     fn check(&self) -> Result<(), ProfileError> {
         if self.depths.len() < 2 {
             return Err(ProfileError::TooFewPoints);
@@ -273,27 +278,32 @@ impl CrushProfile {
     }
 
     /// L, the damage width (m).
+    #[inline]
     pub fn width(&self) -> f64 {
         self.width
     }
 
     /// C_0 … C_n (m); empty when none was measured.
+    #[inline]
     pub fn depths(&self) -> &[f64] {
         &self.depths
     }
 
     /// w_1 … w_n (m); one fewer than the depths (none when unmeasured).
+    #[inline]
     pub fn segment_widths(&self) -> &[f64] {
         &self.segment_widths
     }
 
     /// Whether crush depths were measured.
+    #[inline]
     pub fn is_measured(&self) -> bool {
         !self.depths.is_empty()
     }
 
     /// Set depth C_k (m, finite and ≥ 0) in place; the number of depths
     /// cannot change. Never allocates.
+    #[inline]
     pub fn set_depth(&mut self, k: usize, depth: f64) -> Result<(), ProfileError> {
         let len = self.depths.len();
         let slot = self.depths.get_mut(k).ok_or(ProfileError::Index { index: k, len })?;
@@ -437,17 +447,20 @@ impl Damage {
 
     /// L, damage width (m): the sum of the segment widths when crush was
     /// measured ([`CrushProfile::width`]).
+    #[inline]
     pub fn width(&self) -> f64 {
         self.profile.width()
     }
 
     /// Crush depths C_0 … C_n (m), clockwise seen from above; empty when
     /// none was measured.
+    #[inline]
     pub fn crush(&self) -> &[f64] {
         self.profile.depths()
     }
 
     /// w_j, the widths of the n segments between crush points (m).
+    #[inline]
     pub fn segment_widths(&self) -> &[f64] {
         self.profile.segment_widths()
     }
@@ -511,16 +524,19 @@ pub struct DamagePart {
 
 impl DamagePart {
     /// Width of this part along its face (m).
+    #[inline]
     pub fn width(&self) -> f64 {
         self.profile.width()
     }
 
     /// Crush depths (m), clockwise seen from above.
+    #[inline]
     pub fn crush(&self) -> &[f64] {
         self.profile.depths()
     }
 
     /// Segment widths (m).
+    #[inline]
     pub fn segment_widths(&self) -> &[f64] {
         self.profile.segment_widths()
     }
