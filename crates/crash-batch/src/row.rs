@@ -14,19 +14,21 @@ use std::collections::HashMap;
 use std::f64::consts::{PI, TAU};
 use std::sync::RwLock;
 
-use crash_core::case::{Case, Damage, Face, Mode, Stiffness, StiffnessSource, Trajectory, Vehicle};
-use crash_core::stiffness::square_completing_G;
+use crash_core::case::{Case, CrushProfile, Damage, Face, Mode, Stiffness, StiffnessSource, Trajectory, Vehicle};
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
-use crash_stiffness::classes::{class_stiffness, default_test_width, ClassFace};
-use crash_stiffness::dataset::{check_intercept, Dataset};
-use crash_stiffness::derive::DEFAULT_INTERCEPT;
+use crash_stiffness::classes::default_test_width;
+use crash_stiffness::dataset::Dataset;
 
 use crate::columns::{CaseColumn, Class, Role, Schema, Slot, CRUSH, SLOTS};
 use crate::error::{shorten, ErrorKind, RowError};
 
 // Angles beyond MAX_TURNS turns and damage beyond the face by more than
 // FACE_ALLOWANCE are refused, as in a case file: the same constants.
-use crash_core::rules::{self, Interval, Word, FACE_ALLOWANCE, MAX_TURNS};
+use crash_core::rules::{Interval, Word, MAX_TURNS};
+
+// The rules a row shares with a case file are built once, in crash-case,
+// over the row as a field source.
+use crash_case::source::{self, Fault, Fields, Key};
 
 /// Distinct NHTSA queries remembered per intercept (memory stays bounded).
 const CACHE_LIMIT: usize = 100_000;
@@ -111,48 +113,6 @@ pub(crate) struct Context<'s> {
     pub(crate) schema: &'s Schema,
     pub(crate) mode: Mode,
     pub(crate) nhtsa: &'s NhtsaCache,
-}
-
-/// A value range, worded as the case file words it.
-#[derive(Clone, Copy)]
-enum Rule {
-    Any,
-    Positive,
-    NonNegative,
-    /// (0, 2]
-    Friction,
-    /// [0, 1]
-    Fraction,
-}
-
-impl Rule {
-    /// The rule as the case layer writes it (`crash_core::rules`): one
-    /// source for both, so a row and a case file are refused alike.
-    const fn interval(self) -> Interval {
-        match self {
-            Rule::Any => Interval::ANY,
-            Rule::Positive => Interval::POSITIVE,
-            Rule::NonNegative => Interval::NON_NEGATIVE,
-            Rule::Friction => rules::FRICTION,
-            Rule::Fraction => rules::FRACTION,
-        }
-    }
-    fn holds(self, x: f64) -> bool {
-        self.interval().contains(x)
-    }
-    fn describe(self) -> String {
-        self.interval().describe()
-    }
-}
-
-/// An angle wrapped to (−π, π], exactly as a case file's PDOF is.
-fn wrap_angle(x: f64) -> f64 {
-    let w = x.rem_euclid(TAU);
-    if w > PI {
-        w - TAU
-    } else {
-        w
-    }
 }
 
 /// Decode one field: trimmed text, or `None` when it is not UTF-8.
@@ -350,8 +310,8 @@ struct Check<'r, 'a> {
     errors: &'r mut Vec<RowError>,
 }
 
-impl Check<'_, '_> {
-    fn val(&self, v: usize, slot: Slot) -> Val<'_> {
+impl<'a> Check<'_, 'a> {
+    fn val(&self, v: usize, slot: Slot) -> Val<'a> {
         self.values.v[v][slot as usize]
     }
 
@@ -387,10 +347,10 @@ impl Check<'_, '_> {
     }
 
     /// A number in `rule`, or `None` (blank, or broken and reported).
-    fn opt(&mut self, v: usize, slot: Slot, rule: Rule) -> Result<Option<f64>, ()> {
+    fn opt(&mut self, v: usize, slot: Slot, rule: Interval) -> Result<Option<f64>, ()> {
         match self.val(v, slot) {
             Val::Blank => Ok(None),
-            Val::Num { si, .. } if rule.holds(si) => Ok(Some(si)),
+            Val::Num { si, .. } if rule.contains(si) => Ok(Some(si)),
             Val::Num { .. } => {
                 self.error(v, slot, rule.describe(), ErrorKind::OutOfRange);
                 Err(())
@@ -400,11 +360,11 @@ impl Check<'_, '_> {
         }
     }
 
-    fn or(&mut self, v: usize, slot: Slot, rule: Rule, default: f64) -> Result<f64, ()> {
+    fn or(&mut self, v: usize, slot: Slot, rule: Interval, default: f64) -> Result<f64, ()> {
         self.opt(v, slot, rule).map(|x| x.unwrap_or(default))
     }
 
-    fn req(&mut self, v: usize, slot: Slot, rule: Rule, what: &str) -> Result<f64, ()> {
+    fn req(&mut self, v: usize, slot: Slot, rule: Interval, what: &str) -> Result<f64, ()> {
         match self.opt(v, slot, rule)? {
             Some(x) => Ok(x),
             None => {
@@ -414,7 +374,7 @@ impl Check<'_, '_> {
         }
     }
 
-    fn word(&self, v: usize, slot: Slot) -> Option<&str> {
+    fn word(&self, v: usize, slot: Slot) -> Option<&'a str> {
         match self.val(v, slot) {
             Val::Text { text, .. } => Some(text),
             _ => None,
@@ -429,6 +389,133 @@ impl Check<'_, '_> {
     }
 }
 
+/// One vehicle of a row as a field source of the shared rules
+/// ([`crash_case::source`]): keys by their columns, numbers as read from
+/// the bytes (SI, [`read_values`]), messages in the row's words.
+struct RowFields<'c, 'r, 'a> {
+    c: &'c mut Check<'r, 'a>,
+    v: usize,
+}
+
+impl RowFields<'_, '_, '_> {
+    /// The column of a shared key: the stiffness as a whole is its class,
+    /// its NHTSA vehicle or its A, whichever form the row gives.
+    fn slot(&self, key: Key) -> Slot {
+        match key {
+            Key::Stiffness if self.c.has(self.v, Slot::Class) => Slot::Class,
+            Key::Stiffness if self.c.any(self.v, &[Slot::NhtsaVehicle, Slot::NhtsaIntercept]) => Slot::NhtsaVehicle,
+            Key::Stiffness => Slot::A,
+            _ => slot_of(key),
+        }
+    }
+}
+
+/// The column slot of a shared key (the stiffness as a whole: see
+/// [`RowFields::slot`]).
+#[inline]
+fn slot_of(key: Key) -> Slot {
+    match key {
+        Key::FrontAxle => Slot::FrontAxle,
+        Key::RearAxle => Slot::RearAxle,
+        Key::Length => Slot::Length,
+        Key::Width => Slot::Width,
+        Key::FrontOverhang => Slot::FrontOverhang,
+        Key::SpinAngle => Slot::SpinAngle,
+        Key::SpinDistance => Slot::SpinDistance,
+        Key::FinalDistance => Slot::FinalDistance,
+        Key::DamageWidth => Slot::DamageWidth,
+        Key::Offset => Slot::Offset,
+        Key::SeparationSpeed => Slot::SeparationSpeed,
+        Key::SeparationYawRate => Slot::SeparationYawRate,
+        Key::Pdof => Slot::Pdof,
+        Key::Scrape => Slot::Scrape,
+        Key::Crush(k) => CRUSH[k],
+        Key::StiffnessA => Slot::A,
+        Key::StiffnessB => Slot::B,
+        Key::StiffnessG => Slot::G,
+        Key::TestsIntercept => Slot::NhtsaIntercept,
+        Key::Friction => Slot::Friction,
+        Key::Braking => Slot::Braking,
+        Key::Face => Slot::Face,
+        Key::Class => Slot::Class,
+        Key::TestsVehicle | Key::Stiffness => Slot::NhtsaVehicle,
+    }
+}
+
+impl Fields for RowFields<'_, '_, '_> {
+    type Reported = ();
+
+    #[inline]
+    fn number(&mut self, key: Key, range: Interval) -> Result<Option<f64>, ()> {
+        let slot = slot_of(key);
+        match self.c.val(self.v, slot) {
+            Val::Blank => Ok(None),
+            Val::Num { si, .. } if range.contains(si) => Ok(Some(si)),
+            Val::Num { .. } => {
+                self.c.error(self.v, slot, range.describe(), ErrorKind::OutOfRange);
+                Err(())
+            }
+            Val::Broken => Err(()),
+            Val::Text { .. } => unreachable!("a numeric column holds numbers"),
+        }
+    }
+
+    fn missing(&mut self, key: Key, what: &str) {
+        // A row's run-out columns are optional together: say so; its
+        // stiffness columns are named by their letter.
+        let (name, when) = match key {
+            Key::SpinAngle | Key::SpinDistance | Key::FinalDistance | Key::Friction => ("", " (with a run-out)"),
+            Key::StiffnessA => ("stiffness A, ", ""),
+            Key::StiffnessB => ("stiffness B, ", ""),
+            _ => ("", ""),
+        };
+        self.c.missing(self.v, self.slot(key), &format!("{name}{what}{when}"));
+    }
+
+    #[inline]
+    fn word<T: Word>(&mut self, key: Key) -> Result<Option<T>, ()> {
+        let slot = slot_of(key);
+        match self.c.val(self.v, slot) {
+            Val::Blank | Val::Num { .. } => Ok(None),
+            Val::Broken => Err(()),
+            Val::Text { text, .. } => match T::WORDS.iter().find(|(w, _)| text.eq_ignore_ascii_case(w)) {
+                Some((_, value)) => Ok(Some(*value)),
+                None => {
+                    let rule = format!("expected {}", self.alternatives(&T::words()));
+                    self.c.error(self.v, slot, rule, ErrorKind::UnknownWord);
+                    Err(())
+                }
+            },
+        }
+    }
+
+    fn alternatives(&self, words: &[&str]) -> String {
+        match words.split_last() {
+            Some((last, [])) => last.to_string(),
+            Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+            None => String::new(),
+        }
+    }
+
+    fn missing_with_damage(&mut self, key: Key, what: &str) {
+        self.c
+            .missing(self.v, self.slot(key), &format!("{what}; needed with damage"));
+    }
+
+    fn broken(&mut self, key: Key, rule: String, fault: Fault) {
+        let kind = match fault {
+            Fault::OutOfRange => ErrorKind::OutOfRange,
+            Fault::Inconsistent => ErrorKind::Inconsistent,
+            Fault::Unknown => ErrorKind::UnknownVehicle,
+        };
+        self.c.error(self.v, self.slot(key), rule, kind);
+    }
+
+    fn show(&self, si: f64, dim: Dimension) -> String {
+        self.c.show(si, dim)
+    }
+}
+
 /// Both results of a check, or the first failure, keeping every error reported.
 macro_rules! all {
     ($($x:expr),+ $(,)?) => {
@@ -437,35 +524,14 @@ macro_rules! all {
 }
 
 fn vehicle(c: &mut Check, v: usize, ctx: &Context) -> Result<VehicleIn, ()> {
-    let mass = c.req(v, Slot::Mass, Rule::Positive, "the vehicle's weight or mass");
-    let a = c.req(v, Slot::FrontAxle, Rule::Positive, "a, mass centre to front axle");
-    let b = c.req(v, Slot::RearAxle, Rule::Positive, "b, mass centre to rear axle");
-    let k = c.req(v, Slot::YawRadius, Rule::Positive, "k, yaw radius of gyration");
+    let mass = c.req(v, Slot::Mass, Interval::POSITIVE, "the vehicle's weight or mass");
+    let (a, b) = source::axles(&mut RowFields { c, v });
+    let k = c.req(v, Slot::YawRadius, Interval::POSITIVE, "k, yaw radius of gyration");
     let has_damage = c.any(v, DAMAGE_SLOTS);
-    let outline = |c: &mut Check, slot: Slot, rule: Rule, what: &str| match c.opt(v, slot, rule) {
-        Ok(None) if has_damage => {
-            c.missing(v, slot, &format!("{what}; needed with damage"));
-            Err(())
-        }
-        other => other,
-    };
-    let length = outline(c, Slot::Length, Rule::Positive, "overall length");
-    let width = outline(c, Slot::Width, Rule::Positive, "overall width");
-    let overhang = outline(c, Slot::FrontOverhang, Rule::NonNegative, "front axle to front face");
-    if let (Ok(Some(l)), Ok(a), Ok(b), Ok(o)) = (length, a, b, overhang) {
-        let body = o.unwrap_or(0.0) + a + b;
-        if body >= l {
-            let rule = format!(
-                "must exceed front_overhang + front_axle + rear_axle = {}",
-                c.show(body, Dimension::Length)
-            );
-            c.error(v, Slot::Length, rule, ErrorKind::Inconsistent);
-        }
-    }
-    let sideslip = c.or(v, Slot::ApproachSideslip, Rule::Any, 0.0);
-    let separation_course = c.opt(v, Slot::SeparationCourse, Rule::Any);
-    let separation_speed = c.opt(v, Slot::SeparationSpeed, Rule::NonNegative);
-    let separation_yaw_rate = c.opt(v, Slot::SeparationYawRate, Rule::Any);
+    let (length, width, overhang) = source::outline(&mut RowFields { c, v }, has_damage, (&a, &b));
+    let sideslip = c.or(v, Slot::ApproachSideslip, Interval::ANY, 0.0);
+    let separation_course = c.opt(v, Slot::SeparationCourse, Interval::ANY);
+    let (separation_speed, separation_yaw_rate) = source::separation(&mut RowFields { c, v });
     let trajectory = if c.any(v, TRAJECTORY_SLOTS) {
         trajectory(c, v).map(Some)
     } else {
@@ -508,31 +574,17 @@ fn vehicle(c: &mut Check, v: usize, ctx: &Context) -> Result<VehicleIn, ()> {
 }
 
 fn trajectory(c: &mut Check, v: usize) -> Result<Trajectory, ()> {
-    let spin_angle = c.or(v, Slot::SpinAngle, Rule::Any, 0.0);
-    let spin_distance = c.req(
-        v,
-        Slot::SpinDistance,
-        Rule::NonNegative,
-        "travel of the mass centre while spinning (with a run-out)",
-    );
-    let final_distance = c.or(v, Slot::FinalDistance, Rule::NonNegative, 0.0);
-    if let (Ok(psi), Ok(s)) = (spin_angle, spin_distance) {
-        if psi.abs() > 0.0 && s <= 0.0 {
-            c.error(
-                v,
-                Slot::SpinDistance,
-                "a spin needs a spin distance > 0",
-                ErrorKind::Inconsistent,
-            );
+    let (spin_angle, spin_distance, final_distance) =
+        source::run_out(&mut RowFields { c, v }, "travel of the mass centre while spinning");
+    let mut f = RowFields { c, v };
+    let friction = match source::friction(&mut f) {
+        Ok(None) => {
+            f.missing(Key::Friction, source::FRICTION_WHAT);
+            Err(())
         }
-    }
-    let friction = c.req(
-        v,
-        Slot::Friction,
-        Rule::Friction,
-        "tyre-road friction μ, about 0.7 on dry asphalt (with a run-out)",
-    );
-    let braking = c.or(v, Slot::Braking, Rule::Fraction, 1.0);
+        other => other.map(Option::unwrap_or_default),
+    };
+    let braking = source::braking(&mut f).map(|x| x.unwrap_or(1.0));
     let (spin_angle, spin_distance, final_distance, friction, braking) =
         all!(spin_angle, spin_distance, final_distance, friction, braking)?;
     Ok(Trajectory {
@@ -546,28 +598,8 @@ fn trajectory(c: &mut Check, v: usize) -> Result<Trajectory, ()> {
 }
 
 fn face(c: &mut Check, v: usize) -> Result<Face, ()> {
-    if matches!(c.val(v, Slot::Face), Val::Broken) {
-        return Err(());
-    }
-    match c.word(v, Slot::Face) {
-        None => {
-            c.missing(v, Slot::Face, "the damaged face: front, rear, left or right");
-            Err(())
-        }
-        // The words of the case layer (`crash_core::rules::Word`).
-        Some(w) => match Face::WORDS.iter().find(|(name, _)| w.eq_ignore_ascii_case(name)) {
-            Some((_, f)) => Ok(*f),
-            None => {
-                c.error(
-                    v,
-                    Slot::Face,
-                    "expected front, rear, left or right",
-                    ErrorKind::UnknownWord,
-                );
-                Err(())
-            }
-        },
-    }
+    // The words of the case layer (`crash_core::rules::Word`).
+    source::face(&mut RowFields { c, v })
 }
 
 /// C1 … Cn, no gaps, n = 2, 4 or 6.
@@ -580,7 +612,7 @@ fn crush(c: &mut Check, v: usize) -> Result<([f64; 6], usize), ()> {
         return Err(());
     };
     for (k, slot) in CRUSH.iter().enumerate().take(last + 1) {
-        match c.opt(v, *slot, Rule::NonNegative) {
+        match c.opt(v, *slot, Interval::NON_NEGATIVE) {
             Ok(Some(x)) => depths[k] = x,
             Ok(None) => {
                 let rule = format!(
@@ -644,20 +676,7 @@ fn stiffness(
         return Err(());
     }
     let found = if campbell {
-        let A = c.req(
-            v,
-            Slot::A,
-            Rule::Positive,
-            "stiffness A, threshold force per unit width",
-        );
-        let B = c.req(v, Slot::B, Rule::Positive, "stiffness B, stiffness per unit width");
-        let G = c.opt(v, Slot::G, Rule::NonNegative);
-        let (A, B, G) = all!(A, B, G)?;
-        Stiffness {
-            A,
-            B,
-            G: G.unwrap_or_else(|| square_completing_G(A, B)),
-        }
+        source::campbell(&mut RowFields { c, v })?
     } else if class {
         let word = c.word(v, Slot::Class).unwrap_or_default();
         let number = match word.parse::<i64>() {
@@ -683,21 +702,9 @@ fn stiffness(
         };
         let (number, f, mass, width, length) = all!(number, face, mass, width, length)?;
         let w = default_test_width(f, width, length);
-        match class_stiffness(number, ClassFace::of(f), mass, w) {
-            Ok(s) => s,
-            Err(e) => {
-                c.error(v, Slot::Class, e.to_string(), ErrorKind::OutOfRange);
-                return Err(());
-            }
-        }
+        source::class_line(&mut RowFields { c, v }, number, f, mass, w)?
     } else if nhtsa {
-        let intercept = c
-            .or(v, Slot::NhtsaIntercept, Rule::NonNegative, DEFAULT_INTERCEPT)
-            .and_then(|x| {
-                check_intercept(x).map(|()| x).map_err(|e| {
-                    c.error(v, Slot::NhtsaIntercept, e.to_string(), ErrorKind::OutOfRange);
-                })
-            });
+        let intercept = source::tests_intercept(&mut RowFields { c, v });
         let query = match c.word(v, Slot::NhtsaVehicle) {
             Some(q) => Ok(q),
             None => {
@@ -710,21 +717,10 @@ fn stiffness(
             }
         };
         let (intercept, query, f) = all!(intercept, query, face)?;
-        if f != Face::Front {
-            let rule = format!(
-                "the NHTSA tests are full-width frontal: they give the front face only; this damage is on the {} face",
-                f.name()
-            );
-            c.error(v, Slot::NhtsaVehicle, rule, ErrorKind::Inconsistent);
-            return Err(());
-        }
-        match ctx.nhtsa.stiffness(query, intercept) {
-            Ok(s) => s,
-            Err(e) => {
-                c.error(v, Slot::NhtsaVehicle, e, ErrorKind::UnknownVehicle);
-                return Err(());
-            }
-        }
+        // The same tests as a case file's, remembered across rows.
+        source::vehicle_tests(&mut RowFields { c, v }, query, intercept, f, |q, i| {
+            ctx.nhtsa.stiffness(q, i)
+        })?
     } else {
         c.missing(
             v,
@@ -733,19 +729,7 @@ fn stiffness(
         );
         return Err(());
     };
-    if [found.A, found.B, found.G].iter().all(|x| x.is_finite()) {
-        Ok(found)
-    } else {
-        let at = if class {
-            Slot::Class
-        } else if nhtsa {
-            Slot::NhtsaVehicle
-        } else {
-            Slot::A
-        };
-        c.error(v, at, "gives A, B or G out of range", ErrorKind::OutOfRange);
-        Err(())
-    }
+    source::finite_stiffness(&mut RowFields { c, v }, found)
 }
 
 fn damage(
@@ -756,10 +740,8 @@ fn damage(
 ) -> Result<DamageIn, ()> {
     let face = face(c, v);
     let crush = crush(c, v);
-    let l = c.req(v, Slot::DamageWidth, Rule::Positive, "L, the damage width");
-    let offset = c.or(v, Slot::Offset, Rule::Any, 0.0);
-    let pdof = c.opt(v, Slot::Pdof, Rule::Any).map(|p| p.map(wrap_angle));
-    let scrape = c.or(v, Slot::Scrape, Rule::NonNegative, 0.0);
+    let l = c.req(v, Slot::DamageWidth, Interval::POSITIVE, "L, the damage width");
+    let (offset, pdof, scrape) = source::damage_values(&mut RowFields { c, v });
     let stiffness_source = if c.has(v, Slot::Class) {
         StiffnessSource::Class
     } else if c.any(v, &[Slot::NhtsaVehicle, Slot::NhtsaIntercept]) {
@@ -769,56 +751,16 @@ fn damage(
     };
     let stiffness = stiffness(c, v, face, mass, width, length, ctx);
 
-    // The damage must fit on the face.
-    let face_size = face.and_then(|f| match f {
-        Face::Front | Face::Rear => width,
-        Face::Left | Face::Right => length,
-    });
-    if let (Ok(f), Ok(size), Ok(l), Ok(d)) = (face, face_size, l, offset) {
-        let (size_key, along) = match f {
-            Face::Front | Face::Rear => ("width", "width"),
-            Face::Left | Face::Right => ("length", "length"),
-        };
-        if l > size * FACE_ALLOWANCE {
-            let rule = format!(
-                "the damage is wider than the {} face: vehicle {size_key} is {}",
-                f.name(),
-                c.show(size, Dimension::Length)
-            );
-            c.error(v, Slot::DamageWidth, rule, ErrorKind::Inconsistent);
-        } else if d.abs() + l / 2.0 > size / 2.0 * FACE_ALLOWANCE {
-            let rule = format!(
-                "the damage reaches past the end of the {} face: |offset| + width/2 = {} exceeds half the vehicle {along} ({})",
-                f.name(),
-                c.show(d.abs() + l / 2.0, Dimension::Length),
-                c.show(size / 2.0, Dimension::Length)
-            );
-            c.error(v, Slot::Offset, rule, ErrorKind::Inconsistent);
-        }
-    }
-    // Crush cannot be deeper than the vehicle.
+    // The damage on its face, its crush within the vehicle and its force
+    // from the damaged side: the case file's rules (`crash_case::source`).
+    let outline = source::Outline { length, width };
+    let mut fields = RowFields { c, v };
+    source::placement_rule(&mut fields, &face, &outline, &l, &offset);
     if let (Ok(f), Ok((depths, n))) = (face, crush) {
-        let (depth, what) = match f {
-            Face::Front | Face::Rear => (length, "length"),
-            Face::Left | Face::Right => (width, "width"),
-        };
-        if let Ok(depth) = depth {
-            if depth > 0.0 {
-                if let Some(k) = depths[..n].iter().position(|&x| x >= depth) {
-                    let rule = format!(
-                        "deeper than the vehicle's {what} ({}): crush cannot pass through the vehicle",
-                        c.show(depth, Dimension::Length)
-                    );
-                    c.error(v, CRUSH[k], rule, ErrorKind::Inconsistent);
-                }
-            }
-        }
+        source::depth_rule(&mut fields, f, &depths[..n], &outline);
     }
-    // The estimated PDOF on the damaged side (the rule of the case layer).
     if let (Ok(f), Ok(Some(p))) = (face, pdof) {
-        if let Some(rule) = crash_core::case::pdof_side_rule(p, f.normal(), f.name()) {
-            c.error(v, Slot::Pdof, rule, ErrorKind::Inconsistent);
-        }
+        let _ = source::pdof_rule(&mut fields, p, f.normal(), f.name());
     }
     let (face, (crush, points), width, offset, pdof, scrape, stiffness) =
         all!(face, crush, l, offset, pdof, scrape, stiffness)?;
@@ -839,7 +781,7 @@ fn damage(
 /// that the two estimated forces are opposed (vehicle 1's course 0 when
 /// neither is given).
 fn courses(c: &mut Check, vehicles: &[Result<VehicleIn, ()>; 2]) -> Result<[f64; 2], ()> {
-    let given = [0, 1].map(|v| c.opt(v, Slot::ApproachCourse, Rule::Any));
+    let given = [0, 1].map(|v| c.opt(v, Slot::ApproachCourse, Interval::ANY));
     let site = (0..2).any(|v| c.any(v, SITE_SLOTS));
     let mut out = [None, None];
     let mut ok = true;
@@ -1010,9 +952,7 @@ pub(crate) fn build(
                     .or_else(|| spare.damage[i].take())
                     .unwrap_or_else(|| Damage {
                         face: Face::Front,
-                        width: 0.0,
-                        crush: Vec::with_capacity(6),
-                        segment_widths: Vec::with_capacity(5),
+                        profile: CrushProfile::unmeasured(0.0).expect("0 is a width"),
                         offset: 0.0,
                         pdof: None,
                         stiffness: d.stiffness,
@@ -1020,13 +960,11 @@ pub(crate) fn build(
                         corner: None,
                         stiffness_source: d.stiffness_source,
                     });
-                let n = d.points - 1;
                 out.face = d.face;
-                out.width = d.width;
-                out.crush.clear();
-                out.crush.extend_from_slice(&d.crush[..d.points]);
-                out.segment_widths.clear();
-                out.segment_widths.resize(n, d.width / n as f64);
+                // Checked above: 2, 4 or 6 depths ≥ 0 over a width > 0.
+                if out.profile.refill_even(d.width, &d.crush[..d.points]).is_err() {
+                    return false;
+                }
                 out.offset = d.offset;
                 out.pdof = d.pdof;
                 out.stiffness = d.stiffness;

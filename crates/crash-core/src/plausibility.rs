@@ -69,7 +69,7 @@ pub(crate) fn inputs(case: &Case, notes: &mut Notes) {
             }
         }
         if let Some(d) = &v.damage {
-            let deepest = d.crush.iter().cloned().fold(0.0, f64::max);
+            let deepest = d.crush().iter().cloned().fold(0.0, f64::max);
             if deepest > DEEP_CRUSH {
                 warn(notes, || {
                     format!(

@@ -1,15 +1,14 @@
 //! `[vehicle.damage]`: the crush profile and the stiffness of the face.
 
-use crash_core::case::{Damage, DamagePart, Face, Stiffness, StiffnessSource};
-use crash_core::stiffness::{from_barrier_line, square_completing_G};
-use crash_core::units::Dimension::{Angle, Force, ForcePerArea, ForcePerLength, Length, Speed, SpeedPerLength};
+use crash_core::case::{CrushProfile, Damage, DamagePart, Face, Stiffness, StiffnessSource};
+use crash_core::stiffness::from_barrier_line;
+use crash_core::units::Dimension::{Force, ForcePerArea, ForcePerLength, Length, Speed, SpeedPerLength};
 use crash_core::units::LengthKind::Vehicle as Body;
 use crash_stiffness::classes::{default_test_width, rear_adjusted, rotated_class_stiffness, ClassFace};
-use crash_stiffness::dataset::{check_intercept, Dataset};
-use crash_stiffness::derive::DEFAULT_INTERCEPT;
 
 use super::vehicle::{TRAJECTORY_KEYS, VEHICLE_KEYS};
-use crate::fields::{Checked, Ctx, Range, Section};
+use crate::fields::{Checked, Ctx, Range, Section, TreeFields};
+use crate::source;
 use crate::tree::Node;
 
 /// Keys of `[vehicle.damage]`.
@@ -65,7 +64,6 @@ const BARRIER_LINE: &[&str] = &["intercept", "slope", "test_width"];
 const CLASS: &[&str] = &["class", "rear_adjusted"];
 const NHTSA: &[&str] = &["vehicle"];
 
-use crash_core::rules::FACE_ALLOWANCE;
 /// Relative agreement required between `width` and the sum of `segments`.
 const WIDTH_AGREEMENT: f64 = 1e-6;
 
@@ -74,6 +72,16 @@ pub(crate) struct Outline {
     pub(crate) mass: Checked<f64>,
     pub(crate) length: Checked<f64>,
     pub(crate) width: Checked<f64>,
+}
+
+impl Outline {
+    /// The length and width, for the shared rules.
+    fn outline(&self) -> source::Outline<crate::fields::Reported> {
+        source::Outline {
+            length: self.length,
+            width: self.width,
+        }
+    }
 }
 
 /// The damage table at `path` of a vehicle.
@@ -85,14 +93,7 @@ pub(crate) fn damage(ctx: &mut Ctx, path: &str, node: &Node, body: Outline) -> C
     ];
     let d = ctx.section(path, node, DAMAGE_KEYS, elsewhere)?;
 
-    let face = match ctx.opt_enum::<Face>(&d, "face") {
-        Ok(Some(f)) => Ok(f),
-        Ok(None) => Err(ctx.missing(
-            d.path_of("face"),
-            "the damaged face: \"front\", \"rear\", \"left\" or \"right\"",
-        )),
-        Err(e) => Err(e),
-    };
+    let face = source::face(&mut TreeFields { ctx, section: &d });
     let crush = crush(ctx, &d, true);
     // The number of crush points as written, even if some are invalid.
     let points = match d.get("crush") {
@@ -101,11 +102,7 @@ pub(crate) fn damage(ctx: &mut Ctx, path: &str, node: &Node, body: Outline) -> C
     };
     let segments = segments(ctx, &d, points);
     let (width, segment_widths) = damage_width(ctx, &d, &crush, segments);
-    let offset = ctx.quantity_or(&d, "offset", Length, Body, Range::ANY, 0.0);
-    let pdof = ctx
-        .opt_quantity(&d, "pdof", Angle, Body, Range::ANY)
-        .map(|p| p.map(wrap_angle));
-    let scrape = ctx.quantity_or(&d, "scrape", Length, Body, Range::NON_NEGATIVE, 0.0);
+    let (offset, pdof, scrape) = source::damage_values(&mut TreeFields { ctx, section: &d });
     let stiffness_source = match d.get("stiffness") {
         Some(Node::Table(keys)) if keys.iter().any(|(k, _)| CLASS.contains(&k.as_str())) => StiffnessSource::Class,
         Some(Node::Table(keys)) if keys.iter().any(|(k, _)| NHTSA.contains(&k.as_str())) => {
@@ -121,39 +118,12 @@ pub(crate) fn damage(ctx: &mut Ctx, path: &str, node: &Node, body: Outline) -> C
         Some(node) => stiffness(ctx, &d.path_of("stiffness"), node, face, &body),
     };
 
-    // The damage must fit on the face.
-    let face_size = face.and_then(|f| match f {
-        Face::Front | Face::Rear => body.width,
-        Face::Left | Face::Right => body.length,
-    });
-    if let (Ok(f), Ok(size), Ok(l), Ok(dd)) = (face, face_size, width, offset) {
-        let (size_key, along) = match f {
-            Face::Front | Face::Rear => ("width", "width"),
-            Face::Left | Face::Right => ("length", "length"),
-        };
-        if l > size * FACE_ALLOWANCE {
-            let key = if d.has("width") { "width" } else { "segments" };
-            let value = d.get(key).map(Node::render).unwrap_or_default();
-            let rule = format!(
-                "the damage is wider than the {} face: vehicle {size_key} is {}",
-                f.name(),
-                ctx.show(size, Length, Body)
-            );
-            ctx.error(d.path_of(key), value, rule);
-        } else if dd.abs() + l / 2.0 > size / 2.0 * FACE_ALLOWANCE {
-            let value = d.get("offset").map(Node::render).unwrap_or_default();
-            let rule = format!(
-                "the damage reaches past the end of the {} face: |offset| + width/2 = {} exceeds half the vehicle {along} ({})",
-                f.name(),
-                ctx.show(dd.abs() + l / 2.0, Length, Body),
-                ctx.show(size / 2.0, Length, Body)
-            );
-            ctx.error(d.path_of("offset"), value, rule);
-        }
-    }
-
+    // The damage must fit on the face, its crush within the vehicle.
+    let outline = body.outline();
+    let mut fields = TreeFields { ctx, section: &d };
+    source::placement_rule(&mut fields, &face, &outline, &width, &offset);
     if let (Ok(f), Ok(c)) = (&face, &crush) {
-        depth_rule(ctx, &d, *f, c, &body);
+        source::depth_rule(&mut fields, *f, c, &outline);
     }
     let corner = match d.get("corner") {
         None => Ok(None),
@@ -164,9 +134,7 @@ pub(crate) fn damage(ctx: &mut Ctx, path: &str, node: &Node, body: Outline) -> C
 
     let damage = Damage {
         face: face?,
-        width: width?,
-        crush: crush?,
-        segment_widths: segment_widths?,
+        profile: profile(ctx, &d, width?, segment_widths?, crush?)?,
         offset: offset?,
         pdof: pdof?,
         stiffness: stiffness?,
@@ -187,35 +155,7 @@ fn pdof_rule(ctx: &mut Ctx, d: &Section, damage: &Damage) -> Checked<()> {
     } else {
         damage.face.name()
     };
-    let Some(rule) = crash_core::case::pdof_side_rule(p, damage.surface_normal(), surface) else {
-        return Ok(());
-    };
-    let value = d.get("pdof").map(Node::render).unwrap_or_default();
-    Err(ctx.error(d.path_of("pdof"), value, rule))
-}
-
-/// Crush cannot be deeper than the vehicle: its length for the front and
-/// rear faces, its width for the sides.
-fn depth_rule(ctx: &mut Ctx, d: &Section, face: Face, crush: &[f64], body: &Outline) {
-    let (depth, what) = match face {
-        Face::Front | Face::Rear => (body.length, "length"),
-        Face::Left | Face::Right => (body.width, "width"),
-    };
-    let Ok(depth) = depth else { return };
-    if depth <= 0.0 {
-        return;
-    }
-    if let Some(k) = crush.iter().position(|&c| c >= depth) {
-        let value = match d.get("crush") {
-            Some(Node::Array(items)) => items.get(k).map(Node::render).unwrap_or_default(),
-            _ => String::new(),
-        };
-        let rule = format!(
-            "deeper than the vehicle's {what} ({}): crush cannot pass through the vehicle",
-            ctx.show(depth, Length, Body)
-        );
-        ctx.error(format!("{}[{}]", d.path_of("crush"), k + 1), value, rule);
-    }
+    source::pdof_rule(&mut TreeFields { ctx, section: d }, p, damage.surface_normal(), surface)
 }
 
 /// `[vehicle.damage.corner]`: the part of a corner damage on the face
@@ -256,7 +196,7 @@ fn corner(ctx: &mut Ctx, path: &str, node: &Node, main: Face, body: &Outline) ->
     let segments = segments(ctx, &c, points);
     let (width, segment_widths) = damage_width(ctx, &c, &crush, segments);
     if let (Ok(f), Ok(cr)) = (&face, &crush) {
-        depth_rule(ctx, &c, *f, cr, body);
+        source::depth_rule(&mut TreeFields { ctx, section: &c }, *f, cr, &body.outline());
     }
     let stiffness = match (c.get("stiffness"), &face) {
         (None, _) => Err(ctx.missing(c.path_of("stiffness"), "the coefficients of the adjoining face")),
@@ -284,23 +224,26 @@ fn corner(ctx: &mut Ctx, path: &str, node: &Node, main: Face, body: &Outline) ->
     let offset = ctx.quantity_or(&c, "offset", Length, Body, Range::ANY, default);
     Ok(DamagePart {
         face: face?,
-        width: width?,
-        crush: crush?,
-        segment_widths: segment_widths?,
+        profile: profile(ctx, &c, width?, segment_widths?, crush?)?,
         offset: offset?,
         stiffness: stiffness?,
     })
 }
 
-/// An angle wrapped to (−π, π].
-fn wrap_angle(x: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let w = x.rem_euclid(TAU);
-    if w > PI {
-        w - TAU
+/// The checked profile of a damage or corner part from its read width,
+/// segments and depths: none measured when there are no depths. The rules
+/// above have been checked, so [`CrushProfile::new`] agrees; its error is
+/// reported at `crush` should it not.
+fn profile(ctx: &mut Ctx, d: &Section, width: f64, segments: Vec<f64>, crush: Vec<f64>) -> Checked<CrushProfile> {
+    let built = if crush.is_empty() {
+        CrushProfile::unmeasured(width)
     } else {
-        w
-    }
+        CrushProfile::spanning(width, segments, crush)
+    };
+    built.map_err(|e| {
+        let value = d.get("crush").map(Node::render).unwrap_or_default();
+        ctx.error(d.path_of("crush"), value, e.to_string())
+    })
 }
 
 /// Every element of an array key as a vehicle length in `range`.
@@ -466,25 +409,7 @@ fn stiffness_form(ctx: &mut Ctx, path: &str, node: &Node, face: Checked<Face>, b
                 "expected { A, B, G } or { intercept, slope, test_width }",
             ))
         }
-        (true, false) => {
-            let A = ctx.req_quantity(
-                &s,
-                "A",
-                ForcePerLength,
-                Body,
-                Range::POSITIVE,
-                "threshold force per unit width",
-            );
-            let B = ctx.req_quantity(&s, "B", ForcePerArea, Body, Range::POSITIVE, "stiffness per unit width");
-            let G = ctx.opt_quantity(&s, "G", Force, Body, Range::NON_NEGATIVE);
-            let (A, B, G) = (A?, B?, G?);
-            // G defaults to the square-completing A²/(2B), as CRASH3 took it.
-            Stiffness {
-                A,
-                B,
-                G: G.unwrap_or_else(|| square_completing_G(A, B)),
-            }
-        }
+        (true, false) => source::campbell(&mut TreeFields { ctx, section: &s })?,
         (false, true) => {
             let intercept = ctx.req_quantity(
                 &s,
@@ -506,11 +431,7 @@ fn stiffness_form(ctx: &mut Ctx, path: &str, node: &Node, face: Checked<Face>, b
             from_barrier_line(intercept?, slope?, body.mass?, test_width?)
         }
     };
-    if [stiffness.A, stiffness.B, stiffness.G].iter().all(|x| x.is_finite()) {
-        Ok(stiffness)
-    } else {
-        Err(ctx.error(path, node.render(), "gives A, B or G out of range"))
-    }
+    source::finite_stiffness(&mut TreeFields { ctx, section: &s }, stiffness)
 }
 
 /// The involved test width of a barrier line: `test_width`, or the face.
@@ -633,7 +554,7 @@ fn class_stiffness(ctx: &mut Ctx, s: &Section, face: Checked<Face>, body: &Outli
     let (intercept, f, width, mass) = (intercept?, face?, width?, body.mass?);
     let class_face = ClassFace::of(f);
     let result = match intercept {
-        None => crash_stiffness::classes::class_stiffness(class, class_face, mass, width),
+        None => return source::class_line(&mut TreeFields { ctx, section: s }, class, f, mass, width),
         Some(v) => rotated_class_stiffness(class, class_face, v, mass, width),
     };
     match result {
@@ -668,37 +589,21 @@ fn vehicle_stiffness(ctx: &mut Ctx, s: &Section, face: Checked<Face>) -> Checked
         )),
         None => Ok(()),
     };
-    let intercept = ctx.quantity_or(s, "intercept", Speed, Body, Range::NON_NEGATIVE, DEFAULT_INTERCEPT);
-    let intercept = intercept.and_then(|v| match check_intercept(v) {
-        Ok(()) => Ok(v),
-        Err(e) => {
-            let value = s.get("intercept").map(Node::render).unwrap_or_default();
-            Err(ctx.error(s.path_of("intercept"), value, e.to_string()))
-        }
-    });
+    let intercept = source::tests_intercept(&mut TreeFields { ctx, section: s });
     let (query, (), intercept) = (query?, width?, intercept?);
     let f = face?;
-    if f != Face::Front {
-        return Err(ctx.error(
-            s.path_of("vehicle"),
-            format!("{query:?}"),
-            format!(
-                "the NHTSA tests are full-width frontal: they give the front face only; this damage is on the {} face",
-                f.name()
-            ),
-        ));
-    }
-    let found = Dataset::nhtsa(intercept).and_then(|d| d.resolve(query));
-    match found.map(|v| v.summary.map(|sum| sum.case_stiffness())) {
-        Ok(Some(stiffness)) => Ok(stiffness),
-        Ok(None) => Err(ctx.error(s.path_of("vehicle"), format!("{query:?}"), "has no usable NHTSA test")),
-        Err(e) => Err(ctx.error(s.path_of("vehicle"), format!("{query:?}"), e.to_string())),
-    }
+    source::vehicle_tests(
+        &mut TreeFields { ctx, section: s },
+        query,
+        intercept,
+        f,
+        source::nhtsa_lookup,
+    )
 }
 
 #[cfg(test)]
 mod tests {
-    use super::wrap_angle;
+    use crate::source::wrap_angle;
     use approx::assert_relative_eq;
     use std::f64::consts::PI;
 

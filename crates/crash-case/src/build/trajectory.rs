@@ -12,7 +12,8 @@ use crash_core::units::LengthKind::{Ground, Vehicle as Body};
 use super::scene::{SceneRead, SCENE_KEYS};
 use super::vehicle::VEHICLE_KEYS;
 use crate::build::damage::DAMAGE_KEYS;
-use crate::fields::{plain, Checked, Ctx, Range, Reported, Section};
+use crate::fields::{plain, Checked, Ctx, Range, Reported, Section, TreeFields};
+use crate::source;
 use crate::tree::Node;
 
 /// Keys of `[vehicle.trajectory]`.
@@ -99,23 +100,8 @@ fn run_out(ctx: &mut Ctx, t: &Section, geometry: Geometry) -> (Checked<f64>, Che
     let keys = ["spin_angle", "spin_distance", "final_distance"];
     match geometry {
         Geometry::Keys => {
-            let spin_angle = ctx.quantity_or(t, "spin_angle", Angle, Body, Range::ANY, 0.0);
-            let spin_distance = ctx.req_quantity(
-                t,
-                "spin_distance",
-                Length,
-                Ground,
-                Range::NON_NEGATIVE,
-                "travel of the mass centre while spinning",
-            );
-            let final_distance = ctx.quantity_or(t, "final_distance", Length, Ground, Range::NON_NEGATIVE, 0.0);
-            if let (Ok(psi), Ok(s)) = (spin_angle, spin_distance) {
-                if psi.abs() > 0.0 && s <= 0.0 {
-                    let value = t.get("spin_distance").map(Node::render).unwrap_or_default();
-                    ctx.error(t.path_of("spin_distance"), value, "a spin needs a spin distance > 0");
-                }
-            }
-            (spin_angle, spin_distance, final_distance)
+            let mut fields = TreeFields { ctx, section: t };
+            crate::source::run_out(&mut fields, "travel of the mass centre while spinning")
         }
         Geometry::Failed(reported) => (Err(reported), Err(reported), Err(reported)),
         Geometry::Scene(scene) => {
@@ -150,7 +136,7 @@ fn run_out(ctx: &mut Ctx, t: &Section, geometry: Geometry) -> (Checked<f64>, Che
 
 /// `friction` or `surfaces`, as a list of surfaces (one open-ended for `friction`).
 fn surfaces(ctx: &mut Ctx, t: &Section, grade: Checked<f64>) -> Checked<Vec<Surface>> {
-    let friction = ctx.opt_quantity(t, "friction", Ratio, Body, FRICTION);
+    let friction = source::friction(&mut TreeFields { ctx, section: t });
     let list = ctx.opt_array(t, "surfaces");
     let grade_or = grade.unwrap_or(0.0);
     match (friction?, list?) {
@@ -164,7 +150,10 @@ fn surfaces(ctx: &mut Ctx, t: &Section, grade: Checked<f64>) -> Checked<Vec<Surf
         }
         (None, None) => Err(ctx.missing(
             t.path_of("friction"),
-            "tyre-road friction μ, about 0.7 on dry asphalt; or surfaces = [{ distance, friction }, ...]",
+            &format!(
+                "{}; or surfaces = [{{ distance, friction }}, ...]",
+                source::FRICTION_WHAT
+            ),
         )),
         (Some(mu), None) => {
             grade?;
@@ -224,7 +213,7 @@ fn one_surface(ctx: &mut Ctx, path: &str, node: &Node, last: bool, grade: f64) -
 
 /// `braking` or `wheels` (with `rolling_resistance`).
 fn braking(ctx: &mut Ctx, t: &Section, axles: Checked<(f64, f64)>) -> Checked<Braking> {
-    let theta = ctx.opt_quantity(t, "braking", Ratio, Body, FRACTION);
+    let theta = source::braking(&mut TreeFields { ctx, section: t });
     let rolling = ctx.opt_quantity(
         t,
         "rolling_resistance",
