@@ -210,6 +210,15 @@ pub(crate) enum Command {
         /// sampled with them, so that the intervals cover the truth.
         #[arg(long)]
         inputs_only: bool,
+        /// Track these outputs only (comma-separated names as in the JSON,
+        /// e.g. `vehicle[1].impact_speed,restitution.site`). Default: the
+        /// paired outputs, impact speeds, delta-V, PDOF, energies and
+        /// restitution.
+        #[arg(long, value_name = "NAMES", value_delimiter = ',', conflicts_with = "all")]
+        outputs: Option<Vec<String>>,
+        /// Track every output (75 for two vehicles).
+        #[arg(long)]
+        all: bool,
     },
     /// Derivatives of every output with respect to every uncertain input of
     /// CASE, their shares of the output's variance, and the range method's

@@ -41,7 +41,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
             json,
             threads,
             inputs_only,
-        } => monte_carlo(&case, samples, seed, json, threads, inputs_only),
+            outputs,
+            all,
+        } => {
+            let selection = match (outputs, all) {
+                (_, true) => crash_mc::outputs::Selection::All,
+                (Some(names), false) => crash_mc::outputs::Selection::Named(names),
+                (None, false) => crash_mc::outputs::Selection::Default,
+            };
+            monte_carlo(&case, samples, seed, json, threads, inputs_only, selection)
+        }
         Command::Sensitivity { case, json } => sensitivity(&case, json),
         Command::Report {
             case,

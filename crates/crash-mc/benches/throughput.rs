@@ -11,7 +11,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use crash_core::reconstruct::{reconstruct_into, Reconstruction};
+use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use crash_mc::mc::Plan;
 use crash_mc::{run, McOptions};
 use divan::counter::ItemsCount;
@@ -23,14 +23,20 @@ fn main() {
     divan::main();
 }
 
-fn bench_threads(bencher: divan::Bencher, threads: Option<usize>) {
-    let case = common::intersection_ten_inputs();
-    let options = McOptions {
+/// The command's defaults: model error sampled, the default outputs.
+fn options(threads: Option<usize>) -> McOptions {
+    McOptions {
         samples: SAMPLES,
         seed: 1,
         threads,
         model_error: true,
-    };
+        outputs: crash_mc::outputs::Selection::Default,
+    }
+}
+
+fn bench_threads(bencher: divan::Bencher, threads: Option<usize>) {
+    let case = common::intersection_ten_inputs();
+    let options = options(threads);
     bencher
         .counter(ItemsCount::new(SAMPLES))
         .bench(|| run(divan::black_box(&case), &options).expect("valid inputs"));
@@ -52,14 +58,13 @@ fn all_threads(bencher: divan::Bencher) {
 #[divan::bench(sample_size = 2000)]
 fn per_sample(bencher: divan::Bencher) {
     let case = common::intersection_ten_inputs();
-    let plan = Plan::new(&case, 1, true).expect("valid inputs");
+    let plan = Plan::new(&case, &options(None)).expect("valid inputs");
     let mut work = case.clone();
     let mut stats = plan.stats();
     let mut rng = crash_mc::mc::chunk_rng(1, 0);
     let mut rec = Reconstruction::blank(case.mode);
     bencher.counter(ItemsCount::new(1u64)).bench_local(|| {
-        plan.inputs.sample_into(&mut rng, &mut work);
-        reconstruct_into(&work, &mut rec);
+        plan.sample_into(&mut rng, &mut work, &mut rec);
         stats.push(&plan.layout, &plan.outputs, &rec);
     });
 }
@@ -68,12 +73,12 @@ fn per_sample(bencher: divan::Bencher) {
 #[divan::bench(sample_size = 2000)]
 fn reconstruct_only(bencher: divan::Bencher) {
     let case = common::intersection_ten_inputs();
-    let plan = Plan::new(&case, 1, true).expect("valid inputs");
+    let plan = Plan::new(&case, &options(None)).expect("valid inputs");
     let mut work = case.clone();
     let mut rng = crash_mc::mc::chunk_rng(1, 0);
     let mut rec = Reconstruction::blank(case.mode);
     bencher.counter(ItemsCount::new(1u64)).bench_local(|| {
         plan.inputs.sample_into(&mut rng, &mut work);
-        reconstruct_into(divan::black_box(&work), &mut rec);
+        reconstruct_codes_into(divan::black_box(&work), &mut rec);
     });
 }

@@ -18,17 +18,18 @@ fn main() {
     let samples: u64 = args.next().and_then(|a| a.parse().ok()).unwrap_or(1_000_000);
     let threads: Option<usize> = args.next().and_then(|a| a.parse().ok());
     let case = common::intersection_ten_inputs();
-    if samples == 0 {
-        let plan = crash_mc::mc::Plan::new(&case, 1, true).expect("valid inputs");
-        println!("pilot only: {} outputs", plan.outputs.len());
-        return;
-    }
     let options = crash_mc::McOptions {
-        samples,
+        samples: samples.max(1),
         seed: 1,
         threads,
         model_error: true,
+        outputs: crash_mc::outputs::Selection::Default,
     };
+    if samples == 0 {
+        let plan = crash_mc::mc::Plan::new(&case, &options).expect("valid inputs");
+        println!("pilot only: {} outputs", plan.outputs.len());
+        return;
+    }
     let start = std::time::Instant::now();
     let mc = crash_mc::run(&case, &options).expect("valid inputs");
     let t = start.elapsed().as_secs_f64();

@@ -30,6 +30,9 @@ pub enum Error {
     /// Zero threads asked for.
     #[error("the number of threads must be at least 1")]
     NoThreads,
+    /// `--outputs` names an output that does not exist.
+    #[error("--outputs: no output is named `{name}`{}; `crash mc --all --json` lists every name", closest.as_ref().map(|c| format!(" (did you mean `{c}`?)")).unwrap_or_default())]
+    UnknownOutput { name: String, closest: Option<String> },
     /// The thread pool could not be built.
     #[error("cannot start the worker threads: {0}")]
     ThreadPool(String),

@@ -20,7 +20,7 @@
 
 use crate::inputs::{InputSummary, Inputs};
 use crate::model_error::ModelErrors;
-use crate::outputs::{outputs, Output};
+use crate::outputs::{select, Output, Selection};
 use crate::stats::{Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
@@ -40,7 +40,7 @@ pub const PILOT: u64 = 10_000;
 const BATCH_PER_THREAD: usize = 4;
 
 /// What to run.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct McOptions {
     pub samples: u64,
     pub seed: u64,
@@ -49,6 +49,9 @@ pub struct McOptions {
     /// Sample each branch's model-error prior with the inputs
     /// ([`crate::model_error`]); `false`: the stated inputs' spread only.
     pub model_error: bool,
+    /// Which outputs to track (`--outputs`, `--all`; default: the paired
+    /// outputs, impact speeds, ΔV, PDOF, energies, restitution).
+    pub outputs: Selection,
 }
 
 /// The generator of chunk `chunk` of a run with `seed`.
@@ -86,12 +89,14 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// Check the inputs and run the pilot; `model_error`: sample the
-    /// branches' priors ([`McOptions::model_error`]).
-    pub fn new(case: &Case, seed: u64, model_error: bool) -> Result<Plan, Error> {
+    /// Check the inputs and the output names, and run the pilot (the
+    /// options' seed, model error and outputs; samples and threads are
+    /// the run's).
+    pub fn new(case: &Case, options: &McOptions) -> Result<Plan, Error> {
+        let seed = options.seed;
         let inputs = Inputs::new(case)?;
-        let outputs = outputs(case.units);
-        let model_errors = model_error.then(|| ModelErrors::new(&priors_with_stated(case)));
+        let outputs = select(case.units, &options.outputs)?;
+        let model_errors = options.model_error.then(|| ModelErrors::new(&priors_with_stated(case)));
         let mut pilot = Pilot::new(outputs.len());
         let mut work = case.clone();
         work.options.agreement = AgreementOptions::off();
@@ -108,6 +113,13 @@ impl Plan {
             layout,
             model_errors,
         })
+    }
+
+    /// One sample, as the run draws it: the inputs into `case`, the
+    /// reconstruction into `rec`, then the model errors (the benchmark's
+    /// and the tests' way into the per-sample path).
+    pub fn sample_into(&self, rng: &mut Xoshiro256PlusPlus, case: &mut Case, rec: &mut Reconstruction) {
+        sample(&self.inputs, self.model_errors.as_ref(), rng, case, rec);
     }
 
     /// Empty statistics for this plan.
@@ -216,7 +228,7 @@ pub fn run_with_progress(case: &Case, options: &McOptions, progress: &mut dyn Fn
         Some(t) => t,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let plan = Plan::new(case, options.seed, options.model_error)?;
+    let plan = Plan::new(case, options)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .thread_name(|i| format!("crash-mc-{i}"))

@@ -120,9 +120,109 @@ pub fn outputs(units: UnitSystem) -> Vec<Output> {
     list
 }
 
+/// Which outputs a Monte Carlo run tracks.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum Selection {
+    /// [`DEFAULT_KEYS`] for each vehicle and [`DEFAULT_CASE_NAMES`]: the
+    /// paired outputs, impact speeds, ΔV, PDOF, energies, restitution.
+    #[default]
+    Default,
+    /// Every output of [`outputs`].
+    All,
+    /// These names (`vehicle[1].impact_speed`, `restitution.site`), in
+    /// the order of [`outputs`].
+    Named(Vec<String>),
+}
+
+/// The per-vehicle keys tracked by default (both vehicles).
+pub const DEFAULT_KEYS: [&str; 15] = [
+    "separation_speed",
+    "separation_yaw_rate",
+    "impact_speed",
+    "delta_v",
+    "pdof",
+    "force_angle_from_normal",
+    "peak_force",
+    "crush_energy",
+    "energy_equivalent_speed",
+    "crush_force",
+    "delta_v_damage",
+    "pdof_damage",
+    "force_angle_estimated",
+    "yaw_rate_damage",
+    "impact_speed_damage",
+];
+
+/// The whole-case outputs tracked by default.
+pub const DEFAULT_CASE_NAMES: [&str; 7] = [
+    "closing_speed",
+    "closing_speed_damage",
+    "separation_speed_at_centroid.site",
+    "separation_speed_at_centroid.damage",
+    "restitution.site",
+    "restitution.damage",
+    "equivalent_energy",
+];
+
+/// The outputs of `selection`, in the order of [`outputs`]; an unknown
+/// name is refused with the closest known one.
+pub fn select(units: UnitSystem, selection: &Selection) -> Result<Vec<Output>, crate::Error> {
+    let all = outputs(units);
+    match selection {
+        Selection::All => Ok(all),
+        Selection::Default => Ok(all
+            .into_iter()
+            .filter(|o| match o.vehicle {
+                Some(_) if o.group.is_none() => DEFAULT_KEYS.contains(&o.key),
+                Some(_) => false,
+                None => DEFAULT_CASE_NAMES.contains(&o.name.as_str()),
+            })
+            .collect()),
+        Selection::Named(names) => {
+            if let Some(unknown) = names.iter().find(|n| !all.iter().any(|o| &o.name == *n)) {
+                let closest = all
+                    .iter()
+                    .map(|o| (strsim::levenshtein(unknown, &o.name), o.name.as_str()))
+                    .min()
+                    .map(|(_, n)| n.to_string());
+                return Err(crate::Error::UnknownOutput {
+                    name: unknown.clone(),
+                    closest,
+                });
+            }
+            Ok(all.into_iter().filter(|o| names.contains(&o.name)).collect())
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_default_selection_is_every_listed_name() {
+        let list = select(UnitSystem::Us, &Selection::Default).unwrap();
+        assert_eq!(list.len(), 2 * DEFAULT_KEYS.len() + DEFAULT_CASE_NAMES.len());
+        assert!(list.iter().any(|o| o.name == "vehicle[2].impact_speed_damage"));
+        assert!(!list.iter().any(|o| o.name == "vehicle[1].spin.rho_star"));
+    }
+
+    #[test]
+    fn unknown_names_are_refused_with_the_closest() {
+        let e = select(UnitSystem::Us, &Selection::Named(vec!["vehicle[1].impact_sped".into()])).unwrap_err();
+        let text = e.to_string();
+        assert!(
+            text.contains("vehicle[1].impact_sped") && text.contains("vehicle[1].impact_speed"),
+            "{text}"
+        );
+        let two = select(
+            UnitSystem::Us,
+            &Selection::Named(vec!["restitution.site".into(), "vehicle[1].delta_v".into()]),
+        )
+        .unwrap();
+        // The catalogue's order, not the request's.
+        assert_eq!(two[0].name, "vehicle[1].delta_v");
+    }
 
     #[test]
     fn names_are_unique() {

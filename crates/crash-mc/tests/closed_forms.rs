@@ -18,6 +18,7 @@ fn options() -> McOptions {
         threads: None,
         // The closed forms are of the inputs' spread alone.
         model_error: false,
+        outputs: crash_mc::outputs::Selection::All,
     }
 }
 
@@ -255,6 +256,7 @@ fn sampled_model_error_adds_its_variance_to_the_inputs_spread() {
         &case,
         &McOptions {
             model_error: true,
+            outputs: crash_mc::outputs::Selection::All,
             ..options()
         },
     )

@@ -19,6 +19,7 @@ fn options(threads: usize) -> McOptions {
         seed: SEED,
         threads: Some(threads),
         model_error: true,
+        outputs: crash_mc::outputs::Selection::All,
     }
 }
 
@@ -38,7 +39,7 @@ fn parallel_sampler_equals_a_plain_loop_bit_for_bit() {
     let case = common::intersection_ten_inputs();
     // The plain loop: one case, chunk after chunk, each chunk's statistics
     // from its own generator, added to the total in chunk order.
-    let plan = Plan::new(&case, SEED, true).unwrap();
+    let plan = Plan::new(&case, &options(1)).unwrap();
     let mut work = case.clone();
     let mut total = plan.stats();
     for c in 0..chunks(SAMPLES) {
@@ -73,7 +74,7 @@ fn moments_agree_with_a_naive_computation() {
     // Mean and sd of one output from all its values kept in memory, summed
     // plainly: equal to the streaming statistics to rounding.
     let case = common::intersection_ten_inputs();
-    let plan = Plan::new(&case, SEED, true).unwrap();
+    let plan = Plan::new(&case, &options(1)).unwrap();
     let key = plan
         .outputs
         .iter()
@@ -124,6 +125,7 @@ fn a_different_seed_gives_different_samples() {
             seed: 1,
             threads: Some(1),
             model_error: true,
+            outputs: crash_mc::outputs::Selection::All,
         },
     )
     .unwrap();
@@ -134,6 +136,7 @@ fn a_different_seed_gives_different_samples() {
             seed: 2,
             threads: Some(1),
             model_error: true,
+            outputs: crash_mc::outputs::Selection::All,
         },
     )
     .unwrap();
@@ -161,7 +164,14 @@ fn the_codes_path_equals_the_full_reconstruction() {
     assert!(cases.len() >= 2, "an example with uncertain inputs");
     let mut warned = 0;
     for case in &cases {
-        let plan = Plan::new(case, SEED, false).unwrap();
+        let plan = Plan::new(
+            case,
+            &McOptions {
+                model_error: false,
+                ..options(1)
+            },
+        )
+        .unwrap();
         let mut rng = chunk_rng(SEED, 0);
         let mut work = case.clone();
         let mut fast = Reconstruction::blank(case.mode);

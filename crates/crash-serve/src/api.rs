@@ -270,6 +270,7 @@ fn mc(case: Case, query: &str, opts: &ServeOptions) -> Result<Value, Reply> {
         seed,
         threads: None,
         model_error: true,
+        outputs: crash_mc::outputs::Selection::All,
     };
     match crash_mc::mc::run(&case, &options) {
         Ok(result) => {

@@ -531,6 +531,7 @@ fn mc_intervals(
             seed: mc_seed,
             threads: Some(1),
             model_error: true,
+            outputs: crash_mc::outputs::Selection::Default,
         },
     );
     let result = match run {

@@ -37,6 +37,7 @@ pub(crate) fn report(
             seed,
             threads: None,
             model_error: true,
+            outputs: crash_mc::outputs::Selection::All,
         };
         if let Ok(mc) = crash_mc::mc::run(&case, &opts) {
             extras.seed = Some(seed);

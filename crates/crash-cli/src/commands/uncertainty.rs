@@ -19,6 +19,7 @@ pub(crate) fn monte_carlo(
     json: bool,
     threads: Option<u64>,
     inputs_only: bool,
+    outputs: crash_mc::outputs::Selection,
 ) -> Result<(), Failure> {
     use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
     use std::io::IsTerminal;
@@ -29,6 +30,7 @@ pub(crate) fn monte_carlo(
         seed,
         threads: threads.map(|t| t as usize),
         model_error: !inputs_only,
+        outputs,
     };
     // A progress bar on stderr, when it is a terminal, once the run has
     // lasted a second.
