@@ -374,7 +374,7 @@ fn markdown(
     let _ = writeln!(
         md,
         "- `crates/crash-stiffness/data/nhtsa-frontal-barrier.csv`: {} rows, {usable} usable tests \
-         (the rules of crash-stiffness `records`), {} with a speed above V_o = {v0} mph.",
+         (the rules of docs/accuracy.md, Method), {} with a speed above V_o = {v0} mph.",
         c.rows, c.above_intercept
     );
     let _ = writeln!(

@@ -16,6 +16,7 @@ use std::sync::OnceLock;
 use crash_core::reconstruct::{PdofSource, Reconstruction};
 use crash_core::spin::RunoutMethod;
 use crash_core::units::{LengthKind, UnitSystem};
+use crash_core::warning::Code;
 use crash_outputs::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
 
 use crate::error::RowError;
@@ -210,11 +211,11 @@ pub(crate) fn encode_results<S: Sink>(
             Source::Line => sink.line(line),
             Source::Vehicle(v, f) => {
                 let x = rec.and_then(|r| f.value(r, v)).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()));
+                sink.number(x.filter(|x| x.is_finite()).map(denoise));
             }
             Source::Case(f) => {
                 let x = rec.and_then(|r| f.value(r)).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()));
+                sink.number(x.filter(|x| x.is_finite()).map(denoise));
             }
             Source::PdofFrom(v) => sink.text(rec.and_then(|r| r.damage.vehicles[v].pdof_source).map(pdof_source)),
             Source::SpinMethod(v) => sink.text(rec.and_then(|r| r.separation[v].runout).map(|r| method(r.method))),
@@ -222,8 +223,8 @@ pub(crate) fn encode_results<S: Sink>(
             Source::Warnings => {
                 scratch.clear();
                 if let Some(r) = rec {
-                    for (i, w) in r.warnings.iter().enumerate() {
-                        if i > 0 {
+                    for w in reported_warnings(r) {
+                        if !scratch.is_empty() {
                             scratch.push(';');
                         }
                         scratch.push_str(w.code.as_str());
@@ -245,6 +246,38 @@ pub(crate) fn encode_results<S: Sink>(
         }
     }
     sink.end_row();
+}
+
+/// Below this magnitude, in the column's own unit (mph, deg, in, ft·lb, N,
+/// or none), a result is the rounding noise of a value that is 0
+/// (`-2.27654e-15`) and is written as 0. The smallest meaningful value of
+/// any result column, in any of its units, is many orders above it, while
+/// the noise of a value near 10⁷ (an energy in J) stays below it.
+pub(crate) const NOISE: f64 = 1e-8;
+
+/// `x`, or 0 when it is rounding noise (|x| < [`NOISE`]).
+pub(crate) fn denoise(x: f64) -> f64 {
+    if x.abs() < NOISE {
+        0.0
+    } else {
+        x
+    }
+}
+
+/// A damage-only row: neither vehicle has a separation speed, so the
+/// missing momentum solution (`no_site_data`) is the expected condition,
+/// not a warning worth the column (docs/batch.md).
+pub(crate) fn damage_only(r: &Reconstruction) -> bool {
+    r.separation.iter().all(|s| s.speed.is_none())
+}
+
+/// The warnings of a row that the `warnings` column and the summary give:
+/// all of them but `no_site_data` on a damage-only row.
+fn reported_warnings(r: &Reconstruction) -> impl Iterator<Item = &crash_core::warning::Warning> {
+    let damage_only = damage_only(r);
+    r.warnings
+        .iter()
+        .filter(move |w| !(damage_only && w.code == Code::NoSiteData))
 }
 
 /// Whether a CSV field must be quoted: it holds a comma, a quote or a line break.
@@ -410,6 +443,16 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn rounding_noise_is_written_as_zero() {
+        assert_eq!(denoise(-2.27654e-15).to_bits(), 0f64.to_bits());
+        assert_eq!(denoise(1.28041e-14).to_bits(), 0f64.to_bits());
+        assert_eq!(denoise(1e-6).to_bits(), 1e-6f64.to_bits());
+        assert_eq!(denoise(-0.25).to_bits(), (-0.25f64).to_bits());
+        let mut d = Digits::new(Some(6));
+        assert_eq!(d.format(denoise(-2.27654e-15)), b"0");
     }
 
     #[test]

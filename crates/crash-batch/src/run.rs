@@ -260,9 +260,11 @@ impl Stats {
             None => {
                 self.computed += 1;
                 if let Some(r) = rec {
+                    let damage_only = crate::output::damage_only(r);
                     for (i, w) in r.warnings.iter().enumerate() {
-                        // Each code once per row.
-                        if !r.warnings[..i].iter().any(|x| x.code == w.code) {
+                        // Each code once per row; no_site_data is expected on a damage-only row.
+                        let expected = damage_only && w.code == crash_core::warning::Code::NoSiteData;
+                        if !expected && !r.warnings[..i].iter().any(|x| x.code == w.code) {
                             count(&mut self.warnings, w.code.as_str(), 1);
                         }
                     }

@@ -17,7 +17,7 @@ fn the_report_is_deterministic_and_is_the_one_in_the_docs() {
     assert_eq!(
         doc[start..end].trim(),
         a.trim(),
-        "docs/accuracy.md is out of date: paste the output of `crash accuracy` \
+        "docs/accuracy.md is out of date: paste the output of `crash accuracy --markdown` \
          (cargo run -p crash-batch --example accuracy) between the markers"
     );
     // The JSON has the same numbers.

@@ -92,11 +92,16 @@ fn compare(name: &str, input: &str, units: &str) -> (usize, usize) {
                     let cell = &got[column];
                     match column.as_str() {
                         "warnings" => {
+                            // A damage-only row (no separation speed for
+                            // either vehicle) leaves out the expected
+                            // no_site_data (docs/batch.md).
+                            let damage_only = (0..2).all(|v| json["vehicles"][v]["separation_speed"].is_null());
                             let codes: Vec<&str> = json["warnings"]
                                 .as_array()
                                 .unwrap()
                                 .iter()
                                 .map(|w| w["code"].as_str().unwrap())
+                                .filter(|c| !(damage_only && *c == "no_site_data"))
                                 .collect();
                             assert_eq!(cell, &codes.join(";"), "row {}", i + 2);
                         }

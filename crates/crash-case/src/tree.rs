@@ -112,9 +112,13 @@ pub(crate) fn parse(text: &str, format: Format) -> Result<Node, CaseError> {
                     .map(|span| line_column(text, span.start))
                     .map(|(l, c)| format!("line {l}, column {c}: "))
                     .unwrap_or_default();
+                let hint = e
+                    .span()
+                    .and_then(|span| unquoted_unit_hint(text, span.start))
+                    .unwrap_or_default();
                 Err(CaseError::Syntax {
                     format,
-                    message: format!("{at}{}", one_line(e.message())),
+                    message: format!("{at}{}{hint}", one_line(e.message())),
                 })
             }
         },
@@ -131,6 +135,37 @@ pub(crate) fn parse(text: &str, format: Format) -> Result<Node, CaseError> {
             }
         },
     }
+}
+
+/// When the line of a TOML error at byte `at` holds a bare number followed
+/// by a word (`weight = 3000 kg`), the advice to quote it: a value with a
+/// unit is a string (`weight = "3000 kg"`).
+fn unquoted_unit_hint(text: &str, at: usize) -> Option<String> {
+    let at = at.min(text.len());
+    let start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+    let end = text[at..].find('\n').map_or(text.len(), |i| at + i);
+    let line = &text[start..end];
+    let (key, value) = line.split_once('=')?;
+    let value = value.split('#').next().unwrap_or("").trim();
+    let number_end = value
+        .find(|c: char| !(c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E' | '_')))
+        .unwrap_or(value.len());
+    let (number, rest) = value.split_at(number_end);
+    let unit = rest.trim_start();
+    let is_number = number
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_digit() || matches!(c, '-' | '+' | '.'))
+        && number.chars().any(|c| c.is_ascii_digit());
+    let unit_like = !unit.is_empty()
+        && rest.len() > unit.len()
+        && unit.chars().next().is_some_and(|c| c.is_alphabetic() || c == '°');
+    (is_number && unit_like).then(|| {
+        format!(
+            " (a value with a unit is a string: quote it, {} = \"{number} {unit}\")",
+            key.trim()
+        )
+    })
 }
 
 /// A parser's message on one line: "invalid string; expected `"`, `'`".
@@ -202,6 +237,21 @@ mod tests {
             panic!("expected a syntax error");
         };
         assert!(message.starts_with("line 2, column "), "{message}");
+    }
+
+    #[test]
+    fn bare_number_with_a_unit_is_told_to_be_quoted() {
+        let text = "title = \"x\"\n[[vehicle]]\nweight = 3000 kg  # the car\n";
+        let Err(CaseError::Syntax { message, .. }) = parse(text, Format::Toml) else {
+            panic!("expected a syntax error");
+        };
+        assert!(message.starts_with("line 3, column "), "{message}");
+        assert!(message.contains(r#"quote it, weight = "3000 kg""#), "{message}");
+        // Other syntax errors get no such advice.
+        let Err(CaseError::Syntax { message, .. }) = parse("units = \n", Format::Toml) else {
+            panic!("expected a syntax error");
+        };
+        assert!(!message.contains("quote"), "{message}");
     }
 
     #[test]

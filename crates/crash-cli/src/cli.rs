@@ -122,9 +122,12 @@ pub(crate) enum Command {
     /// speed predicted from its crush with the same vehicle's other tests
     /// (leave one out), against generic coefficients (docs/accuracy.md).
     Accuracy {
-        /// Print JSON instead of the markdown tables.
-        #[arg(long)]
+        /// Print JSON instead of the tables.
+        #[arg(long, conflicts_with = "markdown")]
         json: bool,
+        /// Print the tables as Markdown (as docs/accuracy.md shows them).
+        #[arg(long)]
+        markdown: bool,
     },
     /// The synthetic-truth study: random collisions with a known truth, measured
     /// with the stated errors and reconstructed; errors of each branch, the
@@ -180,9 +183,11 @@ pub(crate) enum Command {
         /// Print JSON.
         #[arg(long)]
         json: bool,
-        /// Intercept V_o assumed for every test, in mph.
-        #[arg(long, default_value_t = 5.0, value_name = "MPH")]
-        intercept: f64,
+        /// Intercept V_o in mph: assumed for every test of the lookup
+        /// (default 5); with --fit, held at this value and B alone fitted
+        /// (default: V_o fitted too).
+        #[arg(long, value_name = "MPH", allow_negative_numbers = true)]
+        intercept: Option<f64>,
         /// List at most this many matching vehicles.
         #[arg(long, default_value_t = 10)]
         limit: usize,

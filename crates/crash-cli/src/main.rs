@@ -65,7 +65,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             threads,
             json,
         } => batch(&input, &output, mode, threads, json),
-        Command::Accuracy { json } => accuracy(json),
+        Command::Accuracy { json, markdown } => accuracy(json, markdown),
         Command::Validate {
             cases,
             seed,

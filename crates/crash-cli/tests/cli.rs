@@ -690,3 +690,175 @@ fn issue_9_uncertain_inputs_widen_the_tolerance() {
     assert!(report.contains("vehicle[1].separation_course (sd 3 deg)"), "{report}");
     assert!(report.contains("Run `crash refine CASE`"), "{report}");
 }
+
+#[test]
+fn a_bare_number_with_a_unit_is_told_to_be_quoted() {
+    let text = demo_with("weight = 3000", "weight = 3000 kg");
+    let line = text.lines().position(|l| l.starts_with("weight = 3000 kg")).unwrap() + 1;
+    let err = refused(&text);
+    assert!(err.contains(&format!("line {line}, ")), "{err}");
+    assert!(err.contains(r#"weight = "3000 kg""#), "{err}");
+}
+
+/// Issue 14: what `crash` prints for a user reading the terminal cold.
+mod terminal_messages {
+    use super::*;
+
+    /// A fresh directory for one test's files.
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    fn text(args: &[&str]) -> (String, String) {
+        let out = crash()
+            .args(args)
+            .current_dir(examples_dir().join(".."))
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        (
+            String::from_utf8(out.stdout).unwrap(),
+            String::from_utf8(out.stderr).unwrap(),
+        )
+    }
+
+    #[test]
+    fn report_and_plot_say_what_they_wrote_where() {
+        let dir = scratch("wrote");
+        let html = dir.join("r.html");
+        let svg = dir.join("s.svg");
+        let (out, err) = text(&["report", "examples/intersection.toml", "-o", html.to_str().unwrap()]);
+        assert!(out.is_empty(), "{out}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.starts_with(&format!(
+                "wrote {}: the HTML report of examples/intersection.toml",
+                html.display()
+            )),
+            "{err}"
+        );
+        let (_, err) = text(&[
+            "plot",
+            "examples/intersection.toml",
+            "--crush",
+            "2",
+            "-o",
+            svg.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            err.trim_end(),
+            format!(
+                "wrote {}: the crush profile of vehicle 2 of examples/intersection.toml",
+                svg.display()
+            )
+        );
+        assert!(svg.exists() && html.exists());
+    }
+
+    #[test]
+    fn the_pdof_clock_reads_as_a_clock() {
+        let (out, _) = text(&["demo"]);
+        assert!(
+            out.contains("65° (2:10 o'clock)") && out.contains("-25° (11:10 o'clock)"),
+            "{out}"
+        );
+        assert!(!out.contains("65° (2.2)"), "{out}");
+        // The JSON keeps the decimal hour (CONTRACT.md).
+        let (json, _) = text(&["demo", "--json"]);
+        let _: Value = serde_json::from_str(&json).unwrap();
+        assert!(json.contains("\"pdof_clock\": 2.16"), "{json}");
+    }
+
+    #[test]
+    fn analysis_tables_have_headers_and_units() {
+        let (mc, _) = text(&["mc", "examples/uncertain-intersection.toml", "--samples", "200"]);
+        assert!(mc.contains("pct ±") && mc.contains("valued"), "{mc}");
+        assert!(
+            mc.contains("pct ±: the largest sampling error") && mc.contains("valued: the share of the samples"),
+            "{mc}"
+        );
+        assert!(!mc.contains("± (pct)"), "{mc}");
+        let (sens, _) = text(&["sensitivity", "examples/uncertain-intersection.toml"]);
+        assert!(sens.contains("share      mph per sd"), "{sens}");
+        assert!(sens.contains("unit of ∂y/∂x  input"), "{sens}");
+        let (refine, _) = text(&["refine", "examples/uncertain-intersection.toml"]);
+        assert!(
+            refine.contains("moved (sd)") && refine.contains("Pairs                                            unit"),
+            "{refine}"
+        );
+        assert!(!refine.contains(" sd deg") && !refine.contains(" sd lb"), "{refine}");
+    }
+
+    #[test]
+    fn accuracy_is_plain_text_unless_markdown_is_asked() {
+        let (plain, _) = text(&["accuracy"]);
+        assert!(
+            !plain.contains("###") && !plain.contains("|---") && !plain.contains('`'),
+            "{plain}"
+        );
+        assert!(!plain.contains("crash-stiffness `records`"), "{plain}");
+        assert!(plain.starts_with("Data\n----\n"), "{plain}");
+        let (md, _) = text(&["accuracy", "--markdown"]);
+        assert!(md.starts_with("### Data"), "{md}");
+    }
+
+    #[test]
+    fn stiffness_fit_honours_the_intercept() {
+        let (free, _) = text(&["stiffness", "--fit", "examples/stiffness-tests.csv"]);
+        let (held, _) = text(&["stiffness", "--fit", "examples/stiffness-tests.csv", "--intercept", "5"]);
+        assert_ne!(free, held);
+        assert!(free.contains("V_o free") && free.contains("V_o 9.19 mph"), "{free}");
+        assert!(
+            free.contains("The same tests read three ways") && free.contains("Why B differs"),
+            "{free}"
+        );
+        assert!(
+            held.contains("V_o held at 5 mph (--intercept)") && held.contains("V_o 5.00 mph"),
+            "{held}"
+        );
+        let (json, _) = text(&[
+            "stiffness",
+            "--fit",
+            "examples/stiffness-tests.csv",
+            "--intercept",
+            "7",
+            "--json",
+        ]);
+        let v: Value = serde_json::from_str(&json).unwrap();
+        assert_relative_eq!(f(&v["intercept_held"]["mph"]), 7.0, epsilon = 1e-9);
+        assert_relative_eq!(f(&v["intercept"]["mph"]), 7.0, epsilon = 1e-3);
+        let out = crash()
+            .args([
+                "stiffness",
+                "--fit",
+                "examples/stiffness-tests.csv",
+                "--intercept",
+                "-1",
+            ])
+            .current_dir(examples_dir().join(".."))
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("--intercept -1"));
+    }
+
+    #[test]
+    fn a_damage_only_batch_has_no_noise_and_no_expected_warning() {
+        let out = scratch("batch-noise").join("out.csv");
+        text(&["batch", "examples/batch-damage-only.csv", "-o", out.to_str().unwrap()]);
+        let csv = std::fs::read_to_string(&out).unwrap();
+        assert!(!csv.contains("no_site_data"), "{csv}");
+        for field in csv.lines().skip(1).flat_map(|l| l.split(',')) {
+            if let Ok(x) = field.parse::<f64>() {
+                assert!(x == 0.0 || x.abs() >= 1e-8, "noise {field} in {csv}");
+            }
+        }
+    }
+}

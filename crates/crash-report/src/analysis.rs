@@ -81,7 +81,7 @@ pub fn mc_text(mc: &MonteCarlo, timing: Option<Timing>) -> String {
     let _ = writeln!(
         s,
         "\n{:<50} {:>7} {:>10} {:>9} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>8}",
-        "Outputs", "unit", "mean", "sd", "2.5 %", "5 %", "50 %", "95 %", "97.5 %", "± (pct)", "value"
+        "Outputs", "unit", "mean", "sd", "2.5 %", "5 %", "50 %", "95 %", "97.5 %", "pct ±", "valued"
     );
     let mut never = Vec::new();
     for o in &mc.outputs {
@@ -111,7 +111,13 @@ pub fn mc_text(mc: &MonteCarlo, timing: Option<Timing>) -> String {
             pct(o.count as f64 / mc.samples as f64),
         );
     }
-    let _ = writeln!(s, "\n{}.", capitalise(&mc.percentile_note));
+    let _ = writeln!(
+        s,
+        "\nColumns: mean, sd and the percentiles (2.5 % … 97.5 %) in the unit of the row; \
+         pct ±: the largest sampling error of those five percentiles, in the same unit; \
+         valued: the share of the samples in which the output has a value."
+    );
+    let _ = writeln!(s, "{}.", capitalise(&mc.percentile_note));
     let _ = writeln!(
         s,
         "The sampling error of a mean is sd/√n (`standard_error` in the JSON); [1], [2]: vehicle."
@@ -180,6 +186,12 @@ pub fn sensitivity_text(sens: &Sensitivity) -> String {
             ", all of them"
         }
     );
+    let _ = writeln!(
+        s,
+        "Per output: share = the input's share of the output's first-order variance; \
+         per sd = how far the output moves (in its unit) when the input moves by one of its sd; \
+         ∂y/∂x = the derivative, in the output's unit per the input's unit."
+    );
     if let Some(n) = &sens.note {
         let _ = writeln!(s, "Note: {n}.");
     }
@@ -219,13 +231,19 @@ pub fn sensitivity_text(sens: &Sensitivity) -> String {
             let _ = write!(s, "; range method {} – {} {}", num(r.min), num(r.max), o.unit);
         }
         let _ = writeln!(s);
+        let per_sd_head = format!("{} per sd", o.unit);
+        let _ = writeln!(
+            s,
+            "  {:>7}  {:>14}  {:>12} {:<14} input",
+            "share", per_sd_head, "∂y/∂x", "unit of ∂y/∂x"
+        );
         let mut small = 0;
         for e in &o.effects {
             match e.share {
                 Some(sh) if sh >= 0.005 => {
                     let _ = writeln!(
                         s,
-                        "  {:>7}  {:>10} per sd  {:>12} {:<14} {}",
+                        "  {:>7}  {:>14}  {:>12} {:<14} {}",
                         pct(sh),
                         e.per_sd.map_or("—".into(), signed),
                         e.derivative.map_or("—".into(), signed),
@@ -282,8 +300,8 @@ pub fn refine_text(r: &Refinement) -> String {
     );
     let _ = writeln!(
         s,
-        "{:<44} {:>10} {:>10} {:>9} {:>9}",
-        "Inputs", "nominal", "refined", "sd", "moved"
+        "{:<44} {:>8} {:>10} {:>10} {:>9} {:>10}",
+        "Inputs", "unit", "nominal", "refined", "sd", "moved (sd)"
     );
     for (i, m) in r.inputs.iter().enumerate() {
         let mut flags = String::new();
@@ -297,33 +315,38 @@ pub fn refine_text(r: &Refinement) -> String {
         }
         let _ = writeln!(
             s,
-            "  {:<42} {:>10} {:>10} {:>9} {:>+6.2} sd {}{flags}",
+            "  {:<42} {:>8} {:>10} {:>10} {:>9} {:>10}{flags}",
             m.path,
+            m.unit,
             num(m.nominal),
             num(m.refined),
             num(m.sd),
-            m.moved_sd,
-            m.unit
+            format!("{:+.2}", m.moved_sd),
         );
     }
     let _ = writeln!(
         s,
-        "\n{:<44} {:>8} {:>8} {:>8} {:>10} {:>10}   (damage − site; σ² = σ_model² + σ_inputs²)",
-        "Pairs", "σ", "σ_model", "σ_inputs", "before", "after"
+        "\n{:<44} {:>8} {:>8} {:>8} {:>8} {:>10} {:>10}",
+        "Pairs", "unit", "σ", "σ_model", "σ_inputs", "before", "after"
     );
     for p in &r.pairs {
         let _ = writeln!(
             s,
-            "  {:<42} {:>8} {:>8} {:>8} {:>10} {:>10} {}",
+            "  {:<42} {:>8} {:>8} {:>8} {:>8} {:>10} {:>10}",
             p.quantity,
+            p.unit,
             num(p.spread),
             num(p.model_spread),
             num(p.input_spread),
             num(p.difference_before),
             p.difference_after.map_or("—".into(), num),
-            p.unit
         );
     }
+    let _ = writeln!(
+        s,
+        "  (before, after: the difference damage − site, in the unit of the row; \
+         σ: its expected spread, σ² = σ_model² + σ_inputs²; moved: refined − nominal in sd of the input)"
+    );
     let _ = writeln!(s);
     for f in &r.findings {
         let _ = writeln!(s, "{f}");

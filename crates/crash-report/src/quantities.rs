@@ -16,6 +16,23 @@ pub fn mode_text(mode: crash_core::case::Mode) -> &'static str {
     }
 }
 
+/// A PDOF (rad) as a clock position, to the minute: 65° is "2:10 o'clock",
+/// 0° "12:00 o'clock", 90° "3:00 o'clock" (30° an hour, 12 o'clock dead
+/// ahead). Printed as a clock so that it cannot be read as an equation
+/// number; the JSON's `pdof_clock` stays the decimal hour.
+pub fn clock_words(pdof: f64) -> String {
+    if !pdof.is_finite() {
+        return "—".into();
+    }
+    let minutes = (crash_core::angle::clock(pdof) * 60.0).round() as i64;
+    let minutes = minutes.rem_euclid(720);
+    let hour = match minutes / 60 {
+        0 => 12,
+        h => h,
+    };
+    format!("{hour}:{:02} o'clock", minutes % 60)
+}
+
 /// Where the damage branch's PDOF came from, in a few words for a table column.
 pub fn pdof_source_short(source: PdofSource) -> &'static str {
     match source {
@@ -90,4 +107,23 @@ pub mod input {
     pub const PDOF_USED: &str = "PDOF used (clock)";
     pub const PDOF_SOURCE: &str = "  taken from";
     pub const RECONSTRUCTED_CRUSH: &str = "C, reconstructed crush";
+}
+
+#[cfg(test)]
+mod tests {
+    use super::clock_words;
+
+    #[test]
+    fn clock_positions_read_as_clocks() {
+        let c = |deg: f64| clock_words(deg.to_radians());
+        assert_eq!(c(65.0), "2:10 o'clock");
+        assert_eq!(c(0.0), "12:00 o'clock");
+        assert_eq!(c(90.0), "3:00 o'clock");
+        assert_eq!(c(-90.0), "9:00 o'clock");
+        assert_eq!(c(-5.0), "11:50 o'clock");
+        assert_eq!(c(5.0), "12:10 o'clock");
+        // Just under 1 o'clock rounds to 1:00, not 13:00; just under 12 to 12:00.
+        assert_eq!(c(29.999), "1:00 o'clock");
+        assert_eq!(c(359.999), "12:00 o'clock");
+    }
 }

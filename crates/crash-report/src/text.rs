@@ -2,7 +2,6 @@
 //! their equation numbers, the paired table, the warnings.
 
 use crate::quantities::{heading, input, Section, CASE, VEHICLE};
-use crash_core::angle::clock;
 use crash_core::case::Case;
 use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation};
 use crash_core::units::{Dimension, UnitSystem};
@@ -111,12 +110,21 @@ impl Table {
     }
     fn row(&mut self, label: &str, eq: &str, values: [String; 2]) {
         let eq = self.eq(eq);
+        // A value as wide as the column ("-25° (11:10 o'clock)") keeps two
+        // spaces before it rather than run into its neighbour.
+        let cell = |v: &str| {
+            if v.chars().count() >= COL {
+                format!("  {v}")
+            } else {
+                format!("{v:>COL$}")
+            }
+        };
         let _ = writeln!(
             self.out,
-            "  {}{eq}{:>COL$}{:>COL$}",
+            "  {}{eq}{}{}",
             pad(label, LABEL),
-            values[0],
-            values[1]
+            cell(&values[0]),
+            cell(&values[1])
         );
     }
     fn single(&mut self, label: &str, eq: &str, value: String) {
@@ -331,7 +339,7 @@ fn pdof_source(v: &DamageVehicle) -> String {
 
 fn pdof_text(p: Option<f64>) -> String {
     match p {
-        Some(p) => format!("{:.0}° ({:.1})", p.to_degrees(), clock(p)),
+        Some(p) => format!("{:.0}° ({})", p.to_degrees(), crate::quantities::clock_words(p)),
         None => "—".into(),
     }
 }

@@ -267,9 +267,97 @@ pub fn fit(tests: &[FitTest]) -> Result<Fit, FitError> {
         return Err(FitError::Degenerate);
     }
 
+    let mass_per_width = tests
+        .iter()
+        .map(|t| t.mass / t.segment_widths.iter().sum::<f64>())
+        .sum::<f64>()
+        / n as f64;
+    finish(tests, &prep, b0, b1, constrained, iterations, mass_per_width)
+}
+
+/// Fit B (and with it A, G) to barrier tests with the intercept held:
+/// V_o = `intercept` (m/s, ≥ 0) at the tests' mean M/w, i.e. b0 = V_o √(M/w)
+/// fixed and b1 alone fitted by least squares in speed (as [`fit`], one
+/// parameter). `intercept_constrained` is false: the intercept is given.
+///
+/// Formula: minimise Σ (V_i − √(w_i/M_i) √(b0² + 2 b0 b1 C̄_i + b1² C²‾_i))² over b1.
+/// Units: SI in, SI out.
+/// Reference: Fonda, CRASH Revisited, eqs. 3.1 and 3.2b (Campbell's line).
+pub fn fit_with_intercept(tests: &[FitTest], intercept: f64) -> Result<Fit, FitError> {
+    let prep: Vec<Prepared> = tests.iter().map(prepare).collect::<Result<_, _>>()?;
+    let n = prep.len();
+    if n < 1 {
+        return Err(FitError::TooFewTests(n));
+    }
+    if !(intercept.is_finite() && intercept >= 0.0) {
+        return Err(FitError::InvalidTest {
+            label: "intercept".into(),
+            rule: "V_o must be ≥ 0".into(),
+        });
+    }
+    let mass_per_width = tests
+        .iter()
+        .map(|t| t.mass / t.segment_widths.iter().sum::<f64>())
+        .sum::<f64>()
+        / n as f64;
+    let root = mass_per_width.sqrt();
+    let b0 = intercept * root;
+    // Start from b0 = 0's closed form, then Gauss–Newton in b1 with halving.
+    let num: f64 = prep.iter().map(|p| p.speed * p.k * p.mean_square.sqrt()).sum();
+    let den: f64 = prep.iter().map(|p| p.k * p.k * p.mean_square).sum();
+    let mut b1 = (num / den).max(1e-9);
+    let mut ss = sum_squares(&prep, b0, b1);
+    let mut iterations = 0;
+    while iterations < 200 {
+        iterations += 1;
+        let (mut jj, mut jr) = (0.0, 0.0);
+        for p in &prep {
+            let (v, _, d1) = model(p, b0, b1);
+            jj += d1 * d1;
+            jr += d1 * (p.speed - v);
+        }
+        if jj <= 0.0 {
+            break;
+        }
+        let mut step = jr / jj;
+        let mut improved = false;
+        for _ in 0..60 {
+            let trial_b1 = b1 + step;
+            if trial_b1 > 0.0 {
+                let trial = sum_squares(&prep, b0, trial_b1);
+                if trial <= ss {
+                    b1 = trial_b1;
+                    ss = trial;
+                    improved = true;
+                    break;
+                }
+            }
+            step *= 0.5;
+        }
+        if !improved || step.abs() <= 1e-13 * b1 {
+            break;
+        }
+    }
+    if !(b1 > 0.0 && b1.is_finite()) {
+        return Err(FitError::Degenerate);
+    }
+    finish(tests, &prep, b0, b1, false, iterations, mass_per_width)
+}
+
+/// The [`Fit`] of coefficients b0, b1: residuals, R², the line at the mean M/w.
+fn finish(
+    tests: &[FitTest],
+    prep: &[Prepared],
+    b0: f64,
+    b1: f64,
+    constrained: bool,
+    iterations: usize,
+    mass_per_width: f64,
+) -> Result<Fit, FitError> {
+    let n = prep.len();
     let residuals: Vec<FitResidual> = tests
         .iter()
-        .zip(&prep)
+        .zip(prep)
         .map(|(t, p)| {
             let v = model(p, b0, b1).0;
             let q = b0 * b0 + 2.0 * b0 * b1 * p.mean + b1 * b1 * p.mean_square;
@@ -294,11 +382,6 @@ pub fn fit(tests: &[FitTest]) -> Result<Fit, FitError> {
     } else {
         0.0
     };
-    let mass_per_width = tests
-        .iter()
-        .map(|t| t.mass / t.segment_widths.iter().sum::<f64>())
-        .sum::<f64>()
-        / n as f64;
     let root = mass_per_width.sqrt();
     Ok(Fit {
         stiffness: Stiffness {
@@ -416,6 +499,30 @@ mod tests {
         for r in &f.residuals {
             assert!(r.residual.abs() < 1e-9, "{}", r.residual);
         }
+    }
+
+    #[test]
+    fn a_held_intercept_is_kept_and_moves_b() {
+        let tests = synthetic(&[
+            (&[1.0, 1.0], 1500.0, 32.0),
+            (&[1.0, 1.0], 1500.0, 48.0),
+            (&[1.0, 1.0], 1500.0, 56.0),
+        ]);
+        let free = fit(&tests).unwrap();
+        // Held at the free fit's own V_o: the same line.
+        let same = fit_with_intercept(&tests, free.intercept).unwrap();
+        assert!(close(same.stiffness.B, free.stiffness.B, 1e-6));
+        assert!(close(same.intercept, free.intercept, 1e-12));
+        // Held lower: V_o is what was asked, the line steeper (B larger).
+        let low = fit_with_intercept(&tests, 0.5 * free.intercept).unwrap();
+        assert!(close(low.intercept, 0.5 * free.intercept, 1e-12));
+        assert!(low.stiffness.B > free.stiffness.B);
+        assert!(close(
+            low.stiffness.G,
+            0.5 * low.stiffness.A.powi(2) / low.stiffness.B,
+            1e-9
+        ));
+        assert!(fit_with_intercept(&tests, -1.0).is_err());
     }
 
     #[test]

@@ -8,7 +8,7 @@ use crash_core::case::Stiffness;
 
 use crate::dataset::{Dataset, Summary, VehicleStiffness};
 use crate::derive::{DerivedTest, DEFAULT_INTERCEPT};
-use crate::fit::{fit, Fit, FitTest};
+use crate::fit::{fit, fit_with_intercept, Fit, FitTest};
 use crate::records::{count_reasons, parse_tests, Rules, SkipReason, Skipped};
 use crate::us;
 use crate::Error;
@@ -253,7 +253,7 @@ fn vehicle_text(v: &VehicleStiffness, line: &mut impl FnMut(String)) {
     summary_text(&s, line);
     line("  For [vehicle.damage] (front face):".to_string());
     let comment = format!(
-        "from {} NHTSA test{} of the {} (mean, V_o = {} mph)",
+        "mean A and B of {} NHTSA test{} of the {}, G = A²/2B, V_o = {} mph",
         s.n,
         if s.n == 1 { "" } else { "s" },
         v.vehicle,
@@ -330,6 +330,15 @@ fn summary_text(s: &Summary, line: &mut impl FnMut(String)) {
         sig(s.mean.G / 1e3, 3),
         spread(sd.map(|x| x.G / 1e3), 2),
     ));
+    if s.n > 1 {
+        let c = s.case_stiffness();
+        line(format!(
+            "      the snippet's G is A²/2B of the mean A and B, {} lb ({} kN), not the mean of the tests' G: \
+             the three must satisfy G = A²/2B",
+            sig(us::g(c.G), 3),
+            sig(c.G / 1e3, 3)
+        ));
+    }
 }
 
 /// The JSON equivalent of [`stiffness_report`].
@@ -439,21 +448,46 @@ fn fit_input(csv_text: &str) -> Result<(usize, Vec<FitTest>, Vec<Skipped>), Erro
 /// the barrier tests in `csv_text` (the NHTSA file's columns; rows
 /// validated by the same rules, skipped rows listed with their reasons).
 pub fn fit_report(csv_text: &str, json: bool) -> Result<String, Error> {
+    fit_report_with(csv_text, json, None)
+}
+
+/// The fit with the intercept free (`None`) or held at V_o = `intercept`
+/// (m/s, at the tests' mean M/w; B alone fitted).
+fn fit_of(tests: &[FitTest], intercept: Option<f64>) -> Result<Fit, Error> {
+    Ok(match intercept {
+        Some(v) => fit_with_intercept(tests, v)?,
+        None => fit(tests)?,
+    })
+}
+
+/// [`fit_report`] with the intercept free (`None`, the least-squares V_o)
+/// or held at `Some(V_o)` (m/s): `crash stiffness --fit FILE [--intercept MPH]`.
+/// With the intercept free, the report also gives the reading with V_o held
+/// at the lookup's 5 mph, side by side, and why the two B differ.
+pub fn fit_report_with(csv_text: &str, json: bool, intercept: Option<f64>) -> Result<String, Error> {
     if json {
-        let v = fit_json(csv_text)?;
+        let v = fit_json_with(csv_text, intercept)?;
         return Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n");
     }
     let (rows, tests, skipped) = fit_input(csv_text)?;
-    let f = fit(&tests)?;
+    let f = fit_of(&tests, intercept)?;
     let mut out = String::new();
     let mut line = |s: String| {
         out.push_str(&s);
         out.push('\n');
     };
-    line(format!(
-        "Least-squares fit of Campbell's line (G = A²/2B) to {} barrier tests, residuals in test speed",
-        tests.len()
-    ));
+    match intercept {
+        None => line(format!(
+            "Least-squares fit of Campbell's line (G = A²/2B) to {} barrier tests, residuals in test speed; V_o free",
+            tests.len()
+        )),
+        Some(v) => line(format!(
+            "Least-squares fit of Campbell's line (G = A²/2B) to {} barrier tests, residuals in test speed; \
+             V_o held at {} mph (--intercept), B alone fitted",
+            tests.len(),
+            mph_text(v)
+        )),
+    }
     line(format!("  {}", abg_text(f.stiffness)));
     line(format!(
         "  at the tests' mean M/w = {} kg/m ({} lb/in): V_o {} mph ({} km/h), dV/dC {} mph/in ({} 1/s), A/B {} in",
@@ -491,11 +525,17 @@ pub fn fit_report(csv_text: &str, json: bool) -> Result<String, Error> {
             us::mph(r.residual)
         ));
     }
+    if intercept.is_none() && !f.intercept_constrained {
+        if let Ok(held) = fit_with_intercept(&tests, DEFAULT_INTERCEPT) {
+            two_readings(&f, &held, lookup_reading(csv_text).as_ref(), &mut line);
+        }
+    }
     line("  For [vehicle.damage]:".to_string());
-    let [bare, metric] = snippet_lines(
-        f.stiffness,
-        &format!("least-squares fit of {} barrier tests", tests.len()),
-    );
+    let how = match intercept {
+        None => format!("least-squares fit of {} barrier tests", tests.len()),
+        Some(v) => format!("fit of {} barrier tests, V_o = {} mph", tests.len(), mph_text(v)),
+    };
+    let [bare, metric] = snippet_lines(f.stiffness, &how);
     line(format!("    {bare}"));
     line(format!("    {metric}"));
     line(fit_rows_line(rows, tests.len(), &skipped));
@@ -503,6 +543,70 @@ pub fn fit_report(csv_text: &str, json: bool) -> Result<String, Error> {
         line(format!("  skipped {}", skipped_text(s)));
     }
     Ok(out)
+}
+
+/// The free fit and the fit with V_o held at the lookup's 5 mph, side by
+/// side, with why their B differ.
+fn two_readings(free: &Fit, held: &Fit, lookup: Option<&Stiffness>, line: &mut impl FnMut(String)) {
+    line("  The same tests read three ways:".to_string());
+    line(format!(
+        "  {:<46} {:>8} {:>8} {:>9} {:>7} {:>8}",
+        "", "V_o mph", "A lb/in", "B lb/in²", "G lb", "rms mph"
+    ));
+    let row = |name: &str, v_o: f64, s: Stiffness, rms: Option<f64>| {
+        let (a, b, g) = us::abg(s);
+        format!(
+            "  {:<46} {:>8} {:>8} {:>9} {:>7} {:>8}",
+            name,
+            sig(us::mph(v_o), 3),
+            sig(a, 3),
+            sig(b, 3),
+            sig(g, 3),
+            rms.map_or("—".to_string(), |r| sig(us::mph(r), 2))
+        )
+    };
+    line(row(
+        "one line, V_o free (this fit)",
+        free.intercept,
+        free.stiffness,
+        Some(free.rms_residual),
+    ));
+    line(row(
+        "one line, V_o held at 5 mph (--intercept 5)",
+        held.intercept,
+        held.stiffness,
+        Some(held.rms_residual),
+    ));
+    if let Some(s) = lookup {
+        line(row(
+            "each test through 5 mph, mean (the lookup)",
+            DEFAULT_INTERCEPT,
+            *s,
+            None,
+        ));
+    }
+    line(
+        "  Why B differs: B is the square of the line's slope (times √(M/w)). With V_o free the line through \
+         the tests meets zero crush at the fitted V_o; held at 5 mph it must pass through 5 mph at zero crush \
+         too, which tilts it; the lookup (crash stiffness QUERY) draws a line from 5 mph through each test \
+         alone and averages their A and B. The three agree when the tests lie on a line through 5 mph; the \
+         further the tests' own intercept is from 5 mph (and the lower their speeds), the more they differ. \
+         Prefer the reading made with tests near the speeds of the case."
+            .to_string(),
+    );
+}
+
+/// The lookup's reading of a user's tests: each test's A and B with V_o =
+/// 5 mph, their mean, G = A²/2B (as `crash stiffness QUERY` gives for the
+/// NHTSA tests of one vehicle).
+fn lookup_reading(csv_text: &str) -> Option<Stiffness> {
+    let parsed = parse_tests(csv_text, Rules::USER).ok()?;
+    let derived: Vec<DerivedTest> = parsed
+        .tests
+        .iter()
+        .filter_map(|t| crate::derive::derive_test(t, DEFAULT_INTERCEPT).ok())
+        .collect();
+    Summary::of(&derived).map(|s| s.case_stiffness())
 }
 
 fn fit_rows_line(rows: usize, usable: usize, skipped: &[Skipped]) -> String {
@@ -520,8 +624,14 @@ fn fit_rows_line(rows: usize, usable: usize, skipped: &[Skipped]) -> String {
 
 /// The JSON equivalent of [`fit_report`].
 pub fn fit_json(csv_text: &str) -> Result<Value, Error> {
+    fit_json_with(csv_text, None)
+}
+
+/// The JSON equivalent of [`fit_report_with`]; `intercept_held` is the
+/// V_o given, or null when it was fitted.
+pub fn fit_json_with(csv_text: &str, intercept: Option<f64>) -> Result<Value, Error> {
     let (rows, tests, skipped) = fit_input(csv_text)?;
-    let f: Fit = fit(&tests)?;
+    let f: Fit = fit_of(&tests, intercept)?;
     let residuals: Vec<Value> = f
         .residuals
         .iter()
@@ -549,6 +659,7 @@ pub fn fit_json(csv_text: &str) -> Result<Value, Error> {
         "r_squared": num(f.r_squared),
         "rms_residual": speed_json(f.rms_residual),
         "intercept_constrained": f.intercept_constrained,
+        "intercept_held": intercept.map(speed_json),
         "iterations": f.iterations,
         "tests": residuals,
         "rows": rows,
@@ -582,9 +693,10 @@ mod tests {
         );
         assert!(r.contains("2003 HONDA CIVIC: 4 usable tests"), "{r}");
         assert!(
-            r.contains("# from 4 NHTSA tests of the 2003 HONDA CIVIC (mean, V_o = 5 mph)"),
+            r.contains("# mean A and B of 4 NHTSA tests of the 2003 HONDA CIVIC, G = A²/2B, V_o = 5 mph"),
             "{r}"
         );
+        assert!(r.contains("the snippet's G is A²/2B of the mean A and B"), "{r}");
         assert!(r.contains("stiffness = { vehicle = \"2003 HONDA CIVIC\" }"), "{r}");
         assert!(r.contains("mean of 4 (± sample standard deviation)"), "{r}");
         assert!(r.contains("lb/in² ("), "{r}");
@@ -644,7 +756,7 @@ mod tests {
             ..ReportOptions::default()
         };
         let r = stiffness_report("honda civic 2003", &opts).unwrap();
-        assert!(r.contains("(mean, V_o = 8 mph)"), "{r}");
+        assert!(r.contains("G = A²/2B, V_o = 8 mph"), "{r}");
         assert!(r.contains("intercept = \"8 mph\""), "{r}");
         let bad = ReportOptions {
             intercept: -1.0,

@@ -32,12 +32,13 @@ pub(crate) fn batch(
     Ok(())
 }
 
-pub(crate) fn accuracy(json: bool) -> Result<(), Failure> {
-    let (markdown, value) =
-        crash_batch::accuracy_report(&Default::default()).map_err(|e| Failure::Other(e.to_string()))?;
+pub(crate) fn accuracy(json: bool, markdown: bool) -> Result<(), Failure> {
+    let (md, value) = crash_batch::accuracy_report(&Default::default()).map_err(|e| Failure::Other(e.to_string()))?;
     if json {
         print(&json_text(&value)?)
+    } else if markdown {
+        print(&md)
     } else {
-        print(&markdown)
+        print(&super::plain::plain(&md))
     }
 }

@@ -2,6 +2,7 @@
 //! printing, the failure that maps to an exit code.
 
 mod batch;
+mod plain;
 mod report;
 mod run;
 mod stiffness;

@@ -79,13 +79,25 @@ pub(crate) fn report(
         }
     }
     let html = crash_report::html_report(&case, &text, &rec, other.as_ref(), &extras);
-    write_file(output, &html)
+    write_file(output, &html)?;
+    let uncertainty = match extras.samples {
+        Some(n) => format!(", with {n} Monte Carlo samples (seed {seed})"),
+        None => String::new(),
+    };
+    wrote(&format!("the HTML report of {path}{uncertainty}"), output)
+}
+
+/// Say on stderr what was written where (stdout stays for the data).
+pub(crate) fn wrote(what: &str, path: &str) -> Result<(), Failure> {
+    let _ = writeln!(anstream::stderr(), "wrote {path}: {what}");
+    Ok(())
 }
 
 /// The outputs whose histograms and tornado the report draws.
 pub(crate) const MAIN_OUTPUTS: [&str; 4] = ["impact_speed", "delta_v", "delta_v_damage", "impact_speed_damage"];
 
 pub(crate) fn plot(case: &str, scene: bool, momentum: bool, crush: Option<usize>, output: &str) -> Result<(), Failure> {
+    let path = case;
     let case = load(case)?;
     let which = match (scene, momentum, crush) {
         (_, true, _) => crash_report::svg::Plot::Momentum,
@@ -93,12 +105,19 @@ pub(crate) fn plot(case: &str, scene: bool, momentum: bool, crush: Option<usize>
         (_, _, Some(n)) => return Err(Failure::Invalid(format!("--crush {n}: the vehicle is 1 or 2"))),
         _ => crash_report::svg::Plot::Scene,
     };
+    let what = match which {
+        crash_report::svg::Plot::Momentum => "the momentum diagram".to_string(),
+        crash_report::svg::Plot::Crush(i) => format!("the crush profile of vehicle {}", i + 1),
+        _ => "the scene at impact".to_string(),
+    };
     let rec = reconstruct(&case);
     let svg = crash_report::plot_svg(&case, &rec, which);
     if output.to_ascii_lowercase().ends_with(".png") {
-        return write_png(output, &svg);
+        write_png(output, &svg)?;
+    } else {
+        write_file(output, &svg)?;
     }
-    write_file(output, &svg)
+    wrote(&format!("{what} of {path}"), output)
 }
 
 #[cfg(feature = "png")]

@@ -6,16 +6,22 @@ pub(crate) fn stiffness(
     query: Option<String>,
     fit: Option<String>,
     json: bool,
-    intercept: f64,
+    intercept: Option<f64>,
     limit: usize,
 ) -> Result<(), Failure> {
+    if let Some(v) = intercept.filter(|v| !(v.is_finite() && *v >= 0.0)) {
+        return Err(Failure::Invalid(format!("--intercept {v}: V_o is a speed ≥ 0 mph")));
+    }
     let text = if let Some(path) = fit {
         let csv = std::fs::read_to_string(&path).map_err(|e| Failure::Invalid(format!("{path}: cannot read: {e}")))?;
-        crash_stiffness::report::fit_report(&csv, json).map_err(|e| Failure::Invalid(format!("{path}: {e}")))?
+        // --intercept holds V_o and fits B alone; without it V_o is fitted too.
+        let held = intercept.map(|v| v * crash_core::units::MPH);
+        crash_stiffness::report::fit_report_with(&csv, json, held)
+            .map_err(|e| Failure::Invalid(format!("{path}: {e}")))?
     } else {
         let query = query.unwrap_or_default();
         let opts = crash_stiffness::report::ReportOptions {
-            intercept: intercept * crash_core::units::MPH,
+            intercept: intercept.unwrap_or(5.0) * crash_core::units::MPH,
             limit,
             json,
             ..Default::default()

@@ -7,7 +7,7 @@ use super::values::Part;
 use super::{g, n, p, Ctx, Def, Fill, On, Quantity, Step};
 use crate::formulas as f;
 use crate::text::show;
-use crash_core::angle::{clock, wrap};
+use crash_core::angle::wrap;
 use crash_core::case::{Damage, Face, Mode};
 use crash_core::crush::{self, ObliqueProfile};
 use crash_core::reconstruct::PdofSource;
@@ -61,7 +61,11 @@ const FORCE: &[Def<ForceFill>] = &[
             } else {
                 "the paper: the momentum PDOF when it satisfies Coulomb's law, else the PDOF estimated on the vehicle, limited by it"
             };
-            let result = format!("{} ({:.1} o'clock)", x.res(c.pdof, Dimension::Angle), clock(c.pdof));
+            let result = format!(
+                "{} ({})",
+                x.res(c.pdof, Dimension::Angle),
+                crate::quantities::clock_words(c.pdof)
+            );
             Some(Fill::taken(result, note).with("source", crate::quantities::pdof_source_words(c.source)))
         },
     },

@@ -27,7 +27,6 @@ mod values;
 
 use crate::formulas::{self, Formula};
 use crate::quantities::{CASE, VEHICLE};
-use crash_core::angle::clock;
 use crash_core::case::{Case, Vehicle};
 use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation};
 use crash_core::units::UnitSystem;
@@ -74,9 +73,9 @@ pub fn steps(case: &Case, rec: &Reconstruction) -> Vec<Step> {
     out
 }
 
-/// The clock reading of a PDOF as the reports print it: "65° (2.2 o'clock)".
+/// The clock reading of a PDOF as the reports print it: "65° (2:10 o'clock)".
 pub fn pdof_words(pdof: f64) -> String {
-    format!("{:.0}° ({:.1} o'clock)", pdof.to_degrees(), clock(pdof))
+    format!("{:.0}° ({})", pdof.to_degrees(), crate::quantities::clock_words(pdof))
 }
 
 /// What a step computes, for its label.

@@ -5,7 +5,6 @@
 use super::{g, n, p, Ctx, Def, Fill, Quantity, Step};
 use crate::formulas as f;
 use crate::text::show;
-use crash_core::angle::clock;
 use crash_core::case::{Damage, Vehicle};
 use crash_core::momentum::coulomb_limit;
 use crash_core::reconstruct::{DamageVehicle, SiteVehicle};
@@ -312,47 +311,48 @@ const PER_VEHICLE: &[&[Def<OfFill>]] = &[
 ];
 
 /// 2.3: the speed change, its direction and the PDOF.
-const SPEED_CHANGE: &[Def<OfFill>] = &[
-    Def {
-        formula: f::DELTA_V,
-        quantity: Quantity::Vehicle("delta_v"),
-        fill: |o| {
-            let dv = o.site().delta_v?;
-            o.s.xi(o.i)?;
-            let (x, y) = o.components();
-            Some(Fill::new(
-                format!("√[({x})² + ({y})²]"),
-                o.x().res(dv, Dimension::Speed),
-                "Pol[x, y], the magnitude",
-            ))
+const SPEED_CHANGE: &[Def<OfFill>] =
+    &[
+        Def {
+            formula: f::DELTA_V,
+            quantity: Quantity::Vehicle("delta_v"),
+            fill: |o| {
+                let dv = o.site().delta_v?;
+                o.s.xi(o.i)?;
+                let (x, y) = o.components();
+                Some(Fill::new(
+                    format!("√[({x})² + ({y})²]"),
+                    o.x().res(dv, Dimension::Speed),
+                    "Pol[x, y], the magnitude",
+                ))
+            },
         },
-    },
-    Def {
-        formula: f::DELTA_V_DIRECTION,
-        quantity: Quantity::Vehicle("delta_v_direction"),
-        fill: |o| {
-            let xi = o.s.xi(o.i)?;
-            let (x, y) = o.components();
-            Some(Fill::new(
-                format!("atan2({y}, {x})"),
-                o.x().res(xi, Dimension::Angle),
-                "Pol[x, y], the angle from the own approach course",
-            ))
+        Def {
+            formula: f::DELTA_V_DIRECTION,
+            quantity: Quantity::Vehicle("delta_v_direction"),
+            fill: |o| {
+                let xi = o.s.xi(o.i)?;
+                let (x, y) = o.components();
+                Some(Fill::new(
+                    format!("atan2({y}, {x})"),
+                    o.x().res(xi, Dimension::Angle),
+                    "Pol[x, y], the angle from the own approach course",
+                ))
+            },
         },
-    },
-    Def {
-        formula: f::PDOF,
-        quantity: Quantity::Words("PDOF from momentum"),
-        fill: |o| {
-            let (xi, pdof, x) = (o.s.xi(o.i)?, o.site().pdof?, o.x());
-            Some(Fill::new(
+        Def {
+            formula: f::PDOF,
+            quantity: Quantity::Words("PDOF from momentum"),
+            fill: |o| {
+                let (xi, pdof, x) = (o.s.xi(o.i)?, o.site().pdof?, o.x());
+                Some(Fill::new(
                 format!("{} + {} + 180°", x.ga(o.v().approach_sideslip), x.ca(xi)),
-                format!("{} ({:.1} o'clock)", x.res(pdof, Dimension::Angle), clock(pdof)),
+                format!("{} ({})", x.res(pdof, Dimension::Angle), crate::quantities::clock_words(pdof)),
                 "body axes, the direction the force comes from: 0° dead ahead, 90° from the right; clock = PDOF/30°",
             ))
+            },
         },
-    },
-];
+    ];
 
 /// 2.4: the force's angle from the damaged surface's normal.
 fn force_angle(o: &Of) -> Option<Fill> {
