@@ -38,6 +38,10 @@ pub struct ReportExtras {
     pub histograms: Vec<Histogram>,
     /// One tornado chart per output.
     pub tornado: Vec<Tornado>,
+    /// The Monte Carlo's statistics per output, as the sampler computed
+    /// them from every sample; an output with a histogram and no summary
+    /// here is summarised from its histogram's bins (marked so).
+    pub summaries: Vec<Summary>,
     /// Surveyed scene positions per vehicle, when the caller has them (the
     /// case holds only what was reduced from them); `[None, None]` draws the
     /// scene from the courses and distances.
@@ -59,6 +63,67 @@ pub struct Histogram {
     pub edges: Vec<f64>,
     /// Samples per bin.
     pub counts: Vec<u64>,
+}
+
+/// The statistics of one output from the Monte Carlo, in case units.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Summary {
+    /// The output, named as its [`Histogram`] is.
+    pub output: String,
+    pub mean: f64,
+    pub sd: f64,
+    /// The 2.5 %, 50 % and 97.5 % percentiles.
+    pub percentiles: [f64; 3],
+}
+
+impl Summary {
+    /// The sampler's own statistics of an output (every sample, not the bins).
+    pub fn of(o: &crash_mc::stats::OutputSummary) -> Option<Summary> {
+        let p = |x: f64| o.percentile(x).map(|p| p.value);
+        Some(Summary {
+            output: o.name.clone(),
+            mean: o.mean?,
+            sd: o.sd?,
+            percentiles: [p(2.5)?, p(50.0)?, p(97.5)?],
+        })
+    }
+
+    /// The statistics read from a histogram's bins: each bin's samples at
+    /// its centre for the mean and sd, the percentiles interpolated
+    /// linearly within their bin (so good to a bin width).
+    pub fn from_histogram(h: &Histogram) -> Option<Summary> {
+        let bins = h.counts.len().min(h.edges.len().saturating_sub(1));
+        let n: u64 = h.counts[..bins].iter().sum();
+        if n == 0 {
+            return None;
+        }
+        let nf = n as f64;
+        let centre = |k: usize| 0.5 * (h.edges[k] + h.edges[k + 1]);
+        let mean = (0..bins).map(|k| h.counts[k] as f64 * centre(k)).sum::<f64>() / nf;
+        let var = (0..bins)
+            .map(|k| h.counts[k] as f64 * (centre(k) - mean).powi(2))
+            .sum::<f64>()
+            / (nf - 1.0).max(1.0);
+        let quantile = |q: f64| {
+            let target = q * nf;
+            let mut below = 0.0;
+            for k in 0..bins {
+                let c = h.counts[k] as f64;
+                if c > 0.0 && below + c >= target {
+                    let f = ((target - below) / c).clamp(0.0, 1.0);
+                    return h.edges[k] + f * (h.edges[k + 1] - h.edges[k]);
+                }
+                below += c;
+            }
+            h.edges[bins]
+        };
+        Some(Summary {
+            output: h.output.clone(),
+            mean,
+            sd: var.sqrt(),
+            percentiles: [quantile(0.025), quantile(0.5), quantile(0.975)],
+        })
+    }
 }
 
 /// Which inputs one output is sensitive to.
@@ -855,20 +920,113 @@ impl Report<'_> {
             );
         }
         if !x.histograms.is_empty() {
+            self.summary_table(s);
             let _ = writeln!(s, "<h3>Distributions</h3>\n<div class=\"grid\">");
             for h in &x.histograms {
-                let _ = writeln!(s, "<figure>{}</figure>", histogram(h));
+                let named = Histogram {
+                    output: self.output_name(&h.output),
+                    ..h.clone()
+                };
+                let _ = writeln!(s, "<figure>{}</figure>", histogram(&named));
             }
             let _ = writeln!(s, "</div>");
         }
         if !x.tornado.is_empty() {
             let _ = writeln!(s, "<h3>Sensitivities</h3>\n<div class=\"grid\">");
             for t in &x.tornado {
-                let _ = writeln!(s, "<figure>{}</figure>", tornado(t));
+                let named = Tornado {
+                    output: self.output_name(&t.output),
+                    ..t.clone()
+                };
+                let _ = writeln!(s, "<figure>{}</figure>", tornado(&named));
             }
             let _ = writeln!(s, "</div>");
         }
         let _ = writeln!(s, "</section>");
+    }
+
+    /// An output as the rest of the report names it: the catalogue's label
+    /// and the vehicle, for a sampler's name such as `vehicle[1].impact_speed`
+    /// (a name the catalogue does not know is kept as it is).
+    fn output_name(&self, name: &str) -> String {
+        let (vehicle, path) = match name
+            .strip_prefix("vehicle[")
+            .and_then(|r| r.split_once("]."))
+            .and_then(|(n, rest)| Some((n.parse::<usize>().ok()?, rest)))
+        {
+            Some((n, rest)) => (Some(n), rest),
+            None => (None, name),
+        };
+        let (group, key) = match path.rsplit_once('.') {
+            Some((g, k)) => (Some(g), k),
+            None => (None, path),
+        };
+        let fits = |k: &str, g: Option<&str>| k == key && (group.is_none() || g == group);
+        match vehicle {
+            Some(n) if (1..=2).contains(&n) => {
+                let Some(f) = VEHICLE.iter().find(|f| fits(f.key, f.group)) else {
+                    return name.to_string();
+                };
+                format!("{}, vehicle {n} ({})", f.label, self.names()[n - 1])
+            }
+            Some(_) => name.to_string(),
+            None => CASE
+                .iter()
+                .find(|f| fits(f.key, f.group))
+                .map_or_else(|| name.to_string(), |f| f.label.to_string()),
+        }
+    }
+
+    /// The table of the outputs' spread: mean, sd and the 2.5, 50 and 97.5 %
+    /// percentiles, one row per output with a histogram.
+    fn summary_table(&self, s: &mut String) {
+        let x = self.extras;
+        let rows: Vec<(String, String, Summary, bool)> = x
+            .histograms
+            .iter()
+            .filter_map(|h| {
+                let exact = x.summaries.iter().find(|m| m.output == h.output).cloned();
+                let from_bins = exact.is_none();
+                let m = exact.or_else(|| Summary::from_histogram(h))?;
+                Some((self.output_name(&h.output), h.unit.clone(), m, from_bins))
+            })
+            .collect();
+        if rows.is_empty() {
+            return;
+        }
+        let _ = writeln!(
+            s,
+            "<h3>Summary</h3>\n<table class=\"summary\">\n<tr><th>Output</th><th>Unit</th><th>Mean</th><th>SD</th><th>2.5 %</th><th>50 % (median)</th><th>97.5 %</th></tr>"
+        );
+        let any_from_bins = rows.iter().any(|r| r.3);
+        for (name, unit, m, from_bins) in &rows {
+            // One decimal more than the spread needs, at most three.
+            let d = if m.sd > 0.0 {
+                ((1.0 - m.sd.log10().floor()).max(0.0) as usize).min(3)
+            } else {
+                1
+            };
+            let mark = if *from_bins { "≈ " } else { "" };
+            let v = |x: f64| format!("{mark}{}", format!("{x:.d$}").replace('-', "−"));
+            let _ = writeln!(
+                s,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                esc(name),
+                esc(unit),
+                v(m.mean),
+                v(m.sd),
+                v(m.percentiles[0]),
+                v(m.percentiles[1]),
+                v(m.percentiles[2])
+            );
+        }
+        let _ = writeln!(s, "</table>");
+        if any_from_bins {
+            let _ = writeln!(
+                s,
+                "<p class=\"note\">≈: read from the histogram's bins (good to a bin width), the sampler's own statistics not being given to this report.</p>"
+            );
+        }
     }
 
     fn record(&self, s: &mut String, case_text: &str) {

@@ -7,7 +7,7 @@ mod common;
 use common::{example_text, load, parse, EXAMPLES};
 use crash_core::case::Mode;
 use crash_core::reconstruct::reconstruct;
-use crash_report::html::{case_hash, Histogram, Tornado, TornadoBar};
+use crash_report::html::{case_hash, Histogram, Summary, Tornado, TornadoBar};
 use crash_report::{html_report, ReportExtras};
 
 fn report(name: &str, both: bool, extras: &ReportExtras) -> String {
@@ -187,4 +187,70 @@ fn both_modes_write_out_both_calculations() {
     assert!(html.contains("<h3>revised (Fonda, CRASH Revisited)</h3>"));
     assert!(html.contains("<h3>crash3 (CRASH3's assumptions reinstated)</h3>"));
     assert_eq!(html.matches("<table class=\"steps\">").count(), 2);
+}
+
+/// The uncertainty section as the sampler's names reach it
+/// (`vehicle[1].impact_speed`): titled with the report's own names, and a
+/// table of mean, sd and percentiles, exact when the sampler's statistics
+/// are given, read from the bins (marked ≈) when not.
+#[test]
+fn the_uncertainty_section_names_outputs_readably_and_sums_them_up() {
+    let text = example_text("intersection").replacen("friction = 0.75", "friction = { value = 0.75, sd = 0.05 }", 1);
+    let case = parse(&text);
+    let rec = reconstruct(&case);
+    let h = |name: &str| Histogram {
+        output: name.into(),
+        unit: "mph".into(),
+        edges: vec![20.0, 22.0, 24.0, 26.0, 28.0, 30.0],
+        counts: vec![40, 210, 500, 210, 40],
+    };
+    let x = ReportExtras {
+        samples: Some(1000),
+        histograms: vec![h("vehicle[1].impact_speed"), h("vehicle[2].delta_v_damage")],
+        tornado: vec![Tornado {
+            output: "vehicle[1].impact_speed".into(),
+            bars: vec![TornadoBar {
+                input: "vehicle[1].trajectory.friction".into(),
+                share: 1.0,
+            }],
+        }],
+        summaries: vec![Summary {
+            output: "vehicle[1].impact_speed".into(),
+            mean: 25.04,
+            sd: 1.52,
+            percentiles: [22.1, 25.0, 28.0],
+        }],
+        ..extras()
+    };
+    let html = html_report(&case, &text, &rec, None, &x);
+    assert!(!html.contains("vehicle[1].impact_speed"), "no sampler path left");
+    assert!(html.contains("Histogram of U_o, impact speed, vehicle 1 (Sedan)"));
+    assert!(html.contains("Tornado chart of U_o, impact speed, vehicle 1 (Sedan)"));
+    assert!(html.contains("vehicle 2 (SUV)"));
+    assert!(html.contains("<th>Mean</th><th>SD</th><th>2.5 %</th><th>50 % (median)</th><th>97.5 %</th>"));
+    // Exact, as given.
+    assert!(html.contains("<td>25.0</td><td>1.5</td><td>22.1</td><td>25.0</td><td>28.0</td>"));
+    // From the bins: symmetric about 25, the median at the centre.
+    assert!(
+        html.contains("<td>≈ 25.0</td>"),
+        "{}",
+        &html[html.find("<h3>Summary").unwrap()..][..1500]
+    );
+    assert!(html.contains("≈: read from the histogram's bins"));
+}
+
+#[test]
+fn a_summary_from_bins_is_good_to_a_bin() {
+    let h = Histogram {
+        output: "x".into(),
+        unit: String::new(),
+        edges: vec![0.0, 1.0, 2.0, 3.0, 4.0],
+        counts: vec![0, 50, 50, 0],
+    };
+    let m = Summary::from_histogram(&h).unwrap();
+    assert!((m.mean - 2.0).abs() < 1e-12);
+    assert!((m.percentiles[1] - 2.0).abs() < 1e-12);
+    assert!((m.percentiles[0] - 1.05).abs() < 1e-12);
+    assert!((m.percentiles[2] - 2.95).abs() < 1e-12);
+    assert!((m.sd - 0.5025).abs() < 1e-3);
 }

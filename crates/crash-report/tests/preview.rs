@@ -1,6 +1,7 @@
 //! Not a check: writes every example's diagrams and HTML report to
 //! `target/report-preview/` for a person to look at
-//! (`cargo test -p crash-report --test preview -- --ignored`).
+//! (`cargo test -p crash-report --test preview -- --ignored`; with
+//! `--features png` each diagram as a PNG too).
 
 mod common;
 
@@ -27,7 +28,14 @@ fn write_previews() {
             (Plot::Crush(0), "crush1"),
             (Plot::Crush(1), "crush2"),
         ] {
-            std::fs::write(format!("{dir}/{name}-{tag}.svg"), plot_svg(&case, &rec, which)).unwrap();
+            let svg = plot_svg(&case, &rec, which);
+            #[cfg(feature = "png")]
+            std::fs::write(
+                format!("{dir}/{name}-{tag}.png"),
+                crash_report::svg::svg_to_png(&svg, 1.0).unwrap(),
+            )
+            .unwrap();
+            std::fs::write(format!("{dir}/{name}-{tag}.svg"), svg).unwrap();
         }
         let extras = ReportExtras {
             date: Some("2025-01-01".into()),

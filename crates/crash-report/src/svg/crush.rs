@@ -33,7 +33,7 @@ pub(crate) fn draw(case: &Case, rec: &Reconstruction, i: usize) -> String {
         );
     };
     let p = Profile::new(case, rec, i, d);
-    let mut svg = Svg::new(p.side + 250.0, (p.fr.bottom() + 60.0).max(TOP + 560.0));
+    let mut svg = Svg::new(p.side + 300.0, (p.fr.bottom() + 60.0).max(TOP + 560.0));
     svg.title_text((LEFT, 24.0), &title, 15.0);
     svg.text(
         (LEFT, 42.0),
@@ -53,9 +53,10 @@ pub(crate) fn draw(case: &Case, rec: &Reconstruction, i: usize) -> String {
         |y| -y,
     );
     p.outline(&mut svg);
-    p.crush(&mut svg);
+    let depths = p.crush(&mut svg);
     p.force(&mut svg);
     p.centroid(&mut svg);
+    p.labels(&mut svg, &depths);
     let y = p.numbers(&mut svg);
     p.legend(&mut svg, y);
     svg.finish(&title)
@@ -72,6 +73,15 @@ struct ForceLine {
     centroid: P,
     end: P,
     foot: P,
+}
+
+/// A crush depth drawn, to label: its surface point and inner point (page),
+/// the face's outward direction on the page, and the text.
+struct Depth {
+    at: P,
+    inner: P,
+    out: P,
+    text: String,
 }
 
 /// One vehicle's damage, placed and framed.
@@ -174,9 +184,10 @@ impl<'a> Profile<'a> {
     }
 
     /// The crushed area of each part, and each depth from the undamaged
-    /// surface with its value.
-    fn crush(&self, svg: &mut Svg) {
+    /// surface; returns the depths to label.
+    fn crush(&self, svg: &mut Svg) -> Vec<Depth> {
         let mut point = 0;
+        let mut depths = Vec::new();
         for (face, offset, widths, crush) in &self.parts {
             let (surface, inner) = crushed_contour(self.v, *face, *offset, widths, crush);
             let poly: Vec<P> = surface.iter().chain(inner.iter().rev()).map(|p| self.px(*p)).collect();
@@ -186,32 +197,66 @@ impl<'a> Profile<'a> {
             // The world direction of the outward normal (page: y down).
             let normal = face.normal(); // outward, body axes
             let out_px = w((normal.cos(), normal.sin()));
-            // Labels outside the face: beside a side, above or below a front or
-            // rear (staggered when the points are close).
-            let spacing = surface
-                .windows(2)
-                .map(|p| self.px(p[0]).0 - self.px(p[1]).0)
-                .map(f64::abs)
-                .fold(f64::INFINITY, f64::min);
-            for (k, (s, (q, c))) in surface.iter().zip(inner.iter().zip(crush.iter())).enumerate() {
+            for (s, (q, c)) in surface.iter().zip(inner.iter().zip(crush.iter())) {
                 point += 1;
                 let (ps, pq) = (self.px(*s), self.px(*q));
                 svg.line(ps, pq, Pen::solid("#7a2414", 1.0));
                 svg.circle(ps, 2.0, None, "#7a2414");
                 let text = format!("C{point} {}", tick(self.o.dim(*c, Dimension::Length), 0.1));
-                let (t, anchor) = if out_px.0.abs() > 0.5 {
-                    let anchor = if out_px.0 > 0.0 { "start" } else { "end" };
-                    ((ps.0 + out_px.0 * 7.0, ps.1 + 4.0), anchor)
-                } else {
-                    let stagger = if spacing < 44.0 && k % 2 == 1 { 13.0 } else { 0.0 };
-                    let dist = 10.0 + stagger;
-                    (
-                        (ps.0, ps.1 + out_px.1 * dist + if out_px.1 > 0.0 { 9.0 } else { 0.0 }),
-                        "middle",
-                    )
-                };
-                svg.label(t, &text, 10.0, anchor, "#7a2414");
+                depths.push(Depth {
+                    at: ps,
+                    inner: pq,
+                    out: out_px,
+                    text,
+                });
             }
+        }
+        depths
+    }
+
+    /// The labels, placed clear of each other, of the force line and arrow,
+    /// of h and of the marks: each depth outside its face (beside a side,
+    /// above or below a front or rear), then the centroid inward of the
+    /// face, then h on the far side of the mass centre from the foot.
+    fn labels(&self, svg: &mut Svg, depths: &[Depth]) {
+        let (l, t, wd, ht) = self.fr.area;
+        let mut placer = Placer::new(Rect {
+            x0: l + 2.0,
+            y0: t + 2.0,
+            x1: l + wd - 2.0,
+            y1: t + ht - 2.0,
+        });
+        let cm = self.fr.map((0.0, 0.0));
+        placer.block(Rect::around(cm, 16.0, 16.0));
+        let centroid = self.r.crush_centroid.map(|c| self.px(c));
+        if let Some(q) = centroid {
+            placer.block(Rect::around(q, 12.0, 12.0));
+        }
+        let m = |p: P| self.fr.map(p);
+        if let Some(f) = &self.force {
+            placer.avoid_line(&[m(f.start), m(f.end)]);
+            if self.r.lever_arm.is_some() {
+                placer.avoid_line(&[cm, m(f.foot)]);
+            }
+        }
+        for d in depths {
+            placer.avoid_line(&[d.at, d.inner]);
+        }
+        for d in depths {
+            let at = placer.place(d.at, 5.0, d.out, &d.text, 10.0);
+            svg.label(at, &d.text, 10.0, "middle", "#7a2414");
+        }
+        if let Some(q) = centroid {
+            let normal = self.d.face.normal();
+            let n = w((normal.cos(), normal.sin()));
+            let at = placer.place(q, 8.0, (-n.0, -n.1), "centroid", 10.5);
+            svg.label(at, "centroid", 10.5, "middle", INK);
+        }
+        if let (Some(h), Some(f)) = (self.r.lever_arm, &self.force) {
+            let pf = m(f.foot);
+            let text = format!("h = {}", self.len(h));
+            let at = placer.place(cm, 10.0, (cm.0 - pf.0, cm.1 - pf.1), &text, 12.0);
+            svg.label(at, &text, 12.0, "middle", DAMAGE);
         }
     }
 
@@ -227,35 +272,17 @@ impl<'a> Profile<'a> {
         let (pa, pc) = (m(f.start), m(f.centroid));
         let from = (pc.0 + 0.9 * (pa.0 - pc.0), pc.1 + 0.9 * (pa.1 - pc.1));
         svg.arrow(from, pc, Pen::solid(INK, 3.0));
-        if let Some(h) = self.r.lever_arm {
+        if self.r.lever_arm.is_some() {
             let pf = m(f.foot);
             svg.line(cm, pf, Pen::solid(DAMAGE, 2.0));
             svg.circle(pf, 2.5, None, DAMAGE);
-            // The label on the far side of the mass centre from the foot.
-            let (dx, dy) = (pf.0 - cm.0, pf.1 - cm.1);
-            let l = dx.hypot(dy).max(1e-9);
-            let at = (cm.0 - dx / l * 12.0, cm.1 - dy / l * 12.0 + 4.0);
-            let anchor = if dx > 0.0 { "end" } else { "start" };
-            svg.label(at, &format!("h = {}", self.len(h)), 12.0, anchor, DAMAGE);
         }
     }
 
-    /// The crush centroid, labelled inward of the face, away from the depths.
+    /// The crush centroid (labelled with the others, in [`Profile::labels`]).
     fn centroid(&self, svg: &mut Svg) {
         let Some(c) = self.r.crush_centroid else { return };
-        let q = self.px(c);
-        svg.circle(q, 5.0, Some(Pen::solid(INK, 1.5)), "#ffeb3b");
-        let normal = self.d.face.normal();
-        let n = w((normal.cos(), normal.sin()));
-        let at = (q.0 - n.0 * 14.0, q.1 - n.1 * 14.0 + 4.0);
-        let anchor = if n.0 > 0.5 {
-            "end"
-        } else if n.0 < -0.5 {
-            "start"
-        } else {
-            "middle"
-        };
-        svg.label(at, "centroid", 10.5, anchor, INK);
+        svg.circle(self.px(c), 5.0, Some(Pen::solid(INK, 1.5)), "#ffeb3b");
     }
 
     /// The side column: the face's numbers, then the PDOF on a clock face;

@@ -13,10 +13,13 @@
 mod charts;
 mod crush;
 mod momentum;
+mod place;
 mod scene;
 
 pub(crate) use charts::{agreement_bar, histogram, tornado};
 pub use charts::{histogram_svg, tornado_svg};
+pub(crate) use place::Placer;
+pub use place::{text_box, text_width, wrap, Rect, EM_WIDTH_BOLD};
 pub use scene::scene_svg;
 pub(crate) use scene::title_of as title_of_case;
 
@@ -272,14 +275,28 @@ impl Svg {
             esc(s)
         );
     }
-    /// Bold text.
+    /// Bold text, made to fit between `at` and the right edge: the font
+    /// shrinks (down to 11 px), then the end gives way to an ellipsis (the
+    /// whole title is the document's `<title>`).
     pub fn title_text(&mut self, at: P, s: &str, size: f64) {
+        let room = self.w - at.0 - 8.0;
+        let width = |t: &str, size: f64| t.chars().count() as f64 * EM_WIDTH_BOLD * size;
+        let size = if width(s, size) > room {
+            (room / width(s, 1.0)).clamp(11.0_f64.min(size), size).floor()
+        } else {
+            size
+        };
+        let mut shown = s.to_string();
+        if width(&shown, size) > room {
+            let keep = ((room / (EM_WIDTH_BOLD * size)) as usize).saturating_sub(1);
+            shown = s.chars().take(keep).collect::<String>().trim_end().to_string() + "…";
+        }
         let _ = writeln!(
             self.body,
             "<text x=\"{}\" y=\"{}\" font-size=\"{size:.0}\" font-weight=\"bold\" fill=\"{INK}\">{}</text>",
             f(at.0),
             f(at.1),
-            esc(s)
+            esc(&shown)
         );
     }
     /// Text with a white halo, readable over lines.

@@ -180,22 +180,25 @@ fn outline_at(case: &Case, i: usize, p: &Pose) -> Vec<P> {
 
 /// The barrier drawn against a vehicle's damage: its face along the damage,
 /// a block beyond it (m, scene frame).
-fn barrier(case: &Case, mover: usize, at: &Pose) -> Option<Vec<P>> {
+fn barrier(case: &Case, rec: &Reconstruction, mover: usize, at: &Pose) -> Option<Vec<P>> {
     let v = &case.vehicles[mover];
     let d = v.damage.as_ref()?;
-    // Against the undamaged face, centred on the damage (first contact).
-    let c = face_point(v, d.face, d.offset, 0.0, 0.0);
-    let n = d.face.normal();
-    let (nx, ny) = (n.cos(), n.sin());
-    let (tx, ty) = (-ny, nx);
-    let half = 0.5 * d.width + 0.3;
+    // The object fills the crush at maximum engagement: its face follows the
+    // crushed contour over the damage width, its block reaches beyond the
+    // undamaged surface.
     let depth = 0.8;
-    let corners = [
-        (c.0 + tx * half, c.1 + ty * half),
-        (c.0 + tx * half + nx * depth, c.1 + ty * half + ny * depth),
-        (c.0 - tx * half + nx * depth, c.1 - ty * half + ny * depth),
-        (c.0 - tx * half, c.1 - ty * half),
-    ];
+    let main = crush_parts(case, rec, mover).into_iter().find(|p| p.0 == d.face);
+    let face: Vec<P> = match main {
+        Some((face, offset, widths, crush)) => crushed_contour(v, face, offset, &widths, &crush).1,
+        None => vec![
+            face_point(v, d.face, d.offset, -0.5 * d.width, 0.0),
+            face_point(v, d.face, d.offset, 0.5 * d.width, 0.0),
+        ],
+    };
+    let half = 0.5 * d.width;
+    let mut corners = face;
+    corners.push(face_point(v, d.face, d.offset, half, -depth));
+    corners.push(face_point(v, d.face, d.offset, -half, -depth));
     Some(corners.iter().map(|q| to_scene(*q, at.heading, pt(at))).collect())
 }
 
@@ -261,11 +264,19 @@ struct Drawn<'a> {
     wall: Option<Vec<P>>,
     arrows: Vec<Arrow>,
     fr: Frame,
+    /// The line under the title, wrapped to the width.
+    subtitle: Vec<String>,
+    /// Where the orientation glyph is drawn (its arrows' origin).
+    glyph: P,
 }
 
 const LEFT: f64 = 64.0;
+/// The top of the frame under a one-line subtitle.
 const TOP: f64 = 64.0;
 const WIDTH: f64 = 720.0;
+/// The sizes and line steps of the subtitle and of the notes.
+const SUB: (f64, f64) = (11.5, 14.0);
+const NOTE: (f64, f64) = (11.0, 15.0);
 
 impl<'a> Drawn<'a> {
     fn new(case: &'a Case, rec: &'a Reconstruction, surveyed: &Surveyed) -> Drawn<'a> {
@@ -274,22 +285,58 @@ impl<'a> Drawn<'a> {
         let arrows = arrows(case, rec, &placed, o);
         let wall = case.vehicles.iter().position(|v| v.fixed).and_then(|j| {
             let m = 1 - j;
-            placed[m].as_ref().and_then(|p| barrier(case, m, &p.impact))
+            placed[m].as_ref().and_then(|p| barrier(case, rec, m, &p.impact))
         });
         // Everything drawn, in ground units, for the frame.
         let gp = |p: &P| (o.distance(p.0), o.distance(p.1));
-        let mut everything: Vec<P> = Vec::new();
+        // The shapes drawn (closed outlines repeat their first point).
+        let closed = |pts: Vec<P>| {
+            let mut pts: Vec<P> = pts.iter().map(gp).collect();
+            pts.extend(pts.first().copied());
+            pts
+        };
+        let mut shapes: Vec<Vec<P>> = Vec::new();
         for (i, p) in placed.iter().enumerate() {
             let Some(p) = p else { continue };
             for pose in [Some(p.impact), Some(p.separation), p.rest].into_iter().flatten() {
-                everything.extend(outline_at(case, i, &pose).iter().map(gp));
+                shapes.push(closed(outline_at(case, i, &pose)));
             }
-            everything.extend(p.path.iter().map(gp));
-            everything.extend(p.approach_point.as_ref().map(gp));
+            shapes.push(p.path.iter().map(gp).collect());
+            if let Some(a) = &p.approach_point {
+                shapes.push(vec![gp(a), gp(&pt(&p.impact))]);
+            }
         }
-        everything.extend(wall.iter().flatten().map(gp));
-        everything.extend(arrows.iter().flat_map(|a| [a.from, a.to]));
+        shapes.extend(wall.clone().map(closed));
+        shapes.extend(arrows.iter().map(|a| vec![a.from, a.to]));
+        let everything: Vec<P> = shapes.iter().flatten().copied().collect();
         let world = Bounds::of(&everything).pad(0.06, 1.0);
+        let ds = o.distance_symbol();
+        let subtitle = wrap(
+            &format!("To scale, ground distances in {ds}. X to the right, Y down: Y is 90° clockwise from X, so clockwise angles are clockwise here."),
+            SUB.0,
+            WIDTH,
+        );
+        let top = TOP + SUB.1 * (subtitle.len() as f64 - 1.0);
+        // The height follows the content (a short scene is not stretched
+        // to fill a tall frame), within what leaves room for the glyph.
+        let fr = Frame::fit(world, LEFT, top, WIDTH, 180.0, 600.0);
+        // The orientation glyph in the first corner of the frame that
+        // nothing drawn crosses.
+        let (l, t, w, h) = fr.area;
+        let corners = [
+            (l + w - 70.0, t + 14.0),
+            (l + 24.0, t + 14.0),
+            (l + w - 70.0, t + h - 66.0),
+            (l + 24.0, t + h - 66.0),
+        ];
+        let free = |g: &P| {
+            let r = glyph_box(*g).grow(4.0);
+            !shapes.iter().any(|s| {
+                let pts: Vec<P> = s.iter().map(|q| fr.map(*q)).collect();
+                pts.windows(2).any(|w| r.hits(w[0], w[1])) || (pts.len() == 1 && r.hits(pts[0], pts[0]))
+            })
+        };
+        let glyph = corners.iter().copied().find(free).unwrap_or(corners[0]);
         Drawn {
             case,
             rec,
@@ -297,7 +344,9 @@ impl<'a> Drawn<'a> {
             placed,
             wall,
             arrows,
-            fr: Frame::fit(world, LEFT, TOP, WIDTH, 300.0, 600.0),
+            fr,
+            subtitle,
+            glyph,
         }
     }
     /// A point of the scene (m) on the page.
@@ -363,13 +412,9 @@ impl<'a> Drawn<'a> {
     fn frame(&self, svg: &mut Svg) {
         let ds = self.o.distance_symbol();
         svg.title_text((LEFT, 24.0), &format!("Scene — {}", title_of(self.case)), 15.0);
-        svg.text(
-            (LEFT, 42.0),
-            &format!("To scale, ground distances in {ds}. X to the right, Y down: Y is 90° clockwise from X, so clockwise angles are clockwise here."),
-            11.5,
-            "start",
-            MUTED,
-        );
+        for (k, line) in self.subtitle.iter().enumerate() {
+            svg.text((LEFT, 42.0 + SUB.1 * k as f64), line, SUB.0, "start", MUTED);
+        }
         axes(
             svg,
             &self.fr,
@@ -377,11 +422,11 @@ impl<'a> Drawn<'a> {
             &format!("Y ({ds}), 90° clockwise from X"),
             |y| y,
         );
-        orientation(svg, (LEFT + WIDTH - 70.0, TOP + 14.0));
+        orientation(svg, self.glyph);
     }
 
     /// The paths, under the outlines: from the surveyed approach point, and
-    /// from separation to rest; then the barrier.
+    /// from separation to rest.
     fn paths(&self, svg: &mut Svg) {
         for (i, p) in self.placed() {
             if let Some(a) = p.approach_point {
@@ -392,15 +437,6 @@ impl<'a> Drawn<'a> {
                 svg.polyline(&pts, Pen::dotted(colour(i), 1.8));
             }
         }
-        if let Some(w) = &self.wall {
-            let pts: Vec<P> = w.iter().map(|q| self.px(*q)).collect();
-            svg.polygon(&pts, Some(Pen::solid(INK, 1.2)), "#bbbbbb", 1.0);
-            let low = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-            let c = centre(&pts);
-            let fixed = self.case.vehicles.iter().find(|v| v.fixed);
-            let name = fixed.map_or("barrier", |v| v.name.as_str());
-            svg.label((c.0, low + 15.0), name, 11.0, "middle", INK);
-        }
     }
 
     /// The outlines at rest and at separation, dashed, and where each
@@ -408,16 +444,7 @@ impl<'a> Drawn<'a> {
     fn later_outlines(&self, svg: &mut Svg) {
         for (i, p) in self.placed() {
             let v = &self.case.vehicles[i];
-            let mut later: Vec<(Pose, &str)> = Vec::new();
-            if let Some(r) = p.rest {
-                later.push((r, "rest"));
-            }
-            let moved = (p.separation.at.x - p.impact.at.x).hypot(p.separation.at.y - p.impact.at.y) > 0.05
-                || (p.separation.heading - p.impact.heading).abs() > 1e-3;
-            if moved {
-                later.push((p.separation, "separation"));
-            }
-            for (pose, what) in later {
+            for (pose, _) in self.later_poses(p) {
                 svg.polygon(
                     &self.outline_px(i, &pose),
                     Some(Pen::dashed(colour(i), 1.4)),
@@ -426,20 +453,10 @@ impl<'a> Drawn<'a> {
                 );
                 let ws = windscreen(v).map(|q| self.body_px(q, &pose));
                 svg.line(ws[0], ws[1], Pen::dashed(colour(i), 1.0));
-                let c = self.px(pt(&pose));
-                svg.circle(c, 2.5, None, colour(i));
-                svg.label(
-                    (c.0, c.1 - 8.0),
-                    &format!("{} {what}", i + 1),
-                    11.0,
-                    "middle",
-                    colour(i),
-                );
+                svg.circle(self.px(pt(&pose)), 2.5, None, colour(i));
             }
             if let Some(e) = p.end_of_rotation {
-                let c = self.px(pt(&e));
-                svg.circle(c, 3.5, Some(Pen::solid(colour(i), 1.5)), "#ffffff");
-                svg.label((c.0 - 7.0, c.1 + 4.0), "end of rotation", 10.0, "end", colour(i));
+                svg.circle(self.px(pt(&e)), 3.5, Some(Pen::solid(colour(i), 1.5)), "#ffffff");
             }
         }
     }
@@ -467,6 +484,11 @@ impl<'a> Drawn<'a> {
                 svg.polygon(&pts, Some(Pen::solid("#b3412c", 1.0)), CRUSH_FILL, 0.9);
             }
         }
+        // The object, at the crushed face: over the crush, which shows through.
+        if let Some(w) = &self.wall {
+            let pts: Vec<P> = w.iter().map(|q| self.px(*q)).collect();
+            svg.polygon(&pts, Some(Pen::solid(INK, 1.2)), "#999999", 0.55);
+        }
         for (_, p) in self.placed() {
             svg.mass_centre(self.px(pt(&p.impact)), 4.5);
         }
@@ -480,19 +502,58 @@ impl<'a> Drawn<'a> {
         }
     }
 
-    /// Labels last, over everything: names inside the rear half, to the
-    /// left of the centre line; each velocity at the arrow's free end.
+    /// The later poses of vehicle i that are drawn, with their names.
+    fn later_poses(&self, p: &Placed) -> Vec<(Pose, &'static str)> {
+        let mut later: Vec<(Pose, &'static str)> = p.rest.map(|r| (r, "rest")).into_iter().collect();
+        let moved = (p.separation.at.x - p.impact.at.x).hypot(p.separation.at.y - p.impact.at.y) > 0.05
+            || (p.separation.heading - p.impact.heading).abs() > 1e-3;
+        if moved {
+            later.push((p.separation, "separation"));
+        }
+        later
+    }
+
+    /// Labels last, over everything, each placed clear of the labels before
+    /// it, of the lines (paths, arrows) and of the marks: the names first,
+    /// inside the rear half of each outline; each velocity beside its arrow;
+    /// the later poses, the ends of rotation and the barrier.
     fn labels(&self, svg: &mut Svg) {
+        let (l, t, w, h) = self.fr.area;
+        let mut placer = Placer::new(Rect {
+            x0: l + 2.0,
+            y0: t + 2.0,
+            x1: l + w - 2.0,
+            y1: t + h - 2.0,
+        });
+        placer.block(glyph_box(self.glyph));
+        for (i, p) in self.placed() {
+            placer.block(Rect::around(self.px(pt(&p.impact)), 11.0, 11.0));
+            for (pose, _) in self.later_poses(p) {
+                placer.block(Rect::around(self.px(pt(&pose)), 6.0, 6.0));
+            }
+            if let Some(e) = p.end_of_rotation {
+                placer.block(Rect::around(self.px(pt(&e)), 9.0, 9.0));
+            }
+            if let Some(a) = p.approach_point {
+                placer.avoid_line(&[self.px(a), self.px(pt(&p.impact))]);
+            }
+            let path: Vec<P> = p.path.iter().map(|q| self.px(*q)).collect();
+            placer.avoid_line(&path);
+            if i == 0 {
+                if let Some(c) = self.rec.damage.vehicles[i].crush_centroid {
+                    placer.block(Rect::around(self.body_px(c, &p.impact), 14.0, 14.0));
+                }
+            }
+        }
+        for a in &self.arrows {
+            placer.avoid_line(&[self.fr.map(a.from), self.fr.map(a.to)]);
+        }
         for (i, p) in self.placed() {
             let v = &self.case.vehicles[i];
             let tag = self.body_px((-0.3 * v.length, -0.18 * v.width), &p.impact);
-            svg.label(
-                (tag.0, tag.1 + 4.0),
-                &format!("{} {}", i + 1, v.name),
-                12.0,
-                "middle",
-                colour(i),
-            );
+            let text = format!("{} {}", i + 1, v.name);
+            let at = placer.place(tag, 0.0, (0.0, 0.0), &text, 12.0);
+            svg.label(at, &text, 12.0, "middle", colour(i));
         }
         for a in &self.arrows {
             let (from, to) = (self.fr.map(a.from), self.fr.map(a.to));
@@ -503,46 +564,74 @@ impl<'a> Drawn<'a> {
             // approach (which ends at the vehicle), near the head of a separation.
             let along = if a.approach { 0.3 } else { 0.75 };
             let base = (from.0 + along * dx, from.1 + along * dy);
-            let at = (base.0 + uy * 12.0, base.1 - ux * 12.0 + 4.0);
-            let anchor = match (ux.abs() < 0.5, uy > 0.0) {
-                (true, true) => "start",
-                (true, false) => "end",
-                (false, _) => "middle",
-            };
-            svg.label(at, &a.text, 11.0, anchor, a.pen.colour);
+            let at = placer.place(base, 5.0, (uy, -ux), &a.text, 11.0);
+            svg.label(at, &a.text, 11.0, "middle", a.pen.colour);
+        }
+        for (i, p) in self.placed() {
+            for (pose, what) in self.later_poses(p) {
+                let text = format!("{} {what}", i + 1);
+                let at = placer.place(self.px(pt(&pose)), 4.0, (0.0, -1.0), &text, 11.0);
+                svg.label(at, &text, 11.0, "middle", colour(i));
+            }
+            if let Some(e) = p.end_of_rotation {
+                let c = self.px(pt(&e));
+                // Off the path: across it from the direction of travel.
+                let next = p
+                    .path
+                    .iter()
+                    .map(|q| self.px(*q))
+                    .find(|q| (q.0 - c.0).hypot(q.1 - c.1) > 1.0);
+                let prefer = next.map_or((-1.0, 0.0), |q| (q.1 - c.1, -(q.0 - c.0)));
+                let text = "end of rotation";
+                let at = placer.place(c, 6.0, prefer, text, 10.0);
+                svg.label(at, text, 10.0, "middle", colour(i));
+            }
+        }
+        if let Some(wall) = &self.wall {
+            let pts: Vec<P> = wall.iter().map(|q| self.px(*q)).collect();
+            let c = centre(&pts);
+            let fixed = self.case.vehicles.iter().find(|v| v.fixed);
+            let name = fixed.map_or("barrier", |v| v.name.as_str());
+            // Beyond the block, away from the vehicle that hit it.
+            let away = self.placed().next().map_or((0.0, 1.0), |(_, p)| {
+                let m = self.px(pt(&p.impact));
+                (c.0 - m.0, c.1 - m.1)
+            });
+            let reach = pts.iter().map(|q| (q.0 - c.0).hypot(q.1 - c.1)).fold(0.0, f64::max);
+            let at = placer.place(c, reach + 4.0, away, name, 11.0);
+            svg.label(at, name, 11.0, "middle", INK);
         }
     }
 
     /// The legend and the notes under the frame.
-    fn legend(&self, svg: &mut Svg, items: &[(Key, String)], surveyed: bool) {
+    fn legend(&self, svg: &mut Svg, items: &[(Key, String)], notes: &[String]) {
         let ly = self.fr.bottom() + 50.0;
         let h = legend(svg, LEFT, ly, WIDTH, items);
-        let notes = if surveyed {
-            ["Positions as surveyed.", ""]
-        } else {
-            [
-                "Impact configuration from the courses, the crush centroids meeting; each run-out drawn straight along",
-                "its separation course ν_s over s_s and s_f (the case gives distances, not positions).",
-            ]
-        };
-        svg.text((LEFT, ly + h + 10.0), notes[0], 11.0, "start", MUTED);
-        svg.text((LEFT, ly + h + 25.0), notes[1], 11.0, "start", MUTED);
-        svg.text(
-            (LEFT, ly + h + 40.0),
-            "× where the crush centroids meet. Outlines: each vehicle's length and width, the mass centre a + front overhang behind the front.",
-            11.0,
-            "start",
-            MUTED,
-        );
+        for (k, line) in notes.iter().enumerate() {
+            svg.text((LEFT, ly + h + 10.0 + NOTE.1 * k as f64), line, NOTE.0, "start", MUTED);
+        }
     }
+}
+
+/// The notes under the legend, wrapped to the width.
+fn notes(surveyed: bool) -> Vec<String> {
+    let first = if surveyed {
+        "Positions as surveyed."
+    } else {
+        "Impact configuration from the courses, the crush centroids meeting; each run-out drawn straight along its separation course ν_s over s_s and s_f (the case gives distances, not positions)."
+    };
+    let second = "× where the crush centroids meet. Outlines: each vehicle's length and width, the mass centre a + front overhang behind the front.";
+    [first, second].iter().flat_map(|s| wrap(s, NOTE.0, WIDTH)).collect()
 }
 
 /// The scene as an inline `<svg>`.
 pub(crate) fn draw(case: &Case, rec: &Reconstruction, surveyed: &Surveyed) -> String {
     let d = Drawn::new(case, rec, surveyed);
     let items = d.legend_items();
+    let notes = notes(surveyed.iter().any(|s| s.is_some()));
     let rows = items.len().div_ceil(2) as f64;
-    let mut svg = Svg::new(LEFT + WIDTH + 24.0, d.fr.bottom() + 48.0 + 18.0 * rows + 56.0);
+    let height = d.fr.bottom() + 50.0 + 18.0 * rows + 10.0 + NOTE.1 * notes.len() as f64 + 8.0;
+    let mut svg = Svg::new(LEFT + WIDTH + 24.0, height);
     d.frame(&mut svg);
     d.paths(&mut svg);
     d.later_outlines(&mut svg);
@@ -551,7 +640,7 @@ pub(crate) fn draw(case: &Case, rec: &Reconstruction, surveyed: &Surveyed) -> St
         svg.arrow(d.fr.map(a.from), d.fr.map(a.to), a.pen);
     }
     d.labels(&mut svg);
-    d.legend(&mut svg, &items, surveyed.iter().any(|s| s.is_some()));
+    d.legend(&mut svg, &items, &notes);
     svg.finish(&format!("Scene diagram: {}", title_of(case)))
 }
 
@@ -590,12 +679,23 @@ fn centre(pts: &[P]) -> P {
     )
 }
 
+/// The box of the orientation glyph drawn at `at`.
+fn glyph_box(at: P) -> Rect {
+    Rect {
+        x0: at.0 - 14.0,
+        y0: at.1 - 10.0,
+        x1: at.0 + 64.0,
+        y1: at.1 + 60.0,
+    }
+}
+
 /// The axes glyph: X to the right, Y down, and the sense of positive angles.
 fn orientation(svg: &mut Svg, at: P) {
     let (x, y) = at;
+    let r = glyph_box(at);
     svg.rect(
-        (x - 14.0, y - 10.0),
-        (78.0, 70.0),
+        (r.x0, r.y0),
+        (r.x1 - r.x0, r.y1 - r.y0),
         Some(Pen::solid(GRID, 1.0)),
         "#ffffff",
     );
