@@ -11,7 +11,6 @@ use crate::explain::{steps, Step};
 use crate::quantities::{heading, input, mode_text, Section, CASE, VEHICLE};
 use crate::svg::{agreement_bar, histogram, inline_svg, tornado, Plot, Surveyed};
 use crate::text::{decimals, show};
-use crash_core::angle::clock;
 use crash_core::case::{Case, Mode};
 use crash_core::reconstruct::Reconstruction;
 use crash_core::uncertain::{Distribution, Target};
@@ -590,7 +589,7 @@ impl Report<'_> {
             };
             let pdof = |p: Option<f64>| {
                 p.map_or("—".to_string(), |p| {
-                    format!("{:.0}° ({:.1})", p.to_degrees(), clock(p))
+                    format!("{:.0}° ({})", p.to_degrees(), crate::quantities::clock_words(p))
                 })
             };
             match section {

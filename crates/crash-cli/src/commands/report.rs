@@ -37,7 +37,7 @@ pub(crate) fn report(
             seed,
             threads: None,
             model_error: true,
-            outputs: crash_mc::outputs::Selection::All,
+            outputs: crash_mc::outputs::Selection::Default,
         };
         if let Ok(mc) = crash_mc::mc::run(&case, &opts) {
             extras.seed = Some(seed);
@@ -53,6 +53,8 @@ pub(crate) fn report(
                     edges: (0..=h.counts.len()).map(|k| h.lo + k as f64 * h.width).collect(),
                     counts: h.counts.clone(),
                 });
+                // The sampler's own statistics, not the bins' estimate.
+                extras.summaries.extend(crash_report::html::Summary::of(o));
             }
         }
         if let Ok(sens) = crash_mc::sensitivity::sensitivity(&case) {

@@ -622,9 +622,9 @@ pub(crate) fn crushed_contour(
     (surface, inner)
 }
 
-/// "2.2 o'clock" from a PDOF (rad).
+/// "2:10 o'clock" from a PDOF (rad), as the text report writes it.
 pub(crate) fn clock_words(pdof: f64) -> String {
-    format!("{:.1} o'clock", crash_core::angle::clock(pdof))
+    crate::quantities::clock_words(pdof)
 }
 
 /// A small clock face at `c` (page), 12 up: an arrow from the PDOF's
