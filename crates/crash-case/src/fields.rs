@@ -79,6 +79,8 @@ pub(crate) struct Ctx {
     pub(crate) uncertain: Vec<crate::uncertainty::Read>,
     /// The vehicle being read (0 or 1), for `derive`.
     pub(crate) vehicle: Option<usize>,
+    /// Each vehicle's `[vehicle.scene]` as surveyed (the diagrams draw it).
+    pub(crate) scenes: [Option<crash_core::scene::Scene>; 2],
 }
 
 impl Ctx {
@@ -89,6 +91,7 @@ impl Ctx {
             derived: Vec::new(),
             uncertain: Vec::new(),
             vehicle: None,
+            scenes: [None, None],
         }
     }
 

@@ -41,6 +41,7 @@ use std::path::Path;
 
 use crash_core::case::Case;
 
+pub use build::Surveyed;
 pub use error::{CaseError, FieldError};
 
 /// The commented template case printed by `crash example`: an intersection
@@ -79,8 +80,28 @@ pub fn parse_case(text: &str, format: Format) -> Result<Case, CaseError> {
     build::case(&root).map_err(CaseError::Invalid)
 }
 
+/// [`parse_case`], with each vehicle's `[vehicle.scene]` as surveyed (the
+/// case holds only what was reduced from it; the scene diagram draws the
+/// survey).
+pub fn parse_case_with_scenes(text: &str, format: Format) -> Result<(Case, build::Surveyed), CaseError> {
+    let root = tree::parse(text, format)?;
+    build::case_with_scenes(&root).map_err(CaseError::Invalid)
+}
+
+/// [`load_case`], with each vehicle's `[vehicle.scene]` as surveyed.
+pub fn load_case_with_scenes(path: &str) -> Result<(Case, build::Surveyed), CaseError> {
+    let (text, format) = read_case_text(path)?;
+    parse_case_with_scenes(&text, format)
+}
+
 /// Read, parse and validate a case file; `-` reads standard input as TOML.
 pub fn load_case(path: &str) -> Result<Case, CaseError> {
+    let (text, format) = read_case_text(path)?;
+    parse_case(&text, format)
+}
+
+/// The text of a case file and its format; `-` is standard input, TOML.
+fn read_case_text(path: &str) -> Result<(String, Format), CaseError> {
     if path == "-" {
         let mut text = String::new();
         std::io::stdin()
@@ -89,11 +110,11 @@ pub fn load_case(path: &str) -> Result<Case, CaseError> {
                 path: "standard input".into(),
                 source,
             })?;
-        return parse_case(&text, Format::Toml);
+        return Ok((text, Format::Toml));
     }
     let text = std::fs::read_to_string(path).map_err(|source| CaseError::Io {
         path: path.into(),
         source,
     })?;
-    parse_case(&text, Format::from_path(Path::new(path)))
+    Ok((text, Format::from_path(Path::new(path))))
 }

@@ -804,3 +804,20 @@ fn template_scene_block_restates_the_template_inputs() {
     assert!((ts.final_distance - tb.final_distance).abs() < 0.1 * FOOT);
     assert_relative_eq!(s.approach_course, b.approach_course, epsilon = 1e-12);
 }
+
+#[test]
+fn the_survey_is_kept_for_the_scene_diagram() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/scene-intersection.toml");
+    let (case, scenes) = crash_case::load_case_with_scenes(path).unwrap();
+    assert_eq!(case, crash_case::load_case(path).unwrap());
+    let [Some(s1), Some(s2)] = &scenes else {
+        panic!("both vehicles have [vehicle.scene]: {scenes:?}")
+    };
+    // The survey's own positions, not the reduced courses.
+    assert!(s1.rest.at != s1.impact.at && s2.rest.at != s2.impact.at);
+    let plain =
+        crash_case::load_case_with_scenes(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/intersection.toml"))
+            .unwrap()
+            .1;
+    assert_eq!(plain, [None, None]);
+}

@@ -40,7 +40,15 @@ const OPTION_KEYS: &[&str] = &[
 const MODEL_ERROR_MEMBERS: &[&str] = &["site_relative", "site_absolute", "damage_relative", "damage_absolute"];
 
 /// Build the validated case from a parsed file, or every error in it.
+/// The surveyed scene data of vehicle 1 and 2, where the case gives it.
+pub type Surveyed = [Option<crash_core::scene::Scene>; 2];
+
 pub(crate) fn case(root: &Node) -> Result<Case, Vec<FieldError>> {
+    case_with_scenes(root).map(|(case, _)| case)
+}
+
+/// [`case`], with each vehicle's `[vehicle.scene]` as surveyed.
+pub(crate) fn case_with_scenes(root: &Node) -> Result<(Case, Surveyed), Vec<FieldError>> {
     let mut ctx = Ctx::new();
     let built = if matches!(root, Node::Table(_)) {
         build(&mut ctx, root)
@@ -51,9 +59,10 @@ pub(crate) fn case(root: &Node) -> Result<Case, Vec<FieldError>> {
             format!("expected a table of keys, found {}", root.kind()),
         ))
     };
+    let scenes = std::mem::take(&mut ctx.scenes);
     let errors = ctx.into_errors();
     match built {
-        Ok(case) if errors.is_empty() => Ok(case),
+        Ok(case) if errors.is_empty() => Ok((case, scenes)),
         _ => Err(errors),
     }
 }

@@ -100,6 +100,9 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
     let scene = v
         .get("scene")
         .map(|node| scene::read(ctx, v.path_of("scene"), node, is_stopped));
+    if let (Some(Ok(read)), Some(slot)) = (&scene, n.checked_sub(1).and_then(|i| ctx.scenes.get_mut(i))) {
+        *slot = Some(read.scene.clone());
+    }
     let courses = scene::courses(ctx, &v, scene.as_ref().map(|s| s.as_ref().map_err(|e| *e)), is_stopped);
     let approach_yaw_rate = ctx.quantity_or(&v, "approach_yaw_rate", YawRate, Body, Range::ANY, 0.0);
     let (separation_speed, separation_yaw_rate) = source::separation(&mut TreeFields { ctx, section: &v });

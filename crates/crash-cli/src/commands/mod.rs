@@ -31,15 +31,22 @@ pub(crate) enum Failure {
 }
 
 pub(crate) fn load(path: &str) -> Result<Case, Failure> {
-    // Every failure to read a case (no such file, a directory, not UTF-8,
-    // bad syntax, broken rules) is an invalid case: exit 2.
-    crash_case::load_case(path).map_err(|e| {
-        let hint = match &e {
-            CaseError::Syntax { .. } if path == "-" => "\n(standard input is read as TOML; give a .json path for JSON)",
-            _ => "",
-        };
-        Failure::Invalid(format!("{path}: {e}{hint}"))
-    })
+    crash_case::load_case(path).map_err(|e| load_failure(path, e))
+}
+
+/// [`load`], with each vehicle's surveyed scene (for the scene diagram).
+pub(crate) fn load_with_scenes(path: &str) -> Result<(Case, crash_case::Surveyed), Failure> {
+    crash_case::load_case_with_scenes(path).map_err(|e| load_failure(path, e))
+}
+
+/// Every failure to read a case (no such file, a directory, not UTF-8,
+/// bad syntax, broken rules) is an invalid case: exit 2.
+fn load_failure(path: &str, e: CaseError) -> Failure {
+    let hint = match &e {
+        CaseError::Syntax { .. } if path == "-" => "\n(standard input is read as TOML; give a .json path for JSON)",
+        _ => "",
+    };
+    Failure::Invalid(format!("{path}: {e}{hint}"))
 }
 
 pub(crate) fn print(text: &str) -> Result<(), Failure> {
@@ -72,7 +79,7 @@ pub(crate) fn reconstruct_judged(case: &Case, drivers: bool, path: Option<&str>)
 }
 
 /// Read a case file (or `-`) with its text, which the report hashes.
-pub(crate) fn load_with_text(path: &str) -> Result<(Case, String), Failure> {
+pub(crate) fn load_with_text(path: &str) -> Result<(Case, String, crash_case::Surveyed), Failure> {
     let text = if path == "-" {
         let mut t = String::new();
         std::io::Read::read_to_string(&mut std::io::stdin(), &mut t)
@@ -86,8 +93,9 @@ pub(crate) fn load_with_text(path: &str) -> Result<(Case, String), Failure> {
     } else {
         crash_case::Format::from_path(std::path::Path::new(path))
     };
-    let case = crash_case::parse_case(&text, format).map_err(|e| Failure::Invalid(format!("{path}: {e}")))?;
-    Ok((case, text))
+    let (case, scenes) =
+        crash_case::parse_case_with_scenes(&text, format).map_err(|e| Failure::Invalid(format!("{path}: {e}")))?;
+    Ok((case, text, scenes))
 }
 
 /// Now, in UTC, as "YYYY-MM-DD HH:MM UTC" (for the report's reproducibility line).

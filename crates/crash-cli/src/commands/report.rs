@@ -11,7 +11,7 @@ pub(crate) fn report(
     seed: u64,
 ) -> Result<(), Failure> {
     let path = case;
-    let (mut case, text) = load_with_text(path)?;
+    let (mut case, text, scenes) = load_with_text(path)?;
     if let Some(m) = mode {
         case.mode = m.into();
     }
@@ -29,6 +29,7 @@ pub(crate) fn report(
         date: Some(utc_now()),
         command: Some(std::env::args().collect::<Vec<_>>().join(" ")),
         agreement: Some(notes),
+        scene: scenes,
         ..Default::default()
     };
     if !case.uncertain.is_empty() && samples > 0 {
@@ -101,7 +102,7 @@ pub(crate) const MAIN_OUTPUTS: [&str; 4] = ["impact_speed", "delta_v", "delta_v_
 
 pub(crate) fn plot(case: &str, scene: bool, momentum: bool, crush: Option<usize>, output: &str) -> Result<(), Failure> {
     let path = case;
-    let case = load(case)?;
+    let (case, scenes) = load_with_scenes(case)?;
     let which = match (scene, momentum, crush) {
         (_, true, _) => crash_report::svg::Plot::Momentum,
         (_, _, Some(n @ (1 | 2))) => crash_report::svg::Plot::Crush(n - 1),
@@ -114,7 +115,7 @@ pub(crate) fn plot(case: &str, scene: bool, momentum: bool, crush: Option<usize>
         _ => "the scene at impact".to_string(),
     };
     let rec = reconstruct(&case);
-    let svg = crash_report::plot_svg(&case, &rec, which);
+    let svg = crash_report::svg::plot_svg_surveyed(&case, &rec, which, &scenes);
     if output.to_ascii_lowercase().ends_with(".png") {
         write_png(output, &svg)?;
     } else {

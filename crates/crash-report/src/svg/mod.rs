@@ -79,7 +79,13 @@ pub fn svg_to_png(svg: &str, scale: f32) -> Result<Vec<u8>, String> {
 
 /// One diagram as a standalone SVG document.
 pub fn plot_svg(case: &Case, rec: &Reconstruction, which: Plot) -> String {
-    standalone(&inline_svg(case, rec, which, &[None, None]))
+    plot_svg_surveyed(case, rec, which, &[None, None])
+}
+
+/// [`plot_svg`] with the scene drawn from the surveyed positions where the
+/// case file gives them (`crash_case::load_case_with_scenes`).
+pub fn plot_svg_surveyed(case: &Case, rec: &Reconstruction, which: Plot, surveyed: &Surveyed) -> String {
+    standalone(&inline_svg(case, rec, which, surveyed))
 }
 
 /// One diagram as an `<svg>` element for an HTML page (no namespace
