@@ -7,7 +7,17 @@
 //! | `GET /api/example` | | the example case (`crash example`), TOML |
 //! | `POST /api/run[?mode=revised\|crash3]` | case TOML | `{result, svg, warning_help, agreement}` |
 //! | `POST /api/compare` | case TOML | `crash compare --json` |
-//! | `POST /api/mc[?samples=N&seed=S]` | case TOML | the Monte Carlo result of `crash mc --json` |
+//! | `POST /api/mc[?samples=N&seed=S&job=ID]` | case TOML | the Monte Carlo result of `crash mc --json`, or `{cancelled: true, done}` |
+//! | `GET /api/progress?job=ID` | | `{done, samples}` of a running Monte Carlo job, 404 when none |
+//! | `POST /api/cancel?job=ID` | | `{cancelled}`: the job stops at its next chunk |
+//! | `POST /api/sensitivity` | case TOML | `crash sensitivity --json` |
+//! | `POST /api/refine` | case TOML | `crash refine --json`, with `refined_case: {text, kept_uncertainty, notes}` |
+//! | `POST /api/batch[?mode=revised\|crash3]` | CSV of cases | `{summary, csv}`: `crash batch`'s summary and output |
+//!
+//! A Monte Carlo run named by `job` (letters, digits, `-`, `_`) can be
+//! followed and cancelled: its samples are run chunk after chunk (the
+//! chunks of `crash mc`, merged in order, so the result is the same), and a
+//! cancellation flag is checked between chunks.
 //!
 //! Errors are `{"error": message}` (with `errors: [{path, value, rule}]`
 //! for an invalid case) and status 400 (the request or the case), 403 (a
@@ -18,6 +28,8 @@ use crash_core::case::{Case, Mode};
 use crash_core::reconstruct::{reconstruct, Reconstruction};
 use crash_report::svg::Plot;
 use serde_json::{json, Map, Value};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 use crate::ServeOptions;
 
@@ -117,8 +129,16 @@ pub fn handle(method: &str, url: &str, host: Option<&str>, body: &[u8], opts: &S
         ("POST", "/api/run") => with_case(body, |case| run(case, query)),
         ("POST", "/api/compare") => with_case(body, |case| Ok(compare(case))),
         ("POST", "/api/mc") => with_case(body, |case| mc(case, query, opts)),
-        (_, "/" | "/api/example") => Reply::error(405, "use GET here"),
-        (_, "/api/run" | "/api/compare" | "/api/mc") => {
+        ("POST", "/api/sensitivity") => with_case(body, |case| sensitivity(&case)),
+        // The text is read again only once with_case found it valid UTF-8.
+        ("POST", "/api/refine") => with_case(body, |case| refine(&case, &String::from_utf8_lossy(body))),
+        ("POST", "/api/batch") => batch(body, query),
+        ("GET" | "HEAD", "/api/progress") => progress(query),
+        ("POST", "/api/cancel") => cancel(query),
+        (_, "/" | "/api/example" | "/api/progress") => Reply::error(405, "use GET here"),
+        (_, "/api/cancel") => Reply::error(405, "use POST with ?job=ID"),
+        (_, "/api/batch") => Reply::error(405, "use POST with the CSV text as the body"),
+        (_, "/api/run" | "/api/compare" | "/api/mc" | "/api/sensitivity" | "/api/refine") => {
             Reply::error(405, "use POST with the case's TOML text as the body")
         }
         _ => Reply::error(404, "no such page: the application is at / and its API under /api/"),
@@ -271,13 +291,202 @@ fn mc(case: Case, query: &str, opts: &ServeOptions) -> Result<Value, Reply> {
         threads: None,
         model_error: true,
     };
-    match crash_mc::mc::run(&case, &options) {
-        Ok(result) => {
+    let job = match param(query, "job") {
+        None | Some("") => None,
+        Some(id) if id.len() <= 64 && id.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'-' || b == b'_') => {
+            Some(id)
+        }
+        Some(id) => {
+            return Err(Reply::error(
+                400,
+                &format!("job={id}: letters, digits, - and _ only (64 at most)"),
+            ))
+        }
+    };
+    let result = match job {
+        None => crash_mc::mc::run(&case, &options).map(Some),
+        Some(id) => {
+            let flag = Jobs::start(id, samples);
+            let r = chunked(&case, &options, &flag);
+            Jobs::end(id);
+            r
+        }
+    };
+    match result {
+        Ok(Some(result)) => {
             serde_json::to_value(&result).map_err(|e| Reply::error(500, &format!("cannot write the result: {e}")))
         }
-        Err(e) if e.is_invalid_input() => Err(Reply::error(400, &e.to_string())),
-        Err(e) => Err(Reply::error(500, &e.to_string())),
+        // Cancelled: an answer, not an error (the page asked for it).
+        Ok(None) => Ok(json!({ "cancelled": true, "samples": samples })),
+        Err(e) => Err(analysis_error(e)),
     }
+}
+
+fn analysis_error(e: crash_mc::Error) -> Reply {
+    if e.is_invalid_input() {
+        Reply::error(400, &e.to_string())
+    } else {
+        Reply::error(500, &e.to_string())
+    }
+}
+
+/// The Monte Carlo of `crash mc`, one chunk at a time on this thread
+/// (merged in chunk order as `crash_mc::mc::run` merges them, so the
+/// result is the same), checking `job`'s flag between chunks: `None` when
+/// cancelled.
+fn chunked(
+    case: &Case,
+    options: &crash_mc::mc::McOptions,
+    job: &Job,
+) -> Result<Option<crash_mc::MonteCarlo>, crash_mc::Error> {
+    use crash_mc::mc::{chunk_len, chunks, Plan};
+    let plan = Plan::new(case, options.seed, options.model_error)?;
+    let mut work = case.clone();
+    let mut slot = plan.stats();
+    let mut total = plan.stats();
+    let n = options.samples;
+    let mut done = 0;
+    for c in 0..chunks(n) {
+        if job.cancelled.load(Ordering::Relaxed) {
+            return Ok(None);
+        }
+        slot.reset();
+        plan.run_chunk(options.seed, c, n, &mut work, &mut slot);
+        total.merge(&slot);
+        done += chunk_len(c, n);
+        job.done.store(done, Ordering::Relaxed);
+    }
+    Ok(Some(plan.result(&total, options)))
+}
+
+/// A running Monte Carlo job: its progress and its cancellation flag.
+#[derive(Default)]
+struct Job {
+    samples: u64,
+    done: AtomicU64,
+    cancelled: AtomicBool,
+}
+
+/// The running jobs, by id (a handful at most: one per open page).
+static JOBS: Mutex<Vec<(String, Arc<Job>)>> = Mutex::new(Vec::new());
+
+struct Jobs;
+
+impl Jobs {
+    fn list() -> std::sync::MutexGuard<'static, Vec<(String, Arc<Job>)>> {
+        JOBS.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Register `id` (a job of the same id is cancelled and replaced).
+    fn start(id: &str, samples: u64) -> Arc<Job> {
+        let job = Arc::new(Job {
+            samples,
+            ..Job::default()
+        });
+        let mut list = Jobs::list();
+        if let Some((_, old)) = list.iter().find(|(k, _)| k == id) {
+            old.cancelled.store(true, Ordering::Relaxed);
+        }
+        list.retain(|(k, _)| k != id);
+        list.push((id.to_string(), Arc::clone(&job)));
+        job
+    }
+
+    fn end(id: &str) {
+        Jobs::list().retain(|(k, _)| k != id);
+    }
+
+    fn get(id: &str) -> Option<Arc<Job>> {
+        Jobs::list().iter().find(|(k, _)| k == id).map(|(_, j)| Arc::clone(j))
+    }
+}
+
+fn progress(query: &str) -> Reply {
+    match param(query, "job").and_then(Jobs::get) {
+        Some(job) => Reply::json(
+            200,
+            &json!({ "done": job.done.load(Ordering::Relaxed), "samples": job.samples }),
+        ),
+        None => Reply::error(404, "no such job running"),
+    }
+}
+
+fn cancel(query: &str) -> Reply {
+    let job = param(query, "job").and_then(Jobs::get);
+    if let Some(job) = &job {
+        job.cancelled.store(true, Ordering::Relaxed);
+    }
+    Reply::json(200, &json!({ "cancelled": job.is_some() }))
+}
+
+fn sensitivity(case: &Case) -> Result<Value, Reply> {
+    let s = crash_mc::sensitivity(case).map_err(analysis_error)?;
+    serde_json::to_value(&s).map_err(|e| Reply::error(500, &format!("cannot write the result: {e}")))
+}
+
+/// `crash refine --json`, with the refined case's text written from the
+/// case's own text (as `crash refine -o`).
+fn refine(case: &Case, text: &str) -> Result<Value, Reply> {
+    let r = crash_mc::refine(case).map_err(analysis_error)?;
+    let mut v = serde_json::to_value(&r).map_err(|e| Reply::error(500, &format!("cannot write the result: {e}")))?;
+    let written = crash_mc::rewrite::refined_text(text, Format::Toml, case, &r)
+        .map_err(|e| Reply::error(500, &format!("cannot write the refined case: {e}")))?;
+    v["refined_case"] = json!({
+        "text": written.text,
+        "kept_uncertainty": written.kept_uncertainty,
+        "notes": written.notes,
+    });
+    Ok(v)
+}
+
+/// `crash batch` of the CSV body, through two temporary files removed
+/// afterwards (the batch reads and writes files).
+fn batch(body: &[u8], query: &str) -> Reply {
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    if body.iter().all(u8::is_ascii_whitespace) {
+        return Reply::error(
+            400,
+            "the request body is empty: send the CSV text of the cases, one a row",
+        );
+    }
+    let mode = match param(query, "mode") {
+        None | Some("") | Some("revised") => Mode::Revised,
+        Some("crash3") => Mode::Crash3,
+        Some(other) => return Reply::error(400, &format!("mode={other}: must be revised or crash3")),
+    };
+    let stem = format!(
+        "crash-serve-batch-{}-{}",
+        std::process::id(),
+        NEXT.fetch_add(1, Ordering::Relaxed)
+    );
+    let dir = std::env::temp_dir();
+    let (input, output) = (dir.join(format!("{stem}-in.csv")), dir.join(format!("{stem}-out.csv")));
+    let reply = (|| {
+        std::fs::write(&input, body).map_err(|e| Reply::error(500, &format!("cannot write a temporary file: {e}")))?;
+        let options = crash_batch::BatchOptions {
+            mode,
+            input_format: Some(crash_batch::InputFormat::Csv),
+            output_format: Some(crash_batch::OutputFormat::Csv),
+            progress: crash_batch::Progress::Never,
+            ..Default::default()
+        };
+        let summary = crash_batch::run_batch(&input, &output, &options).map_err(|e| {
+            let message = e.to_string().replace(&input.display().to_string(), "the CSV");
+            Reply::error(if e.is_invalid_input() { 400 } else { 500 }, &message)
+        })?;
+        let csv = std::fs::read_to_string(&output)
+            .map_err(|e| Reply::error(500, &format!("cannot read the batch's output: {e}")))?;
+        let mut s = summary.to_json();
+        if let Some(o) = s.as_object_mut() {
+            o.remove("input");
+            o.remove("output");
+        }
+        Ok(Reply::json(200, &json!({ "summary": s, "csv": csv })))
+    })()
+    .unwrap_or_else(|r: Reply| r);
+    let _ = std::fs::remove_file(&input);
+    let _ = std::fs::remove_file(&output);
+    reply
 }
 
 #[cfg(test)]

@@ -3,10 +3,12 @@
 //!
 //! One self-contained page (`GET /`, no resource from the network) and a
 //! small JSON API that it calls ([`api`]): `POST /api/run`,
-//! `POST /api/compare` and `POST /api/mc`, each with the case's TOML text as
-//! the body. The server is synchronous ([`tiny_http`]), listens on the
+//! `/api/compare`, `/api/mc`, `/api/sensitivity` and `/api/refine`, each
+//! with the case's TOML text as the body, `/api/batch` with a CSV of cases,
+//! and the progress and cancellation of a Monte Carlo run. The server is synchronous ([`tiny_http`]), listens on the
 //! loopback interface only, serves requests on a few worker threads, refuses
-//! bodies over [`ServeOptions::max_body`] and never writes a file.
+//! bodies over [`ServeOptions::max_body`] and writes no file but the two
+//! temporary files of a batch (removed when it is answered).
 #![forbid(unsafe_code)]
 
 pub mod api;

@@ -265,3 +265,119 @@ fn a_hostile_content_length_does_not_take_the_server_down() {
     let a = request(addr, "POST", "/api/run", example().as_bytes());
     assert_eq!(a.status, 200);
 }
+
+const UNCERTAIN: &str = include_str!("../../../examples/uncertain-intersection.toml");
+
+#[test]
+fn a_named_monte_carlo_job_gives_the_same_result_and_can_be_cancelled() {
+    let addr = start();
+    let plain = request(addr, "POST", "/api/mc?samples=3000&seed=5", UNCERTAIN.as_bytes());
+    let named = request(addr, "POST", "/api/mc?samples=3000&seed=5&job=a1", UNCERTAIN.as_bytes());
+    assert_eq!(named.status, 200, "{}", named.text());
+    assert_eq!(
+        plain.json()["outputs"],
+        named.json()["outputs"],
+        "chunk by chunk = crash mc"
+    );
+    // Finished: no longer running.
+    assert_eq!(request(addr, "GET", "/api/progress?job=a1", b"").status, 404);
+    assert_eq!(
+        request(addr, "POST", "/api/cancel?job=a1", b"").json()["cancelled"],
+        false
+    );
+    assert_eq!(
+        request(addr, "POST", "/api/mc?samples=10&job=no%20good", UNCERTAIN.as_bytes()).status,
+        400
+    );
+
+    // A long run, cancelled while it runs.
+    let long = std::thread::spawn(move || {
+        request(
+            addr,
+            "POST",
+            "/api/mc?samples=200000&seed=1&job=long",
+            UNCERTAIN.as_bytes(),
+        )
+        .json()
+    });
+    let started = std::time::Instant::now();
+    loop {
+        let p = request(addr, "GET", "/api/progress?job=long", b"");
+        if p.status == 200 {
+            assert_eq!(p.json()["samples"], 200000);
+            break;
+        }
+        assert!(started.elapsed() < Duration::from_secs(60), "the job never started");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert_eq!(
+        request(addr, "POST", "/api/cancel?job=long", b"").json()["cancelled"],
+        true
+    );
+    let v = long.join().unwrap();
+    assert_eq!(v["cancelled"], true, "{v}");
+    assert_eq!(request(addr, "GET", "/api/cancel?job=long", b"").status, 405);
+}
+
+#[test]
+fn sensitivity_and_refine() {
+    let addr = start();
+    let a = request(addr, "POST", "/api/sensitivity", UNCERTAIN.as_bytes());
+    assert_eq!(a.status, 200, "{}", a.text());
+    let v = a.json();
+    let speed = v["outputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|o| o["name"] == "vehicle[1].impact_speed")
+        .expect("vehicle[1].impact_speed");
+    assert!(!speed["effects"].as_array().unwrap().is_empty());
+    assert!(speed["effects"][0]["per_sd"].is_number());
+
+    let a = request(addr, "POST", "/api/refine", UNCERTAIN.as_bytes());
+    assert_eq!(a.status, 200, "{}", a.text());
+    let v = a.json();
+    assert!(!v["inputs"].as_array().unwrap().is_empty());
+    let text = v["refined_case"]["text"].as_str().expect("the refined case's text");
+    assert_ne!(text, UNCERTAIN);
+    let refined = crash_case::parse_case(text, crash_case::Format::Toml).expect("the refined case parses");
+    assert_eq!(refined.vehicles.len(), 2);
+    // Comments kept: it is the user's file, edited.
+    assert!(text.contains("# The intersection example"));
+
+    // No uncertain input: 400 with the command line's message.
+    let a = request(addr, "POST", "/api/sensitivity", example().as_bytes());
+    assert_eq!(a.status, 400);
+    assert!(a.json()["error"].as_str().unwrap().contains("no uncertain inputs"));
+    assert_eq!(request(addr, "GET", "/api/refine", b"").status, 405);
+}
+
+#[test]
+fn a_batch_of_csv_rows() {
+    let addr = start();
+    let csv = include_str!("../../../examples/batch-damage-only.csv");
+    let a = request(addr, "POST", "/api/batch", csv.as_bytes());
+    assert_eq!(a.status, 200, "{}", a.text());
+    let v = a.json();
+    let rows = csv.lines().filter(|l| !l.trim().is_empty()).count() as u64 - 1;
+    assert_eq!(v["summary"]["rows"], rows);
+    assert!(v["summary"].get("input").is_none(), "no temporary path shown");
+    let out = v["csv"].as_str().unwrap();
+    assert_eq!(out.lines().count() as u64, rows + 1);
+    assert!(out.lines().next().unwrap().starts_with("case_id,"));
+    // A header the batch cannot read: 400, and no temporary file left.
+    let a = request(addr, "POST", "/api/batch", b"nonsense,columns\n1,2\n");
+    assert_eq!(a.status, 400, "{}", a.text());
+    assert!(!a.json()["error"].as_str().unwrap().contains("crash-serve-batch"));
+    assert_eq!(request(addr, "POST", "/api/batch", b"  ").status, 400);
+    let left = std::fs::read_dir(std::env::temp_dir())
+        .unwrap()
+        .flatten()
+        .filter(|e| {
+            e.file_name()
+                .to_string_lossy()
+                .starts_with(&format!("crash-serve-batch-{}-", std::process::id()))
+        })
+        .count();
+    assert_eq!(left, 0, "temporary files left behind");
+}
