@@ -8,7 +8,7 @@
 //! | `POST /api/run[?mode=revised\|crash3]` | case TOML | `{result, svg, warning_help, agreement}` |
 //! | `POST /api/compare` | case TOML | `crash compare --json` |
 //! | `POST /api/mc[?samples=N&seed=S&job=ID]` | case TOML | the Monte Carlo result of `crash mc --json`, or `{cancelled: true, done}` |
-//! | `GET /api/progress?job=ID` | | `{done, samples}` of a running Monte Carlo job, 404 when none |
+//! | `GET /api/progress?job=ID` | | `{running, done, samples}` of a Monte Carlo job (`running: false` when none) |
 //! | `POST /api/cancel?job=ID` | | `{cancelled}`: the job stops at its next chunk |
 //! | `POST /api/sensitivity` | case TOML | `crash sensitivity --json` |
 //! | `POST /api/refine` | case TOML | `crash refine --json`, with `refined_case: {text, kept_uncertainty, notes}` |
@@ -405,9 +405,10 @@ fn progress(query: &str) -> Reply {
     match param(query, "job").and_then(Jobs::get) {
         Some(job) => Reply::json(
             200,
-            &json!({ "done": job.done.load(Ordering::Relaxed), "samples": job.samples }),
+            &json!({ "running": true, "done": job.done.load(Ordering::Relaxed), "samples": job.samples }),
         ),
-        None => Reply::error(404, "no such job running"),
+        // Not started yet, or over: not an error (the page polls around its run).
+        None => Reply::json(200, &json!({ "running": false })),
     }
 }
 

@@ -280,7 +280,10 @@ fn a_named_monte_carlo_job_gives_the_same_result_and_can_be_cancelled() {
         "chunk by chunk = crash mc"
     );
     // Finished: no longer running.
-    assert_eq!(request(addr, "GET", "/api/progress?job=a1", b"").status, 404);
+    assert_eq!(
+        request(addr, "GET", "/api/progress?job=a1", b"").json()["running"],
+        false
+    );
     assert_eq!(
         request(addr, "POST", "/api/cancel?job=a1", b"").json()["cancelled"],
         false
@@ -303,7 +306,7 @@ fn a_named_monte_carlo_job_gives_the_same_result_and_can_be_cancelled() {
     let started = std::time::Instant::now();
     loop {
         let p = request(addr, "GET", "/api/progress?job=long", b"");
-        if p.status == 200 {
+        if p.json()["running"] == true {
             assert_eq!(p.json()["samples"], 200000);
             break;
         }
