@@ -237,7 +237,7 @@ fn a_user_works_a_case_through_the_page() {
     assert!(bars.as_u64().unwrap() >= 4, "{bars} bars");
     let chart = page.eval("document.querySelector('#tornado').textContent");
     assert!(chart.as_str().unwrap().contains("input + 1 sd"), "{chart}");
-    page.click("document.querySelector('#tornado-output')");
+    page.eval("document.querySelector('#tornado').scrollIntoView()");
     page.screenshot(&shots.join("sensitivity.png"));
 
     // Refine, then apply the refined inputs to the case.
