@@ -122,6 +122,21 @@ impl PairKind {
         PairKind::ALL.into_iter().find(|k| k.key() == key)
     }
 
+    /// The quantity's plain name, e.g. "impact speed" ([`row_name`] adds
+    /// the vehicle).
+    pub const fn name(self) -> &'static str {
+        match self {
+            PairKind::SeparationYawRate => "separation yaw rate",
+            PairKind::ImpactForce => "impact force",
+            PairKind::CentroidSeparationSpeed => "separation speed at the crush centroids",
+            PairKind::Restitution => "coefficient of restitution",
+            PairKind::ImpactSpeed => "impact speed",
+            PairKind::ClosingSpeed => "closing speed",
+            PairKind::DeltaV => "delta-V",
+            PairKind::ForceAngle => "force angle from normal",
+        }
+    }
+
     /// The dimension of both halves.
     pub const fn dimension(self) -> Dimension {
         match self {
@@ -620,21 +635,12 @@ fn show(units: UnitSystem, dim: Dimension, si: f64) -> String {
     }
 }
 
-/// The name of a row in the `pairs_disagree` message, e.g. "impact speed,
-/// vehicle 1". The public label is `crash_outputs::pair_quantity`; this
-/// private copy keeps the warning's text where the warning is raised (a
-/// test in crash-outputs holds the two equal for every row).
-fn row_name(kind: PairKind, vehicle: Option<usize>) -> String {
-    let name = match kind {
-        PairKind::SeparationYawRate => "separation yaw rate",
-        PairKind::ImpactForce => "impact force",
-        PairKind::CentroidSeparationSpeed => "separation speed at the crush centroids",
-        PairKind::Restitution => "coefficient of restitution",
-        PairKind::ImpactSpeed => "impact speed",
-        PairKind::ClosingSpeed => "closing speed",
-        PairKind::DeltaV => "delta-V",
-        PairKind::ForceAngle => "force angle from normal",
-    };
+/// The plain name of a row of the paired outputs ([`PAIR_ROWS`]), e.g.
+/// "impact speed, vehicle 1": the `pairs_disagree` message's, and through
+/// `crash_outputs::pair_quantity` the JSON's `pairs[].quantity`, the
+/// reports' pair rows, refine's and combine's rows.
+pub fn row_name(kind: PairKind, vehicle: Option<usize>) -> String {
+    let name = kind.name();
     match vehicle {
         Some(i) => format!("{name}, vehicle {}", i + 1),
         None => name.to_string(),

@@ -713,7 +713,7 @@ pub struct Derived {
 
 /// The body of a vehicle: mass and dimensions (SI), what every vehicle of
 /// a case has whatever else is known of it.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Body {
     /// M (kg).
     pub mass: f64,

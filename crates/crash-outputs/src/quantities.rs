@@ -419,20 +419,7 @@ pub const CASE: &[Field<CaseGet>] = &[
 /// the JSON's `pairs[].quantity`, the reports' pair rows, refine's and
 /// combine's rows.
 pub fn pair_quantity(kind: PairKind, vehicle: Option<usize>) -> String {
-    let name = match kind {
-        PairKind::SeparationYawRate => "separation yaw rate",
-        PairKind::ImpactForce => "impact force",
-        PairKind::CentroidSeparationSpeed => "separation speed at the crush centroids",
-        PairKind::Restitution => "coefficient of restitution",
-        PairKind::ImpactSpeed => "impact speed",
-        PairKind::ClosingSpeed => "closing speed",
-        PairKind::DeltaV => "delta-V",
-        PairKind::ForceAngle => "force angle from normal",
-    };
-    match vehicle {
-        Some(i) => format!("{name}, vehicle {}", i + 1),
-        None => name.to_string(),
-    }
+    crash_core::agreement::row_name(kind, vehicle)
 }
 
 #[cfg(test)]

@@ -1,6 +1,6 @@
-//! The `pairs_disagree` warning is written inside crash-core with its own
-//! copy of the pair names; the catalogue's `pair_quantity` is the public
-//! label. They must say the same for every row of the paired outputs.
+//! The `pairs_disagree` warning is written inside crash-core; the
+//! catalogue's `pair_quantity` is the public label (it calls the core's
+//! `row_name`). They must say the same for every row of the paired outputs.
 
 use crash_core::agreement::{warning, AgreementOptions, Verdict, PAIR_ROWS};
 use crash_core::units::UnitSystem;

@@ -50,7 +50,7 @@
 
 use crate::population::{face_line, normal, stiffness_of, uniform, unit, StiffnessPopulation, CLASS_MASS_KG};
 use crash_core::angle::{pol, wrap};
-use crash_core::case::{Face, Stiffness};
+use crash_core::case::{Body, Face, Stiffness, Vehicle};
 use crash_core::crush;
 use crash_core::damage;
 use crash_core::units::{DEGREE, MPH};
@@ -104,13 +104,9 @@ pub enum Configuration {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TrueVehicle {
     pub class: u8,
-    pub mass: f64,
-    pub front_axle: f64,
-    pub rear_axle: f64,
-    pub yaw_radius: f64,
-    pub length: f64,
-    pub width: f64,
-    pub front_overhang: f64,
+    /// Mass and dimensions.
+    #[serde(flatten)]
+    pub body: Body,
     /// Heading = course at impact (no sideslip).
     pub approach_course: f64,
     pub impact_speed: f64,
@@ -154,18 +150,13 @@ pub struct Truth {
     pub rejected: usize,
 }
 
-struct Body {
+/// A drawn body and its size class.
+struct Drawn {
     class: u8,
-    mass: f64,
-    a: f64,
-    b: f64,
-    k: f64,
-    length: f64,
-    width: f64,
-    front_overhang: f64,
+    body: Body,
 }
 
-fn body<R: Rng + ?Sized>(rng: &mut R) -> Body {
+fn body<R: Rng + ?Sized>(rng: &mut R) -> Drawn {
     let class = 1 + (unit(rng) * 5.0).min(4.999) as u8;
     let (lo, hi) = crate::population::wheelbase_range(class);
     let l = uniform(rng, lo, hi);
@@ -176,15 +167,17 @@ fn body<R: Rng + ?Sized>(rng: &mut R) -> Body {
     let front_overhang = uniform(rng, 0.75, 0.95);
     let length = l + front_overhang + uniform(rng, 0.85, 1.10);
     let k = (a * b).sqrt() * uniform(rng, 0.95, 1.10);
-    Body {
+    Drawn {
         class,
-        mass,
-        a,
-        b,
-        k,
-        length,
-        width,
-        front_overhang,
+        body: Body {
+            mass,
+            front_axle: a,
+            rear_axle: b,
+            yaw_radius: k,
+            length,
+            width,
+            front_overhang,
+        },
     }
 }
 
@@ -211,30 +204,6 @@ fn face_extent(b: &Body, face: Face) -> f64 {
     match face {
         Face::Front | Face::Rear => b.width,
         Face::Left | Face::Right => b.length - 0.3,
-    }
-}
-
-/// A provisional vehicle for the crush centroid (crash-core's own geometry).
-fn vehicle_of(b: &Body, course: f64) -> crash_core::case::Vehicle {
-    crash_core::case::Vehicle {
-        name: String::new(),
-        mass: b.mass,
-        front_axle: b.a,
-        rear_axle: b.b,
-        yaw_radius: b.k,
-        length: b.length,
-        width: b.width,
-        front_overhang: b.front_overhang,
-        approach_course: course,
-        approach_sideslip: 0.0,
-        approach_yaw_rate: 0.0,
-        separation_course: None,
-        separation_speed: None,
-        separation_yaw_rate: None,
-        trajectory: None,
-        damage: None,
-        stopped: false,
-        fixed: false,
     }
 }
 
@@ -317,13 +286,7 @@ fn attempt<R: Rng + ?Sized>(rng: &mut R, options: &GenOptions) -> Option<Truth> 
         let b = &bodies[i];
         TrueVehicle {
             class: b.class,
-            mass: b.mass,
-            front_axle: b.a,
-            rear_axle: b.b,
-            yaw_radius: b.k,
-            length: b.length,
-            width: b.width,
-            front_overhang: b.front_overhang,
+            body: b.body,
             approach_course: courses.psi[i],
             impact_speed: motion.u[i],
             separation_speed: motion.sep[i].0,
@@ -409,7 +372,7 @@ fn configuration<R: Rng + ?Sized>(rng: &mut R, courses: &Courses) -> (Configurat
 fn crush_of<R: Rng + ?Sized>(
     rng: &mut R,
     options: &GenOptions,
-    bodies: &[Body; 2],
+    bodies: &[Drawn; 2],
     faces: [Face; 2],
     force_angle: [f64; 2],
 ) -> Option<Crush> {
@@ -417,21 +380,26 @@ fn crush_of<R: Rng + ?Sized>(
         options.population.draw(face_line(bodies[0].class, faces[0]), rng),
         options.population.draw(face_line(bodies[1].class, faces[1]), rng),
     ];
-    let stiffness = [0, 1].map(|i| stiffness_of(lines[i], bodies[i].mass, bodies[i].width));
-    let class_stiffness =
-        [0, 1].map(|i| stiffness_of(face_line(bodies[i].class, faces[i]), bodies[i].mass, bodies[i].width));
-    let width1 = bodies[0].width * uniform(rng, 0.5, 1.0);
+    let stiffness = [0, 1].map(|i| stiffness_of(lines[i], bodies[i].body.mass, bodies[i].body.width));
+    let class_stiffness = [0, 1].map(|i| {
+        stiffness_of(
+            face_line(bodies[i].class, faces[i]),
+            bodies[i].body.mass,
+            bodies[i].body.width,
+        )
+    });
+    let width1 = bodies[0].body.width * uniform(rng, 0.5, 1.0);
     let peak1 = uniform(rng, 0.15, 0.55);
     let crush1: Vec<f64> = shape(rng).iter().map(|s| s * peak1).collect();
     let seg1 = vec![width1 / (CRUSH_POINTS - 1) as f64; CRUSH_POINTS - 1];
-    let room1 = 0.5 * (bodies[0].width - width1);
+    let room1 = 0.5 * (bodies[0].body.width - width1);
     let offset1 = uniform(rng, -room1, room1);
     let force = crush::crush_force(stiffness[0], &seg1, &crush1, force_angle[0]);
     // Vehicle 2: its own shape, its mean crush from the same force (3.5).
-    let extent2 = face_extent(&bodies[1], faces[1]);
+    let extent2 = face_extent(&bodies[1].body, faces[1]);
     let width2 = match faces[1] {
         Face::Left | Face::Right => (width1 * uniform(rng, 1.0, 1.3)).min(extent2),
-        _ => bodies[1].width * uniform(rng, 0.5, 1.0),
+        _ => bodies[1].body.width * uniform(rng, 0.5, 1.0),
     };
     let seg2 = vec![width2 / (CRUSH_POINTS - 1) as f64; CRUSH_POINTS - 1];
     let s2 = shape(rng);
@@ -443,7 +411,7 @@ fn crush_of<R: Rng + ?Sized>(
     let crush2: Vec<f64> = s2.iter().map(|s| s * mean2 / mean_shape).collect();
     let room2 = match faces[1] {
         Face::Left | Face::Right => (0.5 * (extent2 - width2)).min(MAX_SIDE_OFFSET),
-        _ => 0.5 * (bodies[1].width - width2),
+        _ => 0.5 * (bodies[1].body.width - width2),
     };
     let offset2 = uniform(rng, -room2, room2);
     Some(Crush {
@@ -459,7 +427,7 @@ fn crush_of<R: Rng + ?Sized>(
 fn exchange<R: Rng + ?Sized>(
     rng: &mut R,
     options: &GenOptions,
-    bodies: &[Body; 2],
+    bodies: &[Drawn; 2],
     faces: [Face; 2],
     c: &Crush,
     force_angle: [f64; 2],
@@ -477,13 +445,14 @@ fn exchange<R: Rng + ?Sized>(
     let mut h = [0.0; 2];
     let mut gamma = [0.0; 2];
     for i in 0..2 {
-        let v = vehicle_of(&bodies[i], 0.0);
+        // A provisional vehicle for the crush centroid (crash-core's own geometry).
+        let v = Vehicle::new(String::new(), bodies[i].body, 0.0);
         let centroid = crush::centroid_in_body(&v, faces[i], c.offsets[i], &c.widths[i], &c.profiles[i]);
         h[i] = damage::lever_arm(centroid, pdof[i] - PI);
-        gamma[i] = damage::effective_mass_factor(h[i], bodies[i].k);
+        gamma[i] = damage::effective_mass_factor(h[i], bodies[i].body.yaw_radius);
     }
-    let ratio = bodies[1].mass / bodies[0].mass;
-    let dv1 = damage::delta_v_from_energy(e_star, bodies[0].mass, ratio, gamma);
+    let ratio = bodies[1].body.mass / bodies[0].body.mass;
+    let dv1 = damage::delta_v_from_energy(e_star, bodies[0].body.mass, ratio, gamma);
     let dv = [dv1, dv1 / ratio];
     let closing = dv1 * (1.0 / gamma[0] + 1.0 / (ratio * gamma[1])) / (1.0 + eps);
     Some(Exchange {
@@ -501,7 +470,7 @@ fn exchange<R: Rng + ?Sized>(
 /// none when the collision is implausible.
 fn motion<R: Rng + ?Sized>(
     rng: &mut R,
-    bodies: &[Body; 2],
+    bodies: &[Drawn; 2],
     courses: &Courses,
     theta: f64,
     x: &Exchange,
@@ -524,7 +493,7 @@ fn motion<R: Rng + ?Sized>(
         let vx = u[i] * course[i].cos() + dv[i] * along[i].cos();
         let vy = u[i] * course[i].sin() + dv[i] * along[i].sin();
         sep[i] = pol(vx, vy);
-        yaw[i] = damage::yaw_rate_from_damage(dv[i], x.h[i], bodies[i].k, 0.0);
+        yaw[i] = damage::yaw_rate_from_damage(dv[i], x.h[i], bodies[i].body.yaw_radius, 0.0);
     }
     let plausible = (10.0 * MPH..=75.0 * MPH).contains(&u[0])
         && (5.0 * MPH..=75.0 * MPH).contains(&u[1])

@@ -90,7 +90,7 @@ pub fn measure<R: Rng + ?Sized>(truth: &Truth, e: &Errors, rng: &mut R) -> Measu
         pdof: [0.0; 2],
     };
     for (i, t) in v.iter().enumerate() {
-        m.mass[i] = t.mass * (1.0 + e.mass * normal(rng));
+        m.mass[i] = t.body.mass * (1.0 + e.mass * normal(rng));
         m.separation_speed[i] = (t.separation_speed * (1.0 + e.separation_speed * normal(rng))).max(0.01);
         m.separation_course[i] = crash_core::angle::wrap(t.separation_course + e.separation_course * normal(rng));
         let yaw_sd = (e.yaw_rate * t.separation_yaw_rate.abs()).max(e.yaw_rate_floor);
@@ -107,24 +107,9 @@ pub fn measure<R: Rng + ?Sized>(truth: &Truth, e: &Errors, rng: &mut R) -> Measu
 
 fn vehicle(t: &TrueVehicle, name: &str, mass: f64, damage: Damage) -> Vehicle {
     Vehicle {
-        name: name.into(),
         mass,
-        front_axle: t.front_axle,
-        rear_axle: t.rear_axle,
-        yaw_radius: t.yaw_radius,
-        length: t.length,
-        width: t.width,
-        front_overhang: t.front_overhang,
-        approach_course: t.approach_course,
-        approach_sideslip: 0.0,
-        approach_yaw_rate: 0.0,
-        separation_course: None,
-        separation_speed: None,
-        separation_yaw_rate: None,
-        trajectory: None,
         damage: Some(damage),
-        stopped: false,
-        fixed: false,
+        ..Vehicle::new(name, t.body, t.approach_course)
     }
 }
 
@@ -175,7 +160,7 @@ pub fn true_case(truth: &Truth) -> Case {
         let mut out = vehicle(
             t,
             &format!("vehicle {}", i + 1),
-            t.mass,
+            t.body.mass,
             damage(t, t.crush.clone(), t.pdof, t.stiffness, StiffnessSource::Given),
         );
         out.separation_speed = Some(t.separation_speed);
@@ -216,7 +201,7 @@ fn normal_input(
 pub fn measured_case(truth: &Truth, m: &Measured, e: &Errors, title: String) -> Case {
     use Dimension::*;
     let v = &truth.vehicles;
-    let class_stiffness = [0, 1].map(|i| stiffness_of(face_line(v[i].class, v[i].face), m.mass[i], v[i].width));
+    let class_stiffness = [0, 1].map(|i| stiffness_of(face_line(v[i].class, v[i].face), m.mass[i], v[i].body.width));
     let vehicles = [0, 1].map(|i| {
         let t = &v[i];
         let mut out = vehicle(

@@ -1,7 +1,7 @@
 //! One `[[vehicle]]` table: a vehicle, or a barrier (`barrier = true`),
 //! with its `[vehicle.scene]` and `[vehicle.trajectory]`.
 
-use crash_core::case::Vehicle;
+use crash_core::case::{self, Vehicle};
 use crash_core::units::Dimension::{self, Angle, Inertia, Length, Mass, YawRate};
 use crash_core::units::LengthKind::Vehicle as Body;
 
@@ -77,20 +77,10 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
     let name = ctx
         .opt_string(&v, "name")
         .map(|s| s.map_or_else(|| format!("Vehicle {n}"), str::to_string));
-    let mass = one_of(ctx, &v, [("weight", Mass), ("mass", Mass)], "vehicle weight").map(|(_, m)| m);
+    let mass = one_of(ctx, &v, MASS_KEYS, "vehicle weight").map(|(_, m)| m);
     let (a, b) = source::axles(&mut TreeFields { ctx, section: &v });
-    let yaw = one_of(
-        ctx,
-        &v,
-        [("yaw_radius", Length), ("yaw_inertia", Inertia)],
-        "k, yaw radius of gyration",
-    );
-    // A yaw inertia I gives k = √(I/M).
-    let yaw_radius = match (yaw, mass) {
-        (Ok((0, k)), _) => Ok(k),
-        (Ok((_, inertia)), Ok(m)) => Ok((inertia / m).sqrt()),
-        (Err(e), _) | (_, Err(e)) => Err(e),
-    };
+    let yaw = one_of(ctx, &v, YAW_KEYS, "k, yaw radius of gyration");
+    let yaw_radius = yaw.and_then(|yaw| radius_of_gyration(ctx, &v, yaw, mass));
 
     // The body outline: needed to place damage on a face.
     let (length, width, front_overhang) =
@@ -129,8 +119,7 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
     };
 
     barrier?;
-    Ok(Vehicle {
-        name: name?,
+    let body = case::Body {
         mass: mass?,
         front_axle: a?,
         rear_axle: b?,
@@ -138,7 +127,8 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
         length: length?.unwrap_or(0.0),
         width: width?.unwrap_or(0.0),
         front_overhang: front_overhang?.unwrap_or(0.0),
-        approach_course: courses.approach_course?,
+    };
+    Ok(Vehicle {
         approach_sideslip: courses.approach_sideslip?,
         approach_yaw_rate: approach_yaw_rate?,
         separation_course: courses.separation_course?,
@@ -147,32 +137,61 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
         trajectory: trajectory?,
         damage: damage?,
         stopped: stopped?,
-        fixed: false,
+        ..Vehicle::new(name?, body, courses.approach_course?)
     })
 }
 
 /// Exactly one of two keys giving the same thing (the weight or the mass,
 /// the yaw radius or the yaw inertia), each > 0: which one (0 or 1) and its
 /// SI value.
-fn one_of(
+fn one_of(ctx: &mut Ctx, v: &Section, keys: [(&str, Dimension); 2], what: &str) -> Checked<(usize, f64)> {
+    let [(first, first_dim), (second, _)] = keys;
+    match at_most_one_of(ctx, v, keys)? {
+        Some(given) => Ok(given),
+        None => {
+            let what = format!("{}; or give {second}", ctx.with_unit(what, first_dim, Body));
+            Err(ctx.missing(v.path_of(first), &what))
+        }
+    }
+}
+
+/// At most one of two keys giving the same thing, each > 0: which one (0
+/// or 1) and its SI value, or `None` when neither is given.
+fn at_most_one_of(
     ctx: &mut Ctx,
     v: &Section,
     [(first, first_dim), (second, second_dim)]: [(&str, Dimension); 2],
-    what: &str,
-) -> Checked<(usize, f64)> {
+) -> Checked<Option<(usize, f64)>> {
     let x = ctx.opt_quantity(v, first, first_dim, Body, Range::POSITIVE);
     let y = ctx.opt_quantity(v, second, second_dim, Body, Range::POSITIVE);
     match (x?, y?) {
-        (Some(x), None) => Ok((0, x)),
-        (None, Some(y)) => Ok((1, y)),
+        (Some(x), None) => Ok(Some((0, x))),
+        (None, Some(y)) => Ok(Some((1, y))),
         (Some(_), Some(_)) => {
             let value = v.get(second).map(Node::render).unwrap_or_default();
             Err(ctx.error(v.path_of(second), value, format!("give {first} or {second}, not both")))
         }
-        (None, None) => {
-            let what = format!("{}; or give {second}", ctx.with_unit(what, first_dim, Body));
-            Err(ctx.missing(v.path_of(first), &what))
+        (None, None) => Ok(None),
+    }
+}
+
+/// The keys of the weight (or mass).
+const MASS_KEYS: [(&str, Dimension); 2] = [("weight", Mass), ("mass", Mass)];
+
+/// The keys of k, the yaw radius of gyration (or the yaw inertia).
+const YAW_KEYS: [(&str, Dimension); 2] = [("yaw_radius", Length), ("yaw_inertia", Inertia)];
+
+/// k from `yaw_radius` (key 0) or from a yaw inertia I (key 1) as
+/// k = √(I/M), which needs the mass M > 0.
+fn radius_of_gyration(ctx: &mut Ctx, v: &Section, (key, x): (usize, f64), mass: Checked<f64>) -> Checked<f64> {
+    match (key, mass) {
+        (0, _) => Ok(x),
+        (_, Ok(m)) if m > 0.0 => Ok((x / m).sqrt()),
+        (_, Ok(_)) => {
+            let value = v.get("yaw_inertia").map(Node::render).unwrap_or_default();
+            Err(ctx.error(v.path_of("yaw_inertia"), value, "needs weight or mass (k = √(I/M))"))
         }
+        (_, Err(e)) => Err(e),
     }
 }
 
@@ -199,48 +218,20 @@ fn barrier_vehicle(ctx: &mut Ctx, n: usize, v: &Section) -> Checked<Vehicle> {
         ctx.opt_quantity(v, key, Length, Body, range)
             .map(Option::unwrap_or_default)
     };
-    let mass = match (
-        ctx.opt_quantity(v, "weight", Mass, Body, Range::POSITIVE),
-        ctx.opt_quantity(v, "mass", Mass, Body, Range::POSITIVE),
-    ) {
-        (Ok(Some(_)), Ok(Some(_))) => {
-            let value = v.get("mass").map(Node::render).unwrap_or_default();
-            Err(ctx.error(v.path_of("mass"), value, "give weight or mass, not both"))
-        }
-        (Ok(w), Ok(m)) => Ok(w.or(m).unwrap_or(0.0)),
-        (Err(e), _) | (_, Err(e)) => Err(e),
-    };
+    let mass = at_most_one_of(ctx, v, MASS_KEYS).map(|m| m.map_or(0.0, |(_, m)| m));
     let front_axle = size(ctx, "front_axle", Range::POSITIVE);
     let rear_axle = size(ctx, "rear_axle", Range::POSITIVE);
-    let yaw_radius = match (
-        ctx.opt_quantity(v, "yaw_radius", Length, Body, Range::POSITIVE),
-        ctx.opt_quantity(v, "yaw_inertia", Inertia, Body, Range::POSITIVE),
-        mass,
-    ) {
-        (Ok(Some(_)), Ok(Some(_)), _) => {
-            let value = v.get("yaw_inertia").map(Node::render).unwrap_or_default();
-            Err(ctx.error(
-                v.path_of("yaw_inertia"),
-                value,
-                "give yaw_radius or yaw_inertia, not both",
-            ))
-        }
-        (Ok(Some(k)), Ok(None), _) => Ok(k),
-        (Ok(None), Ok(Some(i)), Ok(m)) if m > 0.0 => Ok((i / m).sqrt()),
-        (Ok(None), Ok(Some(_)), Ok(_)) => {
-            let value = v.get("yaw_inertia").map(Node::render).unwrap_or_default();
-            Err(ctx.error(v.path_of("yaw_inertia"), value, "needs weight or mass (k = √(I/M))"))
-        }
-        (Ok(None), Ok(None), _) => Ok(0.0),
-        (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => Err(e),
+    let yaw_radius = match at_most_one_of(ctx, v, YAW_KEYS) {
+        Ok(Some(yaw)) => radius_of_gyration(ctx, v, yaw, mass),
+        Ok(None) => Ok(0.0),
+        Err(e) => Err(e),
     };
     let length = size(ctx, "length", Range::POSITIVE);
     let width = size(ctx, "width", Range::POSITIVE);
     let front_overhang = size(ctx, "front_overhang", Range::NON_NEGATIVE);
     let approach_course = ctx.quantity_or(v, "approach_course", Angle, Body, Range::ANY, 0.0);
     refused?;
-    Ok(Vehicle {
-        name: name?,
+    let body = case::Body {
         mass: mass?,
         front_axle: front_axle?,
         rear_axle: rear_axle?,
@@ -248,16 +239,10 @@ fn barrier_vehicle(ctx: &mut Ctx, n: usize, v: &Section) -> Checked<Vehicle> {
         length: length?,
         width: width?,
         front_overhang: front_overhang?,
-        approach_course: approach_course?,
-        approach_sideslip: 0.0,
-        approach_yaw_rate: 0.0,
-        separation_course: None,
-        separation_speed: None,
-        separation_yaw_rate: None,
-        trajectory: None,
-        damage: None,
-        stopped: false,
+    };
+    Ok(Vehicle {
         fixed: true,
+        ..Vehicle::new(name?, body, approach_course?)
     })
 }
 
