@@ -102,6 +102,15 @@ impl Gen {
     }
 }
 
+/// A sampled comparison named `test`: its generator (seeded by `seed`
+/// unless `CRASH_DIFF_SEED` says otherwise), its checker and the number
+/// of cases to draw, `cases` × `CRASH_DIFF_SCALE`.
+fn start(test: &'static str, seed: u64, cases: u64) -> (Gen, Checker, u64) {
+    let g = Gen::new(test, seed);
+    let c = Checker::new(test, g.seed);
+    (g, c, cases * scale())
+}
+
 /// Counts cases and collects failures; panics at the end when any failed.
 struct Checker {
     test: &'static str,
@@ -944,12 +953,10 @@ fn revised_spin_above_the_paper_cap_matches_the_plain_iteration() {
 
 #[test]
 fn crash3_spin_matches_the_documented_trial_walk() {
-    let mut g = Gen::new("crash3_spin", 0x5eed_0002);
-    let mut c = Checker::new("crash3_spin", g.seed);
+    let (mut g, mut c, n) = start("crash3_spin", 0x5eed_0002, 20_000);
     let mut existence = Existence::default();
     let mut kinds = std::collections::BTreeMap::<String, u64>::new();
     let (mut ambiguous, mut near_ties) = (0, 0);
-    let n = 20_000 * scale();
     for _ in 0..n {
         let x = random_runout(&mut g, Caps::Paper);
         c.case();
@@ -1109,9 +1116,7 @@ fn random_exchange(g: &mut Gen) -> Exchange {
 
 #[test]
 fn momentum_recovers_a_forward_impulse_exchange() {
-    let mut g = Gen::new("momentum", 0x5eed_0003);
-    let mut c = Checker::new("momentum", g.seed);
-    let n = 20_000 * scale();
+    let (mut g, mut c, n) = start("momentum", 0x5eed_0003, 20_000);
     for _ in 0..n {
         let x = random_exchange(&mut g);
         c.case();
@@ -1225,9 +1230,7 @@ struct SiteTerms {
 
 #[test]
 fn centroid_separation_and_approach_from_damage_by_vectors() {
-    let mut g = Gen::new("site_terms", 0x5eed_0004);
-    let mut c = Checker::new("site_terms", g.seed);
-    let n = 10_000 * scale();
+    let (mut g, mut c, n) = start("site_terms", 0x5eed_0004, 10_000);
     for _ in 0..n {
         let x = SiteTerms {
             heading: g.uniform(-PI, PI),
@@ -1453,9 +1456,7 @@ const POSITION_FLOOR: f64 = 1e-10;
 
 #[test]
 fn crush_centroid_matches_polygon_integration() {
-    let mut g = Gen::new("centroid", 0x5eed_0005);
-    let mut c = Checker::new("centroid", g.seed);
-    let n = 15_000 * scale();
+    let (mut g, mut c, n) = start("centroid", 0x5eed_0005, 15_000);
     for _ in 0..n {
         let x = random_profile(&mut g);
         c.case();
@@ -1498,9 +1499,7 @@ fn crush_centroid_matches_polygon_integration() {
 
 #[test]
 fn corner_damage_centroid_matches_polygon_integration() {
-    let mut g = Gen::new("corner_centroid", 0x5eed_0006);
-    let mut c = Checker::new("corner_centroid", g.seed);
-    let n = 5_000 * scale();
+    let (mut g, mut c, n) = start("corner_centroid", 0x5eed_0006, 5_000);
     let stiffness = Stiffness {
         A: 50_000.0,
         B: 1.0e6,
@@ -1564,9 +1563,7 @@ fn corner_damage_centroid_matches_polygon_integration() {
 
 #[test]
 fn lever_arm_is_the_moment_of_the_unit_force() {
-    let mut g = Gen::new("lever_arm", 0x5eed_0007);
-    let mut c = Checker::new("lever_arm", g.seed);
-    let n = 20_000 * scale();
+    let (mut g, mut c, n) = start("lever_arm", 0x5eed_0007, 20_000);
     for _ in 0..n {
         let r = [g.uniform(-3.5, 3.5), g.uniform(-1.5, 1.5)];
         let phi = g.uniform(-TAU, TAU);
@@ -1657,9 +1654,7 @@ fn ref_energy_trapezoid(s: [f64; 3], widths: &[f64], crush: &[f64], n: usize) ->
 
 #[test]
 fn crush_energy_matches_quadrature() {
-    let mut g = Gen::new("crush_energy", 0x5eed_0008);
-    let mut c = Checker::new("crush_energy", g.seed);
-    let n = 15_000 * scale();
+    let (mut g, mut c, n) = start("crush_energy", 0x5eed_0008, 15_000);
     for i in 0..n {
         let x = random_profile(&mut g);
         let s = random_stiffness(&mut g);
@@ -1749,9 +1744,7 @@ fn ref_oblique(x: &ObliqueIn) -> (Result<Profile, usize>, bool) {
 
 #[test]
 fn oblique_conversion_matches_vector_projection() {
-    let mut g = Gen::new("oblique", 0x5eed_0009);
-    let mut c = Checker::new("oblique", g.seed);
-    let n = 15_000 * scale();
+    let (mut g, mut c, n) = start("oblique", 0x5eed_0009, 15_000);
     let (mut ok, mut errors, mut ambiguous) = (0, 0, 0);
     for _ in 0..n {
         let profile = random_profile(&mut g);
@@ -1885,9 +1878,7 @@ struct ImpulseIn {
 
 #[test]
 fn effective_mass_and_damage_speed_change_by_impulse() {
-    let mut g = Gen::new("impulse", 0x5eed_000a);
-    let mut c = Checker::new("impulse", g.seed);
-    let n = 20_000 * scale();
+    let (mut g, mut c, n) = start("impulse", 0x5eed_000a, 20_000);
     for _ in 0..n {
         let mut pick = || (g.log_uniform(300.0, 40_000.0), g.uniform(0.8, 2.5));
         let ((m1, k1), (m2, k2)) = (pick(), pick());
@@ -1996,9 +1987,7 @@ fn effective_mass_and_damage_speed_change_by_impulse() {
 
 #[test]
 fn small_damage_formulas_by_their_definitions() {
-    let mut g = Gen::new("damage_formulas", 0x5eed_000b);
-    let mut c = Checker::new("damage_formulas", g.seed);
-    let n = 10_000 * scale();
+    let (mut g, mut c, n) = start("damage_formulas", 0x5eed_000b, 10_000);
     for _ in 0..n {
         let crush_both = g.uniform(0.0, 1.5);
         let scrape = if g.chance(0.2) { 0.0 } else { g.uniform(0.0, 2.0) };
