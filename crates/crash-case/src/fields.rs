@@ -299,16 +299,7 @@ impl Ctx {
         match s.get(key) {
             None => Ok(None),
             Some(Node::Bool(b)) => Ok(Some(*b)),
-            Some(node @ Node::Table(entries)) if crate::uncertainty::looks_like_one(entries) => Err(self.error(
-                s.path_of(key),
-                node.render(),
-                crate::uncertainty::not_supported("it is true or false, not a number"),
-            )),
-            Some(other) => Err(self.error(
-                s.path_of(key),
-                other.render(),
-                format!("expected true or false, found {}", other.kind()),
-            )),
+            Some(other) => Err(self.wrong_kind(s, key, other, "true or false", "true or false")),
         }
     }
 
@@ -317,17 +308,21 @@ impl Ctx {
         match s.get(key) {
             None => Ok(None),
             Some(Node::Str(v)) => Ok(Some(v)),
-            Some(node @ Node::Table(entries)) if crate::uncertainty::looks_like_one(entries) => Err(self.error(
-                s.path_of(key),
-                node.render(),
-                crate::uncertainty::not_supported("it is text, not a number"),
-            )),
-            Some(other) => Err(self.error(
-                s.path_of(key),
-                other.render(),
-                format!("expected a string, found {}", other.kind()),
-            )),
+            Some(other) => Err(self.wrong_kind(s, key, other, "a string", "text")),
         }
+    }
+
+    /// The error of `key`, a value that is not `expected` ("a string"):
+    /// an uncertainty table is refused as not supported on a key that is
+    /// no number ("it is `is`, not a number"), anything else by its kind.
+    fn wrong_kind(&mut self, s: &Section, key: &str, node: &Node, expected: &str, is: &str) -> Reported {
+        let message = match node {
+            Node::Table(entries) if crate::uncertainty::looks_like_one(entries) => {
+                crate::uncertainty::not_supported(&format!("it is {is}, not a number"))
+            }
+            other => format!("expected {expected}, found {}", other.kind()),
+        };
+        self.error(s.path_of(key), node.render(), message)
     }
 
     /// An optional word out of `choices` (letter case ignored): its index.

@@ -123,6 +123,24 @@ pub fn spin_time(
     (T > 0.0).then_some(T)
 }
 
+/// The start of both spin iterations (the revised secant walk and
+/// CRASH3's trial walk): ρ* (1.9) at the paper's α1 = α5 = T = 2.0,
+/// α2 = α3 = α4 = 0.
+///
+/// Units: as [`rho_star`]; `u_f` the post-spin speed (m/s), `psi` |ψ_s| (rad).
+/// Reference: Fonda, CRASH Revisited, eq. 1.9 and the text after it.
+fn start_rho(t: &Trajectory, u_f: f64, psi: f64) -> f64 {
+    const START: Alphas = Alphas {
+        a1: 2.0,
+        a2: 0.0,
+        a3: 0.0,
+        a4: 0.0,
+        a5: 2.0,
+    };
+    const START_TIME: f64 = 2.0;
+    rho_star(START, t.spin_distance, START_TIME, u_f, psi)
+}
+
 /// Radius to the instant centre at separation, in kilo-inches.
 ///
 /// Formula: ρ* = 0.001 (α5 s_s − T U_f) / (α1 ψ_s) = 0.001 U_s / ψ̇_s.
@@ -385,14 +403,6 @@ fn solve_revised_unchecked(t: &Trajectory, yaw_radius: f64, lever: f64, rho_cap:
         let state = evaluate(al, t, yaw_radius, lever, u_f).ok_or(RunoutError::NoRealRoot)?;
         Ok((al, state, rho_star(al, t.spin_distance, state.0, u_f, psi)))
     };
-    // The paper's start: α1 = α5 = T = 2.0.
-    let start = Alphas {
-        a1: 2.0,
-        a2: 0.0,
-        a3: 0.0,
-        a4: 0.0,
-        a5: 2.0,
-    };
     // The fixed point ρ* = clamp(g(ρ*), 0, cap) is the root of the residual
     // H(ρ) = clamp(g(ρ)) − ρ. H(0) ≥ 0 and H(cap) ≤ 0 by construction, so
     // [0, cap] brackets it; each round narrows the bracket by the sign of H.
@@ -404,7 +414,7 @@ fn solve_revised_unchecked(t: &Trajectory, yaw_radius: f64, lever: f64, rho_cap:
     // fixed point is often the cap itself).
     let (mut lo, mut hi) = (0.0, rho_cap);
     let (mut lo_seen, mut hi_seen) = (false, false);
-    let mut rho = rho_star(start, t.spin_distance, 2.0, u_f, psi).clamp(0.0, rho_cap);
+    let mut rho = start_rho(t, u_f, psi).clamp(0.0, rho_cap);
     let mut previous: Option<(f64, f64)> = None; // (ρ, H) of the last round
     let mut rounds = 0;
     loop {
@@ -518,14 +528,7 @@ fn solve_crash3_unchecked(t: &Trajectory, yaw_radius: f64, lever: f64) -> Result
     if psi == 0.0 {
         return Ok(skid(pure_slide(t, u_f, u_f_time)));
     }
-    let start = Alphas {
-        a1: 2.0,
-        a2: 0.0,
-        a3: 0.0,
-        a4: 0.0,
-        a5: 2.0,
-    };
-    let mut trial = rho_star(start, t.spin_distance, 2.0, u_f, psi).max(1e-6);
+    let mut trial = start_rho(t, u_f, psi).max(1e-6);
     let mut rounds = 0;
     let (al, state, converged) = loop {
         rounds += 1;
@@ -739,14 +742,7 @@ mod tests {
     fn plain_iteration(t: &Trajectory, k: f64, lever: f64, cap: f64) -> (f64, u32) {
         let (u_f, _) = post_spin(t).unwrap();
         let psi = t.spin_angle.abs();
-        let start = Alphas {
-            a1: 2.0,
-            a2: 0.0,
-            a3: 0.0,
-            a4: 0.0,
-            a5: 2.0,
-        };
-        let mut rho = rho_star(start, t.spin_distance, 2.0, u_f, psi).clamp(0.0, cap);
+        let mut rho = start_rho(t, u_f, psi).clamp(0.0, cap);
         for round in 1..10_000 {
             let al = alphas(rho);
             let (time, u_s, _) = evaluate(al, t, k, lever, u_f).unwrap();
