@@ -223,58 +223,45 @@ pub fn measured_case(truth: &Truth, m: &Measured, e: &Errors, title: String) -> 
     });
     let mut c = case(title, vehicles, [StiffnessSource::Class; 2]);
     let inf = f64::INFINITY;
-    let path = |t: Target| crash_mc::agreement::path_of(t, c.units);
+    let units = c.units;
+    // A normal input on `t`, by its case-file path.
+    let input = |t: Target, value: f64, sd: f64, bounds: (f64, f64), dimension: Dimension| {
+        normal_input(crash_mc::agreement::path_of(t, units), t, value, sd, bounds, dimension)
+    };
     let mut list = Vec::new();
     for (i, &s) in class_stiffness.iter().enumerate() {
-        let t = Target::Mass(i);
-        list.push(normal_input(
-            path(t),
-            t,
-            m.mass[i],
-            e.mass * m.mass[i],
-            (1.0, inf),
-            Mass,
-        ));
-        let t = Target::SeparationSpeed(i);
+        let mass = m.mass[i];
+        list.push(input(Target::Mass(i), mass, e.mass * mass, (1.0, inf), Mass));
         let u = m.separation_speed[i];
-        list.push(normal_input(path(t), t, u, e.separation_speed * u, (0.0, inf), Speed));
-        let t = Target::SeparationCourse(i);
-        list.push(normal_input(
-            path(t),
-            t,
-            m.separation_course[i],
+        list.push(input(
+            Target::SeparationSpeed(i),
+            u,
+            e.separation_speed * u,
+            (0.0, inf),
+            Speed,
+        ));
+        let course = m.separation_course[i];
+        list.push(input(
+            Target::SeparationCourse(i),
+            course,
             e.separation_course,
             (-inf, inf),
             Angle,
         ));
-        let t = Target::SeparationYawRate(i);
         let y = m.separation_yaw_rate[i];
         let sd = (e.yaw_rate * y.abs()).max(e.yaw_rate_floor);
-        list.push(normal_input(path(t), t, y, sd, (-inf, inf), YawRate));
+        list.push(input(Target::SeparationYawRate(i), y, sd, (-inf, inf), YawRate));
         for (k, &x) in m.crush[i].iter().enumerate() {
-            let t = Target::Crush(i, k);
-            list.push(normal_input(path(t), t, x, e.crush, (0.0, inf), Length));
+            list.push(input(Target::Crush(i, k), x, e.crush, (0.0, inf), Length));
         }
-        let t = Target::Pdof(i);
-        list.push(normal_input(path(t), t, m.pdof[i], e.pdof, (-inf, inf), Angle));
-        let t = Target::StiffnessA(i);
-        list.push(normal_input(
-            path(t),
-            t,
-            s.A,
-            e.stiffness * s.A,
-            (1e-6 * s.A, inf),
-            ForcePerLength,
-        ));
-        let t = Target::StiffnessB(i);
-        list.push(normal_input(
-            path(t),
-            t,
-            s.B,
-            e.stiffness * s.B,
-            (1e-6 * s.B, inf),
-            ForcePerArea,
-        ));
+        list.push(input(Target::Pdof(i), m.pdof[i], e.pdof, (-inf, inf), Angle));
+        // A and B: a relative spread, each kept above a millionth of itself.
+        for (t, x, dimension) in [
+            (Target::StiffnessA(i), s.A, ForcePerLength),
+            (Target::StiffnessB(i), s.B, ForcePerArea),
+        ] {
+            list.push(input(t, x, e.stiffness * x, (1e-6 * x, inf), dimension));
+        }
     }
     c.uncertain = list;
     c
