@@ -11,44 +11,60 @@ fn message(from: &str, to: &str, path: &str) -> String {
     error_at(&template_with(from, to), path).to_string()
 }
 
+/// Each edit of the template, `from` → `to`, gives exactly the `expected`
+/// error at `path` (a table of [`message`] cases).
+fn expect_messages(cases: &[(&str, &str, &str, &str)]) {
+    for &(from, to, path, expected) in cases {
+        assert_eq!(message(from, to, path), expected, "{from:?} → {to:?}");
+    }
+}
+
 #[test]
 fn unknown_keys_suggest_the_nearest() {
-    assert_eq!(
-        message("weight = 3000 ", "wieght = 3000 ", "vehicle[1].wieght"),
-        "vehicle[1].wieght: unknown key; did you mean \"weight\"?"
-    );
-    assert_eq!(
-        message("title = ", "titel = ", "titel"),
-        "titel: unknown key; did you mean \"title\"?"
-    );
-    assert_eq!(
-        message(
+    expect_messages(&[
+        (
+            "weight = 3000 ",
+            "wieght = 3000 ",
+            "vehicle[1].wieght",
+            "vehicle[1].wieght: unknown key; did you mean \"weight\"?",
+        ),
+        (
+            "title = ",
+            "titel = ",
+            "titel",
+            "titel: unknown key; did you mean \"title\"?",
+        ),
+        (
             "spin_angle = 90 ",
             "spin_angel = 90 ",
-            "vehicle[1].trajectory.spin_angel"
+            "vehicle[1].trajectory.spin_angel",
+            "vehicle[1].trajectory.spin_angel: unknown key; did you mean \"spin_angle\"?",
         ),
-        "vehicle[1].trajectory.spin_angel: unknown key; did you mean \"spin_angle\"?"
-    );
-    assert_eq!(
-        message("face = \"right\"", "fase = \"right\"", "vehicle[1].damage.fase"),
-        "vehicle[1].damage.fase: unknown key; did you mean \"face\"?"
-    );
-    assert_eq!(
-        message(
+        (
+            "face = \"right\"",
+            "fase = \"right\"",
+            "vehicle[1].damage.fase",
+            "vehicle[1].damage.fase: unknown key; did you mean \"face\"?",
+        ),
+        (
             "{ A = 90, B = 40 }",
             "{ A = 90, b = 40 }",
-            "vehicle[1].damage.stiffness.b"
+            "vehicle[1].damage.stiffness.b",
+            "vehicle[1].damage.stiffness.b: unknown key; did you mean \"B\"?",
         ),
-        "vehicle[1].damage.stiffness.b: unknown key; did you mean \"B\"?"
-    );
-    assert_eq!(
-        message("# rho_cap = 0.30 ", "rho_capp = 0.30 ", "options.rho_capp"),
-        "options.rho_capp: unknown key; did you mean \"rho_cap\"?"
-    );
-    assert_eq!(
-        message("title = ", "vehicles = 2\ntitle = ", "vehicles"),
-        "vehicles: unknown key; did you mean \"vehicle\"?"
-    );
+        (
+            "# rho_cap = 0.30 ",
+            "rho_capp = 0.30 ",
+            "options.rho_capp",
+            "options.rho_capp: unknown key; did you mean \"rho_cap\"?",
+        ),
+        (
+            "title = ",
+            "vehicles = 2\ntitle = ",
+            "vehicles",
+            "vehicles: unknown key; did you mean \"vehicle\"?",
+        ),
+    ]);
 }
 
 #[test]
@@ -62,62 +78,68 @@ fn unknown_key_without_a_near_one_lists_the_known() {
 
 #[test]
 fn a_key_in_the_wrong_table_says_where_it_belongs() {
-    assert_eq!(
-        message(
+    expect_messages(&[
+        (
             "spin_angle = 90 ",
             "spin_angle = 90\nweight = 3",
-            "vehicle[1].trajectory.weight"
+            "vehicle[1].trajectory.weight",
+            "vehicle[1].trajectory.weight: unknown key here; it belongs in [[vehicle]]",
         ),
-        "vehicle[1].trajectory.weight: unknown key here; it belongs in [[vehicle]]"
-    );
-    assert_eq!(
-        message(
+        (
             "front_axle = 42 ",
             "front_axle = 42\nfriction = 0.7\n",
-            "vehicle[1].friction"
+            "vehicle[1].friction",
+            "vehicle[1].friction: unknown key here; it belongs in [vehicle.trajectory]",
         ),
-        "vehicle[1].friction: unknown key here; it belongs in [vehicle.trajectory]"
-    );
-    assert_eq!(
-        message("face = \"right\"", "face = \"right\"\nA = 90\n", "vehicle[1].damage.A"),
-        "vehicle[1].damage.A: unknown key here; it belongs in stiffness = { ... }"
-    );
-    assert_eq!(
-        message("title = ", "rho_cap = 0.3\ntitle = ", "rho_cap"),
-        "rho_cap: unknown key here; it belongs in [options]"
-    );
+        (
+            "face = \"right\"",
+            "face = \"right\"\nA = 90\n",
+            "vehicle[1].damage.A",
+            "vehicle[1].damage.A: unknown key here; it belongs in stiffness = { ... }",
+        ),
+        (
+            "title = ",
+            "rho_cap = 0.3\ntitle = ",
+            "rho_cap",
+            "rho_cap: unknown key here; it belongs in [options]",
+        ),
+    ]);
 }
 
 #[test]
 fn missing_required_keys() {
-    assert_eq!(
-        message(
+    expect_messages(&[
+        (
             "approach_course = -90 ",
             "# approach_course = -90 ",
-            "vehicle[2].approach_course"
+            "vehicle[2].approach_course",
+            "vehicle[2].approach_course: missing; required (direction of travel at impact, deg)",
         ),
-        "vehicle[2].approach_course: missing; required (direction of travel at impact, deg)"
-    );
-    assert_eq!(
-        message("weight = 3000 ", "# weight = 3000 ", "vehicle[1].weight"),
-        "vehicle[1].weight: missing; required (vehicle weight, lb; or give mass)"
-    );
-    assert_eq!(
-        message("yaw_radius = 49 ", "# yaw_radius = 49 ", "vehicle[1].yaw_radius"),
-        "vehicle[1].yaw_radius: missing; required (k, yaw radius of gyration, in; or give yaw_inertia)"
-    );
-    assert_eq!(
-        message("front_axle = 48\n", "\n", "vehicle[2].front_axle"),
-        "vehicle[2].front_axle: missing; required (a, mass centre to front axle, in)"
-    );
-    assert_eq!(
-        message(
+        (
+            "weight = 3000 ",
+            "# weight = 3000 ",
+            "vehicle[1].weight",
+            "vehicle[1].weight: missing; required (vehicle weight, lb; or give mass)",
+        ),
+        (
+            "yaw_radius = 49 ",
+            "# yaw_radius = 49 ",
+            "vehicle[1].yaw_radius",
+            "vehicle[1].yaw_radius: missing; required (k, yaw radius of gyration, in; or give yaw_inertia)",
+        ),
+        (
+            "front_axle = 48\n",
+            "\n",
+            "vehicle[2].front_axle",
+            "vehicle[2].front_axle: missing; required (a, mass centre to front axle, in)",
+        ),
+        (
             "spin_distance = 45 ",
             "# spin_distance = 45 ",
-            "vehicle[1].trajectory.spin_distance"
+            "vehicle[1].trajectory.spin_distance",
+            "vehicle[1].trajectory.spin_distance: missing; required (travel of the mass centre while spinning, ft)",
         ),
-        "vehicle[1].trajectory.spin_distance: missing; required (travel of the mass centre while spinning, ft)"
-    );
+    ]);
     assert!(
         message("friction = 0.7 ", "# friction = 0.7 ", "vehicle[1].trajectory.friction")
             .starts_with("vehicle[1].trajectory.friction: missing; required (tyre-road friction")
@@ -165,34 +187,14 @@ fn outline_is_required_with_damage_only() {
 
 #[test]
 fn wrong_types_name_the_expected_type() {
-    assert_eq!(
-        message("weight = 3000 ", "weight = true ", "vehicle[1].weight"),
-        "vehicle[1].weight = true: expected a mass or weight, as a number (lb) or a string like \"1500 kg\"; found a boolean"
-    );
-    assert_eq!(
-        message("pdof = 65 ", "pdof = [65] ", "vehicle[1].damage.pdof"),
-        "vehicle[1].damage.pdof = [65]: expected an angle, as a number (deg) or a string like \"30 deg\"; found an array"
-    );
-    assert_eq!(
-        message("friction = 0.7 ", "friction = false ", "vehicle[1].trajectory.friction"),
-        "vehicle[1].trajectory.friction = false: expected a number, found a boolean"
-    );
-    assert_eq!(
-        message("name = \"Sedan\"", "name = 7", "vehicle[1].name"),
-        "vehicle[1].name = 7: expected a string, found an integer"
-    );
-    assert_eq!(
-        message("crush = [2, 7, 12, 13, 9, 3]", "crush = 12", "vehicle[1].damage.crush"),
-        "vehicle[1].damage.crush = 12: expected an array, found an integer"
-    );
-    assert_eq!(
-        message(
-            "[vehicle.trajectory]          #",
-            "trajectory = 3\n[vehicle.x]  #",
-            "vehicle[1].trajectory"
-        ),
-        "vehicle[1].trajectory = 3: expected a table, found an integer"
-    );
+    expect_messages(&[
+        ("weight = 3000 ", "weight = true ", "vehicle[1].weight", "vehicle[1].weight = true: expected a mass or weight, as a number (lb) or a string like \"1500 kg\"; found a boolean"),
+        ("pdof = 65 ", "pdof = [65] ", "vehicle[1].damage.pdof", "vehicle[1].damage.pdof = [65]: expected an angle, as a number (deg) or a string like \"30 deg\"; found an array"),
+        ("friction = 0.7 ", "friction = false ", "vehicle[1].trajectory.friction", "vehicle[1].trajectory.friction = false: expected a number, found a boolean"),
+        ("name = \"Sedan\"", "name = 7", "vehicle[1].name", "vehicle[1].name = 7: expected a string, found an integer"),
+        ("crush = [2, 7, 12, 13, 9, 3]", "crush = 12", "vehicle[1].damage.crush", "vehicle[1].damage.crush = 12: expected an array, found an integer"),
+        ("[vehicle.trajectory]          #", "trajectory = 3\n[vehicle.x]  #", "vehicle[1].trajectory", "vehicle[1].trajectory = 3: expected a table, found an integer"),
+    ]);
     assert!(message(
         "spin_distance = 45 ",
         "spin_distance = 1979-05-27 ",
@@ -203,18 +205,20 @@ fn wrong_types_name_the_expected_type() {
 
 #[test]
 fn a_unit_of_the_wrong_dimension() {
-    assert_eq!(
-        message(
+    expect_messages(&[
+        (
             "# separation_speed = 28 ",
             "separation_speed = \"30 kg\" ",
-            "vehicle[1].separation_speed"
+            "vehicle[1].separation_speed",
+            "vehicle[1].separation_speed = \"30 kg\": kg is a mass; expected a speed (mph, km/h, m/s, ft/s, kn)",
         ),
-        "vehicle[1].separation_speed = \"30 kg\": kg is a mass; expected a speed (mph, km/h, m/s, ft/s, kn)"
-    );
-    assert_eq!(
-        message("front_axle = 42 ", "front_axle = \"42 mph\" ", "vehicle[1].front_axle"),
-        "vehicle[1].front_axle = \"42 mph\": mph is a speed; expected a length (in, ft, m, cm, mm)"
-    );
+        (
+            "front_axle = 42 ",
+            "front_axle = \"42 mph\" ",
+            "vehicle[1].front_axle",
+            "vehicle[1].front_axle = \"42 mph\": mph is a speed; expected a length (in, ft, m, cm, mm)",
+        ),
+    ]);
     assert_eq!(
         message(
             "{ A = 90, B = 40 }",
@@ -249,26 +253,32 @@ fn garbage_quantities() {
 
 #[test]
 fn nan_and_infinity_are_refused() {
-    assert_eq!(
-        message("weight = 3000 ", "weight = nan ", "vehicle[1].weight"),
-        "vehicle[1].weight = nan: not a finite number"
-    );
-    assert_eq!(
-        message("friction = 0.7 ", "friction = inf ", "vehicle[1].trajectory.friction"),
-        "vehicle[1].trajectory.friction = inf: not a finite number"
-    );
-    assert_eq!(
-        message(
+    expect_messages(&[
+        (
+            "weight = 3000 ",
+            "weight = nan ",
+            "vehicle[1].weight",
+            "vehicle[1].weight = nan: not a finite number",
+        ),
+        (
+            "friction = 0.7 ",
+            "friction = inf ",
+            "vehicle[1].trajectory.friction",
+            "vehicle[1].trajectory.friction = inf: not a finite number",
+        ),
+        (
             "approach_course = 0 ",
             "approach_course = -inf ",
-            "vehicle[1].approach_course"
+            "vehicle[1].approach_course",
+            "vehicle[1].approach_course = -inf: not a finite number",
         ),
-        "vehicle[1].approach_course = -inf: not a finite number"
-    );
-    assert_eq!(
-        message("offset = 10 ", "offset = \"NaN in\" ", "vehicle[1].damage.offset"),
-        "vehicle[1].damage.offset = \"NaN in\": not a finite number"
-    );
+        (
+            "offset = 10 ",
+            "offset = \"NaN in\" ",
+            "vehicle[1].damage.offset",
+            "vehicle[1].damage.offset = \"NaN in\": not a finite number",
+        ),
+    ]);
     // Finite in the file, infinite in SI.
     assert_eq!(
         message(
@@ -282,54 +292,74 @@ fn nan_and_infinity_are_refused() {
 
 #[test]
 fn zero_and_negative_values() {
-    assert_eq!(
-        message("weight = 3000 ", "weight = 0 ", "vehicle[1].weight"),
-        "vehicle[1].weight = 0: must be > 0"
-    );
-    assert_eq!(
-        message("weight = \"3800 lb\"", "weight = \"-3800 lb\"", "vehicle[2].weight"),
-        "vehicle[2].weight = \"-3800 lb\": must be > 0"
-    );
-    assert_eq!(
-        message("width = 70 ", "width = 0 ", "vehicle[1].width"),
-        "vehicle[1].width = 0: must be > 0"
-    );
-    assert_eq!(
-        message("width = 72 ", "width = -72 ", "vehicle[1].damage.width"),
-        "vehicle[1].damage.width = -72: must be > 0"
-    );
-    assert_eq!(
-        message("friction = 0.7 ", "friction = 0 ", "vehicle[1].trajectory.friction"),
-        "vehicle[1].trajectory.friction = 0: must be > 0 and ≤ 2"
-    );
-    assert_eq!(
-        message("friction = 0.7 ", "friction = 2.5 ", "vehicle[1].trajectory.friction"),
-        "vehicle[1].trajectory.friction = 2.5: must be > 0 and ≤ 2"
-    );
-    assert_eq!(
-        message("braking = 0.2 ", "braking = 1.5 ", "vehicle[1].trajectory.braking"),
-        "vehicle[1].trajectory.braking = 1.5: must be ≥ 0 and ≤ 1"
-    );
-    assert_eq!(
-        message("crush = [2, 7,", "crush = [2, -7,", "vehicle[1].damage.crush[2]"),
-        "vehicle[1].damage.crush[2] = -7: must be ≥ 0"
-    );
-    assert_eq!(
-        message("scrape = 0 ", "scrape = -1 ", "vehicle[1].damage.scrape"),
-        "vehicle[1].damage.scrape = -1: must be ≥ 0"
-    );
-    assert_eq!(
-        message(
+    expect_messages(&[
+        (
+            "weight = 3000 ",
+            "weight = 0 ",
+            "vehicle[1].weight",
+            "vehicle[1].weight = 0: must be > 0",
+        ),
+        (
+            "weight = \"3800 lb\"",
+            "weight = \"-3800 lb\"",
+            "vehicle[2].weight",
+            "vehicle[2].weight = \"-3800 lb\": must be > 0",
+        ),
+        (
+            "width = 70 ",
+            "width = 0 ",
+            "vehicle[1].width",
+            "vehicle[1].width = 0: must be > 0",
+        ),
+        (
+            "width = 72 ",
+            "width = -72 ",
+            "vehicle[1].damage.width",
+            "vehicle[1].damage.width = -72: must be > 0",
+        ),
+        (
+            "friction = 0.7 ",
+            "friction = 0 ",
+            "vehicle[1].trajectory.friction",
+            "vehicle[1].trajectory.friction = 0: must be > 0 and ≤ 2",
+        ),
+        (
+            "friction = 0.7 ",
+            "friction = 2.5 ",
+            "vehicle[1].trajectory.friction",
+            "vehicle[1].trajectory.friction = 2.5: must be > 0 and ≤ 2",
+        ),
+        (
+            "braking = 0.2 ",
+            "braking = 1.5 ",
+            "vehicle[1].trajectory.braking",
+            "vehicle[1].trajectory.braking = 1.5: must be ≥ 0 and ≤ 1",
+        ),
+        (
+            "crush = [2, 7,",
+            "crush = [2, -7,",
+            "vehicle[1].damage.crush[2]",
+            "vehicle[1].damage.crush[2] = -7: must be ≥ 0",
+        ),
+        (
+            "scrape = 0 ",
+            "scrape = -1 ",
+            "vehicle[1].damage.scrape",
+            "vehicle[1].damage.scrape = -1: must be ≥ 0",
+        ),
+        (
             "# separation_speed = 28 ",
             "separation_speed = -2 ",
-            "vehicle[1].separation_speed"
+            "vehicle[1].separation_speed",
+            "vehicle[1].separation_speed = -2: must be ≥ 0",
         ),
-        "vehicle[1].separation_speed = -2: must be ≥ 0"
-    );
-    assert_eq!(
-        message("rear_axle = 60 ", "rear_axle = 0 ", "vehicle[1].rear_axle"),
-        "vehicle[1].rear_axle = 0: must be > 0"
-    );
+        (
+            "rear_axle = 60 ",
+            "rear_axle = 0 ",
+            "vehicle[1].rear_axle",
+            "vehicle[1].rear_axle = 0: must be > 0",
+        ),
+    ]);
 }
 
 #[test]
@@ -345,26 +375,11 @@ fn crush_needs_two_points() {
 
 #[test]
 fn segments_must_match_the_crush_points() {
-    assert_eq!(
-        message("# segments = [14, 14, 14, 14, 16]", "segments = [14, 14, 14, 30]", "vehicle[1].damage.segments"),
-        "vehicle[1].damage.segments = [14, 14, 14, 30]: 4 segment widths for 6 crush points; need 5 (one fewer than the crush points)"
-    );
-    assert_eq!(
-        message(
-            "# segments = [14, 14, 14, 14, 16]",
-            "segments = [14, 14, 14, 14, 17]",
-            "vehicle[1].damage.width"
-        ),
-        "vehicle[1].damage.width = 72: differs from the sum of segments, 73 in"
-    );
-    assert_eq!(
-        message(
-            "# segments = [14, 14, 14, 14, 16]",
-            "segments = [14, 14, 0, 14, 16]",
-            "vehicle[1].damage.segments[3]"
-        ),
-        "vehicle[1].damage.segments[3] = 0: must be > 0"
-    );
+    expect_messages(&[
+        ("# segments = [14, 14, 14, 14, 16]", "segments = [14, 14, 14, 30]", "vehicle[1].damage.segments", "vehicle[1].damage.segments = [14, 14, 14, 30]: 4 segment widths for 6 crush points; need 5 (one fewer than the crush points)"),
+        ("# segments = [14, 14, 14, 14, 16]", "segments = [14, 14, 14, 14, 17]", "vehicle[1].damage.width", "vehicle[1].damage.width = 72: differs from the sum of segments, 73 in"),
+        ("# segments = [14, 14, 14, 14, 16]", "segments = [14, 14, 0, 14, 16]", "vehicle[1].damage.segments[3]", "vehicle[1].damage.segments[3] = 0: must be > 0"),
+    ]);
     // Segments alone give the width.
     let c = ok(&template_with_all(&[
         ("width = 72 ", "# width = 72 "),
@@ -424,14 +439,20 @@ fn vehicle_count() {
 
 #[test]
 fn exclusive_keys() {
-    assert_eq!(
-        message("# mass = \"1361 kg\"", "mass = \"1361 kg\"", "vehicle[1].mass"),
-        "vehicle[1].mass = \"1361 kg\": give weight or mass, not both"
-    );
-    assert_eq!(
-        message("# yaw_inertia = 1555", "yaw_inertia = 1555", "vehicle[1].yaw_inertia"),
-        "vehicle[1].yaw_inertia = 1555: give yaw_radius or yaw_inertia, not both"
-    );
+    expect_messages(&[
+        (
+            "# mass = \"1361 kg\"",
+            "mass = \"1361 kg\"",
+            "vehicle[1].mass",
+            "vehicle[1].mass = \"1361 kg\": give weight or mass, not both",
+        ),
+        (
+            "# yaw_inertia = 1555",
+            "yaw_inertia = 1555",
+            "vehicle[1].yaw_inertia",
+            "vehicle[1].yaw_inertia = 1555: give yaw_radius or yaw_inertia, not both",
+        ),
+    ]);
     assert_eq!(
         message(
             "{ A = 90, B = 40 }",
@@ -500,18 +521,11 @@ fn damage_must_fit_on_the_face() {
 
 #[test]
 fn word_values() {
-    assert_eq!(
-        message("face = \"right\"", "face = \"rigth\"", "vehicle[1].damage.face"),
-        "vehicle[1].damage.face = \"rigth\": expected one of \"front\", \"rear\", \"left\", \"right\"; did you mean \"right\"?"
-    );
-    assert_eq!(
-        message("units = \"us\"        #", "units = \"imperial\"  #", "units"),
-        "units = \"imperial\": expected one of \"us\", \"metric\""
-    );
-    assert_eq!(
-        message("mode = \"revised\"", "mode = \"crash\"", "mode"),
-        "mode = \"crash\": expected one of \"revised\", \"crash3\"; did you mean \"crash3\"?"
-    );
+    expect_messages(&[
+        ("face = \"right\"", "face = \"rigth\"", "vehicle[1].damage.face", "vehicle[1].damage.face = \"rigth\": expected one of \"front\", \"rear\", \"left\", \"right\"; did you mean \"right\"?"),
+        ("units = \"us\"        #", "units = \"imperial\"  #", "units", "units = \"imperial\": expected one of \"us\", \"metric\""),
+        ("mode = \"revised\"", "mode = \"crash\"", "mode", "mode = \"crash\": expected one of \"revised\", \"crash3\"; did you mean \"crash3\"?"),
+    ]);
     assert!(
         message("# lever_arm = \"mean\"", "lever_arm = \"median\"", "options.lever_arm")
             .contains("\"mean\", \"geometric\"")
