@@ -28,7 +28,10 @@ fn row_error(extra: &[(&str, &str)]) -> String {
     let row = damage_only_rows(1, 3).lines().nth(1).unwrap().to_string();
     let names: String = extra.iter().map(|(k, _)| format!(",{k}")).collect();
     let values: String = extra.iter().map(|(_, v)| format!(",{v}")).collect();
-    let dir = temp_dir("rules");
+    // One directory per call: the tests run in parallel.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = temp_dir(&format!("rules-{n}"));
     let input = dir.join("in.csv");
     std::fs::write(&input, format!("{DAMAGE_ONLY_HEADER}{names}\n{row}{values}\n")).unwrap();
     let out = dir.join("out.csv");

@@ -341,7 +341,7 @@ fn chunked(
     job: &Job,
 ) -> Result<Option<crash_mc::MonteCarlo>, crash_mc::Error> {
     use crash_mc::mc::{chunk_len, chunks, Plan};
-    let plan = Plan::new(case, options.seed, options.model_error)?;
+    let plan = Plan::new(case, options)?;
     let mut work = case.clone();
     let mut slot = plan.stats();
     let mut total = plan.stats();
