@@ -126,7 +126,7 @@ pub fn handle(method: &str, url: &str, host: Option<&str>, body: &[u8], opts: &S
             content_type: "text/plain; charset=utf-8",
             body: crash_case::TEMPLATE.as_bytes().to_vec(),
         },
-        ("POST", "/api/run") => with_case(body, |case| run(case, query)),
+        ("POST", "/api/run") => with_case(body, |case| run(case, query, &surveyed(body))),
         ("POST", "/api/compare") => with_case(body, |case| Ok(compare(case))),
         ("POST", "/api/mc") => with_case(body, |case| mc(case, query, opts)),
         ("POST", "/api/sensitivity") => with_case(body, |case| sensitivity(&case)),
@@ -193,7 +193,16 @@ fn param<'a>(query: &'a str, key: &str) -> Option<&'a str> {
         .map(|(_, v)| v)
 }
 
-fn run(mut case: Case, query: &str) -> Result<Value, Reply> {
+/// The scene data of the case text as surveyed, for the scene diagram
+/// (none when the text has none; `with_case` reports a bad case).
+fn surveyed(body: &[u8]) -> crash_case::Surveyed {
+    std::str::from_utf8(body)
+        .ok()
+        .and_then(|text| crash_case::parse_case_with_scenes(text, Format::Toml).ok())
+        .map_or([None, None], |(_, scenes)| scenes)
+}
+
+fn run(mut case: Case, query: &str, scenes: &crash_case::Surveyed) -> Result<Value, Reply> {
     match param(query, "mode") {
         None | Some("") => {}
         Some("revised") => case.mode = Mode::Revised,
@@ -203,7 +212,7 @@ fn run(mut case: Case, query: &str) -> Result<Value, Reply> {
     let (rec, agreement) = judged(&case, true);
     Ok(json!({
         "result": crash_report::json::result(&case, &rec),
-        "svg": svgs(&case, &rec),
+        "svg": svgs(&case, &rec, scenes),
         "warning_help": warning_help(&rec),
         "agreement": agreement,
     }))
@@ -228,7 +237,7 @@ fn judged(case: &Case, drivers: bool) -> (Reconstruction, Value) {
     (rec, v)
 }
 
-fn svgs(case: &Case, rec: &Reconstruction) -> Value {
+fn svgs(case: &Case, rec: &Reconstruction, scenes: &crash_case::Surveyed) -> Value {
     let mut m = Map::new();
     for (name, plot) in [
         ("scene", Plot::Scene),
@@ -236,7 +245,10 @@ fn svgs(case: &Case, rec: &Reconstruction) -> Value {
         ("crush1", Plot::Crush(0)),
         ("crush2", Plot::Crush(1)),
     ] {
-        m.insert(name.into(), json!(crash_report::plot_svg(case, rec, plot)));
+        m.insert(
+            name.into(),
+            json!(crash_report::svg::plot_svg_surveyed(case, rec, plot, scenes)),
+        );
     }
     Value::Object(m)
 }

@@ -384,3 +384,21 @@ fn a_batch_of_csv_rows() {
         .count();
     assert_eq!(left, 0, "temporary files left behind");
 }
+
+#[test]
+fn the_scene_is_drawn_as_surveyed() {
+    // examples/scene-intersection.toml gives [vehicle.scene]: the page's
+    // scene is the one `crash plot` draws from the survey, not the one
+    // rebuilt from the reduced courses.
+    let addr = start();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/scene-intersection.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    let a = request(addr, "POST", "/api/run", text.as_bytes());
+    assert_eq!(a.status, 200, "{}", a.text());
+    let page = a.json()["svg"]["scene"].as_str().unwrap().to_string();
+    let (case, scenes) = crash_case::load_case_with_scenes(path).unwrap();
+    let rec = crash_core::reconstruct::reconstruct(&case);
+    let scene = crash_report::svg::Plot::Scene;
+    assert_eq!(page, crash_report::svg::plot_svg_surveyed(&case, &rec, scene, &scenes));
+    assert_ne!(page, crash_report::plot_svg(&case, &rec, scene));
+}
