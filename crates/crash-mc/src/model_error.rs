@@ -67,13 +67,19 @@ impl ModelErrors {
 
     /// Move every paired output of `rec` by its branch's model error.
     pub fn apply(&self, draws: &Draws, rec: &mut Reconstruction) {
+        use PairKind::*;
+        // Move one value by its branch's prior for `kind`: v + σ(v)·z.
         let shift = |e: ModelError, z: f64, x: &mut Option<f64>| {
             if let Some(v) = x.as_mut() {
                 *v += e.sigma(*v) * z;
             }
         };
-        let site = |k: PairKind| (self.site[k.index()], draws.site[k.index()]);
-        let damage = |k: PairKind| (self.damage[k.index()], draws.damage[k.index()]);
+        let site = |k: PairKind, x: &mut Option<f64>| shift(self.site[k.index()], draws.site[k.index()], x);
+        let damage = |k: PairKind, x: &mut Option<f64>| shift(self.damage[k.index()], draws.damage[k.index()], x);
+        let (site_angle, damage_angle) = (
+            (self.site[ForceAngle.index()], draws.site[ForceAngle.index()]),
+            (self.damage[ForceAngle.index()], draws.damage[ForceAngle.index()]),
+        );
         let Reconstruction {
             separation,
             site: s,
@@ -84,68 +90,50 @@ impl ModelErrors {
             .iter_mut()
             .zip(s.vehicles.iter_mut().zip(d.vehicles.iter_mut()))
         {
-            let (e, z) = site(PairKind::SeparationYawRate);
-            shift(e, z, &mut sep.yaw_rate);
-            let (e, z) = damage(PairKind::SeparationYawRate);
-            shift(e, z, &mut w.yaw_rate);
-            let (e, z) = site(PairKind::ImpactForce);
-            shift(e, z, &mut v.peak_force);
-            let (e, z) = damage(PairKind::ImpactForce);
-            shift(e, z, &mut w.crush_force);
-            let (e, z) = site(PairKind::ImpactSpeed);
-            shift(e, z, &mut v.impact_speed);
-            let (e, z) = site(PairKind::DeltaV);
-            shift(e, z, &mut v.delta_v);
-            let (e, z) = site(PairKind::ForceAngle);
+            site(SeparationYawRate, &mut sep.yaw_rate);
+            damage(SeparationYawRate, &mut w.yaw_rate);
+            site(ImpactForce, &mut v.peak_force);
+            damage(ImpactForce, &mut w.crush_force);
+            site(ImpactSpeed, &mut v.impact_speed);
+            site(DeltaV, &mut v.delta_v);
             angle(
-                e,
-                z,
+                site_angle,
                 &mut v.force_angle_from_normal,
                 [&mut v.pdof, &mut v.delta_v_direction],
             );
             // The damage branch's ΔV and force direction carry its model
             // error; 5.1 passes it on to the impact speed.
             let before = w.delta_v.zip(w.delta_v_direction);
-            let (e, z) = damage(PairKind::DeltaV);
-            shift(e, z, &mut w.delta_v);
-            let (e, z) = damage(PairKind::ForceAngle);
+            damage(DeltaV, &mut w.delta_v);
             angle(
-                e,
-                z,
+                damage_angle,
                 &mut w.force_angle_estimated,
                 [&mut w.pdof, &mut w.delta_v_direction],
             );
             if let (Some(old), Some(new)) = (before, w.delta_v.zip(w.delta_v_direction)) {
-                let (along, across) = (
-                    |(dv, xi): (f64, f64)| dv * xi.cos(),
-                    |(dv, xi): (f64, f64)| dv * xi.sin(),
-                );
+                // U'_o = U_s cos(ν_s − ν_o) − U'_Δ cos ξ_Δ: only the last term moved.
+                let (old_sin, old_cos) = old.1.sin_cos();
+                let (new_sin, new_cos) = new.1.sin_cos();
                 if let Some(u) = w.impact_speed.as_mut() {
-                    *u += along(old) - along(new);
+                    *u += old.0 * old_cos - new.0 * new_cos;
                 }
                 if let Some(r) = w.crosswise_residual.as_mut() {
-                    *r += across(old) - across(new);
+                    *r += old.0 * old_sin - new.0 * new_sin;
                 }
             }
         }
-        let (e, z) = site(PairKind::CentroidSeparationSpeed);
-        shift(e, z, &mut s.separation_speed_at_centroid);
-        let (e, z) = damage(PairKind::CentroidSeparationSpeed);
-        shift(e, z, &mut d.separation_speed_at_centroid);
-        let (e, z) = site(PairKind::Restitution);
-        shift(e, z, &mut s.restitution);
-        let (e, z) = damage(PairKind::Restitution);
-        shift(e, z, &mut d.restitution);
-        let (e, z) = site(PairKind::ClosingSpeed);
-        shift(e, z, &mut s.closing_speed);
-        let (e, z) = damage(PairKind::ClosingSpeed);
-        shift(e, z, &mut d.closing_speed);
+        site(CentroidSeparationSpeed, &mut s.separation_speed_at_centroid);
+        damage(CentroidSeparationSpeed, &mut d.separation_speed_at_centroid);
+        site(Restitution, &mut s.restitution);
+        damage(Restitution, &mut d.restitution);
+        site(ClosingSpeed, &mut s.closing_speed);
+        damage(ClosingSpeed, &mut d.closing_speed);
     }
 }
 
 /// A force-angle error δ = σ·z: the force angle moves by δ, the PDOF and
 /// the ΔV direction of the same branch by −δ (each wrapped to (−π, π]).
-fn angle(e: ModelError, z: f64, force_angle: &mut Option<f64>, turned: [&mut Option<f64>; 2]) {
+fn angle((e, z): (ModelError, f64), force_angle: &mut Option<f64>, turned: [&mut Option<f64>; 2]) {
     // The angle's prior is absolute: σ does not depend on the value.
     let delta = e.sigma(force_angle.unwrap_or(0.0)) * z;
     if let Some(a) = force_angle.as_mut() {
@@ -196,25 +184,42 @@ mod tests {
 
     #[test]
     fn the_damage_impact_speed_follows_5_1_with_the_moved_delta_v() {
+        // Over random states and draws: the moved impact speed and residual
+        // equal 5.1 recomputed from scratch with the moved ΔV and direction.
         use crash_core::damage::approach_speed_from_damage;
+        use rand_core::SeedableRng;
         let errors = ModelErrors::new(&options());
-        let (u_s, nu_s, nu_o, dv, xi) = (12.0, 0.3, 0.1, 9.0, 2.5);
-        let (u_o, residual) = approach_speed_from_damage(u_s, nu_s, nu_o, dv, xi);
-        let mut rec = Reconstruction::blank(Mode::Revised);
-        let v = &mut rec.damage.vehicles[0];
-        (v.delta_v, v.delta_v_direction) = (Some(dv), Some(xi));
-        (v.impact_speed, v.crosswise_residual) = (Some(u_o), Some(residual));
-        v.force_angle_estimated = Some(0.2);
-        let mut draws = Draws::default();
-        draws.damage[PairKind::DeltaV.index()] = 0.7;
-        draws.damage[PairKind::ForceAngle.index()] = -1.3;
-        errors.apply(&draws, &mut rec);
-        let v = &rec.damage.vehicles[0];
-        let (want, want_residual) =
-            approach_speed_from_damage(u_s, nu_s, nu_o, v.delta_v.unwrap(), v.delta_v_direction.unwrap());
-        assert!((v.delta_v.unwrap() - dv * (1.0 + 0.15 * 0.7)).abs() < 1e-12);
-        assert!((v.impact_speed.unwrap() - want).abs() < 1e-12);
-        assert!((v.crosswise_residual.unwrap() - want_residual).abs() < 1e-12);
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(7);
+        let mut uniform = |lo: f64, hi: f64| {
+            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
+        };
+        for _ in 0..2000 {
+            let (u_s, nu_s, nu_o) = (uniform(0.0, 40.0), uniform(-3.2, 3.2), uniform(-3.2, 3.2));
+            let (dv, xi) = (uniform(0.0, 30.0), uniform(-3.2, 3.2));
+            let (u_o, residual) = approach_speed_from_damage(u_s, nu_s, nu_o, dv, xi);
+            let mut rec = Reconstruction::blank(Mode::Revised);
+            let v = &mut rec.damage.vehicles[0];
+            (v.delta_v, v.delta_v_direction) = (Some(dv), Some(xi));
+            (v.impact_speed, v.crosswise_residual) = (Some(u_o), Some(residual));
+            v.force_angle_estimated = Some(uniform(-1.0, 1.0));
+            let mut draws = Draws::default();
+            draws.damage[PairKind::DeltaV.index()] = uniform(-3.0, 3.0);
+            draws.damage[PairKind::ForceAngle.index()] = uniform(-3.0, 3.0);
+            errors.apply(&draws, &mut rec);
+            let v = &rec.damage.vehicles[0];
+            let (want, want_residual) =
+                approach_speed_from_damage(u_s, nu_s, nu_o, v.delta_v.unwrap(), v.delta_v_direction.unwrap());
+            // σ = max(15 % of ΔV, 1 mph), the default damage prior.
+            let z = draws.damage[PairKind::DeltaV.index()];
+            let moved = dv + (0.15 * dv).max(crash_core::units::MPH) * z;
+            assert!((v.delta_v.unwrap() - moved).abs() < 1e-12);
+            assert!(
+                (v.impact_speed.unwrap() - want).abs() < 1e-9,
+                "{} vs {want}",
+                v.impact_speed.unwrap()
+            );
+            assert!((v.crosswise_residual.unwrap() - want_residual).abs() < 1e-9);
+        }
     }
 
     #[test]
