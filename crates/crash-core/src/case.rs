@@ -8,6 +8,7 @@
 //! above), forces newtons, energies joules.
 
 use serde::Serialize;
+use std::sync::OnceLock;
 
 /// Which equations are used.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
@@ -160,7 +161,7 @@ pub struct Damage {
 /// width in place ([`CrushProfile::set_depth`], [`CrushProfile::set_width`]),
 /// which can never change how many there are.
 /// Units: m.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Serialize)]
 pub struct CrushProfile {
     /// L (m).
     width: f64,
@@ -169,6 +170,28 @@ pub struct CrushProfile {
     depths: Vec<f64>,
     /// w_1 … w_n (m).
     segment_widths: Vec<f64>,
+    /// The crushed area and its centroid on the face, computed on first use
+    /// and forgotten by every setter: a sampler that never changes this
+    /// profile computes them once, not once a sample (issue 10).
+    #[serde(skip)]
+    moments: OnceLock<FaceMoments>,
+}
+
+/// The crushed area of a profile and its centroid on the face.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FaceMoments {
+    /// [`crate::crush::crushed_area`] (m²).
+    area: f64,
+    /// [`crate::crush::centroid_on_face`] (u, c) (m).
+    centroid: (f64, f64),
+}
+
+/// Two profiles are equal when their widths and depths are: whether the
+/// moments have been computed yet does not matter.
+impl PartialEq for CrushProfile {
+    fn eq(&self, other: &CrushProfile) -> bool {
+        self.width == other.width && self.depths == other.depths && self.segment_widths == other.segment_widths
+    }
 }
 
 /// L agrees with Σ w_j.
@@ -213,6 +236,7 @@ impl CrushProfile {
             width,
             depths,
             segment_widths,
+            moments: OnceLock::new(),
         };
         profile.check()?;
         Ok(profile)
@@ -235,6 +259,7 @@ impl CrushProfile {
             width,
             depths: Vec::new(),
             segment_widths: Vec::new(),
+            moments: OnceLock::new(),
         })
     }
 
@@ -244,6 +269,7 @@ impl CrushProfile {
     #[inline]
     pub fn refill_even(&mut self, width: f64, depths: &[f64]) -> Result<(), ProfileError> {
         let n = depths.len().max(2) - 1;
+        self.moments = OnceLock::new();
         self.depths.clear();
         self.depths.extend_from_slice(depths);
         self.segment_widths.clear();
@@ -311,6 +337,7 @@ impl CrushProfile {
             return Err(ProfileError::Value);
         }
         *slot = depth;
+        self.moments = OnceLock::new();
         Ok(())
     }
 
@@ -318,6 +345,7 @@ impl CrushProfile {
     /// proportions kept); for an unmeasured profile, L alone. A measured
     /// profile needs L > 0, an unmeasured one L ≥ 0, finite. Never allocates.
     pub fn set_width(&mut self, width: f64) -> Result<(), ProfileError> {
+        self.moments = OnceLock::new();
         if self.is_measured() {
             if !good_width(width) {
                 return Err(ProfileError::Value);
@@ -354,9 +382,33 @@ impl CrushProfile {
             return Err(ProfileError::Value);
         }
         spans(width, widths)?;
+        self.moments = OnceLock::new();
         self.segment_widths.copy_from_slice(widths);
         self.width = width;
         Ok(())
+    }
+
+    /// The crushed area A_c (m²): [`crate::crush::crushed_area`] of the
+    /// widths and depths, computed once until the profile changes.
+    #[inline]
+    pub fn crushed_area(&self) -> f64 {
+        self.moments().area
+    }
+
+    /// The centroid (u, c) of the crushed area on the face (m):
+    /// [`crate::crush::centroid_on_face`] of the widths and depths,
+    /// computed once until the profile changes.
+    #[inline]
+    pub fn face_centroid(&self) -> (f64, f64) {
+        self.moments().centroid
+    }
+
+    #[inline]
+    fn moments(&self) -> FaceMoments {
+        *self.moments.get_or_init(|| FaceMoments {
+            area: crate::crush::crushed_area(&self.segment_widths, &self.depths),
+            centroid: crate::crush::centroid_on_face(&self.segment_widths, &self.depths),
+        })
     }
 
     /// The segment widths and the depths, taken apart.
@@ -834,6 +886,37 @@ mod tests {
         );
         let even = Damage::even(Face::Rear, 1.5, vec![0.1, 0.2, 0.3, 0.2], steel()).unwrap();
         assert_eq!(even.segment_widths(), &[0.5, 0.5, 0.5]);
+    }
+
+    #[test]
+    fn a_profiles_moments_follow_every_change() {
+        // Issue 10: the area and centroid are computed once and forgotten by
+        // every setter; after each change they equal the crush functions'
+        // own on the new widths and depths, bit for bit.
+        let fresh = |p: &CrushProfile| {
+            (
+                crate::crush::crushed_area(p.segment_widths(), p.depths()),
+                crate::crush::centroid_on_face(p.segment_widths(), p.depths()),
+            )
+        };
+        let check = |p: &CrushProfile| assert_eq!((p.crushed_area(), p.face_centroid()), fresh(p));
+        let mut p = CrushProfile::new(vec![0.4, 0.5, 0.6], vec![0.1, 0.3, 0.2, 0.0]).unwrap();
+        check(&p);
+        p.set_depth(1, 0.45).unwrap();
+        check(&p);
+        p.set_width(2.0).unwrap();
+        check(&p);
+        p.set_span(1.5, &[0.5, 0.5, 0.5]).unwrap();
+        check(&p);
+        p.refill_even(1.2, &[0.0, 0.2, 0.1]).unwrap();
+        check(&p);
+        let copy = p.clone();
+        p.set_depth(0, 0.3).unwrap();
+        check(&p);
+        check(&copy);
+        // Whether the moments were computed does not make two profiles differ.
+        let q = CrushProfile::new(copy.segment_widths().to_vec(), copy.depths().to_vec()).unwrap();
+        assert_eq!(q, copy);
     }
 
     #[test]

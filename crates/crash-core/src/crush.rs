@@ -261,13 +261,11 @@ pub fn crushed_area(widths: &[f64], crush: &[f64]) -> f64 {
 /// Units: m; returns (x, y) in m.
 /// Reference: the paper's Figure 2c (corner damage divided along the corner trace).
 pub fn damage_centroid(vehicle: &Vehicle, d: &crate::case::Damage) -> (f64, f64) {
-    let main = centroid_in_body(vehicle, d.face, d.offset, d.segment_widths(), d.crush());
+    // The profiles' own moments: computed once while a profile is unchanged.
+    let main = face_to_body(vehicle, d.face, d.offset, d.profile.face_centroid());
     let Some(c) = &d.corner else { return main };
-    let corner = centroid_in_body(vehicle, c.face, c.offset, c.segment_widths(), c.crush());
-    let (a1, a2) = (
-        crushed_area(d.segment_widths(), d.crush()),
-        crushed_area(c.segment_widths(), c.crush()),
-    );
+    let corner = face_to_body(vehicle, c.face, c.offset, c.profile.face_centroid());
+    let (a1, a2) = (d.profile.crushed_area(), c.profile.crushed_area());
     if a1 + a2 <= 0.0 {
         return main;
     }
@@ -285,7 +283,12 @@ pub fn damage_centroid(vehicle: &Vehicle, d: &crate::case::Damage) -> (f64, f64)
 /// Units: m; returns (x, y) in m.
 /// Reference: EQUATIONS.md conventions (clockwise point order, offsets).
 pub fn centroid_in_body(vehicle: &Vehicle, face: Face, offset: f64, widths: &[f64], crush: &[f64]) -> (f64, f64) {
-    let (u, c) = centroid_on_face(widths, crush);
+    face_to_body(vehicle, face, offset, centroid_on_face(widths, crush))
+}
+
+/// A point (u, c) of a face's frame in body axes: [`centroid_in_body`]
+/// once the face centroid is known.
+fn face_to_body(vehicle: &Vehicle, face: Face, offset: f64, (u, c): (f64, f64)) -> (f64, f64) {
     let x_front = vehicle.front_face_x();
     let x_rear = vehicle.rear_face_x();
     let x_mid = 0.5 * (x_front + x_rear);

@@ -283,22 +283,23 @@ pub(super) fn damage_branch(
     case: &Case,
     separation: &[Separation; 2],
     site: &SiteResult,
+    rec: &mut DamageResult,
     notes: &mut Notes,
-) -> DamageResult {
-    let mut rec = DamageResult::default();
+) {
+    // In place: the sampler reuses one result (no copy of it a sample).
+    *rec = DamageResult::default();
     for (i, o) in rec.vehicles.iter_mut().enumerate() {
         o.crush_centroid = super::located_centroid(case, i);
     }
-    let Some(movers) = movers(case, notes) else { return rec };
+    let Some(movers) = movers(case, notes) else { return };
     let adopted = adopted_pdofs(case, site, notes);
     let crushes = crush_all(case, movers, &adopted, &mut rec.vehicles, notes);
     if movers.iter().any(|&i| crushes[i].is_none()) {
-        return rec;
+        return;
     }
-    let (eps, e_star) = equivalent_energy(case, movers, &crushes, &mut rec, notes);
-    let dvs = delta_vs(case, eps, e_star, &mut rec);
-    approach_speeds(case, movers, dvs, separation, &mut rec, notes);
-    rec
+    let (eps, e_star) = equivalent_energy(case, movers, &crushes, rec, notes);
+    let dvs = delta_vs(case, eps, e_star, rec);
+    approach_speeds(case, movers, dvs, separation, rec, notes);
 }
 
 /// The vehicles in the impact (not a fixed object), when each has its

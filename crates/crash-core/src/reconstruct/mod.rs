@@ -299,17 +299,12 @@ fn reconstruct_with(case: &Case, rec: &mut Reconstruction, messages: bool) {
         messages,
     };
     crate::plausibility::inputs(case, &mut notes);
-    let separation = separation::separation(case, &mut notes);
-    let site = site::site_branch(case, &separation, &mut notes);
-    let damage = damage_branch::damage_branch(case, &separation, &site, &mut notes);
-    crate::plausibility::results(case, &site, &damage, &mut notes);
-    *rec = Reconstruction {
-        mode: case.mode,
-        separation,
-        site,
-        damage,
-        warnings: Vec::new(),
-    };
+    // Each stage writes into the reused result: no copy of it a sample.
+    rec.mode = case.mode;
+    separation::separation(case, &mut rec.separation, &mut notes);
+    site::site_branch(case, &rec.separation, &mut rec.site, &mut notes);
+    damage_branch::damage_branch(case, &rec.separation, &rec.site, &mut rec.damage, &mut notes);
+    crate::plausibility::results(case, &rec.site, &rec.damage, &mut notes);
     // Last: the pairs judged against the branches' model errors.
     if messages {
         crate::agreement::check(case, rec, &mut notes.list);

@@ -7,15 +7,14 @@ use crate::warning::Code;
 
 /// Separation state of both vehicles: run-out solution, U_s, ψ̇_s, ν_s
 /// (one combined run-out when they did not separate: see `together`).
-pub(super) fn separation(case: &Case, notes: &mut Notes) -> [Separation; 2] {
-    let mut out: [Separation; 2] = Default::default();
+pub(super) fn separation(case: &Case, out: &mut [Separation; 2], notes: &mut Notes) {
+    *out = Default::default();
     for (i, o) in out.iter_mut().enumerate() {
         vehicle(case, i, o, notes);
     }
     if case.together {
-        together(case, &mut out, notes);
+        together(case, out, notes);
     }
-    out
 }
 
 /// Separation state of one vehicle: run-out solution, U_s, ψ̇_s.

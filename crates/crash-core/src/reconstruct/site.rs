@@ -61,23 +61,23 @@ type Velocities = [(f64, f64); 2];
 /// The site branch: momentum (2.1–2.3), force angle (2.4), peak force (2.5),
 /// separation at the crush centroids (2.6) and restitution (2.7), in that
 /// order; each step stops the branch when its result is missing.
-pub(super) fn site_branch(case: &Case, separation: &[Separation; 2], notes: &mut Notes) -> SiteResult {
-    let mut rec = SiteResult::default();
+pub(super) fn site_branch(case: &Case, separation: &[Separation; 2], rec: &mut SiteResult, notes: &mut Notes) {
+    // In place: the sampler reuses one result (no copy of it a sample).
+    *rec = SiteResult::default();
     let Some(velocities) = separation_state(case, separation, notes) else {
-        return rec;
+        return;
     };
     let Some(speeds) = impact_speeds(case, velocities, notes) else {
-        return rec;
+        return;
     };
-    let Some(force_space) = speed_changes(case, velocities, speeds, &mut rec, notes) else {
-        return rec;
+    let Some(force_space) = speed_changes(case, velocities, speeds, rec, notes) else {
+        return;
     };
-    if crash3_rejects(case, velocities, force_space, &mut rec, notes) {
-        return rec;
+    if crash3_rejects(case, velocities, force_space, rec, notes) {
+        return;
     }
     force_angles(case, &mut rec.vehicles, notes);
-    centroids(case, velocities, separation, &mut rec, notes);
-    rec
+    centroids(case, velocities, separation, rec, notes);
 }
 
 /// The separation velocities (U_s, ν_s) of both vehicles, or why the
