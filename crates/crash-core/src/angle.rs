@@ -25,13 +25,26 @@ pub fn wrap_positive(angle: f64) -> f64 {
     }
 }
 
+/// sin x and cos x together, as one call to the C library's `sincos`.
+///
+/// `f64::sin_cos` is two calls (sin, then cos); the code generator fuses
+/// them into one `sincos` only when it sees both in one block, which the
+/// callers' branches often prevent. Kept out of line so that it always
+/// sees them together: about half the cost of the two (issue 10).
+#[inline(never)]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    (x.sin(), x.cos())
+}
+
 /// Cartesian to polar: Pol[x, y] = (√(x² + y²), atan2(y, x)).
 ///
 /// Formula: Pol[x, y] of eqs. 2.2 and 2.3.
 /// Units: any; the angle is in rad, in (−π, π].
 /// Reference: Fonda, CRASH Revisited, Figure 1b.
 pub fn pol(x: f64, y: f64) -> (f64, f64) {
-    (x.hypot(y), y.atan2(x))
+    // √(x² + y²) rather than `hypot`: speeds and distances are far from
+    // overflow, and the library's hypot costs ten times as much (issue 10).
+    ((x * x + y * y).sqrt(), y.atan2(x))
 }
 
 /// Clock direction of a PDOF: PDOF°/30, read on a clock face from 1 to 12.

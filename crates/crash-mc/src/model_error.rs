@@ -112,8 +112,8 @@ impl ModelErrors {
             );
             if let (Some(old), Some(new)) = (before, w.delta_v.zip(w.delta_v_direction)) {
                 // U'_o = U_s cos(ν_s − ν_o) − U'_Δ cos ξ_Δ: only the last term moved.
-                let (old_sin, old_cos) = old.1.sin_cos();
-                let (new_sin, new_cos) = new.1.sin_cos();
+                let (old_sin, old_cos) = crash_core::angle::sin_cos(old.1);
+                let (new_sin, new_cos) = crash_core::angle::sin_cos(new.1);
                 if let Some(u) = w.impact_speed.as_mut() {
                     *u += old.0 * old_cos - new.0 * new_cos;
                 }
