@@ -32,6 +32,7 @@ mod error;
 mod fields;
 mod quantity;
 pub mod source;
+pub mod text;
 mod tree;
 pub mod uncertainty;
 
@@ -101,20 +102,23 @@ pub fn load_case(path: &str) -> Result<Case, CaseError> {
 }
 
 /// The text of a case file and its format; `-` is standard input, TOML.
-fn read_case_text(path: &str) -> Result<(String, Format), CaseError> {
-    if path == "-" {
-        let mut text = String::new();
-        std::io::stdin()
-            .read_to_string(&mut text)
-            .map_err(|source| CaseError::Io {
-                path: "standard input".into(),
-                source,
-            })?;
-        return Ok((text, Format::Toml));
+/// UTF-8 with or without a byte-order mark and UTF-16 with one are read
+/// ([`text::decode`]: files saved by Windows' Notepad).
+pub fn read_case_text(path: &str) -> Result<(String, Format), CaseError> {
+    fn io(path: &str) -> impl Fn(std::io::Error) -> CaseError + '_ {
+        move |source| CaseError::Io {
+            path: path.into(),
+            source,
+        }
     }
-    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Io {
-        path: path.into(),
-        source,
-    })?;
-    Ok((text, Format::from_path(Path::new(path))))
+    if path == "-" {
+        let mut bytes = Vec::new();
+        std::io::stdin().read_to_end(&mut bytes).map_err(io("standard input"))?;
+        return Ok((text::decode(bytes).map_err(io("standard input"))?, Format::Toml));
+    }
+    let bytes = std::fs::read(path).map_err(io(path))?;
+    Ok((
+        text::decode(bytes).map_err(io(path))?,
+        Format::from_path(Path::new(path)),
+    ))
 }

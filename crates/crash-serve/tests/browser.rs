@@ -5,6 +5,11 @@
 //!
 //! Without chromium the tests say so and pass on a developer's machine, but
 //! fail in CI (where `CI` is set), so that they cannot pass unrun there.
+//!
+//! Not built for Windows: the Windows build's tests run under Wine on
+//! Linux (issue 16), where Debian's chromium is a Linux program that a
+//! Windows test cannot drive; the page itself is the same code.
+#![cfg(not(windows))]
 
 mod cdp;
 

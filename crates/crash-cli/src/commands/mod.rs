@@ -80,19 +80,7 @@ pub(crate) fn reconstruct_judged(case: &Case, drivers: bool, path: Option<&str>)
 
 /// Read a case file (or `-`) with its text, which the report hashes.
 pub(crate) fn load_with_text(path: &str) -> Result<(Case, String, crash_case::Surveyed), Failure> {
-    let text = if path == "-" {
-        let mut t = String::new();
-        std::io::Read::read_to_string(&mut std::io::stdin(), &mut t)
-            .map_err(|e| Failure::Invalid(format!("-: cannot read standard input: {e}")))?;
-        t
-    } else {
-        std::fs::read_to_string(path).map_err(|e| Failure::Invalid(format!("{path}: cannot read: {e}")))?
-    };
-    let format = if path == "-" {
-        crash_case::Format::Toml
-    } else {
-        crash_case::Format::from_path(std::path::Path::new(path))
-    };
+    let (text, format) = crash_case::read_case_text(path).map_err(|e| Failure::Invalid(e.to_string()))?;
     let (case, scenes) =
         crash_case::parse_case_with_scenes(&text, format).map_err(|e| Failure::Invalid(format!("{path}: {e}")))?;
     Ok((case, text, scenes))
@@ -122,6 +110,38 @@ pub(crate) fn utc_now() -> String {
     )
 }
 
+/// Write `text` to `path`: whole or not at all.
 pub(crate) fn write_file(path: &str, text: &str) -> Result<(), Failure> {
-    std::fs::write(path, text).map_err(|e| Failure::Other(format!("cannot write {path}: {e}")))
+    write_bytes(path, text.as_bytes())
+}
+
+/// Write `bytes` to `path` whole or not at all: into a temporary file
+/// beside it, then renamed over it. A file that cannot be replaced (on
+/// Windows: open in another program, such as a report open in a browser or
+/// Word) is left as it was, and the message says so (issue 16).
+pub(crate) fn write_bytes(path: &str, bytes: &[u8]) -> Result<(), Failure> {
+    use std::io::Write;
+    let target = std::path::Path::new(path);
+    let dir = match target.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => std::path::Path::new("."),
+    };
+    let failed = |e: &dyn std::fmt::Display| Failure::Other(format!("cannot write {path}: {e}"));
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".crash-").suffix(".tmp");
+    #[cfg(unix)]
+    {
+        // The permissions of a file written plainly (tempfile's own are 0600).
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o644));
+    }
+    let mut temp = builder.tempfile_in(dir).map_err(|e| failed(&e))?;
+    temp.write_all(bytes).map_err(|e| failed(&e))?;
+    temp.persist(target).map_err(|e| {
+        Failure::Other(format!(
+            "cannot write {path}: {} (is it open in another program?); the file is unchanged",
+            e.error
+        ))
+    })?;
+    Ok(())
 }

@@ -127,7 +127,7 @@ pub(crate) fn plot(case: &str, scene: bool, momentum: bool, crush: Option<usize>
 #[cfg(feature = "png")]
 pub(crate) fn write_png(path: &str, svg: &str) -> Result<(), Failure> {
     let png = crash_report::svg::svg_to_png(svg, 2.0).map_err(Failure::Other)?;
-    std::fs::write(path, png).map_err(|e| Failure::Other(format!("cannot write {path}: {e}")))
+    super::write_bytes(path, &png)
 }
 
 #[cfg(not(feature = "png"))]

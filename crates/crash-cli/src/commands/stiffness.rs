@@ -13,7 +13,9 @@ pub(crate) fn stiffness(
         return Err(Failure::Invalid(format!("--intercept {v}: V_o is a speed ≥ 0 mph")));
     }
     let text = if let Some(path) = fit {
-        let csv = std::fs::read_to_string(&path).map_err(|e| Failure::Invalid(format!("{path}: cannot read: {e}")))?;
+        let bytes = std::fs::read(&path).map_err(|e| Failure::Invalid(format!("{path}: cannot read: {e}")))?;
+        // Excel saves CSV with a byte-order mark (issue 16).
+        let csv = crash_case::text::decode(bytes).map_err(|e| Failure::Invalid(format!("{path}: {e}")))?;
         // --intercept holds V_o and fits B alone; without it V_o is fitted too.
         let held = intercept.map(|v| v * crash_core::units::MPH);
         crash_stiffness::report::fit_report_with(&csv, json, held)

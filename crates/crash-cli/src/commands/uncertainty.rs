@@ -91,9 +91,7 @@ pub(crate) fn refine(path: &str, json: bool, output: Option<String>) -> Result<(
     let (case, text) = match (&output, path) {
         (None, _) => (load(path)?, None),
         (Some(_), "-") => {
-            let mut text = String::new();
-            std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
-                .map_err(|e| Failure::Invalid(format!("-: cannot read standard input: {e}")))?;
+            let (text, _) = crash_case::read_case_text("-").map_err(|e| Failure::Invalid(e.to_string()))?;
             let case = crash_case::parse_case(&text, crash_case::Format::Toml).map_err(|e| {
                 Failure::Invalid(format!(
                     "-: {e}\n(standard input is read as TOML; give a .json path for JSON)"
@@ -103,11 +101,8 @@ pub(crate) fn refine(path: &str, json: bool, output: Option<String>) -> Result<(
         }
         (Some(_), _) => {
             let case = load(path)?;
-            let text = std::fs::read_to_string(path).map_err(|e| Failure::Invalid(format!("{path}: {e}")))?;
-            (
-                case,
-                Some((text, crash_case::Format::from_path(std::path::Path::new(path)))),
-            )
+            let (text, format) = crash_case::read_case_text(path).map_err(|e| Failure::Invalid(e.to_string()))?;
+            (case, Some((text, format)))
         }
     };
     let refinement = crash_mc::refine(&case).map_err(|e| analysis_failure(path, e))?;
@@ -115,7 +110,7 @@ pub(crate) fn refine(path: &str, json: bool, output: Option<String>) -> Result<(
         (Some(out), Some((text, format))) => {
             let rewritten = crash_mc::rewrite::refined_text(text, *format, &case, &refinement)
                 .map_err(|e| Failure::Other(format!("cannot write the refined case: {e}")))?;
-            std::fs::write(out, &rewritten.text).map_err(|e| Failure::Other(format!("{out}: cannot write: {e}")))?;
+            super::write_file(out, &rewritten.text)?;
             Some((out.clone(), rewritten))
         }
         _ => None,
