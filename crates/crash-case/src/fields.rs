@@ -227,12 +227,10 @@ impl Ctx {
                 )
             }),
         };
-        value.and_then(|v| {
-            if !v.is_finite() {
-                Err("too large".to_string())
-            } else if dim == Dimension::Angle && v.abs() > MAX_TURNS * std::f64::consts::TAU {
-                Err(format!("an angle beyond ±{} turns is not meaningful", MAX_TURNS))
-            } else if v.abs() > MAX_MAGNITUDE {
+        value
+            .and_then(|v| crate::source::value_rule(v, dim == Dimension::Angle))
+            .and_then(|v| {
+            if v.abs() > MAX_MAGNITUDE {
                 Err(format!(
                     "beyond any physical value (more than {MAX_MAGNITUDE:e} in SI units)"
                 ))
@@ -370,7 +368,6 @@ impl Ctx {
 /// structures, are below 1e8 N/m²; masses, energies and forces far below).
 const MAX_MAGNITUDE: f64 = 1e12;
 
-use crash_core::rules::MAX_TURNS;
 
 /// A string a user could write for `dim`, for messages.
 fn example(dim: Dimension) -> &'static str {
@@ -432,6 +429,13 @@ impl TreeFields<'_, '_> {
             Class => "class",
             TestsVehicle => "vehicle",
             Stiffness => "",
+            Mass => "mass",
+            YawRadius => "yaw_radius",
+            ApproachCourse => "approach_course",
+            ApproachSideslip => "approach_sideslip",
+            SeparationCourse => "separation_course",
+            Name => "name",
+            Mode => "mode",
         }
     }
 

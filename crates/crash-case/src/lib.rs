@@ -31,6 +31,7 @@ mod build;
 mod error;
 mod fields;
 mod quantity;
+pub mod row;
 pub mod source;
 mod tree;
 pub mod uncertainty;

@@ -74,6 +74,20 @@ pub enum Key {
     TestsVehicle,
     /// `damage.stiffness`: the stiffness as a whole, in whichever form.
     Stiffness,
+    /// `weight` or `mass`.
+    Mass,
+    /// `yaw_radius`: k, the yaw radius of gyration.
+    YawRadius,
+    /// `approach_course`: ν_o.
+    ApproachCourse,
+    /// `approach_sideslip`: β_o.
+    ApproachSideslip,
+    /// `separation_course`: ν_s.
+    SeparationCourse,
+    /// `name`: the vehicle's name.
+    Name,
+    /// `mode`: the case's mode word (not a vehicle's).
+    Mode,
 }
 
 impl Key {
@@ -83,16 +97,24 @@ impl Key {
         use Dimension::{Angle, Length};
         use LengthKind::{Ground, Vehicle};
         match self {
-            Key::SpinAngle | Key::Pdof => (Angle, Vehicle),
+            Key::SpinAngle | Key::Pdof | Key::ApproachCourse | Key::ApproachSideslip | Key::SeparationCourse => {
+                (Angle, Vehicle)
+            }
+            Key::Mass => (Dimension::Mass, Vehicle),
             Key::SpinDistance | Key::FinalDistance => (Length, Ground),
             Key::SeparationSpeed | Key::TestsIntercept => (Dimension::Speed, Vehicle),
             Key::SeparationYawRate => (Dimension::YawRate, Vehicle),
             Key::StiffnessA => (Dimension::ForcePerLength, Vehicle),
             Key::StiffnessB => (Dimension::ForcePerArea, Vehicle),
             Key::StiffnessG => (Dimension::Force, Vehicle),
-            Key::Friction | Key::Braking | Key::Face | Key::Class | Key::TestsVehicle | Key::Stiffness => {
-                (Dimension::Ratio, Vehicle)
-            }
+            Key::Friction
+            | Key::Braking
+            | Key::Face
+            | Key::Class
+            | Key::TestsVehicle
+            | Key::Stiffness
+            | Key::Name
+            | Key::Mode => (Dimension::Ratio, Vehicle),
             _ => (Length, Vehicle),
         }
     }
@@ -108,6 +130,10 @@ pub enum Fault {
     Inconsistent,
     /// A name that the bundled data do not know.
     Unknown,
+    /// Given together with another value that it excludes.
+    Conflict,
+    /// Not one of the words (or numbers) the key takes.
+    UnknownWord,
 }
 
 /// A source of fields: a parsed case file, or a batch row.
@@ -390,11 +416,33 @@ pub fn finite_stiffness<F: Fields>(f: &mut F, s: Stiffness) -> Read<Stiffness, F
 /// case file's `stiffness = { vehicle = "…" }` gives them, or why not.
 pub fn nhtsa_lookup(query: &str, intercept: f64) -> Result<Stiffness, String> {
     use crash_stiffness::dataset::Dataset;
-    let found = Dataset::nhtsa(intercept).and_then(|d| d.resolve(query));
-    match found.map(|v| v.summary.map(|sum| sum.case_stiffness())) {
+    let dataset = Dataset::nhtsa(intercept).map_err(|e| e.to_string())?;
+    tests_of(&dataset, query)
+}
+
+/// The mean A and B (G = A²/2B) of the tests of the vehicle `query` in a
+/// dataset already derived for an intercept, or why not (a source that
+/// remembers the datasets calls this; [`nhtsa_lookup`] derives one).
+pub fn tests_of(dataset: &crash_stiffness::dataset::Dataset, query: &str) -> Result<Stiffness, String> {
+    match dataset.resolve(query).map(|v| v.summary.map(|sum| sum.case_stiffness())) {
         Ok(Some(stiffness)) => Ok(stiffness),
         Ok(None) => Err("has no usable NHTSA test".into()),
         Err(e) => Err(e.to_string()),
+    }
+}
+
+/// A number read (SI) as every input takes it: finite, and an angle
+/// (`angle`) within ±[`MAX_TURNS`](crash_core::rules::MAX_TURNS) turns; the
+/// rule it breaks otherwise.
+#[inline]
+pub fn value_rule(si: f64, angle: bool) -> Result<f64, String> {
+    use crash_core::rules::MAX_TURNS;
+    if !si.is_finite() {
+        Err("too large".to_string())
+    } else if angle && si.abs() > MAX_TURNS * std::f64::consts::TAU {
+        Err(format!("an angle beyond ±{MAX_TURNS} turns is not meaningful"))
+    } else {
+        Ok(si)
     }
 }
 

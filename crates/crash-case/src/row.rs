@@ -1,0 +1,540 @@
+//! A [`Case`] from a flat source: the fields of both vehicles by [`Key`],
+//! one vehicle at a time, as a batch row (`crash-batch`) gives them.
+//!
+//! This is the builder of the batch path, as `build/` is the case file's:
+//! the rules a row shares with a case file are [`crate::source`]'s, called
+//! from here; the rules of the keys only a row has are written here and
+//! nowhere else:
+//!
+//! - the weight or mass and k given directly, each required, > 0;
+//! - the crush profile as C1 … Cn without gaps, n = 2, 4 or 6 (the NASS
+//!   protocol), equally spaced across the damage width;
+//! - the stiffness in one of three forms (A and B, or a CRASH3 size class,
+//!   or the vehicle of the NHTSA tests), the class a number 1 to 5;
+//! - the approach courses, which a row without site data may leave out:
+//!   they are then derived so that the two estimated forces are opposed
+//!   (`docs/batch.md`);
+//! - the mode word of the row.
+//!
+//! A row is read from its bytes, never through text: the source parses the
+//! numbers, [`case`] fills a reused [`Case`] in place (the crush profile
+//! refilled, not reallocated: [`Spare`]).
+
+use std::f64::consts::PI;
+
+use crash_core::case::{Body, Case, CrushProfile, Damage, Face, Mode, Stiffness, StiffnessSource, Trajectory, Vehicle};
+use crash_core::rules::Interval;
+use crash_core::units::UnitSystem;
+use crash_stiffness::classes::default_test_width;
+
+use crate::source::{self, Fault, Fields, Key, Read};
+
+/// A flat source: [`Fields`] of one vehicle at a time, selected by
+/// [`Flat::select`], with the presence of each field (a row's columns are
+/// all optional to the reader; which are given decides what the vehicle
+/// has: damage, a run-out, site data).
+pub trait Flat: Fields {
+    /// Read vehicle `v` (0 or 1) from now on.
+    fn select(&mut self, v: usize);
+
+    /// Whether `key` is given (readable or not) for the selected vehicle.
+    fn given(&self, key: Key) -> bool;
+
+    /// The proof of its report when `key` is given but could not be read:
+    /// the rules that need it are skipped.
+    fn unreadable(&self, key: Key) -> Option<Self::Reported>;
+
+    /// The text of a text field (`Key::Name`, `Key::Class`,
+    /// `Key::TestsVehicle`), trimmed; `None` when not given.
+    fn text(&self, key: Key) -> Option<&str>;
+
+    /// The name of `key` in the source's messages (a column name).
+    fn label(&self, key: Key) -> String;
+
+    /// Whether any error has been reported for this input so far (a rule
+    /// may report without failing its value, as the placement rules do).
+    fn reported(&self) -> bool;
+}
+
+/// The keys whose presence means the vehicle has damage data.
+const DAMAGE_KEYS: &[Key] = &[
+    Key::Face,
+    Key::DamageWidth,
+    Key::Offset,
+    Key::Pdof,
+    Key::Scrape,
+    Key::Crush(0),
+    Key::Crush(1),
+    Key::Crush(2),
+    Key::Crush(3),
+    Key::Crush(4),
+    Key::Crush(5),
+    Key::StiffnessA,
+    Key::StiffnessB,
+    Key::StiffnessG,
+    Key::Class,
+    Key::TestsVehicle,
+    Key::TestsIntercept,
+];
+
+/// The keys whose presence means the vehicle has a run-out.
+const TRAJECTORY_KEYS: &[Key] = &[
+    Key::SpinAngle,
+    Key::SpinDistance,
+    Key::FinalDistance,
+    Key::Friction,
+    Key::Braking,
+];
+
+/// Site data of a vehicle beyond its approach: separation and run-out.
+const SITE_KEYS: &[Key] = &[
+    Key::SeparationCourse,
+    Key::SeparationSpeed,
+    Key::SeparationYawRate,
+    Key::SpinAngle,
+    Key::SpinDistance,
+    Key::FinalDistance,
+    Key::Friction,
+    Key::Braking,
+];
+
+/// The most crush points of a row: C1 … C6.
+pub const CRUSH_POINTS: usize = 6;
+
+/// Whether any of `keys` is given.
+fn any<F: Flat>(f: &F, keys: &[Key]) -> bool {
+    keys.iter().any(|k| f.given(*k))
+}
+
+/// The damage of one vehicle, checked, before it goes into the case.
+struct DamageIn {
+    face: Face,
+    width: f64,
+    crush: [f64; CRUSH_POINTS],
+    points: usize,
+    offset: f64,
+    pdof: Option<f64>,
+    scrape: f64,
+    stiffness: Stiffness,
+    stiffness_source: StiffnessSource,
+}
+
+/// One vehicle, checked.
+struct VehicleIn {
+    body: Body,
+    sideslip: f64,
+    separation_course: Option<f64>,
+    separation_speed: Option<f64>,
+    separation_yaw_rate: Option<f64>,
+    trajectory: Option<Trajectory>,
+    damage: Option<DamageIn>,
+}
+
+/// Both results of a check, or the first failure, keeping every error reported.
+macro_rules! all {
+    ($($x:expr),+ $(,)?) => {
+        (|| Ok::<_, <F as Fields>::Reported>(($($x?,)+)))()
+    };
+}
+
+/// The selected vehicle, every rule checked. `lookup` finds the NHTSA
+/// tests of a vehicle for an intercept (the source may remember them).
+fn vehicle<F: Flat>(f: &mut F, lookup: &impl Fn(&str, f64) -> Result<Stiffness, String>) -> Read<VehicleIn, F> {
+    let mass = f.required(Key::Mass, Interval::POSITIVE, "the vehicle's weight or mass");
+    let (a, b) = source::axles(f);
+    let k = f.required(Key::YawRadius, Interval::POSITIVE, "k, yaw radius of gyration");
+    let has_damage = any(f, DAMAGE_KEYS);
+    let (length, width, overhang) = source::outline(f, has_damage, (&a, &b));
+    let sideslip = f.number_or(Key::ApproachSideslip, Interval::ANY, 0.0);
+    let separation_course = f.number(Key::SeparationCourse, Interval::ANY);
+    let (separation_speed, separation_yaw_rate) = source::separation(f);
+    let trajectory = if any(f, TRAJECTORY_KEYS) {
+        trajectory(f).map(Some)
+    } else {
+        Ok(None)
+    };
+    let damage = if has_damage {
+        let outline = (
+            mass,
+            length.map(Option::unwrap_or_default),
+            width.map(Option::unwrap_or_default),
+        );
+        damage(f, outline, lookup).map(Some)
+    } else {
+        Ok(None)
+    };
+    let (mass, front_axle, rear_axle, yaw_radius, length, width, overhang) =
+        all!(mass, a, b, k, length, width, overhang)?;
+    let (sideslip, separation_course, separation_speed, separation_yaw_rate, trajectory, damage) = all!(
+        sideslip,
+        separation_course,
+        separation_speed,
+        separation_yaw_rate,
+        trajectory,
+        damage
+    )?;
+    Ok(VehicleIn {
+        body: Body {
+            mass,
+            front_axle,
+            rear_axle,
+            yaw_radius,
+            length: length.unwrap_or(0.0),
+            width: width.unwrap_or(0.0),
+            front_overhang: overhang.unwrap_or(0.0),
+        },
+        sideslip,
+        separation_course,
+        separation_speed,
+        separation_yaw_rate,
+        trajectory,
+        damage,
+    })
+}
+
+/// The run-out as its keys give it; μ required, θ default 1.
+fn trajectory<F: Flat>(f: &mut F) -> Read<Trajectory, F> {
+    let (spin_angle, spin_distance, final_distance) = source::run_out(f, "travel of the mass centre while spinning");
+    let friction = match source::friction(f) {
+        Ok(None) => Err(f.missing(Key::Friction, source::FRICTION_WHAT)),
+        other => other.map(Option::unwrap_or_default),
+    };
+    let braking = source::braking(f).map(|x| x.unwrap_or(1.0));
+    let (spin_angle, spin_distance, final_distance, friction, braking) =
+        all!(spin_angle, spin_distance, final_distance, friction, braking)?;
+    Ok(Trajectory {
+        spin_angle,
+        spin_distance,
+        final_distance,
+        friction,
+        braking,
+        final_drag: None,
+    })
+}
+
+/// C1 … Cn, no gaps, n = 2, 4 or 6: the depths and n.
+fn crush<F: Flat>(f: &mut F) -> Read<([f64; CRUSH_POINTS], usize), F> {
+    let mut depths = [0.0; CRUSH_POINTS];
+    let Some(last) = (0..CRUSH_POINTS).rposition(|k| f.given(Key::Crush(k))) else {
+        return Err(f.missing(Key::Crush(0), "crush depths C1 … Cn, 2, 4 or 6 points"));
+    };
+    let mut failed = None;
+    for (k, depth) in depths.iter_mut().enumerate().take(last + 1) {
+        match f.number(Key::Crush(k), Interval::NON_NEGATIVE) {
+            Ok(Some(x)) => *depth = x,
+            Ok(None) => {
+                let rule = format!(
+                    "blank before {} is given: a gap in the crush profile (give C1 … Cn without gaps; 0 is a measured depth)",
+                    f.label(Key::Crush(last))
+                );
+                failed = Some(f.broken(Key::Crush(k), rule, Fault::Inconsistent));
+            }
+            Err(e) => failed = Some(e),
+        }
+    }
+    if let Some(e) = failed {
+        return Err(e);
+    }
+    let n = last + 1;
+    if !matches!(n, 2 | 4 | 6) {
+        let rule = format!(
+            "{n} crush point{}: give 2, 4 or 6 (C1 … Cn, equally spaced across the damage width)",
+            if n == 1 { "" } else { "s" }
+        );
+        return Err(f.broken(Key::Crush(last), rule, Fault::Inconsistent));
+    }
+    Ok((depths, n))
+}
+
+/// Which of the three forms gives the stiffness.
+fn stiffness_source<F: Flat>(f: &F) -> StiffnessSource {
+    if f.given(Key::Class) {
+        StiffnessSource::Class
+    } else if any(f, &[Key::TestsVehicle, Key::TestsIntercept]) {
+        StiffnessSource::VehicleTests
+    } else {
+        StiffnessSource::Given
+    }
+}
+
+/// A CRASH3 size class as a row writes it: a whole number 1 to 5 (Table 1).
+fn class_number<F: Flat>(f: &mut F) -> Read<u8, F> {
+    let word = f.text(Key::Class).unwrap_or_default();
+    match word.parse::<i64>() {
+        Ok(n) if (1..=5).contains(&n) => Ok(n as u8),
+        Ok(_) => Err(f.broken(Key::Class, "Table 1 has CRASH3 size classes 1 to 5".into(), Fault::OutOfRange)),
+        Err(_) => Err(f.broken(
+            Key::Class,
+            "expected a CRASH3 size class: 1 to 5 (Table 1)".into(),
+            Fault::UnknownWord,
+        )),
+    }
+}
+
+/// The stiffness of the damaged face in one of its three forms.
+fn stiffness<F: Flat>(
+    f: &mut F,
+    face: Read<Face, F>,
+    (mass, width, length): (Read<f64, F>, Read<f64, F>, Read<f64, F>),
+    lookup: &impl Fn(&str, f64) -> Result<Stiffness, String>,
+) -> Read<Stiffness, F> {
+    let campbell = any(f, &[Key::StiffnessA, Key::StiffnessB, Key::StiffnessG]);
+    let class = f.given(Key::Class);
+    let nhtsa = any(f, &[Key::TestsVehicle, Key::TestsIntercept]);
+    if [campbell, class, nhtsa].iter().filter(|x| **x).count() > 1 {
+        let at = if class && campbell { Key::Class } else { Key::TestsVehicle };
+        let rule = "give one form of the stiffness: A and B (G optional), or class, or nhtsa_vehicle";
+        return Err(f.broken(at, rule.into(), Fault::Conflict));
+    }
+    if let Some(e) = f.unreadable(Key::Class).or_else(|| f.unreadable(Key::TestsVehicle)) {
+        return Err(e);
+    }
+    let found = if campbell {
+        source::campbell(f)?
+    } else if class {
+        let number = class_number(f);
+        let (number, face, mass, width, length) = all!(number, face, mass, width, length)?;
+        let w = default_test_width(face, width, length);
+        source::class_line(f, number, face, mass, w)?
+    } else if nhtsa {
+        let intercept = source::tests_intercept(f);
+        let query = match f.text(Key::TestsVehicle) {
+            Some(q) => Ok(q.to_string()),
+            None => Err(f.missing(
+                Key::TestsVehicle,
+                "the NHTSA vehicle (make model year) that nhtsa_intercept is for",
+            )),
+        };
+        let (intercept, query, face) = all!(intercept, query, face)?;
+        source::vehicle_tests(f, &query, intercept, face, lookup)?
+    } else {
+        return Err(f.missing(
+            Key::Stiffness,
+            "the stiffness of the damaged face: A and B (G optional), or class, or nhtsa_vehicle",
+        ));
+    };
+    source::finite_stiffness(f, found)
+}
+
+/// The damage: its face, crush profile, width, offset, PDOF, scrape and
+/// stiffness, placed on the vehicle by the case file's rules.
+fn damage<F: Flat>(
+    f: &mut F,
+    (mass, length, width): (Read<f64, F>, Read<f64, F>, Read<f64, F>),
+    lookup: &impl Fn(&str, f64) -> Result<Stiffness, String>,
+) -> Read<DamageIn, F> {
+    let face = source::face(f);
+    let crush = crush(f);
+    let l = f.required(Key::DamageWidth, Interval::POSITIVE, "L, the damage width");
+    let (offset, pdof, scrape) = source::damage_values(f);
+    let stiffness_source = stiffness_source(f);
+    let stiffness = stiffness(f, face, (mass, width, length), lookup);
+
+    // The damage on its face, its crush within the vehicle and its force
+    // from the damaged side.
+    let outline = source::Outline { length, width };
+    source::placement_rule(f, &face, &outline, &l, &offset);
+    if let (Ok(face), Ok((depths, n))) = (face, crush) {
+        source::depth_rule(f, face, &depths[..n], &outline);
+    }
+    if let (Ok(face), Ok(Some(p))) = (face, pdof) {
+        let _ = source::pdof_rule(f, p, face.normal(), face.name());
+    }
+    let (face, (crush, points), width, offset, pdof, scrape, stiffness) =
+        all!(face, crush, l, offset, pdof, scrape, stiffness)?;
+    Ok(DamageIn {
+        face,
+        width,
+        crush,
+        points,
+        offset,
+        pdof,
+        scrape,
+        stiffness,
+        stiffness_source,
+    })
+}
+
+/// The approach courses: given, or, in a row without site data, derived so
+/// that the two estimated forces are opposed (vehicle 1's course 0 when
+/// neither is given).
+///
+/// Formula: the force on vehicle i points along ψ_i + PDOF_i + 180° in
+/// space; opposed forces: ψ_u = ψ_k + PDOF_k − PDOF_u + 180°, ν = ψ + β.
+fn courses<F: Flat>(f: &mut F, vehicles: &[Read<VehicleIn, F>; 2]) -> Read<[f64; 2], F> {
+    let given = [0, 1].map(|v| {
+        f.select(v);
+        f.number(Key::ApproachCourse, Interval::ANY)
+    });
+    let site = (0..2).any(|v| {
+        f.select(v);
+        any(f, SITE_KEYS)
+    });
+    if site {
+        let mut out = [0.0; 2];
+        let mut failed = None;
+        for v in 0..2 {
+            match given[v] {
+                Ok(Some(x)) => out[v] = x,
+                Ok(None) => {
+                    f.select(v);
+                    failed = Some(f.missing(
+                        Key::ApproachCourse,
+                        "direction of travel at impact (the row has site data)",
+                    ));
+                }
+                Err(e) => failed = Some(e),
+            }
+        }
+        return failed.map_or(Ok(out), Err);
+    }
+    let [first, second] = given;
+    let out = [first?, second?];
+    if let [Some(a), Some(b)] = out {
+        return Ok([a, b]);
+    }
+    // Derive the missing one (vehicle 2's when neither is given).
+    let (known, unknown) = match out {
+        [None, Some(_)] => (1, 0),
+        _ => (0, 1),
+    };
+    let known_course = out[known].unwrap_or(0.0);
+    let (vk, vu) = (vehicles[known].as_ref(), vehicles[unknown].as_ref());
+    let (vk, vu) = (vk.map_err(|e| *e)?, vu.map_err(|e| *e)?); // their own errors are reported
+    let (Some(dk), Some(du)) = (&vk.damage, &vu.damage) else {
+        f.select(unknown);
+        return Err(f.missing(
+            Key::ApproachCourse,
+            "direction of travel at impact (it is derived only when both vehicles have damage and the row has no site data)",
+        ));
+    };
+    let pdof = |d: &DamageIn| d.pdof.unwrap_or_else(|| d.face.normal());
+    let heading = known_course - vk.sideslip + pdof(dk) - pdof(du) + PI;
+    let mut both = [0.0; 2];
+    both[known] = known_course;
+    both[unknown] = crash_core::angle::wrap(heading + vu.sideslip);
+    Ok(both)
+}
+
+/// Spare damage storage of a reused case, so that a row without damage
+/// does not drop the vectors of the next row with damage.
+#[derive(Default)]
+pub struct Spare {
+    damage: [Option<Damage>; 2],
+}
+
+/// A case to be filled by [`case`] input after input.
+pub fn blank_case(units: UnitSystem) -> Case {
+    let body = Body {
+        mass: 0.0,
+        front_axle: 0.0,
+        rear_axle: 0.0,
+        yaw_radius: 0.0,
+        length: 0.0,
+        width: 0.0,
+        front_overhang: 0.0,
+    };
+    let vehicle = || Vehicle::new(String::new(), body, 0.0);
+    Case {
+        units,
+        ..Case::new([vehicle(), vehicle()], Mode::Revised)
+    }
+}
+
+/// Check the flat input `f` and fill `case` with it: `true` when it keeps
+/// every rule, else `false` with its errors reported by `f`. `units` are
+/// the input's; `mode` is the default for when the input gives none
+/// (`Key::Mode`); `lookup` finds a vehicle's NHTSA tests for an intercept.
+/// `case` must come from [`blank_case`] (or a previous call): every field
+/// is overwritten.
+pub fn case<F: Flat>(
+    f: &mut F,
+    units: UnitSystem,
+    mode: Mode,
+    lookup: &impl Fn(&str, f64) -> Result<Stiffness, String>,
+    case: &mut Case,
+    spare: &mut Spare,
+) -> bool {
+    let mode = f.word::<Mode>(Key::Mode).map(|m| m.unwrap_or(mode));
+    let vehicles = [0, 1].map(|v| {
+        f.select(v);
+        vehicle(f, lookup)
+    });
+    let courses = courses(f, &vehicles);
+    if f.reported() {
+        return false;
+    }
+    let (Ok(mode), Ok(courses), [Ok(v1), Ok(v2)]) = (mode, courses, vehicles) else {
+        return false;
+    };
+    case.units = units;
+    case.mode = mode;
+    for (i, (given, course)) in [v1, v2].into_iter().zip(courses).enumerate() {
+        f.select(i);
+        let v = &mut case.vehicles[i];
+        v.name.clear();
+        match f.text(Key::Name) {
+            Some(text) => v.name.push_str(text),
+            None => {
+                use std::fmt::Write;
+                let _ = write!(v.name, "Vehicle {}", i + 1);
+            }
+        }
+        let b = given.body;
+        v.mass = b.mass;
+        v.front_axle = b.front_axle;
+        v.rear_axle = b.rear_axle;
+        v.yaw_radius = b.yaw_radius;
+        v.length = b.length;
+        v.width = b.width;
+        v.front_overhang = b.front_overhang;
+        v.approach_course = course;
+        v.approach_sideslip = given.sideslip;
+        v.approach_yaw_rate = 0.0;
+        v.separation_course = given.separation_course;
+        v.separation_speed = given.separation_speed;
+        v.separation_yaw_rate = given.separation_yaw_rate;
+        v.trajectory = given.trajectory;
+        v.stopped = false;
+        v.fixed = false;
+        match given.damage {
+            None => {
+                if let Some(d) = v.damage.take() {
+                    spare.damage[i] = Some(d);
+                }
+            }
+            Some(d) => {
+                let mut out = v
+                    .damage
+                    .take()
+                    .or_else(|| spare.damage[i].take())
+                    .unwrap_or_else(|| Damage {
+                        face: Face::Front,
+                        profile: CrushProfile::unmeasured(0.0).expect("0 is a width"),
+                        offset: 0.0,
+                        pdof: None,
+                        stiffness: d.stiffness,
+                        scrape: 0.0,
+                        corner: None,
+                        stiffness_source: d.stiffness_source,
+                    });
+                out.face = d.face;
+                // Checked above: 2, 4 or 6 depths ≥ 0 over a width > 0.
+                if out.profile.refill_even(d.width, &d.crush[..d.points]).is_err() {
+                    return false;
+                }
+                out.offset = d.offset;
+                out.pdof = d.pdof;
+                out.stiffness = d.stiffness;
+                out.stiffness_source = d.stiffness_source;
+                out.scrape = d.scrape;
+                out.corner = None;
+                v.damage = Some(out);
+            }
+        }
+    }
+    // The model-error priors follow the stiffness sources and the courses,
+    // as a case file's do.
+    case.options.agreement = crash_core::agreement::AgreementOptions::defaults_for(&case.vehicles, case.together);
+    true
+}
