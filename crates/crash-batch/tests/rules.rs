@@ -44,54 +44,58 @@ fn row_error(extra: &[(&str, &str)]) -> String {
     rows[0]["error"].clone()
 }
 
+/// A row whose vehicle 1 has a run-out: spin 90° over `spin_distance` ft,
+/// friction `friction`, and `more` columns.
+fn run_out_row(spin_distance: &str, friction: &str, more: &[(&'static str, &'static str)]) -> Vec<(&'static str, String)> {
+    let mut columns = vec![
+        ("v1_separation_course_deg", "30".to_string()),
+        ("v1_spin_angle_deg", "90".to_string()),
+        ("v1_spin_distance_ft", spin_distance.to_string()),
+        ("v1_friction", friction.to_string()),
+    ];
+    columns.extend(more.iter().map(|(k, v)| (*k, v.to_string())));
+    columns
+}
+
+/// `rule` refused alike: by the template edited from `from` to `to` at
+/// `path`, and by the row with `columns` at `column`, whose value it quotes.
+fn refused_alike(rule: &str, (from, to, path): (&str, &str, &str), columns: &[(&str, String)], column: &str) {
+    assert_eq!(case_rule(from, to, path), rule);
+    let extra: Vec<(&str, &str)> = columns.iter().map(|(k, v)| (*k, v.as_str())).collect();
+    let value = &extra.iter().find(|(k, _)| *k == column).expect("the column is given").1;
+    let in_row = row_error(&extra);
+    assert!(in_row.contains(&format!("{column} = \"{value}\": {rule}")), "{in_row}");
+}
+
 #[test]
 fn the_friction_range_is_one_rule_for_rows_and_case_files() {
     let rule = crash_core::rules::FRICTION.describe();
     assert_eq!(rule, "must be > 0 and ≤ 2");
-    let in_case = case_rule("friction = 0.7 ", "friction = 2.5 ", "vehicle[1].trajectory.friction");
-    assert_eq!(in_case, rule);
-    let in_row = row_error(&[
-        ("v1_separation_course_deg", "30"),
-        ("v1_spin_angle_deg", "90"),
-        ("v1_spin_distance_ft", "20"),
-        ("v1_friction", "2.5"),
-    ]);
-    assert!(in_row.contains(&format!("v1_friction = \"2.5\": {rule}")), "{in_row}");
+    refused_alike(
+        &rule,
+        ("friction = 0.7 ", "friction = 2.5 ", "vehicle[1].trajectory.friction"),
+        &run_out_row("20", "2.5", &[]),
+        "v1_friction",
+    );
 }
 
 #[test]
 fn the_braking_fraction_is_one_rule_for_rows_and_case_files() {
-    let rule = crash_core::rules::FRACTION.describe();
-    let in_case = case_rule("braking = 0.2 ", "braking = 1.5 ", "vehicle[1].trajectory.braking");
-    assert_eq!(in_case, rule);
-    let in_row = row_error(&[
-        ("v1_separation_course_deg", "30"),
-        ("v1_spin_angle_deg", "90"),
-        ("v1_spin_distance_ft", "20"),
-        ("v1_friction", "0.7"),
-        ("v1_braking", "1.5"),
-    ]);
-    assert!(in_row.contains(&format!("v1_braking = \"1.5\": {rule}")), "{in_row}");
+    refused_alike(
+        &crash_core::rules::FRACTION.describe(),
+        ("braking = 0.2 ", "braking = 1.5 ", "vehicle[1].trajectory.braking"),
+        &run_out_row("20", "0.7", &[("v1_braking", "1.5")]),
+        "v1_braking",
+    );
 }
 
 #[test]
 fn a_spin_without_spin_distance_is_one_rule_for_rows_and_case_files() {
     // Issue 11: the run-out's rules are built once (`crash_case::source::run_out`).
-    let rule = "a spin needs a spin distance > 0";
-    let in_case = case_rule(
-        "spin_distance = 45 ",
-        "spin_distance = 0 ",
-        "vehicle[1].trajectory.spin_distance",
-    );
-    assert_eq!(in_case, rule);
-    let in_row = row_error(&[
-        ("v1_separation_course_deg", "30"),
-        ("v1_spin_angle_deg", "90"),
-        ("v1_spin_distance_ft", "0"),
-        ("v1_friction", "0.7"),
-    ]);
-    assert!(
-        in_row.contains(&format!("v1_spin_distance_ft = \"0\": {rule}")),
-        "{in_row}"
+    refused_alike(
+        "a spin needs a spin distance > 0",
+        ("spin_distance = 45 ", "spin_distance = 0 ", "vehicle[1].trajectory.spin_distance"),
+        &run_out_row("0", "0.7", &[]),
+        "v1_spin_distance_ft",
     );
 }

@@ -75,6 +75,18 @@ impl fmt::Display for Format {
     }
 }
 
+/// The keys of a case file's tables (the top level, `[[vehicle]]`, its
+/// trajectory, damage, stiffness and scene, `[options]`), each once: for
+/// editors, completion and tests.
+///
+/// ```
+/// let keys = crash_case::keys();
+/// assert!(keys.contains(&"friction") && keys.contains(&"approach_course"));
+/// ```
+pub fn keys() -> Vec<&'static str> {
+    build::keys()
+}
+
 /// Parse and validate the text of a case file.
 pub fn parse_case(text: &str, format: Format) -> Result<Case, CaseError> {
     let root = tree::parse(text, format)?;

@@ -472,66 +472,51 @@ pub fn case<F: Flat>(
     for (i, (given, course)) in [v1, v2].into_iter().zip(courses).enumerate() {
         f.select(i);
         let v = &mut case.vehicles[i];
-        v.name.clear();
+        // The name's and the damage's storage are kept for the next input.
+        let mut name = std::mem::take(&mut v.name);
+        name.clear();
         match f.text(Key::Name) {
-            Some(text) => v.name.push_str(text),
+            Some(text) => name.push_str(text),
             None => {
                 use std::fmt::Write;
-                let _ = write!(v.name, "Vehicle {}", i + 1);
+                let _ = write!(name, "Vehicle {}", i + 1);
             }
         }
-        let b = given.body;
-        v.mass = b.mass;
-        v.front_axle = b.front_axle;
-        v.rear_axle = b.rear_axle;
-        v.yaw_radius = b.yaw_radius;
-        v.length = b.length;
-        v.width = b.width;
-        v.front_overhang = b.front_overhang;
-        v.approach_course = course;
-        v.approach_sideslip = given.sideslip;
-        v.approach_yaw_rate = 0.0;
-        v.separation_course = given.separation_course;
-        v.separation_speed = given.separation_speed;
-        v.separation_yaw_rate = given.separation_yaw_rate;
-        v.trajectory = given.trajectory;
-        v.stopped = false;
-        v.fixed = false;
-        match given.damage {
-            None => {
-                if let Some(d) = v.damage.take() {
-                    spare.damage[i] = Some(d);
-                }
-            }
-            Some(d) => {
-                let mut out = v
-                    .damage
-                    .take()
-                    .or_else(|| spare.damage[i].take())
-                    .unwrap_or_else(|| Damage {
-                        face: Face::Front,
-                        profile: CrushProfile::unmeasured(0.0).expect("0 is a width"),
-                        offset: 0.0,
-                        pdof: None,
-                        stiffness: d.stiffness,
-                        scrape: 0.0,
-                        corner: None,
-                        stiffness_source: d.stiffness_source,
-                    });
-                out.face = d.face;
-                // Checked above: 2, 4 or 6 depths ≥ 0 over a width > 0.
-                if out.profile.refill_even(d.width, &d.crush[..d.points]).is_err() {
-                    return false;
-                }
-                out.offset = d.offset;
-                out.pdof = d.pdof;
-                out.stiffness = d.stiffness;
-                out.stiffness_source = d.stiffness_source;
-                out.scrape = d.scrape;
-                out.corner = None;
-                v.damage = Some(out);
-            }
+        let kept = v.damage.take().or_else(|| spare.damage[i].take());
+        *v = Vehicle {
+            approach_sideslip: given.sideslip,
+            separation_course: given.separation_course,
+            separation_speed: given.separation_speed,
+            separation_yaw_rate: given.separation_yaw_rate,
+            trajectory: given.trajectory,
+            ..Vehicle::new(name, given.body, course)
+        };
+        let Some(d) = given.damage else {
+            spare.damage[i] = kept;
+            continue;
+        };
+        let mut out = kept.unwrap_or_else(|| Damage {
+            face: Face::Front,
+            profile: CrushProfile::unmeasured(0.0).expect("0 is a width"),
+            offset: 0.0,
+            pdof: None,
+            stiffness: d.stiffness,
+            scrape: 0.0,
+            corner: None,
+            stiffness_source: d.stiffness_source,
+        });
+        // Checked above: 2, 4 or 6 depths ≥ 0 over a width > 0.
+        if out.profile.refill_even(d.width, &d.crush[..d.points]).is_err() {
+            return false;
         }
+        out.face = d.face;
+        out.offset = d.offset;
+        out.pdof = d.pdof;
+        out.stiffness = d.stiffness;
+        out.stiffness_source = d.stiffness_source;
+        out.scrape = d.scrape;
+        out.corner = None;
+        v.damage = Some(out);
     }
     // The model-error priors follow the stiffness sources and the courses,
     // as a case file's do.

@@ -127,57 +127,10 @@ fn value() -> impl Strategy<Value = String> {
     ]
 }
 
-/// A key: known ones and near misses.
+/// A key: known ones (every key of a case file) and near misses.
 fn key() -> impl Strategy<Value = String> {
     prop_oneof![
-        prop::sample::select(vec![
-            "title",
-            "units",
-            "mode",
-            "name",
-            "weight",
-            "mass",
-            "front_axle",
-            "rear_axle",
-            "yaw_radius",
-            "yaw_inertia",
-            "length",
-            "width",
-            "front_overhang",
-            "approach_course",
-            "approach_sideslip",
-            "approach_yaw_rate",
-            "separation_course",
-            "separation_speed",
-            "separation_yaw_rate",
-            "spin_angle",
-            "spin_distance",
-            "final_distance",
-            "friction",
-            "braking",
-            "face",
-            "crush",
-            "segments",
-            "offset",
-            "pdof",
-            "scrape",
-            "stiffness",
-            "A",
-            "B",
-            "G",
-            "intercept",
-            "slope",
-            "test_width",
-            "rho_cap",
-            "restitution",
-            "oblique",
-            "lever_arm",
-            "vehicle",
-            "trajectory",
-            "damage",
-            "options",
-        ])
-        .prop_map(str::to_string),
+        prop::sample::select(crash_case::keys()).prop_map(str::to_string),
         "[a-zA-Z_]{1,12}",
     ]
 }

@@ -76,43 +76,38 @@ const UNITS: &[(&str, &str)] = &[
     ("n", "N"),
 ];
 
+/// The columns of a vehicle's own keys, named as in a case file.
+const VEHICLE_KEYS: &[&str] = &[
+    "weight",
+    "mass",
+    "front_axle",
+    "rear_axle",
+    "yaw_radius",
+    "length",
+    "width",
+    "front_overhang",
+    "approach_course",
+    "approach_sideslip",
+    "separation_course",
+    "separation_speed",
+    "separation_yaw_rate",
+];
+
+/// The run-out's columns (the first three with a unit).
+const TRAJECTORY_KEYS: [&str; 5] = ["spin_angle", "spin_distance", "final_distance", "friction", "braking"];
+
+/// The crush columns C1 … C6.
+const CRUSH_COLUMNS: [&str; 6] = ["c1", "c2", "c3", "c4", "c5", "c6"];
+
+/// The damage's other columns with a unit.
+const DAMAGE_UNIT_COLUMNS: &[&str] = &["damage_width", "offset", "pdof", "scrape", "a", "b", "g", "nhtsa_intercept"];
+
 /// (base name, unit string) of a per-vehicle column without its prefix.
 fn split_unit(rest: &str) -> (&str, Option<&'static str>) {
     for (ending, unit) in UNITS {
         if let Some(base) = rest.strip_suffix(ending).and_then(|b| b.strip_suffix('_')) {
-            let known = [
-                "weight",
-                "mass",
-                "front_axle",
-                "rear_axle",
-                "yaw_radius",
-                "length",
-                "width",
-                "front_overhang",
-                "approach_course",
-                "approach_sideslip",
-                "separation_course",
-                "separation_speed",
-                "separation_yaw_rate",
-                "spin_angle",
-                "spin_distance",
-                "final_distance",
-                "damage_width",
-                "offset",
-                "pdof",
-                "scrape",
-                "c1",
-                "c2",
-                "c3",
-                "c4",
-                "c5",
-                "c6",
-                "a",
-                "b",
-                "g",
-                "nhtsa_intercept",
-            ];
-            if known.contains(&base) {
+            let known = [VEHICLE_KEYS, &TRAJECTORY_KEYS[..3], &CRUSH_COLUMNS, DAMAGE_UNIT_COLUMNS];
+            if known.iter().any(|keys| keys.contains(&base)) {
                 return (base, Some(unit));
             }
         }
@@ -156,21 +151,7 @@ pub fn case_text(row: &HashMap<String, String>, units: &str, courses: Option<[f6
         if let Some((name, _)) = get(v, "name") {
             let _ = writeln!(t, "name = {}", quote(&name));
         }
-        for key in [
-            "weight",
-            "mass",
-            "front_axle",
-            "rear_axle",
-            "yaw_radius",
-            "length",
-            "width",
-            "front_overhang",
-            "approach_course",
-            "approach_sideslip",
-            "separation_course",
-            "separation_speed",
-            "separation_yaw_rate",
-        ] {
+        for key in VEHICLE_KEYS {
             if let Some(x) = q(v, key) {
                 let _ = writeln!(t, "{key} = {x}");
             }
@@ -180,7 +161,7 @@ pub fn case_text(row: &HashMap<String, String>, units: &str, courses: Option<[f6
                 let _ = writeln!(t, "approach_course = {}", c[v]);
             }
         }
-        let trajectory: Vec<(&str, String)> = ["spin_angle", "spin_distance", "final_distance", "friction", "braking"]
+        let trajectory: Vec<(&str, String)> = TRAJECTORY_KEYS
             .iter()
             .filter_map(|k| {
                 get(v, k).map(|(x, u)| {
@@ -225,7 +206,7 @@ pub fn case_text(row: &HashMap<String, String>, units: &str, courses: Option<[f6
                     let _ = writeln!(t, "{key} = {x}");
                 }
             }
-            let crush: Vec<String> = ["c1", "c2", "c3", "c4", "c5", "c6"]
+            let crush: Vec<String> = CRUSH_COLUMNS
                 .iter()
                 .map_while(|k| q(v, k))
                 .collect();

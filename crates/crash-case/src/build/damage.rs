@@ -95,13 +95,7 @@ pub(crate) fn damage(ctx: &mut Ctx, path: &str, node: &Node, body: Outline) -> C
 
     let face = source::face(&mut TreeFields { ctx, section: &d });
     let crush = crush(ctx, &d, true);
-    // The number of crush points as written, even if some are invalid.
-    let points = match d.get("crush") {
-        Some(Node::Array(items)) if items.len() >= 2 => Some(items.len()),
-        _ => None,
-    };
-    let segments = segments(ctx, &d, points);
-    let (width, segment_widths) = damage_width(ctx, &d, &crush, segments);
+    let (width, segment_widths) = widths(ctx, &d, &crush);
     let (offset, pdof, scrape) = source::damage_values(&mut TreeFields { ctx, section: &d });
     let stiffness_source = match d.get("stiffness") {
         Some(Node::Table(keys)) if keys.iter().any(|(k, _)| CLASS.contains(&k.as_str())) => StiffnessSource::Class,
@@ -189,12 +183,7 @@ fn corner(ctx: &mut Ctx, path: &str, node: &Node, main: Face, body: &Outline) ->
         Err(e) => Err(e),
     };
     let crush = crush(ctx, &c, false);
-    let points = match c.get("crush") {
-        Some(Node::Array(items)) if items.len() >= 2 => Some(items.len()),
-        _ => None,
-    };
-    let segments = segments(ctx, &c, points);
-    let (width, segment_widths) = damage_width(ctx, &c, &crush, segments);
+    let (width, segment_widths) = widths(ctx, &c, &crush);
     if let (Ok(f), Ok(cr)) = (&face, &crush) {
         source::depth_rule(&mut TreeFields { ctx, section: &c }, *f, cr, &body.outline());
     }
@@ -277,6 +266,18 @@ fn crush(ctx: &mut Ctx, d: &Section, optional: bool) -> Checked<Vec<f64>> {
         ));
     }
     values
+}
+
+/// L and the segment widths of a damage or corner part (`width`,
+/// `segments`), its segments checked against the number of crush points as
+/// written, even if some are invalid.
+fn widths(ctx: &mut Ctx, d: &Section, crush: &Checked<Vec<f64>>) -> (Checked<f64>, Checked<Vec<f64>>) {
+    let points = match d.get("crush") {
+        Some(Node::Array(items)) if items.len() >= 2 => Some(items.len()),
+        _ => None,
+    };
+    let segments = segments(ctx, d, points);
+    damage_width(ctx, d, crush, segments)
 }
 
 /// `segments`: optional widths > 0, one fewer than the crush points.

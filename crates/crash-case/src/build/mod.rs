@@ -39,6 +39,31 @@ const OPTION_KEYS: &[&str] = &[
 /// Members of each pair's table in `[options.model_error]`.
 const MODEL_ERROR_MEMBERS: &[&str] = &["site_relative", "site_absolute", "damage_relative", "damage_absolute"];
 
+/// The keys of a case file's tables, each once: the top level,
+/// `[[vehicle]]`, its trajectory, damage, stiffness and scene, `[options]`
+/// and a pair's model error, and the members of a value given with its
+/// uncertainty (in that order).
+pub(crate) fn keys() -> Vec<&'static str> {
+    let tables: [&[&str]; 9] = [
+        TOP_KEYS,
+        vehicle::VEHICLE_KEYS,
+        vehicle::TRAJECTORY_KEYS,
+        damage::DAMAGE_KEYS,
+        damage::STIFFNESS_KEYS,
+        scene::SCENE_KEYS,
+        OPTION_KEYS,
+        MODEL_ERROR_MEMBERS,
+        crate::uncertainty::MEMBER_KEYS,
+    ];
+    let mut all: Vec<&'static str> = Vec::new();
+    for key in tables.into_iter().flatten() {
+        if !all.contains(key) {
+            all.push(key);
+        }
+    }
+    all
+}
+
 /// Build the validated case from a parsed file, or every error in it.
 /// The surveyed scene data of vehicle 1 and 2, where the case gives it.
 pub type Surveyed = [Option<crash_core::scene::Scene>; 2];

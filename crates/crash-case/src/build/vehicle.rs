@@ -18,11 +18,11 @@ use scene::SCENE_KEYS;
 pub(crate) use trajectory::TRAJECTORY_KEYS;
 use trajectory::{Geometry, WHEEL_KEYS};
 
-/// Keys of a `[[vehicle]]` table.
+/// Keys of a `[[vehicle]]` table: those of its size first, then those of
+/// its motion and damage ([`NOT_FOR_A_BARRIER`]).
 pub(crate) const VEHICLE_KEYS: &[&str] = &[
     "name",
     "barrier",
-    "stopped",
     "weight",
     "mass",
     "front_axle",
@@ -33,6 +33,8 @@ pub(crate) const VEHICLE_KEYS: &[&str] = &[
     "width",
     "front_overhang",
     "approach_course",
+    // A barrier may not have these.
+    "stopped",
     "approach_sideslip",
     "approach_yaw_rate",
     "separation_course",
@@ -44,18 +46,9 @@ pub(crate) const VEHICLE_KEYS: &[&str] = &[
 ];
 
 /// Keys a barrier (`barrier = true`) may not have: it does not move before
-/// or after the impact, and it is not crushed.
-const NOT_FOR_A_BARRIER: &[&str] = &[
-    "stopped",
-    "approach_sideslip",
-    "approach_yaw_rate",
-    "separation_course",
-    "separation_speed",
-    "separation_yaw_rate",
-    "scene",
-    "trajectory",
-    "damage",
-];
+/// or after the impact, and it is not crushed. The vehicle's keys from
+/// `stopped` on.
+const NOT_FOR_A_BARRIER: &[&str] = VEHICLE_KEYS.split_at(12).1;
 
 /// Vehicle number `n` (1-based) from its table.
 pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> {
@@ -273,5 +266,15 @@ pub(crate) fn barrier_pair(ctx: &mut Ctx, items: &[Node]) {
             "true",
             format!("only one of the two may be a barrier; vehicle[{first}] is one already"),
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_barrier_has_no_motion_or_damage() {
+        assert_eq!(super::NOT_FOR_A_BARRIER[0], "stopped");
+        assert_eq!(super::NOT_FOR_A_BARRIER.last(), Some(&"damage"));
+        assert!(!super::NOT_FOR_A_BARRIER.contains(&"approach_course"));
     }
 }
