@@ -523,3 +523,169 @@ pub fn case<F: Flat>(
     case.options.agreement = crash_core::agreement::AgreementOptions::defaults_for(&case.vehicles, case.together);
     true
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crash_core::units::Dimension;
+
+    /// A flat source of SI numbers and words by (vehicle, key) that lists
+    /// its errors as "v1 Key: rule".
+    #[derive(Default)]
+    struct Plain {
+        numbers: Vec<(usize, Key, f64)>,
+        texts: Vec<(usize, Key, &'static str)>,
+        v: usize,
+        errors: Vec<String>,
+    }
+
+    impl Plain {
+        /// Two vehicles with damage and no site data: a damage-only row.
+        fn damage_only() -> Plain {
+            let mut p = Plain::default();
+            for v in 0..2 {
+                let body = [
+                    (Key::Mass, 1500.0),
+                    (Key::FrontAxle, 1.1),
+                    (Key::RearAxle, 1.5),
+                    (Key::YawRadius, 1.3),
+                    (Key::Length, 4.6),
+                    (Key::Width, 1.8),
+                    (Key::FrontOverhang, 0.9),
+                    (Key::DamageWidth, 1.5),
+                    (Key::Crush(0), 0.2),
+                    (Key::Crush(1), 0.3),
+                    (Key::StiffnessA, 35_000.0),
+                    (Key::StiffnessB, 1.0e6),
+                ];
+                p.numbers.extend(body.iter().map(|&(k, x)| (v, k, x)));
+                p.texts.push((v, Key::Face, "front"));
+            }
+            p
+        }
+
+        fn set(&mut self, v: usize, key: Key, x: Option<f64>) {
+            self.numbers.retain(|(w, k, _)| !(*w == v && *k == key));
+            if let Some(x) = x {
+                self.numbers.push((v, key, x));
+            }
+        }
+
+        fn build(&mut self) -> Option<Case> {
+            let mut case = blank_case(UnitSystem::Metric);
+            let lookup = |_: &str, _: f64| Err("no tests here".to_string());
+            let built = super::case(self, UnitSystem::Metric, Mode::Revised, &lookup, &mut case, &mut Spare::default());
+            built.then_some(case)
+        }
+    }
+
+    impl Fields for Plain {
+        type Reported = ();
+        fn number(&mut self, key: Key, range: Interval) -> Result<Option<f64>, ()> {
+            let found = self.numbers.iter().find(|(v, k, _)| *v == self.v && *k == key);
+            match found {
+                None => Ok(None),
+                Some(&(_, _, x)) if range.contains(x) => Ok(Some(x)),
+                Some(_) => Err(self.broken(key, range.describe(), Fault::OutOfRange)),
+            }
+        }
+        fn missing(&mut self, key: Key, what: &str) {
+            self.errors.push(format!("v{} {key:?}: missing ({what})", self.v + 1));
+        }
+        fn word<T: crash_core::rules::Word>(&mut self, key: Key) -> Result<Option<T>, ()> {
+            let v = self.v;
+            Ok(self
+                .texts
+                .iter()
+                .find(|(w, k, _)| *w == v && *k == key)
+                .and_then(|(_, _, t)| T::from_word(t)))
+        }
+        fn alternatives(&self, words: &[&str]) -> String {
+            words.join(" | ")
+        }
+        fn missing_with_damage(&mut self, key: Key, what: &str) {
+            self.missing(key, what)
+        }
+        fn broken(&mut self, key: Key, rule: String, _: Fault) {
+            self.errors.push(format!("v{} {key:?}: {rule}", self.v + 1));
+        }
+        fn show(&self, si: f64, _: Dimension) -> String {
+            format!("{si} m")
+        }
+    }
+
+    impl Flat for Plain {
+        fn select(&mut self, v: usize) {
+            self.v = v;
+        }
+        fn given(&self, key: Key) -> bool {
+            self.numbers.iter().any(|(v, k, _)| *v == self.v && *k == key)
+                || self.texts.iter().any(|(v, k, _)| *v == self.v && *k == key)
+        }
+        fn unreadable(&self, _: Key) -> Option<()> {
+            None
+        }
+        fn text(&self, key: Key) -> Option<&str> {
+            self.texts
+                .iter()
+                .find(|(v, k, _)| *v == self.v && *k == key)
+                .map(|(_, _, t)| *t)
+        }
+        fn label(&self, key: Key) -> String {
+            format!("v{} {key:?}", self.v + 1)
+        }
+        fn reported(&self) -> bool {
+            !self.errors.is_empty()
+        }
+    }
+
+    #[test]
+    fn a_damage_only_input_gets_opposed_courses() {
+        let case = Plain::damage_only().build().expect("valid");
+        // Both frontal, PDOF 0: vehicle 2 heads the other way.
+        assert_eq!(case.vehicles[0].approach_course, 0.0);
+        assert!((case.vehicles[1].approach_course.abs() - PI).abs() < 1e-12);
+        assert_eq!(case.vehicles[1].name, "Vehicle 2");
+        let d = case.vehicles[0].damage.as_ref().expect("damage");
+        assert_eq!(d.stiffness_source, StiffnessSource::Given);
+    }
+
+    #[test]
+    fn crush_points_have_no_gaps_and_come_in_2_4_or_6() {
+        let mut p = Plain::damage_only();
+        p.set(0, Key::Crush(1), None);
+        p.set(0, Key::Crush(2), Some(0.1));
+        assert!(p.build().is_none());
+        assert_eq!(
+            p.errors,
+            ["v1 Crush(1): blank before v1 Crush(2) is given: a gap in the crush profile (give C1 … Cn without gaps; 0 is a measured depth)"]
+        );
+        let mut p = Plain::damage_only();
+        p.set(1, Key::Crush(2), Some(0.1));
+        assert!(p.build().is_none());
+        assert_eq!(
+            p.errors,
+            ["v2 Crush(2): 3 crush points: give 2, 4 or 6 (C1 … Cn, equally spaced across the damage width)"]
+        );
+    }
+
+    #[test]
+    fn site_data_needs_both_courses() {
+        let mut p = Plain::damage_only();
+        p.set(0, Key::SeparationCourse, Some(0.5));
+        assert!(p.build().is_none());
+        assert_eq!(p.errors.len(), 2, "{:?}", p.errors);
+        assert!(p.errors[0].starts_with("v1 ApproachCourse: missing (direction of travel at impact"));
+    }
+
+    #[test]
+    fn one_form_of_the_stiffness() {
+        let mut p = Plain::damage_only();
+        p.texts.push((0, Key::Class, "3"));
+        assert!(p.build().is_none());
+        assert_eq!(
+            p.errors,
+            ["v1 Class: give one form of the stiffness: A and B (G optional), or class, or nhtsa_vehicle"]
+        );
+    }
+}
