@@ -252,9 +252,26 @@ pub fn accuracy_report(options: &AccuracyOptions) -> Result<(String, Value), Err
         repeated: repeated.len(),
         intercept_mph: options.intercept / MPH,
     };
-    let md = markdown(&counts, &predictions, &table, &sources, &worst);
-    let json = json_report(&counts, &predictions, &table, &sources, &worst);
-    Ok((md, json))
+    let findings = Findings {
+        counts: &counts,
+        predictions: &predictions,
+        table: &table,
+        sources: &sources,
+        worst: &worst,
+    };
+    Ok((markdown(&findings), json_report(&findings)))
+}
+
+/// What the study found, as both its reports give it.
+struct Findings<'a, 'd> {
+    counts: &'a Counts,
+    predictions: &'a [Prediction<'d>],
+    /// The statistics of each method.
+    table: &'a [Stats],
+    /// How many predictions each source of coefficients made.
+    sources: &'a BTreeMap<Source, usize>,
+    /// The largest errors.
+    worst: &'a [&'a Prediction<'d>],
 }
 
 /// What the study read and used.
@@ -276,19 +293,9 @@ fn predict_all<'d>(
     let mut predictions = Vec::new();
     for (vehicle, tests) in repeated {
         // The dataset-wide median of every other vehicle's tests.
-        let others_a: Vec<f64> = data
-            .tests
-            .iter()
-            .filter(|t| t.test.vehicle.as_ref() != Some(*vehicle))
-            .map(|t| t.stiffness.A)
-            .collect();
-        let others_b: Vec<f64> = data
-            .tests
-            .iter()
-            .filter(|t| t.test.vehicle.as_ref() != Some(*vehicle))
-            .map(|t| t.stiffness.B)
-            .collect();
-        let (a, b) = (median(others_a), median(others_b));
+        let others = || data.tests.iter().filter(|t| t.test.vehicle.as_ref() != Some(*vehicle));
+        let a = median(others().map(|t| t.stiffness.A).collect());
+        let b = median(others().map(|t| t.stiffness.B).collect());
         #[allow(non_snake_case)]
         let median_stiffness = Stiffness {
             A: a,
@@ -364,32 +371,31 @@ fn worst_of<'p, 'd>(predictions: &'p [Prediction<'d>], n: usize) -> Vec<&'p Pred
 }
 
 /// The study as Markdown (docs/accuracy.md's tables).
-fn markdown(
-    c: &Counts,
-    predictions: &[Prediction],
-    table: &[Stats],
-    sources: &BTreeMap<Source, usize>,
-    worst: &[&Prediction],
-) -> String {
-    let (v0, usable, vehicles, n_tests) = (c.intercept_mph, c.usable, c.vehicles, predictions.len());
+fn markdown(f: &Findings) -> String {
+    let (v0, usable, vehicles, n_tests) = (
+        f.counts.intercept_mph,
+        f.counts.usable,
+        f.counts.vehicles,
+        f.predictions.len(),
+    );
     let mut md = String::new();
     let _ = writeln!(md, "### Data\n");
     let _ = writeln!(
         md,
         "- `crates/crash-stiffness/data/nhtsa-frontal-barrier.csv`: {} rows, {usable} usable tests \
          (the rules of docs/accuracy.md, Method), {} with a speed above V_o = {v0} mph.",
-        c.rows, c.above_intercept
+        f.counts.rows, f.counts.above_intercept
     );
     let _ = writeln!(
         md,
         "- {vehicles} vehicles (make, model, model year); {} of them have two or more usable tests: \
          their {n_tests} tests are the test set.",
-        c.repeated
+        f.counts.repeated
     );
     let _ = writeln!(
         md,
         "- Leave-one-out coefficients: {}.\n",
-        sources
+        f.sources
             .iter()
             .map(|(s, n)| format!("{n} from {}", s.describe()))
             .collect::<Vec<_>>()
@@ -401,7 +407,7 @@ fn markdown(
         "| coefficients | tests | mean error | mean \\|error\\| | median \\|error\\| | 90th percentile \\|error\\| | worst \\|error\\| |"
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|");
-    for ((_, label), s) in METHODS.iter().zip(table) {
+    for ((_, label), s) in METHODS.iter().zip(f.table) {
         let _ = writeln!(
             md,
             "| {label} | {} | {} mph ({} %) | {} mph ({} %) | {} mph | {} mph | {} mph |",
@@ -418,14 +424,14 @@ fn markdown(
     let _ = writeln!(
         md,
         "\n### The {} worst predictions with the vehicle's other tests\n",
-        worst.len()
+        f.worst.len()
     );
     let _ = writeln!(
         md,
         "| NHTSA test | vehicle | its tests | mass kg | measured km/h (mph) | predicted km/h (mph) | error mph | coefficients |"
     );
     let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|---|");
-    for p in worst {
+    for p in f.worst {
         let t = &p.test.test;
         let _ = writeln!(
             md,
@@ -447,16 +453,10 @@ fn markdown(
 }
 
 /// The study as JSON (`crash accuracy --json`).
-fn json_report(
-    c: &Counts,
-    predictions: &[Prediction],
-    table: &[Stats],
-    sources: &BTreeMap<Source, usize>,
-    worst: &[&Prediction],
-) -> Value {
+fn json_report(f: &Findings) -> Value {
     let methods: Vec<Value> = METHODS
         .iter()
-        .zip(table)
+        .zip(f.table)
         .map(|((key, label), s)| {
             json!({
                 "key": key, "label": label, "tests": s.n,
@@ -467,7 +467,8 @@ fn json_report(
             })
         })
         .collect();
-    let per_test: Vec<Value> = predictions
+    let per_test: Vec<Value> = f
+        .predictions
         .iter()
         .map(|p| {
             let t = &p.test.test;
@@ -485,16 +486,16 @@ fn json_report(
         .collect();
     json!({
         "data": "crates/crash-stiffness/data/nhtsa-frontal-barrier.csv",
-        "intercept_mph": c.intercept_mph,
-        "rows": c.rows,
-        "usable_tests": c.usable,
-        "tests_above_intercept": c.above_intercept,
-        "vehicles": c.vehicles,
-        "vehicles_with_repeat_tests": c.repeated,
-        "tests": predictions.len(),
-        "coefficients": sources.iter().map(|(s, n)| json!({"from": s.describe(), "tests": n})).collect::<Vec<_>>(),
+        "intercept_mph": f.counts.intercept_mph,
+        "rows": f.counts.rows,
+        "usable_tests": f.counts.usable,
+        "tests_above_intercept": f.counts.above_intercept,
+        "vehicles": f.counts.vehicles,
+        "vehicles_with_repeat_tests": f.counts.repeated,
+        "tests": f.predictions.len(),
+        "coefficients": f.sources.iter().map(|(s, n)| json!({"from": s.describe(), "tests": n})).collect::<Vec<_>>(),
         "methods": methods,
-        "worst": worst.iter().map(|p| json!({
+        "worst": f.worst.iter().map(|p| json!({
             "test_no": p.test.test.test_no, "vehicle": p.vehicle.to_string(),
             "speed_mph": p.test.test.speed / MPH, "predicted_mph": p.predicted[0] / MPH,
         })).collect::<Vec<_>>(),

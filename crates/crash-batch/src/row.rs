@@ -334,7 +334,11 @@ impl Fields for Check<'_, '_> {
             Key::StiffnessB => ("stiffness B, ", ""),
             _ => ("", ""),
         };
-        self.error(key, format!("missing; required: {name}{what}{when}"), ErrorKind::Missing);
+        self.error(
+            key,
+            format!("missing; required: {name}{what}{when}"),
+            ErrorKind::Missing,
+        );
     }
 
     #[inline]

@@ -46,7 +46,11 @@ fn row_error(extra: &[(&str, &str)]) -> String {
 
 /// A row whose vehicle 1 has a run-out: spin 90° over `spin_distance` ft,
 /// friction `friction`, and `more` columns.
-fn run_out_row(spin_distance: &str, friction: &str, more: &[(&'static str, &'static str)]) -> Vec<(&'static str, String)> {
+fn run_out_row(
+    spin_distance: &str,
+    friction: &str,
+    more: &[(&'static str, &'static str)],
+) -> Vec<(&'static str, String)> {
     let mut columns = vec![
         ("v1_separation_course_deg", "30".to_string()),
         ("v1_spin_angle_deg", "90".to_string()),
@@ -94,7 +98,11 @@ fn a_spin_without_spin_distance_is_one_rule_for_rows_and_case_files() {
     // Issue 11: the run-out's rules are built once (`crash_case::source::run_out`).
     refused_alike(
         "a spin needs a spin distance > 0",
-        ("spin_distance = 45 ", "spin_distance = 0 ", "vehicle[1].trajectory.spin_distance"),
+        (
+            "spin_distance = 45 ",
+            "spin_distance = 0 ",
+            "vehicle[1].trajectory.spin_distance",
+        ),
         &run_out_row("0", "0.7", &[]),
         "v1_spin_distance_ft",
     );

@@ -230,14 +230,14 @@ impl Ctx {
         value
             .and_then(|v| crate::source::value_rule(v, dim == Dimension::Angle))
             .and_then(|v| {
-            if v.abs() > MAX_MAGNITUDE {
-                Err(format!(
-                    "beyond any physical value (more than {MAX_MAGNITUDE:e} in SI units)"
-                ))
-            } else {
-                Ok(v)
-            }
-        })
+                if v.abs() > MAX_MAGNITUDE {
+                    Err(format!(
+                        "beyond any physical value (more than {MAX_MAGNITUDE:e} in SI units)"
+                    ))
+                } else {
+                    Ok(v)
+                }
+            })
     }
 
     /// An optional quantity: `None` when the key is absent.
@@ -367,7 +367,6 @@ impl Ctx {
 /// error or hostile input (the largest real inputs, stiffness B of stiff
 /// structures, are below 1e8 N/m²; masses, energies and forces far below).
 const MAX_MAGNITUDE: f64 = 1e12;
-
 
 /// A string a user could write for `dim`, for messages.
 fn example(dim: Dimension) -> &'static str {

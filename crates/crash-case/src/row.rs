@@ -262,7 +262,11 @@ fn class_number<F: Flat>(f: &mut F) -> Read<u8, F> {
     let word = f.text(Key::Class).unwrap_or_default();
     match word.parse::<i64>() {
         Ok(n) if (1..=5).contains(&n) => Ok(n as u8),
-        Ok(_) => Err(f.broken(Key::Class, "Table 1 has CRASH3 size classes 1 to 5".into(), Fault::OutOfRange)),
+        Ok(_) => Err(f.broken(
+            Key::Class,
+            "Table 1 has CRASH3 size classes 1 to 5".into(),
+            Fault::OutOfRange,
+        )),
         Err(_) => Err(f.broken(
             Key::Class,
             "expected a CRASH3 size class: 1 to 5 (Table 1)".into(),
@@ -282,7 +286,11 @@ fn stiffness<F: Flat>(
     let class = f.given(Key::Class);
     let nhtsa = any(f, &[Key::TestsVehicle, Key::TestsIntercept]);
     if [campbell, class, nhtsa].iter().filter(|x| **x).count() > 1 {
-        let at = if class && campbell { Key::Class } else { Key::TestsVehicle };
+        let at = if class && campbell {
+            Key::Class
+        } else {
+            Key::TestsVehicle
+        };
         let rule = "give one form of the stiffness: A and B (G optional), or class, or nhtsa_vehicle";
         return Err(f.broken(at, rule.into(), Fault::Conflict));
     }
@@ -574,7 +582,14 @@ mod tests {
         fn build(&mut self) -> Option<Case> {
             let mut case = blank_case(UnitSystem::Metric);
             let lookup = |_: &str, _: f64| Err("no tests here".to_string());
-            let built = super::case(self, UnitSystem::Metric, Mode::Revised, &lookup, &mut case, &mut Spare::default());
+            let built = super::case(
+                self,
+                UnitSystem::Metric,
+                Mode::Revised,
+                &lookup,
+                &mut case,
+                &mut Spare::default(),
+            );
             built.then_some(case)
         }
     }

@@ -424,7 +424,10 @@ pub fn nhtsa_lookup(query: &str, intercept: f64) -> Result<Stiffness, String> {
 /// dataset already derived for an intercept, or why not (a source that
 /// remembers the datasets calls this; [`nhtsa_lookup`] derives one).
 pub fn tests_of(dataset: &crash_stiffness::dataset::Dataset, query: &str) -> Result<Stiffness, String> {
-    match dataset.resolve(query).map(|v| v.summary.map(|sum| sum.case_stiffness())) {
+    match dataset
+        .resolve(query)
+        .map(|v| v.summary.map(|sum| sum.case_stiffness()))
+    {
         Ok(Some(stiffness)) => Ok(stiffness),
         Ok(None) => Err("has no usable NHTSA test".into()),
         Err(e) => Err(e.to_string()),

@@ -100,7 +100,16 @@ const TRAJECTORY_KEYS: [&str; 5] = ["spin_angle", "spin_distance", "final_distan
 const CRUSH_COLUMNS: [&str; 6] = ["c1", "c2", "c3", "c4", "c5", "c6"];
 
 /// The damage's other columns with a unit.
-const DAMAGE_UNIT_COLUMNS: &[&str] = &["damage_width", "offset", "pdof", "scrape", "a", "b", "g", "nhtsa_intercept"];
+const DAMAGE_UNIT_COLUMNS: &[&str] = &[
+    "damage_width",
+    "offset",
+    "pdof",
+    "scrape",
+    "a",
+    "b",
+    "g",
+    "nhtsa_intercept",
+];
 
 /// (base name, unit string) of a per-vehicle column without its prefix.
 fn split_unit(rest: &str) -> (&str, Option<&'static str>) {
@@ -206,10 +215,7 @@ pub fn case_text(row: &HashMap<String, String>, units: &str, courses: Option<[f6
                     let _ = writeln!(t, "{key} = {x}");
                 }
             }
-            let crush: Vec<String> = CRUSH_COLUMNS
-                .iter()
-                .map_while(|k| q(v, k))
-                .collect();
+            let crush: Vec<String> = CRUSH_COLUMNS.iter().map_while(|k| q(v, k)).collect();
             if !crush.is_empty() {
                 let _ = writeln!(t, "crush = [{}]", crush.join(", "));
             }
