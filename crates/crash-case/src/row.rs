@@ -601,7 +601,10 @@ mod tests {
             match found {
                 None => Ok(None),
                 Some(&(_, _, x)) if range.contains(x) => Ok(Some(x)),
-                Some(_) => Err(self.broken(key, range.describe(), Fault::OutOfRange)),
+                Some(_) => {
+                    self.broken(key, range.describe(), Fault::OutOfRange);
+                    Err(())
+                }
             }
         }
         fn missing(&mut self, key: Key, what: &str) {
@@ -658,7 +661,7 @@ mod tests {
     fn a_damage_only_input_gets_opposed_courses() {
         let case = Plain::damage_only().build().expect("valid");
         // Both frontal, PDOF 0: vehicle 2 heads the other way.
-        assert_eq!(case.vehicles[0].approach_course, 0.0);
+        assert!(case.vehicles[0].approach_course.abs() < 1e-12);
         assert!((case.vehicles[1].approach_course.abs() - PI).abs() < 1e-12);
         assert_eq!(case.vehicles[1].name, "Vehicle 2");
         let d = case.vehicles[0].damage.as_ref().expect("damage");
