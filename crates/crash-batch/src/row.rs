@@ -47,6 +47,7 @@ pub(crate) enum Val<'a> {
 }
 
 impl Val<'_> {
+    #[inline(always)]
     fn present(&self) -> bool {
         !matches!(self, Val::Blank)
     }
@@ -227,10 +228,11 @@ struct Check<'r, 'a> {
 
 impl<'a> Check<'_, 'a> {
     /// The field of a key for the vehicle read now: the mode is the row's.
+    #[inline(always)]
     fn val(&self, key: Key) -> Val<'a> {
         match key {
             Key::Mode => self.values.mode,
-            _ => self.values.v[self.v][self.slot(key) as usize],
+            _ => self.values.v[self.v][slot_of(key) as usize],
         }
     }
 
@@ -247,8 +249,14 @@ impl<'a> Check<'_, 'a> {
     }
 
     /// An error at the column of `key`: its value if given.
+    #[cold]
+    #[inline(never)]
     fn error(&mut self, key: Key, rule: impl Into<String>, kind: ErrorKind) {
-        let (column, value) = match self.val(key) {
+        let at = match key {
+            Key::Mode => self.values.mode,
+            _ => self.values.v[self.v][self.slot(key) as usize],
+        };
+        let (column, value) = match at {
             Val::Num { col, raw, .. } => (
                 self.schema.names[col as usize].clone(),
                 shorten(&String::from_utf8_lossy(raw)),
@@ -266,9 +274,18 @@ impl<'a> Check<'_, 'a> {
     }
 }
 
+impl Check<'_, '_> {
+    /// Report a number out of its range (kept out of the reading path).
+    #[cold]
+    #[inline(never)]
+    fn out_of_range(&mut self, key: Key, range: Interval) {
+        self.error(key, range.describe(), ErrorKind::OutOfRange);
+    }
+}
+
 /// The column slot of a key (the stiffness as a whole: see [`Check::slot`];
 /// the mode is a column of the row, not of a vehicle).
-#[inline]
+#[inline(always)]
 fn slot_of(key: Key) -> Slot {
     match key {
         Key::Name => Slot::Name,
@@ -317,7 +334,7 @@ impl Fields for Check<'_, '_> {
             Val::Blank => Ok(None),
             Val::Num { si, .. } if range.contains(si) => Ok(Some(si)),
             Val::Num { .. } => {
-                self.error(key, range.describe(), ErrorKind::OutOfRange);
+                self.out_of_range(key, range);
                 Err(())
             }
             Val::Broken => Err(()),
@@ -393,7 +410,7 @@ impl Flat for Check<'_, '_> {
         self.v = v;
     }
 
-    #[inline]
+    #[inline(always)]
     fn given(&self, key: Key) -> bool {
         self.val(key).present()
     }

@@ -101,9 +101,16 @@ const SITE_KEYS: &[Key] = &[
 /// The most crush points of a row: C1 … C6.
 pub const CRUSH_POINTS: usize = 6;
 
-/// Whether any of `keys` is given.
+/// Whether any of `keys` is given (inlined: over a constant list of keys
+/// the source's look-ups fold to its own fields).
+#[inline(always)]
 fn any<F: Flat>(f: &F, keys: &[Key]) -> bool {
-    keys.iter().any(|k| f.given(*k))
+    for key in keys {
+        if f.given(*key) {
+            return true;
+        }
+    }
+    false
 }
 
 /// The damage of one vehicle, checked, before it goes into the case.
@@ -424,25 +431,16 @@ fn courses<F: Flat>(f: &mut F, vehicles: &[Read<VehicleIn, F>; 2]) -> Read<[f64;
     Ok(both)
 }
 
-/// Spare damage storage of a reused case, so that a row without damage
-/// does not drop the vectors of the next row with damage.
+/// Spare crush-profile storage of a reused case, so that an input without
+/// damage does not drop the vectors of the next input with damage.
 #[derive(Default)]
 pub struct Spare {
-    damage: [Option<Damage>; 2],
+    profiles: [Option<CrushProfile>; 2],
 }
 
 /// A case to be filled by [`case`] input after input.
 pub fn blank_case(units: UnitSystem) -> Case {
-    let body = Body {
-        mass: 0.0,
-        front_axle: 0.0,
-        rear_axle: 0.0,
-        yaw_radius: 0.0,
-        length: 0.0,
-        width: 0.0,
-        front_overhang: 0.0,
-    };
-    let vehicle = || Vehicle::new(String::new(), body, 0.0);
+    let vehicle = || Vehicle::new(String::new(), Body::default(), 0.0);
     Case {
         units,
         ..Case::new([vehicle(), vehicle()], Mode::Revised)
@@ -464,10 +462,10 @@ pub fn case<F: Flat>(
     spare: &mut Spare,
 ) -> bool {
     let mode = f.word::<Mode>(Key::Mode).map(|m| m.unwrap_or(mode));
-    let vehicles = [0, 1].map(|v| {
-        f.select(v);
-        vehicle(f, lookup)
-    });
+    f.select(0);
+    let first = vehicle(f, lookup);
+    f.select(1);
+    let vehicles = [first, vehicle(f, lookup)];
     let courses = courses(f, &vehicles);
     if f.reported() {
         return false;
@@ -490,41 +488,49 @@ pub fn case<F: Flat>(
                 let _ = write!(name, "Vehicle {}", i + 1);
             }
         }
-        let kept = v.damage.take().or_else(|| spare.damage[i].take());
-        *v = Vehicle {
-            approach_sideslip: given.sideslip,
-            separation_course: given.separation_course,
-            separation_speed: given.separation_speed,
-            separation_yaw_rate: given.separation_yaw_rate,
-            trajectory: given.trajectory,
-            ..Vehicle::new(name, given.body, course)
-        };
+        // The crush profile's storage is kept for the next input with damage.
+        let kept = v.damage.take().map(|d| d.profile).or_else(|| spare.profiles[i].take());
+        // Field by field, in place: a whole new vehicle would be copied in.
+        let b = given.body;
+        v.name = name;
+        v.mass = b.mass;
+        v.front_axle = b.front_axle;
+        v.rear_axle = b.rear_axle;
+        v.yaw_radius = b.yaw_radius;
+        v.length = b.length;
+        v.width = b.width;
+        v.front_overhang = b.front_overhang;
+        v.approach_course = course;
+        v.approach_sideslip = given.sideslip;
+        v.approach_yaw_rate = 0.0;
+        v.separation_course = given.separation_course;
+        v.separation_speed = given.separation_speed;
+        v.separation_yaw_rate = given.separation_yaw_rate;
+        v.trajectory = given.trajectory;
+        v.stopped = false;
+        v.fixed = false;
         let Some(d) = given.damage else {
-            spare.damage[i] = kept;
+            spare.profiles[i] = kept;
             continue;
         };
-        let mut out = kept.unwrap_or_else(|| Damage {
-            face: Face::Front,
-            profile: CrushProfile::unmeasured(0.0).expect("0 is a width"),
-            offset: 0.0,
-            pdof: None,
+        let mut profile = match kept {
+            Some(p) => p,
+            None => CrushProfile::unmeasured(0.0).expect("0 is a width"),
+        };
+        // Checked above: 2, 4 or 6 depths ≥ 0 over a width > 0.
+        if profile.refill_even(d.width, &d.crush[..d.points]).is_err() {
+            return false;
+        }
+        v.damage = Some(Damage {
+            face: d.face,
+            profile,
+            offset: d.offset,
+            pdof: d.pdof,
             stiffness: d.stiffness,
-            scrape: 0.0,
+            scrape: d.scrape,
             corner: None,
             stiffness_source: d.stiffness_source,
         });
-        // Checked above: 2, 4 or 6 depths ≥ 0 over a width > 0.
-        if out.profile.refill_even(d.width, &d.crush[..d.points]).is_err() {
-            return false;
-        }
-        out.face = d.face;
-        out.offset = d.offset;
-        out.pdof = d.pdof;
-        out.stiffness = d.stiffness;
-        out.stiffness_source = d.stiffness_source;
-        out.scrape = d.scrape;
-        out.corner = None;
-        v.damage = Some(out);
     }
     // The model-error priors follow the stiffness sources and the courses,
     // as a case file's do.

@@ -712,8 +712,9 @@ pub struct Derived {
 }
 
 /// The body of a vehicle: mass and dimensions (SI), what every vehicle of
-/// a case has whatever else is known of it.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+/// a case has whatever else is known of it (the default: all zero, as a
+/// case is blank before it is filled).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct Body {
     /// M (kg).
     pub mass: f64,
