@@ -31,6 +31,7 @@ mod build;
 mod error;
 mod fields;
 mod quantity;
+pub mod row;
 pub mod source;
 pub mod text;
 mod tree;
@@ -73,6 +74,18 @@ impl fmt::Display for Format {
             Format::Json => "JSON",
         })
     }
+}
+
+/// The keys of a case file's tables (the top level, `[[vehicle]]`, its
+/// trajectory, damage, stiffness and scene, `[options]`), each once: for
+/// editors, completion and tests.
+///
+/// ```
+/// let keys = crash_case::keys();
+/// assert!(keys.contains(&"friction") && keys.contains(&"approach_course"));
+/// ```
+pub fn keys() -> Vec<&'static str> {
+    build::keys()
 }
 
 /// Parse and validate the text of a case file.
