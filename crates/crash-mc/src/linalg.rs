@@ -44,6 +44,64 @@ pub(crate) fn cholesky_solve(a: &[f64], b: &[f64]) -> Option<Vec<f64>> {
     Some(x)
 }
 
+/// Eigen-decomposition of a symmetric matrix (row-major, n × n) by cyclic
+/// Jacobi rotations: the eigenvalues and the eigenvectors (`vectors[k]` the
+/// k-th, unit length), unsorted. For the few-dozen-row matrices of the
+/// verdict; converges quadratically.
+/// Reference: G. H. Golub, C. F. Van Loan, Matrix Computations (4th ed.,
+/// 2013), § 8.5 (the cyclic Jacobi method).
+pub(crate) fn symmetric_eigen(a: &[f64], n: usize) -> (Vec<f64>, Vec<Vec<f64>>) {
+    debug_assert_eq!(a.len(), n * n);
+    let mut m = a.to_vec();
+    let mut v = vec![0.0; n * n];
+    for i in 0..n {
+        v[i * n + i] = 1.0;
+    }
+    let norm: f64 = m.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for _sweep in 0..100 {
+        let off: f64 = (0..n)
+            .flat_map(|i| (0..n).filter(move |&j| j != i).map(move |j| (i, j)))
+            .map(|(i, j)| m[i * n + j] * m[i * n + j])
+            .sum::<f64>()
+            .sqrt();
+        if off <= 1e-15 * norm || off == 0.0 {
+            break;
+        }
+        for p in 0..n {
+            for q in p + 1..n {
+                let apq = m[p * n + q];
+                if apq == 0.0 {
+                    continue;
+                }
+                let (app, aqq) = (m[p * n + p], m[q * n + q]);
+                let theta = (aqq - app) / (2.0 * apq);
+                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+                let t = if theta == 0.0 { 1.0 } else { t };
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for k in 0..n {
+                    let (mkp, mkq) = (m[k * n + p], m[k * n + q]);
+                    m[k * n + p] = c * mkp - s * mkq;
+                    m[k * n + q] = s * mkp + c * mkq;
+                }
+                for k in 0..n {
+                    let (mpk, mqk) = (m[p * n + k], m[q * n + k]);
+                    m[p * n + k] = c * mpk - s * mqk;
+                    m[q * n + k] = s * mpk + c * mqk;
+                }
+                for k in 0..n {
+                    let (vkp, vkq) = (v[k * n + p], v[k * n + q]);
+                    v[k * n + p] = c * vkp - s * vkq;
+                    v[k * n + q] = s * vkp + c * vkq;
+                }
+            }
+        }
+    }
+    let values = (0..n).map(|i| m[i * n + i]).collect();
+    let vectors = (0..n).map(|k| (0..n).map(|i| v[i * n + k]).collect()).collect();
+    (values, vectors)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -57,5 +115,27 @@ mod tests {
         assert_relative_eq!(x[0], 0.5, epsilon = 1e-15);
         assert_relative_eq!(x[1], 0.0, epsilon = 1e-15);
         assert!(cholesky_solve(&[1.0, 2.0, 2.0, 1.0], &[1.0, 1.0]).is_none());
+    }
+
+    #[test]
+    fn eigen_of_a_small_matrix() {
+        // [[2, 1], [1, 2]]: eigenvalues 1 and 3, vectors (1, −1)/√2, (1, 1)/√2;
+        // [[4, 1, 0], [1, 3, 1], [0, 1, 2]] rebuilt from its decomposition.
+        let (l, v) = symmetric_eigen(&[2.0, 1.0, 1.0, 2.0], 2);
+        let mut l2 = l.clone();
+        l2.sort_by(f64::total_cmp);
+        assert_relative_eq!(l2[0], 1.0, epsilon = 1e-12);
+        assert_relative_eq!(l2[1], 3.0, epsilon = 1e-12);
+        for (lk, vk) in l.iter().zip(&v) {
+            assert_relative_eq!(2.0 * vk[0] + vk[1], lk * vk[0], epsilon = 1e-12);
+        }
+        let a = [4.0, 1.0, 0.0, 1.0, 3.0, 1.0, 0.0, 1.0, 2.0];
+        let (l, v) = symmetric_eigen(&a, 3);
+        for i in 0..3 {
+            for j in 0..3 {
+                let r: f64 = (0..3).map(|k| l[k] * v[k][i] * v[k][j]).sum();
+                assert_relative_eq!(r, a[i * 3 + j], epsilon = 1e-12);
+            }
+        }
     }
 }

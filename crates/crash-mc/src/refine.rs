@@ -284,6 +284,8 @@ struct SetUp<'a> {
     /// σ_model and σ_inputs of each reconciled pair (SI).
     model: Vec<f64>,
     propagated: Vec<f64>,
+    /// The verdict's test at the nominal inputs.
+    test: Option<PairTest>,
 }
 
 /// The unknowns' bounds in sd of each free input: [(min − x0)/sd, (max − x0)/sd],
@@ -346,11 +348,21 @@ fn set_up<'a>(
         propagated[k] = norm2(&jac0[k]).sqrt();
         pb.sigma[k] = propagated[k].hypot(model[k]);
     }
+    let d0: Vec<f64> = pb
+        .pairs
+        .iter()
+        .map(|&(k, dim)| difference(dim, rows[k].damage.unwrap_or(0.0), rows[k].site.unwrap_or(0.0)))
+        .collect();
+    let combination = crate::combine::combine(case)?;
+    let base = |kind: PairKind, vehicle: Option<usize>| combination.get(kind, vehicle).map(|c| c.value);
+    let columns = model_columns(case, &nominal, &pb.pairs, &base);
+    let test = pair_test(&d0, &jac0, &columns, &hypotheses(inputs, &pb.free, &pb.x0));
     Ok(SetUp {
         pb,
         nominal,
         model,
         propagated,
+        test,
     })
 }
 
@@ -477,6 +489,330 @@ fn findings(
         }
     }
     (reconciled, out)
+}
+
+
+/// Baarda's critical value for one input's test: the two-sided 0.1 % point
+/// of the standard normal (α₀ = 0.001, the geodetic convention for data
+/// snooping).
+/// Reference: W. Baarda, "A testing procedure for use in geodetic networks",
+/// Netherlands Geodetic Commission, Publications on Geodesy 2(5), 1968.
+pub const W_LIMIT: f64 = 3.290_526_731_491_926;
+/// Eigenvalues of the pairs' correlation matrix below this fraction of the
+/// largest are taken as exact identities (e.g. m₁ΔV₁ = m₂ΔV₂ in both
+/// branches): those directions are left out of the test and its degrees of
+/// freedom.
+const RANK_TOLERANCE: f64 = 1e-6;
+/// Model-error draw for the columns of M (central differences, in sd).
+const MODEL_STEP: f64 = 0.1;
+
+/// One hypothesis of the verdict: a single input (or one vehicle's crush
+/// profile as a whole) wrong by more than its stated uncertainty.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Suspect {
+    /// The input's path, or "vehicle[i].damage.crush" for a whole profile.
+    pub path: String,
+    /// Baarda's w: the standardised correction the pairs ask of it (N(0, 1)
+    /// when the inputs are right).
+    pub w: f64,
+    /// The move that would explain the pairs (first order): in the input's
+    /// sd; for a profile, the relative change of every depth (−0.5: halved).
+    pub moved: f64,
+    /// True for a whole crush profile (`moved` relative), false for one input (`moved` in sd).
+    pub profile: bool,
+}
+
+/// The verdict's test of the pairs at the nominal inputs (linear-Gaussian):
+/// see [`pair_test`].
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PairTest {
+    /// T² = dᵀ C⁺ d, the pairs' Mahalanobis distance.
+    pub statistic: f64,
+    /// The rank of C: the independent differences.
+    pub degrees_of_freedom: usize,
+    /// The 99 % point of χ²(rank).
+    pub limit: f64,
+    /// Every hypothesis, largest |w| first.
+    pub suspects: Vec<Suspect>,
+    /// Each pair's difference d_k and its sd √C_kk (SI), and the part of
+    /// C_kk from the stated inputs, in the order of the reconciled pairs.
+    pub differences: Vec<(f64, f64, f64)>,
+}
+
+impl PairTest {
+    /// The global test fails: T² above its limit.
+    pub fn global_fails(&self) -> bool {
+        self.statistic > self.limit
+    }
+
+    /// The hypotheses whose |w| exceeds [`W_LIMIT`].
+    pub fn failing(&self) -> impl Iterator<Item = &Suspect> {
+        self.suspects.iter().filter(|s| s.w.abs() > W_LIMIT)
+    }
+}
+
+/// The columns of M: how one standard normal model-error draw of each
+/// branch and kind of pair moves the pairs' differences, as
+/// [`ModelErrors::apply`](crate::model_error::ModelErrors::apply) moves
+/// `crash mc`'s samples (one draw per branch and kind, shared by the two
+/// vehicles; the damage ΔV error passed on to 5.1), but with each prior
+/// taken at the quantity's best estimate `base(kind, vehicle)` (the
+/// combination) instead of at the branch's own value: a model error is a
+/// fraction of the true value, and a branch made wrong by a wrong input
+/// must not widen its own tolerance (a doubled crush profile doubles the
+/// damage ΔV's 15 %). Zero columns dropped.
+fn model_columns(
+    case: &Case,
+    rec: &Reconstruction,
+    pairs: &[(usize, Dimension)],
+    base: &dyn Fn(PairKind, Option<usize>) -> Option<f64>,
+) -> Vec<Vec<f64>> {
+    use crate::model_error::{Draws, ModelErrors};
+    let priors = crash_core::agreement::priors_with_stated(case);
+    let errors = ModelErrors::new(&priors);
+    let rows = pair_values(rec);
+    let diffs = |draws: &Draws| -> Option<Vec<f64>> {
+        let mut r = rec.clone();
+        errors.apply(draws, &mut r);
+        let all = r.pairs();
+        pairs
+            .iter()
+            .map(|&(k, dim)| Some(difference(dim, all[k].damage?, all[k].site?)))
+            .collect()
+    };
+    let mut out = Vec::new();
+    for branch in 0..2 {
+        for kind in PairKind::ALL {
+            let at = |z: f64| {
+                let mut d = Draws::default();
+                let slot = if branch == 0 { &mut d.site } else { &mut d.damage };
+                slot[kind.index()] = z;
+                diffs(&d)
+            };
+            let (Some(a), Some(b)) = (at(-MODEL_STEP), at(MODEL_STEP)) else {
+                continue;
+            };
+            // σ(best estimate)/σ(own value) of this kind for a vehicle (or the impact).
+            let ratio = |vehicle: Option<usize>| -> f64 {
+                let Some(row) = rows.iter().find(|r| r.kind == kind && r.vehicle == vehicle) else {
+                    return 1.0;
+                };
+                let tolerance = priors.tolerance(kind);
+                let e = if branch == 0 { tolerance.site } else { tolerance.damage };
+                let own = if branch == 0 { row.site } else { row.damage };
+                match (own, base(kind, vehicle)) {
+                    (Some(own), Some(best)) if e.sigma(own) > 0.0 => e.sigma(best) / e.sigma(own),
+                    _ => 1.0,
+                }
+            };
+            let per_vehicle = crash_core::agreement::PAIR_ROWS
+                .iter()
+                .any(|&(k, v)| k == kind && v.is_some());
+            let col: Vec<f64> = pairs
+                .iter()
+                .zip(a.iter().zip(&b))
+                .map(|(&(idx, dim), (ya, yb))| {
+                    let vehicle = if per_vehicle { kind_row_vehicle(idx) } else { None };
+                    difference(dim, *yb, *ya) / (2.0 * MODEL_STEP) * ratio(vehicle)
+                })
+                .collect();
+            // One draw for both vehicles where one quantity makes both rows
+            // (E* gives both ΔV in the mass ratio, in both branches, and 5.1
+            // passes them on); one per vehicle where each vehicle's own
+            // geometry enters (4.6c's moment arm, each PDOF estimate).
+            let split = matches!(kind, PairKind::SeparationYawRate | PairKind::ForceAngle);
+            let parts: Vec<Vec<f64>> = if split {
+                (0..2)
+                    .map(|v| {
+                        pairs
+                            .iter()
+                            .zip(&col)
+                            .map(|(&(idx, _), x)| if kind_row_vehicle(idx) == Some(v) { *x } else { 0.0 })
+                            .collect()
+                    })
+                    .collect()
+            } else {
+                vec![col]
+            };
+            out.extend(parts.into_iter().filter(|c| c.iter().any(|v| *v != 0.0)));
+        }
+    }
+    out
+}
+
+/// The vehicle of row `idx` of `Reconstruction::pairs()`.
+fn kind_row_vehicle(idx: usize) -> Option<usize> {
+    crash_core::agreement::PAIR_ROWS[idx].1
+}
+
+/// The pairs' covariance under the stated inputs and the model-error
+/// priors, C = J Jᵀ + M Mᵀ, as its pseudo-inverse applied to vectors.
+struct Covariance {
+    /// √C_kk.
+    scale: Vec<f64>,
+    /// The kept eigenpairs of the correlation matrix D⁻¹ C D⁻¹.
+    values: Vec<f64>,
+    vectors: Vec<Vec<f64>>,
+}
+
+impl Covariance {
+    fn new(jac: &[Vec<f64>], model: &[Vec<f64>]) -> Option<Covariance> {
+        let m = jac.len();
+        let mut c = vec![0.0; m * m];
+        for a in 0..m {
+            for b in 0..m {
+                let inputs: f64 = jac[a].iter().zip(&jac[b]).map(|(x, y)| x * y).sum();
+                let models: f64 = model.iter().map(|col| col[a] * col[b]).sum();
+                c[a * m + b] = inputs + models;
+            }
+        }
+        let scale: Vec<f64> = (0..m).map(|k| c[k * m + k].sqrt()).collect();
+        if scale.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+            return None;
+        }
+        for a in 0..m {
+            for b in 0..m {
+                c[a * m + b] /= scale[a] * scale[b];
+            }
+        }
+        let (values, vectors) = crate::linalg::symmetric_eigen(&c, m);
+        let top = values.iter().copied().fold(0.0, f64::max);
+        let (values, vectors) = values
+            .into_iter()
+            .zip(vectors)
+            .filter(|(l, _)| *l > RANK_TOLERANCE * top)
+            .unzip();
+        Some(Covariance { scale, values, vectors })
+    }
+
+    fn rank(&self) -> usize {
+        self.values.len()
+    }
+
+    /// aᵀ C⁺ b.
+    fn inner(&self, a: &[f64], b: &[f64]) -> f64 {
+        let (a, b): (Vec<f64>, Vec<f64>) = a
+            .iter()
+            .zip(b)
+            .zip(&self.scale)
+            .map(|((x, y), s)| (x / s, y / s))
+            .unzip();
+        self.values
+            .iter()
+            .zip(&self.vectors)
+            .map(|(l, v)| {
+                let pa: f64 = v.iter().zip(&a).map(|(x, y)| x * y).sum();
+                let pb: f64 = v.iter().zip(&b).map(|(x, y)| x * y).sum();
+                pa * pb / l
+            })
+            .sum()
+    }
+}
+
+/// The verdict's test of the pairs' differences `d` (SI) at the nominal
+/// inputs, with `jac` their derivatives per sd of each free input and
+/// `model` the model-error columns ([`model_columns`]).
+///
+/// In the linearised problem d = J z + M w + (the pairs' true agreement,
+/// 0), with the inputs' moves z and the model errors w standard normal,
+/// d ~ N(0, C), C = J Jᵀ + M Mᵀ: the covariance `crash mc` would give the
+/// differences to first order (its samples draw the inputs and one model
+/// error per branch and kind of pair, shared by the two vehicles' rows).
+///
+/// - Global: T² = dᵀ C⁺ d ~ χ²(rank C) — the minimum over z, w of
+///   Σ z² + Σ w² that reconciles the pairs exactly, refine's objective with
+///   the model errors as unknowns and their correlations kept (the old
+///   limit counted correlated rows as independent).
+/// - Each input j (Baarda's data snooping): with a = J e_j, the pairs'
+///   response to it, w_j = aᵀ C⁺ d / √(aᵀ C⁺ a) ~ N(0, 1), the most
+///   powerful test of "input j is off by more than its sd", and
+///   b̂_j = aᵀ C⁺ d / aᵀ C⁺ a the error it would have (in sd). One vehicle's
+///   crush profile as a whole (a = J g, g_k = c_k/sd_k over its depths: all
+///   depths scaled together, a wrong reference line or unit) is tested the
+///   same way.
+///
+/// Reference: W. Baarda (1968), see [`W_LIMIT`]; P. J. G. Teunissen,
+/// Testing Theory (Delft, 2000), ch. 3–4.
+fn pair_test(d: &[f64], jac: &[Vec<f64>], model: &[Vec<f64>], hypotheses: &[(String, Vec<f64>, bool)]) -> Option<PairTest> {
+    let cov = Covariance::new(jac, model)?;
+    let rank = cov.rank();
+    if rank == 0 {
+        return None;
+    }
+    let statistic = cov.inner(d, d);
+    let mut suspects: Vec<Suspect> = hypotheses
+        .iter()
+        .filter_map(|(path, g, profile)| {
+            let a: Vec<f64> = jac.iter().map(|row| row.iter().zip(g).map(|(x, y)| x * y).sum()).collect();
+            let aa = cov.inner(&a, &a);
+            if !(aa > 1e-12) {
+                return None;
+            }
+            let ad = cov.inner(&a, d);
+            Some(Suspect {
+                path: path.clone(),
+                w: ad / aa.sqrt(),
+                // The planted value is b̂ too high: the move back is −b̂.
+                moved: -ad / aa,
+                profile: *profile,
+            })
+        })
+        .collect();
+    suspects.sort_by(|a, b| b.w.abs().total_cmp(&a.w.abs()));
+    let differences = d
+        .iter()
+        .zip(&cov.scale)
+        .zip(jac)
+        .map(|((d, s), row)| (*d, *s, row.iter().map(|x| x * x).sum::<f64>().sqrt()))
+        .collect();
+    Some(PairTest {
+        differences,
+        statistic,
+        degrees_of_freedom: rank,
+        limit: chi2_99(rank),
+        suspects,
+    })
+}
+
+/// The hypotheses of the verdict over the free inputs: each input alone
+/// (g = e_j), and each vehicle's crush profile as a whole when it has
+/// two or more uncertain depths (g_k = c_k/sd_k).
+fn hypotheses(inputs: &Inputs, free: &[usize], x0: &[f64]) -> Vec<(String, Vec<f64>, bool)> {
+    use crash_core::uncertain::Target;
+    let n = free.len();
+    let mut out: Vec<(String, Vec<f64>, bool)> = (0..n)
+        .map(|j| {
+            let mut g = vec![0.0; n];
+            g[j] = 1.0;
+            (inputs.list[free[j]].uncertain.path.clone(), g, false)
+        })
+        .collect();
+    for vehicle in 0..2 {
+        let mut g = vec![0.0; n];
+        let mut count = 0;
+        for (j, &i) in free.iter().enumerate() {
+            if let Target::Crush(v, _) = inputs.list[i].uncertain.target {
+                if v == vehicle {
+                    g[j] = x0[i] / inputs.list[i].sd;
+                    count += 1;
+                }
+            }
+        }
+        if count >= 2 && g.iter().any(|v| *v != 0.0) {
+            out.push((format!("vehicle[{}].damage.crush", vehicle + 1), g, true));
+        }
+    }
+    out
+}
+
+/// The verdict's test of a case at its nominal inputs (no refinement).
+pub fn test(case: &Case) -> Result<PairTest, Error> {
+    let inputs = Inputs::new(case)?;
+    let x0 = inputs.nominals();
+    let free: Vec<usize> = (0..inputs.len()).filter(|&i| inputs.list[i].sd > 0.0).collect();
+    let (lo, hi) = bounds(&inputs, &x0, &free);
+    let s = set_up(case, &inputs, free.clone(), lo, hi)?;
+    s.test.ok_or(Error::NoPairs)
 }
 
 /// Refine the case's uncertain inputs so that its paired outputs agree.
