@@ -27,12 +27,24 @@
 //! residuals [r_k/σ_k; z_i]; the Jacobian by central differences of 0.01 sd
 //! (one-sided at a bound).
 //!
-//! Verdict: with m pairs, Φ after refinement well above m (the 99 % point
-//! of χ² with m degrees of freedom, Wilson–Hilferty) or an input pinned at
-//! its bound with the pairs pulling it further means the pairs cannot be
-//! reconciled within the stated uncertainty: an input is wrong, or its
-//! uncertainty understated. (m is generous: with the penalty, the expected
-//! minimum is at most min(m, inputs).)
+//! Verdict ([`PairTest`], issue 15 criterion (c)): the pairs cannot be
+//! reconciled within the stated uncertainty when
+//!
+//! 1. T² = dᵀ C⁺ d, the pairs' differences d against their covariance
+//!    C = J Jᵀ + M Mᵀ from the stated inputs (J, per sd) and the branches'
+//!    model-error priors (M, one draw per branch and kind of pair as
+//!    `crash mc` samples them, each prior taken at the combined estimate),
+//!    exceeds the 99 % point of χ²(rank C) — the minimum of Σ z² + Σ w²
+//!    over the input moves z and model errors w that reconcile the pairs,
+//!    linearised and iterated (Gauss–Newton) to that minimum; or
+//! 2. one input — or one vehicle's crush profile as a whole — stands out:
+//!    Baarda's w-test, |w| = |aᵀC⁺d|/√(aᵀC⁺a) > 3.29 (α₀ = 0.1 %), a the
+//!    pairs' response to that input; the largest |w| names the input most
+//!    likely wrong, with the value the pairs would give it; or
+//! 3. an input is pinned at its bound with the pairs pulling it further.
+//!
+//! Measured on the synthetic-truth study (docs/validation.md): false alarms
+//! on clean cases, and the share of planted errors it flags.
 
 use crate::inputs::Inputs;
 use crate::sensitivity::{difference, Evaluator};
@@ -92,16 +104,21 @@ pub struct Refinement {
     pub pairs_chi2_after: f64,
     /// Σ z_i² after.
     pub penalty_after: f64,
-    /// The verdict's degrees of freedom: the kinds of pair reconciled
-    /// (each kind's two vehicle rows share their model error).
+    /// The verdict's degrees of freedom: the rank of the pairs' covariance
+    /// ([`PairTest`]; the kinds of pair reconciled when the test could not
+    /// be formed).
     pub degrees_of_freedom: usize,
     /// m, the number of pair rows reconciled.
     pub pairs_reconciled: usize,
-    /// The 99 % point of χ²(m).
+    /// The 99 % point of χ²(degrees of freedom).
     pub chi2_limit: f64,
+    /// The verdict's test ([`PairTest`]): T², its limit, and each input's w.
+    pub test: Option<PairTest>,
     pub iterations: usize,
     pub converged: bool,
-    /// True when Φ after ≤ the limit and no input is pinned at a bound.
+    /// The verdict: true unless the pairs' T² exceeds its limit, or one
+    /// input's |w| exceeds [`W_LIMIT`], or an input is pinned at a bound
+    /// (see [`PairTest`]).
     pub reconciled: bool,
     /// Plain sentences: the verdict, pinned inputs, large moves.
     pub findings: Vec<String>,
@@ -284,8 +301,6 @@ struct SetUp<'a> {
     /// σ_model and σ_inputs of each reconciled pair (SI).
     model: Vec<f64>,
     propagated: Vec<f64>,
-    /// The verdict's test at the nominal inputs.
-    test: Option<PairTest>,
 }
 
 /// The unknowns' bounds in sd of each free input: [(min − x0)/sd, (max − x0)/sd],
@@ -348,21 +363,11 @@ fn set_up<'a>(
         propagated[k] = norm2(&jac0[k]).sqrt();
         pb.sigma[k] = propagated[k].hypot(model[k]);
     }
-    let d0: Vec<f64> = pb
-        .pairs
-        .iter()
-        .map(|&(k, dim)| difference(dim, rows[k].damage.unwrap_or(0.0), rows[k].site.unwrap_or(0.0)))
-        .collect();
-    let combination = crate::combine::combine(case)?;
-    let base = |kind: PairKind, vehicle: Option<usize>| combination.get(kind, vehicle).map(|c| c.value);
-    let columns = model_columns(case, &nominal, &pb.pairs, &base);
-    let test = pair_test(&d0, &jac0, &columns, &hypotheses(inputs, &pb.free, &pb.x0));
     Ok(SetUp {
         pb,
         nominal,
         model,
         propagated,
-        test,
     })
 }
 
@@ -429,40 +434,127 @@ fn pair_changes(case: &Case, s: &SetUp, after: &Reconstruction, d_after: &[Optio
         .collect()
 }
 
-/// The verdict and the plain sentences of the findings.
+/// One hypothesis in words: what the pairs would have the input be.
+fn describe(sp: &Suspect, moves: &[InputMove]) -> String {
+    let num = crate::num;
+    if sp.profile {
+        format!(
+            "{} as a whole (w = {:+.1}): the pairs would have every depth × {}",
+            sp.path,
+            sp.w,
+            num(1.0 + sp.moved)
+        )
+    } else if let Some(mv) = moves.iter().find(|mv| mv.path == sp.path) {
+        format!(
+            "{} (w = {:+.1}): the pairs would have it at {} {}, {:+.1} sd from the stated {}",
+            sp.path,
+            sp.w,
+            num(mv.nominal + sp.moved * mv.sd),
+            mv.unit,
+            sp.moved,
+            num(mv.nominal)
+        )
+    } else {
+        format!("{} (w = {:+.1}, {:+.1} sd)", sp.path, sp.w, sp.moved)
+    }
+}
+
+/// The verdict and the plain sentences of the findings: the rule of
+/// [`Refinement::reconciled`]. `fallback` is the old limit (Φ against χ²₉₉ of the kinds of pair)
+/// for a case whose test could not be formed.
 fn findings(
     phi: f64,
-    (limit, dof): (f64, usize),
+    test: Option<&PairTest>,
+    fallback: (f64, usize),
     m: usize,
     worst: &[(String, f64)],
     moves: &[InputMove],
 ) -> (bool, Vec<String>) {
     let num = crate::num;
-    let reconciled = phi <= limit && !moves.iter().any(|mv| mv.pinned);
+    let pinned = moves.iter().any(|mv| mv.pinned);
+    let top = test.and_then(|t| t.suspects.first());
+    let (global, single) = match test {
+        Some(t) => (t.global_fails(), top.is_some_and(|sp| sp.w.abs() > W_LIMIT)),
+        None => (phi > fallback.0, false),
+    };
+    let reconciled = !(global || single || pinned);
     let mut out = Vec::new();
-    if reconciled {
-        out.push(format!(
+    let furthest: Vec<String> = worst.iter().take(3).map(|(q, t)| format!("{q} ({t:.1} σ)")).collect();
+    match test {
+        Some(t) if reconciled => out.push(format!(
+            "The pairs agree within the stated uncertainty and the branches' model errors: T² = {} for {} \
+             independent differences of {m} pairs (99 % point of χ²({}): {}), and no single input stands out \
+             (largest |w| {:.1}, limit {:.2}).",
+            num(t.statistic),
+            t.degrees_of_freedom,
+            t.degrees_of_freedom,
+            num(t.limit),
+            top.map_or(0.0, |sp| sp.w.abs()),
+            W_LIMIT
+        )),
+        None if reconciled => out.push(format!(
             "The pairs agree within the stated uncertainty after refinement: Φ = {} for {m} pairs \
-             (99 % point of χ²({dof}), one degree of freedom per kind of pair: {}).",
+             (99 % point of χ²({}): {}).",
             num(phi),
-            num(limit)
-        ));
-    } else if phi > limit {
-        let names: Vec<String> = worst.iter().take(3).map(|(q, t)| format!("{q} ({t:.1} σ)")).collect();
-        out.push(format!(
-            "The pairs cannot be reconciled within the stated uncertainty: Φ = {} after refinement \
-             for {m} pairs, above the 99 % point of χ²({dof}), {}. An input is wrong or its uncertainty \
-             understated; furthest apart still: {}.",
-            num(phi),
-            num(limit),
-            names.join(", ")
-        ));
-    } else {
-        out.push(format!(
-            "The pairs cannot be reconciled within the stated uncertainty: an input is pinned at its \
-             bound (Φ = {} for {m} pairs).",
-            num(phi)
-        ));
+            fallback.1,
+            num(fallback.0)
+        )),
+        _ => {
+            let mut why = Vec::new();
+            if let (true, Some(t)) = (global, test) {
+                why.push(format!(
+                    "T² = {} for {} independent differences, above the 99 % point of χ²({}), {}",
+                    num(t.statistic),
+                    t.degrees_of_freedom,
+                    t.degrees_of_freedom,
+                    num(t.limit)
+                ));
+            } else if global {
+                why.push(format!(
+                    "Φ = {} after refinement, above the 99 % point of χ²({}), {}",
+                    num(phi),
+                    fallback.1,
+                    num(fallback.0)
+                ));
+            }
+            if let (true, Some(sp)) = (single, top) {
+                why.push(format!("one input stands out (|w| {:.1} > {:.2})", sp.w.abs(), W_LIMIT));
+            }
+            if pinned {
+                why.push("an input is pinned at its bound".to_string());
+            }
+            out.push(format!(
+                "The pairs cannot be reconciled within the stated uncertainty: {}. An input is wrong or its \
+                 uncertainty understated; furthest apart still after refinement: {}.",
+                why.join("; "),
+                furthest.join(", ")
+            ));
+        }
+    }
+    if let (Some(t), Some(sp)) = (test, top) {
+        if single {
+            let alike: Vec<String> = t.suspects[1..]
+                .iter()
+                .filter(|o| o.alike.abs() >= ALIKE && o.w.abs() > W_LIMIT)
+                .take(4)
+                .map(|o| format!("{} (w = {:+.1})", o.path, o.w))
+                .collect();
+            let mut sentence = format!("Most likely wrong (Baarda's w-test): {}.", describe(sp, moves));
+            if !alike.is_empty() {
+                sentence.push_str(&format!(
+                    " These pairs cannot tell it from: {} (correlation ≥ {ALIKE}).",
+                    alike.join(", ")
+                ));
+            }
+            out.push(sentence);
+        } else if global {
+            out.push(format!(
+                "No single input explains the disagreement (largest |w| {:.1}: {}): several inputs are off, \
+                 or a model error is beyond its prior.",
+                sp.w.abs(),
+                sp.path
+            ));
+        }
     }
     for mv in moves {
         if mv.pinned {
@@ -491,18 +583,26 @@ fn findings(
     (reconciled, out)
 }
 
-
 /// Baarda's critical value for one input's test: the two-sided 0.1 % point
 /// of the standard normal (α₀ = 0.001, the geodetic convention for data
 /// snooping).
 /// Reference: W. Baarda, "A testing procedure for use in geodetic networks",
 /// Netherlands Geodetic Commission, Publications on Geodesy 2(5), 1968.
 pub const W_LIMIT: f64 = 3.290_526_731_491_926;
+/// The standard normal's 80 % point: the power of Baarda's minimal
+/// detectable bias.
+const Z80: f64 = 0.841_621_233_572_914_3;
 /// Eigenvalues of the pairs' correlation matrix below this fraction of the
 /// largest are taken as exact identities (e.g. m₁ΔV₁ = m₂ΔV₂ in both
 /// branches): those directions are left out of the test and its degrees of
 /// freedom.
 const RANK_TOLERANCE: f64 = 1e-6;
+/// Two hypotheses whose w correlate at least this much are reported as
+/// not separable by the pairs.
+pub const ALIKE: f64 = 0.9;
+/// Gauss–Newton steps of the verdict's linearisation (it stops earlier when
+/// converged).
+const VERDICT_ITERATIONS: usize = 10;
 /// Model-error draw for the columns of M (central differences, in sd).
 const MODEL_STEP: f64 = 0.1;
 
@@ -520,6 +620,13 @@ pub struct Suspect {
     pub moved: f64,
     /// True for a whole crush profile (`moved` relative), false for one input (`moved` in sd).
     pub profile: bool,
+    /// The smallest error of it the test finds with 80 % probability
+    /// (Baarda's minimal detectable bias, ∇ = (W_LIMIT + 0.84)/√(aᵀ C⁺ a)),
+    /// in the units of `moved`.
+    pub detectable: f64,
+    /// The correlation of its w with the top suspect's (1 for the top one):
+    /// near ±1, the pairs cannot tell the two apart.
+    pub alike: f64,
 }
 
 /// The verdict's test of the pairs at the nominal inputs (linear-Gaussian):
@@ -551,6 +658,34 @@ impl PairTest {
     }
 }
 
+/// One row of the verdict's test: a reconciled pair's difference
+/// (damage − site), by its index in `Reconstruction::pairs()`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Row {
+    index: usize,
+    dim: Dimension,
+}
+
+impl Row {
+    fn value(self, all: &[crash_core::agreement::PairValues]) -> Option<f64> {
+        let p = &all[self.index];
+        Some(difference(self.dim, p.damage?, p.site?))
+    }
+
+    /// The vehicle the row belongs to.
+    fn vehicle(self) -> Option<usize> {
+        kind_row_vehicle(self.index)
+    }
+}
+
+/// The values of `rows` in `rec`; `None` if one is missing or not finite.
+fn row_values(rows: &[Row], rec: &Reconstruction) -> Option<Vec<f64>> {
+    let all = pair_values(rec);
+    rows.iter()
+        .map(|r| r.value(&all).filter(|v| v.is_finite()))
+        .collect()
+}
+
 /// The columns of M: how one standard normal model-error draw of each
 /// branch and kind of pair moves the pairs' differences, as
 /// [`ModelErrors::apply`](crate::model_error::ModelErrors::apply) moves
@@ -564,7 +699,7 @@ impl PairTest {
 fn model_columns(
     case: &Case,
     rec: &Reconstruction,
-    pairs: &[(usize, Dimension)],
+    pairs: &[Row],
     base: &dyn Fn(PairKind, Option<usize>) -> Option<f64>,
 ) -> Vec<Vec<f64>> {
     use crate::model_error::{Draws, ModelErrors};
@@ -574,11 +709,7 @@ fn model_columns(
     let diffs = |draws: &Draws| -> Option<Vec<f64>> {
         let mut r = rec.clone();
         errors.apply(draws, &mut r);
-        let all = r.pairs();
-        pairs
-            .iter()
-            .map(|&(k, dim)| Some(difference(dim, all[k].damage?, all[k].site?)))
-            .collect()
+        row_values(pairs, &r)
     };
     let mut out = Vec::new();
     for branch in 0..2 {
@@ -601,7 +732,7 @@ fn model_columns(
                 let e = if branch == 0 { tolerance.site } else { tolerance.damage };
                 let own = if branch == 0 { row.site } else { row.damage };
                 match (own, base(kind, vehicle)) {
-                    (Some(own), Some(best)) if e.sigma(own) > 0.0 => e.sigma(best) / e.sigma(own),
+                    (Some(own), Some(best)) if e.sigma(own) > 0.0 && best.is_finite() => e.sigma(best) / e.sigma(own),
                     _ => 1.0,
                 }
             };
@@ -611,9 +742,9 @@ fn model_columns(
             let col: Vec<f64> = pairs
                 .iter()
                 .zip(a.iter().zip(&b))
-                .map(|(&(idx, dim), (ya, yb))| {
-                    let vehicle = if per_vehicle { kind_row_vehicle(idx) } else { None };
-                    difference(dim, *yb, *ya) / (2.0 * MODEL_STEP) * ratio(vehicle)
+                .map(|(&row, (ya, yb))| {
+                    let vehicle = if per_vehicle { row.vehicle() } else { None };
+                    difference(row.dim, *yb, *ya) / (2.0 * MODEL_STEP) * ratio(vehicle)
                 })
                 .collect();
             // One draw for both vehicles where one quantity makes both rows
@@ -627,7 +758,7 @@ fn model_columns(
                         pairs
                             .iter()
                             .zip(&col)
-                            .map(|(&(idx, _), x)| if kind_row_vehicle(idx) == Some(v) { *x } else { 0.0 })
+                            .map(|(&row, x)| if row.vehicle() == Some(v) { *x } else { 0.0 })
                             .collect()
                     })
                     .collect()
@@ -689,6 +820,20 @@ impl Covariance {
         self.values.len()
     }
 
+    /// C⁺ b.
+    fn solve(&self, b: &[f64]) -> Vec<f64> {
+        let bs: Vec<f64> = b.iter().zip(&self.scale).map(|(x, s)| x / s).collect();
+        let mut out = vec![0.0; b.len()];
+        for (l, v) in self.values.iter().zip(&self.vectors) {
+            let p: f64 = v.iter().zip(&bs).map(|(x, y)| x * y).sum::<f64>() / l;
+            for (o, vi) in out.iter_mut().zip(v) {
+                *o += p * vi;
+            }
+        }
+        out.iter_mut().zip(&self.scale).for_each(|(o, s)| *o /= s);
+        out
+    }
+
     /// aᵀ C⁺ b.
     fn inner(&self, a: &[f64], b: &[f64]) -> f64 {
         let (a, b): (Vec<f64>, Vec<f64>) = a
@@ -733,14 +878,19 @@ impl Covariance {
 ///
 /// Reference: W. Baarda (1968), see [`W_LIMIT`]; P. J. G. Teunissen,
 /// Testing Theory (Delft, 2000), ch. 3–4.
-fn pair_test(d: &[f64], jac: &[Vec<f64>], model: &[Vec<f64>], hypotheses: &[(String, Vec<f64>, bool)]) -> Option<PairTest> {
+fn pair_test(
+    d: &[f64],
+    jac: &[Vec<f64>],
+    model: &[Vec<f64>],
+    hypotheses: &[(String, Vec<f64>, bool)],
+) -> Option<(PairTest, Vec<f64>)> {
     let cov = Covariance::new(jac, model)?;
     let rank = cov.rank();
     if rank == 0 {
         return None;
     }
     let statistic = cov.inner(d, d);
-    let mut suspects: Vec<Suspect> = hypotheses
+    let mut found: Vec<(Suspect, Vec<f64>, f64)> = hypotheses
         .iter()
         .filter_map(|(path, g, profile)| {
             let a: Vec<f64> = jac.iter().map(|row| row.iter().zip(g).map(|(x, y)| x * y).sum()).collect();
@@ -749,29 +899,43 @@ fn pair_test(d: &[f64], jac: &[Vec<f64>], model: &[Vec<f64>], hypotheses: &[(Str
                 return None;
             }
             let ad = cov.inner(&a, d);
-            Some(Suspect {
+            let suspect = Suspect {
                 path: path.clone(),
                 w: ad / aa.sqrt(),
-                // The planted value is b̂ too high: the move back is −b̂.
+                // The stated value is b̂ off: the move back is −b̂.
                 moved: -ad / aa,
                 profile: *profile,
-            })
+                detectable: (W_LIMIT + Z80) / aa.sqrt(),
+                alike: 1.0,
+            };
+            Some((suspect, a, aa))
         })
         .collect();
-    suspects.sort_by(|a, b| b.w.abs().total_cmp(&a.w.abs()));
+    found.sort_by(|a, b| b.0.w.abs().total_cmp(&a.0.w.abs()));
+    // How alike each hypothesis's signature is to the top one's: the
+    // correlation of their w statistics.
+    if let Some((_, top, top_aa)) = found.first().cloned() {
+        for (suspect, a, aa) in &mut found {
+            suspect.alike = cov.inner(a, &top) / (*aa * top_aa).sqrt();
+        }
+    }
+    let suspects: Vec<Suspect> = found.into_iter().map(|(s, _, _)| s).collect();
     let differences = d
         .iter()
         .zip(&cov.scale)
         .zip(jac)
         .map(|((d, s), row)| (*d, *s, row.iter().map(|x| x * x).sum::<f64>().sqrt()))
         .collect();
-    Some(PairTest {
-        differences,
-        statistic,
-        degrees_of_freedom: rank,
-        limit: chi2_99(rank),
-        suspects,
-    })
+    Some((
+        PairTest {
+            differences,
+            statistic,
+            degrees_of_freedom: rank,
+            limit: chi2_99(rank),
+            suspects,
+        },
+        cov.solve(d),
+    ))
 }
 
 /// The hypotheses of the verdict over the free inputs: each input alone
@@ -805,14 +969,103 @@ fn hypotheses(inputs: &Inputs, free: &[usize], x0: &[f64]) -> Vec<(String, Vec<f
     out
 }
 
-/// The verdict's test of a case at its nominal inputs (no refinement).
-pub fn test(case: &Case) -> Result<PairTest, Error> {
+/// Gauss–Newton iterations of the verdict's linearisation: from z = 0,
+/// the test linearised at z_k (y = r(z_k) − J_k z_k, the rows the
+/// linearisation predicts at the nominal inputs), then z_{k+1} = −J_kᵀ C_k⁺ y,
+/// the inputs' part of the minimum-norm reconciliation; at most
+/// `iterations` steps (0: the test at the nominal inputs).
+fn verdict_test(s: &mut SetUp, case: &Case, combination: &crate::combine::Combination, iterations: usize) -> Option<PairTest> {
+    let base = |kind: PairKind, vehicle: Option<usize>| combination.get(kind, vehicle).map(|c| c.value);
+    let rows: Vec<Row> = s.pb.pairs.iter().map(|&(index, dim)| Row { index, dim }).collect();
+    let hyps = hypotheses(s.pb.ev.inputs, &s.pb.free, &s.pb.x0);
+    let n = s.pb.free.len();
+    let mut z = vec![0.0; n];
+    let mut last = None;
+    for k in 0..=iterations + 1 {
+        let x = s.pb.x(&z);
+        let rec = s.pb.ev.eval(&x);
+        let Some(r) = row_values(&rows, &rec) else {
+            return last;
+        };
+        let jac = row_jacobian(&mut s.pb, &rows, &z, &r);
+        let columns = model_columns(case, &rec, &rows, &base);
+        let y: Vec<f64> = r
+            .iter()
+            .zip(&jac)
+            .map(|(rk, row)| rk - row.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>())
+            .collect();
+        let Some((test, cy)) = pair_test(&y, &jac, &columns, &hyps) else {
+            return last;
+        };
+        last = Some(test);
+        if k >= iterations {
+            break;
+        }
+        let next: Vec<f64> = (0..n)
+            .map(|j| {
+                let v = -jac.iter().zip(&cy).map(|(row, c)| row[j] * c).sum::<f64>();
+                v.clamp(s.pb.lo[j], s.pb.hi[j])
+            })
+            .collect();
+        let step = next.iter().zip(&z).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        z = next;
+        if step < 1e-4 {
+            // Converged: one more linearisation, at the fixed point.
+            let x = s.pb.x(&z);
+            let rec = s.pb.ev.eval(&x);
+            if let Some(r) = row_values(&rows, &rec) {
+                let jac = row_jacobian(&mut s.pb, &rows, &z, &r);
+                let columns = model_columns(case, &rec, &rows, &base);
+                let y: Vec<f64> = r
+                    .iter()
+                    .zip(&jac)
+                    .map(|(rk, row)| rk - row.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>())
+                    .collect();
+                if let Some((test, _)) = pair_test(&y, &jac, &columns, &hyps) {
+                    last = Some(test);
+                }
+            }
+            break;
+        }
+    }
+    last
+}
+
+/// ∂(rows)/∂z_j (SI per sd) at z, central where possible; `r0` the rows at z.
+fn row_jacobian(pb: &mut Problem, rows: &[Row], z: &[f64], r0: &[f64]) -> Vec<Vec<f64>> {
+    let n = z.len();
+    let mut jac = vec![vec![0.0; n]; rows.len()];
+    for j in 0..n {
+        let a = (z[j] - STEP).max(pb.lo[j]);
+        let b = (z[j] + STEP).min(pb.hi[j]);
+        let mut zz = z.to_vec();
+        zz[j] = a;
+        let ra = row_values(rows, &pb.ev.eval(&pb.x(&zz)));
+        zz[j] = b;
+        let rb = row_values(rows, &pb.ev.eval(&pb.x(&zz)));
+        for (k, row) in rows.iter().enumerate() {
+            let dim = row.dim;
+            jac[k][j] = match (&ra, &rb) {
+                (Some(ya), Some(yb)) if b > a => difference(dim, yb[k], ya[k]) / (b - a),
+                (Some(ya), None) if z[j] > a => difference(dim, r0[k], ya[k]) / (z[j] - a),
+                (None, Some(yb)) if b > z[j] => difference(dim, yb[k], r0[k]) / (b - z[j]),
+                _ => 0.0,
+            };
+        }
+    }
+    jac
+}
+
+/// The verdict's test of a case (no refinement), linearised at the nominal
+/// inputs and then `iterations` Gauss–Newton steps on.
+pub fn test(case: &Case, iterations: usize) -> Result<PairTest, Error> {
     let inputs = Inputs::new(case)?;
     let x0 = inputs.nominals();
     let free: Vec<usize> = (0..inputs.len()).filter(|&i| inputs.list[i].sd > 0.0).collect();
     let (lo, hi) = bounds(&inputs, &x0, &free);
-    let s = set_up(case, &inputs, free.clone(), lo, hi)?;
-    s.test.ok_or(Error::NoPairs)
+    let mut s = set_up(case, &inputs, free.clone(), lo, hi)?;
+    let combination = crate::combine::combine(case)?;
+    verdict_test(&mut s, case, &combination, iterations).ok_or(Error::NoPairs)
 }
 
 /// Refine the case's uncertain inputs so that its paired outputs agree.
@@ -823,6 +1076,8 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
     let (lo, hi) = bounds(&inputs, &x0, &free);
     let mut s = set_up(case, &inputs, free.clone(), lo.clone(), hi.clone())?;
     let (m, n) = (s.pb.pairs.len(), free.len());
+    let combined = crate::combine::combine(case)?;
+    let test = verdict_test(&mut s, case, &combined, VERDICT_ITERATIONS);
     let z0 = vec![0.0; n];
     let r0 = s.pb.residuals(&z0).ok_or(Error::NoPairs)?;
     let options = SolveOptions {
@@ -866,15 +1121,23 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
         k.dedup();
         k.len()
     };
-    let limit = chi2_99(kinds);
-    let (reconciled, mut notes) = findings(solution.cost, (limit, kinds), m, &worst, &moves);
+    let (reconciled, mut notes) = findings(
+        solution.cost,
+        test.as_ref(),
+        (chi2_99(kinds), kinds),
+        m,
+        &worst,
+        &moves,
+    );
+    let (dof, limit) = test
+        .as_ref()
+        .map_or((kinds, chi2_99(kinds)), |t| (t.degrees_of_freedom, t.limit));
     if !solution.converged {
         notes.push(format!(
             "The iteration stopped after {} rounds without converging.",
             solution.iterations
         ));
     }
-    let combined = crate::combine::combine(case)?;
     Ok(Refinement {
         inputs: moves,
         most_moved,
@@ -884,9 +1147,10 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
         pairs_chi2_before: norm2(&r0[..m]),
         pairs_chi2_after: norm2(&solution.residuals[..m]),
         penalty_after: norm2(z),
-        degrees_of_freedom: kinds,
+        degrees_of_freedom: dof,
         pairs_reconciled: m,
         chi2_limit: limit,
+        test,
         iterations: solution.iterations,
         converged: solution.converged,
         reconciled,

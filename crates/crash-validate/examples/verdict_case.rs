@@ -19,10 +19,10 @@ fn main() {
     let v2 = (rng.next_u64() & 1) as usize;
     let c = match which.as_str() {
         "course" => planted(&case, Plant::SeparationCourse { vehicle: v1, offset: sign * 30.0 * DEGREE }),
-        "crush" => planted(&case, Plant::Crush { vehicle: v2, factor: 2.0 }),
+        "crush" => planted(&case, Plant::Crush { vehicle: v2, factor: std::env::var("F").ok().and_then(|f| f.parse().ok()).unwrap_or(2.0) }),
         _ => case.clone(),
     };
-    let t = crash_mc::refine::test(&c).unwrap();
+    let t = crash_mc::refine::test(&c, std::env::var("IT").ok().and_then(|f| f.parse().ok()).unwrap_or(0)).unwrap();
     println!("T2 {:.2} limit {:.2} dof {}", t.statistic, t.limit, t.degrees_of_freedom);
     for s in t.suspects.iter().take(8) {
         println!("  {:<40} w {:+.2} moved {:+.2}", s.path, s.w, s.moved);

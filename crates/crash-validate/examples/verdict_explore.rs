@@ -15,12 +15,14 @@ struct Rec {
     maxw: f64,
     top: String,
     planted_w: f64,
+    mdb: f64,
     ok: bool,
 }
 
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(120);
     let opts = StudyOptions::default();
+    let iters: usize = std::env::args().nth(2).and_then(|a| a.parse().ok()).unwrap_or(0);
     let next = std::sync::atomic::AtomicUsize::new(0);
     let mut all: Vec<(usize, Vec<Rec>)> = std::thread::scope(|s| {
         let hs: Vec<_> = (0..2)
@@ -49,7 +51,7 @@ fn main() {
                         let mut recs = Vec::new();
                         for (name, p) in scen {
                             let c = match p { Some(p) => planted(&case, p), None => case.clone() };
-                            let r = crash_mc::refine::test(&c);
+                            let r = crash_mc::refine::test(&c, iters);
                             let rec = match r {
                                 Ok(t) => {
                                     let top = t.suspects.first().map(|s| s.path.clone()).unwrap_or_default();
@@ -59,9 +61,15 @@ fn main() {
                                             Plant::Crush{vehicle, ..} => s.path == format!("vehicle[{}].damage.crush", vehicle+1),
                                         }).map(|s| s.w.abs()).fold(0.0, f64::max)
                                     });
-                                    Rec { name, t2: t.statistic, limit: t.limit, dof: t.degrees_of_freedom, maxw: t.suspects.first().map_or(0.0, |s| s.w.abs()), top, planted_w: pw, ok: true }
+                                    let mdb = p.map_or(f64::NAN, |p| {
+                                        t.suspects.iter().filter(|s| match p {
+                                            Plant::SeparationCourse{..} => p.moved(&s.path, c.units),
+                                            Plant::Crush{vehicle, ..} => s.path == format!("vehicle[{}].damage.crush", vehicle+1),
+                                        }).map(|s| s.detectable).fold(f64::NAN, f64::min)
+                                    });
+                                    Rec { mdb, name, t2: t.statistic, limit: t.limit, dof: t.degrees_of_freedom, maxw: t.suspects.first().map_or(0.0, |s| s.w.abs()), top, planted_w: pw, ok: true }
                                 }
-                                Err(_) => Rec { name, t2: 0.0, limit: 0.0, dof: 0, maxw: 0.0, top: String::new(), planted_w: 0.0, ok: false },
+                                Err(_) => Rec { name, t2: 0.0, limit: 0.0, dof: 0, maxw: 0.0, top: String::new(), planted_w: 0.0, mdb: f64::NAN, ok: false },
                             };
                             recs.push(rec);
                         }
@@ -93,6 +101,16 @@ fn main() {
             recs[0].name, nn, dof, 100.0 * g, 100.0 * w, 100.0 * u, 100.0 * pw,
             q(&t2r, 0.5), q(&t2r, 0.9), q(&t2r, 0.99), q(&mw, 0.5), q(&mw, 0.9), q(&mw, 0.99)
         );
+        if k > 0 {
+            let mut md: Vec<f64> = recs.iter().map(|r| r.mdb).filter(|x| x.is_finite()).collect();
+            md.sort_by(f64::total_cmp);
+            if !md.is_empty() {
+                let size = if recs[0].name.starts_with("course") { recs[0].name[7..].parse::<f64>().unwrap() / 5.0 } else { let f: f64 = recs[0].name[7..].parse().unwrap(); 1.0 - 1.0 / f };
+                let det: Vec<&&Rec> = recs.iter().filter(|r| r.mdb < size).collect();
+                let fl = det.iter().filter(|r| r.maxw > wl || r.t2 > r.limit).count();
+                println!("  planted MDB q10 {:.2} q50 {:.2} q90 {:.2} (plant {:.2}); plant > MDB in {} cases, flagged {}", q(&md, 0.1), q(&md, 0.5), q(&md, 0.9), size, det.len(), fl);
+            }
+        }
         if k == 0 {
             let mut tops: std::collections::BTreeMap<String, usize> = Default::default();
             for r in recs.iter().filter(|r| r.maxw > wl || r.t2 > r.limit) {

@@ -268,48 +268,56 @@ fn priors_section(m: &mut String, s: &Summary) {
     );
 }
 
-/// Refine's verdicts, and Φ against the limits.
+/// Refine's verdicts: how often each test fires, and on what.
 fn verdicts_section(m: &mut String, s: &Summary) {
-    heading(m, "Refine's verdict", None);
+    heading(
+        m,
+        "Refine's verdict",
+        Some("\"cannot be reconciled\" when T² of the pairs exceeds the 99 % point of χ²(rank), or one input's (or one crush profile's) Baarda |w| exceeds 3.29, or an input is pinned at its bound (`crash_mc::refine`)."),
+    );
     let rows = s.verdicts.iter().map(|v| {
         vec![
-            v.cases.to_string(),
+            v.cases.clone(),
             v.n.to_string(),
-            v.flagged.to_string(),
             format!("{} ± {}", pct(v.rate), pct(v.se)),
-            pct(v.moved_over_3sd_rate),
-            format!("{} sd", f1(v.median_largest_move)),
-            v.planted_most_moved_rate.map_or("—".into(), pct),
+            pct(v.global_rate),
+            pct(v.single_rate),
+            pct(v.pinned_rate),
+            v.named_rate.map_or("—".into(), pct),
+            match (v.detectable, v.detectable_flagged_rate) {
+                (Some(k), Some(r)) if k > 0 => format!("{k} ({})", pct(r)),
+                (Some(k), _) => k.to_string(),
+                _ => "—".into(),
+            },
             v.failed.to_string(),
         ]
     });
     table(
         m,
-        "cases | n | \"cannot be reconciled\" | rate ± se | an input moved > 3 sd | median largest move | the planted input moved most | refine failed",
-        "lrrrrrrr",
+        "cases | n | \"cannot be reconciled\" ± se | T² > limit | a single \\|w\\| > 3.29 | pinned | the plant named | plant above its detectable size (flagged) | refine failed",
+        "lrrrrrrrr",
         rows,
     );
     let _ = writeln!(
         m,
-        "\nΦ after refinement against refine's limit (the 99 % point of χ² with one degree of freedom per kind of pair reconciled), and what a limit at the clean cases' own 99th percentile of Φ would flag:\n"
+        "\nThe statistics (medians), the effect of the plant, and refine's own moves:\n"
     );
     let rows = s.verdicts.iter().map(|v| {
         vec![
-            v.cases.to_string(),
+            v.cases.clone(),
             v.effect_abs_percentiles
                 .map_or("—".into(), |p| format!("{:.0} / {:.0} / {:.0} %", p[0], p[1], p[2])),
+            f2(v.statistic_ratio_median),
+            f2(v.largest_w_median),
             f2(v.median_pair_z),
-            f1(v.objective_median),
-            f1(v.objective_p95),
-            f1(v.objective_p99),
-            f1(v.limit_median),
-            pct(v.over_clean_p99),
+            format!("{} sd", f1(v.median_largest_move)),
+            v.planted_most_moved_rate.map_or("—".into(), pct),
         ]
     });
     table(
         m,
-        "cases | the planted vehicle's delta-V moved (\\|change\\| 10th / 50th / 90th pct) | largest pair \\|difference\\|/σ before (median) | Φ median | Φ 95th pct | Φ 99th pct | limit (median) | flagged at the clean 99th pct of Φ",
-        "lrrrrrrr",
+        "cases | the planted vehicle's delta-V moved (\\|change\\| 10th / 50th / 90th pct) | T²/limit | largest \\|w\\| | largest pair \\|difference\\|/σ before | largest move by refine | the planted input moved most",
+        "lrrrrrr",
         rows,
     );
 }

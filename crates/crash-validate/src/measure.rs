@@ -288,11 +288,37 @@ impl Plant {
         }
     }
 
-    /// A short name for the tables.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Plant::SeparationCourse { .. } => "separation course ±30°",
-            Plant::Crush { .. } => "crush profile doubled",
+    /// A short name for the tables: "separation course ±30° (6 sd)",
+    /// "crush profile × 2".
+    pub fn name(&self) -> String {
+        match *self {
+            Plant::SeparationCourse { offset, .. } => {
+                let deg = offset.abs() / crash_core::units::DEGREE;
+                let sd = Errors::default().separation_course / crash_core::units::DEGREE;
+                format!("separation course ±{deg:.0}° ({:.0} sd)", deg / sd)
+            }
+            Plant::Crush { factor, .. } => format!("crush profile × {factor}"),
+        }
+    }
+
+    /// True when the verdict's hypothesis `path` (an input's path, or
+    /// "vehicle[i].damage.crush" for a whole profile) is this plant: the
+    /// planted course, or the planted vehicle's profile as a whole.
+    pub fn is_hypothesis(&self, path: &str, units: UnitSystem) -> bool {
+        match *self {
+            Plant::SeparationCourse { .. } => self.moved(path, units),
+            Plant::Crush { vehicle, .. } => path == format!("vehicle[{}].damage.crush", vehicle + 1),
+        }
+    }
+
+    /// The plant's size in the units of the verdict's `Suspect::moved`
+    /// (the planted error in sd for a course, the relative error of the
+    /// planted depths for a profile: 1 − 1/factor), for its minimal
+    /// detectable bias.
+    pub fn size(&self, sd: f64) -> f64 {
+        match *self {
+            Plant::SeparationCourse { offset, .. } => offset.abs() / sd,
+            Plant::Crush { factor, .. } => (1.0 - 1.0 / factor).abs(),
         }
     }
 }

@@ -16,8 +16,9 @@
 //! - the 2.5 % and 97.5 % points of `crash mc` (`crash_mc::run`, one
 //!   thread per case) for the site and damage impact speeds and delta-V and
 //!   the site force angle,
-//! - refine's verdict on the clean case and on two planted copies: one
-//!   separation course turned 30° (6 sd), and one crush profile doubled.
+//! - refine's verdict on the clean case and on planted copies: one
+//!   separation course turned ±30°, ±60°, ±90° (6, 12, 18 sd), and one
+//!   crush profile × 2, × 3, × 4 ([`PLANTED_COURSES`], [`PLANTED_FACTORS`]).
 
 use crate::generate::{generate, GenOptions, Truth};
 use crate::measure::{measure, measured_case, planted, Errors, Plant};
@@ -240,6 +241,11 @@ impl Row {
     }
 }
 
+/// The planted separation-course errors (degrees, the sign drawn per case).
+pub const PLANTED_COURSES: [f64; 3] = [30.0, 60.0, 90.0];
+/// The planted crush-profile factors.
+pub const PLANTED_FACTORS: [f64; 3] = [2.0, 3.0, 4.0];
+
 /// Refine's verdict on one case.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Verdict {
@@ -252,12 +258,30 @@ pub struct Verdict {
     pub most_moved: Option<String>,
     /// The largest |difference|/σ of a reconciled pair before refinement.
     pub largest_pair_z: Option<f64>,
+    /// The verdict's test: T² and its limit, the largest |w| and its
+    /// hypothesis (`crash_mc::refine::PairTest`).
+    pub statistic: Option<f64>,
+    pub statistic_limit: Option<f64>,
+    pub largest_w: Option<f64>,
+    pub suspect: Option<String>,
+    /// Why it fired: the global test, a single input's w, a pinned input.
+    pub global_fails: bool,
+    pub single_fails: bool,
+    pub pinned: bool,
 }
 
 impl Verdict {
     fn of(r: &crash_mc::Refinement) -> Verdict {
         let most = r.most_moved.map(|k| &r.inputs[k]);
+        let top = r.test.as_ref().and_then(|t| t.suspects.first());
         Verdict {
+            statistic: r.test.as_ref().map(|t| t.statistic),
+            statistic_limit: r.test.as_ref().map(|t| t.limit),
+            largest_w: top.map(|s| s.w.abs()),
+            suspect: top.map(|s| s.path.clone()),
+            global_fails: r.test.as_ref().is_some_and(|t| t.global_fails()),
+            single_fails: top.is_some_and(|s| s.w.abs() > crash_mc::refine::W_LIMIT),
+            pinned: r.inputs.iter().any(|m| m.pinned),
             reconciled: Some(r.reconciled),
             objective_after: Some(r.objective_after),
             chi2_limit: Some(r.chi2_limit),
@@ -281,6 +305,13 @@ impl Verdict {
             largest_move: None,
             most_moved: None,
             largest_pair_z: None,
+            statistic: None,
+            statistic_limit: None,
+            largest_w: None,
+            suspect: None,
+            global_fails: false,
+            single_fails: false,
+            pinned: false,
         }
     }
 }
@@ -293,6 +324,13 @@ pub struct Planted {
     /// the plant acts on (the site's for a course, the damage's for crush).
     pub effect: Option<f64>,
     pub verdict: Verdict,
+    /// The verdict named the plant: its hypothesis (the planted course, the
+    /// planted vehicle's profile as a whole, or one of its depths) is the
+    /// top suspect or cannot be told from it (|correlation| ≥ 0.9) and fails too.
+    pub named: bool,
+    /// The plant is larger than the test's minimal detectable bias for it
+    /// (80 % power at α₀ = 0.1 %, in the test at the planted case).
+    pub detectable: Option<bool>,
 }
 
 /// Everything recorded for one case.
@@ -368,16 +406,19 @@ pub fn run_case(options: &StudyOptions, index: usize) -> CaseResult {
     if let Some(p) = &options.priors {
         case.options.agreement = p.clone();
     }
-    let plants = [
-        Plant::SeparationCourse {
-            vehicle: (rng.next_u64() & 1) as usize,
-            offset: if rng.next_u64() & 1 == 0 { 30.0 } else { -30.0 } * DEGREE,
-        },
-        Plant::Crush {
-            vehicle: (rng.next_u64() & 1) as usize,
-            factor: 2.0,
-        },
-    ];
+    let course_vehicle = (rng.next_u64() & 1) as usize;
+    let sign = if rng.next_u64() & 1 == 0 { 1.0 } else { -1.0 };
+    let crush_vehicle = (rng.next_u64() & 1) as usize;
+    let plants = PLANTED_COURSES
+        .map(|deg| Plant::SeparationCourse {
+            vehicle: course_vehicle,
+            offset: sign * deg * DEGREE,
+        })
+        .into_iter()
+        .chain(PLANTED_FACTORS.map(|factor| Plant::Crush {
+            vehicle: crush_vehicle,
+            factor,
+        }));
     let mc_seed = rng.next_u64();
     let mut failures = Vec::new();
 
@@ -486,11 +527,11 @@ fn planted_verdict(
     failures: &mut Vec<String>,
 ) -> Planted {
     let c = planted(case, p);
-    let v = match crash_mc::refine(&c) {
-        Ok(r) => Verdict::of(&r),
+    let (v, named, detectable) = match crash_mc::refine(&c) {
+        Ok(r) => (Verdict::of(&r), named(&r, &c, p), detectable(&r, &c, p)),
         Err(e) => {
             failures.push(format!("refine, {}: {e}", p.name()));
-            Verdict::failed()
+            (Verdict::failed(), false, None)
         }
     };
     let (vehicle, site) = match p {
@@ -512,7 +553,43 @@ fn planted_verdict(
         plant: p,
         effect,
         verdict: v,
+        named,
+        detectable,
     }
+}
+
+/// The plant's hypothesis in the refinement's test, or one of its inputs
+/// (a depth of the planted profile).
+fn is_plant(p: Plant, path: &str, case: &Case) -> bool {
+    p.is_hypothesis(path, case.units) || p.moved(path, case.units)
+}
+
+/// The verdict named the plant ([`Planted::named`]).
+fn named(r: &crash_mc::Refinement, case: &Case, p: Plant) -> bool {
+    let Some(t) = &r.test else { return false };
+    let limit = crash_mc::refine::W_LIMIT;
+    let Some(top) = t.suspects.first().filter(|s| s.w.abs() > limit) else {
+        return false;
+    };
+    is_plant(p, &top.path, case)
+        || t.suspects
+            .iter()
+            .any(|s| s.w.abs() > limit && s.alike.abs() >= crash_mc::refine::ALIKE && is_plant(p, &s.path, case))
+}
+
+/// The plant against the test's minimal detectable bias ([`Planted::detectable`]).
+fn detectable(r: &crash_mc::Refinement, case: &Case, p: Plant) -> Option<bool> {
+    let t = r.test.as_ref()?;
+    let s = t.suspects.iter().find(|s| p.is_hypothesis(&s.path, case.units))?;
+    let sd = match p {
+        Plant::SeparationCourse { vehicle, .. } => case
+            .uncertain
+            .iter()
+            .find(|u| u.target == crash_core::uncertain::Target::SeparationCourse(vehicle))
+            .map(|u| u.distribution.sd())?,
+        Plant::Crush { .. } => 1.0,
+    };
+    Some(p.size(sd) > s.detectable)
 }
 
 /// crash mc's 2.5–97.5 % intervals of the case against the truth.

@@ -9,9 +9,8 @@
 //! standard error is the binomial √(p(1 − p)/n) at the observed p; the two
 //! vehicles of a case are not independent, so it is a little optimistic.
 
-use crate::measure::Plant;
 use crate::population::Evidence;
-use crate::study::{minus, CaseResult, Estimator, McOutput, Quantity, Row, Study, StudyOptions, Verdict};
+use crate::study::{minus, CaseResult, Estimator, McOutput, Planted, Quantity, Row, Study, StudyOptions, Verdict};
 use crash_core::units::{DEGREE, MPH};
 use serde::Serialize;
 
@@ -134,7 +133,7 @@ pub struct BandRow {
 /// Refine's verdict on one kind of case.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct VerdictRow {
-    pub cases: &'static str,
+    pub cases: String,
     pub n: usize,
     /// "cannot be reconciled" (reconciled false).
     pub flagged: usize,
@@ -163,6 +162,21 @@ pub struct VerdictRow {
     /// Planted cases: the relative change of the planted vehicle's delta-V
     /// in the branch the plant acts on, |change| 10th, 50th, 90th percentiles (%).
     pub effect_abs_percentiles: Option<[f64; 3]>,
+    /// Shares of the cases where the verdict's global test (T² above the
+    /// 99 % point of χ²), a single input's w-test, or a pinned input fired.
+    pub global_rate: f64,
+    pub single_rate: f64,
+    pub pinned_rate: f64,
+    /// Medians of T²/limit and of the largest |w|.
+    pub statistic_ratio_median: f64,
+    pub largest_w_median: f64,
+    /// Planted cases: the verdict named the plant (its share of all cases).
+    pub named: Option<usize>,
+    pub named_rate: Option<f64>,
+    /// Planted cases: how many were larger than the test's minimal
+    /// detectable bias for them, and the share of those flagged.
+    pub detectable: Option<usize>,
+    pub detectable_flagged_rate: Option<f64>,
 }
 
 /// Percentiles of the truth, for the method section.
@@ -681,18 +695,20 @@ fn verdicts_of(o: &StudyOptions, cases: &[CaseResult]) -> Vec<VerdictRow> {
     let clean_phi: Vec<f64> = cases.iter().filter_map(|c| c.clean.objective_after).collect();
     let clean_p99 = percentile(&clean_phi, 99.0);
     let mut verdicts = Vec::new();
-    let clean: Vec<(Option<Plant>, &Verdict)> = cases.iter().map(|c| (None, &c.clean)).collect();
-    verdicts.push(verdict_row("clean (false alarm)", &clean, clean_p99));
+    let clean: Vec<(Option<&Planted>, &Verdict)> = cases.iter().map(|c| (None, &c.clean)).collect();
+    verdicts.push(verdict_row("clean (false alarm)".into(), &clean, clean_p99));
     if o.planted {
-        for (k, name) in [(0, "separation course ±30° (6 sd)"), (1, "crush profile doubled")] {
+        let kinds = cases.first().map_or(0, |c| c.planted.len());
+        for k in 0..kinds {
+            let name = cases[0].planted[k].plant.name();
             let effects: Vec<f64> = cases
                 .iter()
                 .filter_map(|c| c.planted.get(k).and_then(|p| p.effect))
                 .map(|e| 100.0 * e.abs())
                 .collect();
-            let v: Vec<(Option<Plant>, &Verdict)> = cases
+            let v: Vec<(Option<&Planted>, &Verdict)> = cases
                 .iter()
-                .filter_map(|c| c.planted.get(k).map(|p| (Some(p.plant), &p.verdict)))
+                .filter_map(|c| c.planted.get(k).map(|p| (Some(p), &p.verdict)))
                 .collect();
             let mut row = verdict_row(name, &v, clean_p99);
             if !effects.is_empty() {
@@ -710,25 +726,38 @@ fn verdicts_of(o: &StudyOptions, cases: &[CaseResult]) -> Vec<VerdictRow> {
 
 /// The verdict row of one kind of case; `clean_p99` is the clean cases'
 /// 99th percentile of Φ.
-fn verdict_row(name: &'static str, v: &[(Option<Plant>, &Verdict)], clean_p99: f64) -> VerdictRow {
+fn verdict_row(name: String, v: &[(Option<&Planted>, &Verdict)], clean_p99: f64) -> VerdictRow {
     let units = crash_core::units::UnitSystem::Us;
-    let ran: Vec<&(Option<Plant>, &Verdict)> = v.iter().filter(|(_, v)| v.reconciled.is_some()).collect();
+    let ran: Vec<&(Option<&Planted>, &Verdict)> = v.iter().filter(|(_, v)| v.reconciled.is_some()).collect();
     let n = ran.len();
     let flagged = ran.iter().filter(|(_, v)| v.reconciled == Some(false)).count();
     let (r, se) = rate(flagged, n);
     let moves: Vec<f64> = ran.iter().filter_map(|(_, v)| v.largest_move).collect();
     let over = moves.iter().filter(|m| **m > 3.0).count();
-    let found = v.first().and_then(|(p, _)| p.as_ref()).map(|_| {
+    let is_planted = v.first().is_some_and(|(p, _)| p.is_some());
+    let found = is_planted.then(|| {
         ran.iter()
             .filter(|(p, v)| match (p, &v.most_moved) {
-                (Some(p), Some(path)) => p.moved(path, units),
+                (Some(p), Some(path)) => p.plant.moved(path, units),
                 _ => false,
             })
             .count()
     });
+    let named = is_planted.then(|| ran.iter().filter(|(p, _)| p.is_some_and(|p| p.named)).count());
+    let detectable: Vec<&&(Option<&Planted>, &Verdict)> = ran
+        .iter()
+        .filter(|(p, _)| p.is_some_and(|p| p.detectable == Some(true)))
+        .collect();
+    let detectable_flagged = detectable.iter().filter(|(_, v)| v.reconciled == Some(false)).count();
     let phi: Vec<f64> = ran.iter().filter_map(|(_, v)| v.objective_after).collect();
-    let limits: Vec<f64> = ran.iter().filter_map(|(_, v)| v.chi2_limit).collect();
+    let limits: Vec<f64> = ran.iter().filter_map(|(_, v)| v.statistic_limit.or(v.chi2_limit)).collect();
     let pair_z: Vec<f64> = ran.iter().filter_map(|(_, v)| v.largest_pair_z).collect();
+    let ratios: Vec<f64> = ran
+        .iter()
+        .filter_map(|(_, v)| Some(v.statistic? / v.statistic_limit?))
+        .collect();
+    let ws: Vec<f64> = ran.iter().filter_map(|(_, v)| v.largest_w).collect();
+    let share = |f: &dyn Fn(&Verdict) -> bool| rate(ran.iter().filter(|(_, v)| f(v)).count(), n).0;
     VerdictRow {
         objective_median: median(&phi),
         objective_p95: percentile(&phi, 95.0),
@@ -748,6 +777,15 @@ fn verdict_row(name: &'static str, v: &[(Option<Plant>, &Verdict)], clean_p99: f
         median_largest_move: median(&moves),
         planted_most_moved: found,
         planted_most_moved_rate: found.map(|k| rate(k, n).0),
+        global_rate: share(&|v| v.global_fails),
+        single_rate: share(&|v| v.single_fails),
+        pinned_rate: share(&|v| v.pinned),
+        statistic_ratio_median: median(&ratios),
+        largest_w_median: median(&ws),
+        named,
+        named_rate: named.map(|k| rate(k, n).0),
+        detectable: is_planted.then_some(detectable.len()),
+        detectable_flagged_rate: is_planted.then(|| rate(detectable_flagged, detectable.len()).0),
     }
 }
 
