@@ -629,8 +629,8 @@ pub struct Suspect {
     pub alike: f64,
 }
 
-/// The verdict's test of the pairs at the nominal inputs (linear-Gaussian):
-/// see [`pair_test`].
+/// The verdict's test of the pairs (linear-Gaussian, iterated to the
+/// reconciliation): the rule is in the module's documentation.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PairTest {
     /// T² = dᵀ C⁺ d, the pairs' Mahalanobis distance.
@@ -681,9 +681,7 @@ impl Row {
 /// The values of `rows` in `rec`; `None` if one is missing or not finite.
 fn row_values(rows: &[Row], rec: &Reconstruction) -> Option<Vec<f64>> {
     let all = pair_values(rec);
-    rows.iter()
-        .map(|r| r.value(&all).filter(|v| v.is_finite()))
-        .collect()
+    rows.iter().map(|r| r.value(&all).filter(|v| v.is_finite())).collect()
 }
 
 /// The columns of M: how one standard normal model-error draw of each
@@ -893,9 +891,12 @@ fn pair_test(
     let mut found: Vec<(Suspect, Vec<f64>, f64)> = hypotheses
         .iter()
         .filter_map(|(path, g, profile)| {
-            let a: Vec<f64> = jac.iter().map(|row| row.iter().zip(g).map(|(x, y)| x * y).sum()).collect();
+            let a: Vec<f64> = jac
+                .iter()
+                .map(|row| row.iter().zip(g).map(|(x, y)| x * y).sum())
+                .collect();
             let aa = cov.inner(&a, &a);
-            if !(aa > 1e-12) {
+            if aa.is_nan() || aa <= 1e-12 {
                 return None;
             }
             let ad = cov.inner(&a, d);
@@ -974,7 +975,12 @@ fn hypotheses(inputs: &Inputs, free: &[usize], x0: &[f64]) -> Vec<(String, Vec<f
 /// linearisation predicts at the nominal inputs), then z_{k+1} = −J_kᵀ C_k⁺ y,
 /// the inputs' part of the minimum-norm reconciliation; at most
 /// `iterations` steps (0: the test at the nominal inputs).
-fn verdict_test(s: &mut SetUp, case: &Case, combination: &crate::combine::Combination, iterations: usize) -> Option<PairTest> {
+fn verdict_test(
+    s: &mut SetUp,
+    case: &Case,
+    combination: &crate::combine::Combination,
+    iterations: usize,
+) -> Option<PairTest> {
     let base = |kind: PairKind, vehicle: Option<usize>| combination.get(kind, vehicle).map(|c| c.value);
     let rows: Vec<Row> = s.pb.pairs.iter().map(|&(index, dim)| Row { index, dim }).collect();
     let hyps = hypotheses(s.pb.ev.inputs, &s.pb.free, &s.pb.x0);
@@ -1121,14 +1127,7 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
         k.dedup();
         k.len()
     };
-    let (reconciled, mut notes) = findings(
-        solution.cost,
-        test.as_ref(),
-        (chi2_99(kinds), kinds),
-        m,
-        &worst,
-        &moves,
-    );
+    let (reconciled, mut notes) = findings(solution.cost, test.as_ref(), (chi2_99(kinds), kinds), m, &worst, &moves);
     let (dof, limit) = test
         .as_ref()
         .map_or((kinds, chi2_99(kinds)), |t| (t.degrees_of_freedom, t.limit));
@@ -1165,6 +1164,60 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    fn unit(n: usize, j: usize) -> Vec<f64> {
+        let mut g = vec![0.0; n];
+        g[j] = 1.0;
+        g
+    }
+
+    #[test]
+    fn the_test_of_independent_pairs_is_their_sum_of_squares() {
+        // Two pairs, each moved by one input of sd 1 alone, no model error:
+        // C = I. d = (3, 0): T² = 9 on 2 degrees of freedom; input 1's
+        // w = 3 (its response a = e₁, aᵀC⁺d = 3, aᵀC⁺a = 1), it would move
+        // −3 sd, and an error of 3.29 + 0.84 = 4.13 sd is detectable;
+        // input 2's w is 0.
+        let jac = vec![vec![1.0, 0.0], vec![0.0, 1.0]];
+        let hyps = vec![
+            ("a".to_string(), unit(2, 0), false),
+            ("b".to_string(), unit(2, 1), false),
+        ];
+        let (t, _) = pair_test(&[3.0, 0.0], &jac, &[], &hyps).unwrap();
+        assert_relative_eq!(t.statistic, 9.0, epsilon = 1e-12);
+        assert_eq!(t.degrees_of_freedom, 2);
+        assert_eq!(t.suspects[0].path, "a");
+        assert_relative_eq!(t.suspects[0].w, 3.0, epsilon = 1e-12);
+        assert_relative_eq!(t.suspects[0].moved, -3.0, epsilon = 1e-12);
+        assert_relative_eq!(t.suspects[0].detectable, W_LIMIT + Z80, epsilon = 1e-12);
+        assert_relative_eq!(t.suspects[1].w, 0.0, epsilon = 1e-12);
+        assert_relative_eq!(t.suspects[1].alike, 0.0, epsilon = 1e-12);
+        assert!(!t.global_fails());
+    }
+
+    #[test]
+    fn a_shared_model_error_makes_opposite_differences_significant() {
+        // Two rows with one shared model error of sd 1 and small independent
+        // input spreads (0.1): the same difference on both rows is ordinary
+        // (T² ≈ 2·1²/(2 + 0.01) < 1), opposite ones are not (T² = 2/0.01 = 200).
+        let jac = vec![vec![0.1, 0.0], vec![0.0, 0.1]];
+        let model = vec![vec![1.0, 1.0]];
+        let same = pair_test(&[1.0, 1.0], &jac, &model, &[]).unwrap().0;
+        let opposite = pair_test(&[1.0, -1.0], &jac, &model, &[]).unwrap().0;
+        assert_relative_eq!(same.statistic, 2.0 / 2.01, max_relative = 1e-9);
+        assert_relative_eq!(opposite.statistic, 200.0, max_relative = 1e-9);
+        assert!(opposite.global_fails() && !same.global_fails());
+    }
+
+    #[test]
+    fn an_exact_identity_between_rows_is_left_out() {
+        // Both rows move together only (C = [[1, 1], [1, 1]], rank 1): the
+        // test has 1 degree of freedom and d = (1, 1) gives T² = 1.
+        let jac = vec![vec![1.0], vec![1.0]];
+        let (t, _) = pair_test(&[1.0, 1.0], &jac, &[], &[]).unwrap();
+        assert_eq!(t.degrees_of_freedom, 1);
+        assert_relative_eq!(t.statistic, 1.0, epsilon = 1e-9);
+    }
 
     #[test]
     fn chi2_points() {

@@ -141,8 +141,8 @@ fn an_input_that_cannot_explain_the_pairs_is_reported() {
     }
     set_nominal(&mut case, 0, 0.45);
     // With the default model-error priors the damage evidence is too loose
-    // to tell this error from the branches' own (Φ 21.1 against 23.2: see
-    // docs/validation.md for how often refine flags planted errors). A user
+    // to tell this error from the branches' own (see docs/validation.md for
+    // how often refine flags planted errors). A user
     // who trusts both branches to a fifth of the default priors gets the
     // verdict.
     for t in case.options.agreement.tolerances.iter_mut() {
@@ -153,7 +153,17 @@ fn an_input_that_cannot_explain_the_pairs_is_reported() {
     }
     let r = refine(&case).unwrap();
     assert!(!r.reconciled, "{r:#?}");
-    assert!(r.objective_after > r.chi2_limit || r.inputs.iter().any(|m| m.pinned));
+    // The verdict's rule: T² above its limit, or one input's |w| above
+    // Baarda's 3.29, or an input pinned at its bound.
+    let t = r.test.as_ref().expect("the verdict's test");
+    let single = t
+        .suspects
+        .first()
+        .is_some_and(|s| s.w.abs() > crash_mc::refine::W_LIMIT);
+    assert!(
+        t.global_fails() || single || r.inputs.iter().any(|m| m.pinned),
+        "{t:#?}"
+    );
     assert!(r.findings[0].contains("cannot be reconciled"), "{:?}", r.findings);
 }
 

@@ -287,17 +287,55 @@ pub fn refine_text(r: &Refinement) -> String {
     );
     let _ = writeln!(
         s,
-        "Objective Φ = Σ (difference/σ)² + Σ (move/sd)²: before {}, after {} (pairs {}, moves {});\n\
-         {} pairs of {} kinds, 99 % point of χ²({}) = {}\n",
+        "Objective Φ = Σ (difference/σ)² + Σ (move/sd)²: before {}, after {} (pairs {}, moves {})",
         num(r.objective_before),
         num(r.objective_after),
         num(r.pairs_chi2_after),
         num(r.penalty_after),
-        r.pairs_reconciled,
-        r.degrees_of_freedom,
-        r.degrees_of_freedom,
-        num(r.chi2_limit)
     );
+    match &r.test {
+        Some(t) => {
+            let _ = writeln!(
+                s,
+                "Verdict's test: T² = {} for {} independent differences of {} pairs (99 % point of χ²({}) = {});\n\
+                 Baarda's w per input (|w| > {:.2} singles it out; \"would be\": the value the pairs give it, \
+                 \"detectable\": the error it would take to be found with 80 % probability):",
+                num(t.statistic),
+                t.degrees_of_freedom,
+                r.pairs_reconciled,
+                t.degrees_of_freedom,
+                num(t.limit),
+                crash_mc::refine::W_LIMIT
+            );
+            for sp in t.suspects.iter().take(5) {
+                let unit = if sp.profile { "× depths" } else { "sd" };
+                let (moved, detectable) = if sp.profile {
+                    (
+                        format!("× {}", num(1.0 + sp.moved)),
+                        format!("± {} %", num(100.0 * sp.detectable)),
+                    )
+                } else {
+                    (format!("{:+.2} {unit}", sp.moved), format!("{} sd", num(sp.detectable)))
+                };
+                let _ = writeln!(
+                    s,
+                    "  {:<42} w {:>+7.2}   would be {:>12}   detectable {:>10}",
+                    sp.path, sp.w, moved, detectable
+                );
+            }
+            let _ = writeln!(s);
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "{} pairs of {} kinds, 99 % point of χ²({}) = {}\n",
+                r.pairs_reconciled,
+                r.degrees_of_freedom,
+                r.degrees_of_freedom,
+                num(r.chi2_limit)
+            );
+        }
+    }
     let _ = writeln!(
         s,
         "{:<44} {:>8} {:>10} {:>10} {:>9} {:>10}",

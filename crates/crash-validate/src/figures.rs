@@ -586,6 +586,66 @@ pub fn coverage_bars(s: &Summary) -> String {
     svg.finish("coverage of the stated 95 % intervals")
 }
 
+/// Refine's verdict: the share of each kind of case flagged "cannot be
+/// reconciled" with ± 2 se (clean: the false alarms), and the share of the
+/// plants above their detectable size that were flagged (a tick).
+pub fn verdict_bars(s: &Summary) -> String {
+    let rows = &s.verdicts;
+    let (left, top, width, bar_h) = (250.0, 40.0, 420.0, 18.0);
+    let h = top + rows.len() as f64 * (bar_h + 6.0) + 50.0;
+    let mut svg = Svg::new(left + width + 30.0, h);
+    svg.text(
+        (left + width + 30.0) / 2.0,
+        22.0,
+        &format!("refine's verdict \"cannot be reconciled\", {} cases (± 2 se)", s.cases),
+        14.0,
+        "middle",
+    );
+    let x_of = |p: f64| left + p.clamp(0.0, 1.0) * width;
+    let yb = top + rows.len() as f64 * (bar_h + 6.0);
+    for (k, r) in rows.iter().enumerate() {
+        let y = top + k as f64 * (bar_h + 6.0);
+        let colour = if r.cases.starts_with("clean") {
+            COLOURS[1]
+        } else if r.cases.starts_with("separation") {
+            COLOURS[0]
+        } else {
+            COLOURS[2]
+        };
+        if r.rate.is_finite() {
+            svg.rect(left, y, (x_of(r.rate) - left).max(0.5), bar_h, colour);
+            let (a, b) = (x_of(r.rate - 2.0 * r.se), x_of(r.rate + 2.0 * r.se));
+            svg.line((a, y + bar_h / 2.0), (b, y + bar_h / 2.0), "#000", 1.2, false);
+            svg.line((a, y + 3.0), (a, y + bar_h - 3.0), "#000", 1.2, false);
+            svg.line((b, y + 3.0), (b, y + bar_h - 3.0), "#000", 1.2, false);
+        }
+        if let (Some(n), Some(d)) = (r.detectable, r.detectable_flagged_rate) {
+            if n > 0 && d.is_finite() {
+                svg.line((x_of(d), y - 1.0), (x_of(d), y + bar_h + 1.0), "#d62728", 2.0, false);
+            }
+        }
+        svg.text(
+            left - 6.0,
+            y + bar_h - 5.0,
+            &format!("{} ({:.1} %)", r.cases, 100.0 * r.rate),
+            10.5,
+            "end",
+        );
+    }
+    for p in [0.0, 0.2, 0.4, 0.6, 0.8, 1.0] {
+        svg.line((x_of(p), yb), (x_of(p), yb + 4.0), "#444", 1.0, false);
+        svg.text(x_of(p), yb + 16.0, &format!("{:.0}", 100.0 * p), 10.0, "middle");
+    }
+    svg.text(
+        left + width / 2.0,
+        yb + 34.0,
+        "share flagged (%); red tick: share flagged of the plants above their detectable size",
+        10.5,
+        "middle",
+    );
+    svg.finish("refine's verdict")
+}
+
 /// Calibration: empirical against nominal coverage of ± z intervals for
 /// the combined estimate and each branch (speeds), and the histogram of the
 /// combined z-scores against the standard normal.
@@ -711,6 +771,7 @@ pub fn all(s: &Summary) -> Vec<(&'static str, String)> {
         ("errors-pdof.svg", error_histograms(s, Quantity::Pdof)),
         ("coverage.svg", coverage_bars(s)),
         ("calibration.svg", calibration(s)),
+        ("verdict.svg", verdict_bars(s)),
     ]
 }
 

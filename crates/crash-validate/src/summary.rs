@@ -750,7 +750,10 @@ fn verdict_row(name: String, v: &[(Option<&Planted>, &Verdict)], clean_p99: f64)
         .collect();
     let detectable_flagged = detectable.iter().filter(|(_, v)| v.reconciled == Some(false)).count();
     let phi: Vec<f64> = ran.iter().filter_map(|(_, v)| v.objective_after).collect();
-    let limits: Vec<f64> = ran.iter().filter_map(|(_, v)| v.statistic_limit.or(v.chi2_limit)).collect();
+    let limits: Vec<f64> = ran
+        .iter()
+        .filter_map(|(_, v)| v.statistic_limit.or(v.chi2_limit))
+        .collect();
     let pair_z: Vec<f64> = ran.iter().filter_map(|(_, v)| v.largest_pair_z).collect();
     let ratios: Vec<f64> = ran
         .iter()

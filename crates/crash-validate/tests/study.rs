@@ -112,7 +112,7 @@ fn the_summary_writes_its_tables_and_figures() {
     assert_eq!(json["cases"], 6);
     let dir = std::env::temp_dir().join(format!("crash-validate-test-{}", std::process::id()));
     let written = crash_validate::figures::write_all(&s, &dir).unwrap();
-    assert_eq!(written.len(), 7);
+    assert_eq!(written.len(), 8);
     for p in &written {
         let text = std::fs::read_to_string(p).unwrap();
         if p.extension().is_some_and(|e| e == "svg") {
