@@ -19,7 +19,8 @@ fn json_summary_of_a_small_study() {
     assert_eq!(v["cases"], 3);
     assert_eq!(v["seed"], 1);
     assert!(v["errors"].as_array().is_some_and(|e| e.len() == 15));
-    assert!(v["verdicts"].as_array().is_some_and(|e| e.len() == 3));
+    // Clean, and the six plants (courses ±30/60/90°, crush × 2/3/4).
+    assert!(v["verdicts"].as_array().is_some_and(|e| e.len() == 7));
 }
 
 #[test]
@@ -40,6 +41,7 @@ fn output_directory_gets_the_tables_and_figures() {
         "errors-pdof.svg",
         "coverage.svg",
         "calibration.svg",
+        "verdict.svg",
     ] {
         assert!(dir.join(name).is_file(), "{name}");
     }

@@ -606,7 +606,7 @@ pub fn verdict_bars(s: &Summary) -> String {
     for (k, r) in rows.iter().enumerate() {
         let y = top + k as f64 * (bar_h + 6.0);
         let colour = if r.cases.starts_with("clean") {
-            COLOURS[1]
+            "#7f7f7f"
         } else if r.cases.starts_with("separation") {
             COLOURS[0]
         } else {
