@@ -27,12 +27,24 @@
 //! residuals [r_k/σ_k; z_i]; the Jacobian by central differences of 0.01 sd
 //! (one-sided at a bound).
 //!
-//! Verdict: with m pairs, Φ after refinement well above m (the 99 % point
-//! of χ² with m degrees of freedom, Wilson–Hilferty) or an input pinned at
-//! its bound with the pairs pulling it further means the pairs cannot be
-//! reconciled within the stated uncertainty: an input is wrong, or its
-//! uncertainty understated. (m is generous: with the penalty, the expected
-//! minimum is at most min(m, inputs).)
+//! Verdict ([`PairTest`], issue 15 criterion (c)): the pairs cannot be
+//! reconciled within the stated uncertainty when
+//!
+//! 1. T² = dᵀ C⁺ d, the pairs' differences d against their covariance
+//!    C = J Jᵀ + M Mᵀ from the stated inputs (J, per sd) and the branches'
+//!    model-error priors (M, one draw per branch and kind of pair as
+//!    `crash mc` samples them, each prior taken at the combined estimate),
+//!    exceeds the 99 % point of χ²(rank C) — the minimum of Σ z² + Σ w²
+//!    over the input moves z and model errors w that reconcile the pairs,
+//!    linearised and iterated (Gauss–Newton) to that minimum; or
+//! 2. one input — or one vehicle's crush profile as a whole — stands out:
+//!    Baarda's w-test, |w| = |aᵀC⁺d|/√(aᵀC⁺a) > 3.29 (α₀ = 0.1 %), a the
+//!    pairs' response to that input; the largest |w| names the input most
+//!    likely wrong, with the value the pairs would give it; or
+//! 3. an input is pinned at its bound with the pairs pulling it further.
+//!
+//! Measured on the synthetic-truth study (docs/validation.md): false alarms
+//! on clean cases, and the share of planted errors it flags.
 
 use crate::inputs::Inputs;
 use crate::sensitivity::{difference, Evaluator};
@@ -92,16 +104,21 @@ pub struct Refinement {
     pub pairs_chi2_after: f64,
     /// Σ z_i² after.
     pub penalty_after: f64,
-    /// The verdict's degrees of freedom: the kinds of pair reconciled
-    /// (each kind's two vehicle rows share their model error).
+    /// The verdict's degrees of freedom: the rank of the pairs' covariance
+    /// ([`PairTest`]; the kinds of pair reconciled when the test could not
+    /// be formed).
     pub degrees_of_freedom: usize,
     /// m, the number of pair rows reconciled.
     pub pairs_reconciled: usize,
-    /// The 99 % point of χ²(m).
+    /// The 99 % point of χ²(degrees of freedom).
     pub chi2_limit: f64,
+    /// The verdict's test ([`PairTest`]): T², its limit, and each input's w.
+    pub test: Option<PairTest>,
     pub iterations: usize,
     pub converged: bool,
-    /// True when Φ after ≤ the limit and no input is pinned at a bound.
+    /// The verdict: true unless the pairs' T² exceeds its limit, or one
+    /// input's |w| exceeds [`W_LIMIT`], or an input is pinned at a bound
+    /// (see [`PairTest`]).
     pub reconciled: bool,
     /// Plain sentences: the verdict, pinned inputs, large moves.
     pub findings: Vec<String>,
@@ -417,40 +434,127 @@ fn pair_changes(case: &Case, s: &SetUp, after: &Reconstruction, d_after: &[Optio
         .collect()
 }
 
-/// The verdict and the plain sentences of the findings.
+/// One hypothesis in words: what the pairs would have the input be.
+fn describe(sp: &Suspect, moves: &[InputMove]) -> String {
+    let num = crate::num;
+    if sp.profile {
+        format!(
+            "{} as a whole (w = {:+.1}): the pairs would have every depth × {}",
+            sp.path,
+            sp.w,
+            num(1.0 + sp.moved)
+        )
+    } else if let Some(mv) = moves.iter().find(|mv| mv.path == sp.path) {
+        format!(
+            "{} (w = {:+.1}): the pairs would have it at {} {}, {:+.1} sd from the stated {}",
+            sp.path,
+            sp.w,
+            num(mv.nominal + sp.moved * mv.sd),
+            mv.unit,
+            sp.moved,
+            num(mv.nominal)
+        )
+    } else {
+        format!("{} (w = {:+.1}, {:+.1} sd)", sp.path, sp.w, sp.moved)
+    }
+}
+
+/// The verdict and the plain sentences of the findings: the rule of
+/// [`Refinement::reconciled`]. `fallback` is the old limit (Φ against χ²₉₉ of the kinds of pair)
+/// for a case whose test could not be formed.
 fn findings(
     phi: f64,
-    (limit, dof): (f64, usize),
+    test: Option<&PairTest>,
+    fallback: (f64, usize),
     m: usize,
     worst: &[(String, f64)],
     moves: &[InputMove],
 ) -> (bool, Vec<String>) {
     let num = crate::num;
-    let reconciled = phi <= limit && !moves.iter().any(|mv| mv.pinned);
+    let pinned = moves.iter().any(|mv| mv.pinned);
+    let top = test.and_then(|t| t.suspects.first());
+    let (global, single) = match test {
+        Some(t) => (t.global_fails(), top.is_some_and(|sp| sp.w.abs() > W_LIMIT)),
+        None => (phi > fallback.0, false),
+    };
+    let reconciled = !(global || single || pinned);
     let mut out = Vec::new();
-    if reconciled {
-        out.push(format!(
+    let furthest: Vec<String> = worst.iter().take(3).map(|(q, t)| format!("{q} ({t:.1} σ)")).collect();
+    match test {
+        Some(t) if reconciled => out.push(format!(
+            "The pairs agree within the stated uncertainty and the branches' model errors: T² = {} for {} \
+             independent differences of {m} pairs (99 % point of χ²({}): {}), and no single input stands out \
+             (largest |w| {:.1}, limit {:.2}).",
+            num(t.statistic),
+            t.degrees_of_freedom,
+            t.degrees_of_freedom,
+            num(t.limit),
+            top.map_or(0.0, |sp| sp.w.abs()),
+            W_LIMIT
+        )),
+        None if reconciled => out.push(format!(
             "The pairs agree within the stated uncertainty after refinement: Φ = {} for {m} pairs \
-             (99 % point of χ²({dof}), one degree of freedom per kind of pair: {}).",
+             (99 % point of χ²({}): {}).",
             num(phi),
-            num(limit)
-        ));
-    } else if phi > limit {
-        let names: Vec<String> = worst.iter().take(3).map(|(q, t)| format!("{q} ({t:.1} σ)")).collect();
-        out.push(format!(
-            "The pairs cannot be reconciled within the stated uncertainty: Φ = {} after refinement \
-             for {m} pairs, above the 99 % point of χ²({dof}), {}. An input is wrong or its uncertainty \
-             understated; furthest apart still: {}.",
-            num(phi),
-            num(limit),
-            names.join(", ")
-        ));
-    } else {
-        out.push(format!(
-            "The pairs cannot be reconciled within the stated uncertainty: an input is pinned at its \
-             bound (Φ = {} for {m} pairs).",
-            num(phi)
-        ));
+            fallback.1,
+            num(fallback.0)
+        )),
+        _ => {
+            let mut why = Vec::new();
+            if let (true, Some(t)) = (global, test) {
+                why.push(format!(
+                    "T² = {} for {} independent differences, above the 99 % point of χ²({}), {}",
+                    num(t.statistic),
+                    t.degrees_of_freedom,
+                    t.degrees_of_freedom,
+                    num(t.limit)
+                ));
+            } else if global {
+                why.push(format!(
+                    "Φ = {} after refinement, above the 99 % point of χ²({}), {}",
+                    num(phi),
+                    fallback.1,
+                    num(fallback.0)
+                ));
+            }
+            if let (true, Some(sp)) = (single, top) {
+                why.push(format!("one input stands out (|w| {:.1} > {:.2})", sp.w.abs(), W_LIMIT));
+            }
+            if pinned {
+                why.push("an input is pinned at its bound".to_string());
+            }
+            out.push(format!(
+                "The pairs cannot be reconciled within the stated uncertainty: {}. An input is wrong or its \
+                 uncertainty understated; furthest apart still after refinement: {}.",
+                why.join("; "),
+                furthest.join(", ")
+            ));
+        }
+    }
+    if let (Some(t), Some(sp)) = (test, top) {
+        if single {
+            let alike: Vec<String> = t.suspects[1..]
+                .iter()
+                .filter(|o| o.alike.abs() >= ALIKE && o.w.abs() > W_LIMIT)
+                .take(4)
+                .map(|o| format!("{} (w = {:+.1})", o.path, o.w))
+                .collect();
+            let mut sentence = format!("Most likely wrong (Baarda's w-test): {}.", describe(sp, moves));
+            if !alike.is_empty() {
+                sentence.push_str(&format!(
+                    " These pairs cannot tell it from: {} (correlation ≥ {ALIKE}).",
+                    alike.join(", ")
+                ));
+            }
+            out.push(sentence);
+        } else if global {
+            out.push(format!(
+                "No single input explains the disagreement (largest |w| {:.1}: {}): several inputs are off, \
+                 or a model error is beyond its prior.",
+                sp.w.abs(),
+                sp.path
+            ));
+        }
     }
     for mv in moves {
         if mv.pinned {
@@ -479,6 +583,497 @@ fn findings(
     (reconciled, out)
 }
 
+/// Baarda's critical value for one input's test: the two-sided 0.1 % point
+/// of the standard normal (α₀ = 0.001, the geodetic convention for data
+/// snooping).
+/// Reference: W. Baarda, "A testing procedure for use in geodetic networks",
+/// Netherlands Geodetic Commission, Publications on Geodesy 2(5), 1968.
+pub const W_LIMIT: f64 = 3.290_526_731_491_926;
+/// The standard normal's 80 % point: the power of Baarda's minimal
+/// detectable bias.
+const Z80: f64 = 0.841_621_233_572_914_3;
+/// Eigenvalues of the pairs' correlation matrix below this fraction of the
+/// largest are taken as exact identities (e.g. m₁ΔV₁ = m₂ΔV₂ in both
+/// branches): those directions are left out of the test and its degrees of
+/// freedom.
+const RANK_TOLERANCE: f64 = 1e-6;
+/// Two hypotheses whose w correlate at least this much are reported as
+/// not separable by the pairs.
+pub const ALIKE: f64 = 0.9;
+/// Gauss–Newton steps of the verdict's linearisation (it stops earlier when
+/// converged).
+const VERDICT_ITERATIONS: usize = 10;
+/// Model-error draw for the columns of M (central differences, in sd).
+const MODEL_STEP: f64 = 0.1;
+
+/// One hypothesis of the verdict: a single input (or one vehicle's crush
+/// profile as a whole) wrong by more than its stated uncertainty.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Suspect {
+    /// The input's path, or "vehicle[i].damage.crush" for a whole profile.
+    pub path: String,
+    /// Baarda's w: the standardised correction the pairs ask of it (N(0, 1)
+    /// when the inputs are right).
+    pub w: f64,
+    /// The move that would explain the pairs (first order): in the input's
+    /// sd; for a profile, the relative change of every depth (−0.5: halved).
+    pub moved: f64,
+    /// True for a whole crush profile (`moved` relative), false for one input (`moved` in sd).
+    pub profile: bool,
+    /// The smallest error of it the test finds with 80 % probability
+    /// (Baarda's minimal detectable bias, ∇ = (W_LIMIT + 0.84)/√(aᵀ C⁺ a)),
+    /// in the units of `moved`.
+    pub detectable: f64,
+    /// The correlation of its w with the top suspect's (1 for the top one):
+    /// near ±1, the pairs cannot tell the two apart.
+    pub alike: f64,
+}
+
+/// The verdict's test of the pairs (linear-Gaussian, iterated to the
+/// reconciliation): the rule is in the module's documentation.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PairTest {
+    /// T² = dᵀ C⁺ d, the pairs' Mahalanobis distance.
+    pub statistic: f64,
+    /// The rank of C: the independent differences.
+    pub degrees_of_freedom: usize,
+    /// The 99 % point of χ²(rank).
+    pub limit: f64,
+    /// Every hypothesis, largest |w| first.
+    pub suspects: Vec<Suspect>,
+    /// Each pair's difference d_k and its sd √C_kk (SI), and the part of
+    /// C_kk from the stated inputs, in the order of the reconciled pairs.
+    pub differences: Vec<(f64, f64, f64)>,
+}
+
+impl PairTest {
+    /// The global test fails: T² above its limit.
+    pub fn global_fails(&self) -> bool {
+        self.statistic > self.limit
+    }
+
+    /// The hypotheses whose |w| exceeds [`W_LIMIT`].
+    pub fn failing(&self) -> impl Iterator<Item = &Suspect> {
+        self.suspects.iter().filter(|s| s.w.abs() > W_LIMIT)
+    }
+}
+
+/// One row of the verdict's test: a reconciled pair's difference
+/// (damage − site), by its index in `Reconstruction::pairs()`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Row {
+    index: usize,
+    dim: Dimension,
+}
+
+impl Row {
+    fn value(self, all: &[crash_core::agreement::PairValues]) -> Option<f64> {
+        let p = &all[self.index];
+        Some(difference(self.dim, p.damage?, p.site?))
+    }
+
+    /// The vehicle the row belongs to.
+    fn vehicle(self) -> Option<usize> {
+        kind_row_vehicle(self.index)
+    }
+}
+
+/// The values of `rows` in `rec`; `None` if one is missing or not finite.
+fn row_values(rows: &[Row], rec: &Reconstruction) -> Option<Vec<f64>> {
+    let all = pair_values(rec);
+    rows.iter().map(|r| r.value(&all).filter(|v| v.is_finite())).collect()
+}
+
+/// The columns of M: how one standard normal model-error draw of each
+/// branch and kind of pair moves the pairs' differences, as
+/// [`ModelErrors::apply`](crate::model_error::ModelErrors::apply) moves
+/// `crash mc`'s samples (one draw per branch and kind, shared by the two
+/// vehicles; the damage ΔV error passed on to 5.1), but with each prior
+/// taken at the quantity's best estimate `base(kind, vehicle)` (the
+/// combination) instead of at the branch's own value: a model error is a
+/// fraction of the true value, and a branch made wrong by a wrong input
+/// must not widen its own tolerance (a doubled crush profile doubles the
+/// damage ΔV's 15 %). Zero columns dropped.
+fn model_columns(
+    case: &Case,
+    rec: &Reconstruction,
+    pairs: &[Row],
+    base: &dyn Fn(PairKind, Option<usize>) -> Option<f64>,
+) -> Vec<Vec<f64>> {
+    use crate::model_error::{Draws, ModelErrors};
+    let priors = crash_core::agreement::priors_with_stated(case);
+    let errors = ModelErrors::new(&priors);
+    let rows = pair_values(rec);
+    let diffs = |draws: &Draws| -> Option<Vec<f64>> {
+        let mut r = rec.clone();
+        errors.apply(draws, &mut r);
+        row_values(pairs, &r)
+    };
+    let mut out = Vec::new();
+    for branch in 0..2 {
+        for kind in PairKind::ALL {
+            let at = |z: f64| {
+                let mut d = Draws::default();
+                let slot = if branch == 0 { &mut d.site } else { &mut d.damage };
+                slot[kind.index()] = z;
+                diffs(&d)
+            };
+            let (Some(a), Some(b)) = (at(-MODEL_STEP), at(MODEL_STEP)) else {
+                continue;
+            };
+            // σ(best estimate)/σ(own value) of this kind for a vehicle (or the impact).
+            let ratio = |vehicle: Option<usize>| -> f64 {
+                let Some(row) = rows.iter().find(|r| r.kind == kind && r.vehicle == vehicle) else {
+                    return 1.0;
+                };
+                let tolerance = priors.tolerance(kind);
+                let e = if branch == 0 { tolerance.site } else { tolerance.damage };
+                let own = if branch == 0 { row.site } else { row.damage };
+                match (own, base(kind, vehicle)) {
+                    (Some(own), Some(best)) if e.sigma(own) > 0.0 && best.is_finite() => e.sigma(best) / e.sigma(own),
+                    _ => 1.0,
+                }
+            };
+            let per_vehicle = crash_core::agreement::PAIR_ROWS
+                .iter()
+                .any(|&(k, v)| k == kind && v.is_some());
+            let col: Vec<f64> = pairs
+                .iter()
+                .zip(a.iter().zip(&b))
+                .map(|(&row, (ya, yb))| {
+                    let vehicle = if per_vehicle { row.vehicle() } else { None };
+                    difference(row.dim, *yb, *ya) / (2.0 * MODEL_STEP) * ratio(vehicle)
+                })
+                .collect();
+            // One draw for both vehicles where one quantity makes both rows
+            // (E* gives both ΔV in the mass ratio, in both branches, and 5.1
+            // passes them on); one per vehicle where each vehicle's own
+            // geometry enters (4.6c's moment arm, each PDOF estimate).
+            let split = matches!(kind, PairKind::SeparationYawRate | PairKind::ForceAngle);
+            let parts: Vec<Vec<f64>> = if split {
+                (0..2)
+                    .map(|v| {
+                        pairs
+                            .iter()
+                            .zip(&col)
+                            .map(|(&row, x)| if row.vehicle() == Some(v) { *x } else { 0.0 })
+                            .collect()
+                    })
+                    .collect()
+            } else {
+                vec![col]
+            };
+            out.extend(parts.into_iter().filter(|c| c.iter().any(|v| *v != 0.0)));
+        }
+    }
+    out
+}
+
+/// The vehicle of row `idx` of `Reconstruction::pairs()`.
+fn kind_row_vehicle(idx: usize) -> Option<usize> {
+    crash_core::agreement::PAIR_ROWS[idx].1
+}
+
+/// The pairs' covariance under the stated inputs and the model-error
+/// priors, C = J Jᵀ + M Mᵀ, as its pseudo-inverse applied to vectors.
+struct Covariance {
+    /// √C_kk.
+    scale: Vec<f64>,
+    /// The kept eigenpairs of the correlation matrix D⁻¹ C D⁻¹.
+    values: Vec<f64>,
+    vectors: Vec<Vec<f64>>,
+}
+
+impl Covariance {
+    fn new(jac: &[Vec<f64>], model: &[Vec<f64>]) -> Option<Covariance> {
+        let m = jac.len();
+        let mut c = vec![0.0; m * m];
+        for a in 0..m {
+            for b in 0..m {
+                let inputs: f64 = jac[a].iter().zip(&jac[b]).map(|(x, y)| x * y).sum();
+                let models: f64 = model.iter().map(|col| col[a] * col[b]).sum();
+                c[a * m + b] = inputs + models;
+            }
+        }
+        let scale: Vec<f64> = (0..m).map(|k| c[k * m + k].sqrt()).collect();
+        if scale.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+            return None;
+        }
+        for a in 0..m {
+            for b in 0..m {
+                c[a * m + b] /= scale[a] * scale[b];
+            }
+        }
+        let (values, vectors) = crate::linalg::symmetric_eigen(&c, m);
+        let top = values.iter().copied().fold(0.0, f64::max);
+        let (values, vectors) = values
+            .into_iter()
+            .zip(vectors)
+            .filter(|(l, _)| *l > RANK_TOLERANCE * top)
+            .unzip();
+        Some(Covariance { scale, values, vectors })
+    }
+
+    fn rank(&self) -> usize {
+        self.values.len()
+    }
+
+    /// C⁺ b.
+    fn solve(&self, b: &[f64]) -> Vec<f64> {
+        let bs: Vec<f64> = b.iter().zip(&self.scale).map(|(x, s)| x / s).collect();
+        let mut out = vec![0.0; b.len()];
+        for (l, v) in self.values.iter().zip(&self.vectors) {
+            let p: f64 = v.iter().zip(&bs).map(|(x, y)| x * y).sum::<f64>() / l;
+            for (o, vi) in out.iter_mut().zip(v) {
+                *o += p * vi;
+            }
+        }
+        out.iter_mut().zip(&self.scale).for_each(|(o, s)| *o /= s);
+        out
+    }
+
+    /// aᵀ C⁺ b.
+    fn inner(&self, a: &[f64], b: &[f64]) -> f64 {
+        let (a, b): (Vec<f64>, Vec<f64>) = a
+            .iter()
+            .zip(b)
+            .zip(&self.scale)
+            .map(|((x, y), s)| (x / s, y / s))
+            .unzip();
+        self.values
+            .iter()
+            .zip(&self.vectors)
+            .map(|(l, v)| {
+                let pa: f64 = v.iter().zip(&a).map(|(x, y)| x * y).sum();
+                let pb: f64 = v.iter().zip(&b).map(|(x, y)| x * y).sum();
+                pa * pb / l
+            })
+            .sum()
+    }
+}
+
+/// The verdict's test of the pairs' differences `d` (SI) at the nominal
+/// inputs, with `jac` their derivatives per sd of each free input and
+/// `model` the model-error columns ([`model_columns`]).
+///
+/// In the linearised problem d = J z + M w + (the pairs' true agreement,
+/// 0), with the inputs' moves z and the model errors w standard normal,
+/// d ~ N(0, C), C = J Jᵀ + M Mᵀ: the covariance `crash mc` would give the
+/// differences to first order (its samples draw the inputs and one model
+/// error per branch and kind of pair, shared by the two vehicles' rows).
+///
+/// - Global: T² = dᵀ C⁺ d ~ χ²(rank C) — the minimum over z, w of
+///   Σ z² + Σ w² that reconciles the pairs exactly, refine's objective with
+///   the model errors as unknowns and their correlations kept (the old
+///   limit counted correlated rows as independent).
+/// - Each input j (Baarda's data snooping): with a = J e_j, the pairs'
+///   response to it, w_j = aᵀ C⁺ d / √(aᵀ C⁺ a) ~ N(0, 1), the most
+///   powerful test of "input j is off by more than its sd", and
+///   b̂_j = aᵀ C⁺ d / aᵀ C⁺ a the error it would have (in sd). One vehicle's
+///   crush profile as a whole (a = J g, g_k = c_k/sd_k over its depths: all
+///   depths scaled together, a wrong reference line or unit) is tested the
+///   same way.
+///
+/// Reference: W. Baarda (1968), see [`W_LIMIT`]; P. J. G. Teunissen,
+/// Testing Theory (Delft, 2000), ch. 3–4.
+fn pair_test(
+    d: &[f64],
+    jac: &[Vec<f64>],
+    model: &[Vec<f64>],
+    hypotheses: &[(String, Vec<f64>, bool)],
+) -> Option<(PairTest, Vec<f64>)> {
+    let cov = Covariance::new(jac, model)?;
+    let rank = cov.rank();
+    if rank == 0 {
+        return None;
+    }
+    let statistic = cov.inner(d, d);
+    let mut found: Vec<(Suspect, Vec<f64>, f64)> = hypotheses
+        .iter()
+        .filter_map(|(path, g, profile)| {
+            let a: Vec<f64> = jac
+                .iter()
+                .map(|row| row.iter().zip(g).map(|(x, y)| x * y).sum())
+                .collect();
+            let aa = cov.inner(&a, &a);
+            if aa.is_nan() || aa <= 1e-12 {
+                return None;
+            }
+            let ad = cov.inner(&a, d);
+            let suspect = Suspect {
+                path: path.clone(),
+                w: ad / aa.sqrt(),
+                // The stated value is b̂ off: the move back is −b̂.
+                moved: -ad / aa,
+                profile: *profile,
+                detectable: (W_LIMIT + Z80) / aa.sqrt(),
+                alike: 1.0,
+            };
+            Some((suspect, a, aa))
+        })
+        .collect();
+    found.sort_by(|a, b| b.0.w.abs().total_cmp(&a.0.w.abs()));
+    // How alike each hypothesis's signature is to the top one's: the
+    // correlation of their w statistics.
+    if let Some((_, top, top_aa)) = found.first().cloned() {
+        for (suspect, a, aa) in &mut found {
+            suspect.alike = cov.inner(a, &top) / (*aa * top_aa).sqrt();
+        }
+    }
+    let suspects: Vec<Suspect> = found.into_iter().map(|(s, _, _)| s).collect();
+    let differences = d
+        .iter()
+        .zip(&cov.scale)
+        .zip(jac)
+        .map(|((d, s), row)| (*d, *s, row.iter().map(|x| x * x).sum::<f64>().sqrt()))
+        .collect();
+    Some((
+        PairTest {
+            differences,
+            statistic,
+            degrees_of_freedom: rank,
+            limit: chi2_99(rank),
+            suspects,
+        },
+        cov.solve(d),
+    ))
+}
+
+/// The hypotheses of the verdict over the free inputs: each input alone
+/// (g = e_j), and each vehicle's crush profile as a whole when it has
+/// two or more uncertain depths (g_k = c_k/sd_k).
+fn hypotheses(inputs: &Inputs, free: &[usize], x0: &[f64]) -> Vec<(String, Vec<f64>, bool)> {
+    use crash_core::uncertain::Target;
+    let n = free.len();
+    let mut out: Vec<(String, Vec<f64>, bool)> = (0..n)
+        .map(|j| {
+            let mut g = vec![0.0; n];
+            g[j] = 1.0;
+            (inputs.list[free[j]].uncertain.path.clone(), g, false)
+        })
+        .collect();
+    for vehicle in 0..2 {
+        let mut g = vec![0.0; n];
+        let mut count = 0;
+        for (j, &i) in free.iter().enumerate() {
+            if let Target::Crush(v, _) = inputs.list[i].uncertain.target {
+                if v == vehicle {
+                    g[j] = x0[i] / inputs.list[i].sd;
+                    count += 1;
+                }
+            }
+        }
+        if count >= 2 && g.iter().any(|v| *v != 0.0) {
+            out.push((format!("vehicle[{}].damage.crush", vehicle + 1), g, true));
+        }
+    }
+    out
+}
+
+/// Gauss–Newton iterations of the verdict's linearisation: from z = 0,
+/// the test linearised at z_k (y = r(z_k) − J_k z_k, the rows the
+/// linearisation predicts at the nominal inputs), then z_{k+1} = −J_kᵀ C_k⁺ y,
+/// the inputs' part of the minimum-norm reconciliation; at most
+/// `iterations` steps (0: the test at the nominal inputs).
+fn verdict_test(
+    s: &mut SetUp,
+    case: &Case,
+    combination: &crate::combine::Combination,
+    iterations: usize,
+) -> Option<PairTest> {
+    let base = |kind: PairKind, vehicle: Option<usize>| combination.get(kind, vehicle).map(|c| c.value);
+    let rows: Vec<Row> = s.pb.pairs.iter().map(|&(index, dim)| Row { index, dim }).collect();
+    let hyps = hypotheses(s.pb.ev.inputs, &s.pb.free, &s.pb.x0);
+    let n = s.pb.free.len();
+    let mut z = vec![0.0; n];
+    let mut last = None;
+    for k in 0..=iterations + 1 {
+        let x = s.pb.x(&z);
+        let rec = s.pb.ev.eval(&x);
+        let Some(r) = row_values(&rows, &rec) else {
+            return last;
+        };
+        let jac = row_jacobian(&mut s.pb, &rows, &z, &r);
+        let columns = model_columns(case, &rec, &rows, &base);
+        let y: Vec<f64> = r
+            .iter()
+            .zip(&jac)
+            .map(|(rk, row)| rk - row.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>())
+            .collect();
+        let Some((test, cy)) = pair_test(&y, &jac, &columns, &hyps) else {
+            return last;
+        };
+        last = Some(test);
+        if k >= iterations {
+            break;
+        }
+        let next: Vec<f64> = (0..n)
+            .map(|j| {
+                let v = -jac.iter().zip(&cy).map(|(row, c)| row[j] * c).sum::<f64>();
+                v.clamp(s.pb.lo[j], s.pb.hi[j])
+            })
+            .collect();
+        let step = next.iter().zip(&z).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        z = next;
+        if step < 1e-4 {
+            // Converged: one more linearisation, at the fixed point.
+            let x = s.pb.x(&z);
+            let rec = s.pb.ev.eval(&x);
+            if let Some(r) = row_values(&rows, &rec) {
+                let jac = row_jacobian(&mut s.pb, &rows, &z, &r);
+                let columns = model_columns(case, &rec, &rows, &base);
+                let y: Vec<f64> = r
+                    .iter()
+                    .zip(&jac)
+                    .map(|(rk, row)| rk - row.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>())
+                    .collect();
+                if let Some((test, _)) = pair_test(&y, &jac, &columns, &hyps) {
+                    last = Some(test);
+                }
+            }
+            break;
+        }
+    }
+    last
+}
+
+/// ∂(rows)/∂z_j (SI per sd) at z, central where possible; `r0` the rows at z.
+fn row_jacobian(pb: &mut Problem, rows: &[Row], z: &[f64], r0: &[f64]) -> Vec<Vec<f64>> {
+    let n = z.len();
+    let mut jac = vec![vec![0.0; n]; rows.len()];
+    for j in 0..n {
+        let a = (z[j] - STEP).max(pb.lo[j]);
+        let b = (z[j] + STEP).min(pb.hi[j]);
+        let mut zz = z.to_vec();
+        zz[j] = a;
+        let ra = row_values(rows, &pb.ev.eval(&pb.x(&zz)));
+        zz[j] = b;
+        let rb = row_values(rows, &pb.ev.eval(&pb.x(&zz)));
+        for (k, row) in rows.iter().enumerate() {
+            let dim = row.dim;
+            jac[k][j] = match (&ra, &rb) {
+                (Some(ya), Some(yb)) if b > a => difference(dim, yb[k], ya[k]) / (b - a),
+                (Some(ya), None) if z[j] > a => difference(dim, r0[k], ya[k]) / (z[j] - a),
+                (None, Some(yb)) if b > z[j] => difference(dim, yb[k], r0[k]) / (b - z[j]),
+                _ => 0.0,
+            };
+        }
+    }
+    jac
+}
+
+/// The verdict's test of a case (no refinement), linearised at the nominal
+/// inputs and then `iterations` Gauss–Newton steps on.
+pub fn test(case: &Case, iterations: usize) -> Result<PairTest, Error> {
+    let inputs = Inputs::new(case)?;
+    let x0 = inputs.nominals();
+    let free: Vec<usize> = (0..inputs.len()).filter(|&i| inputs.list[i].sd > 0.0).collect();
+    let (lo, hi) = bounds(&inputs, &x0, &free);
+    let mut s = set_up(case, &inputs, free.clone(), lo, hi)?;
+    let combination = crate::combine::combine(case)?;
+    verdict_test(&mut s, case, &combination, iterations).ok_or(Error::NoPairs)
+}
+
 /// Refine the case's uncertain inputs so that its paired outputs agree.
 pub fn refine(case: &Case) -> Result<Refinement, Error> {
     let inputs = Inputs::new(case)?;
@@ -487,6 +1082,8 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
     let (lo, hi) = bounds(&inputs, &x0, &free);
     let mut s = set_up(case, &inputs, free.clone(), lo.clone(), hi.clone())?;
     let (m, n) = (s.pb.pairs.len(), free.len());
+    let combined = crate::combine::combine(case)?;
+    let test = verdict_test(&mut s, case, &combined, VERDICT_ITERATIONS);
     let z0 = vec![0.0; n];
     let r0 = s.pb.residuals(&z0).ok_or(Error::NoPairs)?;
     let options = SolveOptions {
@@ -530,15 +1127,16 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
         k.dedup();
         k.len()
     };
-    let limit = chi2_99(kinds);
-    let (reconciled, mut notes) = findings(solution.cost, (limit, kinds), m, &worst, &moves);
+    let (reconciled, mut notes) = findings(solution.cost, test.as_ref(), (chi2_99(kinds), kinds), m, &worst, &moves);
+    let (dof, limit) = test
+        .as_ref()
+        .map_or((kinds, chi2_99(kinds)), |t| (t.degrees_of_freedom, t.limit));
     if !solution.converged {
         notes.push(format!(
             "The iteration stopped after {} rounds without converging.",
             solution.iterations
         ));
     }
-    let combined = crate::combine::combine(case)?;
     Ok(Refinement {
         inputs: moves,
         most_moved,
@@ -548,9 +1146,10 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
         pairs_chi2_before: norm2(&r0[..m]),
         pairs_chi2_after: norm2(&solution.residuals[..m]),
         penalty_after: norm2(z),
-        degrees_of_freedom: kinds,
+        degrees_of_freedom: dof,
         pairs_reconciled: m,
         chi2_limit: limit,
+        test,
         iterations: solution.iterations,
         converged: solution.converged,
         reconciled,
@@ -565,6 +1164,60 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    fn unit(n: usize, j: usize) -> Vec<f64> {
+        let mut g = vec![0.0; n];
+        g[j] = 1.0;
+        g
+    }
+
+    #[test]
+    fn the_test_of_independent_pairs_is_their_sum_of_squares() {
+        // Two pairs, each moved by one input of sd 1 alone, no model error:
+        // C = I. d = (3, 0): T² = 9 on 2 degrees of freedom; input 1's
+        // w = 3 (its response a = e₁, aᵀC⁺d = 3, aᵀC⁺a = 1), it would move
+        // −3 sd, and an error of 3.29 + 0.84 = 4.13 sd is detectable;
+        // input 2's w is 0.
+        let jac = vec![vec![1.0, 0.0], vec![0.0, 1.0]];
+        let hyps = vec![
+            ("a".to_string(), unit(2, 0), false),
+            ("b".to_string(), unit(2, 1), false),
+        ];
+        let (t, _) = pair_test(&[3.0, 0.0], &jac, &[], &hyps).unwrap();
+        assert_relative_eq!(t.statistic, 9.0, epsilon = 1e-12);
+        assert_eq!(t.degrees_of_freedom, 2);
+        assert_eq!(t.suspects[0].path, "a");
+        assert_relative_eq!(t.suspects[0].w, 3.0, epsilon = 1e-12);
+        assert_relative_eq!(t.suspects[0].moved, -3.0, epsilon = 1e-12);
+        assert_relative_eq!(t.suspects[0].detectable, W_LIMIT + Z80, epsilon = 1e-12);
+        assert_relative_eq!(t.suspects[1].w, 0.0, epsilon = 1e-12);
+        assert_relative_eq!(t.suspects[1].alike, 0.0, epsilon = 1e-12);
+        assert!(!t.global_fails());
+    }
+
+    #[test]
+    fn a_shared_model_error_makes_opposite_differences_significant() {
+        // Two rows with one shared model error of sd 1 and small independent
+        // input spreads (0.1): the same difference on both rows is ordinary
+        // (T² ≈ 2·1²/(2 + 0.01) < 1), opposite ones are not (T² = 2/0.01 = 200).
+        let jac = vec![vec![0.1, 0.0], vec![0.0, 0.1]];
+        let model = vec![vec![1.0, 1.0]];
+        let same = pair_test(&[1.0, 1.0], &jac, &model, &[]).unwrap().0;
+        let opposite = pair_test(&[1.0, -1.0], &jac, &model, &[]).unwrap().0;
+        assert_relative_eq!(same.statistic, 2.0 / 2.01, max_relative = 1e-9);
+        assert_relative_eq!(opposite.statistic, 200.0, max_relative = 1e-9);
+        assert!(opposite.global_fails() && !same.global_fails());
+    }
+
+    #[test]
+    fn an_exact_identity_between_rows_is_left_out() {
+        // Both rows move together only (C = [[1, 1], [1, 1]], rank 1): the
+        // test has 1 degree of freedom and d = (1, 1) gives T² = 1.
+        let jac = vec![vec![1.0], vec![1.0]];
+        let (t, _) = pair_test(&[1.0, 1.0], &jac, &[], &[]).unwrap();
+        assert_eq!(t.degrees_of_freedom, 1);
+        assert_relative_eq!(t.statistic, 1.0, epsilon = 1e-9);
+    }
 
     #[test]
     fn chi2_points() {

@@ -268,48 +268,56 @@ fn priors_section(m: &mut String, s: &Summary) {
     );
 }
 
-/// Refine's verdicts, and Φ against the limits.
+/// Refine's verdicts: how often each test fires, and on what.
 fn verdicts_section(m: &mut String, s: &Summary) {
-    heading(m, "Refine's verdict", None);
+    heading(
+        m,
+        "Refine's verdict",
+        Some("\"cannot be reconciled\" when T² of the pairs exceeds the 99 % point of χ²(rank), or one input's (or one crush profile's) Baarda |w| exceeds 3.29, or an input is pinned at its bound (`crash_mc::refine`)."),
+    );
     let rows = s.verdicts.iter().map(|v| {
         vec![
-            v.cases.to_string(),
+            v.cases.clone(),
             v.n.to_string(),
-            v.flagged.to_string(),
             format!("{} ± {}", pct(v.rate), pct(v.se)),
-            pct(v.moved_over_3sd_rate),
-            format!("{} sd", f1(v.median_largest_move)),
-            v.planted_most_moved_rate.map_or("—".into(), pct),
+            pct(v.global_rate),
+            pct(v.single_rate),
+            pct(v.pinned_rate),
+            v.named_rate.map_or("—".into(), pct),
+            match (v.detectable, v.detectable_flagged_rate) {
+                (Some(k), Some(r)) if k > 0 => format!("{k} ({})", pct(r)),
+                (Some(k), _) => k.to_string(),
+                _ => "—".into(),
+            },
             v.failed.to_string(),
         ]
     });
     table(
         m,
-        "cases | n | \"cannot be reconciled\" | rate ± se | an input moved > 3 sd | median largest move | the planted input moved most | refine failed",
-        "lrrrrrrr",
+        "cases | n | \"cannot be reconciled\" ± se | T² > limit | a single \\|w\\| > 3.29 | pinned | the plant named | plant above its detectable size (flagged) | refine failed",
+        "lrrrrrrrr",
         rows,
     );
     let _ = writeln!(
         m,
-        "\nΦ after refinement against refine's limit (the 99 % point of χ² with one degree of freedom per kind of pair reconciled), and what a limit at the clean cases' own 99th percentile of Φ would flag:\n"
+        "\nThe statistics (medians), the effect of the plant, and refine's own moves:\n"
     );
     let rows = s.verdicts.iter().map(|v| {
         vec![
-            v.cases.to_string(),
+            v.cases.clone(),
             v.effect_abs_percentiles
                 .map_or("—".into(), |p| format!("{:.0} / {:.0} / {:.0} %", p[0], p[1], p[2])),
+            f2(v.statistic_ratio_median),
+            f2(v.largest_w_median),
             f2(v.median_pair_z),
-            f1(v.objective_median),
-            f1(v.objective_p95),
-            f1(v.objective_p99),
-            f1(v.limit_median),
-            pct(v.over_clean_p99),
+            format!("{} sd", f1(v.median_largest_move)),
+            v.planted_most_moved_rate.map_or("—".into(), pct),
         ]
     });
     table(
         m,
-        "cases | the planted vehicle's delta-V moved (\\|change\\| 10th / 50th / 90th pct) | largest pair \\|difference\\|/σ before (median) | Φ median | Φ 95th pct | Φ 99th pct | limit (median) | flagged at the clean 99th pct of Φ",
-        "lrrrrrrr",
+        "cases | the planted vehicle's delta-V moved (\\|change\\| 10th / 50th / 90th pct) | T²/limit | largest \\|w\\| | largest pair \\|difference\\|/σ before | largest move by refine | the planted input moved most",
+        "lrrrrrr",
         rows,
     );
 }
@@ -578,6 +586,66 @@ pub fn coverage_bars(s: &Summary) -> String {
     svg.finish("coverage of the stated 95 % intervals")
 }
 
+/// Refine's verdict: the share of each kind of case flagged "cannot be
+/// reconciled" with ± 2 se (clean: the false alarms), and the share of the
+/// plants above their detectable size that were flagged (a tick).
+pub fn verdict_bars(s: &Summary) -> String {
+    let rows = &s.verdicts;
+    let (left, top, width, bar_h) = (250.0, 40.0, 420.0, 18.0);
+    let h = top + rows.len() as f64 * (bar_h + 6.0) + 50.0;
+    let mut svg = Svg::new(left + width + 30.0, h);
+    svg.text(
+        (left + width + 30.0) / 2.0,
+        22.0,
+        &format!("refine's verdict \"cannot be reconciled\", {} cases (± 2 se)", s.cases),
+        14.0,
+        "middle",
+    );
+    let x_of = |p: f64| left + p.clamp(0.0, 1.0) * width;
+    let yb = top + rows.len() as f64 * (bar_h + 6.0);
+    for (k, r) in rows.iter().enumerate() {
+        let y = top + k as f64 * (bar_h + 6.0);
+        let colour = if r.cases.starts_with("clean") {
+            "#7f7f7f"
+        } else if r.cases.starts_with("separation") {
+            COLOURS[0]
+        } else {
+            COLOURS[2]
+        };
+        if r.rate.is_finite() {
+            svg.rect(left, y, (x_of(r.rate) - left).max(0.5), bar_h, colour);
+            let (a, b) = (x_of(r.rate - 2.0 * r.se), x_of(r.rate + 2.0 * r.se));
+            svg.line((a, y + bar_h / 2.0), (b, y + bar_h / 2.0), "#000", 1.2, false);
+            svg.line((a, y + 3.0), (a, y + bar_h - 3.0), "#000", 1.2, false);
+            svg.line((b, y + 3.0), (b, y + bar_h - 3.0), "#000", 1.2, false);
+        }
+        if let (Some(n), Some(d)) = (r.detectable, r.detectable_flagged_rate) {
+            if n > 0 && d.is_finite() {
+                svg.line((x_of(d), y - 1.0), (x_of(d), y + bar_h + 1.0), "#d62728", 2.0, false);
+            }
+        }
+        svg.text(
+            left - 6.0,
+            y + bar_h - 5.0,
+            &format!("{} ({:.1} %)", r.cases, 100.0 * r.rate),
+            10.5,
+            "end",
+        );
+    }
+    for p in [0.0, 0.2, 0.4, 0.6, 0.8, 1.0] {
+        svg.line((x_of(p), yb), (x_of(p), yb + 4.0), "#444", 1.0, false);
+        svg.text(x_of(p), yb + 16.0, &format!("{:.0}", 100.0 * p), 10.0, "middle");
+    }
+    svg.text(
+        left + width / 2.0,
+        yb + 34.0,
+        "share flagged (%); red tick: share flagged of the plants above their detectable size",
+        10.5,
+        "middle",
+    );
+    svg.finish("refine's verdict")
+}
+
 /// Calibration: empirical against nominal coverage of ± z intervals for
 /// the combined estimate and each branch (speeds), and the histogram of the
 /// combined z-scores against the standard normal.
@@ -703,6 +771,7 @@ pub fn all(s: &Summary) -> Vec<(&'static str, String)> {
         ("errors-pdof.svg", error_histograms(s, Quantity::Pdof)),
         ("coverage.svg", coverage_bars(s)),
         ("calibration.svg", calibration(s)),
+        ("verdict.svg", verdict_bars(s)),
     ]
 }
 
