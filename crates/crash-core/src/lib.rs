@@ -183,6 +183,7 @@
 //! | [`agreement`] | the paired outputs judged against the branches' model errors |
 //! | [`scene`] | scene coordinates → courses, spin angles, distances |
 //! | [`surface`] | friction along the run-out: several surfaces, grades, wheel states |
+//! | [`simulate`] | run-out simulation (not in the paper): a 3-DOF vehicle on four Coulomb tyres from separation to rest, and its inverse from the rest pose |
 //! | [`uncertain`] | inputs with a distribution, read and written in place in a case |
 //! | [`plausibility`] | valid but implausible inputs and results, flagged |
 //! | [`warning`] | warnings: a stable code and a plain message |
@@ -333,6 +334,7 @@ pub mod plausibility;
 pub mod reconstruct;
 pub mod rules;
 pub mod scene;
+pub mod simulate;
 pub mod spin;
 pub mod stiffness;
 pub mod surface;
