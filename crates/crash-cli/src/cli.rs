@@ -234,6 +234,19 @@ pub(crate) enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Simulate each vehicle's run-out from the reconstruction's separation
+    /// state to rest (a 3-DOF vehicle on four tyres, docs/simulation.md): the
+    /// rest position and heading, time, distance and rotation, the residual
+    /// against the surveyed rest, and the separation state that reaches it.
+    Simulate {
+        case: String,
+        /// Only this vehicle (1 or 2).
+        #[arg(long, value_name = "N")]
+        vehicle: Option<usize>,
+        /// Write the path as CSV (t, x, y, heading, speed, yaw rate) in the case's units.
+        #[arg(short = 'o', long = "output", value_name = "FILE.csv")]
+        output: Option<String>,
+    },
     /// Adjust the uncertain inputs of CASE within their uncertainty so that
     /// the paired outputs (site against damage data) agree.
     Refine {

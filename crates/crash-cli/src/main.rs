@@ -89,6 +89,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .map_err(|e| Failure::Invalid(e.to_string()))
         }
         Command::Refine { case, json, output } => refine(&case, json, output),
+        Command::Simulate { case, vehicle, output } => simulate_case(&case, vehicle, output.as_deref()),
         Command::Compare { case, json } => {
             let case = load(&case)?;
             let (mut rev, mut c3) = (case.clone(), case.clone());

@@ -1,0 +1,284 @@
+//! `crash simulate`: each vehicle's run-out simulated from the
+//! reconstruction's own separation state (`crash_core::simulate`), its rest
+//! pose against the surveyed one, and the separation state that the
+//! simulation would need to reach the surveyed rest (docs/simulation.md).
+
+use super::*;
+use crash_core::case::Vehicle;
+use crash_core::scene::{Point, Pose, Scene};
+use crash_core::simulate::{
+    simulate, solve_separation, Body, Ground, InverseOptions, Options, Path, State, Tyres,
+};
+use crash_core::units::{Dimension, LengthKind, UnitSystem};
+use std::fmt::Write as _;
+
+/// The path is written every this many steps (every 10 ms at the default step).
+const CSV_EVERY: usize = 2;
+
+/// What one vehicle's simulation starts from.
+struct Setup {
+    body: Body,
+    tyres: Tyres,
+    ground: Ground,
+    start: Pose,
+    speed: f64,
+    course: f64,
+    yaw_rate: f64,
+    yaw_rate_assumed: bool,
+    scene: Option<Scene>,
+}
+
+/// Why a vehicle cannot be simulated, naming what is missing.
+fn setup(case: &Case, rec: &Reconstruction, scenes: &crash_case::Surveyed, i: usize) -> Result<Setup, String> {
+    let v: &Vehicle = &case.vehicles[i];
+    let n = i + 1;
+    if v.fixed {
+        return Err(format!("vehicle {n} is a fixed object: nothing to simulate"));
+    }
+    if case.together {
+        return Err(format!(
+            "vehicle {n}: the vehicles did not separate; the simulation of the combined body is not implemented"
+        ));
+    }
+    let Some(t) = &v.trajectory else {
+        return Err(format!(
+            "vehicle {n}: no [vehicle.trajectory]: the simulation needs its friction and braking (and the run-out's separation state)"
+        ));
+    };
+    let sep = rec.separation[i];
+    let Some(speed) = sep.speed else {
+        return Err(format!(
+            "vehicle {n}: no separation speed: the run-out has no solution (see `crash run`'s warnings) and no separation_speed is given"
+        ));
+    };
+    let Some(course) = sep.course else {
+        return Err(format!(
+            "vehicle {n}: no separation course: give separation_course or a [vehicle.scene] with a path to rest"
+        ));
+    };
+    let scene = scenes[i].clone();
+    let start = match &scene {
+        Some(s) => s.separation,
+        None => Pose {
+            at: Point::new(0.0, 0.0),
+            heading: v.approach_course - v.approach_sideslip,
+        },
+    };
+    Ok(Setup {
+        body: Body::from_vehicle(v),
+        tyres: Tyres::from_case(t.braking, t.friction),
+        ground: Ground::level(t.friction),
+        start,
+        speed,
+        course,
+        yaw_rate: sep.yaw_rate.unwrap_or(0.0),
+        yaw_rate_assumed: sep.yaw_rate.is_none(),
+        scene,
+    })
+}
+
+/// The case's units for the printout and the CSV.
+struct Units(UnitSystem);
+
+impl Units {
+    fn ground(&self, m: f64) -> f64 {
+        self.0.from_si(m, Dimension::Length, LengthKind::Ground)
+    }
+    fn vehicle(&self, m: f64) -> f64 {
+        self.0.from_si(m, Dimension::Length, LengthKind::Vehicle)
+    }
+    fn speed(&self, s: f64) -> f64 {
+        self.0.from_si(s, Dimension::Speed, LengthKind::Ground)
+    }
+    fn ground_unit(&self) -> &'static str {
+        self.0.symbol(Dimension::Length, LengthKind::Ground)
+    }
+    fn vehicle_unit(&self) -> &'static str {
+        self.0.symbol(Dimension::Length, LengthKind::Vehicle)
+    }
+    fn speed_unit(&self) -> &'static str {
+        self.0.symbol(Dimension::Speed, LengthKind::Ground)
+    }
+}
+
+pub(crate) fn simulate_case(path: &str, vehicle: Option<usize>, output: Option<&str>) -> Result<(), Failure> {
+    let (case, scenes) = load_with_scenes(path)?;
+    let rec = reconstruct(&case);
+    let units = Units(case.units);
+    let which: Vec<usize> = match vehicle {
+        Some(n @ (1 | 2)) => vec![n - 1],
+        Some(n) => return Err(Failure::Invalid(format!("--vehicle {n}: the vehicle is 1 or 2"))),
+        None => vec![0, 1],
+    };
+    let mut text = format!("Run-out simulation of {path} (docs/simulation.md)\n");
+    let mut csv = String::new();
+    let mut missing = Vec::new();
+    let mut done = 0;
+    for &i in &which {
+        let s = match setup(&case, &rec, &scenes, i) {
+            Ok(s) => s,
+            Err(why) => {
+                missing.push(why);
+                continue;
+            }
+        };
+        let initial = State::at_separation(s.start, s.speed, s.course, s.yaw_rate);
+        let options = Options {
+            record_every: CSV_EVERY,
+            ..Options::default()
+        };
+        let sim = simulate(&s.body, &s.tyres, &s.ground, initial, &options)
+            .map_err(|e| Failure::Invalid(format!("vehicle {}: {e}", i + 1)))?;
+        describe(&mut text, &case, i, &s, &sim, &units);
+        write_csv(&mut csv, i, &sim, &units);
+        done += 1;
+    }
+    for why in &missing {
+        let _ = writeln!(text, "\nnot simulated: {why}");
+    }
+    if done == 0 {
+        return Err(Failure::Invalid(format!("{path}: {}", missing.join("; "))));
+    }
+    if let Some(out) = output {
+        let header = format!(
+            "vehicle,t (s),x ({g}),y ({g}),heading (deg),speed ({s}),yaw_rate (deg/s)\n",
+            g = units.ground_unit(),
+            s = units.speed_unit()
+        );
+        write_file(out, &(header + &csv))?;
+        let _ = writeln!(text, "\nwrote the path{} to {out}", if done > 1 { "s" } else { "" });
+    }
+    print(&text)
+}
+
+fn describe(
+    text: &mut String,
+    case: &Case,
+    i: usize,
+    s: &Setup,
+    sim: &Path,
+    u: &Units,
+) {
+    let v = &case.vehicles[i];
+    let (g, sp) = (u.ground_unit(), u.speed_unit());
+    let end = &sim.end;
+    let _ = writeln!(text, "\nVehicle {} ({})", i + 1, v.name);
+    let from = if s.scene.is_some() {
+        "the scene's separation pose"
+    } else {
+        "the origin, heading ψ_o = ν_o − β_o (no scene data)"
+    };
+    let _ = writeln!(
+        text,
+        "  from {from}: X {:.1} {g}, Y {:.1} {g}, heading {:.1}°",
+        u.ground(s.start.at.x),
+        u.ground(s.start.at.y),
+        s.start.heading.to_degrees()
+    );
+    let _ = writeln!(
+        text,
+        "  separation state (the reconstruction's): U_s {:.1} {sp}, course ν_s {:.1}°, yaw rate ψ̇_s {:.1} deg/s{}",
+        u.speed(s.speed),
+        s.course.to_degrees(),
+        s.yaw_rate.to_degrees(),
+        if s.yaw_rate_assumed { " (none given: 0 assumed)" } else { "" }
+    );
+    let th = s.tyres.braking[0];
+    let _ = writeln!(
+        text,
+        "  tyres: μ {:.2}, θ {:.2} on every wheel{}, track {:.1} {} (width − 10 in)",
+        s.ground.friction,
+        th,
+        if s.tyres.rolling_resistance > 0.0 {
+            format!(" (rolling, f_r {:.3}: θ μ below a free wheel's resistance)", s.tyres.rolling_resistance)
+        } else {
+            String::new()
+        },
+        u.vehicle(s.body.track),
+        u.vehicle_unit()
+    );
+    let r = end.rest;
+    let _ = writeln!(
+        text,
+        "  rest{}: X {:.1} {g}, Y {:.1} {g}, heading {:.1}°",
+        if end.stopped { "" } else { " (not reached: the time limit)" },
+        u.ground(r.x),
+        u.ground(r.y),
+        r.heading.to_degrees()
+    );
+    let _ = writeln!(
+        text,
+        "  time {:.2} s, distance travelled {:.1} {g} ({:.1} {g} while rotating), total rotation {:.1}°",
+        end.time,
+        u.ground(end.distance),
+        u.ground(end.rotation_distance),
+        end.rotation.to_degrees()
+    );
+    if let Some(t) = &v.trajectory {
+        let _ = writeln!(
+            text,
+            "  the spin analysis's run-out (1.6): rotation {:.1}°, distance {:.1} {g} (s_s {:.1} + s_f {:.1})",
+            t.spin_angle.to_degrees(),
+            u.ground(t.spin_distance + t.final_distance),
+            u.ground(t.spin_distance),
+            u.ground(t.final_distance)
+        );
+    }
+    let Some(scene) = &s.scene else {
+        let _ = writeln!(text, "  no surveyed rest position: no residual");
+        return;
+    };
+    let rest = scene.rest;
+    let _ = writeln!(
+        text,
+        "  surveyed rest: X {:.1} {g}, Y {:.1} {g}, heading {:.1}°; residual {:.2} {g}, heading {:+.1}°",
+        u.ground(rest.at.x),
+        u.ground(rest.at.y),
+        rest.heading.to_degrees(),
+        u.ground(r.pose().at.distance(rest.at)),
+        (r.heading - rest.heading).to_degrees()
+    );
+    let guess = Some((s.speed, s.course, s.yaw_rate));
+    match solve_separation(
+        &s.body,
+        &s.tyres,
+        &s.ground,
+        s.start,
+        rest,
+        guess,
+        &InverseOptions::default(),
+    ) {
+        Ok(fit) => {
+            let _ = writeln!(
+                text,
+                "  separation state that the simulation needs to reach the surveyed rest: U_s {:.1} {sp}, course ν_s {:.1}°, yaw rate ψ̇_s {:.1} deg/s (residual {:.3} {g}, {:+.2}°{})",
+                u.speed(fit.speed),
+                fit.course.to_degrees(),
+                fit.yaw_rate.to_degrees(),
+                u.ground(fit.residual_distance),
+                fit.residual_heading.to_degrees(),
+                if fit.converged { "" } else { "; not converged" }
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(text, "  no separation state fitted to the surveyed rest: {e}");
+        }
+    }
+}
+
+fn write_csv(csv: &mut String, i: usize, sim: &Path, u: &Units) {
+    for sample in &sim.samples {
+        let st = sample.state;
+        let _ = writeln!(
+            csv,
+            "{},{:.3},{:.4},{:.4},{:.3},{:.4},{:.3}",
+            i + 1,
+            sample.time,
+            u.ground(st.x),
+            u.ground(st.y),
+            st.heading.to_degrees(),
+            u.speed(st.speed()),
+            st.yaw_rate.to_degrees()
+        );
+    }
+}
