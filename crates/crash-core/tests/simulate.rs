@@ -143,9 +143,17 @@ fn mirrored_yaw_rate_gives_the_mirrored_path() {
 
 #[test]
 fn halving_the_step_moves_the_rest_pose_by_less_than_the_stated_error() {
-    // The stated error at h = 5 ms (module doc): rest position < 0.1 mm and
-    // heading < 0.001° against h = 2.5 ms.
-    let cases = [(0.0, 3.0, 0.9), (0.25, 4.0, 1.2), (1.0, 2.0, 0.0), (0.5, -6.0, 2.0)];
+    // The stated error at the default h = 10 ms (module doc): rest position
+    // < 5 mm and heading < 0.05° against h = 5 ms, over slow and fast spins
+    // (up to 570°/s), θ 0–1.
+    let cases = [
+        (0.0, 3.0, 0.9),
+        (0.25, 4.0, 1.2),
+        (1.0, 2.0, 0.0),
+        (0.5, -6.0, 2.0),
+        (0.5, 10.0, 1.5),
+        (1.0, 5.0, 1.5),
+    ];
     for (theta, yaw, course) in cases {
         let state = State::at_separation(origin(0.0), 16.0, course, yaw);
         let run = |h: f64| {
@@ -155,11 +163,12 @@ fn halving_the_step_moves_the_rest_pose_by_less_than_the_stated_error() {
             };
             simulate_end(&car(), &Tyres::uniform(theta), &Ground::level(0.75), state, &o).unwrap()
         };
-        let (a, b) = (run(0.005), run(0.0025));
+        let (a, b) = (run(Options::default().step), run(0.5 * Options::default().step));
         let moved = (a.rest.x - b.rest.x).hypot(a.rest.y - b.rest.y);
         let turned = (a.rest.heading - b.rest.heading).to_degrees().abs();
-        assert!(moved < 1e-4, "θ {theta}: moved {moved} m");
-        assert!(turned < 1e-3, "θ {theta}: turned {turned}°");
+        println!("θ {theta} ψ̇ {yaw}: moved {moved:.2e} m, turned {turned:.2e}°");
+        assert!(moved < 5e-3, "θ {theta}: moved {moved} m");
+        assert!(turned < 5e-2, "θ {theta}: turned {turned}°");
     }
 }
 

@@ -48,13 +48,16 @@
 //!   path length ṡ = √(u² + v²) and the work of the tyre forces
 //!   Ẇ = −Σ F_i · (contact velocity)_i, integrated together.
 //! - **Integrator**: classical fixed-step Runge–Kutta (RK4), step
-//!   [`Options::step`] (5 ms); stopped when the speed is below
-//!   [`Options::stop_speed`] and the speed of the wheels about the mass
-//!   centre, |r| k, is too (on a grade, also when slower than ε and no
-//!   longer accelerating: held by friction, [`HELD_ACCELERATION`]). At the default step the rest position moves by
-//!   less than 0.1 mm and the heading by less than 0.001° when the step is
-//!   halved (`crates/crash-core/tests/simulate.rs`), and the work of the
-//!   tyre forces equals the kinetic energy lost to 1e-6 of it.
+//!   [`Options::step`] (10 ms, or ε/(μg) if smaller: [`stable_step`]);
+//!   stopped when the speed is below [`Options::stop_speed`] and the speed
+//!   of the wheels about the mass centre, |r| k, is too (on a grade, also
+//!   when slower than ε and no longer accelerating: held by friction,
+//!   [`HELD_ACCELERATION`]). The error at the default step, shown by halving
+//!   it (`crates/crash-core/tests/simulate.rs`): the rest position moves by
+//!   less than 5 mm and the heading by less than 0.05° (typically 0.03 mm
+//!   and 0.0002°; 3 mm and 0.02° in a 570°/s spin with part-braked wheels,
+//!   whose side force reverses every half turn), and the work of the tyre forces
+//!   equals the kinetic energy lost to 1e-6 of it.
 //!
 //! # Limits
 //!
@@ -273,7 +276,8 @@ impl State {
 /// The numerical settings of the simulation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
-    /// h, the fixed RK4 step (s). Default 5 ms.
+    /// h, the fixed RK4 step (s), at most: the run takes
+    /// min(h, ε / (μ g)) ([`stable_step`]). Default 10 ms.
     pub step: f64,
     /// ε, the creep speed at which Coulomb friction is regularised (m/s).
     /// Default 0.1 m/s.
@@ -295,7 +299,7 @@ pub struct Options {
 impl Default for Options {
     fn default() -> Options {
         Options {
-            step: 0.005,
+            step: 0.01,
             creep_speed: 0.1,
             slip_angle: 0.1,
             stop_speed: 0.005,
@@ -432,6 +436,21 @@ fn check(body: &Body, tyres: &Tyres, ground: &Ground, initial: &State, o: &Optio
     Ok(())
 }
 
+/// The step a run takes: the one asked for, or ε / (μ g) if smaller.
+///
+/// Formula: h = min(h_asked, ε / (μ g)). Below a sliding speed of about ε
+/// the regularised friction is a linear damper with rate up to about
+/// (1 + d²/k²) μ g / ε (d the distance of a tyre from the mass centre);
+/// RK4 was measured to go unstable at h ≈ 2 ε / (μ g) (μ = 0.75 between 25
+/// and 30 ms, μ = 1.2 between 10 and 20 ms at ε = 0.1 m/s), so the step is
+/// kept at half that.
+/// Units: s, m/s; μ a pure number.
+/// Reference: the stability region of classical RK4 on the real axis,
+/// |h λ| < 2.785 (Hairer, Nørsett & Wanner, *Solving ODEs I*, §IV.2).
+pub fn stable_step(step: f64, creep_speed: f64, friction: f64) -> f64 {
+    step.min(creep_speed / (friction * G))
+}
+
 /// The force of one tyre on the vehicle, in the wheel's own axes.
 ///
 /// Formula: with the contact point's sliding velocity (v_l along the wheel,
@@ -557,7 +576,7 @@ impl Model {
             fx / self.mass + r * v,
             fy / self.mass - r * u,
             mz / self.inertia,
-            u.hypot(v),
+            (u * u + v * v).sqrt(),
             -power,
         ]
     }
@@ -602,7 +621,8 @@ fn run(
     let s = initial;
     let mut y = [s.x, s.y, s.heading, s.u, s.v, s.yaw_rate, 0.0, 0.0];
     let initial_energy = model.energy(&y);
-    let max_steps = (o.max_time / o.step).ceil().min(u32::MAX as f64) as u32;
+    let h = stable_step(o.step, o.creep_speed, ground.friction);
+    let max_steps = (o.max_time / h).ceil().min(u32::MAX as f64) as u32;
     // At rest: slower than the stop speed; or, on a grade, held in the
     // creep regime (slower than ε, no longer accelerating: the regularised
     // friction lets a held vehicle creep at ε sin γ / (μ cos γ)).
@@ -614,7 +634,7 @@ fn run(
             && d[5].abs() * k < HELD_ACCELERATION
     };
     let at_rest = |y: &[f64; 8]| {
-        let (speed, spin) = (y[3].hypot(y[4]), y[5].abs() * k);
+        let (speed, spin) = ((y[3] * y[3] + y[4] * y[4]).sqrt(), y[5].abs() * k);
         (speed < o.stop_speed && spin < o.stop_speed) || (model.graded && held(y))
     };
     let mut steps = 0;
@@ -629,18 +649,18 @@ fn run(
         if y[5].abs() * k >= o.stop_speed {
             rotation_distance = y[6];
         }
-        y = model.rk4(&y, o.step);
+        y = model.rk4(&y, h);
         steps += 1;
         if let Some(samples) = record.as_deref_mut() {
             if steps as usize % o.record_every == 0 {
                 samples.push(Sample {
-                    time: steps as f64 * o.step,
+                    time: steps as f64 * h,
                     state: to_state(&y),
                 });
             }
         }
     }
-    let time = steps as f64 * o.step;
+    let time = steps as f64 * h;
     if let Some(samples) = record {
         if samples.last().is_some_and(|l| l.time < time) {
             samples.push(Sample {
