@@ -1,7 +1,7 @@
 //! One run-out simulated to rest (issue 18: "tens of microseconds, so that
 //! Monte Carlo can sample it"): the sedan of examples/intersection.toml
 //! spinning out at 11 m/s and 150°/s with θ = 0.3 on μ = 0.75 (about 2 s,
-//! some 400 RK4 steps at 5 ms), without the path and with it; and one
+//! some 370 RK4 steps at 10 ms), without the path and with it; and one
 //! inverse solution from its rest pose.
 
 use crash_core::scene::{Point, Pose};

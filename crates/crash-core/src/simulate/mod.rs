@@ -538,11 +538,13 @@ impl Model {
         }
     }
 
-    /// d/dt of [X, Y, ψ, u, v, r, s, W].
+    /// d/dt of [X, Y, ψ, u, v, r, s, W, cos ψ, sin ψ]: the heading's cosine
+    /// and sine are integrated with it (d cos ψ/dt = −r sin ψ, d sin ψ/dt =
+    /// r cos ψ) rather than evaluated four times a step.
     #[inline]
-    fn derivatives(&self, y: &[f64; 8]) -> [f64; 8] {
-        let (heading, u, v, r) = (y[2], y[3], y[4], y[5]);
-        let (sin, cos) = heading.sin_cos();
+    fn derivatives(&self, y: &[f64; 10]) -> [f64; 10] {
+        let (u, v, r) = (y[3], y[4], y[5]);
+        let (cos, sin) = (y[8], y[9]);
         // Gravity along the slope, into body axes.
         let (gx, gy) = self.gravity;
         let mut fx = gx * cos + gy * sin;
@@ -578,25 +580,32 @@ impl Model {
             mz / self.inertia,
             (u * u + v * v).sqrt(),
             -power,
+            -r * sin,
+            r * cos,
         ]
     }
 
     #[inline]
-    fn rk4(&self, y: &[f64; 8], h: f64) -> [f64; 8] {
-        let add = |a: &[f64; 8], k: &[f64; 8], f: f64| -> [f64; 8] { std::array::from_fn(|i| a[i] + f * k[i]) };
+    fn rk4(&self, y: &[f64; 10], h: f64) -> [f64; 10] {
+        let add = |a: &[f64; 10], k: &[f64; 10], f: f64| -> [f64; 10] { std::array::from_fn(|i| a[i] + f * k[i]) };
         let k1 = self.derivatives(y);
         let k2 = self.derivatives(&add(y, &k1, 0.5 * h));
         let k3 = self.derivatives(&add(y, &k2, 0.5 * h));
         let k4 = self.derivatives(&add(y, &k3, h));
-        std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]))
+        let mut next: [f64; 10] = std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+        // Back onto the unit circle (RK4 drifts off it at its own error).
+        let norm = (next[8] * next[8] + next[9] * next[9]).sqrt();
+        next[8] /= norm;
+        next[9] /= norm;
+        next
     }
 
-    fn energy(&self, y: &[f64; 8]) -> f64 {
+    fn energy(&self, y: &[f64; 10]) -> f64 {
         0.5 * self.mass * (y[3] * y[3] + y[4] * y[4]) + 0.5 * self.inertia * y[5] * y[5]
     }
 }
 
-fn to_state(y: &[f64; 8]) -> State {
+fn to_state(y: &[f64; 10]) -> State {
     State {
         x: y[0],
         y: y[1],
@@ -619,21 +628,22 @@ fn run(
     let model = Model::new(body, tyres, ground, o);
     let k = body.yaw_radius();
     let s = initial;
-    let mut y = [s.x, s.y, s.heading, s.u, s.v, s.yaw_rate, 0.0, 0.0];
+    let (sin0, cos0) = s.heading.sin_cos();
+    let mut y = [s.x, s.y, s.heading, s.u, s.v, s.yaw_rate, 0.0, 0.0, cos0, sin0];
     let initial_energy = model.energy(&y);
     let h = stable_step(o.step, o.creep_speed, ground.friction);
     let max_steps = (o.max_time / h).ceil().min(u32::MAX as f64) as u32;
     // At rest: slower than the stop speed; or, on a grade, held in the
     // creep regime (slower than ε, no longer accelerating: the regularised
     // friction lets a held vehicle creep at ε sin γ / (μ cos γ)).
-    let held = |y: &[f64; 8]| {
+    let held = |y: &[f64; 10]| {
         let d = model.derivatives(y);
         y[3].hypot(y[4]) < o.creep_speed
             && y[5].abs() * k < o.creep_speed
             && (d[3] - y[5] * y[4]).hypot(d[4] + y[5] * y[3]) < HELD_ACCELERATION
             && d[5].abs() * k < HELD_ACCELERATION
     };
-    let at_rest = |y: &[f64; 8]| {
+    let at_rest = |y: &[f64; 10]| {
         let (speed, spin) = ((y[3] * y[3] + y[4] * y[4]).sqrt(), y[5].abs() * k);
         (speed < o.stop_speed && spin < o.stop_speed) || (model.graded && held(y))
     };
