@@ -68,12 +68,19 @@ fn rolling_vehicle_decelerates_at_its_rolling_resistance() {
     let state = State::at_separation(origin(0.0), 10.0, 0.0, 0.0);
     let options = Options {
         max_time: 200.0,
-        record_every: 200, // every second
         ..Options::default()
     };
     let path = simulate(&car(), &Tyres::rolling(0.015), &Ground::level(0.75), state, &options).unwrap();
-    let at_10 = path.samples.iter().find(|s| (s.time - 10.0).abs() < 1e-9).unwrap();
-    assert!((at_10.state.speed() - 8.5290).abs() < 1e-3, "{}", at_10.state.speed());
+    // The sample nearest 10 s, against 10 − 0.14710 t.
+    let near = path
+        .samples
+        .iter()
+        .min_by(|a, b| (a.time - 10.0).abs().total_cmp(&(b.time - 10.0).abs()))
+        .unwrap();
+    assert!((near.time - 10.0).abs() < 0.05);
+    let expected = 10.0 - 0.015 * G * near.time;
+    assert!((near.state.speed() - expected).abs() < 1e-3, "{} vs {expected}", near.state.speed());
+    assert!((10.0 - 0.015 * G * 10.0 - 8.5290).abs() < 1e-4);
     let end = path.end;
     assert!(end.stopped);
     assert!((end.distance - 339.90).abs() < 0.2, "{}", end.distance);
@@ -119,6 +126,7 @@ fn dissipated_work_equals_the_kinetic_energy_lost() {
         let e = simulate_end(&car(), &tyres, &Ground::level(0.7), state, &Options::default()).unwrap();
         let lost = e.initial_energy - e.final_energy;
         assert!(e.stopped);
+        println!("θ {theta}: work {} vs {lost}, {} steps, {} s", e.work, e.steps, e.time);
         assert!((e.work - lost).abs() < 1e-6 * e.initial_energy, "θ {theta}: {} vs {lost}", e.work);
     }
 }
@@ -143,8 +151,8 @@ fn mirrored_yaw_rate_gives_the_mirrored_path() {
 
 #[test]
 fn halving_the_step_moves_the_rest_pose_by_less_than_the_stated_error() {
-    // The stated error at the default h = 10 ms (module doc): rest position
-    // < 5 mm and heading < 0.05° against h = 5 ms, over slow and fast spins
+    // The stated error at the default steps (module doc): rest position
+    // < 1 cm and heading < 0.01° against every step halved, over slow and fast spins
     // (up to 570°/s), θ 0–1.
     let cases = [
         (0.0, 3.0, 0.9),
@@ -157,18 +165,21 @@ fn halving_the_step_moves_the_rest_pose_by_less_than_the_stated_error() {
     for (theta, yaw, course) in cases {
         let state = State::at_separation(origin(0.0), 16.0, course, yaw);
         let run = |h: f64| {
+            let d = Options::default();
             let o = Options {
-                step: h,
-                ..Options::default()
+                step: h * d.step,
+                step_scale: h * d.step_scale,
+                step_turn: h * d.step_turn,
+                ..d
             };
-            simulate_end(&car(), &Tyres::uniform(theta), &Ground::level(0.75), state, &o).unwrap()
+            simulate_end(&car(), &Tyres::from_case(theta, 0.75), &Ground::level(0.75), state, &o).unwrap()
         };
-        let (a, b) = (run(Options::default().step), run(0.5 * Options::default().step));
+        let (a, b) = (run(1.0), run(0.5));
         let moved = (a.rest.x - b.rest.x).hypot(a.rest.y - b.rest.y);
         let turned = (a.rest.heading - b.rest.heading).to_degrees().abs();
         println!("θ {theta} ψ̇ {yaw}: moved {moved:.2e} m, turned {turned:.2e}°");
-        assert!(moved < 5e-3, "θ {theta}: moved {moved} m");
-        assert!(turned < 5e-2, "θ {theta}: turned {turned}°");
+        assert!(moved < 1e-2, "θ {theta}: moved {moved} m");
+        assert!(turned < 1e-2, "θ {theta}: turned {turned}°");
     }
 }
 
@@ -221,4 +232,33 @@ fn invalid_inputs_are_named() {
         simulate_end(&car(), &Tyres::locked(), &Ground::level(0.7), state, &o),
         Err(SimulateError::Options(_))
     ));
+}
+
+#[test]
+fn steered_rolling_vehicle_turns_at_the_kinematic_yaw_rate() {
+    // Rolling wheels (f_r = 0.015), front wheels steered δ = 0.05 rad to the
+    // right, 5 m/s: at low lateral acceleration the path is the kinematic
+    // circle R = l / tan δ = 2.7 / 0.050042 = 53.95 m, ψ̇ = U / R = 0.0927
+    // rad/s (clockwise: positive). The tyres' slip (α_s = 0.1 rad for μN)
+    // lets the vehicle understeer a little: within 5 %.
+    let tyres = Tyres {
+        steer: 0.05,
+        ..Tyres::rolling(0.015)
+    };
+    let state = State::at_separation(origin(0.0), 5.0, 0.0, 0.0);
+    let options = Options {
+        max_time: 3.0,
+        ..Options::default()
+    };
+    let path = simulate(&car(), &tyres, &Ground::level(0.75), state, &options).unwrap();
+    let end = path.end;
+    let expected = end.rest.speed() * 0.05f64.tan() / 2.7;
+    assert!(end.rest.yaw_rate > 0.0);
+    assert!(
+        (end.rest.yaw_rate - expected).abs() < 0.05 * expected,
+        "{} vs {expected}",
+        end.rest.yaw_rate
+    );
+    // It turned right: Y grew (Y is 90° clockwise from X).
+    assert!(end.rest.y > 0.0);
 }

@@ -12,7 +12,7 @@ use crash_core::simulate::{
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
 use std::fmt::Write as _;
 
-/// The path is written every this many steps (every 10 ms at the default step).
+/// The path is written every this many steps (at most 40 ms apart).
 const CSV_EVERY: usize = 2;
 
 /// What one vehicle's simulation starts from.

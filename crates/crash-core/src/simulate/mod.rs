@@ -47,17 +47,23 @@
 //!   Ẋ = u cos ψ − v sin ψ, Ẏ = u sin ψ + v cos ψ, ψ̇ = r; with them the
 //!   path length ṡ = √(u² + v²) and the work of the tyre forces
 //!   Ẇ = −Σ F_i · (contact velocity)_i, integrated together.
-//! - **Integrator**: classical fixed-step Runge–Kutta (RK4), step
-//!   [`Options::step`] (10 ms, or ε/(μg) if smaller: [`stable_step`]);
-//!   stopped when the speed is below [`Options::stop_speed`] and the speed
-//!   of the wheels about the mass centre, |r| k, is too (on a grade, also
-//!   when slower than ε and no longer accelerating: held by friction,
-//!   [`HELD_ACCELERATION`]). The error at the default step, shown by halving
-//!   it (`crates/crash-core/tests/simulate.rs`): the rest position moves by
-//!   less than 5 mm and the heading by less than 0.05° (typically 0.03 mm
-//!   and 0.0002°; 3 mm and 0.02° in a 570°/s spin with part-braked wheels,
-//!   whose side force reverses every half turn), and the work of the tyre forces
-//!   equals the kinetic energy lost to 1e-6 of it.
+//! - **Integrator**: classical Runge–Kutta (RK4) with a step chosen from
+//!   the state before each step ([`step_size`]): at most 20 ms
+//!   ([`Options::step`]), at most κ w/(μ g) with w the slowest sliding speed
+//!   of a tyre (the regularised friction's stiffness, κ = 0.5), and at most
+//!   0.1 rad of heading per step. The step is a continuous function of the
+//!   state, so the rest pose is continuous in the separation state (the
+//!   inverse differentiates it). Stopped when the speed is below
+//!   [`Options::stop_speed`] and the speed of the wheels about the mass
+//!   centre, |r| k, is too (on a grade, also when slower than ε and no
+//!   longer accelerating: held by friction, [`HELD_ACCELERATION`]).
+//! - **Its error**, shown by halving every step limit
+//!   (`crates/crash-core/tests/simulate.rs`): the rest position moves by
+//!   less than 1 cm and the heading by less than 0.01° (typically 0.01–0.3 mm
+//!   and 0.001°; the 5–7 mm are a 570°/s spin with part-braked wheels, whose
+//!   side force reverses every half turn, and a free-rolling vehicle after
+//!   900 m); the work of the tyre forces equals the kinetic energy lost to
+//!   1e-6 of it.
 //!
 //! # Limits
 //!
@@ -276,9 +282,14 @@ impl State {
 /// The numerical settings of the simulation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
-    /// h, the fixed RK4 step (s), at most: the run takes
-    /// min(h, ε / (μ g)) ([`stable_step`]). Default 10 ms.
+    /// h_max, the longest RK4 step (s). Default 20 ms.
     pub step: f64,
+    /// κ: each step is at most κ w / (μ g), w the slowest sliding speed of a
+    /// tyre (regularised, ≥ ε), and at most Δψ_max / |r| ([`step_size`]).
+    /// Default 0.5.
+    pub step_scale: f64,
+    /// Δψ_max, the most the heading may turn in one step (rad). Default 0.1.
+    pub step_turn: f64,
     /// ε, the creep speed at which Coulomb friction is regularised (m/s).
     /// Default 0.1 m/s.
     pub creep_speed: f64,
@@ -299,7 +310,9 @@ pub struct Options {
 impl Default for Options {
     fn default() -> Options {
         Options {
-            step: 0.01,
+            step: 0.02,
+            step_scale: 0.5,
+            step_turn: 0.1,
             creep_speed: 0.1,
             slip_angle: 0.1,
             stop_speed: 0.005,
@@ -417,6 +430,8 @@ fn check(body: &Body, tyres: &Tyres, ground: &Ground, initial: &State, o: &Optio
     }
     for (value, what) in [
         (o.step, "step"),
+        (o.step_scale, "step scale"),
+        (o.step_turn, "turn per step"),
         (o.creep_speed, "creep speed"),
         (o.slip_angle, "slip angle"),
         (o.stop_speed, "stop speed"),
@@ -436,19 +451,29 @@ fn check(body: &Body, tyres: &Tyres, ground: &Ground, initial: &State, o: &Optio
     Ok(())
 }
 
-/// The step a run takes: the one asked for, or ε / (μ g) if smaller.
+/// The length of the next step.
 ///
-/// Formula: h = min(h_asked, ε / (μ g)). Below a sliding speed of about ε
-/// the regularised friction is a linear damper with rate up to about
-/// (1 + d²/k²) μ g / ε (d the distance of a tyre from the mass centre);
-/// RK4 was measured to go unstable at h ≈ 2 ε / (μ g) (μ = 0.75 between 25
-/// and 30 ms, μ = 1.2 between 10 and 20 ms at ε = 0.1 m/s), so the step is
-/// kept at half that.
-/// Units: s, m/s; μ a pure number.
+/// Formula: h = min(h_max, κ w / (μ g), Δψ_max / |r|) (and never past the
+/// time limit), w the slowest
+/// regularised sliding speed of a tyre (√(v_l² + v_t² + ε²) for its braked
+/// part, √(v_t² + (α_s v_l)² + ε²) for its rolling part). Where a tyre
+/// slides slower than about w, its friction acts as a damper of rate up to
+/// about (1 + d²/k²) μ g / w (d its distance from the mass centre), which
+/// RK4 follows stably for h λ < 2.785; at a fixed step it was measured to go
+/// unstable near h = 2 ε / (μ g), so κ = 0.5 keeps h λ near 1 where the
+/// tyres slide slowest; Δψ_max keeps the reversals of a rolling tyre's side
+/// force in a fast spin resolved.
+/// Units: s, m/s, rad, rad/s; μ a pure number.
 /// Reference: the stability region of classical RK4 on the real axis,
 /// |h λ| < 2.785 (Hairer, Nørsett & Wanner, *Solving ODEs I*, §IV.2).
-pub fn stable_step(step: f64, creep_speed: f64, friction: f64) -> f64 {
-    step.min(creep_speed / (friction * G))
+pub fn step_size(slowest: f64, yaw_rate: f64, friction: f64, o: &Options) -> f64 {
+    let h = o.step.min(o.step_scale * slowest / (friction * G));
+    let turn = yaw_rate.abs();
+    if turn * h > o.step_turn {
+        o.step_turn / turn
+    } else {
+        h
+    }
 }
 
 /// The force of one tyre on the vehicle, in the wheel's own axes.
@@ -483,7 +508,9 @@ pub fn tyre_force(
     let free = 1.0 - braking;
     if free > 0.0 {
         let sa = slip_angle * v_l;
-        f_l -= free * rolling_resistance * load * v_l / (v_l * v_l + e2).sqrt();
+        if rolling_resistance > 0.0 {
+            f_l -= free * rolling_resistance * load * v_l / (v_l * v_l + e2).sqrt();
+        }
         f_t -= free * mu_n * v_t / (v_t * v_t + sa * sa + e2).sqrt();
     }
     (f_l, f_t)
@@ -496,6 +523,8 @@ struct Model {
     /// (x_i, y_i, N_i, θ_i) of each tyre.
     tyres: [(f64, f64, f64, f64); 4],
     steer: (f64, f64),
+    /// Whether the front wheels are steered (δ ≠ 0).
+    steered: bool,
     friction: f64,
     rolling_resistance: f64,
     creep: f64,
@@ -528,6 +557,7 @@ impl Model {
                 (-b, half, rear, th[3]),
             ],
             steer: (s, c),
+            steered: tyres.steer != 0.0,
             friction: ground.friction,
             rolling_resistance: tyres.rolling_resistance,
             creep: o.creep_speed,
@@ -553,19 +583,26 @@ impl Model {
         let mut power = fx * u + fy * v;
         for (i, &(px, py, load, theta)) in self.tyres.iter().enumerate() {
             let (vx, vy) = (u - r * py, v + r * px);
-            let (s, c) = if i < 2 { self.steer } else { (0.0, 1.0) };
-            let (v_l, v_t) = (c * vx + s * vy, -s * vx + c * vy);
-            let (f_l, f_t) = tyre_force(
-                v_l,
-                v_t,
-                load,
-                self.friction,
-                theta,
-                self.rolling_resistance,
-                self.creep,
-                self.slip_angle,
-            );
-            let (tx, ty) = (c * f_l - s * f_t, s * f_l + c * f_t);
+            let force = |v_l: f64, v_t: f64| {
+                tyre_force(
+                    v_l,
+                    v_t,
+                    load,
+                    self.friction,
+                    theta,
+                    self.rolling_resistance,
+                    self.creep,
+                    self.slip_angle,
+                )
+            };
+            let (tx, ty) = if i < 2 && self.steered {
+                // Into the steered wheel's axes and back.
+                let (s, c) = self.steer;
+                let (f_l, f_t) = force(c * vx + s * vy, -s * vx + c * vy);
+                (c * f_l - s * f_t, s * f_l + c * f_t)
+            } else {
+                force(vx, vy)
+            };
             fx += tx;
             fy += ty;
             mz += px * ty - py * tx;
@@ -583,6 +620,27 @@ impl Model {
             -r * sin,
             r * cos,
         ]
+    }
+
+    /// The slowest regularised sliding speed of a tyre (m/s): the w of
+    /// [`step_size`].
+    #[inline]
+    fn slowest(&self, y: &[f64; 10]) -> f64 {
+        let (u, v, r) = (y[3], y[4], y[5]);
+        let mut w2 = f64::INFINITY;
+        for (i, &(px, py, _, theta)) in self.tyres.iter().enumerate() {
+            let (vx, vy) = (u - r * py, v + r * px);
+            let (s, c) = if i < 2 { self.steer } else { (0.0, 1.0) };
+            let (v_l, v_t) = (c * vx + s * vy, -s * vx + c * vy);
+            if theta > 0.0 {
+                w2 = w2.min(v_l * v_l + v_t * v_t);
+            }
+            if theta < 1.0 {
+                let sa = self.slip_angle * v_l;
+                w2 = w2.min(v_t * v_t + sa * sa);
+            }
+        }
+        (w2 + self.creep * self.creep).sqrt()
     }
 
     #[inline]
@@ -631,8 +689,6 @@ fn run(
     let (sin0, cos0) = s.heading.sin_cos();
     let mut y = [s.x, s.y, s.heading, s.u, s.v, s.yaw_rate, 0.0, 0.0, cos0, sin0];
     let initial_energy = model.energy(&y);
-    let h = stable_step(o.step, o.creep_speed, ground.friction);
-    let max_steps = (o.max_time / h).ceil().min(u32::MAX as f64) as u32;
     // At rest: slower than the stop speed; or, on a grade, held in the
     // creep regime (slower than ε, no longer accelerating: the regularised
     // friction lets a held vehicle creep at ε sin γ / (μ cos γ)).
@@ -647,7 +703,8 @@ fn run(
         let (speed, spin) = ((y[3] * y[3] + y[4] * y[4]).sqrt(), y[5].abs() * k);
         (speed < o.stop_speed && spin < o.stop_speed) || (model.graded && held(y))
     };
-    let mut steps = 0;
+    let mut steps: u32 = 0;
+    let mut time = 0.0;
     let mut rotation_distance = 0.0;
     if let Some(samples) = record.as_deref_mut() {
         samples.push(Sample {
@@ -655,22 +712,23 @@ fn run(
             state: initial,
         });
     }
-    while !at_rest(&y) && steps < max_steps {
+    while !at_rest(&y) && time < o.max_time {
         if y[5].abs() * k >= o.stop_speed {
             rotation_distance = y[6];
         }
+        let h = step_size(model.slowest(&y), y[5], ground.friction, o).min(o.max_time - time);
         y = model.rk4(&y, h);
+        time += h;
         steps += 1;
         if let Some(samples) = record.as_deref_mut() {
             if steps as usize % o.record_every == 0 {
                 samples.push(Sample {
-                    time: steps as f64 * h,
+                    time,
                     state: to_state(&y),
                 });
             }
         }
     }
-    let time = steps as f64 * h;
     if let Some(samples) = record {
         if samples.last().is_some_and(|l| l.time < time) {
             samples.push(Sample {
