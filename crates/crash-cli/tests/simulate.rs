@@ -28,11 +28,22 @@ fn simulates_both_vehicles_of_a_surveyed_case() {
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8(out.stdout).unwrap();
-    for want in ["Vehicle 1 (Sedan)", "Vehicle 2 (SUV)", "rest: X", "total rotation", "surveyed rest", "residual"] {
+    for want in [
+        "Vehicle 1 (Sedan)",
+        "Vehicle 2 (SUV)",
+        "rest: X",
+        "total rotation",
+        "surveyed rest",
+        "residual",
+    ] {
         assert!(text.contains(want), "missing {want:?} in\n{text}");
     }
     // The fitted separation state reaches the surveyed rest.
-    assert_eq!(text.matches("separation state that the simulation needs").count(), 2, "{text}");
+    assert_eq!(
+        text.matches("separation state that the simulation needs").count(),
+        2,
+        "{text}"
+    );
     assert!(!text.contains("not converged"), "{text}");
 }
 
@@ -68,18 +79,18 @@ fn writes_the_path_as_csv_in_the_case_units() {
     // Last row: at rest, and the rest heading printed in the text.
     let last = rows.last().unwrap();
     assert!(last[5] < 0.05, "speed at rest {}", last[5]);
-    assert!(text.contains(&format!("heading {:.1}°", last[4])), "{} in\n{text}", last[4]);
+    assert!(
+        text.contains(&format!("heading {:.1}°", last[4])),
+        "{} in\n{text}",
+        last[4]
+    );
     // Time increases.
     assert!(rows.windows(2).all(|w| w[1][1] > w[0][1]));
 }
 
 #[test]
 fn a_case_without_a_run_out_is_bad_input_naming_what_is_missing() {
-    let out = crash()
-        .arg("simulate")
-        .arg(example("barrier.toml"))
-        .output()
-        .unwrap();
+    let out = crash().arg("simulate").arg(example("barrier.toml")).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(err.contains("vehicle 1: no [vehicle.trajectory]"), "{err}");

@@ -5,7 +5,9 @@
 //! inverse solution from its rest pose.
 
 use crash_core::scene::{Point, Pose};
-use crash_core::simulate::{simulate, simulate_end, solve_separation, Body, Ground, InverseOptions, Options, State, Tyres};
+use crash_core::simulate::{
+    simulate, simulate_end, solve_separation, Body, Ground, InverseOptions, Options, State, Tyres,
+};
 use crash_core::units::{INCH, POUND_MASS};
 
 fn main() {
@@ -49,5 +51,16 @@ fn inverse_from_rest(bencher: divan::Bencher) {
     let end = simulate_end(&body, &tyres, &ground, start(), &Options::default()).unwrap();
     let from = start().pose();
     let o = InverseOptions::default();
-    bencher.bench(|| solve_separation(&body, &tyres, &ground, from, divan::black_box(end.rest.pose()), None, &o).unwrap());
+    bencher.bench(|| {
+        solve_separation(
+            &body,
+            &tyres,
+            &ground,
+            from,
+            divan::black_box(end.rest.pose()),
+            None,
+            &o,
+        )
+        .unwrap()
+    });
 }

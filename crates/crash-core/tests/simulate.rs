@@ -38,7 +38,14 @@ fn locked_slide_stops_after_u_squared_over_2_mu_g() {
     // Hand: U = 15 m/s, μ = 0.75: 225 / (2 × 0.75 × 9.80665) = 225 / 14.709975
     // = 15.29575 m, in a straight line, no rotation; time U/(μg) = 2.0394 s.
     let state = State::at_separation(origin(0.0), 15.0, 0.0, 0.0);
-    let path = simulate(&car(), &Tyres::locked(), &Ground::level(0.75), state, &Options::default()).unwrap();
+    let path = simulate(
+        &car(),
+        &Tyres::locked(),
+        &Ground::level(0.75),
+        state,
+        &Options::default(),
+    )
+    .unwrap();
     let end = path.end;
     assert!(end.stopped);
     // The regularisation lengthens it by ε²(1 + 2 ln(2U/ε))/(4μg) ≈ 4.3 mm
@@ -79,7 +86,11 @@ fn rolling_vehicle_decelerates_at_its_rolling_resistance() {
         .unwrap();
     assert!((near.time - 10.0).abs() < 0.05);
     let expected = 10.0 - 0.015 * G * near.time;
-    assert!((near.state.speed() - expected).abs() < 1e-3, "{} vs {expected}", near.state.speed());
+    assert!(
+        (near.state.speed() - expected).abs() < 1e-3,
+        "{} vs {expected}",
+        near.state.speed()
+    );
     assert!((10.0 - 0.015 * G * 10.0 - 8.5290).abs() < 1e-4);
     let end = path.end;
     assert!(end.stopped);
@@ -90,7 +101,14 @@ fn rolling_vehicle_decelerates_at_its_rolling_resistance() {
     assert!((slow.time - 67.30).abs() < 1.0, "{}", slow.time);
     // θ = 0.5 on every wheel and no rolling resistance: θμg, as 1.1.
     // Hand: 100 / (2 × 0.375 × 9.80665) = 13.5962 m.
-    let e = simulate_end(&car(), &Tyres::uniform(0.5), &Ground::level(0.75), state, &Options::default()).unwrap();
+    let e = simulate_end(
+        &car(),
+        &Tyres::uniform(0.5),
+        &Ground::level(0.75),
+        state,
+        &Options::default(),
+    )
+    .unwrap();
     assert!((e.distance - 13.5962).abs() < 0.01, "{}", e.distance);
 }
 
@@ -127,7 +145,11 @@ fn dissipated_work_equals_the_kinetic_energy_lost() {
         let lost = e.initial_energy - e.final_energy;
         assert!(e.stopped);
         println!("θ {theta}: work {} vs {lost}, {} steps, {} s", e.work, e.steps, e.time);
-        assert!((e.work - lost).abs() < 1e-6 * e.initial_energy, "θ {theta}: {} vs {lost}", e.work);
+        assert!(
+            (e.work - lost).abs() < 1e-6 * e.initial_energy,
+            "θ {theta}: {} vs {lost}",
+            e.work
+        );
     }
 }
 
@@ -204,9 +226,17 @@ fn inverse_recovers_a_known_separation_state() {
             sol.residual_distance, sol.residual_heading, sol
         );
         assert!(sol.residual_distance < 1e-3 && sol.residual_heading.abs() < 1e-3);
-        assert!((sol.speed - speed).abs() < 0.01 * speed, "θ {theta}: U {} vs {speed}", sol.speed);
+        assert!(
+            (sol.speed - speed).abs() < 0.01 * speed,
+            "θ {theta}: U {} vs {speed}",
+            sol.speed
+        );
         assert!((sol.course - course).abs() < 0.01, "ν {} vs {course}", sol.course);
-        assert!((sol.yaw_rate - yaw).abs() < 0.02 * yaw.abs(), "ψ̇ {} vs {yaw}", sol.yaw_rate);
+        assert!(
+            (sol.yaw_rate - yaw).abs() < 0.02 * yaw.abs(),
+            "ψ̇ {} vs {yaw}",
+            sol.yaw_rate
+        );
         let sigma = sol.uncertainty(0.1, 1f64.to_radians()).unwrap();
         assert!(sigma.iter().all(|s| s.is_finite() && *s > 0.0));
     }
@@ -221,7 +251,13 @@ fn invalid_inputs_are_named() {
         Err(SimulateError::Tyres(_))
     ));
     assert!(matches!(
-        simulate_end(&car(), &Tyres::locked(), &Ground::level(0.0), state, &Options::default()),
+        simulate_end(
+            &car(),
+            &Tyres::locked(),
+            &Ground::level(0.0),
+            state,
+            &Options::default()
+        ),
         Err(SimulateError::Ground(_))
     ));
     let o = Options {

@@ -6,9 +6,7 @@
 use super::*;
 use crash_core::case::Vehicle;
 use crash_core::scene::{Point, Pose, Scene};
-use crash_core::simulate::{
-    simulate, solve_separation, Body, Ground, InverseOptions, Options, Path, State, Tyres,
-};
+use crash_core::simulate::{simulate, solve_separation, Body, Ground, InverseOptions, Options, Path, State, Tyres};
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
 use std::fmt::Write as _;
 
@@ -151,14 +149,7 @@ pub(crate) fn simulate_case(path: &str, vehicle: Option<usize>, output: Option<&
     print(&text)
 }
 
-fn describe(
-    text: &mut String,
-    case: &Case,
-    i: usize,
-    s: &Setup,
-    sim: &Path,
-    u: &Units,
-) {
+fn describe(text: &mut String, case: &Case, i: usize, s: &Setup, sim: &Path, u: &Units) {
     let v = &case.vehicles[i];
     let (g, sp) = (u.ground_unit(), u.speed_unit());
     let end = &sim.end;
@@ -181,7 +172,11 @@ fn describe(
         u.speed(s.speed),
         s.course.to_degrees(),
         s.yaw_rate.to_degrees(),
-        if s.yaw_rate_assumed { " (none given: 0 assumed)" } else { "" }
+        if s.yaw_rate_assumed {
+            " (none given: 0 assumed)"
+        } else {
+            ""
+        }
     );
     let th = s.tyres.braking[0];
     let _ = writeln!(
@@ -190,7 +185,10 @@ fn describe(
         s.ground.friction,
         th,
         if s.tyres.rolling_resistance > 0.0 {
-            format!(" (rolling, f_r {:.3}: θ μ below a free wheel's resistance)", s.tyres.rolling_resistance)
+            format!(
+                " (rolling, f_r {:.3}: θ μ below a free wheel's resistance)",
+                s.tyres.rolling_resistance
+            )
         } else {
             String::new()
         },
@@ -201,7 +199,11 @@ fn describe(
     let _ = writeln!(
         text,
         "  rest{}: X {:.1} {g}, Y {:.1} {g}, heading {:.1}°",
-        if end.stopped { "" } else { " (not reached: the time limit)" },
+        if end.stopped {
+            ""
+        } else {
+            " (not reached: the time limit)"
+        },
         u.ground(r.x),
         u.ground(r.y),
         r.heading.to_degrees()

@@ -117,6 +117,9 @@ fn inverse3(a: &[[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
     Some(std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i])))
 }
 
+/// The residual of the unknowns and the run-out it simulated.
+type Residual<'a> = dyn Fn(&[f64; 3]) -> Result<([f64; 3], End), InverseError> + 'a;
+
 /// One Levenberg–Marquardt fit: the unknowns, the residual and its end.
 struct Fit {
     x: [f64; 3],
@@ -130,12 +133,7 @@ struct Fit {
 /// Levenberg–Marquardt on three unknowns with a forward-difference
 /// Jacobian: (JᵀJ + λ diag JᵀJ) δ = −Jᵀ f, λ ÷ 3 on success, × 4 on failure;
 /// x[0] (a speed) kept > 0.
-fn levenberg_marquardt(
-    residual: &dyn Fn(&[f64; 3]) -> Result<([f64; 3], End), InverseError>,
-    x0: [f64; 3],
-    max_rounds: u32,
-    tol2: f64,
-) -> Result<Fit, InverseError> {
+fn levenberg_marquardt(residual: &Residual<'_>, x0: [f64; 3], max_rounds: u32, tol2: f64) -> Result<Fit, InverseError> {
     let norm2 = |f: &[f64; 3]| f.iter().map(|v| v * v).sum::<f64>();
     let mut x = x0;
     let (mut f, mut end) = residual(&x)?;
@@ -311,9 +309,10 @@ mod tests {
             assert!((v - e).abs() < 1e-12);
         }
         let inv = inverse3(&a).unwrap();
+        // A A⁻¹ = I.
         for (i, row) in a.iter().enumerate() {
-            for j in 0..3 {
-                let e: f64 = (0..3).map(|k| row[k] * inv[k][j]).sum();
+            let product: [f64; 3] = std::array::from_fn(|j| row.iter().zip(&inv).map(|(r, col)| r * col[j]).sum());
+            for (j, e) in product.iter().enumerate() {
                 assert!((e - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12);
             }
         }

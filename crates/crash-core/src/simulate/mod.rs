@@ -445,7 +445,10 @@ fn check(body: &Body, tyres: &Tyres, ground: &Ground, initial: &State, o: &Optio
         return Err(SimulateError::Options("record_every (at least 1)"));
     }
     let s = initial;
-    if ![s.x, s.y, s.heading, s.u, s.v, s.yaw_rate].iter().all(|v| v.is_finite()) {
+    if ![s.x, s.y, s.heading, s.u, s.v, s.yaw_rate]
+        .iter()
+        .all(|v| v.is_finite())
+    {
         return Err(SimulateError::State);
     }
     Ok(())
@@ -704,6 +707,7 @@ fn run(
         (speed < o.stop_speed && spin < o.stop_speed) || (model.graded && held(y))
     };
     let mut steps: u32 = 0;
+    let mut since_record = 0;
     let mut time = 0.0;
     let mut rotation_distance = 0.0;
     if let Some(samples) = record.as_deref_mut() {
@@ -721,7 +725,9 @@ fn run(
         time += h;
         steps += 1;
         if let Some(samples) = record.as_deref_mut() {
-            if steps as usize % o.record_every == 0 {
+            since_record += 1;
+            if since_record == o.record_every {
+                since_record = 0;
                 samples.push(Sample {
                     time,
                     state: to_state(&y),
