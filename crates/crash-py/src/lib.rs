@@ -203,9 +203,9 @@ fn guarded<T>(f: impl FnOnce() -> T) -> PyResult<T> {
 fn word<T: Word>(what: &str, value: Option<&str>) -> PyResult<Option<T>> {
     match value {
         None => Ok(None),
-        Some(v) => T::from_word(&v.trim().to_ascii_lowercase()).map(Some).ok_or_else(|| {
-            PyValueError::new_err(format!("{what} = {v:?}: expected one of {}", T::words().join(", ")))
-        }),
+        Some(v) => T::from_word(&v.trim().to_ascii_lowercase())
+            .map(Some)
+            .ok_or_else(|| PyValueError::new_err(format!("{what} = {v:?}: expected one of {}", T::words().join(", ")))),
     }
 }
 
@@ -307,8 +307,7 @@ fn refine(py: Python<'_>, source: String, kind: &str) -> PyResult<(String, Strin
         })
     })?;
     let (refinement, rewritten) = result.map_err(|e| analysis_error(py, &loaded.prefix, e))?;
-    let rewritten =
-        rewritten.map_err(|e| PyRuntimeError::new_err(format!("cannot write the refined case: {e}")))?;
+    let rewritten = rewritten.map_err(|e| PyRuntimeError::new_err(format!("cannot write the refined case: {e}")))?;
     let mut value = serde_json::to_value(&refinement).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
     if let Some(obj) = value.as_object_mut() {
         obj.insert(
@@ -324,7 +323,9 @@ fn refine(py: Python<'_>, source: String, kind: &str) -> PyResult<(String, Strin
 #[pyo3(signature = (query, intercept=None, limit=10))]
 fn stiffness(py: Python<'_>, query: &str, intercept: Option<f64>, limit: usize) -> PyResult<String> {
     if let Some(v) = intercept.filter(|v| !(v.is_finite() && *v >= 0.0)) {
-        return Err(PyValueError::new_err(format!("intercept = {v}: V_o is a speed ≥ 0 mph")));
+        return Err(PyValueError::new_err(format!(
+            "intercept = {v}: V_o is a speed ≥ 0 mph"
+        )));
     }
     let opts = crash_stiffness::report::ReportOptions {
         intercept: intercept.unwrap_or(5.0) * crash_core::units::MPH,

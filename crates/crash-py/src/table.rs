@@ -188,10 +188,7 @@ fn text_list<'py>(py: Python<'py>, v: &[String]) -> PyResult<Bound<'py, PyAny>> 
     let mut made: std::collections::HashMap<&str, Bound<'py, PyString>> = std::collections::HashMap::new();
     let mut items = Vec::with_capacity(v.len());
     for s in v {
-        let item = made
-            .entry(s.as_str())
-            .or_insert_with(|| PyString::new(py, s))
-            .clone();
+        let item = made.entry(s.as_str()).or_insert_with(|| PyString::new(py, s)).clone();
         items.push(item);
     }
     Ok(PyList::new(py, items)?.into_any())
@@ -247,8 +244,22 @@ fn compute(
     let dir = TempDir::new().map_err(|e| Failure::Io(format!("cannot make a temporary directory: {e}")))?;
     let input = dir.0.join("rows.csv");
     let output = dir.0.join("results.csv");
+    // CRASH_PY_TIMING=1: the time of each step on standard error.
+    let timing = std::env::var_os("CRASH_PY_TIMING").is_some();
+    let start = std::time::Instant::now();
+    let step = |what: &str| {
+        if timing {
+            eprintln!(
+                "crash_revisited.batch: {what} at {:.3} s",
+                start.elapsed().as_secs_f64()
+            );
+        }
+    };
     write_input(&input, names, cols, rows).map_err(|e| Failure::Io(format!("cannot write the rows: {e}")))?;
-    if let Err(e) = crash_batch::run_batch(&input, &output, options) {
+    step("rows written");
+    let run = crash_batch::run_batch(&input, &output, options);
+    step("crash_batch::run_batch done");
+    if let Err(e) = run {
         return Err(match e {
             crash_batch::Error::Header { problems, .. } => Failure::Invalid(problems),
             crash_batch::Error::Empty { .. } => Failure::Invalid(vec!["no columns".into()]),
@@ -262,7 +273,9 @@ fn compute(
     let _ = std::fs::remove_file(&input);
     let data = std::fs::read(&output).map_err(|e| Failure::Io(format!("cannot read the results: {e}")))?;
     let _ = std::fs::remove_file(&output);
-    read_output(&data, names.len(), rows).map_err(Failure::Other)
+    let out = read_output(&data, names.len(), rows).map_err(Failure::Other);
+    step("results read");
+    out
 }
 
 /// A number as a CSV file would hold it: integers without a fraction, the

@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""Benchmark: crash_revisited.batch against `crash batch` on the same rows.
+
+Generates ROWS damage-only NHTSA-style rows (crates/crash-py/tests/rows.py:
+every face, 2/4/6 crush points, A/B, class and NHTSA-vehicle stiffness),
+writes them as a CSV file, then times
+
+  1. `crash batch rows.csv -o out.csv` (the release binary: read, compute,
+     write, sync, rename), wall clock;
+  2. crash_revisited.batch(df) on the DataFrame pandas reads from that file
+     (DataFrame in, DataFrame out; pandas' read_csv timed apart);
+  3. crash_revisited.batch(columns) on a dict of numpy arrays (no pandas
+     frame in; still a DataFrame out when pandas is installed);
+
+and checks that the results agree (to the 6 significant digits crash batch
+writes). Not a test: the figures depend on the machine and its load.
+
+  python scripts/bench-python-batch.py [ROWS] [--threads N] [--crash PATH]
+
+Needs crash_revisited, numpy and pandas installed, and the crash binary
+(cargo build --release -p crash).
+"""
+
+import argparse
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+import pandas as pd
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "crates" / "crash-py" / "tests"))
+
+import crash_revisited as cr  # noqa: E402
+from rows import damage_only  # noqa: E402
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("rows", nargs="?", type=int, default=1_000_000)
+    ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--crash", default=str(ROOT / "target" / "release" / "crash"))
+    args = ap.parse_args()
+    n = args.rows
+    threads = ["--threads", str(args.threads)] if args.threads else []
+
+    with tempfile.TemporaryDirectory(prefix="crash-bench-") as tmp:
+        tmp = pathlib.Path(tmp)
+        csv, out = tmp / "rows.csv", tmp / "out.csv"
+        t = time.perf_counter()
+        table = damage_only(n, seed=1)
+        pd.DataFrame(table).to_csv(csv, index=False, float_format="%.10g")
+        print(f"{n} rows generated and written ({csv.stat().st_size / 1e6:.0f} MB) in {time.perf_counter() - t:.1f} s")
+
+        t = time.perf_counter()
+        p = subprocess.run([args.crash, "batch", str(csv), "-o", str(out), *threads], capture_output=True, text=True)
+        cli = time.perf_counter() - t
+        if p.returncode != 0:
+            sys.exit(p.stderr)
+        print(f"crash batch (CSV file in, CSV file out, {out.stat().st_size / 1e6:.0f} MB):  "
+              f"{cli:6.2f} s  {n / cli:10,.0f} rows/s")
+
+        t = time.perf_counter()
+        df = pd.read_csv(csv)
+        read = time.perf_counter() - t
+        print(f"pandas.read_csv of the same file (not counted below):      {read:6.2f} s")
+
+        t = time.perf_counter()
+        res = cr.batch(df, threads=args.threads)
+        py = time.perf_counter() - t
+        print(f"crash_revisited.batch(DataFrame) -> DataFrame:             {py:6.2f} s  {n / py:10,.0f} rows/s"
+              f"  ({py / cli:.2f} x crash batch's time)")
+
+        t = time.perf_counter()
+        res2 = cr.batch(table, threads=args.threads)
+        py2 = time.perf_counter() - t
+        print(f"crash_revisited.batch(dict of numpy arrays) -> DataFrame:  {py2:6.2f} s  {n / py2:10,.0f} rows/s")
+        del res2
+
+        check = ["v1_delta_v_damage_mph", "v2_delta_v_damage_mph", "v1_crush_energy_ft_lb",
+                 "restitution_damage", "closing_speed_at_centroid_damage_mph"]
+        expected = pd.read_csv(out, usecols=check + ["error"], keep_default_na=False, dtype=str)
+        for c in check:
+            e = pd.to_numeric(expected[c].replace("", np.nan)).to_numpy(dtype=np.float64)
+            np.testing.assert_allclose(res[c].to_numpy(), e, rtol=5e-6, atol=1e-8, equal_nan=True, err_msg=c)
+        assert list(res["error"]) == list(expected["error"])
+        failed = int((res["error"] != "").sum())
+        print(f"results agree with crash batch's ({len(check)} columns and every error checked; "
+              f"{n - failed} rows computed, {failed} failed); {os.cpu_count()} cores")
+
+
+if __name__ == "__main__":
+    main()
