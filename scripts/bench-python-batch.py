@@ -9,7 +9,8 @@ writes them as a CSV file, then times
      write, sync, rename), wall clock;
   2. crash_revisited.batch(df) on the DataFrame pandas reads from that file
      (DataFrame in, DataFrame out; pandas' read_csv timed apart);
-  3. crash_revisited.batch(columns) on a dict of numpy arrays (no pandas
+  3. the same with digits=6 (crash batch's rounding: less text to read back);
+  4. crash_revisited.batch(columns) on a dict of numpy arrays (no pandas
      frame in; still a DataFrame out when pandas is installed);
 
 and checks that the results agree (to the 6 significant digits crash batch
@@ -53,7 +54,7 @@ def main() -> None:
         csv, out = tmp / "rows.csv", tmp / "out.csv"
         t = time.perf_counter()
         table = damage_only(n, seed=1)
-        pd.DataFrame(table).to_csv(csv, index=False, float_format="%.10g")
+        pd.DataFrame(table).to_csv(csv, index=False)
         print(f"{n} rows generated and written ({csv.stat().st_size / 1e6:.0f} MB) in {time.perf_counter() - t:.1f} s")
 
         t = time.perf_counter()
@@ -74,6 +75,13 @@ def main() -> None:
         py = time.perf_counter() - t
         print(f"crash_revisited.batch(DataFrame) -> DataFrame:             {py:6.2f} s  {n / py:10,.0f} rows/s"
               f"  ({py / cli:.2f} x crash batch's time)")
+
+        t = time.perf_counter()
+        res6 = cr.batch(df, threads=args.threads, digits=6)
+        py6 = time.perf_counter() - t
+        print(f"crash_revisited.batch(DataFrame, digits=6) -> DataFrame:   {py6:6.2f} s  {n / py6:10,.0f} rows/s"
+              f"  ({py6 / cli:.2f} x)")
+        del res6
 
         t = time.perf_counter()
         res2 = cr.batch(table, threads=args.threads)

@@ -8,7 +8,7 @@
 //! same double, integers without a fraction, as a CSV file would hold
 //! them) to a private temporary directory (in memory, `/dev/shm`, where
 //! there is one), the batch runs there with every digit of its results
-//! (`digits: None`), and its result columns are read back into arrays.
+//! (`digits: None`, unless fewer are asked for), and its result columns are read back into arrays.
 //! Writing and reading are split across the cores; the interpreter's lock
 //! is released throughout. When crash-batch offers rows from memory, only
 //! [`compute`] changes.
@@ -58,8 +58,8 @@ const TASK_ROWS: usize = 4096;
 /// column: kind `"f"` (bytes of float64, NaN where the result is null),
 /// `"i"` (bytes of int64) or `"s"` (a list of str).
 #[pyfunction]
-#[pyo3(signature = (names, columns, rows, mode=None, units=None, threads=None))]
-#[allow(clippy::type_complexity)]
+#[pyo3(signature = (names, columns, rows, mode=None, units=None, threads=None, digits=None))]
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 pub(crate) fn batch<'py>(
     py: Python<'py>,
     names: Vec<String>,
@@ -68,6 +68,7 @@ pub(crate) fn batch<'py>(
     mode: Option<&str>,
     units: Option<&str>,
     threads: Option<usize>,
+    digits: Option<u8>,
 ) -> PyResult<Vec<(String, &'static str, Bound<'py, PyAny>)>> {
     if names.len() != columns.len() {
         return Err(PyValueError::new_err("one name per column"));
@@ -83,6 +84,11 @@ pub(crate) fn batch<'py>(
     let units = crate::word::<UnitSystem>("units", units)?;
     if threads == Some(0) {
         return Err(PyValueError::new_err("threads must be at least 1"));
+    }
+    if let Some(d) = digits.filter(|d| !(1..=15).contains(d)) {
+        return Err(PyValueError::new_err(format!(
+            "digits = {d}: 1 to 15, or None for every digit"
+        )));
     }
     let mut cols = Vec::with_capacity(columns.len());
     for (name, c) in names.iter().zip(&columns) {
@@ -105,7 +111,7 @@ pub(crate) fn batch<'py>(
         mode,
         delimiter: Some(b','),
         threads,
-        digits: None,
+        digits,
         progress: Progress::Never,
         ..Default::default()
     };
@@ -465,7 +471,11 @@ fn read_part(part: &[u8], inputs: usize, names: &[String]) -> Result<Vec<Out>, S
                         .and_then(|t| t.parse().ok())
                         .ok_or_else(|| format!("input_line: not a number: {}", String::from_utf8_lossy(field)))?,
                 ),
-                Out::Text(v) => v.push(String::from_utf8_lossy(field).into_owned()),
+                Out::Text(v) => v.push(if field.is_empty() {
+                    String::new()
+                } else {
+                    String::from_utf8_lossy(field).into_owned()
+                }),
             }
         }
     }

@@ -53,7 +53,7 @@ def damage_only(rows: int, seed: int = 42) -> dict:
                 f"{v}_pdof_deg": pdof,
                 f"{v}_a_lb_in": np.where(ab, rng.uniform(150, 450, rows).round(1), np.nan),
                 f"{v}_b_lb_in2": np.where(ab, rng.uniform(30, 120, rows).round(1), np.nan),
-                f"{v}_class": np.where(klass, rng.integers(1, 6, rows).astype(float), np.nan),
+                f"{v}_class": np.where(klass, rng.integers(1, 6, rows).astype(str), None).astype(object),
                 f"{v}_nhtsa_vehicle": np.where(nhtsa, NHTSA[rng.integers(0, len(NHTSA), rows)], None),
             }
         )

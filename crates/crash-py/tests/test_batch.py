@@ -67,6 +67,18 @@ def test_nhtsa_rows_give_the_numbers_of_crash_batch(nhtsa_rows, crash, tmp_path)
     assert ours.loc[ok, "v1_delta_v_damage_mph"].notna().all()
 
 
+def test_six_digits_are_crash_batchs_numbers_exactly(nhtsa_rows, crash, tmp_path):
+    path, df = nhtsa_rows
+    ours = cr.batch(df, digits=6)
+    expected = crash_batch(crash, path, tmp_path)
+    for c in cr.result_columns("us"):
+        if ours[c].dtype == np.float64:
+            exp = pd.to_numeric(expected[c].replace("", np.nan)).to_numpy(dtype=np.float64)
+            np.testing.assert_array_equal(ours[c].to_numpy(), exp, err_msg=c)
+    with pytest.raises(ValueError, match="digits"):
+        cr.batch(df, digits=0)
+
+
 def test_crash3_mode_for_blank_rows(nhtsa_rows, crash, tmp_path):
     path, df = nhtsa_rows
     assert_same(cr.batch(df, mode="crash3"), crash_batch(crash, path, tmp_path, "--mode", "crash3"), df)

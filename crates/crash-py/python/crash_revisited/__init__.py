@@ -170,38 +170,34 @@ def result_columns(units: str = "us") -> List[str]:
 
 
 def _is_missing(v: Any) -> bool:
+    """None, NaN, or a pandas missing value (NA, NaT)."""
     if v is None:
         return True
     if isinstance(v, float):
         return v != v
-    try:
-        import pandas as pd  # noqa: F401
-
-        return v is pd.NA or v is pd.NaT
-    except ImportError:
-        return False
+    return type(v).__name__ in ("NAType", "NaTType")
 
 
-def _native_column(values: Any, np: Any) -> Any:
-    """A column for the native module: bytes of float64 for numbers, else a list."""
-    try:
-        import pandas as pd
-    except ImportError:
-        pd = None
+def _text_list(obj: Any, mask: Any, np: Any) -> List[Any]:
+    values = obj.tolist()
+    for i in np.flatnonzero(mask):
+        values[i] = None
+    return values
+
+
+def _native_column(values: Any, np: Any, pd: Any) -> Any:
+    """A column for the native module: bytes of float64 for numbers, else a
+    list of str, numbers and None (blanks)."""
     if pd is not None and isinstance(values, pd.Series):
         dtype = values.dtype
         if dtype.kind in "fiub" and not isinstance(dtype, pd.CategoricalDtype):
-            return np.ascontiguousarray(values.to_numpy(dtype=np.float64), dtype=np.float64).tobytes()
-        if pd.api.types.is_extension_array_dtype(dtype) and dtype.kind in "fiub":
-            return np.ascontiguousarray(
-                values.to_numpy(dtype=np.float64, na_value=np.nan), dtype=np.float64
-            ).tobytes()
-        obj = values.astype(object)
-        return [None if _is_missing(v) else v for v in obj.tolist()]
+            return values.to_numpy(dtype=np.float64, na_value=np.nan).tobytes()
+        return _text_list(values.to_numpy(dtype=object), pd.isna(values).to_numpy(), np)
     arr = np.asarray(values)
     if arr.dtype.kind in "fiub":
         return np.ascontiguousarray(arr, dtype=np.float64).tobytes()
-    return [None if _is_missing(v) else v for v in arr.tolist()]
+    obj = arr.astype(object)
+    return _text_list(obj, np.array([_is_missing(v) for v in obj.tolist()], dtype=bool), np)
 
 
 def batch(
@@ -210,6 +206,7 @@ def batch(
     *,
     units: Optional[str] = None,
     threads: Optional[int] = None,
+    digits: Optional[int] = None,
 ) -> Any:
     """One case per row, as ``crash batch``: every input column, then the results,
     ``warnings`` and ``error``, one row per input row, none lost.
@@ -223,6 +220,9 @@ def batch(
     :param units: unit system of the result columns, ``"us"`` or ``"metric"``
         (default: metric when every input column with a unit is metric).
     :param threads: threads computing (default: all cores).
+    :param digits: significant digits of the result numbers, 1-15, as
+        ``crash batch`` rounds its CSV (it writes 6); ``None`` (default): every
+        digit, the doubles of :func:`run`. Fewer digits is faster.
     :returns: a pandas DataFrame with the input's index when pandas is
         installed, else a dict of numpy arrays. Result numbers are float64
         (NaN where the JSON has null), ``input_line`` int64 (the row's line in
@@ -268,8 +268,8 @@ def batch(
             f"a table is a pandas DataFrame, a dict of columns or a pyarrow Table, not {type(table).__name__}"
         )
 
-    native = [_native_column(c, np) for c in columns]
-    results = _native.batch(names, native, rows, mode, units, threads)
+    native = [_native_column(c, np, pd) for c in columns]
+    results = _native.batch(names, native, rows, mode, units, threads, digits)
     out: Dict[str, Any] = {}
     for name, kind, data in results:
         if kind == "f":

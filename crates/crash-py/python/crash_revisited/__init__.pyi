@@ -68,6 +68,7 @@ def batch(
     *,
     units: Optional[Units] = None,
     threads: Optional[int] = None,
+    digits: Optional[int] = None,
 ) -> Any:
     """One case per row, as ``crash batch``.
 
