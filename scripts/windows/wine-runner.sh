@@ -12,4 +12,7 @@ fi
 export WINEPREFIX="${WINEPREFIX:-$here/../../target/wine-prefix}"
 export WINEDEBUG="${WINEDEBUG:--all}"
 export WINEPATH="$(winepath -w "$shim" 2>/dev/null)"
+# insta finds the workspace with `cargo metadata`, a Linux program that a
+# Windows test cannot start: tell it where the workspace is.
+export INSTA_WORKSPACE_ROOT="$(winepath -w "$here/../.." 2>/dev/null)"
 exec wine "$@"

@@ -228,6 +228,11 @@ fn the_extraction_rules() {
     let scratch = Path::new("/tmp/x");
     let w = words("mc case.toml --samples 20000 -o out/r.toml");
     let (args, _) = as_run(&w, scratch).unwrap();
-    assert_eq!(args, ["mc", "case.toml", "--samples", "500", "-o", "/tmp/x/r.toml"]);
+    // The scratch folder joined the platform's way (a backslash on Windows).
+    let out = scratch.join("r.toml");
+    assert_eq!(
+        args,
+        ["mc", "case.toml", "--samples", "500", "-o", &out.to_string_lossy()]
+    );
     assert!(as_run(&words("serve --port 0"), scratch).is_none());
 }
