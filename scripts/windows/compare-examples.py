@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Compare the Windows build's outputs with the Linux build's (issue 16).
 
-For every examples/*.toml: `crash run EX --json` (numbers equal to 1e-12
+For every examples/*.toml (and, once, a pipe whose reader quits early): `crash run EX --json` (numbers equal to 1e-12
 relative, or 1e-12 absolute in the case's units for values that are
 rounding noise about 0, such as a stopped vehicle's impact speed: the two
 C libraries' sines differ in the last bit; everything else exactly), `crash run EX` and `crash compare EX`
@@ -71,6 +71,21 @@ def main():
                     failures.append(f"{what}: {d}")
             elif lo != wo:
                 failures.append(f"{what}: the text differs")
+    # A reader that quits early (`crash.exe compare … | head`): on Windows
+    # the write then fails with ERROR_PIPE_NOT_CONNECTED, which must be
+    # as quiet as Linux's EPIPE (issue 16).
+    for name, cmd in (("Linux", [linux]), ("Windows", [str(RUNNER), windows])):
+        checks += 1
+        p = subprocess.Popen(
+            [*cmd, "compare", "examples/intersection.toml"],
+            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        )
+        p.stdout.read(64)
+        p.stdout.close()
+        err = p.stderr.read().decode("utf-8", "replace")
+        code = p.wait()
+        if code != 0 or "cannot write" in err:
+            failures.append(f"{name}: output into a pipe closed early: exit {code}, {err.strip()!r}")
     for f in failures:
         print("DIFFERENT", f)
     print(f"{checks - len(failures)} of {checks} outputs the same on Windows (Wine) as on Linux")

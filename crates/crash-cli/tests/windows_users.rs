@@ -120,6 +120,32 @@ fn the_report_on_a_console_that_is_not_a_terminal_has_no_colour_codes() {
 }
 
 #[test]
+fn output_into_a_pipe_closed_early_is_not_an_error() {
+    // `crash compare … | head` quitting early is not a failure of the
+    // reconstruction. Under Wine a pipe between two Windows programs, as
+    // here, reports a plain broken pipe; the Windows codes that a Linux
+    // reader's pipe gives (ERROR_PIPE_NOT_CONNECTED, seen as "cannot write
+    // the output … os error 233" before the fix) are checked from the
+    // Linux side by scripts/windows/compare-examples.py.
+    use std::process::Stdio;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_crash"))
+        .arg("compare")
+        .arg(example("intersection.toml"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Read the first bytes, then go, as `head -5` does: the rest of the
+    // report is written into a pipe with no reader.
+    let mut first = [0u8; 64];
+    std::io::Read::read_exact(child.stdout.as_mut().unwrap(), &mut first).unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success() && !err.contains("cannot write"), "{err}");
+}
+
+#[test]
 fn a_dash_reads_the_case_from_standard_input() {
     // Notepad's bytes through a pipe: the byte-order mark is read there too.
     let text = std::fs::read_to_string(example("intersection.toml")).unwrap();

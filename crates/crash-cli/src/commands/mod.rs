@@ -51,12 +51,19 @@ fn load_failure(path: &str, e: CaseError) -> Failure {
     Failure::Invalid(format!("{path}: {e}{hint}"))
 }
 
+/// A pipe whose reader has gone: Linux's EPIPE; on Windows also
+/// ERROR_NO_DATA (232) and ERROR_PIPE_NOT_CONNECTED (233), which `more`
+/// or `head` quitting early give and std does not count as a broken pipe.
+fn closed_pipe(e: &std::io::Error) -> bool {
+    e.kind() == std::io::ErrorKind::BrokenPipe || (cfg!(windows) && matches!(e.raw_os_error(), Some(232 | 233)))
+}
+
 pub(crate) fn print(text: &str) -> Result<(), Failure> {
     let mut out = anstream::stdout();
     match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
         Ok(()) => Ok(()),
         // A closed pipe (crash run … | head) is not a failure of the reconstruction.
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) if closed_pipe(&e) => Ok(()),
         Err(e) => Err(Failure::Other(format!("cannot write the output: {e}"))),
     }
 }
