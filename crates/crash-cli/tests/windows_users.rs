@@ -24,6 +24,16 @@ fn folder(name: &str) -> tempfile::TempDir {
         .expect("a temporary folder")
 }
 
+/// The folder holds one file: a whole-or-nothing write left no temporary file.
+fn only_one_file_in(dir: &Path) {
+    let left: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(left.len(), 1, "no temporary file left: {left:?}");
+}
+
 fn json_of(path: &Path) -> serde_json::Value {
     let out = crash().arg("run").arg(path).arg("--json").output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -185,12 +195,7 @@ fn batch_output_replaces_a_file_of_that_name_whole() {
         .lines()
         .count();
     assert_eq!(text.lines().count(), rows, "the header and every row, once");
-    let left: Vec<_> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .flatten()
-        .map(|e| e.file_name())
-        .collect();
-    assert_eq!(left.len(), 1, "no temporary file left: {left:?}");
+    only_one_file_in(dir.path());
 }
 
 #[test]
@@ -242,12 +247,7 @@ fn a_report_over_a_file_open_in_another_program_is_refused_and_the_file_kept() {
     );
     drop(held);
     assert_eq!(std::fs::read_to_string(&report).unwrap(), "the old report");
-    let left: Vec<_> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .flatten()
-        .map(|e| e.file_name())
-        .collect();
-    assert_eq!(left.len(), 1, "no temporary file left: {left:?}");
+    only_one_file_in(dir.path());
 }
 
 #[cfg(windows)]
