@@ -69,17 +69,7 @@ fn derived(case: &Case, i: usize, quantity: &str) -> (f64, String) {
     (d.value, d.source.clone())
 }
 
-const SCENE: &str = r#"
-[vehicle.scene]
-approach = { x = -10, y = 0 }
-impact = { x = 0, y = 0, heading = 0 }
-end_of_rotation = { x = 6, y = 8, heading = 120 }
-rest = { x = 6, y = 20 }
-
-[vehicle.trajectory]
-friction = 0.7
-braking = 0.4
-"#;
+const SCENE: &str = include_str!("fixtures/scene-intersection.toml");
 
 #[test]
 fn scene_gives_exactly_the_case_of_the_same_inputs_given_directly() {
@@ -627,24 +617,7 @@ fn wheel_rules() {
 
 // ------------------------------------------------------------ special vehicles
 
-const BARRIER: &str = r#"
-title = "into a wall"
-units = "metric"
-
-[[vehicle]]
-name = "Car"
-mass = 1400
-front_axle = 1.0
-rear_axle = 1.5
-yaw_radius = 1.2
-approach_course = 0
-separation_speed = 0
-separation_course = 0
-
-[[vehicle]]
-name = "Wall"
-barrier = true
-"#;
+const BARRIER: &str = include_str!("fixtures/barrier-scene.toml");
 
 #[test]
 fn a_barrier_needs_only_a_name() {

@@ -20,70 +20,7 @@ use proptest::prelude::*;
 
 /// A complete case with every uncertain-able key given plainly, each line
 /// unique so that a test can replace it.
-const BASE: &str = r#"
-title = "uncertainty"
-units = "us"
-
-[[vehicle]]
-name = "Sedan"
-weight = 3000
-front_axle = 42
-rear_axle = 60
-yaw_radius = 49
-length = 180
-width = 70
-front_overhang = 38
-approach_course = 0
-approach_sideslip = 0
-approach_yaw_rate = 0
-separation_course = -52
-
-[vehicle.trajectory]
-spin_angle = 90
-spin_distance = 45
-final_distance = 9
-friction = 0.7
-braking = 0.2
-
-[vehicle.damage]
-face = "right"
-width = 72
-crush = [2, 7, 12, 13, 9, 3]
-offset = 10
-pdof = 65
-stiffness = { A = 90, B = 40 }
-scrape = 0
-
-[[vehicle]]
-name = "SUV"
-weight = 3800
-front_axle = 48
-rear_axle = 64
-yaw_radius = 56
-length = 195
-width = 74
-front_overhang = 40
-approach_course = -90
-separation_course = -62
-
-[vehicle.trajectory]
-spin_angle = 120
-spin_distance = 21
-final_distance = 8
-friction = 0.75
-braking = 0.3
-
-[vehicle.damage]
-face = "front"
-width = 66
-crush = [10, 12, 13, 12, 10, 7]
-offset = -2
-pdof = -25
-stiffness = { A = 300, B = 50, G = 900 }
-
-[options]
-vehicle_friction = 0.55
-"#;
+const BASE: &str = include_str!("fixtures/uncertainty-base.toml");
 
 /// BASE with the line `old` (exactly one) replaced by `new`.
 fn with(old: &str, new: &str) -> String {
@@ -106,6 +43,18 @@ fn only(case: &Case) -> &Uncertain {
 }
 
 /// Distributions alike to `rel`.
+fn uniform(min: f64, max: f64) -> Distribution {
+    Distribution::Uniform { min, max }
+}
+
+fn normal(mean: f64, sd: f64, min: f64, max: f64) -> Distribution {
+    Distribution::Normal { mean, sd, min, max }
+}
+
+fn triangular(min: f64, mode: f64, max: f64) -> Distribution {
+    Distribution::Triangular { min, mode, max }
+}
+
 fn same_distribution(got: Distribution, want: Distribution, rel: f64) {
     let close = |a: f64, b: f64| {
         if a.is_infinite() || b.is_infinite() {
@@ -172,16 +121,7 @@ fn normal_truncated_at_the_fields_bounds() {
     assert_eq!(u.target, Target::Friction(0));
     assert_eq!((u.dimension, u.kind), (Dimension::Ratio, LengthKind::Vehicle));
     assert_relative_eq!(u.nominal, 0.75);
-    same_distribution(
-        u.distribution,
-        Distribution::Normal {
-            mean: 0.75,
-            sd: 0.05,
-            min: 0.0,
-            max: 2.0,
-        },
-        1e-15,
-    );
+    same_distribution(u.distribution, normal(0.75, 0.05, 0.0, 2.0), 1e-15);
     assert_relative_eq!(c.vehicles[0].trajectory.as_ref().unwrap().friction, 0.75);
 }
 
@@ -196,16 +136,7 @@ fn normal_with_units_in_si() {
     assert_eq!(u.path, "vehicle[1].separation_speed");
     assert_eq!(u.target, Target::SeparationSpeed(0));
     assert_eq!(u.dimension, Dimension::Speed);
-    same_distribution(
-        u.distribution,
-        Distribution::Normal {
-            mean: 15.6464,
-            sd: 0.89408,
-            min: 0.0,
-            max: f64::INFINITY,
-        },
-        1e-12,
-    );
+    same_distribution(u.distribution, normal(15.6464, 0.89408, 0.0, f64::INFINITY), 1e-12);
     assert_relative_eq!(u.nominal, 15.6464, max_relative = 1e-12);
     assert_relative_eq!(c.vehicles[0].separation_speed.unwrap(), 15.6464, max_relative = 1e-12);
 }
@@ -224,12 +155,7 @@ fn weight_with_units_is_a_mass() {
         assert_eq!(u.dimension, Dimension::Mass);
         same_distribution(
             u.distribution,
-            Distribution::Normal {
-                mean: 1496.854821,
-                sd: 22.6796185,
-                min: 0.0,
-                max: f64::INFINITY,
-            },
+            normal(1496.854821, 22.6796185, 0.0, f64::INFINITY),
             1e-9,
         );
         assert_relative_eq!(c.vehicles[0].mass, 1496.854821, max_relative = 1e-9);
@@ -242,38 +168,20 @@ fn normal_truncated_to_its_own_bounds() {
         "braking = 0.2",
         "braking = { value = 0.2, sd = 0.05, min = 0.1, max = 0.3 }",
     ));
-    same_distribution(
-        only(&c).distribution,
-        Distribution::Normal {
-            mean: 0.2,
-            sd: 0.05,
-            min: 0.1,
-            max: 0.3,
-        },
-        1e-15,
-    );
+    same_distribution(only(&c).distribution, normal(0.2, 0.05, 0.1, 0.3), 1e-15);
     // One bound given: the other is the field's (braking 0–1).
     let c = ok(&with(
         "braking = 0.2",
         "braking = { value = 0.2, sd = 0.05, min = 0.1 }",
     ));
-    same_distribution(
-        only(&c).distribution,
-        Distribution::Normal {
-            mean: 0.2,
-            sd: 0.05,
-            min: 0.1,
-            max: 1.0,
-        },
-        1e-15,
-    );
+    same_distribution(only(&c).distribution, normal(0.2, 0.05, 0.1, 1.0), 1e-15);
 }
 
 #[test]
 fn uniform_nominal_is_the_midpoint_unless_given() {
     let c = ok(&with("friction = 0.7", "friction = { min = 0.7, max = 0.8 }"));
     let u = only(&c);
-    same_distribution(u.distribution, Distribution::Uniform { min: 0.7, max: 0.8 }, 1e-15);
+    same_distribution(u.distribution, uniform(0.7, 0.8), 1e-15);
     assert_relative_eq!(u.nominal, 0.75, max_relative = 1e-15);
     assert_relative_eq!(
         c.vehicles[0].trajectory.as_ref().unwrap().friction,
@@ -293,7 +201,7 @@ fn uniform_nominal_is_the_midpoint_unless_given() {
     let u = only(&c);
     assert_eq!(u.target, Target::SpinDistance(0));
     assert_eq!((u.dimension, u.kind), (Dimension::Length, LengthKind::Ground));
-    same_distribution(u.distribution, Distribution::Uniform { min: 9.144, max: 10.0 }, 1e-12);
+    same_distribution(u.distribution, uniform(9.144, 10.0), 1e-12);
     assert_relative_eq!(u.nominal, 9.572, max_relative = 1e-12);
 }
 
@@ -305,14 +213,7 @@ fn plus_minus_is_a_uniform() {
         "spin_distance = { value = 45, plus_minus = 1.5 }",
     ));
     let u = only(&c);
-    same_distribution(
-        u.distribution,
-        Distribution::Uniform {
-            min: 13.2588,
-            max: 14.1732,
-        },
-        1e-12,
-    );
+    same_distribution(u.distribution, uniform(13.2588, 14.1732), 1e-12);
     assert_relative_eq!(u.nominal, 13.716, max_relative = 1e-12);
 }
 
@@ -325,15 +226,7 @@ fn triangular_nominal_is_the_mode_unless_given() {
     let u = only(&c);
     assert_eq!(u.path, "vehicle[2].trajectory.friction");
     assert_eq!(u.target, Target::Friction(1));
-    same_distribution(
-        u.distribution,
-        Distribution::Triangular {
-            min: 0.65,
-            mode: 0.75,
-            max: 0.85,
-        },
-        1e-15,
-    );
+    same_distribution(u.distribution, triangular(0.65, 0.75, 0.85), 1e-15);
     assert_relative_eq!(u.nominal, 0.75);
     let c = ok(&with(
         "friction = 0.75",
@@ -354,19 +247,10 @@ fn crush_points_inside_arrays() {
     let (a, b) = (&c.uncertain[0], &c.uncertain[1]);
     assert_eq!(a.path, "vehicle[1].damage.crush[3]");
     assert_eq!(a.target, Target::Crush(0, 2));
-    same_distribution(
-        a.distribution,
-        Distribution::Normal {
-            mean: 0.3048,
-            sd: 0.0254,
-            min: 0.0,
-            max: f64::INFINITY,
-        },
-        1e-12,
-    );
+    same_distribution(a.distribution, normal(0.3048, 0.0254, 0.0, f64::INFINITY), 1e-12);
     assert_eq!(b.path, "vehicle[1].damage.crush[5]");
     assert_eq!(b.target, Target::Crush(0, 4));
-    same_distribution(b.distribution, Distribution::Uniform { min: 0.2032, max: 0.25 }, 1e-12);
+    same_distribution(b.distribution, uniform(0.2032, 0.25), 1e-12);
     // The nominal crush as if plain: the midpoint 0.2266 m.
     let crush = &c.vehicles[0].damage.as_ref().unwrap().crush();
     assert_relative_eq!(crush[2], 0.3048, max_relative = 1e-12);
@@ -501,12 +385,7 @@ fn stiffness_coefficients_in_si() {
     let per_in = POUND_FORCE / INCH;
     same_distribution(
         a.distribution,
-        Distribution::Normal {
-            mean: 90.0 * per_in,
-            sd: 5.0 * per_in,
-            min: 0.0,
-            max: f64::INFINITY,
-        },
+        normal(90.0 * per_in, 5.0 * per_in, 0.0, f64::INFINITY),
         1e-12,
     );
     let b = &c.uncertain[1];
@@ -531,12 +410,7 @@ fn a_wrapped_angle_shifts_its_distribution_with_it() {
     assert_relative_eq!(c.vehicles[0].damage.as_ref().unwrap().pdof.unwrap(), u.nominal);
     same_distribution(
         u.distribution,
-        Distribution::Normal {
-            mean: 80.0 * DEGREE,
-            sd: 5.0 * DEGREE,
-            min: 70.0 * DEGREE,
-            max: f64::INFINITY,
-        },
+        normal(80.0 * DEGREE, 5.0 * DEGREE, 70.0 * DEGREE, f64::INFINITY),
         1e-12,
     );
 }
@@ -565,12 +439,7 @@ fn metric_bare_numbers_are_in_metric_units() {
     .replacen("units = \"us\"", "units = \"metric\"", 1);
     same_distribution(
         only(&ok(&text)).distribution,
-        Distribution::Normal {
-            mean: 56.0 / 3.6,
-            sd: 3.0 / 3.6,
-            min: 0.0,
-            max: f64::INFINITY,
-        },
+        normal(56.0 / 3.6, 3.0 / 3.6, 0.0, f64::INFINITY),
         1e-12,
     );
 }

@@ -108,50 +108,23 @@ fn mc_gives_every_output_with_its_histogram() {
 #[test]
 fn mc_gives_the_same_result_on_one_and_two_threads() {
     let case = uncertain_case();
-    let a = json_of(
-        &[
+    let mc = |seed: &str, threads: &str| {
+        let args = [
             "mc",
             "-",
             "--samples",
             "20000",
             "--seed",
-            "7",
+            seed,
             "--json",
             "--threads",
-            "1",
-        ],
-        &case,
-    );
-    let b = json_of(
-        &[
-            "mc",
-            "-",
-            "--samples",
-            "20000",
-            "--seed",
-            "7",
-            "--json",
-            "--threads",
-            "2",
-        ],
-        &case,
-    );
-    assert_eq!(a, b);
-    let c = json_of(
-        &[
-            "mc",
-            "-",
-            "--samples",
-            "20000",
-            "--seed",
-            "8",
-            "--json",
-            "--threads",
-            "2",
-        ],
-        &case,
-    );
-    assert_ne!(a["outputs"], c["outputs"]);
+            threads,
+        ];
+        json_of(&args, &case)
+    };
+    let a = mc("7", "1");
+    assert_eq!(a, mc("7", "2"));
+    assert_ne!(a["outputs"], mc("8", "2")["outputs"]);
 }
 
 #[test]

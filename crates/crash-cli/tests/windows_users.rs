@@ -206,15 +206,7 @@ fn a_report_over_a_file_it_cannot_replace_leaves_the_file_as_it_was() {
     let not_a_folder = dir.path().join("notes.txt");
     std::fs::write(&not_a_folder, "keep me").unwrap();
     let report = not_a_folder.join("report.html");
-    let out = crash()
-        .arg("report")
-        .arg(example("intersection.toml"))
-        .arg("-o")
-        .arg(&report)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused_report(&report);
     assert!(err.contains("cannot write") && err.contains("report.html"), "{err}");
     assert_eq!(std::fs::read_to_string(&not_a_folder).unwrap(), "keep me");
 }
@@ -232,15 +224,7 @@ fn a_report_over_a_file_open_in_another_program_is_refused_and_the_file_kept() {
         .share_mode(0)
         .open(&report)
         .unwrap();
-    let out = crash()
-        .arg("report")
-        .arg(example("intersection.toml"))
-        .arg("-o")
-        .arg(&report)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused_report(&report);
     assert!(
         err.contains("open in another program") && err.contains("unchanged"),
         "{err}"
@@ -263,4 +247,18 @@ fn paths_with_a_drive_letter_and_backslashes_are_read() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let by_typed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(by_typed, json_of(&example("rear-axial.toml")));
+}
+
+/// `crash report` of the intersection example into `report`, which must be
+/// refused with exit 1: its message.
+fn refused_report(report: &std::path::Path) -> String {
+    let out = crash()
+        .arg("report")
+        .arg(example("intersection.toml"))
+        .arg("-o")
+        .arg(report)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    String::from_utf8_lossy(&out.stderr).into_owned()
 }

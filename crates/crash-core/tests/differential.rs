@@ -165,6 +165,11 @@ impl Checker {
         }
     }
 
+    /// [`Self::close`] at the usual 1e-9 relative, no absolute allowance.
+    fn near(&mut self, what: &str, inputs: &dyn Fn() -> String, prod: f64, reference: f64) {
+        self.close(what, inputs, prod, reference, 1e-9, 0.0);
+    }
+
     /// Angles equal modulo 2π within `tol` rad.
     fn same_angle(&mut self, what: &str, inputs: &dyn Fn() -> String, prod: f64, reference: f64, tol: f64) {
         let d = ref_wrap(prod - reference);
@@ -1671,13 +1676,11 @@ fn crush_energy_matches_quadrature() {
         );
         // All terms are positive (A, B, G, c ≥ 0): no cancellation, pure
         // relative comparison.
-        c.close(
+        c.near(
             "E_c (3.2b) vs Simpson",
             &inputs,
             prod,
             ref_energy(s, &x.widths, &x.crush),
-            1e-9,
-            0.0,
         );
         if i % 10 == 0 {
             let trap = ref_energy_trapezoid(s, &x.widths, &x.crush, 8);
@@ -1691,13 +1694,11 @@ fn crush_energy_matches_quadrature() {
             .enumerate()
             .map(|(j, &w)| w * (s[0] + s[1] * 0.5 * (x.crush[j] + x.crush[j + 1])))
             .sum();
-        c.close(
+        c.near(
             "F_c' (3.5, ξ_c = 0)",
             &inputs,
             crush::crush_force(stiffness, &x.widths, &x.crush, 0.0),
             force_ref,
-            1e-9,
-            0.0,
         );
     }
     c.finish();
@@ -1846,13 +1847,11 @@ fn oblique_conversion_matches_vector_projection() {
         // CRASH3's factor min(1 + tan² α, cap) = min(1/cos² α, cap).
         let cap = [2.0, 3.0, 10.0][g.index(3)];
         let alpha = xi_c.clamp(-89.0 * DEG, 89.0 * DEG);
-        c.close(
+        c.near(
             "CRASH3 oblique factor",
             &inputs,
             crush::crash3_oblique_factor(alpha, cap),
             (1.0 / alpha.cos().powi(2)).min(cap),
-            1e-9,
-            0.0,
         );
     }
     println!("oblique: {ok} converted, {errors} refused (both), {ambiguous} skipped (w' within 1e-12 of 0)");
@@ -1920,14 +1919,7 @@ fn effective_mass_and_damage_speed_change_by_impulse() {
             h[i] = damage::lever_arm((x.r[i][0], x.r[i][1]), x.phi[i]);
             gamma[i] = damage::effective_mass_factor(h[i], x.k[i]);
             // γ ∈ (0, 1], no cancellation: relative only.
-            c.close(
-                &format!("γ{} (4.5b)", i + 1),
-                &inputs,
-                gamma[i],
-                gamma_ref[i],
-                1e-9,
-                0.0,
-            );
+            c.near(&format!("γ{} (4.5b)", i + 1), &inputs, gamma[i], gamma_ref[i]);
         }
         // Plastic-plus-restitution exchange along the force line: the
         // closing speed of the contact points changes by Δż = P Σ compliance;
@@ -1940,14 +1932,7 @@ fn effective_mass_and_damage_speed_change_by_impulse() {
         // 4.6b by symmetry: vehicle 2's own 4.6a, and U'_Δ1 / R.
         let dv2 = damage::delta_v_from_energy(x.energy, x.m[1], 1.0 / r_ratio, [gamma[1], gamma[0]]);
         c.close("U'_Δ2 (4.6a for vehicle 2)", &inputs, dv2, p / x.m[1], 1e-9, 0.0);
-        c.close(
-            "U'_Δ2 = U'_Δ1 / R (4.6b)",
-            &inputs,
-            dv1 / r_ratio,
-            p / x.m[1],
-            1e-9,
-            0.0,
-        );
+        c.near("U'_Δ2 = U'_Δ1 / R (4.6b)", &inputs, dv1 / r_ratio, p / x.m[1]);
         // CRASH3's form of 4.6a (the guide's identity), from production γ.
         let crash3 =
             (2.0 * x.energy * gamma[0] * gamma[1] * x.m[1] / (x.m[0] * (gamma[0] * x.m[0] + gamma[1] * x.m[1]))).sqrt();
@@ -1965,21 +1950,17 @@ fn effective_mass_and_damage_speed_change_by_impulse() {
         // 4.3a / 4.6d: Δż = (1 + ε) ż_o, separation ε ż_o.
         let dz = p * sum;
         let e = x.restitution;
-        c.close(
+        c.near(
             "ż_o from damage (4.3a)",
             &inputs,
             damage::centroid_closing_from_damage(e, dv1, r_ratio, gamma),
             dz / (1.0 + e),
-            1e-9,
-            0.0,
         );
-        c.close(
+        c.near(
             "U'_Δs (4.6d)",
             &inputs,
             damage::centroid_separation_from_damage(e, dv1, r_ratio, gamma),
             e * dz / (1.0 + e),
-            1e-9,
-            0.0,
         );
     }
     c.finish();
@@ -2010,13 +1991,11 @@ fn small_damage_formulas_by_their_definitions() {
             1e-15,
         );
         // 3.4a: ε = √(2c − c²).
-        c.close(
+        c.near(
             "ε (3.4a)",
             &inputs,
             damage::restitution_from_recovery(recovery),
             (recovery * (2.0 - recovery)).sqrt(),
-            1e-9,
-            0.0,
         );
         // 4.3b: R_s = 1 + z_s / z_c, z_s = s_v sin(arctan μ_v); 1 without crush.
         let reference = if z_c > 0.0 {
@@ -2024,30 +2003,24 @@ fn small_damage_formulas_by_their_definitions() {
         } else {
             1.0
         };
-        c.close(
+        c.near(
             "R_s (4.3b)",
             &inputs,
             damage::scraping_factor(scrape, mu_v, z_c),
             reference,
-            1e-9,
-            0.0,
         );
         // 4.3b rebound factors: (1 + ε)² and (1 + ε)² / (1 − ε²).
-        c.close(
+        c.near(
             "rebound, barrier",
             &inputs,
             damage::rebound_factor(e, ReboundFactor::Barrier),
             (1.0 + e).powi(2),
-            1e-9,
-            0.0,
         );
-        c.close(
+        c.near(
             "rebound, full",
             &inputs,
             damage::rebound_factor(e, ReboundFactor::Full),
             (1.0 + e).powi(2) / (1.0 - e * e),
-            1e-9,
-            0.0,
         );
         // 1.1 directly: U = √(U_e² + 2 θ μ g s).
         let (u_e, th, mu, s) = (
@@ -2056,33 +2029,27 @@ fn small_damage_formulas_by_their_definitions() {
             g.uniform(0.1, 1.2),
             g.uniform(0.0, 80.0),
         );
-        c.close(
+        c.near(
             "slide speed (1.1)",
             &|| format!("U_e {u_e:?}, θ {th:?}, μ {mu:?}, s {s:?}"),
             spin::slide_speed(u_e, th, mu, s),
             (u_e * u_e + 2.0 * th * mu * G * s).sqrt(),
-            1e-9,
-            0.0,
         );
     }
     // 1.4's lever arm: 0.5 (a + b) or √(ab).
     let (a, b) = (g.uniform(0.7, 2.0), g.uniform(0.7, 2.2));
     let lever_inputs = || format!("a {a:?}, b {b:?}");
-    c.close(
+    c.near(
         "λ = 0.5 (a + b)",
         &lever_inputs,
         spin::lever_arm(LeverArm::Mean, a, b),
         0.5 * (a + b),
-        1e-9,
-        0.0,
     );
-    c.close(
+    c.near(
         "λ = √(ab)",
         &lever_inputs,
         spin::lever_arm(LeverArm::Geometric, a, b),
         (a * b).sqrt(),
-        1e-9,
-        0.0,
     );
     // 2.5 by the harmonic barrier motion it assumes: a spring of
     // stiffness B L stops the mass M from U_Δ; ½ M U_Δ² = ½ (B L) x², so
@@ -2095,13 +2062,11 @@ fn small_damage_formulas_by_their_definitions() {
     );
     let spring = bb * l;
     let x_max = (m * dv * dv / spring).sqrt();
-    c.close(
+    c.near(
         "F (2.5)",
         &|| format!("U_Δ {dv:?}, B {bb:?}, L {l:?}, M {m:?}"),
         momentum::peak_force(dv, bb, l, m),
         spring * x_max,
-        1e-9,
-        0.0,
     );
     c.finish();
 }

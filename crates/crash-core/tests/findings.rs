@@ -4,7 +4,7 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{case, steel, vehicle};
+use common::{case, into_stopped_car, steel, vehicle};
 use crash_core::case::*;
 use crash_core::reconstruct::{reconstruct, Reconstruction};
 
@@ -33,13 +33,7 @@ fn stopped_vehicle_checks_its_residual_once() {
     // Issue 9 §3.5 / issue 15 defect 4: with the stopped solution the
     // crosswise momentum is dropped, and the 2.3 check then warned
     // `momentum_inconsistent … from opposed` against the program itself.
-    let mut v1 = vehicle(4000.0, 0.0);
-    let mut v2 = vehicle(3000.0, 0.0);
-    v2.stopped = true;
-    v1.separation_speed = Some(15.0 * MPH);
-    v2.separation_speed = Some(20.0 * MPH);
-    v1.separation_course = Some(5.0 * DEGREE);
-    v2.separation_course = Some(5.0 * DEGREE);
+    let (v1, mut v2) = into_stopped_car(5.0, 5.0);
     let r = reconstruct(&case(v1.clone(), v2.clone()));
     assert!(!codes(&r).contains(&"momentum_inconsistent"), "{:?}", r.warnings);
     // Thrown well off the line: the residual check, in its own words, alone.

@@ -4,7 +4,7 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{case, steel, vehicle};
+use common::{case, into_stopped_car, steel, vehicle};
 use crash_core::case::*;
 use crash_core::reconstruct::reconstruct;
 use crash_core::stiffness::{from_barrier_line, us};
@@ -35,13 +35,7 @@ fn stopped_vehicle_rear_impact_by_momentum() {
     // An impulse giving the struck car 20 mph: ΔV1 = 20 × 3000/4000 = 15 mph.
     // Separation: striking 15 mph, struck 20 mph, both course 0.
     // Momentum: U_o1 = (4000 × 15 + 3000 × 20)/4000 = 30 mph (axial: 2.1 has no solution).
-    let mut v1 = vehicle(4000.0, 0.0);
-    let mut v2 = vehicle(3000.0, 0.0);
-    v2.stopped = true;
-    v1.separation_speed = Some(15.0 * MPH);
-    v2.separation_speed = Some(20.0 * MPH);
-    v1.separation_course = Some(0.0);
-    v2.separation_course = Some(0.0);
+    let (v1, v2) = into_stopped_car(0.0, 0.0);
     let r = reconstruct(&case(v1, v2));
     assert_relative_eq!(
         r.site.vehicles[0].impact_speed.unwrap() / MPH,
@@ -56,13 +50,7 @@ fn stopped_vehicle_rear_impact_by_momentum() {
 
 #[test]
 fn stopped_vehicle_with_crosswise_momentum_warns() {
-    let mut v1 = vehicle(4000.0, 0.0);
-    let mut v2 = vehicle(3000.0, 0.0);
-    v2.stopped = true;
-    v1.separation_speed = Some(15.0 * MPH);
-    v2.separation_speed = Some(20.0 * MPH);
-    v1.separation_course = Some(0.0);
-    v2.separation_course = Some(40.0 * DEGREE); // thrown well off the line
+    let (v1, v2) = into_stopped_car(0.0, 40.0); // thrown well off the line
     let r = reconstruct(&case(v1, v2));
     assert!(
         r.warnings.iter().any(|w| w.code == "stopped_residual"),

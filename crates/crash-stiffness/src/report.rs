@@ -116,16 +116,15 @@ fn mph_text(v: f64) -> String {
         .to_string()
 }
 
+/// "n NHTSA tests of the <vehicle>", singular for one.
+fn tests_of(n: usize, v: &VehicleStiffness) -> String {
+    format!("{n} NHTSA test{} of the {}", if n == 1 { "" } else { "s" }, v.vehicle)
+}
+
 /// The snippet of a vehicle: `stiffness = { A = …, B = …, G = … }   # from n NHTSA tests…`.
 pub fn case_snippet(v: &VehicleStiffness) -> Option<String> {
     let s = v.summary?;
-    let comment = format!(
-        "from {} NHTSA test{} of the {} (mean, V_o = {} mph)",
-        s.n,
-        if s.n == 1 { "" } else { "s" },
-        v.vehicle,
-        mph_text(v.intercept)
-    );
+    let comment = format!("from {} (mean, V_o = {} mph)", tests_of(s.n, v), mph_text(v.intercept));
     Some(snippet_lines(s.case_stiffness(), &comment)[0].clone())
 }
 
@@ -253,10 +252,8 @@ fn vehicle_text(v: &VehicleStiffness, line: &mut impl FnMut(String)) {
     summary_text(&s, line);
     line("  For [vehicle.damage] (front face):".to_string());
     let comment = format!(
-        "mean A and B of {} NHTSA test{} of the {}, G = A²/2B, V_o = {} mph",
-        s.n,
-        if s.n == 1 { "" } else { "s" },
-        v.vehicle,
+        "mean A and B of {}, G = A²/2B, V_o = {} mph",
+        tests_of(s.n, v),
         mph_text(v.intercept)
     );
     let [bare, metric] = snippet_lines(s.case_stiffness(), &comment);

@@ -178,41 +178,32 @@ fn options(ctx: &mut Ctx, node: &Node, d: Options) -> Checked<Options> {
     use Dimension::*;
     const K: LengthKind = LengthKind::Vehicle;
     let o = ctx.section("options", node, OPTION_KEYS, &[])?;
-    let rebound_limit = ctx.quantity_or(&o, "rebound_limit", Speed, K, Range::POSITIVE, d.rebound_limit);
-    let common_velocity_limit = ctx.quantity_or(
-        &o,
+    // Each option quantity: its key, dimension, range and default.
+    let q = |ctx: &mut Ctx, key: &str, dim: Dimension, range: Range, default: f64| {
+        ctx.quantity_or(&o, key, dim, K, range, default)
+    };
+    let friction_range = Range::new((0.0, false), (2.0, true));
+    // Above the paper's 0.30 the α5 cubic grows fast and the closed loop
+    // can have several fixed points (the differential tests found the
+    // solver and the plain iteration choosing different ones): refused.
+    let rho_range = Range::new((0.0, false), (crash_core::spin::PAPER_RHO_CAP, true));
+    let axial_range = Range::new((0.0, true), (45.0 * crash_core::units::DEGREE, true));
+    let rebound_limit = q(ctx, "rebound_limit", Speed, Range::POSITIVE, d.rebound_limit);
+    let common_velocity_limit = q(
+        ctx,
         "common_velocity_limit",
         Speed,
-        K,
         Range::POSITIVE,
         d.common_velocity_limit,
     );
-    let vehicle_friction = ctx.quantity_or(
-        &o,
-        "vehicle_friction",
-        Ratio,
-        K,
-        Range::new((0.0, false), (2.0, true)),
-        d.vehicle_friction,
-    );
-    let rho_cap = ctx.quantity_or(
-        &o,
-        "rho_cap",
-        Ratio,
-        K,
-        // Above the paper's 0.30 the α5 cubic grows fast and the closed loop
-        // can have several fixed points (the differential tests found the
-        // solver and the plain iteration choosing different ones): refused.
-        Range::new((0.0, false), (crash_core::spin::PAPER_RHO_CAP, true)),
-        d.rho_cap,
-    );
+    let vehicle_friction = q(ctx, "vehicle_friction", Ratio, friction_range, d.vehicle_friction);
+    let rho_cap = q(ctx, "rho_cap", Ratio, rho_range, d.rho_cap);
     let restitution = ctx.opt_quantity(&o, "restitution", Ratio, K, Range::new((0.0, true), (1.0, false)));
     let oblique = ctx.opt_enum::<Oblique>(&o, "oblique").map(|w| w.unwrap_or(d.oblique));
-    let oblique_factor_cap = ctx.quantity_or(
-        &o,
+    let oblique_factor_cap = q(
+        ctx,
         "oblique_factor_cap",
         Ratio,
-        K,
         Range::at_least(1.0),
         d.oblique_factor_cap,
     );
@@ -222,23 +213,15 @@ fn options(ctx: &mut Ctx, node: &Node, d: Options) -> Checked<Options> {
     let lever_arm = ctx
         .opt_enum::<LeverArm>(&o, "lever_arm")
         .map(|w| w.unwrap_or(d.lever_arm));
-    let pdof_tolerance = ctx.quantity_or(&o, "pdof_tolerance", Angle, K, Range::POSITIVE, d.pdof_tolerance);
-    let colinearity_tolerance = ctx.quantity_or(
-        &o,
+    let pdof_tolerance = q(ctx, "pdof_tolerance", Angle, Range::POSITIVE, d.pdof_tolerance);
+    let colinearity_tolerance = q(
+        ctx,
         "colinearity_tolerance",
         Angle,
-        K,
         Range::POSITIVE,
         d.colinearity_tolerance,
     );
-    let axial_limit = ctx.quantity_or(
-        &o,
-        "axial_limit",
-        Angle,
-        K,
-        Range::new((0.0, true), (45.0 * crash_core::units::DEGREE, true)),
-        d.axial_limit,
-    );
+    let axial_limit = q(ctx, "axial_limit", Angle, axial_range, d.axial_limit);
     let axial_simplification = ctx
         .opt_bool(&o, "axial_simplification")
         .map(|b| b.unwrap_or(d.axial_simplification));

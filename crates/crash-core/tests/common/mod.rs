@@ -31,3 +31,18 @@ pub fn steel() -> Stiffness {
         G: us::g(970.0),
     }
 }
+
+/// A 4000 lb car (heading 0) into a stopped 3000 lb car (heading 0):
+/// separation speeds 15 and 20 mph, separation courses as given (deg),
+/// the momentum of a 30 mph in-line impact (ΔV1 = 20 × 3000/4000 = 15 mph).
+pub fn into_stopped_car(course1_deg: f64, course2_deg: f64) -> (Vehicle, Vehicle) {
+    use crash_core::units::{DEGREE, MPH};
+    let mut v1 = vehicle(4000.0, 0.0);
+    let mut v2 = vehicle(3000.0, 0.0);
+    v2.stopped = true;
+    v1.separation_speed = Some(15.0 * MPH);
+    v2.separation_speed = Some(20.0 * MPH);
+    v1.separation_course = Some(course1_deg * DEGREE);
+    v2.separation_course = Some(course2_deg * DEGREE);
+    (v1, v2)
+}

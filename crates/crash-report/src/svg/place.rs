@@ -239,15 +239,19 @@ mod tests {
         assert!(!r.hits((11.0, 0.0), (20.0, 10.0)));
     }
 
-    #[test]
-    fn the_second_label_moves_off_the_first() {
-        let area = Rect {
+    /// The area from (0, 0) to (side, side).
+    fn square(side: f64) -> Rect {
+        Rect {
             x0: 0.0,
             y0: 0.0,
-            x1: 400.0,
-            y1: 400.0,
-        };
-        let mut p = Placer::new(area);
+            x1: side,
+            y1: side,
+        }
+    }
+
+    #[test]
+    fn the_second_label_moves_off_the_first() {
+        let mut p = Placer::new(square(400.0));
         let a = p.place((200.0, 200.0), 6.0, (1.0, 0.0), "first label", 11.0);
         let b = p.place((200.0, 200.0), 6.0, (1.0, 0.0), "second label", 11.0);
         let ra = text_box(a, "first label", 11.0, "middle");
@@ -257,13 +261,7 @@ mod tests {
 
     #[test]
     fn a_label_leaves_a_line() {
-        let area = Rect {
-            x0: 0.0,
-            y0: 0.0,
-            x1: 400.0,
-            y1: 400.0,
-        };
-        let mut p = Placer::new(area);
+        let mut p = Placer::new(square(400.0));
         p.avoid_line(&[(100.0, 200.0), (300.0, 200.0)]);
         let at = p.place((200.0, 200.0), 4.0, (-1.0, 0.0), "end of rotation", 10.0);
         assert!(!text_box(at, "end of rotation", 10.0, "middle").hits((100.0, 200.0), (300.0, 200.0)));
