@@ -1,17 +1,11 @@
 //! The `crash` command through the real binary: contract keys, examples,
 //! exit codes, units invariance, bad input.
 
+mod common;
+
 use approx::assert_relative_eq;
-use assert_cmd::Command;
+use common::{crash, examples_dir, stderr_with};
 use serde_json::Value;
-
-fn crash() -> Command {
-    Command::cargo_bin("crash").expect("the binary builds")
-}
-
-fn examples_dir() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
 
 fn run_json(path: &str, extra: &[&str]) -> Value {
     let out = crash()
@@ -502,11 +496,7 @@ fn batch_keeps_good_rows_and_reports_bad_ones() {
         "header and every row, the bad one with its error"
     );
     assert!(text.lines().last().unwrap().contains("heavy"));
-    let summary = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        summary.contains("3 rows read") && summary.contains("1 failed"),
-        "{summary}"
-    );
+    stderr_with(&out, &["3 rows read", "1 failed"]);
 }
 
 #[test]

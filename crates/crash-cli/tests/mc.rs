@@ -2,18 +2,10 @@
 //! binary: results, determinism across threads, the refined case file,
 //! exit codes.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{crash, example};
 use serde_json::Value;
-
-fn crash() -> Command {
-    Command::cargo_bin("crash").expect("the binary builds")
-}
-
-fn example(name: &str) -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(name)
-}
 
 /// examples/intersection.toml with ten inputs given uncertainties in the
 /// case-file syntax (docs/uncertainty.md).

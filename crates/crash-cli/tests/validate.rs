@@ -1,12 +1,10 @@
 //! `crash validate` through the real binary: the JSON summary, the files
 //! of `-o DIR`, exit codes (the study itself is crash-validate's tests).
 
-use assert_cmd::Command;
-use serde_json::Value;
+mod common;
 
-fn crash() -> Command {
-    Command::cargo_bin("crash").expect("the binary builds")
-}
+use common::crash;
+use serde_json::Value;
 
 #[test]
 fn json_summary_of_a_small_study() {

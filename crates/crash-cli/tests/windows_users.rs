@@ -5,16 +5,10 @@
 //! replacing a file. Every test runs on Linux and, in CI, on the Windows
 //! build under Wine (`.ci/run`); the ones marked `cfg(windows)` only there.
 
-use assert_cmd::Command;
-use std::path::{Path, PathBuf};
+mod common;
 
-fn crash() -> Command {
-    Command::cargo_bin("crash").expect("the binary builds")
-}
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)
-}
+use common::{crash, example, stderr_with};
+use std::path::Path;
 
 /// A fresh folder of this test's own (tests run in parallel).
 fn folder(name: &str) -> tempfile::TempDir {
@@ -87,11 +81,7 @@ fn a_case_in_another_encoding_is_refused_with_what_to_do() {
     std::fs::write(&path, bytes).unwrap();
     let out = crash().arg("run").arg(&path).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("not UTF-8") && err.contains("save the file as UTF-8"),
-        "{err}"
-    );
+    stderr_with(&out, &["not UTF-8", "save the file as UTF-8"]);
 }
 
 #[test]

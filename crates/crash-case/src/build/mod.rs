@@ -7,7 +7,7 @@ mod trajectory;
 mod vehicle;
 
 use crash_core::agreement::{AgreementOptions, PairKind};
-use crash_core::case::{Case, LeverArm, Mode, Oblique, Options, ReboundFactor};
+use crash_core::case::{Case, Mode, Options};
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
 
 use crate::fields::{Checked, Ctx, Range, Section};
@@ -188,39 +188,21 @@ fn options(ctx: &mut Ctx, node: &Node, d: Options) -> Checked<Options> {
     // solver and the plain iteration choosing different ones): refused.
     let rho_range = Range::new((0.0, false), (crash_core::spin::PAPER_RHO_CAP, true));
     let axial_range = Range::new((0.0, true), (45.0 * crash_core::units::DEGREE, true));
-    let rebound_limit = q(ctx, "rebound_limit", Speed, Range::POSITIVE, d.rebound_limit);
-    let common_velocity_limit = q(
-        ctx,
-        "common_velocity_limit",
-        Speed,
-        Range::POSITIVE,
-        d.common_velocity_limit,
-    );
+    let pos = Range::POSITIVE;
+    let rebound_limit = q(ctx, "rebound_limit", Speed, pos, d.rebound_limit);
+    let common_velocity_limit = q(ctx, "common_velocity_limit", Speed, pos, d.common_velocity_limit);
     let vehicle_friction = q(ctx, "vehicle_friction", Ratio, friction_range, d.vehicle_friction);
     let rho_cap = q(ctx, "rho_cap", Ratio, rho_range, d.rho_cap);
     let restitution = ctx.opt_quantity(&o, "restitution", Ratio, K, Range::new((0.0, true), (1.0, false)));
-    let oblique = ctx.opt_enum::<Oblique>(&o, "oblique").map(|w| w.unwrap_or(d.oblique));
-    let oblique_factor_cap = q(
-        ctx,
-        "oblique_factor_cap",
-        Ratio,
-        Range::at_least(1.0),
-        d.oblique_factor_cap,
-    );
+    let oblique = ctx.opt_enum(&o, "oblique").map(|w| w.unwrap_or(d.oblique));
+    let at_least_1 = Range::at_least(1.0);
+    let oblique_factor_cap = q(ctx, "oblique_factor_cap", Ratio, at_least_1, d.oblique_factor_cap);
     let rebound_factor = ctx
-        .opt_enum::<ReboundFactor>(&o, "rebound_factor")
+        .opt_enum(&o, "rebound_factor")
         .map(|w| w.unwrap_or(d.rebound_factor));
-    let lever_arm = ctx
-        .opt_enum::<LeverArm>(&o, "lever_arm")
-        .map(|w| w.unwrap_or(d.lever_arm));
-    let pdof_tolerance = q(ctx, "pdof_tolerance", Angle, Range::POSITIVE, d.pdof_tolerance);
-    let colinearity_tolerance = q(
-        ctx,
-        "colinearity_tolerance",
-        Angle,
-        Range::POSITIVE,
-        d.colinearity_tolerance,
-    );
+    let lever_arm = ctx.opt_enum(&o, "lever_arm").map(|w| w.unwrap_or(d.lever_arm));
+    let pdof_tolerance = q(ctx, "pdof_tolerance", Angle, pos, d.pdof_tolerance);
+    let colinearity_tolerance = q(ctx, "colinearity_tolerance", Angle, pos, d.colinearity_tolerance);
     let axial_limit = q(ctx, "axial_limit", Angle, axial_range, d.axial_limit);
     let axial_simplification = ctx
         .opt_bool(&o, "axial_simplification")

@@ -1,0 +1,29 @@
+//! Helpers shared by the command-line tests.
+#![allow(dead_code)]
+
+use assert_cmd::Command;
+use std::path::{Path, PathBuf};
+
+/// The `crash` binary of this build.
+pub fn crash() -> Command {
+    Command::cargo_bin("crash").expect("the binary builds")
+}
+
+/// The repository's examples/ folder.
+pub fn examples_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+}
+
+/// A file in examples/.
+pub fn example(name: &str) -> PathBuf {
+    examples_dir().join(name)
+}
+
+/// The standard error of `out`, which must contain every one of `needles`.
+pub fn stderr_with(out: &std::process::Output, needles: &[&str]) -> String {
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    for needle in needles {
+        assert!(err.contains(needle), "no {needle:?} in:\n{err}");
+    }
+    err
+}
