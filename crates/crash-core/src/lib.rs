@@ -328,6 +328,7 @@ pub mod angle;
 pub mod case;
 pub mod crush;
 pub mod damage;
+pub mod edr;
 pub mod format;
 pub mod momentum;
 pub mod plausibility;
