@@ -113,7 +113,7 @@ impl Accuracy {
 /// let u = impact_speed_from_recorded(20.0, 1.0, 0.4 * G);
 /// assert!((u - 16.077_34).abs() < 1e-5);
 /// // A vehicle that would have stopped before impact has no speed left.
-/// assert_eq!(impact_speed_from_recorded(5.0, 2.0, 0.8 * G), 0.0);
+/// assert!(impact_speed_from_recorded(5.0, 2.0, 0.8 * G).abs() < 1e-300);
 /// ```
 pub fn impact_speed_from_recorded(speed: f64, seconds_before_impact: f64, deceleration: f64) -> f64 {
     (speed - deceleration * seconds_before_impact).max(0.0)
@@ -158,7 +158,7 @@ mod tests {
         // Table III of § 563.8 in km/h, and Table I's intervals.
         assert_relative_eq!(SPEED_INDICATED.absolute / KMH, 1.0);
         assert_relative_eq!(SPEED_INDICATED.resolution / KMH, 1.0);
-        assert_eq!(SPEED_INDICATED.relative, 0.0);
+        assert_relative_eq!(SPEED_INDICATED.relative, 0.0);
         assert_relative_eq!(DELTA_V.relative, 0.10);
         assert_relative_eq!(DELTA_V.resolution / KMH, 1.0);
         assert_relative_eq!(DELTA_V_RANGE / KMH, 100.0);
@@ -200,7 +200,7 @@ mod tests {
             max_relative = 1e-12
         );
         // Not braking: the recorded speed is the impact speed.
-        assert_eq!(impact_speed_from_recorded(13.0, 1.5, 0.0), 13.0);
+        assert_relative_eq!(impact_speed_from_recorded(13.0, 1.5, 0.0), 13.0);
     }
 
     #[test]
@@ -208,7 +208,10 @@ mod tests {
         // 12 o'clock: all longitudinal, negative; 3 o'clock: all lateral,
         // negative (pushed to the left); 6 o'clock (rear): positive forward.
         let close = |(x, y): (f64, f64), (a, b): (f64, f64)| {
-            assert!((x - a).abs() < 1e-12 && (y - b).abs() < 1e-12, "({x}, {y}) vs ({a}, {b})");
+            assert!(
+                (x - a).abs() < 1e-12 && (y - b).abs() < 1e-12,
+                "({x}, {y}) vs ({a}, {b})"
+            );
         };
         close(body_components(10.0, 0.0), (-10.0, 0.0));
         close(body_components(10.0, 90.0 * DEGREE), (0.0, -10.0));
