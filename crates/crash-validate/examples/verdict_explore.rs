@@ -5,10 +5,15 @@
 //! their minimal detectable bias — how docs/validation.md's table "How the
 //! rule was reached" was measured.
 //!
-//! cargo run --release -p crash-validate --example verdict_explore [-- N [GAUSS_NEWTON_STEPS]]
+//! cargo run --release -p crash-validate --example verdict_explore [-- N [GAUSS_NEWTON_STEPS [SIGMA STATED]]]
+//!
+//! SIGMA and STATED set a world of better stiffness: the true stiffness
+//! population's σ of each line factor (default 0.29, the class spread) and
+//! the relative sd stated for A and B (default 0.15).
 use crash_core::units::DEGREE;
 use crash_validate::generate::generate;
 use crash_validate::measure::{measure, measured_case, planted, Plant};
+use crash_validate::population::StiffnessPopulation;
 use crash_validate::study::case_rng;
 use crash_validate::StudyOptions;
 use rand_core::Rng;
@@ -29,7 +34,12 @@ struct Rec {
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(120);
     let iters: usize = std::env::args().nth(2).and_then(|a| a.parse().ok()).unwrap_or(10);
-    let opts = StudyOptions::default();
+    let arg = |i: usize| std::env::args().nth(i).and_then(|a| a.parse::<f64>().ok());
+    let mut opts = StudyOptions::default();
+    if let (Some(sigma), Some(stated)) = (arg(3), arg(4)) {
+        opts.generate.population = StiffnessPopulation::both(sigma);
+        opts.errors.stiffness = stated;
+    }
     let next = std::sync::atomic::AtomicUsize::new(0);
     let mut all: Vec<(usize, Vec<Rec>)> = std::thread::scope(|s| {
         let hs: Vec<_> = (0..2)
