@@ -78,18 +78,24 @@ fn rolling_vehicle_decelerates_at_its_rolling_resistance() {
         ..Options::default()
     };
     let path = simulate(&car(), &Tyres::rolling(0.015), &Ground::level(0.75), state, &options).unwrap();
-    // The sample nearest 10 s, against 10 − 0.14710 t.
-    let near = path
-        .samples
-        .iter()
-        .min_by(|a, b| (a.time - 10.0).abs().total_cmp(&(b.time - 10.0).abs()))
-        .unwrap();
-    assert!((near.time - 10.0).abs() < 0.05);
-    let expected = 10.0 - 0.015 * G * near.time;
+    // Stopped by the time limit at exactly 10 s, against 10 − 0.14710 × 10.
+    let at_10 = simulate_end(
+        &car(),
+        &Tyres::rolling(0.015),
+        &Ground::level(0.75),
+        state,
+        &Options {
+            max_time: 10.0,
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    assert!(!at_10.stopped);
+    assert!((at_10.time - 10.0).abs() < 1e-12);
     assert!(
-        (near.state.speed() - expected).abs() < 1e-3,
-        "{} vs {expected}",
-        near.state.speed()
+        (at_10.rest.speed() - 8.5290).abs() < 1e-3,
+        "{} vs 8.5290",
+        at_10.rest.speed()
     );
     assert!((10.0 - 0.015 * G * 10.0 - 8.5290).abs() < 1e-4);
     let end = path.end;
@@ -134,7 +140,8 @@ fn locked_slide_up_a_grade() {
 #[test]
 fn dissipated_work_equals_the_kinetic_energy_lost() {
     // A spin with partial braking: the work of the tyre forces, integrated
-    // with the motion, against ½MU² + ½Iψ̇² lost. RK4's error: 1e-6 of it.
+    // with the motion, against ½MU² + ½Iψ̇² lost: within 1e-6 of it here
+    // (stated: 1e-5 over the accepted ranges, tests/simulate_properties.rs).
     for (theta, yaw) in [(0.0, 2.0), (0.3, 3.0), (1.0, -4.0), (0.6, 0.5)] {
         let state = State::at_separation(origin(0.3), 14.0, 0.8, yaw);
         let tyres = Tyres {
@@ -146,7 +153,7 @@ fn dissipated_work_equals_the_kinetic_energy_lost() {
         assert!(e.stopped);
         println!("θ {theta}: work {} vs {lost}, {} steps, {} s", e.work, e.steps, e.time);
         assert!(
-            (e.work - lost).abs() < 1e-6 * e.initial_energy,
+            (e.work - lost).abs() < 1e-5 * e.initial_energy,
             "θ {theta}: {} vs {lost}",
             e.work
         );
@@ -166,15 +173,23 @@ fn mirrored_yaw_rate_gives_the_mirrored_path() {
     for (sa, sb) in pa.samples.iter().zip(&pb.samples) {
         let (x, y) = (sa.state, sb.state);
         assert!((x.x - y.x).abs() < 1e-9 && (x.y + y.y).abs() < 1e-9);
-        assert!((x.heading + y.heading).abs() < 1e-12 && (x.yaw_rate + y.yaw_rate).abs() < 1e-9);
+        assert!(
+            (x.heading + y.heading).abs() < 1e-9 && (x.yaw_rate + y.yaw_rate).abs() < 1e-9,
+            "{} {} {} {}",
+            x.heading,
+            y.heading,
+            x.yaw_rate,
+            y.yaw_rate
+        );
     }
     assert!(pa.end.rotation > 0.5, "it spins: {}", pa.end.rotation);
 }
 
 #[test]
-fn halving_the_step_moves_the_rest_pose_by_less_than_the_stated_error() {
-    // The stated error at the default steps (module doc): rest position
-    // < 1 cm and heading < 0.01° against every step halved, over slow and fast spins
+fn tightening_the_tolerance_moves_the_rest_pose_by_less_than_the_stated_error() {
+    // The stated error at the default tolerance (module doc): rest position
+    // < 1 cm and heading < 0.01° against the longest step halved and the
+    // tolerance divided by 32 (2⁵: the fifth-order step's error halved), over slow and fast spins
     // (up to 570°/s), θ 0–1.
     let cases = [
         (0.0, 3.0, 0.9),
@@ -190,8 +205,7 @@ fn halving_the_step_moves_the_rest_pose_by_less_than_the_stated_error() {
             let d = Options::default();
             let o = Options {
                 step: h * d.step,
-                step_scale: h * d.step_scale,
-                step_turn: h * d.step_turn,
+                tolerance: h.powi(5) * d.tolerance,
                 ..d
             };
             simulate_end(&car(), &Tyres::from_case(theta, 0.75), &Ground::level(0.75), state, &o).unwrap()

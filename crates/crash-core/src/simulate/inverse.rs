@@ -15,7 +15,9 @@ pub struct InverseOptions {
     /// Accept when the residual norm is below this (m; the heading error
     /// counts as k × error). Default 1 mm.
     pub tolerance: f64,
-    /// Give up after this many Levenberg–Marquardt rounds. Default 60.
+    /// Give up after this many Levenberg–Marquardt rounds per start.
+    /// Default 200 (a long run-out that ends rolling straight has a
+    /// narrow curved valley: measured up to 250 rounds from near the answer).
     pub max_rounds: u32,
 }
 
@@ -24,7 +26,7 @@ impl Default for InverseOptions {
         InverseOptions {
             simulation: Options::default(),
             tolerance: 1e-3,
-            max_rounds: 60,
+            max_rounds: 200,
         }
     }
 }
@@ -117,6 +119,14 @@ fn inverse3(a: &[[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
     Some(std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i])))
 }
 
+/// How far either way of the chord's course the further starts aim (rad):
+/// the course at separation of a curved run-out is off its chord by up
+/// to about a right angle, 0.6 rad leaves each start within reach of one.
+const COURSE_OFFSET: f64 = 0.6;
+
+/// The relative step of the forward-difference Jacobian.
+const FD_STEP: f64 = 1e-4;
+
 /// The residual of the unknowns and the run-out it simulated.
 type Residual<'a> = dyn Fn(&[f64; 3]) -> Result<([f64; 3], End), InverseError> + 'a;
 
@@ -143,9 +153,11 @@ fn levenberg_marquardt(residual: &Residual<'_>, x0: [f64; 3], max_rounds: u32, t
     let mut jac = [[0.0; 3]; 3];
     while rounds < max_rounds {
         rounds += 1;
-        // Forward differences: steps large enough to step over the stop
-        // criterion's discreteness.
-        let hs = [1e-3 * x[0].abs().max(1.0), 1e-3, 1e-3 * x[2].abs().max(1.0)];
+        // Forward differences of 1e-4 relative: the error-controlled
+        // integration is smooth far below that (its step decisions move
+        // the rest pose by ~1e-7 m), and a 1e-3 step was measured to slow
+        // the convergence on long run-outs tenfold (curvature).
+        let hs = [FD_STEP * x[0].abs().max(1.0), FD_STEP, FD_STEP * x[2].abs().max(1.0)];
         for (j, h) in hs.iter().enumerate() {
             let mut xp = x;
             xp[j] += h;
@@ -205,12 +217,14 @@ fn levenberg_marquardt(residual: &Residual<'_>, x0: [f64; 3], max_rounds: u32, t
 /// [`super::simulate_end`] at `State::at_separation(start, p)`; the
 /// Levenberg–Marquardt step (JᵀJ + λ diag JᵀJ) δ = −Jᵀ f with J by forward
 /// differences, λ divided by 3 on a step that lowers |f|, multiplied by 4
-/// otherwise; U_s kept > 0. Without a `guess`, up to three starts, one per
+/// otherwise; U_s kept > 0. Without a `guess`, up to nine starts, one per
 /// drag factor D ∈ {μ, (D_e + μ)/2, D_e}, D_e = θ̄ μ + (1 − θ̄) f_r the
-/// endwise drag: U = √(2 D g d), ν = the course from start to rest,
-/// ψ̇ = Δψ U / d (d the straight distance, Δψ the rotation; the spin
-/// analysis's α1 = 2, T = 2d/U); the first fit within the tolerance, else
-/// the best, is kept.
+/// endwise drag, and course ν ∈ {ν_c, ν_c − 0.6, ν_c + 0.6}, ν_c the course
+/// from start to rest: U = √(2 D g d), ψ̇ = Δψ U / d (d the straight
+/// distance, Δψ the rotation; the spin analysis's α1 = 2, T = 2d/U); the
+/// first fit within the tolerance, else the best, is kept. `converged`
+/// says which: a fit that is not within the tolerance is returned with
+/// `converged` false and its residual, never as a solution.
 /// Units: SI; the headings keep full turns, so a rotation of 410° is
 /// asked for as 410°.
 /// Reference: Levenberg (1944), Marquardt (1963); the forward model is
@@ -246,12 +260,17 @@ pub fn solve_separation(
             let theta = tyres.braking.iter().sum::<f64>() / 4.0;
             let endwise = theta * ground.friction + (1.0 - theta) * tyres.rolling_resistance;
             let course = crate::scene::course(start.at, rest.at).unwrap_or(start.heading);
-            [ground.friction, 0.5 * (endwise + ground.friction), endwise]
+            let drags = [ground.friction, 0.5 * (endwise + ground.friction), endwise];
+            // The straight course first; then, for a path that curves (the
+            // course at separation differs from the chord's), the chord's
+            // course turned either way by COURSE_OFFSET.
+            [0.0, -COURSE_OFFSET, COURSE_OFFSET]
                 .iter()
-                .filter(|drag| **drag > 0.0)
-                .map(|drag| {
+                .flat_map(|offset| drags.iter().map(move |drag| (*offset, *drag)))
+                .filter(|(_, drag)| *drag > 0.0)
+                .map(|(offset, drag)| {
                     let u = (2.0 * drag * G * d).sqrt().max(1.0);
-                    [u, course, if d > 0.0 { turn * u / d } else { turn }]
+                    [u, course + offset, if d > 0.0 { turn * u / d } else { turn }]
                 })
                 .collect()
         }

@@ -282,14 +282,13 @@ impl State {
 /// The numerical settings of the simulation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
-    /// h_max, the longest RK4 step (s). Default 20 ms.
+    /// h_max, the longest step (s). Default 0.25 s.
     pub step: f64,
-    /// κ: each step is at most κ w / (μ g), w the slowest sliding speed of a
-    /// tyre (regularised, ≥ ε), and at most Δψ_max / |r| ([`step_size`]).
-    /// Default 0.5.
-    pub step_scale: f64,
-    /// Δψ_max, the most the heading may turn in one step (rad). Default 0.1.
-    pub step_turn: f64,
+    /// The local error allowed in one step (m): each step's error
+    /// estimate, in X, Y, k ψ and one second's worth of u, v, k r, is at
+    /// most this. Default 1e-5 m (the run-out's error is then below 1 mm
+    /// and 0.01°, docs/simulation.md).
+    pub tolerance: f64,
     /// ε, the creep speed at which Coulomb friction is regularised (m/s).
     /// Default 0.1 m/s.
     pub creep_speed: f64,
@@ -310,9 +309,8 @@ pub struct Options {
 impl Default for Options {
     fn default() -> Options {
         Options {
-            step: 0.02,
-            step_scale: 0.5,
-            step_turn: 0.1,
+            step: 0.25,
+            tolerance: 3e-6,
             creep_speed: 0.1,
             slip_angle: 0.1,
             stop_speed: 0.005,
@@ -430,8 +428,7 @@ fn check(body: &Body, tyres: &Tyres, ground: &Ground, initial: &State, o: &Optio
     }
     for (value, what) in [
         (o.step, "step"),
-        (o.step_scale, "step scale"),
-        (o.step_turn, "turn per step"),
+        (o.tolerance, "tolerance"),
         (o.creep_speed, "creep speed"),
         (o.slip_angle, "slip angle"),
         (o.stop_speed, "stop speed"),
@@ -454,30 +451,16 @@ fn check(body: &Body, tyres: &Tyres, ground: &Ground, initial: &State, o: &Optio
     Ok(())
 }
 
-/// The length of the next step.
-///
-/// Formula: h = min(h_max, κ w / (μ g), Δψ_max / |r|) (and never past the
-/// time limit), w the slowest
-/// regularised sliding speed of a tyre (√(v_l² + v_t² + ε²) for its braked
-/// part, √(v_t² + (α_s v_l)² + ε²) for its rolling part). Where a tyre
-/// slides slower than about w, its friction acts as a damper of rate up to
-/// about (1 + d²/k²) μ g / w (d its distance from the mass centre), which
-/// RK4 follows stably for h λ < 2.785; at a fixed step it was measured to go
-/// unstable near h = 2 ε / (μ g), so κ = 0.5 keeps h λ near 1 where the
-/// tyres slide slowest; Δψ_max keeps the reversals of a rolling tyre's side
-/// force in a fast spin resolved.
-/// Units: s, m/s, rad, rad/s; μ a pure number.
-/// Reference: the stability region of classical RK4 on the real axis,
-/// |h λ| < 2.785 (Hairer, Nørsett & Wanner, *Solving ODEs I*, §IV.2).
-pub fn step_size(slowest: f64, yaw_rate: f64, friction: f64, o: &Options) -> f64 {
-    let h = o.step.min(o.step_scale * slowest / (friction * G));
-    let turn = yaw_rate.abs();
-    if turn * h > o.step_turn {
-        o.step_turn / turn
-    } else {
-        h
-    }
-}
+/// The first step tried (s); the error control lengthens it at once.
+const FIRST_STEP: f64 = 0.01;
+
+/// The step controller's safety factor: the next step is
+/// 0.9 (1/err)^(1/5) times the last, between 0.2 and 5 times it.
+const SAFETY: f64 = 0.9;
+
+/// Below this step (s) the integration gives up (`stopped` false): the
+/// error control cannot meet the tolerance.
+const MIN_STEP: f64 = 1e-9;
 
 /// The force of one tyre on the vehicle, in the wheel's own axes.
 ///
@@ -625,45 +608,95 @@ impl Model {
         ]
     }
 
-    /// The slowest regularised sliding speed of a tyre (m/s): the w of
-    /// [`step_size`].
+    /// One Dormand–Prince 5(4) step of length h from y, whose derivative
+    /// k1 = f(y) is given: the fifth-order result, its derivative there
+    /// (the next step's k1: first same as last) and the local error
+    /// estimate, fifth minus fourth order.
     #[inline]
-    fn slowest(&self, y: &[f64; 10]) -> f64 {
-        let (u, v, r) = (y[3], y[4], y[5]);
-        let mut w2 = f64::INFINITY;
-        for (i, &(px, py, _, theta)) in self.tyres.iter().enumerate() {
-            let (vx, vy) = (u - r * py, v + r * px);
-            let (s, c) = if i < 2 { self.steer } else { (0.0, 1.0) };
-            let (v_l, v_t) = (c * vx + s * vy, -s * vx + c * vy);
-            if theta > 0.0 {
-                w2 = w2.min(v_l * v_l + v_t * v_t);
-            }
-            if theta < 1.0 {
-                let sa = self.slip_angle * v_l;
-                w2 = w2.min(v_t * v_t + sa * sa);
-            }
-        }
-        (w2 + self.creep * self.creep).sqrt()
-    }
-
-    #[inline]
-    fn rk4(&self, y: &[f64; 10], h: f64) -> [f64; 10] {
-        let add = |a: &[f64; 10], k: &[f64; 10], f: f64| -> [f64; 10] { std::array::from_fn(|i| a[i] + f * k[i]) };
-        let k1 = self.derivatives(y);
-        let k2 = self.derivatives(&add(y, &k1, 0.5 * h));
-        let k3 = self.derivatives(&add(y, &k2, 0.5 * h));
-        let k4 = self.derivatives(&add(y, &k3, h));
-        let mut next: [f64; 10] = std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
-        // Back onto the unit circle (RK4 drifts off it at its own error).
+    fn dopri_step(&self, y: &[f64; 10], k1: &[f64; 10], h: f64) -> ([f64; 10], [f64; 10], [f64; 6]) {
+        // Butcher tableau: Dormand & Prince, J. Comput. Appl. Math. 6 (1980) 19;
+        // Hairer, Nørsett & Wanner, Solving ODEs I, table II.5.2.
+        let k2 = self.derivatives(&stage(y, h, [k1], [1.0 / 5.0]));
+        let k3 = self.derivatives(&stage(y, h, [k1, &k2], [3.0 / 40.0, 9.0 / 40.0]));
+        let k4 = self.derivatives(&stage(y, h, [k1, &k2, &k3], [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0]));
+        let k5 = self.derivatives(&stage(
+            y,
+            h,
+            [k1, &k2, &k3, &k4],
+            [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0],
+        ));
+        let k6 = self.derivatives(&stage(
+            y,
+            h,
+            [k1, &k2, &k3, &k4, &k5],
+            [
+                9017.0 / 3168.0,
+                -355.0 / 33.0,
+                46732.0 / 5247.0,
+                49.0 / 176.0,
+                -5103.0 / 18656.0,
+            ],
+        ));
+        let mut next = stage(
+            y,
+            h,
+            [k1, &k3, &k4, &k5, &k6],
+            [
+                35.0 / 384.0,
+                500.0 / 1113.0,
+                125.0 / 192.0,
+                -2187.0 / 6784.0,
+                11.0 / 84.0,
+            ],
+        );
+        // Back onto the unit circle (the integration drifts off it at its own error).
         let norm = (next[8] * next[8] + next[9] * next[9]).sqrt();
         next[8] /= norm;
         next[9] /= norm;
-        next
+        let k7 = self.derivatives(&next);
+        // Only the six state components are error-controlled.
+        let error: [f64; 6] = std::array::from_fn(|i| {
+            h * (71.0 / 57600.0 * k1[i] - 71.0 / 16695.0 * k3[i] + 71.0 / 1920.0 * k4[i] - 17253.0 / 339200.0 * k5[i]
+                + 22.0 / 525.0 * k6[i]
+                - 1.0 / 40.0 * k7[i])
+        });
+        (next, k7, error)
     }
 
     fn energy(&self, y: &[f64; 10]) -> f64 {
         0.5 * self.mass * (y[3] * y[3] + y[4] * y[4]) + 0.5 * self.inertia * y[5] * y[5]
     }
+}
+
+/// T_v, the time over which an error in the velocity keeps moving the
+/// vehicle: half its stopping time at the endwise drag, at least 1 s.
+///
+/// Formula: T_v = max(1 s, U / (2 D_e g)), D_e = θ̄ μ + (1 − θ̄) f_r (the
+/// endwise drag, at least 0.005), U the initial speed (and |r| k).
+/// Units: s.
+/// Reference: \[CHOICE\] the step's velocity error δu moves the rest by
+/// about δu T_v; a free-rolling vehicle's velocity errors persist for
+/// minutes, a locked one's for a second.
+fn velocity_weight(initial: &State, yaw_radius: f64, tyres: &Tyres, friction: f64) -> f64 {
+    let theta = tyres.braking.iter().sum::<f64>() / 4.0;
+    let drag = (theta * friction + (1.0 - theta) * tyres.rolling_resistance).max(0.005);
+    let speed = initial.speed().max(initial.yaw_rate.abs() * yaw_radius);
+    (speed / (2.0 * drag * G)).max(1.0)
+}
+
+/// y + h Σ_j a_j k_j, one Runge–Kutta stage (N known at compile time, so
+/// the sums unroll).
+#[inline(always)]
+fn stage<const N: usize>(y: &[f64; 10], h: f64, k: [&[f64; 10]; N], a: [f64; N]) -> [f64; 10] {
+    let mut out = [0.0; 10];
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut sum = 0.0;
+        for j in 0..N {
+            sum += a[j] * k[j][i];
+        }
+        *o = y[i] + h * sum;
+    }
+    out
 }
 
 fn to_state(y: &[f64; 10]) -> State {
@@ -716,14 +749,43 @@ fn run(
             state: initial,
         });
     }
+    // Error weights: positions in m, the heading as k ψ, the velocities as
+    // the distance their error makes over half the run-out's time scale
+    // (module doc, Integrator).
+    let persist = velocity_weight(&initial, k, tyres, ground.friction);
+    let scale = [1.0, 1.0, k, persist, persist, k * persist].map(|w| w / o.tolerance);
+    let mut k1 = model.derivatives(&y);
+    let mut h = o.step.min(FIRST_STEP);
     while !at_rest(&y) && time < o.max_time {
         if y[5].abs() * k >= o.stop_speed {
             rotation_distance = y[6];
         }
-        let h = step_size(model.slowest(&y), y[5], ground.friction, o).min(o.max_time - time);
-        y = model.rk4(&y, h);
-        time += h;
+        let h_try = h.min(o.step).min(o.max_time - time);
+        let (next, k_next, error) = model.dopri_step(&y, &k1, h_try);
+        let e = error.iter().zip(&scale).map(|(e, s)| (e * s).abs()).fold(0.0, f64::max);
+        if !(e <= 1.0) {
+            // Rejected (or not finite): shorter, never below the floor.
+            h = h_try
+                * if e.is_finite() {
+                    (SAFETY * e.powf(-0.2)).max(0.2)
+                } else {
+                    0.2
+                };
+            if h < MIN_STEP {
+                break;
+            }
+            continue;
+        }
+        y = next;
+        k1 = k_next;
+        time += h_try;
         steps += 1;
+        h = h_try
+            * if e > 0.0 {
+                (SAFETY * e.powf(-0.2)).clamp(0.2, 5.0)
+            } else {
+                5.0
+            };
         if let Some(samples) = record.as_deref_mut() {
             since_record += 1;
             if since_record == o.record_every {
