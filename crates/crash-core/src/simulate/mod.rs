@@ -47,23 +47,27 @@
 //!   Ẋ = u cos ψ − v sin ψ, Ẏ = u sin ψ + v cos ψ, ψ̇ = r; with them the
 //!   path length ṡ = √(u² + v²) and the work of the tyre forces
 //!   Ẇ = −Σ F_i · (contact velocity)_i, integrated together.
-//! - **Integrator**: classical Runge–Kutta (RK4) with a step chosen from
-//!   the state before each step ([`step_size`]): at most 20 ms
-//!   ([`Options::step`]), at most κ w/(μ g) with w the slowest sliding speed
-//!   of a tyre (the regularised friction's stiffness, κ = 0.5), and at most
-//!   0.1 rad of heading per step. The step is a continuous function of the
-//!   state, so the rest pose is continuous in the separation state (the
-//!   inverse differentiates it). Stopped when the speed is below
-//!   [`Options::stop_speed`] and the speed of the wheels about the mass
-//!   centre, |r| k, is too (on a grade, also when slower than ε and no
+//! - **Integrator**: Dormand–Prince 5(4) (the fifth-order result kept,
+//!   first-same-as-last: six evaluations a step) with error control: each
+//!   step's error estimate in X, Y and k ψ (m), and in u, v and k r times
+//!   T_v (m), is at most [`Options::tolerance`] (3e-6 m); T_v, half the
+//!   stopping time at the endwise drag and at least 1 s, weighs a velocity
+//!   error by how long it keeps moving the vehicle (minutes for a free
+//!   roll). The next step is 0.9 (1/err)^(1/5) times the last (between 0.2
+//!   and 5 times), at most [`Options::step`] (0.25 s). The regularised
+//!   friction is stiff where a tyre slides slower than about ε; the error
+//!   control finds the stable step there by itself. Stopped when the speed
+//!   is below [`Options::stop_speed`] and the speed of the wheels about the
+//!   mass centre, |r| k, is too (on a grade, also when slower than ε and no
 //!   longer accelerating: held by friction, [`HELD_ACCELERATION`]).
-//! - **Its error**, shown by halving every step limit
-//!   (`crates/crash-core/tests/simulate.rs`): the rest position moves by
-//!   less than 1 cm and the heading by less than 0.01° (typically 0.01–0.3 mm
-//!   and 0.001°; the 5–7 mm are a 570°/s spin with part-braked wheels, whose
-//!   side force reverses every half turn, and a free-rolling vehicle after
-//!   900 m); the work of the tyre forces equals the kinetic energy lost to
-//!   1e-6 of it.
+//! - **Its error**, against a plain fixed 1 ms RK4 of the same equations
+//!   over speeds 1–25 m/s, any sideslip, ±8 rad/s, θ 0–1, μ 0.3–1
+//!   (`crates/crash-core/tests/simulate_properties.rs`): the rest position
+//!   within 1 cm (or 1e-4 of the distance, for free rolls of hundreds of
+//!   metres) and the heading within 0.01°; over a grid of 240 run-outs
+//!   measured at most 1.4 mm and 0.0017°. The work of the tyre forces
+//!   equals the kinetic energy lost to 1e-5 of the initial energy (the work
+//!   is integrated with the motion but not error-controlled).
 //!
 //! # Limits
 //!
