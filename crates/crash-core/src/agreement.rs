@@ -722,6 +722,159 @@ pub(crate) fn any_disagree(case: &Case, rec: &Reconstruction) -> bool {
     !options.is_off() && verdicts(rec, options, None).iter().flatten().any(|v| v.disagrees)
 }
 
+// ---------------------------------------------------------------------
+// Spin analysis against the run-out simulation (issue 18).
+// ---------------------------------------------------------------------
+
+/// The quantities of the pair "spin analysis vs simulation": each
+/// vehicle's separation state from 1.6 against the one the run-out
+/// simulation needs to reach the surveyed rest (`crate::simulate`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SimulationQuantity {
+    /// U_s: 1.6a against the simulation's.
+    SeparationSpeed,
+    /// ψ̇_s: 1.6b against the simulation's.
+    SeparationYawRate,
+}
+
+impl SimulationQuantity {
+    /// Both, in the order the outputs list them.
+    pub const ALL: [SimulationQuantity; 2] = [
+        SimulationQuantity::SeparationSpeed,
+        SimulationQuantity::SeparationYawRate,
+    ];
+
+    /// The plain name, e.g. "separation speed".
+    pub const fn name(self) -> &'static str {
+        match self {
+            SimulationQuantity::SeparationSpeed => "separation speed",
+            SimulationQuantity::SeparationYawRate => "separation yaw rate",
+        }
+    }
+
+    /// The JSON key of the quantity.
+    pub const fn key(self) -> &'static str {
+        match self {
+            SimulationQuantity::SeparationSpeed => "separation_speed",
+            SimulationQuantity::SeparationYawRate => "separation_yaw_rate",
+        }
+    }
+
+    /// The dimension of both halves.
+    pub const fn dimension(self) -> Dimension {
+        match self {
+            SimulationQuantity::SeparationSpeed => Dimension::Speed,
+            SimulationQuantity::SeparationYawRate => Dimension::YawRate,
+        }
+    }
+
+    /// The spin analysis's equation.
+    pub const fn spin_equation(self) -> &'static str {
+        match self {
+            SimulationQuantity::SeparationSpeed => "1.6a",
+            SimulationQuantity::SeparationYawRate => "1.6b",
+        }
+    }
+
+    /// [`SPIN_MODEL_ERROR`] or [`SIMULATION_MODEL_ERROR`] of this quantity.
+    const fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// The spin analysis's model error for (U_s, ψ̇_s): U_s as the site
+/// branch's other speeds (5 %, at least 1 mph; [`DEFAULT_TOLERANCES`]),
+/// ψ̇_s as the site half of the separation-yaw-rate pair (10 %, 5°/s).
+pub const SPIN_MODEL_ERROR: [ModelError; 2] = [ModelError::new(0.05, MPH), ModelError::new(0.10, 5.0 * DEGREE)];
+
+/// The run-out simulation's model error for (U_s, ψ̇_s): 10 % (at least
+/// 1 mph) and 20 % (at least 10°/s).
+///
+/// Where it comes from: docs/simulation.md's table of the simulation run
+/// from 1.6's separation state over 1.6's range (spins 90–720°, θ 0.25–1):
+/// its distance is 0.77–1.38 of the spin analysis's (so its U_s, as
+/// √distance, 0.88–1.17) and its rotation 0.68–0.95 of ψ_s; that spread,
+/// less the spin analysis's own prior ([`SPIN_MODEL_ERROR`]), left to the
+/// simulation's simplifications (static loads, one μ, constant wheel
+/// states, a tyre with no peak; docs/simulation.md, Limits). \[CHOICE\]
+/// until reconstructed crash tests give better numbers.
+pub const SIMULATION_MODEL_ERROR: [ModelError; 2] = [ModelError::new(0.10, MPH), ModelError::new(0.20, 10.0 * DEGREE)];
+
+/// The survey's uncertainty that the simulation's half carries when the
+/// case gives none: 0.15 m (about half a foot) on each coordinate of the
+/// separation and rest positions, 2° on the headings. \[CHOICE\] typical
+/// of a tape-and-wheel survey of tyre marks (docs/simulation.md).
+pub const SURVEY_SIGMA: (f64, f64) = (0.15, 2.0 * DEGREE);
+
+/// One judged row of the pair "spin analysis vs simulation".
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SimulationPair {
+    /// The vehicle (0 or 1).
+    pub vehicle: usize,
+    /// Which quantity.
+    pub quantity: SimulationQuantity,
+    /// The spin analysis's value (1.6), SI.
+    pub spin: f64,
+    /// The value the simulation needs to reach the surveyed rest, SI.
+    pub simulation: f64,
+    /// simulation − spin.
+    pub difference: f64,
+    /// √(σ_spin² + σ_simulation²) of the two models' errors.
+    pub model_sigma: f64,
+    /// σ of the simulation's value from the survey's uncertainty
+    /// (linearised through the inverse), when it could be computed.
+    pub survey_sigma: Option<f64>,
+    /// σ, the root-sum-square of the two.
+    pub sigma: f64,
+    /// k σ.
+    pub limit: f64,
+    /// |difference| > limit.
+    pub disagrees: bool,
+}
+
+/// Judge one row of the pair "spin analysis vs simulation"; `None` unless
+/// both halves are finite.
+///
+/// Formula: disagrees ⇔ |sim − spin| > k √(σ_spin² + σ_sim² + σ_survey²),
+/// σ_spin, σ_sim = max(relative |value|, absolute) of [`SPIN_MODEL_ERROR`]
+/// and [`SIMULATION_MODEL_ERROR`]; σ_survey given (the survey's spread
+/// through the inverse's Jacobian, `InverseSolution::uncertainty`).
+/// Units: SI (m/s or rad/s).
+/// Reference: as [`judge`]; the priors' sources at [`SIMULATION_MODEL_ERROR`].
+pub fn judge_simulation(
+    vehicle: usize,
+    quantity: SimulationQuantity,
+    spin: f64,
+    simulation: f64,
+    survey_sigma: Option<f64>,
+    sigmas: f64,
+) -> Option<SimulationPair> {
+    if !(spin.is_finite() && simulation.is_finite()) {
+        return None;
+    }
+    let q = quantity.index();
+    let model_sigma = SPIN_MODEL_ERROR[q]
+        .sigma(spin)
+        .hypot(SIMULATION_MODEL_ERROR[q].sigma(simulation));
+    let survey_sigma = survey_sigma.filter(|s| s.is_finite() && *s >= 0.0);
+    let sigma = model_sigma.hypot(survey_sigma.unwrap_or(0.0));
+    let difference = simulation - spin;
+    let limit = sigmas * sigma;
+    Some(SimulationPair {
+        vehicle,
+        quantity,
+        spin,
+        simulation,
+        difference,
+        model_sigma,
+        survey_sigma,
+        sigma,
+        limit,
+        disagrees: difference.abs() > limit,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -860,5 +1013,19 @@ mod tests {
              61344 lb (2.5) against 31130 lb (3.5), difference -30214 lb beyond ±27516 lb (2.2 σ)"
         );
         assert!(warning(UnitSystem::Us, &opts, &[None]).is_none());
+    }
+
+    #[test]
+    fn simulation_pair_by_hand() {
+        // U_s 10 m/s (spin) vs 12 m/s (simulation): σ_spin = max(0.5, 0.447)
+        // = 0.5, σ_sim = max(1.2, 0.447) = 1.2, survey 0.3:
+        // σ = √(0.25 + 1.44 + 0.09) = √1.78 = 1.33417; 2σ = 2.66833 > 2: agrees.
+        let p = judge_simulation(0, SimulationQuantity::SeparationSpeed, 10.0, 12.0, Some(0.3), 2.0).unwrap();
+        assert!((p.sigma - 1.78f64.sqrt()).abs() < 1e-12);
+        assert!((p.difference - 2.0).abs() < 1e-12 && !p.disagrees);
+        // 15 m/s: σ_sim = 1.5, σ = √(0.25 + 2.25 + 0.09) = 1.60935, 2σ = 3.2187 < 5: disagrees.
+        let p = judge_simulation(0, SimulationQuantity::SeparationSpeed, 10.0, 15.0, Some(0.3), 2.0).unwrap();
+        assert!((p.sigma - 2.59f64.sqrt()).abs() < 1e-12 && p.disagrees);
+        assert!(judge_simulation(1, SimulationQuantity::SeparationYawRate, f64::NAN, 1.0, None, 2.0).is_none());
     }
 }

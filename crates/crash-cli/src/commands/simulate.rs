@@ -4,75 +4,28 @@
 //! simulation would need to reach the surveyed rest (docs/simulation.md).
 
 use super::*;
-use crash_core::case::Vehicle;
-use crash_core::scene::{Point, Pose, Scene};
-use crash_core::simulate::{simulate, solve_separation, Body, Ground, InverseOptions, Options, Path, State, Tyres};
+use crash_core::agreement::SimulationQuantity;
+use crash_core::scene::Scene;
+use crash_core::simulate::case::{simulation_pairs, RunOut};
+use crash_core::simulate::{simulate, solve_separation, InverseOptions, Options, Path, State};
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
 use std::fmt::Write as _;
 
-/// The path is written every this many steps (at most 40 ms apart).
-const CSV_EVERY: usize = 2;
+/// The path is written at every step (error-controlled: at most 0.25 s
+/// apart, closer where the vehicle turns or slows).
+const CSV_EVERY: usize = 1;
 
-/// What one vehicle's simulation starts from.
+/// What one vehicle's simulation starts from, and its scene.
 struct Setup {
-    body: Body,
-    tyres: Tyres,
-    ground: Ground,
-    start: Pose,
-    speed: f64,
-    course: f64,
-    yaw_rate: f64,
-    yaw_rate_assumed: bool,
+    run: RunOut,
     scene: Option<Scene>,
 }
 
 /// Why a vehicle cannot be simulated, naming what is missing.
 fn setup(case: &Case, rec: &Reconstruction, scenes: &crash_case::Surveyed, i: usize) -> Result<Setup, String> {
-    let v: &Vehicle = &case.vehicles[i];
-    let n = i + 1;
-    if v.fixed {
-        return Err(format!("vehicle {n} is a fixed object: nothing to simulate"));
-    }
-    if case.together {
-        return Err(format!(
-            "vehicle {n}: the vehicles did not separate; the simulation of the combined body is not implemented"
-        ));
-    }
-    let Some(t) = &v.trajectory else {
-        return Err(format!(
-            "vehicle {n}: no [vehicle.trajectory]: the simulation needs its friction and braking (and the run-out's separation state)"
-        ));
-    };
-    let sep = rec.separation[i];
-    let Some(speed) = sep.speed else {
-        return Err(format!(
-            "vehicle {n}: no separation speed: the run-out has no solution (see `crash run`'s warnings) and no separation_speed is given"
-        ));
-    };
-    let Some(course) = sep.course else {
-        return Err(format!(
-            "vehicle {n}: no separation course: give separation_course or a [vehicle.scene] with a path to rest"
-        ));
-    };
     let scene = scenes[i].clone();
-    let start = match &scene {
-        Some(s) => s.separation,
-        None => Pose {
-            at: Point::new(0.0, 0.0),
-            heading: v.approach_course - v.approach_sideslip,
-        },
-    };
-    Ok(Setup {
-        body: Body::from_vehicle(v),
-        tyres: Tyres::from_case(t.braking, t.friction),
-        ground: Ground::level(t.friction),
-        start,
-        speed,
-        course,
-        yaw_rate: sep.yaw_rate.unwrap_or(0.0),
-        yaw_rate_assumed: sep.yaw_rate.is_none(),
-        scene,
-    })
+    let run = crash_core::simulate::case::setup(case, rec, i, scene.as_ref()).map_err(|e| e.0)?;
+    Ok(Setup { run, scene })
 }
 
 /// The case's units for the printout and the CSV.
@@ -120,12 +73,13 @@ pub(crate) fn simulate_case(path: &str, vehicle: Option<usize>, output: Option<&
                 continue;
             }
         };
-        let initial = State::at_separation(s.start, s.speed, s.course, s.yaw_rate);
+        let r = &s.run;
+        let initial = State::at_separation(r.start, r.speed, r.course, r.yaw_rate);
         let options = Options {
             record_every: CSV_EVERY,
             ..Options::default()
         };
-        let sim = simulate(&s.body, &s.tyres, &s.ground, initial, &options)
+        let sim = simulate(&r.body, &r.tyres, &r.ground, initial, &options)
             .map_err(|e| Failure::Invalid(format!("vehicle {}: {e}", i + 1)))?;
         describe(&mut text, &case, i, &s, &sim, &units);
         write_csv(&mut csv, i, &sim, &units);
@@ -134,6 +88,7 @@ pub(crate) fn simulate_case(path: &str, vehicle: Option<usize>, output: Option<&
     for why in &missing {
         let _ = writeln!(text, "\nnot simulated: {why}");
     }
+    pair_text(&mut text, &case, &rec, &scenes, &which, &units);
     if done == 0 {
         return Err(Failure::Invalid(format!("{path}: {}", missing.join("; "))));
     }
@@ -149,12 +104,13 @@ pub(crate) fn simulate_case(path: &str, vehicle: Option<usize>, output: Option<&
     print(&text)
 }
 
-fn describe(text: &mut String, case: &Case, i: usize, s: &Setup, sim: &Path, u: &Units) {
+fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path, u: &Units) {
     let v = &case.vehicles[i];
+    let s = &setup.run;
     let (g, sp) = (u.ground_unit(), u.speed_unit());
     let end = &sim.end;
     let _ = writeln!(text, "\nVehicle {} ({})", i + 1, v.name);
-    let from = if s.scene.is_some() {
+    let from = if setup.scene.is_some() {
         "the scene's separation pose"
     } else {
         "the origin, heading ψ_o = ν_o − β_o (no scene data)"
@@ -226,7 +182,7 @@ fn describe(text: &mut String, case: &Case, i: usize, s: &Setup, sim: &Path, u: 
             u.ground(t.final_distance)
         );
     }
-    let Some(scene) = &s.scene else {
+    let Some(scene) = &setup.scene else {
         let _ = writeln!(text, "  no surveyed rest position: no residual");
         return;
     };
@@ -264,6 +220,49 @@ fn describe(text: &mut String, case: &Case, i: usize, s: &Setup, sim: &Path, u: 
         }
         Err(e) => {
             let _ = writeln!(text, "  no separation state fitted to the surveyed rest: {e}");
+        }
+    }
+}
+
+/// The pair "spin analysis vs simulation" of the vehicles shown.
+fn pair_text(
+    text: &mut String,
+    case: &Case,
+    rec: &Reconstruction,
+    scenes: &crash_case::Surveyed,
+    which: &[usize],
+    u: &Units,
+) {
+    let check = simulation_pairs(case, rec, scenes);
+    let rows: Vec<_> = check.pairs.iter().filter(|p| which.contains(&p.vehicle)).collect();
+    if rows.is_empty() && check.not_judged.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        text,
+        "\nSpin analysis (1.6) vs simulation to the surveyed rest (k = {}):",
+        case.options.agreement.sigmas
+    );
+    for p in rows {
+        let (value, unit) = match p.quantity {
+            SimulationQuantity::SeparationSpeed => (u.speed(1.0), u.speed_unit()),
+            SimulationQuantity::SeparationYawRate => (1f64.to_degrees(), "deg/s"),
+        };
+        let _ = writeln!(
+            text,
+            "  {} of vehicle {}: spin analysis {:.1}, simulation {:.1} {unit}; difference {:+.1} ± {:.1} (σ): {}",
+            p.quantity.name(),
+            p.vehicle + 1,
+            p.spin * value,
+            p.simulation * value,
+            p.difference * value,
+            p.sigma * value,
+            if p.disagrees { "DISAGREE" } else { "agree" }
+        );
+    }
+    for (i, why) in &check.not_judged {
+        if which.contains(i) {
+            let _ = writeln!(text, "  not judged: {why}");
         }
     }
 }

@@ -85,6 +85,7 @@
 //! eq. 1.1 (θ, μ) and 1.2–1.9 (the spin analysis it is compared with,
 //! `docs/simulation.md`).
 
+pub mod case;
 mod inverse;
 
 pub use inverse::{solve_separation, InverseError, InverseOptions, InverseSolution};
