@@ -23,10 +23,13 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Demo { json, mode } => {
             let case = crash_case::parse_case(DEMO, crash_case::Format::Toml)
                 .map_err(|e| Failure::Other(format!("the built-in example is invalid (a bug):\n{e}")))?;
-            run_case(case, None, json, mode, style)
+            run_case(case, None, json, mode, style, &[None, None])
         }
         Command::Example => print(crash_case::TEMPLATE),
-        Command::Run { case, json, mode } => run_case(load(&case)?, Some(&case), json, mode, style),
+        Command::Run { case, json, mode } => {
+            let (loaded, scenes) = load_with_scenes(&case)?;
+            run_case(loaded, Some(&case), json, mode, style, &scenes)
+        }
         Command::Stiffness {
             query,
             fit,

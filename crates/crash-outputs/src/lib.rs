@@ -1,7 +1,8 @@
 //! The output catalogue of `crash`, below the presentation: every output
 //! quantity once ([`quantities`]: its JSON key, label, equation, dimension
 //! and getter), the conversion of SI values to the case's units ([`Out`]),
-//! and the pair-agreement data the reports show ([`agreement`]).
+//! and the pair-agreement data the reports show ([`agreement`], and the
+//! pair spin analysis vs simulation, [`simulation`]).
 //!
 //! The JSON result, the readable and HTML reports (`crash-report`), the
 //! Monte Carlo (`crash-mc`) and the batch columns (`crash-batch`) all read
@@ -12,6 +13,7 @@
 
 pub mod agreement;
 pub mod quantities;
+pub mod simulation;
 pub mod units;
 
 pub use quantities::pair_quantity;

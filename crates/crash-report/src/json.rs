@@ -127,3 +127,21 @@ pub fn result(case: &Case, rec: &Reconstruction) -> Value {
     );
     Value::Object(m)
 }
+
+/// [`result`] for a case read with its surveyed scenes, with the pair
+/// "spin analysis vs simulation" (issue 18) under `simulation_pairs` and
+/// the vehicles with a surveyed rest but no judged row under
+/// `simulation_not_judged`: new keys beside the contract's (whose `pairs`
+/// are site against damage); both empty when no vehicle has a surveyed rest.
+pub fn result_surveyed(case: &Case, rec: &Reconstruction, surveyed: &crate::svg::Surveyed) -> Value {
+    let mut m = result(case, rec);
+    let check = if surveyed.iter().any(Option::is_some) {
+        crash_core::simulate::case::simulation_pairs(case, rec, surveyed)
+    } else {
+        Default::default()
+    };
+    let (rows, not_judged) = crash_outputs::simulation::rows(Out(case.units), &check);
+    m["simulation_pairs"] = serde_json::to_value(rows).unwrap_or(Value::Null);
+    m["simulation_not_judged"] = serde_json::to_value(not_judged).unwrap_or(Value::Null);
+    m
+}

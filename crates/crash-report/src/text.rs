@@ -176,6 +176,29 @@ pub fn report_with(
     style: Style,
     agreement: Option<&crate::agreement::AgreementNotes>,
 ) -> String {
+    report_full(case, rec, style, agreement, None)
+}
+
+/// [`report_with`] for a case read with its surveyed scenes: after the
+/// paired outputs, the pair "spin analysis vs simulation" (issue 18) of
+/// each vehicle with a surveyed rest (nothing more when none has one).
+pub fn report_surveyed(
+    case: &Case,
+    rec: &Reconstruction,
+    style: Style,
+    agreement: Option<&crate::agreement::AgreementNotes>,
+    surveyed: &crate::svg::Surveyed,
+) -> String {
+    report_full(case, rec, style, agreement, Some(surveyed))
+}
+
+fn report_full(
+    case: &Case,
+    rec: &Reconstruction,
+    style: Style,
+    agreement: Option<&crate::agreement::AgreementNotes>,
+    surveyed: Option<&crate::svg::Surveyed>,
+) -> String {
     let o = Out(case.units);
     let mut t = Table {
         out: String::new(),
@@ -188,6 +211,9 @@ pub fn report_with(
         results(&mut t, case, rec, o, section);
     }
     pairs(&mut t, rec, o);
+    if let Some(scenes) = surveyed {
+        simulation_pairs(&mut t, case, rec, o, scenes);
+    }
     if let Some(notes) = agreement {
         crate::agreement::combined_text(&mut t.out, notes, style);
     }
@@ -312,6 +338,48 @@ fn pairs(t: &mut Table, rec: &Reconstruction, o: Out) {
             show(conv(p.difference()), d, "")
         );
     }
+}
+
+/// The pair "spin analysis vs simulation": each vehicle's U_s and ψ̇_s
+/// from 1.6 against those the run-out simulation needs to reach the
+/// surveyed rest (docs/simulation.md, "The pair").
+fn simulation_pairs(t: &mut Table, case: &Case, rec: &Reconstruction, o: Out, scenes: &crate::svg::Surveyed) {
+    if scenes.iter().all(Option::is_none) {
+        return;
+    }
+    let check = crash_core::simulate::case::simulation_pairs(case, rec, scenes);
+    let (rows, not_judged) = crash_outputs::simulation::rows(o, &check);
+    if rows.is_empty() && not_judged.is_empty() {
+        return;
+    }
+    let _ = writeln!(t.out);
+    let head = format!(
+        "{:<40}{:>22}{:>14}{:>14}",
+        "Spin analysis vs simulation to the surveyed rest", "spin (eq.)", "simulation", "difference"
+    );
+    let _ = writeln!(t.out, "{}", t.style.heading(&head));
+    for (r, p) in rows.iter().zip(&check.pairs) {
+        let dim = p.quantity.dimension();
+        let (d, unit) = (decimals(dim, o.0), o.display(dim));
+        let _ = writeln!(
+            t.out,
+            "  {}{:>22}{:>14}{:>14}{:>10}",
+            pad(&r.quantity, 38),
+            format!("{} ({})", show(Some(r.spin), d, unit), r.spin_equation),
+            show(Some(r.simulation), d, unit),
+            format!("{} ± {}", show(Some(r.difference), d, ""), show(Some(r.limit), d, "")),
+            if r.disagrees { "disagree" } else { "agree" }
+        );
+    }
+    for n in &not_judged {
+        let _ = writeln!(t.out, "  not judged: {}", n.reason);
+    }
+    let _ = writeln!(
+        t.out,
+        "  {}",
+        t.style
+            .dim("(± is k σ: both models' priors and the survey's spread; docs/simulation.md)")
+    );
 }
 
 fn warnings(t: &mut Table, rec: &Reconstruction) {

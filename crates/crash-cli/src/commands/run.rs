@@ -11,14 +11,21 @@ pub(crate) fn run_case(
     json: bool,
     mode: Option<ModeArg>,
     style: Style,
+    surveyed: &crash_case::Surveyed,
 ) -> Result<(), Failure> {
     if let Some(m) = mode {
         case.mode = m.into();
     }
     let (rec, notes) = reconstruct_judged(&case, !json, path);
     if json {
-        print(&json_text(&crash_report::json::result(&case, &rec))?)
+        print(&json_text(&crash_report::json::result_surveyed(&case, &rec, surveyed))?)
     } else {
-        print(&crash_report::text::report_with(&case, &rec, style, Some(&notes)))
+        print(&crash_report::text::report_surveyed(
+            &case,
+            &rec,
+            style,
+            Some(&notes),
+            surveyed,
+        ))
     }
 }
