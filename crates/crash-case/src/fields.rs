@@ -81,6 +81,9 @@ pub(crate) struct Ctx {
     pub(crate) vehicle: Option<usize>,
     /// Each vehicle's `[vehicle.scene]` as surveyed (the diagrams draw it).
     pub(crate) scenes: [Option<crash_core::scene::Scene>; 2],
+    /// The path of each vehicle's `[vehicle.trajectory]` `separation =
+    /// "simulation"`, when given (`build::trajectory::simulated_separation`).
+    pub(crate) simulate_separation: [Option<String>; 2],
 }
 
 impl Ctx {
@@ -92,6 +95,7 @@ impl Ctx {
             uncertain: Vec::new(),
             vehicle: None,
             scenes: [None, None],
+            simulate_separation: [None, None],
         }
     }
 

@@ -127,6 +127,12 @@ fn build(ctx: &mut Ctx, root: &Node) -> Checked<Case> {
         derived: std::mem::take(&mut ctx.derived),
         uncertain: Vec::new(),
     };
+    // `separation = "simulation"`: the separation state from the run-out
+    // simulation to the surveyed rest, before the uncertain inputs are
+    // matched (they vary the nominal case, not the simulation).
+    if let Some(Node::Array(items)) = top.get("vehicle") {
+        trajectory::simulated_separation(ctx, items, &mut case)?;
+    }
     // The inputs given with an uncertainty, matched to the fields they vary.
     case.uncertain = crate::uncertainty::assemble(ctx, root, &case)?;
     Ok(case)

@@ -27,7 +27,12 @@ pub(crate) const TRAJECTORY_KEYS: &[&str] = &[
     "braking",
     "wheels",
     "rolling_resistance",
+    "separation",
 ];
+
+/// The words of `separation`: the separation state from the spin analysis
+/// (1.6, the default) or from the run-out simulation to the surveyed rest.
+const SEPARATION_WORDS: &[&str] = &["spin", "simulation"];
 
 /// Keys of one entry of `surfaces`.
 const SURFACE_KEYS: &[&str] = &["distance", "friction", "grade"];
@@ -80,7 +85,13 @@ pub(crate) fn trajectory(
     let surfaces = surfaces(ctx, &t, grade);
     let braking = braking(ctx, &t, axles);
 
+    let separation = ctx.opt_word(&t, "separation", SEPARATION_WORDS);
+    if let (Ok(Some(1)), Some(i)) = (&separation, ctx.vehicle) {
+        ctx.simulate_separation[i] = Some(t.path_of("separation"));
+    }
+
     let (s_s, s_f, psi) = (spin_distance?, final_distance?, spin_angle?);
+    separation?;
     let (surfaces, braking, grade) = (surfaces?, braking?, grade?);
     let shares = axles.ok().map(|(a, b)| surface::axle_shares(a, b));
     let (friction, braking_fraction, final_drag) =
@@ -517,4 +528,112 @@ fn wheel_source(t: &Section, braking: &Braking, (front, rear): (f64, f64), frict
 fn ground(ctx: &Ctx, si: f64) -> String {
     let v = ctx.units.from_si(si, Length, Ground);
     format!("{} {}", plain((v * 100.0).round() / 100.0), ctx.symbol(Length, Ground))
+}
+
+/// `separation = "simulation"`: each such vehicle's U_s, ν_s and ψ̇_s set
+/// to the separation state that the run-out simulation needs to bring it
+/// from the scene's separation pose to the surveyed rest
+/// (`crash_core::simulate::case::to_surveyed_rest`, started from the spin
+/// analysis's), so that the momentum solution uses them; each recorded as
+/// derived. An error names the key when the vehicle has no
+/// `[vehicle.scene]`, when it gives its separation state directly, or when
+/// no separation state reaches the surveyed rest.
+pub(crate) fn simulated_separation(
+    ctx: &mut Ctx,
+    vehicle_nodes: &[Node],
+    case: &mut crash_core::case::Case,
+) -> Checked<()> {
+    use crash_core::units::Dimension::{Speed, YawRate};
+    let mut failed = None;
+    for i in 0..2 {
+        let Some(path) = ctx.simulate_separation[i].clone() else {
+            continue;
+        };
+        let value = "\"simulation\"";
+        let Some(scene) = ctx.scenes[i].clone() else {
+            failed = Some(ctx.error(
+                &path,
+                value,
+                format!(
+                    "the simulation needs vehicle {}'s [vehicle.scene] with its separation and rest positions and headings",
+                    i + 1
+                ),
+            ));
+            continue;
+        };
+        let given: Vec<&str> = ["separation_speed", "separation_yaw_rate", "separation_course"]
+            .into_iter()
+            .filter(|k| match vehicle_nodes.get(i) {
+                Some(Node::Table(entries)) => entries.iter().any(|(key, _)| key == k),
+                _ => false,
+            })
+            .collect();
+        if !given.is_empty() {
+            failed = Some(ctx.error(
+                &path,
+                value,
+                format!(
+                    "the separation state comes from the simulation, but vehicle {} also gives {}: give one or the other",
+                    i + 1,
+                    given.join(", ")
+                ),
+            ));
+            continue;
+        }
+        // Start from the spin analysis's separation state (1.6).
+        let rec = crash_core::reconstruct::reconstruct(case);
+        let guess = rec.separation[i].runout.map(|r| {
+            (
+                r.separation_speed,
+                rec.separation[i].course.unwrap_or(scene.separation.heading),
+                r.yaw_rate,
+            )
+        });
+        let fit = match crash_core::simulate::case::to_surveyed_rest(case, i, &scene, guess) {
+            Ok(fit) if fit.converged => fit,
+            Ok(fit) => {
+                let (d, unit) = (
+                    ctx.units.from_si(fit.residual_distance, Length, Ground),
+                    ctx.symbol(Length, Ground),
+                );
+                failed = Some(ctx.error(
+                    &path,
+                    value,
+                    format!(
+                        "no separation state brings vehicle {} from its separation pose to the surveyed rest (closest: {d:.2} {unit} and {:.1}° off)",
+                        i + 1,
+                        fit.residual_heading.to_degrees()
+                    ),
+                ));
+                continue;
+            }
+            Err(why) => {
+                failed = Some(ctx.error(&path, value, why.0));
+                continue;
+            }
+        };
+        let v = &mut case.vehicles[i];
+        v.separation_speed = Some(fit.speed);
+        v.separation_yaw_rate = Some(fit.yaw_rate);
+        v.separation_course = Some(fit.course);
+        // The scene's ν_s is replaced: its record goes.
+        case.derived
+            .retain(|d| !(d.vehicle == Some(i) && d.quantity.starts_with("ν_s")));
+        let source = "the run-out simulation from the scene's separation pose to the surveyed rest ([vehicle.trajectory] separation = \"simulation\"; docs/simulation.md)";
+        for (quantity, value, dim) in [
+            ("U_s, separation speed", fit.speed, Speed),
+            ("ν_s, separation course", fit.course, Angle),
+            ("ψ̇_s, separation yaw rate", fit.yaw_rate, YawRate),
+        ] {
+            case.derived.push(crash_core::case::Derived {
+                vehicle: Some(i),
+                quantity: quantity.to_string(),
+                value,
+                dimension: dim,
+                ground: false,
+                source: source.to_string(),
+            });
+        }
+    }
+    failed.map_or(Ok(()), Err)
 }
