@@ -16,6 +16,9 @@ use crash_core::scene::Pose;
 use crash_core::units::Dimension;
 use crash_outputs::Out;
 
+/// The pen of the simulated run-out (its colour the vehicle's where drawn).
+const SIMULATED: Pen = Pen::solid(INK, 1.0);
+
 /// Velocity arrows show the distance covered in this time (s).
 const ARROW_TIME: f64 = 0.5;
 
@@ -33,6 +36,23 @@ struct Placed {
     /// The mass centre's path from separation to rest.
     path: Vec<P>,
     approach_point: Option<P>,
+    /// The run-out simulated from the reconstruction's separation state
+    /// (`crash_core::simulate`), for a surveyed vehicle: the mass centre's
+    /// path and the pose at rest.
+    simulated: Option<(Vec<P>, Pose)>,
+}
+
+/// Vehicle i's run-out simulated from the reconstruction's separation
+/// state and the scene's separation pose, as `crash simulate` runs it;
+/// `None` where the case does not allow it (no trajectory, no separation
+/// state, a fixed object, vehicles that stayed together).
+fn simulated(case: &Case, rec: &Reconstruction, i: usize, scene: &crash_core::scene::Scene) -> Option<(Vec<P>, Pose)> {
+    use crash_core::simulate::{simulate, Options, State};
+    let r = crash_core::simulate::case::setup(case, rec, i, Some(scene)).ok()?;
+    let start = State::at_separation(r.start, r.speed, r.course, r.yaw_rate);
+    let path = simulate(&r.body, &r.tyres, &r.ground, start, &Options::default()).ok()?;
+    let points = path.samples.iter().map(|s| (s.state.x, s.state.y)).collect();
+    Some((points, path.end.rest.pose()))
 }
 
 fn pose(at: P, heading: f64) -> Pose {
@@ -56,6 +76,7 @@ fn place(case: &Case, rec: &Reconstruction, surveyed: &Surveyed) -> [Option<Plac
     let heading = |i: usize| vs[i].approach_course - vs[i].approach_sideslip;
     let from_survey = |i: usize| {
         surveyed[i].as_ref().map(|s| {
+            let simulated = simulated(case, rec, i, s);
             let mut path = vec![(s.separation.at.x, s.separation.at.y)];
             path.extend(crash_core::scene::polyline(s).iter().skip(1).map(|p| (p.x, p.y)));
             Placed {
@@ -65,6 +86,7 @@ fn place(case: &Case, rec: &Reconstruction, surveyed: &Surveyed) -> [Option<Plac
                 rest: Some(s.rest),
                 path,
                 approach_point: s.approach.map(|p| (p.x, p.y)),
+                simulated,
             }
         })
     };
@@ -109,6 +131,7 @@ fn unsurveyed(case: &Case, rec: &Reconstruction, i: usize, impact: Pose) -> Plac
         rest: None,
         path: Vec::new(),
         approach_point: None,
+        simulated: None,
     };
     let trajectory = if case.together {
         case.vehicles[0].trajectory.as_ref()
@@ -302,6 +325,10 @@ impl<'a> Drawn<'a> {
                 shapes.push(closed(outline_at(case, i, &pose)));
             }
             shapes.push(p.path.iter().map(gp).collect());
+            if let Some((path, rest)) = &p.simulated {
+                shapes.push(path.iter().map(gp).collect());
+                shapes.push(closed(outline_at(case, i, rest)));
+            }
             if let Some(a) = &p.approach_point {
                 shapes.push(vec![gp(a), gp(&pt(&p.impact))]);
             }
@@ -405,6 +432,12 @@ impl<'a> Drawn<'a> {
                 "mass-centre path, separation to rest".into(),
             ));
         }
+        if self.placed().any(|(_, p)| p.simulated.is_some()) {
+            items.push((
+                Key::Line(SIMULATED, false),
+                "simulated run-out and rest from the reconstruction's separation state".into(),
+            ));
+        }
         items
     }
 
@@ -435,6 +468,14 @@ impl<'a> Drawn<'a> {
             if p.path.len() > 1 {
                 let pts: Vec<P> = p.path.iter().map(|q| self.px(*q)).collect();
                 svg.polyline(&pts, Pen::dotted(colour(i), 1.8));
+            }
+            // The simulated run-out beside the surveyed one: its path and
+            // its rest outline, thin, in the vehicle's colour.
+            if let Some((path, rest)) = &p.simulated {
+                let pts: Vec<P> = path.iter().map(|q| self.px(*q)).collect();
+                svg.polyline(&pts, Pen { colour: colour(i), ..SIMULATED });
+                svg.polygon(&self.outline_px(i, rest), Some(Pen { colour: colour(i), ..SIMULATED }), "#ffffff", 0.0);
+                svg.circle(self.px(pt(rest)), 2.0, None, colour(i));
             }
         }
     }
@@ -616,7 +657,7 @@ impl<'a> Drawn<'a> {
 /// The notes under the legend, wrapped to the width.
 fn notes(surveyed: bool) -> Vec<String> {
     let first = if surveyed {
-        "Positions as surveyed."
+        "Positions as surveyed. Thin solid lines: each run-out simulated from the reconstruction's separation state to rest (docs/simulation.md), beside the surveyed path and rest."
     } else {
         "Impact configuration from the courses, the crush centroids meeting; each run-out drawn straight along its separation course ν_s over s_s and s_f (the case gives distances, not positions)."
     };
