@@ -120,3 +120,65 @@ fn without_scene_data_it_starts_at_the_origin_and_has_no_residual() {
     let text = String::from_utf8(out.stdout).unwrap();
     assert_eq!(text.matches("no surveyed rest position").count(), 2, "{text}");
 }
+
+#[test]
+fn prints_the_pair_spin_analysis_vs_simulation() {
+    let out = crash()
+        .arg("simulate")
+        .arg(example("scene-intersection.toml"))
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("Spin analysis (1.6) vs simulation to the surveyed rest"),
+        "{text}"
+    );
+    for want in [
+        "separation speed of vehicle 1: spin analysis 25.0, simulation 28.0 mph",
+        "separation speed of vehicle 2: spin analysis 17.6, simulation 20.3 mph",
+        "separation yaw rate of vehicle 1",
+        "separation yaw rate of vehicle 2",
+    ] {
+        assert!(text.contains(want), "missing {want:?} in\n{text}");
+    }
+}
+
+fn run_json(name: &str) -> serde_json::Value {
+    let out = crash().args(["run", "--json"]).arg(example(name)).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn the_json_result_has_the_pair_under_its_own_key() {
+    let json = run_json("scene-intersection.toml");
+    let rows = json["simulation_pairs"].as_array().unwrap();
+    assert_eq!(rows.len(), 4, "{rows:?}");
+    // The contract's pairs are untouched: 13 rows, site against damage.
+    assert_eq!(json["pairs"].as_array().unwrap().len(), 13);
+    for row in rows {
+        let v = row["vehicle"].as_u64().unwrap() as usize - 1;
+        let key = row["key"].as_str().unwrap();
+        // The spin half is the JSON's own separation value (1.6).
+        let spin = row["spin"].as_f64().unwrap();
+        let own = json["vehicles"][v][key].as_f64().unwrap();
+        assert!((spin - own).abs() < 1e-9, "{key}: {spin} vs {own}");
+        let (sim, diff, limit) = (
+            row["simulation"].as_f64().unwrap(),
+            row["difference"].as_f64().unwrap(),
+            row["limit"].as_f64().unwrap(),
+        );
+        assert!((diff - (sim - spin)).abs() < 1e-9);
+        assert_eq!(row["disagrees"].as_bool().unwrap(), diff.abs() > limit);
+        assert!(row["sigma"].as_f64().unwrap() > 0.0);
+    }
+    // docs/simulation.md: 28.0 mph for the sedan where 1.6 gives 25.0.
+    assert!((rows[0]["simulation"].as_f64().unwrap() - 28.0).abs() < 0.05);
+    assert_eq!(json["simulation_not_judged"].as_array().unwrap().len(), 0);
+}
+
+#[test]
+fn without_a_surveyed_rest_the_pair_is_empty() {
+    let json = run_json("intersection.toml");
+    assert_eq!(json["simulation_pairs"].as_array().unwrap().len(), 0);
+}
