@@ -36,7 +36,7 @@
 //!   slides endwise, or unity for the laterally sliding vehicle").
 //! - **Coulomb friction regularised** at the creep speed ε
 //!   ([`Options::creep_speed`]): ŝ = s / √(|s|² + ε²), so that the force is
-//!   continuous and a fixed-step integrator can follow the vehicle to rest.
+//!   continuous and an explicit integrator can follow the vehicle to rest.
 //!   The regularisation lengthens a locked slide from U by
 //!   ε² (1 + 2 ln(2U/ε)) / (4 μ g), 4 mm at ε = 0.1 m/s, U = 15 m/s, μ = 0.75.
 //! - **Grade**: a uniform slope of the ground, its gradient (dh/dX, dh/dY)
@@ -357,7 +357,7 @@ pub struct End {
     pub final_energy: f64,
     /// False when `max_time` was reached before rest.
     pub stopped: bool,
-    /// RK4 steps taken.
+    /// Integration steps accepted (rejected ones not counted).
     pub steps: u32,
 }
 
@@ -828,8 +828,8 @@ fn run(
 ///
 /// Formula: the equations of motion of the module doc (three degrees of
 /// freedom, four Coulomb tyres at the axles and half-track, static loads),
-/// integrated by RK4 at the fixed step h until the speed and |r| k are
-/// below the stop speed.
+/// integrated by Dormand–Prince 5(4) with error control (module doc) until
+/// the speed and |r| k are below the stop speed.
 /// Units: SI (m, kg, kg·m², s, m/s, rad, rad/s, J); every input checked
 /// (a [`SimulateError`] names the first that is not allowed).
 /// Reference: Brach & Brach, SAE R-397, ch. 7 (planar dynamics with
