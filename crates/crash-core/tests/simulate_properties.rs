@@ -16,6 +16,7 @@
 use crash_core::scene::{Point, Pose};
 use crash_core::simulate::{simulate_end, solve_separation, Body, Ground, InverseOptions, Options, State, Tyres};
 use proptest::prelude::*;
+use std::f64::consts::PI;
 
 const G: f64 = 9.80665;
 
@@ -123,7 +124,7 @@ proptest! {
     fn forward_matches_a_plain_small_step_reference(
         body in body_strategy(),
         speed in 1.0..25.0f64,
-        slip in -3.14..3.14f64,
+        slip in -PI..PI,
         yaw in -8.0..8.0f64,
         theta in 0.0..=1.0f64,
         mu in 0.3..1.0f64,
@@ -152,7 +153,7 @@ proptest! {
     fn work_equals_the_kinetic_energy_lost(
         body in body_strategy(),
         speed in 1.0..25.0f64,
-        slip in -3.14..3.14f64,
+        slip in -PI..PI,
         yaw in -8.0..8.0f64,
         theta in 0.0..=1.0f64,
         mu in 0.3..1.0f64,

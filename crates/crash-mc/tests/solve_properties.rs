@@ -26,7 +26,10 @@ impl<R: FnMut(&[f64]) -> Vec<f64>, J: FnMut(&[f64]) -> Vec<Vec<f64>>> LeastSquar
     }
 }
 
-fn rosenbrock() -> Problem<impl FnMut(&[f64]) -> Vec<f64>, impl FnMut(&[f64]) -> Vec<Vec<f64>>> {
+/// A problem of plain functions.
+type Fixed = Problem<fn(&[f64]) -> Vec<f64>, fn(&[f64]) -> Vec<Vec<f64>>>;
+
+fn rosenbrock() -> Fixed {
     // MGH problem 1: r = (10 (x2 − x1²), 1 − x1), minimum Φ = 0 at (1, 1).
     Problem {
         r: |x: &[f64]| vec![10.0 * (x[1] - x[0] * x[0]), 1.0 - x[0]],
@@ -34,11 +37,13 @@ fn rosenbrock() -> Problem<impl FnMut(&[f64]) -> Vec<f64>, impl FnMut(&[f64]) ->
     }
 }
 
-fn powell() -> Problem<impl FnMut(&[f64]) -> Vec<f64>, impl FnMut(&[f64]) -> Vec<Vec<f64>>> {
+fn powell() -> Fixed {
     // MGH problem 13, Powell singular: Φ = 0 at the origin, where J is singular.
-    let (s5, s10) = (5f64.sqrt(), 10f64.sqrt());
+    const S5: f64 = 2.236_067_977_499_79; // √5
+    const S10: f64 = 3.162_277_660_168_379_5; // √10
     Problem {
-        r: move |x: &[f64]| {
+        r: |x: &[f64]| {
+            let (s5, s10) = (S5, S10);
             vec![
                 x[0] + 10.0 * x[1],
                 s5 * (x[2] - x[3]),
@@ -46,7 +51,8 @@ fn powell() -> Problem<impl FnMut(&[f64]) -> Vec<f64>, impl FnMut(&[f64]) -> Vec
                 s10 * (x[0] - x[3]).powi(2),
             ]
         },
-        j: move |x: &[f64]| {
+        j: |x: &[f64]| {
+            let (s5, s10) = (S5, S10);
             vec![
                 vec![1.0, 10.0, 0.0, 0.0],
                 vec![0.0, 0.0, s5, -s5],
@@ -69,8 +75,9 @@ fn gauss(mut m: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
         b.swap(col, p);
         for row in col + 1..n {
             let f = m[row][col] / m[col][col];
-            for k in col..n {
-                m[row][k] -= f * m[col][k];
+            let pivot = m[col].clone();
+            for (a, p) in m[row][col..].iter_mut().zip(&pivot[col..]) {
+                *a -= f * p;
             }
             b[row] -= f * b[col];
         }

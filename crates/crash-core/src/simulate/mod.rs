@@ -768,7 +768,7 @@ fn run(
         let h_try = h.min(o.step).min(o.max_time - time);
         let (next, k_next, error) = model.dopri_step(&y, &k1, h_try);
         let e = error.iter().zip(&scale).map(|(e, s)| (e * s).abs()).fold(0.0, f64::max);
-        if !(e <= 1.0) {
+        if e.is_nan() || e > 1.0 {
             // Rejected (or not finite): shorter, never below the floor.
             h = h_try
                 * if e.is_finite() {

@@ -473,8 +473,22 @@ impl<'a> Drawn<'a> {
             // its rest outline, thin, in the vehicle's colour.
             if let Some((path, rest)) = &p.simulated {
                 let pts: Vec<P> = path.iter().map(|q| self.px(*q)).collect();
-                svg.polyline(&pts, Pen { colour: colour(i), ..SIMULATED });
-                svg.polygon(&self.outline_px(i, rest), Some(Pen { colour: colour(i), ..SIMULATED }), "#ffffff", 0.0);
+                svg.polyline(
+                    &pts,
+                    Pen {
+                        colour: colour(i),
+                        ..SIMULATED
+                    },
+                );
+                svg.polygon(
+                    &self.outline_px(i, rest),
+                    Some(Pen {
+                        colour: colour(i),
+                        ..SIMULATED
+                    }),
+                    "#ffffff",
+                    0.0,
+                );
                 svg.circle(self.px(pt(rest)), 2.0, None, colour(i));
             }
         }
