@@ -115,8 +115,24 @@ pub fn oblique_crush_energy(
     crush: &[f64],
     crush_angle: f64,
 ) -> Result<f64, usize> {
+    oblique_crush_energy_from_trig(stiffness, widths, crush, crush_angle.sin_cos())
+}
+
+/// [`oblique_crush_energy`] with (sin, cos) ξ_c given (the fast path
+/// computes them once a vehicle for 3.2c,d, 3.3 and 3.5); the same
+/// arithmetic, so the same bits.
+///
+/// Formula: as [`oblique_crush_energy`], (s, c) = (sin, cos) ξ_c.
+/// Units: as [`oblique_crush_energy`].
+/// Reference: Fonda, CRASH Revisited, eqs. 3.2b–d.
+#[allow(non_snake_case)]
+pub fn oblique_crush_energy_from_trig(
+    stiffness: Stiffness,
+    widths: &[f64],
+    crush: &[f64],
+    (s, c): (f64, f64),
+) -> Result<f64, usize> {
     let Stiffness { A, B, G } = stiffness;
-    let (s, c) = crush_angle.sin_cos();
     if c <= 1e-9 {
         return Err(1);
     }
@@ -185,8 +201,18 @@ pub fn mean_crush(widths: &[f64], crush: &[f64], crush_angle: f64) -> f64 {
 /// assert!((f / 47_276.4 - 1.0).abs() < 1e-5);
 /// ```
 pub fn crush_force(stiffness: Stiffness, widths: &[f64], crush: &[f64], crush_angle: f64) -> f64 {
+    crush_force_from_cos(stiffness, widths, crush, crush_angle.cos())
+}
+
+/// [`crush_force`] with cos ξ_c given (shared with 3.2 and 3.3 by the fast
+/// path); the same arithmetic, so the same bits.
+///
+/// Formula: F_c' = L (A cos ξ_c + B C̄), C̄ the measured mean crush.
+/// Units: as [`crush_force`].
+/// Reference: Fonda, CRASH Revisited, eq. 3.5.
+pub fn crush_force_from_cos(stiffness: Stiffness, widths: &[f64], crush: &[f64], cos_crush_angle: f64) -> f64 {
     let width: f64 = widths.iter().sum();
-    width * (stiffness.A * crush_angle.cos() + stiffness.B * mean_crush_measured(widths, crush))
+    width * (stiffness.A * cos_crush_angle + stiffness.B * mean_crush_measured(widths, crush))
 }
 
 /// CRASH3's energy factor for oblique force, capped.

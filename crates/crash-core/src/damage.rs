@@ -231,8 +231,19 @@ pub fn centroid_closing_from_damage(restitution: f64, delta_v_1: f64, mass_ratio
 /// assert!(crosswise.abs() < 1e-12);
 /// ```
 pub fn approach_speed_from_damage(u_s: f64, nu_s: f64, nu_o: f64, delta_v: f64, xi_delta: f64) -> (f64, f64) {
-    let (s, c) = (nu_s - nu_o).sin_cos();
-    let (sx, cx) = xi_delta.sin_cos();
+    approach_speed_from_trig(u_s, (nu_s - nu_o).sin_cos(), delta_v, xi_delta.sin_cos())
+}
+
+/// [`approach_speed_from_damage`] with its sines and cosines given (the fast
+/// path shares (sin, cos)(ν_s − ν_o) with 2.1 and 2.3); the same
+/// arithmetic, so the same bits.
+///
+/// Formula: U'_o = U_s c − U'_Δ c_Δ, residual = U_s s − U'_Δ s_Δ,
+/// (s, c) = (sin, cos)(ν_s − ν_o), (s_Δ, c_Δ) = (sin, cos) ξ_Δ.
+/// Units: speeds in any one unit; returns that unit.
+/// Reference: Fonda, CRASH Revisited, eq. 5.1.
+#[inline]
+pub fn approach_speed_from_trig(u_s: f64, (s, c): (f64, f64), delta_v: f64, (sx, cx): (f64, f64)) -> (f64, f64) {
     (u_s * c - delta_v * cx, u_s * s - delta_v * sx)
 }
 

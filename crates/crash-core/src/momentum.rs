@@ -33,14 +33,38 @@ use std::f64::consts::PI;
 pub fn impact_speeds(separation: [(f64, f64); 2], approach_courses: [f64; 2], mass_ratio: f64) -> Option<(f64, f64)> {
     let [(u_s1, nu_s1), (u_s2, nu_s2)] = separation;
     let [nu_o1, nu_o2] = approach_courses;
-    let r = mass_ratio;
     let d = (nu_o1 - nu_o2).sin();
     if d.abs() < 1e-12 {
         return None;
     }
-    let u_o1 = (u_s1 * (nu_s1 - nu_o2).sin() + r * u_s2 * (nu_s2 - nu_o2).sin()) / d;
-    let u_o2 = (u_s1 * (nu_s1 - nu_o1).sin() + r * u_s2 * (nu_s2 - nu_o1).sin()) / (r * -d);
-    Some((u_o1, u_o2))
+    let sines = [
+        [(nu_s1 - nu_o1).sin(), (nu_s1 - nu_o2).sin()],
+        [(nu_s2 - nu_o1).sin(), (nu_s2 - nu_o2).sin()],
+    ];
+    Some(impact_speeds_from_sines([u_s1, u_s2], sines, d, mass_ratio))
+}
+
+/// [`impact_speeds`] with its sines given, so that a caller that has them
+/// (the samplers' fast path shares sin(ν_s,i − ν_o,i) with 2.3 and 5.1, and
+/// computes sin(ν_o1 − ν_o2) once for fixed courses) does not compute them
+/// twice; the same arithmetic, so the same bits.
+///
+/// Formula: U_o1 = (U_s1 s_12 + R U_s2 s_22) / d, U_o2 = (U_s1 s_11 + R U_s2 s_21) / (−R d),
+/// s_ij = sin(ν_s,i − ν_o,j), d = sin(ν_o1 − ν_o2) (nonzero: the caller checks it).
+/// Units: speeds in any one unit, R = M2/M1; returns speeds in that unit.
+/// Reference: Fonda, CRASH Revisited, eq. 2.1a,b.
+#[inline]
+pub fn impact_speeds_from_sines(
+    separation_speeds: [f64; 2],
+    sines: [[f64; 2]; 2],
+    d: f64,
+    mass_ratio: f64,
+) -> (f64, f64) {
+    let [u_s1, u_s2] = separation_speeds;
+    let r = mass_ratio;
+    let u_o1 = (u_s1 * sines[0][1] + r * u_s2 * sines[1][1]) / d;
+    let u_o2 = (u_s1 * sines[0][0] + r * u_s2 * sines[1][0]) / (r * -d);
+    (u_o1, u_o2)
 }
 
 /// Closing velocity: vehicle 2 as seen from vehicle 1 before impact.
@@ -63,7 +87,18 @@ pub fn impact_speeds(separation: [(f64, f64); 2], approach_courses: [f64; 2], ma
 /// assert!((angle / DEGREE - 146.309_93).abs() < 1e-5); // atan2(20, −30)
 /// ```
 pub fn closing_velocity(u_o1: f64, nu_o1: f64, u_o2: f64, nu_o2: f64) -> (f64, f64) {
-    let (s, c) = (nu_o2 - nu_o1).sin_cos(); // cos is even: cos(ν_o1 − ν_o2) = c
+    // cos is even: cos(ν_o1 − ν_o2) = c
+    closing_velocity_from_trig(u_o1, u_o2, (nu_o2 - nu_o1).sin_cos())
+}
+
+/// [`closing_velocity`] with (sin, cos)(ν_o2 − ν_o1) given: computed once
+/// per case when both courses are fixed; the same arithmetic, so the same bits.
+///
+/// Formula: U_Δo = |(U_o2 c − U_o1, U_o2 s)|, ξ_Δo its direction, (s, c) = (sin, cos)(ν_o2 − ν_o1).
+/// Units: speeds in any one unit; returns (that unit, rad).
+/// Reference: Fonda, CRASH Revisited, eq. 2.2.
+#[inline]
+pub fn closing_velocity_from_trig(u_o1: f64, u_o2: f64, (s, c): (f64, f64)) -> (f64, f64) {
     pol(u_o2 * c - u_o1, u_o2 * s)
 }
 
@@ -91,7 +126,17 @@ pub fn closing_velocity(u_o1: f64, nu_o1: f64, u_o2: f64, nu_o2: f64) -> (f64, f
 /// assert!((pdof(0.0, xi) / DEGREE + 33.690_07).abs() < 1e-5);
 /// ```
 pub fn speed_change(u_s: f64, nu_s: f64, u_o: f64, nu_o: f64) -> (f64, f64) {
-    let (s, c) = (nu_s - nu_o).sin_cos();
+    speed_change_from_trig(u_s, (nu_s - nu_o).sin_cos(), u_o)
+}
+
+/// [`speed_change`] with (sin, cos)(ν_s − ν_o) given (the fast path shares
+/// them with 2.1 and 5.1); the same arithmetic, so the same bits.
+///
+/// Formula: U_Δ = |(U_s c − U_o, U_s s)|, ξ_Δ its direction, (s, c) = (sin, cos)(ν_s − ν_o).
+/// Units: speeds in any one unit; returns (that unit, rad).
+/// Reference: Fonda, CRASH Revisited, eq. 2.3.
+#[inline]
+pub fn speed_change_from_trig(u_s: f64, (s, c): (f64, f64), u_o: f64) -> (f64, f64) {
     pol(u_s * c - u_o, u_s * s)
 }
 

@@ -25,6 +25,7 @@ use crate::stats::{Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
+use crash_core::reconstruct::fast::Kernel;
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use rand_core::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -86,6 +87,10 @@ pub struct Plan {
     pub layout: Layout,
     /// The branches' priors when they are sampled, else `None`.
     pub model_errors: Option<ModelErrors>,
+    /// The fast path compiled for the case, when it supports its shape
+    /// (`crash_core::reconstruct::fast`); else every sample is
+    /// reconstructed in full.
+    pub kernel: Option<Kernel>,
 }
 
 impl Plan {
@@ -97,13 +102,23 @@ impl Plan {
         let inputs = Inputs::new(case)?;
         let outputs = select(case.units, &options.outputs)?;
         let model_errors = options.model_error.then(|| ModelErrors::new(&priors_with_stated(case)));
+        let targets: Vec<_> = inputs.list.iter().map(|i| i.uncertain.target).collect();
+        let kernel = Kernel::new(case, &targets).ok();
         let mut pilot = Pilot::new(outputs.len());
         let mut work = case.clone();
         work.options.agreement = AgreementOptions::off();
         let mut rng = pilot_rng(seed);
         let mut rec = Reconstruction::blank(case.mode);
         for _ in 0..PILOT {
-            sample(&inputs, model_errors.as_ref(), &mut rng, &mut work, &mut rec);
+            sample(
+                &inputs,
+                kernel.as_ref(),
+                &outputs,
+                model_errors.as_ref(),
+                &mut rng,
+                &mut work,
+                &mut rec,
+            );
             pilot.push(&outputs, &rec);
         }
         let layout = pilot.layout();
@@ -112,6 +127,7 @@ impl Plan {
             outputs,
             layout,
             model_errors,
+            kernel,
         })
     }
 
@@ -119,7 +135,20 @@ impl Plan {
     /// reconstruction into `rec`, then the model errors (the benchmark's
     /// and the tests' way into the per-sample path).
     pub fn sample_into(&self, rng: &mut Xoshiro256PlusPlus, case: &mut Case, rec: &mut Reconstruction) {
-        sample(&self.inputs, self.model_errors.as_ref(), rng, case, rec);
+        self.sample(rng, case, rec);
+    }
+
+    #[inline]
+    fn sample(&self, rng: &mut Xoshiro256PlusPlus, case: &mut Case, rec: &mut Reconstruction) {
+        sample(
+            &self.inputs,
+            self.kernel.as_ref(),
+            &self.outputs,
+            self.model_errors.as_ref(),
+            rng,
+            case,
+            rec,
+        );
     }
 
     /// Empty statistics for this plan.
@@ -139,7 +168,7 @@ impl Plan {
         let mut rng = chunk_rng(seed, chunk);
         let mut rec = Reconstruction::blank(case.mode);
         for _ in 0..chunk_len(chunk, samples) {
-            sample(&self.inputs, self.model_errors.as_ref(), &mut rng, case, &mut rec);
+            self.sample(&mut rng, case, &mut rec);
             stats.push(&self.layout, &self.outputs, &rec);
         }
     }
@@ -171,15 +200,25 @@ impl Plan {
 
 /// One sample: draw the inputs into `case`, reconstruct into `rec`, then
 /// (when sampled) draw and apply the branches' model errors.
+///
+/// The reconstruction is the kernel's when it has every value and every
+/// tracked output has one (its values are the full reconstruction's, bit
+/// for bit, but it raises no warnings, and the statistics read the
+/// warnings of a sample with an output missing); else the full one.
 fn sample(
     inputs: &Inputs,
+    kernel: Option<&Kernel>,
+    outputs: &[Output],
     model_errors: Option<&ModelErrors>,
     rng: &mut Xoshiro256PlusPlus,
     case: &mut Case,
     rec: &mut Reconstruction,
 ) {
     inputs.sample_into(rng, case);
-    reconstruct_codes_into(case, rec);
+    let fast = kernel.is_some_and(|k| k.reconstruct_into(case, rec)) && outputs.iter().all(|o| o.get(rec).is_some());
+    if !fast {
+        reconstruct_codes_into(case, rec);
+    }
     if let Some(m) = model_errors {
         m.apply(&ModelErrors::draw(rng), rec);
     }

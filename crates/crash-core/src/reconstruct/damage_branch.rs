@@ -140,7 +140,7 @@ fn adopted_pdofs(case: &Case, site: &SiteResult, notes: &mut Notes) -> [(f64, Pd
 
 /// CRASH3's coefficients: G is always the square-completing A²/(2B)
 /// (CRASH3 User's Manual, as the paper describes it), whatever G was given.
-fn crash3_stiffness(k: Stiffness) -> Stiffness {
+pub(super) fn crash3_stiffness(k: Stiffness) -> Stiffness {
     Stiffness {
         G: crate::stiffness::square_completing_G(k.A, k.B),
         ..k

@@ -4,6 +4,7 @@
 //! outputs that compare them.
 
 mod damage_branch;
+pub mod fast;
 mod separation;
 mod site;
 

@@ -10,7 +10,7 @@ use crate::{damage, momentum};
 use std::f64::consts::PI;
 
 /// Below this speed change (m/s, 0.1 mph) the momentum solution has no direction.
-const NO_SPEED_CHANGE: f64 = 0.1 * crate::units::MPH;
+pub(super) const NO_SPEED_CHANGE: f64 = 0.1 * crate::units::MPH;
 
 /// Impact speeds when one vehicle was stopped (U_o = 0): the other's from
 /// the total momentum along its own course; any crosswise momentum left is

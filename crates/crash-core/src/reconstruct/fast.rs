@@ -1,0 +1,496 @@
+//! The samplers' fast path: the reconstruction of one sample of a case
+//! whose shape is known, with what the samples share computed once.
+//!
+//! A [`Kernel`] is compiled once per case from the case and the inputs a
+//! sampler varies ([`Target`]s). It supports the common shape of an
+//! angular two-vehicle impact: both vehicles moving (none fixed, stopped,
+//! or stuck together), both with a separation course and a run-out or a
+//! given separation speed, both damaged with crush measured on one face
+//! (no corner). Any other case is
+//! refused with its reason ([`Unsupported`]) and reconstructed by
+//! [`super::reconstruct_codes_into`] as before.
+//!
+//! For a supported case, [`Kernel::reconstruct_into`] follows the path
+//! that the branches take when every step gives its value (the happy
+//! path), calling the same equation functions with the same arguments in
+//! the same order, so that every value is the full reconstruction's bit
+//! for bit (the oracle test `crash-mc/tests/kernel_oracle.rs` compares
+//! every field on random cases). It differs in what it leaves out:
+//!
+//! - **warnings**: none are raised (a warning never changes a value; a
+//!   sampler reads warnings only for a sample with an output missing, and
+//!   then reconstructs that sample again in full);
+//! - **repeated trigonometry**: sin(ν_s,i − ν_o,i) and its cosine once for
+//!   2.1, 2.3 and 5.1; the crush angle's sine and cosine once for 3.2–3.5;
+//!   the sine and cosine of the fixed courses' difference (2.1, 2.2) and
+//!   Coulomb's angle (2.4) once per case when those inputs are fixed; the
+//!   crush centroid once a sample instead of three times.
+//!
+//! Where a step would not give its value (no separation speed, an axial
+//! impact, no speed change, CRASH3's rejection of the momentum solution,
+//! an oblique conversion that fails, no restitution from 2.7), it returns
+//! `false` and the sample is reconstructed in full.
+
+use super::{heading, DamageResult, DamageVehicle, PdofSource, Reconstruction, Separation, SiteResult, SiteVehicle};
+use crate::angle::wrap;
+use crate::case::{Case, Mode, Oblique, ReboundFactor};
+use crate::uncertain::Target;
+use crate::units::DEGREE;
+use crate::{crush, damage, momentum, spin};
+use std::f64::consts::PI;
+
+/// Why a case is not evaluated by the [`Kernel`] (it is reconstructed in
+/// full instead).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unsupported {
+    /// A vehicle is a fixed object.
+    FixedObject,
+    /// A vehicle is marked stopped.
+    Stopped,
+    /// The vehicles did not separate.
+    Together,
+    /// A vehicle has neither a run-out nor a given separation speed.
+    NoSeparationSpeed,
+    /// A vehicle has no separation course.
+    NoSeparationCourse,
+    /// A vehicle has no damage, or no crush measured.
+    NoCrush,
+    /// A damage has a corner part.
+    Corner,
+    /// The fixed approach courses are within the axial limit: the momentum
+    /// solution never applies.
+    Axial,
+}
+
+impl std::fmt::Display for Unsupported {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Unsupported::FixedObject => "a fixed object",
+            Unsupported::Stopped => "a stopped vehicle",
+            Unsupported::Together => "vehicles that did not separate",
+            Unsupported::NoSeparationSpeed => "a vehicle without a run-out or a separation speed",
+            Unsupported::NoSeparationCourse => "a vehicle without a separation course",
+            Unsupported::NoCrush => "a vehicle without measured crush",
+            Unsupported::Corner => "a corner damage",
+            Unsupported::Axial => "an axial impact",
+        })
+    }
+}
+
+/// The fast path compiled for one case: its shape checked and the stages
+/// whose inputs never vary computed once.
+#[derive(Clone, Debug)]
+pub struct Kernel {
+    /// sin(ν_o1 − ν_o2) (2.1) and (sin, cos)(ν_o2 − ν_o1) (2.2), when
+    /// neither approach course varies.
+    courses: Option<(f64, (f64, f64))>,
+    /// Coulomb's angle arctan μ_v (2.4), when μ_v does not vary.
+    coulomb: Option<f64>,
+}
+
+impl Kernel {
+    /// Compile the fast path for `case` with the inputs `varying` (the
+    /// targets a sampler writes into the case; every other input keeps the
+    /// value it has in `case`).
+    pub fn new(case: &Case, varying: &[Target]) -> Result<Kernel, Unsupported> {
+        if case.together {
+            return Err(Unsupported::Together);
+        }
+        // The impact first, then the damage, then the site data.
+        if case.vehicles.iter().any(|v| v.fixed) {
+            return Err(Unsupported::FixedObject);
+        }
+        if case.vehicles.iter().any(|v| v.stopped) {
+            return Err(Unsupported::Stopped);
+        }
+        for v in &case.vehicles {
+            match &v.damage {
+                Some(d) if d.corner.is_some() => return Err(Unsupported::Corner),
+                Some(d) if d.profile.is_measured() => {}
+                _ => return Err(Unsupported::NoCrush),
+            }
+        }
+        for v in &case.vehicles {
+            if v.trajectory.is_none() && v.separation_speed.is_none() {
+                return Err(Unsupported::NoSeparationSpeed);
+            }
+            if v.separation_course.is_none() {
+                return Err(Unsupported::NoSeparationCourse);
+            }
+        }
+        let varies = |t: fn(&Target) -> bool| varying.iter().any(t);
+        let courses = if varies(|t| matches!(t, Target::ApproachCourse(_))) {
+            None
+        } else {
+            let [v1, v2] = &case.vehicles;
+            let (c1, c2) = (v1.approach_course, v2.approach_course);
+            let d = (c1 - c2).sin();
+            if axial(case) || d.abs() < 1e-12 {
+                return Err(Unsupported::Axial);
+            }
+            Some((d, (c2 - c1).sin_cos()))
+        };
+        let coulomb = (!varies(|t| matches!(t, Target::VehicleFriction)))
+            .then(|| momentum::coulomb_limit(case.options.vehicle_friction));
+        Ok(Kernel { courses, coulomb })
+    }
+
+    /// Reconstruct `case` (of the shape this kernel was compiled for, with
+    /// the fixed inputs unchanged) into `rec`: every value that
+    /// [`super::reconstruct_codes_into`] gives, bit for bit, and no
+    /// warnings. Returns `false` when a step has no value: `rec` is then
+    /// incomplete and the sample must be reconstructed in full.
+    pub fn reconstruct_into(&self, case: &Case, rec: &mut Reconstruction) -> bool {
+        rec.mode = case.mode;
+        rec.warnings.clear();
+        if !separation(case, &mut rec.separation) {
+            return false;
+        }
+        match self.site(case, rec) {
+            Some(shared) => damage(case, &shared, rec),
+            None => false,
+        }
+    }
+
+    /// The site branch's happy path (`site.rs`): 2.1–2.7.
+    fn site(&self, case: &Case, rec: &mut Reconstruction) -> Option<Shared> {
+        let [v1, v2] = &case.vehicles;
+        let sep = &rec.separation;
+        let (Some(u_s1), Some(u_s2), Some(nu_s1), Some(nu_s2)) =
+            (sep[0].speed, sep[1].speed, sep[0].course, sep[1].course)
+        else {
+            return None;
+        };
+        let (c1, c2) = (v1.approach_course, v2.approach_course);
+        let r = v2.mass / v1.mass;
+        let (d, closing_trig) = match self.courses {
+            Some(fixed) => fixed,
+            None => {
+                let d = (c1 - c2).sin();
+                if axial(case) || d.abs() < 1e-12 {
+                    return None;
+                }
+                (d, (c2 - c1).sin_cos())
+            }
+        };
+        // (sin, cos)(ν_s,i − ν_o,i): 2.1, 2.3 and 5.1 share them.
+        let own = [(nu_s1 - c1).sin_cos(), (nu_s2 - c2).sin_cos()];
+        let sines = [[own[0].0, (nu_s1 - c2).sin()], [(nu_s2 - c1).sin(), own[1].0]];
+        let (u_o1, u_o2) = momentum::impact_speeds_from_sines([u_s1, u_s2], sines, d, r);
+        let change_1 = momentum::speed_change_from_trig(u_s1, own[0], u_o1);
+        if change_1.0 < super::site::NO_SPEED_CHANGE {
+            return None;
+        }
+        let changes = [change_1, momentum::speed_change_from_trig(u_s2, own[1], u_o2)];
+        let speeds = [u_o1, u_o2];
+        let limit = self
+            .coulomb
+            .unwrap_or_else(|| momentum::coulomb_limit(case.options.vehicle_friction));
+        let mut vehicles = [SiteVehicle::default(); 2];
+        let mut centroids = [(0.0, 0.0); 2];
+        for i in 0..2 {
+            let v = &case.vehicles[i];
+            let dmg = v.damage.as_ref()?;
+            let (dv, xi) = changes[i];
+            let pdof = momentum::pdof(v.approach_sideslip, xi);
+            centroids[i] = crush::damage_centroid(v, dmg);
+            vehicles[i] = SiteVehicle {
+                impact_speed: Some(speeds[i]),
+                delta_v: Some(dv),
+                delta_v_direction: Some(xi),
+                pdof: Some(pdof),
+                force_angle_from_normal: Some(momentum::force_angle_from_normal(dmg.surface_normal(), pdof)),
+                lever_arm: Some(damage::lever_arm(centroids[i], v.approach_sideslip + xi)),
+                peak_force: Some(momentum::peak_force(dv, dmg.stiffness_width(), 1.0, v.mass)),
+            };
+        }
+        let (closing, closing_dir) = momentum::closing_velocity_from_trig(u_o1, u_o2, closing_trig);
+        // CRASH3's common-velocity check (`crash3_rejects`).
+        let e1 = c1 + changes[0].1;
+        let sep_cm = u_s1 * (nu_s1 - e1).cos() - u_s2 * (nu_s2 - e1).cos();
+        if case.mode == Mode::Crash3 && sep_cm.abs() > case.options.common_velocity_limit {
+            return None;
+        }
+        // 2.6, 2.7 (`centroids`).
+        let mut sep_c = 0.0;
+        let mut approach = 0.0;
+        for i in 0..2 {
+            let v = &case.vehicles[i];
+            // None: taken as 0 in 2.6 (the full path warns).
+            let yaw = rec.separation[i].yaw_rate.unwrap_or(0.0);
+            let (u_s, nu_s) = [(u_s1, nu_s1), (u_s2, nu_s2)][i];
+            let (h, xi) = (vehicles[i].lever_arm.unwrap_or(0.0), changes[i].1);
+            sep_c += momentum::centroid_separation_term(u_s, nu_s, v.approach_course, xi, h, yaw);
+            approach += momentum::centroid_approach_term(speeds[i], xi, h, v.approach_yaw_rate);
+        }
+        let restitution = momentum::restitution_from_trajectories(sep_c, approach)?;
+        rec.site = SiteResult {
+            vehicles,
+            closing_speed: Some(closing),
+            closing_direction: Some(closing_dir),
+            restitution: Some(restitution),
+            separation_speed_at_centroid: Some(sep_c),
+            common_velocity_check: Some(sep_cm),
+            momentum_rejected: false,
+        };
+        Some(Shared {
+            own,
+            closing_trig,
+            centroids,
+            limit,
+        })
+    }
+}
+
+/// What the site branch computed that the damage branch reads again.
+struct Shared {
+    /// (sin, cos)(ν_s,i − ν_o,i), for 5.1.
+    own: [(f64, f64); 2],
+    /// (sin, cos)(ν_o2 − ν_o1), for 2.2 with the 5.1 speeds.
+    closing_trig: (f64, f64),
+    /// Each vehicle's crush centroid as located (body axes, m).
+    centroids: [(f64, f64); 2],
+    /// Coulomb's angle arctan μ_v.
+    limit: f64,
+}
+
+/// Approach courses within the axial limit of parallel or opposed: no
+/// momentum solution (`site.rs`, `impact_speeds`).
+fn axial(case: &Case) -> bool {
+    let [v1, v2] = &case.vehicles;
+    let between = wrap(v1.approach_course - v2.approach_course).abs();
+    between.min(PI - between) < case.options.axial_limit
+}
+
+/// Both separation states (`separation.rs`): `false` when a vehicle has
+/// no separation speed (neither given nor from its run-out).
+fn separation(case: &Case, out: &mut [Separation; 2]) -> bool {
+    for (v, o) in case.vehicles.iter().zip(out.iter_mut()) {
+        let runout = v.trajectory.as_ref().and_then(|t| {
+            let lever = spin::lever_arm(case.options.lever_arm, v.front_axle, v.rear_axle);
+            match case.mode {
+                Mode::Revised => spin::solve_revised(t, v.yaw_radius, lever, case.options.rho_cap),
+                Mode::Crash3 => spin::solve_crash3(t, v.yaw_radius, lever),
+            }
+            .ok()
+        });
+        let speed = v.separation_speed.or(runout.map(|r| r.separation_speed));
+        if speed.is_none() {
+            return false;
+        }
+        *o = Separation {
+            runout,
+            speed,
+            yaw_rate: v.separation_yaw_rate.or(runout.map(|r| r.yaw_rate)),
+            course: v.separation_course,
+        };
+    }
+    true
+}
+
+/// One vehicle's crush quantities (`damage_branch.rs`, `crush_of`).
+struct Crush {
+    energy: f64,
+    factor: f64,
+    mean: f64,
+    force: f64,
+}
+
+/// The damage branch's happy path (`damage_branch.rs`): 3.2–5.1.
+fn damage(case: &Case, shared: &Shared, rec: &mut Reconstruction) -> bool {
+    let crash3 = case.mode == Mode::Crash3;
+    let factor_mode = crash3 || case.options.oblique == Oblique::Factor;
+    let limit = shared.limit;
+    let site = &rec.site;
+    let (Some(d1), Some(d2)) = (&case.vehicles[0].damage, &case.vehicles[1].damage) else {
+        return false;
+    };
+    let damages = [d1, d2];
+    // The adopted force directions (`adopted_pdofs`): the momentum PDOFs
+    // when credible by Coulomb's law, else the estimates (limited).
+    let credible = site
+        .vehicles
+        .iter()
+        .all(|o| o.force_angle_from_normal.is_some_and(|xi_r| xi_r.abs() <= limit));
+    let mut adopted = [(0.0, PdofSource::Normal); 2];
+    for i in 0..2 {
+        let d = damages[i];
+        let normal = d.surface_normal();
+        let estimate = d
+            .pdof
+            .map(|p| (p, PdofSource::Estimated))
+            .unwrap_or((normal, PdofSource::Normal));
+        adopted[i] = match case.mode {
+            Mode::Crash3 => (estimate.0, PdofSource::Crash3Adjusted),
+            Mode::Revised => match site.vehicles[i].pdof {
+                Some(p) if credible => (p, PdofSource::Momentum),
+                _ => {
+                    let xi_r = momentum::force_angle_from_normal(normal, estimate.0);
+                    if xi_r.abs() > limit {
+                        (wrap(normal - limit.copysign(xi_r)), PdofSource::EstimatedLimited)
+                    } else {
+                        estimate
+                    }
+                }
+            },
+        };
+    }
+    if crash3 {
+        let space = |i: usize, p: f64| heading(&case.vehicles[i]) + p - PI;
+        let mis = wrap(space(0, adopted[0].0) - space(1, adopted[1].0) - PI);
+        if mis.abs() > 1e-12 {
+            let turn = (0.5 * mis).clamp(-7.5 * DEGREE, 7.5 * DEGREE);
+            adopted[0].0 = wrap(adopted[0].0 - turn);
+            adopted[1].0 = wrap(adopted[1].0 + turn);
+        }
+    }
+    // Crush, lever arm and γ of each vehicle (`vehicle_crush`, `crush_of`).
+    let mut vehicles: [DamageVehicle; 2] = Default::default();
+    let mut crushes = [
+        Crush {
+            energy: 0.0,
+            factor: 1.0,
+            mean: 0.0,
+            force: 0.0,
+        },
+        Crush {
+            energy: 0.0,
+            factor: 1.0,
+            mean: 0.0,
+            force: 0.0,
+        },
+    ];
+    for i in 0..2 {
+        let v = &case.vehicles[i];
+        let d = damages[i];
+        let (pdof, source) = adopted[i];
+        let normal = d.surface_normal();
+        let xi_r = momentum::force_angle_from_normal(normal, pdof);
+        let stiffness = if crash3 {
+            super::damage_branch::crash3_stiffness(d.stiffness)
+        } else {
+            d.stiffness
+        };
+        let (widths, depths) = (d.profile.segment_widths(), d.profile.depths());
+        let part_width: f64 = widths.iter().sum();
+        let (e, f, cos, force_cos) = if factor_mode {
+            (
+                crush::crush_energy(stiffness, &d.profile),
+                crush::crash3_oblique_factor(xi_r, case.options.oblique_factor_cap),
+                1.0,
+                1.0, // cos 0: the force as measured
+            )
+        } else {
+            let trig = xi_r.sin_cos();
+            match crush::oblique_crush_energy_from_trig(stiffness, widths, depths, trig) {
+                Ok(e) => (e, 1.0, trig.1, trig.1),
+                Err(_) => return false,
+            }
+        };
+        // Summed over the one part as `crush_of` sums over the parts.
+        let (mut energy, mut factored, mut depth_area, mut width, mut force) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        energy += e;
+        factored += e * f;
+        depth_area += crush::crushed_area(widths, depths) / cos;
+        width += part_width;
+        force += crush::crush_force_from_cos(stiffness, widths, depths, force_cos);
+        let c = Crush {
+            energy,
+            factor: if energy > 0.0 { factored / energy } else { 1.0 },
+            mean: if width > 0.0 { depth_area / width } else { 0.0 },
+            force,
+        };
+        let centroid = shared.centroids[i];
+        let h = damage::lever_arm(centroid, pdof - PI);
+        vehicles[i] = DamageVehicle {
+            pdof: Some(pdof),
+            pdof_source: Some(source),
+            delta_v_direction: Some(wrap(pdof - PI - v.approach_sideslip)),
+            force_angle_estimated: d.pdof.map(|p| momentum::force_angle_from_normal(normal, p)),
+            crush_angle: Some(xi_r),
+            crush_energy: Some(c.energy),
+            oblique_factor: Some(c.factor),
+            energy_equivalent_speed: Some((2.0 * c.energy / v.mass).sqrt()),
+            mean_crush: Some(c.mean),
+            reconstructed_crush: None,
+            crush_centroid: Some(centroid),
+            lever_arm: Some(h),
+            effective_mass_factor: Some(damage::effective_mass_factor(h, v.yaw_radius)),
+            delta_v: None,
+            yaw_rate: None,
+            impact_speed: None,
+            crosswise_residual: None,
+            crush_force: Some(c.force),
+        };
+        crushes[i] = c;
+    }
+    // ε, R_s, the rebound factor and E* (`equivalent_energy`).
+    let total_crush: f64 = crushes.iter().map(|c| c.mean).sum();
+    let mean_crush = total_crush / 2.0;
+    let eps = match case.mode {
+        Mode::Crash3 => 0.0,
+        Mode::Revised => case
+            .options
+            .restitution
+            .unwrap_or_else(|| damage::restitution_from_crush(mean_crush)),
+    };
+    let r_s = match case.mode {
+        Mode::Crash3 => 1.0,
+        Mode::Revised => {
+            let mut scrape = 0.0;
+            for d in damages {
+                scrape += d.scrape;
+            }
+            damage::scraping_factor(scrape, case.options.vehicle_friction, total_crush)
+        }
+    };
+    let reading = if crash3 {
+        ReboundFactor::Barrier
+    } else {
+        case.options.rebound_factor
+    };
+    let rebound = damage::rebound_factor(eps, reading);
+    let factored: f64 = crushes.iter().map(|c| c.energy * c.factor).sum();
+    let e_star = damage::equivalent_energy(factored, r_s, rebound);
+    // ΔV (4.6a,b) and the centroid speeds (4.6d, 4.3a) (`delta_vs`).
+    let [v1, v2] = &case.vehicles;
+    let gamma = [0, 1].map(|i| vehicles[i].effective_mass_factor.unwrap_or(1.0));
+    let r = v2.mass / v1.mass;
+    let dv1 = damage::delta_v_from_energy(e_star, v1.mass, r, gamma);
+    let dvs = [dv1, dv1 / r];
+    let inverse_mass_sum = dv1 * (1.0 / gamma[0] + 1.0 / (r * gamma[1]));
+    // Yaw rates (4.6c) and approach speeds (5.1) (`approach_speeds`).
+    let mut approach = [0.0; 2];
+    for i in 0..2 {
+        let v = &case.vehicles[i];
+        let o = &mut vehicles[i];
+        let (Some(u_s), Some(xi)) = (rec.separation[i].speed, o.delta_v_direction) else {
+            return false;
+        };
+        o.delta_v = Some(dvs[i]);
+        o.yaw_rate = Some(damage::yaw_rate_from_damage(
+            dvs[i],
+            o.lever_arm.unwrap_or(0.0),
+            v.yaw_radius,
+            v.approach_yaw_rate,
+        ));
+        // No axial rounding: the courses are outside the axial limit here.
+        let (u_o, residual) = damage::approach_speed_from_trig(u_s, shared.own[i], dvs[i], xi.sin_cos());
+        o.impact_speed = Some(u_o);
+        o.crosswise_residual = Some(residual);
+        approach[i] = u_o;
+    }
+    let (closing, closing_dir) = momentum::closing_velocity_from_trig(approach[0], approach[1], shared.closing_trig);
+    rec.damage = DamageResult {
+        vehicles,
+        closing_speed: Some(closing),
+        closing_direction: Some(closing_dir),
+        equivalent_energy: Some(e_star),
+        scraping_factor: Some(r_s),
+        rebound_factor: Some(rebound),
+        restitution: Some(eps),
+        separation_speed_at_centroid: Some(eps * inverse_mass_sum / (1.0 + eps)),
+        closing_speed_at_centroid: Some(inverse_mass_sum / (1.0 + eps)),
+    };
+    true
+}

@@ -1,0 +1,316 @@
+//! The oracle of the samplers' fast path (`crash_core::reconstruct::fast`):
+//! on random variations of every example case, in both modes and both
+//! oblique treatments, the kernel's result equals the full reconstruction's
+//! in every value, bit for bit (compared through `{:?}`, which writes each
+//! f64's shortest round-trip digits and tells −0 from 0), whenever the
+//! kernel gives one; and the Monte Carlo statistics with the kernel equal
+//! those without it. The table it prints shows which cases the kernel
+//! supports and how many samples it handed back to the full path.
+
+use crash_core::case::{Case, Mode, Oblique};
+use crash_core::reconstruct::fast::{Kernel, Unsupported};
+use crash_core::reconstruct::{reconstruct, Reconstruction};
+use crash_core::uncertain::{Distribution, Target, Uncertain};
+use crash_core::units::{Dimension, LengthKind, DEGREE};
+use crash_mc::mc::{chunks, Plan, CHUNK};
+use crash_mc::McOptions;
+use rand_core::SeedableRng;
+use rand_distr::{Distribution as _, StandardUniform};
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+const EXAMPLES: [(&str, &str); 12] = [
+    ("barrier", include_str!("../../../examples/barrier.toml")),
+    ("corner-impact", include_str!("../../../examples/corner-impact.toml")),
+    ("intersection", include_str!("../../../examples/intersection.toml")),
+    ("no-crush-data", include_str!("../../../examples/no-crush-data.toml")),
+    (
+        "oblique-front-to-side",
+        include_str!("../../../examples/oblique-front-to-side.toml"),
+    ),
+    ("rear-axial", include_str!("../../../examples/rear-axial.toml")),
+    (
+        "scene-intersection",
+        include_str!("../../../examples/scene-intersection.toml"),
+    ),
+    ("scene-runout", include_str!("../../../examples/scene-runout.toml")),
+    ("sideswipe", include_str!("../../../examples/sideswipe.toml")),
+    ("stopped", include_str!("../../../examples/stopped.toml")),
+    ("together", include_str!("../../../examples/together.toml")),
+    (
+        "uncertain-intersection",
+        include_str!("../../../examples/uncertain-intersection.toml"),
+    ),
+];
+
+fn parse(text: &str) -> Case {
+    crash_case::parse_case(text, crash_case::Format::Toml).expect("the example parses")
+}
+
+/// Every input of either vehicle (and the case) that `case` has.
+fn targets(case: &Case) -> Vec<Target> {
+    use Target::*;
+    let mut list = vec![VehicleFriction, Restitution];
+    for i in 0..2 {
+        list.extend([
+            Mass(i),
+            YawRadius(i),
+            FrontAxle(i),
+            RearAxle(i),
+            ApproachCourse(i),
+            ApproachSideslip(i),
+            ApproachYawRate(i),
+            SeparationCourse(i),
+            SeparationSpeed(i),
+            SeparationYawRate(i),
+            SpinAngle(i),
+            SpinDistance(i),
+            FinalDistance(i),
+            Friction(i),
+            Braking(i),
+            DamageWidth(i),
+            DamageOffset(i),
+            Pdof(i),
+            StiffnessA(i),
+            StiffnessB(i),
+            StiffnessG(i),
+            Scrape(i),
+        ]);
+        let points = case.vehicles[i].damage.as_ref().map_or(0, |d| d.crush().len());
+        list.extend((0..points).map(|k| Crush(i, k)));
+    }
+    list.retain(|t| t.get(case).is_some());
+    list
+}
+
+fn is_angle(t: Target) -> bool {
+    use Target::*;
+    matches!(
+        t,
+        ApproachCourse(_) | ApproachSideslip(_) | SeparationCourse(_) | Pdof(_)
+    )
+}
+
+/// `nominal` moved at random: angles by up to ±20°, other values by up to
+/// ±20 % of themselves (zero stays zero, a sign stays), braking and the
+/// restitution kept in [0, 1].
+fn vary(t: Target, nominal: f64, rng: &mut Xoshiro256PlusPlus) -> f64 {
+    let u = 2.0 * uniform(rng) - 1.0;
+    let x = if is_angle(t) {
+        nominal + 20.0 * DEGREE * u
+    } else {
+        nominal * (1.0 + 0.2 * u)
+    };
+    match t {
+        Target::Braking(_) | Target::Restitution => x.clamp(0.0, 1.0),
+        _ => x,
+    }
+}
+
+fn uniform(rng: &mut Xoshiro256PlusPlus) -> f64 {
+    StandardUniform.sample(rng)
+}
+
+/// The values of a result, every f64 at its shortest round-trip digits.
+fn values(rec: &Reconstruction) -> String {
+    format!("{:?}\n{:?}\n{:?}\n{:?}", rec.mode, rec.separation, rec.site, rec.damage)
+}
+
+/// The full path gave the values the kernel's path always gives.
+fn complete(rec: &Reconstruction) -> bool {
+    let site = &rec.site;
+    let damage = &rec.damage;
+    rec.separation.iter().all(|s| s.speed.is_some())
+        && site.vehicles.iter().all(|v| v.impact_speed.is_some())
+        && site.restitution.is_some()
+        && damage.vehicles.iter().all(|v| v.impact_speed.is_some())
+}
+
+#[derive(Default)]
+struct Tally {
+    fast: u64,
+    declined: u64,
+}
+
+/// Vary `varying` of `base` `n` times; each time run the kernel compiled
+/// for `varying` against the full reconstruction.
+fn compare(name: &str, base: &Case, varying: &[Target], n: usize, seed: u64) -> Result<Tally, Unsupported> {
+    let kernel = Kernel::new(base, varying)?;
+    let nominals: Vec<f64> = varying.iter().map(|t| t.get(base).unwrap()).collect();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    let mut case = base.clone();
+    let mut rec = Reconstruction::blank(base.mode);
+    let mut tally = Tally::default();
+    for s in 0..n {
+        // The first sample is the case as given.
+        for (t, &x) in varying.iter().zip(&nominals) {
+            let value = if s == 0 { x } else { vary(*t, x, &mut rng) };
+            t.set(&mut case, value);
+        }
+        let full = reconstruct(&case);
+        if kernel.reconstruct_into(&case, &mut rec) {
+            tally.fast += 1;
+            assert_eq!(values(&rec), values(&full), "{name}, sample {s}: the kernel differs");
+            assert!(rec.warnings.is_empty());
+        } else {
+            // Declined only where the full path has a value missing.
+            assert!(!complete(&full), "{name}, sample {s}: declined a complete sample");
+            tally.declined += 1;
+        }
+    }
+    Ok(tally)
+}
+
+/// The example in each mode and oblique treatment.
+fn variants(name: &str, text: &str) -> Vec<(String, Case)> {
+    let mut out = Vec::new();
+    for mode in [Mode::Revised, Mode::Crash3] {
+        for oblique in [Oblique::Convert, Oblique::Factor] {
+            if mode == Mode::Crash3 && oblique == Oblique::Factor {
+                continue; // CRASH3 always takes the factor
+            }
+            let mut case = parse(text);
+            case.mode = mode;
+            case.options.oblique = oblique;
+            out.push((format!("{name} {mode:?} {oblique:?}"), case));
+        }
+    }
+    out
+}
+
+#[test]
+fn the_kernel_equals_the_full_reconstruction_on_random_cases() {
+    let mut table = Vec::new();
+    let mut supported = Vec::new();
+    for (k, (name, text)) in EXAMPLES.iter().enumerate() {
+        for (j, (label, case)) in variants(name, text).into_iter().enumerate() {
+            let all = targets(&case);
+            // Everything varies; then all but the courses and μ_v, so that
+            // the kernel's once-per-case stages are used.
+            let some: Vec<Target> = all
+                .iter()
+                .copied()
+                .filter(|t| !matches!(t, Target::ApproachCourse(_) | Target::VehicleFriction))
+                .collect();
+            for (what, varying) in [("all inputs", &all), ("fixed courses", &some)] {
+                let seed = (100 * k + 10 * j) as u64 + (what.len() as u64);
+                match compare(&label, &case, varying, 3000, seed) {
+                    Ok(t) => {
+                        table.push(format!(
+                            "{label:<45} {what:<14} fast {:>5}  full {:>5}",
+                            t.fast, t.declined
+                        ));
+                        supported.push((label.clone(), t));
+                    }
+                    Err(why) => table.push(format!("{label:<45} {what:<14} not supported: {why}")),
+                }
+            }
+        }
+    }
+    eprintln!("{}", table.join("\n"));
+    // The kernel does the work for the common shape: most samples of the
+    // intersection cases, in both modes.
+    // (CRASH3 rejects the momentum solution of about half of these
+    // variations by its common-velocity check: those go to the full path.)
+    for (name, least) in [
+        ("intersection Revised Convert", 5000),
+        ("uncertain-intersection Revised Factor", 5000),
+        ("intersection Crash3 Convert", 2000),
+    ] {
+        let fast: u64 = supported.iter().filter(|(l, _)| l == name).map(|(_, t)| t.fast).sum();
+        assert!(fast > least, "{name}: only {fast} of 6000 samples on the fast path");
+    }
+}
+
+#[test]
+fn the_special_impacts_fall_back_for_their_reason() {
+    let reason = |text: &str| Kernel::new(&parse(text), &[]).err();
+    let example = |name: &str| EXAMPLES.iter().find(|(n, _)| *n == name).unwrap().1;
+    assert_eq!(reason(example("stopped")), Some(Unsupported::Stopped));
+    assert_eq!(reason(example("together")), Some(Unsupported::Together));
+    assert_eq!(reason(example("corner-impact")), Some(Unsupported::Corner));
+    assert_eq!(reason(example("no-crush-data")), Some(Unsupported::NoCrush));
+    assert_eq!(reason(example("intersection")), None);
+}
+
+/// A plain run of the chunks of `plan` (one thread, in chunk order).
+fn run_plain(plan: &Plan, case: &Case, seed: u64, samples: u64) -> String {
+    let mut work = case.clone();
+    work.options.agreement = crash_core::agreement::AgreementOptions::off();
+    let mut total = plan.stats();
+    for c in 0..chunks(samples) {
+        let mut chunk = plan.stats();
+        plan.run_chunk(seed, c, samples, &mut work, &mut chunk);
+        total.merge(&chunk);
+    }
+    let options = McOptions {
+        samples,
+        seed,
+        threads: Some(1),
+        model_error: true,
+        outputs: crash_mc::outputs::Selection::All,
+    };
+    serde_json::to_string(&plan.result(&total, &options)).unwrap()
+}
+
+/// The examples given uncertain inputs at random, with every output
+/// tracked: the Monte Carlo report with the kernel is the one without it.
+#[test]
+fn monte_carlo_with_the_kernel_equals_it_without() {
+    let samples = 2 * CHUNK + 123;
+    let mut used = 0;
+    for (k, (name, text)) in EXAMPLES.iter().enumerate() {
+        for (label, mut case) in variants(name, text) {
+            let all = targets(&case);
+            // A few inputs each, normal around the nominal.
+            let mut rng = Xoshiro256PlusPlus::seed_from_u64(k as u64);
+            case.uncertain.clear();
+            for t in all.iter().filter(|_| uniform(&mut rng) < 0.3) {
+                let nominal = t.get(&case).unwrap();
+                let sd = if is_angle(*t) {
+                    5.0 * DEGREE
+                } else {
+                    0.05 * nominal.abs()
+                };
+                let (min, max) = match t {
+                    Target::Braking(_) | Target::Restitution => (0.0, 1.0),
+                    _ if is_angle(*t) => (f64::NEG_INFINITY, f64::INFINITY),
+                    _ if nominal >= 0.0 => (0.0, f64::INFINITY),
+                    _ => (f64::NEG_INFINITY, 0.0),
+                };
+                case.uncertain.push(Uncertain {
+                    path: format!("{t:?}"),
+                    target: *t,
+                    distribution: Distribution::Normal {
+                        mean: nominal,
+                        sd,
+                        min,
+                        max,
+                    },
+                    nominal,
+                    dimension: Dimension::Ratio,
+                    kind: LengthKind::Vehicle,
+                });
+            }
+            if case.uncertain.is_empty() {
+                continue;
+            }
+            let options = McOptions {
+                samples,
+                seed: 7 + k as u64,
+                threads: Some(1),
+                model_error: true,
+                outputs: crash_mc::outputs::Selection::All,
+            };
+            let Ok(with) = Plan::new(&case, &options) else { continue };
+            used += with.kernel.is_some() as usize;
+            let mut without = with.clone();
+            without.kernel = None;
+            assert_eq!(
+                run_plain(&with, &case, options.seed, samples),
+                run_plain(&without, &case, options.seed, samples),
+                "{label}"
+            );
+        }
+    }
+    assert!(used >= 6, "the kernel ran on only {used} of the cases");
+}
