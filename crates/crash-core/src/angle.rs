@@ -44,7 +44,18 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 pub fn pol(x: f64, y: f64) -> (f64, f64) {
     // √(x² + y²) rather than `hypot`: speeds and distances are far from
     // overflow, and the library's hypot costs ten times as much (issue 10).
-    ((x * x + y * y).sqrt(), y.atan2(x))
+    (norm(x, y), y.atan2(x))
+}
+
+/// The length of (x, y), [`pol`]'s first half.
+///
+/// Formula: r = √(x² + y²) (not `hypot`: the values here are far from
+/// overflow, and `hypot` costs ten times as much).
+/// Units: any one unit; returns that unit.
+/// Reference: the polar form of a plane vector (EQUATIONS.md, Conventions).
+#[inline]
+pub fn norm(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
 }
 
 /// Clock direction of a PDOF: PDOF°/30, read on a clock face from 1 to 12.

@@ -102,6 +102,17 @@ pub fn closing_velocity_from_trig(u_o1: f64, u_o2: f64, (s, c): (f64, f64)) -> (
     pol(u_o2 * c - u_o1, u_o2 * s)
 }
 
+/// The closing speed alone, [`closing_velocity_from_trig`]'s first half
+/// without the arctangent of its direction; the same bits.
+///
+/// Formula: U_Δo = √((U_o2 c − U_o1)² + (U_o2 s)²), (s, c) = (sin, cos)(ν_o2 − ν_o1).
+/// Units: speeds in any one unit; returns that unit.
+/// Reference: Fonda, CRASH Revisited, eq. 2.2.
+#[inline]
+pub fn closing_speed_from_trig(u_o1: f64, u_o2: f64, (s, c): (f64, f64)) -> f64 {
+    crate::angle::norm(u_o2 * c - u_o1, u_o2 * s)
+}
+
 /// Speed change of one vehicle, with its direction from its own approach course.
 ///
 /// Formula: U_Δ, ξ_Δ = Pol[U_s cos(ν_s − ν_o) − U_o, U_s sin(ν_s − ν_o)].
@@ -200,7 +211,19 @@ pub fn peak_force(delta_v: f64, stiffness_b: f64, damage_width: f64, mass: f64) 
 /// Units: speeds in m/s, angles in rad, h in m, ψ̇ in rad/s; returns m/s.
 /// Reference: Fonda, CRASH Revisited, eq. 2.6 (one term).
 pub fn centroid_separation_term(u_s: f64, nu_s: f64, nu_o: f64, xi_delta: f64, h: f64, yaw_rate: f64) -> f64 {
-    u_s * (nu_s - (nu_o + xi_delta)).cos() - h * yaw_rate
+    centroid_separation_term_from_cos(u_s, (nu_s - (nu_o + xi_delta)).cos(), h, yaw_rate)
+}
+
+/// [`centroid_separation_term`] with cos(ν_s − (ν_o + ξ_Δ)) given (for
+/// vehicle 1 the fast path shares it with CRASH3's common-velocity check);
+/// the same arithmetic, so the same bits.
+///
+/// Formula: U_s c − h ψ̇_s, c = cos(ν_s − (ν_o + ξ_Δ)).
+/// Units: speeds in m/s, h in m, ψ̇ in rad/s; returns m/s.
+/// Reference: Fonda, CRASH Revisited, eq. 2.6 (one term).
+#[inline]
+pub fn centroid_separation_term_from_cos(u_s: f64, cos_to_force_line: f64, h: f64, yaw_rate: f64) -> f64 {
+    u_s * cos_to_force_line - h * yaw_rate
 }
 
 /// Approach speed of one crush centroid along that vehicle's force line.

@@ -1,7 +1,8 @@
 //! Monte Carlo throughput on examples/intersection.toml with ten uncertain
 //! inputs (both run-outs spinning, both vehicles damaged): samples per
 //! second on one thread and on all threads, and the per-sample path alone
-//! (draw, write in place, reconstruct, accumulate) without the pilot run.
+//! (draw, write in place, reconstruct, accumulate) without the pilot run,
+//! and the reconstruction alone, full and by the fast path's kernel.
 //!
 //! ```text
 //! cargo bench -p crash-mc --bench throughput
@@ -80,5 +81,21 @@ fn reconstruct_only(bencher: divan::Bencher) {
     bencher.counter(ItemsCount::new(1u64)).bench_local(|| {
         plan.inputs.sample_into(&mut rng, &mut work);
         reconstruct_codes_into(divan::black_box(&work), &mut rec);
+    });
+}
+
+/// The fast path's kernel alone (`crash_core::reconstruct::fast`) on the
+/// same samples: against `reconstruct_only`, what the kernel saves.
+#[divan::bench(sample_size = 2000)]
+fn kernel_only(bencher: divan::Bencher) {
+    let case = common::intersection_ten_inputs();
+    let plan = Plan::new(&case, &options(None)).expect("valid inputs");
+    let kernel = plan.kernel.clone().expect("the kernel supports the intersection");
+    let mut work = case.clone();
+    let mut rng = crash_mc::mc::chunk_rng(1, 0);
+    let mut rec = Reconstruction::blank(case.mode);
+    bencher.counter(ItemsCount::new(1u64)).bench_local(|| {
+        plan.inputs.sample_into(&mut rng, &mut work);
+        kernel.reconstruct_into(divan::black_box(&work), &mut rec).is_some()
     });
 }

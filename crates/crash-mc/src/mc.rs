@@ -25,7 +25,7 @@ use crate::stats::{Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
-use crash_core::reconstruct::fast::Kernel;
+use crash_core::reconstruct::fast::{Kernel, Skip};
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use rand_core::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -103,7 +103,9 @@ impl Plan {
         let outputs = select(case.units, &options.outputs)?;
         let model_errors = options.model_error.then(|| ModelErrors::new(&priors_with_stated(case)));
         let targets: Vec<_> = inputs.list.iter().map(|i| i.uncertain.target).collect();
-        let kernel = Kernel::new(case, &targets).ok();
+        let kernel = Kernel::new(case, &targets)
+            .ok()
+            .map(|k| k.skipping(skip(case, &outputs)));
         let mut pilot = Pilot::new(outputs.len());
         let mut work = case.clone();
         work.options.agreement = AgreementOptions::off();
@@ -215,12 +217,31 @@ fn sample(
     rec: &mut Reconstruction,
 ) {
     inputs.sample_into(rng, case);
-    let fast = kernel.is_some_and(|k| k.reconstruct_into(case, rec)) && outputs.iter().all(|o| o.get(rec).is_some());
-    if !fast {
+    let fast = kernel
+        .and_then(|k| k.reconstruct_into(case, rec))
+        .filter(|_| outputs.iter().all(|o| o.get(rec).is_some()));
+    if fast.is_none() {
         reconstruct_codes_into(case, rec);
     }
     if let Some(m) = model_errors {
-        m.apply(&ModelErrors::draw(rng), rec);
+        m.apply_with_trig(&ModelErrors::draw(rng), rec, fast.map(|e| e.damage_direction_trig));
+    }
+}
+
+/// What the kernel may leave out: the outputs that no tracked output
+/// reads (found by probing the getters with a result holding only them).
+fn skip(case: &Case, outputs: &[Output]) -> Skip {
+    let reads = |set: fn(&mut Reconstruction)| {
+        let mut probe = Reconstruction::blank(case.mode);
+        set(&mut probe);
+        outputs.iter().any(|o| o.get(&probe).is_some())
+    };
+    Skip {
+        closing_directions: !reads(|r| {
+            r.site.closing_direction = Some(0.0);
+            r.damage.closing_direction = Some(0.0);
+        }),
+        common_velocity_check: !reads(|r| r.site.common_velocity_check = Some(0.0)),
     }
 }
 

@@ -67,6 +67,19 @@ impl ModelErrors {
 
     /// Move every paired output of `rec` by its branch's model error.
     pub fn apply(&self, draws: &Draws, rec: &mut Reconstruction) {
+        self.apply_with_trig(draws, rec, None);
+    }
+
+    /// [`ModelErrors::apply`], given (sin, cos) of each vehicle's damage ξ_Δ
+    /// before the move when the caller has them (the fast path computed
+    /// them for 5.1: `crash_core::reconstruct::fast::Extras`); the same
+    /// values, so the same bits.
+    pub fn apply_with_trig(
+        &self,
+        draws: &Draws,
+        rec: &mut Reconstruction,
+        damage_direction_trig: Option<[(f64, f64); 2]>,
+    ) {
         use PairKind::*;
         // Move one value by its branch's prior for `kind`: v + σ(v)·z.
         let shift = |e: ModelError, z: f64, x: &mut Option<f64>| {
@@ -86,9 +99,10 @@ impl ModelErrors {
             damage: d,
             ..
         } = rec;
-        for (sep, (v, w)) in separation
+        for (i, (sep, (v, w))) in separation
             .iter_mut()
             .zip(s.vehicles.iter_mut().zip(d.vehicles.iter_mut()))
+            .enumerate()
         {
             site(SeparationYawRate, &mut sep.yaw_rate);
             damage(SeparationYawRate, &mut w.yaw_rate);
@@ -112,7 +126,10 @@ impl ModelErrors {
             );
             if let (Some(old), Some(new)) = (before, w.delta_v.zip(w.delta_v_direction)) {
                 // U'_o = U_s cos(ν_s − ν_o) − U'_Δ cos ξ_Δ: only the last term moved.
-                let (old_sin, old_cos) = crash_core::angle::sin_cos(old.1);
+                let (old_sin, old_cos) = match damage_direction_trig {
+                    Some(trig) => trig[i],
+                    None => crash_core::angle::sin_cos(old.1),
+                };
                 let (new_sin, new_cos) = crash_core::angle::sin_cos(new.1);
                 if let Some(u) = w.impact_speed.as_mut() {
                     *u += old.0 * old_cos - new.0 * new_cos;

@@ -8,7 +8,7 @@
 //! supports and how many samples it handed back to the full path.
 
 use crash_core::case::{Case, Mode, Oblique};
-use crash_core::reconstruct::fast::{Kernel, Unsupported};
+use crash_core::reconstruct::fast::{Kernel, Skip, Unsupported};
 use crash_core::reconstruct::{reconstruct, Reconstruction};
 use crash_core::uncertain::{Distribution, Target, Uncertain};
 use crash_core::units::{Dimension, LengthKind, DEGREE};
@@ -132,9 +132,9 @@ struct Tally {
 }
 
 /// Vary `varying` of `base` `n` times; each time run the kernel compiled
-/// for `varying` against the full reconstruction.
-fn compare(name: &str, base: &Case, varying: &[Target], n: usize, seed: u64) -> Result<Tally, Unsupported> {
-    let kernel = Kernel::new(base, varying)?;
+/// for `varying` (leaving out `skip`) against the full reconstruction.
+fn compare(name: &str, base: &Case, varying: &[Target], skip: Skip, n: usize, seed: u64) -> Result<Tally, Unsupported> {
+    let kernel = Kernel::new(base, varying)?.skipping(skip);
     let nominals: Vec<f64> = varying.iter().map(|t| t.get(base).unwrap()).collect();
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
     let mut case = base.clone();
@@ -146,9 +146,23 @@ fn compare(name: &str, base: &Case, varying: &[Target], n: usize, seed: u64) -> 
             let value = if s == 0 { x } else { vary(*t, x, &mut rng) };
             t.set(&mut case, value);
         }
-        let full = reconstruct(&case);
-        if kernel.reconstruct_into(&case, &mut rec) {
+        let mut full = reconstruct(&case);
+        if let Some(extras) = kernel.reconstruct_into(&case, &mut rec) {
             tally.fast += 1;
+            for i in 0..2 {
+                let xi = full.damage.vehicles[i].delta_v_direction.unwrap();
+                assert_eq!(
+                    format!("{:?}", extras.damage_direction_trig[i]),
+                    format!("{:?}", xi.sin_cos())
+                );
+            }
+            if skip.closing_directions {
+                full.site.closing_direction = None;
+                full.damage.closing_direction = None;
+            }
+            if skip.common_velocity_check {
+                full.site.common_velocity_check = None;
+            }
             assert_eq!(values(&rec), values(&full), "{name}, sample {s}: the kernel differs");
             assert!(rec.warnings.is_empty());
         } else {
@@ -185,15 +199,21 @@ fn the_kernel_equals_the_full_reconstruction_on_random_cases() {
         for (j, (label, case)) in variants(name, text).into_iter().enumerate() {
             let all = targets(&case);
             // Everything varies; then all but the courses and μ_v, so that
-            // the kernel's once-per-case stages are used.
+            // the kernel's once-per-case stages are used, with the outputs
+            // a sampler may skip left out.
             let some: Vec<Target> = all
                 .iter()
                 .copied()
                 .filter(|t| !matches!(t, Target::ApproachCourse(_) | Target::VehicleFriction))
                 .collect();
-            for (what, varying) in [("all inputs", &all), ("fixed courses", &some)] {
+            let none = Skip::default();
+            let every = Skip {
+                closing_directions: true,
+                common_velocity_check: true,
+            };
+            for (what, varying, skip) in [("all inputs", &all, none), ("fixed courses", &some, every)] {
                 let seed = (100 * k + 10 * j) as u64 + (what.len() as u64);
-                match compare(&label, &case, varying, 3000, seed) {
+                match compare(&label, &case, varying, skip, 3000, seed) {
                     Ok(t) => {
                         table.push(format!(
                             "{label:<45} {what:<14} fast {:>5}  full {:>5}",
@@ -233,7 +253,8 @@ fn the_special_impacts_fall_back_for_their_reason() {
 }
 
 /// A plain run of the chunks of `plan` (one thread, in chunk order).
-fn run_plain(plan: &Plan, case: &Case, seed: u64, samples: u64) -> String {
+fn run_plain(plan: &Plan, case: &Case, options: &McOptions) -> String {
+    let (seed, samples) = (options.seed, options.samples);
     let mut work = case.clone();
     work.options.agreement = crash_core::agreement::AgreementOptions::off();
     let mut total = plan.stats();
@@ -242,18 +263,12 @@ fn run_plain(plan: &Plan, case: &Case, seed: u64, samples: u64) -> String {
         plan.run_chunk(seed, c, samples, &mut work, &mut chunk);
         total.merge(&chunk);
     }
-    let options = McOptions {
-        samples,
-        seed,
-        threads: Some(1),
-        model_error: true,
-        outputs: crash_mc::outputs::Selection::All,
-    };
-    serde_json::to_string(&plan.result(&total, &options)).unwrap()
+    serde_json::to_string(&plan.result(&total, options)).unwrap()
 }
 
 /// The examples given uncertain inputs at random, with every output
-/// tracked: the Monte Carlo report with the kernel is the one without it.
+/// tracked and with the default outputs (the kernel then skips some): the
+/// Monte Carlo report with the kernel is the one without it.
 #[test]
 fn monte_carlo_with_the_kernel_equals_it_without() {
     let samples = 2 * CHUNK + 123;
@@ -294,22 +309,24 @@ fn monte_carlo_with_the_kernel_equals_it_without() {
             if case.uncertain.is_empty() {
                 continue;
             }
-            let options = McOptions {
-                samples,
-                seed: 7 + k as u64,
-                threads: Some(1),
-                model_error: true,
-                outputs: crash_mc::outputs::Selection::All,
-            };
-            let Ok(with) = Plan::new(&case, &options) else { continue };
-            used += with.kernel.is_some() as usize;
-            let mut without = with.clone();
-            without.kernel = None;
-            assert_eq!(
-                run_plain(&with, &case, options.seed, samples),
-                run_plain(&without, &case, options.seed, samples),
-                "{label}"
-            );
+            for outputs in [crash_mc::outputs::Selection::All, crash_mc::outputs::Selection::Default] {
+                let options = McOptions {
+                    samples,
+                    seed: 7 + k as u64,
+                    threads: Some(1),
+                    model_error: true,
+                    outputs,
+                };
+                let Ok(with) = Plan::new(&case, &options) else { continue };
+                used += with.kernel.is_some() as usize;
+                let mut without = with.clone();
+                without.kernel = None;
+                assert_eq!(
+                    run_plain(&with, &case, &options),
+                    run_plain(&without, &case, &options),
+                    "{label}"
+                );
+            }
         }
     }
     assert!(used >= 6, "the kernel ran on only {used} of the cases");

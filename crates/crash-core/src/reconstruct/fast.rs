@@ -77,10 +77,31 @@ impl std::fmt::Display for Unsupported {
     }
 }
 
+/// Outputs a sampler does not read, which the kernel then leaves out
+/// (`None`): each costs a libm call or two a sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Skip {
+    /// ξ_Δo of both branches (`site.closing_direction`,
+    /// `damage.closing_direction`): an arctangent each.
+    pub closing_directions: bool,
+    /// CRASH3's common-velocity check in revised mode
+    /// (`site.common_velocity_check`; CRASH3 mode needs it to reject).
+    pub common_velocity_check: bool,
+}
+
+/// What the kernel computed that the model error's move of 5.1 reads
+/// again (`crash_mc::model_error`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extras {
+    /// (sin, cos) of each vehicle's damage ξ_Δ as 5.1 used it.
+    pub damage_direction_trig: [(f64, f64); 2],
+}
+
 /// The fast path compiled for one case: its shape checked and the stages
 /// whose inputs never vary computed once.
 #[derive(Clone, Debug)]
 pub struct Kernel {
+    skip: Skip,
     /// sin(ν_o1 − ν_o2) (2.1) and (sin, cos)(ν_o2 − ν_o1) (2.2), when
     /// neither approach course varies.
     courses: Option<(f64, (f64, f64))>,
@@ -132,24 +153,32 @@ impl Kernel {
         };
         let coulomb = (!varies(|t| matches!(t, Target::VehicleFriction)))
             .then(|| momentum::coulomb_limit(case.options.vehicle_friction));
-        Ok(Kernel { courses, coulomb })
+        Ok(Kernel {
+            skip: Skip::default(),
+            courses,
+            coulomb,
+        })
+    }
+
+    /// The same kernel leaving out the outputs of `skip`.
+    pub fn skipping(self, skip: Skip) -> Kernel {
+        Kernel { skip, ..self }
     }
 
     /// Reconstruct `case` (of the shape this kernel was compiled for, with
     /// the fixed inputs unchanged) into `rec`: every value that
     /// [`super::reconstruct_codes_into`] gives, bit for bit, and no
-    /// warnings. Returns `false` when a step has no value: `rec` is then
-    /// incomplete and the sample must be reconstructed in full.
-    pub fn reconstruct_into(&self, case: &Case, rec: &mut Reconstruction) -> bool {
+    /// warnings (and `None` for the outputs it skips). Returns `None` when
+    /// a step has no value: `rec` is then incomplete and the sample must be
+    /// reconstructed in full.
+    pub fn reconstruct_into(&self, case: &Case, rec: &mut Reconstruction) -> Option<Extras> {
         rec.mode = case.mode;
         rec.warnings.clear();
         if !separation(case, &mut rec.separation) {
-            return false;
+            return None;
         }
-        match self.site(case, rec) {
-            Some(shared) => damage(case, &shared, rec),
-            None => false,
-        }
+        let shared = self.site(case, rec)?;
+        damage(case, &shared, self.skip, rec)
     }
 
     /// The site branch's happy path (`site.rs`): 2.1–2.7.
@@ -204,11 +233,14 @@ impl Kernel {
                 peak_force: Some(momentum::peak_force(dv, dmg.stiffness_width(), 1.0, v.mass)),
             };
         }
-        let (closing, closing_dir) = momentum::closing_velocity_from_trig(u_o1, u_o2, closing_trig);
-        // CRASH3's common-velocity check (`crash3_rejects`).
+        let (closing, closing_dir) = closing_velocity(u_o1, u_o2, closing_trig, self.skip);
+        // CRASH3's common-velocity check (`crash3_rejects`); cos(ν_s1 − e1)
+        // is also vehicle 1's in 2.6.
         let e1 = c1 + changes[0].1;
-        let sep_cm = u_s1 * (nu_s1 - e1).cos() - u_s2 * (nu_s2 - e1).cos();
-        if case.mode == Mode::Crash3 && sep_cm.abs() > case.options.common_velocity_limit {
+        let cos_11 = (nu_s1 - e1).cos();
+        let check = case.mode == Mode::Crash3 || !self.skip.common_velocity_check;
+        let sep_cm = check.then(|| u_s1 * cos_11 - u_s2 * (nu_s2 - e1).cos());
+        if case.mode == Mode::Crash3 && sep_cm.is_some_and(|x| x.abs() > case.options.common_velocity_limit) {
             return None;
         }
         // 2.6, 2.7 (`centroids`).
@@ -220,17 +252,21 @@ impl Kernel {
             let yaw = rec.separation[i].yaw_rate.unwrap_or(0.0);
             let (u_s, nu_s) = [(u_s1, nu_s1), (u_s2, nu_s2)][i];
             let (h, xi) = (vehicles[i].lever_arm.unwrap_or(0.0), changes[i].1);
-            sep_c += momentum::centroid_separation_term(u_s, nu_s, v.approach_course, xi, h, yaw);
+            sep_c += if i == 0 {
+                momentum::centroid_separation_term_from_cos(u_s, cos_11, h, yaw)
+            } else {
+                momentum::centroid_separation_term(u_s, nu_s, v.approach_course, xi, h, yaw)
+            };
             approach += momentum::centroid_approach_term(speeds[i], xi, h, v.approach_yaw_rate);
         }
         let restitution = momentum::restitution_from_trajectories(sep_c, approach)?;
         rec.site = SiteResult {
             vehicles,
             closing_speed: Some(closing),
-            closing_direction: Some(closing_dir),
+            closing_direction: closing_dir,
             restitution: Some(restitution),
             separation_speed_at_centroid: Some(sep_c),
-            common_velocity_check: Some(sep_cm),
+            common_velocity_check: sep_cm.filter(|_| !self.skip.common_velocity_check),
             momentum_rejected: false,
         };
         Some(Shared {
@@ -297,13 +333,13 @@ struct Crush {
 }
 
 /// The damage branch's happy path (`damage_branch.rs`): 3.2–5.1.
-fn damage(case: &Case, shared: &Shared, rec: &mut Reconstruction) -> bool {
+fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) -> Option<Extras> {
     let crash3 = case.mode == Mode::Crash3;
     let factor_mode = crash3 || case.options.oblique == Oblique::Factor;
     let limit = shared.limit;
     let site = &rec.site;
     let (Some(d1), Some(d2)) = (&case.vehicles[0].damage, &case.vehicles[1].damage) else {
-        return false;
+        return None;
     };
     let damages = [d1, d2];
     // The adopted force directions (`adopted_pdofs`): the momentum PDOFs
@@ -384,7 +420,7 @@ fn damage(case: &Case, shared: &Shared, rec: &mut Reconstruction) -> bool {
             let trig = xi_r.sin_cos();
             match crush::oblique_crush_energy_from_trig(stiffness, widths, depths, trig) {
                 Ok(e) => (e, 1.0, trig.1, trig.1),
-                Err(_) => return false,
+                Err(_) => return None,
             }
         };
         // Summed over the one part as `crush_of` sums over the parts.
@@ -461,11 +497,12 @@ fn damage(case: &Case, shared: &Shared, rec: &mut Reconstruction) -> bool {
     let inverse_mass_sum = dv1 * (1.0 / gamma[0] + 1.0 / (r * gamma[1]));
     // Yaw rates (4.6c) and approach speeds (5.1) (`approach_speeds`).
     let mut approach = [0.0; 2];
+    let mut damage_direction_trig = [(0.0, 1.0); 2];
     for i in 0..2 {
         let v = &case.vehicles[i];
         let o = &mut vehicles[i];
         let (Some(u_s), Some(xi)) = (rec.separation[i].speed, o.delta_v_direction) else {
-            return false;
+            return None;
         };
         o.delta_v = Some(dvs[i]);
         o.yaw_rate = Some(damage::yaw_rate_from_damage(
@@ -475,16 +512,17 @@ fn damage(case: &Case, shared: &Shared, rec: &mut Reconstruction) -> bool {
             v.approach_yaw_rate,
         ));
         // No axial rounding: the courses are outside the axial limit here.
-        let (u_o, residual) = damage::approach_speed_from_trig(u_s, shared.own[i], dvs[i], xi.sin_cos());
+        damage_direction_trig[i] = xi.sin_cos();
+        let (u_o, residual) = damage::approach_speed_from_trig(u_s, shared.own[i], dvs[i], damage_direction_trig[i]);
         o.impact_speed = Some(u_o);
         o.crosswise_residual = Some(residual);
         approach[i] = u_o;
     }
-    let (closing, closing_dir) = momentum::closing_velocity_from_trig(approach[0], approach[1], shared.closing_trig);
+    let (closing, closing_dir) = closing_velocity(approach[0], approach[1], shared.closing_trig, skip);
     rec.damage = DamageResult {
         vehicles,
         closing_speed: Some(closing),
-        closing_direction: Some(closing_dir),
+        closing_direction: closing_dir,
         equivalent_energy: Some(e_star),
         scraping_factor: Some(r_s),
         rebound_factor: Some(rebound),
@@ -492,5 +530,16 @@ fn damage(case: &Case, shared: &Shared, rec: &mut Reconstruction) -> bool {
         separation_speed_at_centroid: Some(eps * inverse_mass_sum / (1.0 + eps)),
         closing_speed_at_centroid: Some(inverse_mass_sum / (1.0 + eps)),
     };
-    true
+    Some(Extras { damage_direction_trig })
+}
+
+/// 2.2 from the trigonometry of the courses: (U_Δo, ξ_Δo), the direction
+/// left out (its arctangent) when skipped; the speed's bits either way.
+fn closing_velocity(u_o1: f64, u_o2: f64, trig: (f64, f64), skip: Skip) -> (f64, Option<f64>) {
+    if skip.closing_directions {
+        (momentum::closing_speed_from_trig(u_o1, u_o2, trig), None)
+    } else {
+        let (speed, direction) = momentum::closing_velocity_from_trig(u_o1, u_o2, trig);
+        (speed, Some(direction))
+    }
 }
