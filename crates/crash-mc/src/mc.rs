@@ -21,7 +21,7 @@
 use crate::inputs::{InputSummary, Inputs};
 use crate::model_error::ModelErrors;
 use crate::outputs::{select, Output, Selection};
-use crate::stats::{Layout, OutputSummary, Pilot, Stats, BINS};
+use crate::stats::{Block, Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
@@ -161,7 +161,9 @@ impl Plan {
     /// Run chunk `chunk` of a run of `samples` with `seed` on `case` (a
     /// worker's copy), adding to `stats`. The per-sample path: draw, write
     /// in place, reconstruct into one reused result (its warnings' storage
-    /// kept), read through fn pointers, accumulate.
+    /// kept; by the kernel where it can), move by the model error, read
+    /// through fn pointers into a block of [`BLOCK`](crate::stats::BLOCK) samples; each full
+    /// block is accumulated output by output.
     pub fn run_chunk(&self, seed: u64, chunk: u64, samples: u64, case: &mut Case, stats: &mut Stats) {
         // No sample's pairs are judged: its warnings are read only as codes
         // of samples with no value, and the check's message would cost more
@@ -169,10 +171,36 @@ impl Plan {
         case.options.agreement = AgreementOptions::off();
         let mut rng = chunk_rng(seed, chunk);
         let mut rec = Reconstruction::blank(case.mode);
+        let mut block = Block::new(self.outputs.len());
+        let errors = self.model_errors.as_ref();
         for _ in 0..chunk_len(chunk, samples) {
-            self.sample(&mut rng, case, &mut rec);
-            stats.push(&self.layout, &self.outputs, &rec);
+            self.inputs.sample_into(&mut rng, case);
+            let fast = self.kernel.as_ref().and_then(|k| k.reconstruct_into(case, &mut rec));
+            if fast.is_none() {
+                reconstruct_codes_into(case, &mut rec);
+            }
+            let draws = errors.map(|_| ModelErrors::draw(&mut rng));
+            if let (Some(m), Some(z)) = (errors, &draws) {
+                m.apply_with_trig(z, &mut rec, fast.map(|e| e.damage_direction_trig));
+            }
+            if !block.gather(&self.outputs, &rec) {
+                if fast.is_some() {
+                    // The kernel raises no warnings, and a missing output's
+                    // are counted: this sample in full.
+                    reconstruct_codes_into(case, &mut rec);
+                    if let (Some(m), Some(z)) = (errors, &draws) {
+                        m.apply(z, &mut rec);
+                    }
+                    block.gather(&self.outputs, &rec);
+                }
+                stats.mark_missing(&mut block, &self.outputs, &rec);
+            }
+            block.advance();
+            if block.is_full() {
+                stats.push_block(&self.layout, &mut block);
+            }
         }
+        stats.push_block(&self.layout, &mut block);
     }
 
     /// The result of the total statistics.

@@ -174,6 +174,76 @@ impl Pilot {
     }
 }
 
+/// Samples a [`Block`] holds (one bit each in a `u64`).
+pub const BLOCK: usize = 64;
+
+/// The tracked outputs of up to [`BLOCK`] samples, output by output
+/// (structure of arrays), for [`Stats::push_block`]: each output's values
+/// in one run of memory, which the statistics then walk without a getter
+/// call or an `Option` per value.
+#[derive(Clone, Debug)]
+pub struct Block {
+    len: usize,
+    /// Output k's values of samples 0 … len − 1 at k · BLOCK + j (NaN where missing).
+    values: Vec<f64>,
+    /// Output k's samples with no value: bit j.
+    missing: Vec<u64>,
+    /// Sample j's warning codes, where it has an output missing.
+    masks: [u64; BLOCK],
+}
+
+impl Block {
+    /// An empty block for `outputs` outputs.
+    pub fn new(outputs: usize) -> Block {
+        Block {
+            len: 0,
+            values: vec![0.0; outputs * BLOCK],
+            missing: vec![0; outputs],
+            masks: [0; BLOCK],
+        }
+    }
+
+    /// Samples held.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// No samples held.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Full: push it before the next sample.
+    pub fn is_full(&self) -> bool {
+        self.len == BLOCK
+    }
+
+    /// Write the outputs of `rec` as the next sample's (a later call for
+    /// the same sample overwrites them); `false` when one has no value (then
+    /// [`Stats::mark_missing`] before [`Block::advance`]).
+    #[inline]
+    pub fn gather(&mut self, outputs: &[Output], rec: &Reconstruction) -> bool {
+        let j = self.len;
+        let mut all = true;
+        for (k, out) in outputs.iter().enumerate() {
+            self.values[k * BLOCK + j] = match out.get(rec) {
+                Some(x) => x,
+                None => {
+                    all = false;
+                    f64::NAN
+                }
+            };
+        }
+        all
+    }
+
+    /// The sample gathered last is complete: the next goes after it.
+    #[inline]
+    pub fn advance(&mut self) {
+        self.len += 1;
+    }
+}
+
 /// The statistics of some samples (a chunk, or all of them).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stats {
@@ -258,6 +328,69 @@ impl Stats {
 
     /// Add `other` to these statistics. Floating-point sums depend on the
     /// order of merging; counts, minima, maxima and histograms do not.
+    /// Record sample `block.len()`'s missing outputs: a bit per output
+    /// without a value in `rec`, and the set of `rec`'s warning codes (the
+    /// codes numbered in the order first seen, as [`Stats::push`] numbers
+    /// them). Called for a sample whose [`Block::gather`] found one missing.
+    pub fn mark_missing(&mut self, block: &mut Block, outputs: &[Output], rec: &Reconstruction) {
+        let j = block.len;
+        for (k, out) in outputs.iter().enumerate() {
+            if out.get(rec).is_none() {
+                block.missing[k] |= 1 << j;
+            }
+        }
+        block.masks[j] = mask_of(&mut self.codes, &rec.warnings);
+    }
+
+    /// Add a block of samples, output by output: the same sums in the same
+    /// order as [`Stats::push`] sample by sample, so the same bits; the
+    /// block is emptied.
+    pub fn push_block(&mut self, layout: &Layout, block: &mut Block) {
+        let n = block.len;
+        self.samples += n as u64;
+        let Stats { accs, hist, .. } = self;
+        for (k, ((slot, a), row)) in layout
+            .slots
+            .iter()
+            .zip(accs.iter_mut())
+            .zip(hist.chunks_exact_mut(ROW))
+            .enumerate()
+        {
+            let values = &block.values[k * BLOCK..k * BLOCK + n];
+            let missing = block.missing[k];
+            if missing == 0 {
+                add_values(a, slot, row, values);
+                continue;
+            }
+            for (j, &x) in values.iter().enumerate() {
+                if missing & (1 << j) != 0 {
+                    add_count(&mut a.missing, block.masks[j], 1);
+                } else if x.is_finite() {
+                    let d = x - slot.shift;
+                    a.n += 1;
+                    a.sum += d;
+                    a.sum2 += d * d;
+                    if x < a.min {
+                        a.min = x;
+                    }
+                    if x > a.max {
+                        a.max = x;
+                    }
+                    // As in `push`: slot 0 below the range, BINS + 1 above.
+                    const TOP: f64 = (BINS + 1) as f64;
+                    let t = (x - slot.lo) * slot.inv_width + 1.0;
+                    let t = if t > 0.0 { t } else { 0.0 };
+                    let t = if t < TOP { t } else { TOP };
+                    row[t as i32 as usize] += 1;
+                } else {
+                    a.non_finite += 1;
+                }
+            }
+            block.missing[k] = 0;
+        }
+        block.len = 0;
+    }
+
     pub fn merge(&mut self, other: &Stats) {
         self.samples += other.samples;
         for (a, b) in self.accs.iter_mut().zip(&other.accs) {
@@ -417,6 +550,37 @@ impl Stats {
             error: error / f,
         }
     }
+}
+
+/// Add `values`, every one present, to an output's moments and histogram:
+/// [`Stats::push`]'s arithmetic in the same order, with the accumulators
+/// held in registers across the block.
+#[inline]
+fn add_values(a: &mut Acc, slot: &Slot, row: &mut [u64], values: &[f64]) {
+    const TOP: f64 = (BINS + 1) as f64;
+    let (mut n, mut sum, mut sum2, mut min, mut max, mut non_finite) = (a.n, a.sum, a.sum2, a.min, a.max, a.non_finite);
+    let row: &mut [u64; ROW] = row.try_into().expect("a histogram row has ROW counts");
+    for &x in values {
+        if !x.is_finite() {
+            non_finite += 1;
+            continue;
+        }
+        let d = x - slot.shift;
+        n += 1;
+        sum += d;
+        sum2 += d * d;
+        if x < min {
+            min = x;
+        }
+        if x > max {
+            max = x;
+        }
+        let t = (x - slot.lo) * slot.inv_width + 1.0;
+        let t = if t > 0.0 { t } else { 0.0 };
+        let t = if t < TOP { t } else { TOP };
+        row[(t as usize).min(ROW - 1)] += 1;
+    }
+    (a.n, a.sum, a.sum2, a.min, a.max, a.non_finite) = (n, sum, sum2, min, max, non_finite);
 }
 
 fn code_bit(codes: &mut Vec<&'static str>, code: &'static str) -> u64 {
