@@ -578,7 +578,8 @@ fn add_values(a: &mut Acc, slot: &Slot, row: &mut [u64], values: &[f64]) {
         let t = (x - slot.lo) * slot.inv_width + 1.0;
         let t = if t > 0.0 { t } else { 0.0 };
         let t = if t < TOP { t } else { TOP };
-        row[(t as usize).min(ROW - 1)] += 1;
+        // Through i32: f64 → i32 is one conversion, f64 → usize several.
+        row[t as i32 as usize] += 1;
     }
     (a.n, a.sum, a.sum2, a.min, a.max, a.non_finite) = (n, sum, sum2, min, max, non_finite);
 }
