@@ -569,12 +569,10 @@ fn add_values(a: &mut Acc, slot: &Slot, row: &mut [u64], values: &[f64]) {
         n += 1;
         sum += d;
         sum2 += d * d;
-        if x < min {
-            min = x;
-        }
-        if x > max {
-            max = x;
-        }
+        // Selects rather than branches; the same comparisons, so the same
+        // extremes (x is finite).
+        min = if x < min { x } else { min };
+        max = if x > max { x } else { max };
         let t = (x - slot.lo) * slot.inv_width + 1.0;
         let t = if t > 0.0 { t } else { 0.0 };
         let t = if t < TOP { t } else { TOP };
