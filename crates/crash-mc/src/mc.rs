@@ -165,15 +165,20 @@ impl Plan {
     /// through fn pointers into a block of [`BLOCK`](crate::stats::BLOCK) samples; each full
     /// block is accumulated output by output.
     pub fn run_chunk(&self, seed: u64, chunk: u64, samples: u64, case: &mut Case, stats: &mut Stats) {
+        self.run_chunk_with(chunk_rng(seed, chunk), chunk_len(chunk, samples), case, stats);
+    }
+
+    /// [`Plan::run_chunk`] with the chunk's generator given (`chunk_rng`'s,
+    /// or the previous chunk's jumped once: the same state) and its length.
+    pub fn run_chunk_with(&self, mut rng: Xoshiro256PlusPlus, len: u64, case: &mut Case, stats: &mut Stats) {
         // No sample's pairs are judged: its warnings are read only as codes
         // of samples with no value, and the check's message would cost more
         // than the reconstruction (crash_core::agreement).
         case.options.agreement = AgreementOptions::off();
-        let mut rng = chunk_rng(seed, chunk);
         let mut rec = Reconstruction::blank(case.mode);
         let mut block = Block::new(self.outputs.len());
         let errors = self.model_errors.as_ref();
-        for _ in 0..chunk_len(chunk, samples) {
+        for _ in 0..len {
             self.inputs.sample_into(&mut rng, case);
             let fast = self.kernel.as_ref().and_then(|k| k.reconstruct_into(case, &mut rec));
             if fast.is_none() {
@@ -329,16 +334,30 @@ pub fn run_with_progress(case: &Case, options: &McOptions, progress: &mut dyn Fn
     let mut total = plan.stats();
     let n = options.samples;
     let nchunks = chunks(n);
+    // The chunks' generators in order, each one jump (2^128 draws) past the
+    // last: `chunk_rng(seed, c)` without its jump polynomial of c per chunk.
+    let mut next_rng = chunk_rng(options.seed, 0);
+    let mut rngs: Vec<Xoshiro256PlusPlus> = Vec::with_capacity(batch);
     let mut first = 0u64;
     while first < nchunks {
         let m = (nchunks - first).min(batch as u64) as usize;
+        rngs.clear();
+        for _ in 0..m {
+            rngs.push(next_rng.clone());
+            next_rng.jump();
+        }
         pool.install(|| {
-            slots[..m].par_iter_mut().enumerate().for_each(|(j, slot)| {
-                let worker = rayon::current_thread_index().unwrap_or(0) % threads;
-                let mut case = workers[worker].lock().unwrap_or_else(|e| e.into_inner());
-                slot.reset();
-                plan.run_chunk(options.seed, first + j as u64, n, &mut case, slot);
-            })
+            slots[..m]
+                .par_iter_mut()
+                .zip(rngs.par_iter())
+                .enumerate()
+                .for_each(|(j, (slot, rng))| {
+                    let worker = rayon::current_thread_index().unwrap_or(0) % threads;
+                    let mut case = workers[worker].lock().unwrap_or_else(|e| e.into_inner());
+                    slot.reset();
+                    let len = chunk_len(first + j as u64, n);
+                    plan.run_chunk_with(rng.clone(), len, &mut case, slot);
+                })
         });
         // Chunk order: the same sums whatever thread ran which chunk.
         for slot in &slots[..m] {
