@@ -21,10 +21,11 @@
 use crate::inputs::{InputSummary, Inputs};
 use crate::model_error::ModelErrors;
 use crate::outputs::{select, Output, Selection};
-use crate::stats::{Layout, OutputSummary, Pilot, Stats, BINS};
+use crate::stats::{Block, Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
+use crash_core::reconstruct::fast::{Kernel, Skip};
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use rand_core::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -86,6 +87,10 @@ pub struct Plan {
     pub layout: Layout,
     /// The branches' priors when they are sampled, else `None`.
     pub model_errors: Option<ModelErrors>,
+    /// The fast path compiled for the case, when it supports its shape
+    /// (`crash_core::reconstruct::fast`); else every sample is
+    /// reconstructed in full.
+    pub kernel: Option<Kernel>,
 }
 
 impl Plan {
@@ -97,13 +102,25 @@ impl Plan {
         let inputs = Inputs::new(case)?;
         let outputs = select(case.units, &options.outputs)?;
         let model_errors = options.model_error.then(|| ModelErrors::new(&priors_with_stated(case)));
+        let targets: Vec<_> = inputs.list.iter().map(|i| i.uncertain.target).collect();
+        let kernel = Kernel::new(case, &targets)
+            .ok()
+            .map(|k| k.skipping(skip(case, &outputs)));
         let mut pilot = Pilot::new(outputs.len());
         let mut work = case.clone();
         work.options.agreement = AgreementOptions::off();
         let mut rng = pilot_rng(seed);
         let mut rec = Reconstruction::blank(case.mode);
         for _ in 0..PILOT {
-            sample(&inputs, model_errors.as_ref(), &mut rng, &mut work, &mut rec);
+            sample(
+                &inputs,
+                kernel.as_ref(),
+                &outputs,
+                model_errors.as_ref(),
+                &mut rng,
+                &mut work,
+                &mut rec,
+            );
             pilot.push(&outputs, &rec);
         }
         let layout = pilot.layout();
@@ -112,6 +129,7 @@ impl Plan {
             outputs,
             layout,
             model_errors,
+            kernel,
         })
     }
 
@@ -119,7 +137,20 @@ impl Plan {
     /// reconstruction into `rec`, then the model errors (the benchmark's
     /// and the tests' way into the per-sample path).
     pub fn sample_into(&self, rng: &mut Xoshiro256PlusPlus, case: &mut Case, rec: &mut Reconstruction) {
-        sample(&self.inputs, self.model_errors.as_ref(), rng, case, rec);
+        self.sample(rng, case, rec);
+    }
+
+    #[inline]
+    fn sample(&self, rng: &mut Xoshiro256PlusPlus, case: &mut Case, rec: &mut Reconstruction) {
+        sample(
+            &self.inputs,
+            self.kernel.as_ref(),
+            &self.outputs,
+            self.model_errors.as_ref(),
+            rng,
+            case,
+            rec,
+        );
     }
 
     /// Empty statistics for this plan.
@@ -130,18 +161,51 @@ impl Plan {
     /// Run chunk `chunk` of a run of `samples` with `seed` on `case` (a
     /// worker's copy), adding to `stats`. The per-sample path: draw, write
     /// in place, reconstruct into one reused result (its warnings' storage
-    /// kept), read through fn pointers, accumulate.
+    /// kept; by the kernel where it can), move by the model error, read
+    /// through fn pointers into a block of [`BLOCK`](crate::stats::BLOCK) samples; each full
+    /// block is accumulated output by output.
     pub fn run_chunk(&self, seed: u64, chunk: u64, samples: u64, case: &mut Case, stats: &mut Stats) {
+        self.run_chunk_with(chunk_rng(seed, chunk), chunk_len(chunk, samples), case, stats);
+    }
+
+    /// [`Plan::run_chunk`] with the chunk's generator given (`chunk_rng`'s,
+    /// or the previous chunk's jumped once: the same state) and its length.
+    pub fn run_chunk_with(&self, mut rng: Xoshiro256PlusPlus, len: u64, case: &mut Case, stats: &mut Stats) {
         // No sample's pairs are judged: its warnings are read only as codes
         // of samples with no value, and the check's message would cost more
         // than the reconstruction (crash_core::agreement).
         case.options.agreement = AgreementOptions::off();
-        let mut rng = chunk_rng(seed, chunk);
         let mut rec = Reconstruction::blank(case.mode);
-        for _ in 0..chunk_len(chunk, samples) {
-            sample(&self.inputs, self.model_errors.as_ref(), &mut rng, case, &mut rec);
-            stats.push(&self.layout, &self.outputs, &rec);
+        let mut block = Block::new(self.outputs.len());
+        let errors = self.model_errors.as_ref();
+        for _ in 0..len {
+            self.inputs.sample_into(&mut rng, case);
+            let fast = self.kernel.as_ref().and_then(|k| k.reconstruct_into(case, &mut rec));
+            if fast.is_none() {
+                reconstruct_codes_into(case, &mut rec);
+            }
+            let draws = errors.map(|_| ModelErrors::draw(&mut rng));
+            if let (Some(m), Some(z)) = (errors, &draws) {
+                m.apply_with_trig(z, &mut rec, fast.map(|e| e.damage_direction_trig));
+            }
+            if !block.gather(&self.outputs, &rec) {
+                if fast.is_some() {
+                    // The kernel raises no warnings, and a missing output's
+                    // are counted: this sample in full.
+                    reconstruct_codes_into(case, &mut rec);
+                    if let (Some(m), Some(z)) = (errors, &draws) {
+                        m.apply(z, &mut rec);
+                    }
+                    block.gather(&self.outputs, &rec);
+                }
+                stats.mark_missing(&mut block, &self.outputs, &rec);
+            }
+            block.advance();
+            if block.is_full() {
+                stats.push_block(&self.layout, &mut block);
+            }
         }
+        stats.push_block(&self.layout, &mut block);
     }
 
     /// The result of the total statistics.
@@ -171,17 +235,46 @@ impl Plan {
 
 /// One sample: draw the inputs into `case`, reconstruct into `rec`, then
 /// (when sampled) draw and apply the branches' model errors.
+///
+/// The reconstruction is the kernel's when it has every value and every
+/// tracked output has one (its values are the full reconstruction's, bit
+/// for bit, but it raises no warnings, and the statistics read the
+/// warnings of a sample with an output missing); else the full one.
 fn sample(
     inputs: &Inputs,
+    kernel: Option<&Kernel>,
+    outputs: &[Output],
     model_errors: Option<&ModelErrors>,
     rng: &mut Xoshiro256PlusPlus,
     case: &mut Case,
     rec: &mut Reconstruction,
 ) {
     inputs.sample_into(rng, case);
-    reconstruct_codes_into(case, rec);
+    let fast = kernel
+        .and_then(|k| k.reconstruct_into(case, rec))
+        .filter(|_| outputs.iter().all(|o| o.get(rec).is_some()));
+    if fast.is_none() {
+        reconstruct_codes_into(case, rec);
+    }
     if let Some(m) = model_errors {
-        m.apply(&ModelErrors::draw(rng), rec);
+        m.apply_with_trig(&ModelErrors::draw(rng), rec, fast.map(|e| e.damage_direction_trig));
+    }
+}
+
+/// What the kernel may leave out: the outputs that no tracked output
+/// reads (found by probing the getters with a result holding only them).
+fn skip(case: &Case, outputs: &[Output]) -> Skip {
+    let reads = |set: fn(&mut Reconstruction)| {
+        let mut probe = Reconstruction::blank(case.mode);
+        set(&mut probe);
+        outputs.iter().any(|o| o.get(&probe).is_some())
+    };
+    Skip {
+        closing_directions: !reads(|r| {
+            r.site.closing_direction = Some(0.0);
+            r.damage.closing_direction = Some(0.0);
+        }),
+        common_velocity_check: !reads(|r| r.site.common_velocity_check = Some(0.0)),
     }
 }
 
@@ -241,16 +334,30 @@ pub fn run_with_progress(case: &Case, options: &McOptions, progress: &mut dyn Fn
     let mut total = plan.stats();
     let n = options.samples;
     let nchunks = chunks(n);
+    // The chunks' generators in order, each one jump (2^128 draws) past the
+    // last: `chunk_rng(seed, c)` without its jump polynomial of c per chunk.
+    let mut next_rng = chunk_rng(options.seed, 0);
+    let mut rngs: Vec<Xoshiro256PlusPlus> = Vec::with_capacity(batch);
     let mut first = 0u64;
     while first < nchunks {
         let m = (nchunks - first).min(batch as u64) as usize;
+        rngs.clear();
+        for _ in 0..m {
+            rngs.push(next_rng.clone());
+            next_rng.jump();
+        }
         pool.install(|| {
-            slots[..m].par_iter_mut().enumerate().for_each(|(j, slot)| {
-                let worker = rayon::current_thread_index().unwrap_or(0) % threads;
-                let mut case = workers[worker].lock().unwrap_or_else(|e| e.into_inner());
-                slot.reset();
-                plan.run_chunk(options.seed, first + j as u64, n, &mut case, slot);
-            })
+            slots[..m]
+                .par_iter_mut()
+                .zip(rngs.par_iter())
+                .enumerate()
+                .for_each(|(j, (slot, rng))| {
+                    let worker = rayon::current_thread_index().unwrap_or(0) % threads;
+                    let mut case = workers[worker].lock().unwrap_or_else(|e| e.into_inner());
+                    slot.reset();
+                    let len = chunk_len(first + j as u64, n);
+                    plan.run_chunk_with(rng.clone(), len, &mut case, slot);
+                })
         });
         // Chunk order: the same sums whatever thread ran which chunk.
         for slot in &slots[..m] {
