@@ -163,6 +163,17 @@ pub(crate) enum Command {
         #[arg(long, default_value_t = 8087)]
         port: u16,
     },
+    /// Write the page as a static site into DIR (index.html, engine.js, the
+    /// examples): it computes in the browser, from file:// or any static host,
+    /// with no server (docs/web.md; the engine is built by scripts/web/build.sh).
+    Web {
+        #[arg(short = 'o', long = "output", value_name = "DIR")]
+        output: String,
+        /// The built engine's folder (default: CRASH_WEB_ENGINE, else
+        /// web-engine in the target directory of this binary).
+        #[arg(long, value_name = "DIR")]
+        engine: Option<String>,
+    },
     /// Reconstruct CASE in both modes and show the differences.
     Compare {
         case: String,

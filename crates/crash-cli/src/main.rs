@@ -88,6 +88,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             crash_serve::serve(std::net::SocketAddr::from(([127, 0, 0, 1], port)), Default::default())
                 .map_err(|e| Failure::Invalid(e.to_string()))
         }
+        Command::Web { output, engine } => web(&output, engine.as_deref()),
         Command::Refine { case, json, output } => refine(&case, json, output),
         Command::Simulate { case, vehicle, output } => simulate_case(&case, vehicle, output.as_deref()),
         Command::Compare { case, json } => {

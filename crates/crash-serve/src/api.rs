@@ -40,14 +40,42 @@ pub const DEFAULT_SEED: u64 = 1;
 
 const PAGE: &str = include_str!("page.html");
 
-/// The page, with the example case written into it.
+/// The example cases of the repository's `examples/` directory (file
+/// name, text), offered by the page and written by `crash web`.
+pub const EXAMPLES: &[(&str, &str)] = &[
+    ("barrier.toml", include_str!("../../../examples/barrier.toml")),
+    ("corner-impact.toml", include_str!("../../../examples/corner-impact.toml")),
+    ("intersection.toml", include_str!("../../../examples/intersection.toml")),
+    ("no-crush-data.toml", include_str!("../../../examples/no-crush-data.toml")),
+    ("oblique-front-to-side.toml", include_str!("../../../examples/oblique-front-to-side.toml")),
+    ("rear-axial.toml", include_str!("../../../examples/rear-axial.toml")),
+    ("scene-intersection.toml", include_str!("../../../examples/scene-intersection.toml")),
+    ("scene-runout.toml", include_str!("../../../examples/scene-runout.toml")),
+    ("sideswipe.toml", include_str!("../../../examples/sideswipe.toml")),
+    ("stopped.toml", include_str!("../../../examples/stopped.toml")),
+    ("together.toml", include_str!("../../../examples/together.toml")),
+    ("uncertain-intersection.toml", include_str!("../../../examples/uncertain-intersection.toml")),
+];
+
+/// The page, with the example cases written into it.
 pub fn page() -> String {
-    // A JSON string is a JS string literal; `<` escaped so that no `</script>`
-    // in the case can end the script.
-    let example = serde_json::to_string(crash_case::TEMPLATE)
-        .unwrap_or_else(|_| "\"\"".into())
-        .replace('<', "\\u003c");
-    PAGE.replace("\"__EXAMPLE__\"", &example)
+    // JSON is a JS literal; `<` escaped so that no `</script>` in a case
+    // can end the script.
+    let js = |v: &Value| serde_json::to_string(v).unwrap_or_else(|_| "null".into()).replace('<', "\\u003c");
+    let examples: Map<String, Value> = EXAMPLES.iter().map(|(n, t)| (n.to_string(), json!(t))).collect();
+    PAGE.replace("\"__EXAMPLE__\"", &js(&json!(crash_case::TEMPLATE)))
+        .replace("\"__EXAMPLES__\"", &js(&Value::Object(examples)))
+}
+
+/// The page of the static site (`crash web`): [`page`], loading the
+/// engine, `engine.js` beside it (wasm-bindgen's glue and the module, which
+/// the page then uses in place of this API).
+pub fn static_page() -> String {
+    page().replacen(
+        "<!--crash-web-engine-->",
+        "<script src=\"engine.js\"></script>",
+        1,
+    )
 }
 
 /// One answer.
@@ -72,6 +100,7 @@ impl Reply {
         Reply::json(status, &json!({ "error": message }))
     }
 
+    #[cfg(feature = "server")]
     pub(crate) fn into_response(self) -> tiny_http::Response<std::io::Cursor<Vec<u8>>> {
         let mut r = tiny_http::Response::from_data(self.body).with_status_code(self.status);
         for (k, v) in [
@@ -132,13 +161,14 @@ pub fn handle(method: &str, url: &str, host: Option<&str>, body: &[u8], opts: &S
         ("POST", "/api/sensitivity") => with_case(body, |case| sensitivity(&case)),
         // The text is read again only once with_case found it valid UTF-8.
         ("POST", "/api/refine") => with_case(body, |case| refine(&case, &String::from_utf8_lossy(body))),
+        ("POST", "/api/report") => with_case(body, |case| report(case, query, &String::from_utf8_lossy(body))),
         ("POST", "/api/batch") => batch(body, query),
         ("GET" | "HEAD", "/api/progress") => progress(query),
         ("POST", "/api/cancel") => cancel(query),
         (_, "/" | "/api/example" | "/api/progress") => Reply::error(405, "use GET here"),
         (_, "/api/cancel") => Reply::error(405, "use POST with ?job=ID"),
         (_, "/api/batch") => Reply::error(405, "use POST with the CSV text as the body"),
-        (_, "/api/run" | "/api/compare" | "/api/mc" | "/api/sensitivity" | "/api/refine") => {
+        (_, "/api/run" | "/api/compare" | "/api/mc" | "/api/sensitivity" | "/api/refine" | "/api/report") => {
             Reply::error(405, "use POST with the case's TOML text as the body")
         }
         _ => Reply::error(404, "no such page: the application is at / and its API under /api/"),
@@ -147,28 +177,28 @@ pub fn handle(method: &str, url: &str, host: Option<&str>, body: &[u8], opts: &S
 
 /// Parse the body as a case, then answer with `f` (200) or its error (400).
 fn with_case(body: &[u8], f: impl FnOnce(Case) -> Result<Value, Reply>) -> Reply {
-    let text = match std::str::from_utf8(body) {
-        Ok(t) => t,
-        Err(e) => {
-            return Reply::error(
-                400,
-                &format!(
-                    "the request body is not UTF-8 text (byte {}): send the case file's TOML text",
-                    e.valid_up_to()
-                ),
-            )
-        }
-    };
+    match case_of(body).and_then(f) {
+        Ok(v) => Reply::json(200, &v),
+        Err(r) => r,
+    }
+}
+
+/// The case of a request body (its TOML text), or the 400 reply naming
+/// what is wrong with it.
+pub fn case_of(body: &[u8]) -> Result<Case, Reply> {
+    let text = std::str::from_utf8(body).map_err(|e| {
+        Reply::error(
+            400,
+            &format!(
+                "the request body is not UTF-8 text (byte {}): send the case file's TOML text",
+                e.valid_up_to()
+            ),
+        )
+    })?;
     if text.trim().is_empty() {
-        return Reply::error(400, "the request body is empty: send the case file's TOML text");
+        return Err(Reply::error(400, "the request body is empty: send the case file's TOML text"));
     }
-    match crash_case::parse_case(text, Format::Toml) {
-        Ok(case) => match f(case) {
-            Ok(v) => Reply::json(200, &v),
-            Err(r) => r,
-        },
-        Err(e) => Reply::json(400, &case_error(&e)),
-    }
+    crash_case::parse_case(text, Format::Toml).map_err(|e| Reply::json(400, &case_error(&e)))
 }
 
 /// The command line's message, and for an invalid case its fields.
@@ -202,13 +232,19 @@ fn surveyed(body: &[u8]) -> crash_case::Surveyed {
         .map_or([None, None], |(_, scenes)| scenes)
 }
 
-fn run(mut case: Case, query: &str, scenes: &crash_case::Surveyed) -> Result<Value, Reply> {
+/// The query's `mode` (revised or crash3) over the case's own.
+fn set_mode(case: &mut Case, query: &str) -> Result<(), Reply> {
     match param(query, "mode") {
         None | Some("") => {}
         Some("revised") => case.mode = Mode::Revised,
         Some("crash3") => case.mode = Mode::Crash3,
         Some(other) => return Err(Reply::error(400, &format!("mode={other}: must be revised or crash3"))),
     }
+    Ok(())
+}
+
+fn run(mut case: Case, query: &str, scenes: &crash_case::Surveyed) -> Result<Value, Reply> {
+    set_mode(&mut case, query)?;
     let (rec, agreement) = judged(&case, true);
     Ok(json!({
         "result": crash_report::json::result(&case, &rec),
@@ -285,25 +321,33 @@ fn number(query: &str, key: &str, default: u64) -> Result<u64, Reply> {
     }
 }
 
-fn mc(case: Case, query: &str, opts: &ServeOptions) -> Result<Value, Reply> {
-    let samples = number(query, "samples", DEFAULT_SAMPLES.min(opts.max_samples))?;
+/// The Monte Carlo of a request: `samples` and `seed` of the query (the
+/// defaults when absent; samples from 1 to `max_samples`), every output,
+/// the branches' model errors sampled with the inputs.
+pub fn mc_options(query: &str, max_samples: u64) -> Result<crash_mc::mc::McOptions, Reply> {
+    let samples = number(query, "samples", DEFAULT_SAMPLES.min(max_samples))?;
     let seed = number(query, "seed", DEFAULT_SEED)?;
-    if samples == 0 || samples > opts.max_samples {
+    if samples == 0 || samples > max_samples {
         return Err(Reply::error(
             400,
             &format!(
                 "samples={samples}: must be from 1 to {} here (crash mc has no limit)",
-                opts.max_samples
+                max_samples
             ),
         ));
     }
-    let options = crash_mc::mc::McOptions {
+    Ok(crash_mc::mc::McOptions {
         samples,
         seed,
         threads: None,
         model_error: true,
         outputs: crash_mc::outputs::Selection::All,
-    };
+    })
+}
+
+fn mc(case: Case, query: &str, opts: &ServeOptions) -> Result<Value, Reply> {
+    let options = mc_options(query, opts.max_samples)?;
+    let samples = options.samples;
     let job = match param(query, "job") {
         None | Some("") => None,
         Some(id) if id.len() <= 64 && id.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'-' || b == b'_') => {
@@ -317,6 +361,8 @@ fn mc(case: Case, query: &str, opts: &ServeOptions) -> Result<Value, Reply> {
         }
     };
     let result = match job {
+        // No threads in the browser: chunk after chunk on this one.
+        None if cfg!(target_arch = "wasm32") => chunked(&case, &options, &Job::default()),
         None => crash_mc::mc::run(&case, &options).map(Some),
         Some(id) => {
             let flag = Jobs::start(id, samples);
@@ -326,13 +372,15 @@ fn mc(case: Case, query: &str, opts: &ServeOptions) -> Result<Value, Reply> {
         }
     };
     match result {
-        Ok(Some(result)) => {
-            serde_json::to_value(&result).map_err(|e| Reply::error(500, &format!("cannot write the result: {e}")))
-        }
+        Ok(Some(result)) => mc_json(&result),
         // Cancelled: an answer, not an error (the page asked for it).
         Ok(None) => Ok(json!({ "cancelled": true, "samples": samples })),
         Err(e) => Err(analysis_error(e)),
     }
+}
+
+fn mc_json(result: &crash_mc::MonteCarlo) -> Result<Value, Reply> {
+    serde_json::to_value(result).map_err(|e| Reply::error(500, &format!("cannot write the result: {e}")))
 }
 
 fn analysis_error(e: crash_mc::Error) -> Reply {
@@ -352,24 +400,92 @@ fn chunked(
     options: &crash_mc::mc::McOptions,
     job: &Job,
 ) -> Result<Option<crash_mc::MonteCarlo>, crash_mc::Error> {
-    use crash_mc::mc::{chunk_len, chunks, Plan};
-    let plan = Plan::new(case, options)?;
-    let mut work = case.clone();
-    let mut slot = plan.stats();
-    let mut total = plan.stats();
-    let n = options.samples;
-    let mut done = 0;
-    for c in 0..chunks(n) {
+    let mut run = Chunked::new(case, options.clone())?;
+    loop {
         if job.cancelled.load(Ordering::Relaxed) {
             return Ok(None);
         }
-        slot.reset();
-        plan.run_chunk(options.seed, c, n, &mut work, &mut slot);
-        total.merge(&slot);
-        done += chunk_len(c, n);
-        job.done.store(done, Ordering::Relaxed);
+        if !run.step() {
+            return Ok(Some(run.result()));
+        }
+        job.done.store(run.done(), Ordering::Relaxed);
     }
-    Ok(Some(plan.result(&total, options)))
+}
+
+/// A Monte Carlo run of `crash mc` taken one chunk at a time by the
+/// caller, who may stop between chunks: the server's cancellable jobs and
+/// the browser's worker (crash-wasm), which answers its messages between
+/// chunks. The chunks are merged in order as `crash_mc::mc::run` merges
+/// them, so the result is the same as `crash mc`'s.
+pub struct Chunked {
+    plan: crash_mc::mc::Plan,
+    options: crash_mc::mc::McOptions,
+    work: Case,
+    slot: crash_mc::stats::Stats,
+    total: crash_mc::stats::Stats,
+    next: u64,
+    done: u64,
+}
+
+impl Chunked {
+    /// Check the case's uncertain inputs and run the pilot.
+    pub fn new(case: &Case, options: crash_mc::mc::McOptions) -> Result<Chunked, crash_mc::Error> {
+        let plan = crash_mc::mc::Plan::new(case, &options)?;
+        Ok(Chunked {
+            slot: plan.stats(),
+            total: plan.stats(),
+            plan,
+            options,
+            work: case.clone(),
+            next: 0,
+            done: 0,
+        })
+    }
+
+    /// [`Chunked::new`] for a request: the case of `body`, the samples and
+    /// seed of `query`, or the reply refusing them (as `POST /api/mc`).
+    pub fn for_request(body: &[u8], query: &str, max_samples: u64) -> Result<Chunked, Reply> {
+        let case = case_of(body)?;
+        let options = mc_options(query, max_samples)?;
+        Chunked::new(&case, options).map_err(analysis_error)
+    }
+
+    /// Run the next chunk; false when every chunk has run.
+    pub fn step(&mut self) -> bool {
+        use crash_mc::mc::{chunk_len, chunks};
+        let n = self.options.samples;
+        if self.next >= chunks(n) {
+            return false;
+        }
+        self.slot.reset();
+        self.plan
+            .run_chunk(self.options.seed, self.next, n, &mut self.work, &mut self.slot);
+        self.total.merge(&self.slot);
+        self.done += chunk_len(self.next, n);
+        self.next += 1;
+        true
+    }
+
+    /// Samples run so far.
+    pub fn done(&self) -> u64 {
+        self.done
+    }
+
+    /// Samples of the whole run.
+    pub fn samples(&self) -> u64 {
+        self.options.samples
+    }
+
+    /// The result of the samples run so far (all of them once
+    /// [`Chunked::step`] has returned false).
+    pub fn result(&self) -> crash_mc::MonteCarlo {
+        self.plan.result(&self.total, &self.options)
+    }
+
+    /// [`Chunked::result`] as the JSON of `POST /api/mc` (`crash mc --json`).
+    pub fn result_json(&self) -> Result<Value, Reply> {
+        mc_json(&self.result())
+    }
 }
 
 /// A running Monte Carlo job: its progress and its cancellation flag.
@@ -453,8 +569,35 @@ fn refine(case: &Case, text: &str) -> Result<Value, Reply> {
     Ok(v)
 }
 
+/// The HTML report of the case (`crash report CASE -o FILE`, without the
+/// Monte Carlo and mode-comparison sections), for the page to download:
+/// `{"html": text}`.
+fn report(mut case: Case, query: &str, text: &str) -> Result<Value, Reply> {
+    set_mode(&mut case, query)?;
+    let mut rec = reconstruct(&case);
+    let assessment = crash_mc::agreement::assess(&case, &rec, true);
+    assessment.apply(&mut rec);
+    let extras = crash_report::html::ReportExtras {
+        scene: surveyed(text.as_bytes()),
+        agreement: Some(assessment.notes),
+        ..Default::default()
+    };
+    Ok(json!({ "html": crash_report::html_report(&case, text, &rec, None, &extras) }))
+}
+
+/// Without the server (in the browser) there is no batch: it reads and
+/// writes files.
+#[cfg(not(feature = "server"))]
+fn batch(_body: &[u8], _query: &str) -> Reply {
+    Reply::error(
+        501,
+        "a batch of cases needs crash serve or crash batch: the page in the browser alone does not run them",
+    )
+}
+
 /// `crash batch` of the CSV body, through two temporary files removed
 /// afterwards (the batch reads and writes files).
+#[cfg(feature = "server")]
 fn batch(body: &[u8], query: &str) -> Reply {
     static NEXT: AtomicU64 = AtomicU64::new(0);
     if body.iter().all(u8::is_ascii_whitespace) {
@@ -559,7 +702,23 @@ mod tests {
     #[test]
     fn example_in_page_cannot_close_the_script() {
         let p = page();
-        assert!(!p.contains("__EXAMPLE__"));
+        assert!(!p.contains("__EXAMPLE"));
         assert_eq!(p.matches("</script>").count(), 1);
+        let s = static_page();
+        assert_eq!(s.matches("</script>").count(), 2);
+        assert!(s.contains("<script src=\"engine.js\"></script>\n<script>"));
+    }
+
+    #[test]
+    fn every_example_of_the_repository_is_offered() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+        let mut on_disk: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter(|n| n.ends_with(".toml"))
+            .collect();
+        on_disk.sort();
+        let listed: Vec<&str> = EXAMPLES.iter().map(|(n, _)| *n).collect();
+        assert_eq!(listed, on_disk);
     }
 }

@@ -9,14 +9,21 @@
 //! loopback interface only, serves requests on a few worker threads, refuses
 //! bodies over [`ServeOptions::max_body`] and writes no file but the two
 //! temporary files of a batch (removed when it is answered).
+//!
+//! Without the default `server` feature only [`api`] is built (no HTTP, no
+//! batch): crash-wasm calls it in the browser, so the page gets the same
+//! answers from the WebAssembly module as from the server (docs/web.md).
 #![forbid(unsafe_code)]
 
 pub mod api;
 
 use std::net::SocketAddr;
+#[cfg(feature = "server")]
 use std::panic::{catch_unwind, AssertUnwindSafe};
+#[cfg(feature = "server")]
 use std::sync::Arc;
 
+#[cfg(feature = "server")]
 use api::Reply;
 
 /// Settings of the server.
@@ -53,6 +60,7 @@ pub enum Error {
 
 /// A bound server, not yet answering: [`Server::local_addr`] gives the port
 /// when bound to port 0, [`Server::run`] serves.
+#[cfg(feature = "server")]
 pub struct Server {
     http: Arc<tiny_http::Server>,
     addr: SocketAddr,
@@ -60,6 +68,7 @@ pub struct Server {
     page: Arc<String>,
 }
 
+#[cfg(feature = "server")]
 impl Server {
     /// Bind `addr`, which must be a loopback address.
     pub fn bind(addr: SocketAddr, opts: ServeOptions) -> Result<Server, Error> {
@@ -107,12 +116,14 @@ impl Server {
 /// Serve the application on `addr` (a loopback address; port 0 picks a free
 /// port) until the process ends. Prints the address to open on standard
 /// error.
+#[cfg(feature = "server")]
 pub fn serve(addr: SocketAddr, opts: ServeOptions) -> Result<(), Error> {
     let server = Server::bind(addr, opts)?;
     eprintln!("crash serve: open http://{}/ (Ctrl-C to stop)", server.local_addr());
     server.run()
 }
 
+#[cfg(feature = "server")]
 fn worker(http: &tiny_http::Server, opts: &ServeOptions, page: &str) {
     loop {
         let request = match http.recv() {
@@ -124,6 +135,7 @@ fn worker(http: &tiny_http::Server, opts: &ServeOptions, page: &str) {
 }
 
 /// Read one request, answer it; a panic in the handler becomes a 500.
+#[cfg(feature = "server")]
 fn answer(mut request: tiny_http::Request, opts: &ServeOptions, page: &str) {
     let reply = match read(&mut request, opts) {
         Err(reply) => reply,
@@ -145,6 +157,7 @@ fn answer(mut request: tiny_http::Request, opts: &ServeOptions, page: &str) {
 }
 
 /// The body, or the reply refusing it (too large, unreadable).
+#[cfg(feature = "server")]
 fn read(request: &mut tiny_http::Request, opts: &ServeOptions) -> Result<Vec<u8>, Reply> {
     use std::io::Read;
     let too_large = || {

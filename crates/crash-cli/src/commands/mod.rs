@@ -9,6 +9,7 @@ mod simulate;
 mod stiffness;
 mod uncertainty;
 mod validate;
+mod web;
 
 pub(crate) use batch::{accuracy, batch};
 pub(crate) use report::{plot, report};
@@ -17,6 +18,7 @@ pub(crate) use simulate::simulate_case;
 pub(crate) use stiffness::stiffness;
 pub(crate) use uncertainty::{monte_carlo, refine, sensitivity};
 pub(crate) use validate::validate;
+pub(crate) use web::web;
 
 use crate::cli::ModeArg;
 use crash_case::CaseError;
