@@ -15,10 +15,14 @@ use assert_cmd::Command;
 use std::path::{Path, PathBuf};
 
 /// Commands not run, by their start, with the reason.
-const SKIP: [(&str, &str); 2] = [
+const SKIP: [(&str, &str); 3] = [
     (
         "crash serve",
         "serves until stopped (crates/crash-serve/tests cover it)",
+    ),
+    (
+        "crash web",
+        "needs the WebAssembly engine of scripts/web/build.sh (crates/crash-cli/tests/web.rs covers it)",
     ),
     ("crash run my-case.toml", "the user's own file"),
 ];

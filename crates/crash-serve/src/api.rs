@@ -710,6 +710,30 @@ mod tests {
     }
 
     #[test]
+    fn the_report_is_crash_reports_html() {
+        let text = include_str!("../../../examples/corner-impact.toml");
+        let r = handle("POST", "/api/report", None, text.as_bytes(), &ServeOptions::default(), "");
+        assert_eq!(r.status, 200);
+        let v: Value = serde_json::from_slice(&r.body).unwrap();
+        let html = v["html"].as_str().unwrap();
+        // What `crash report` writes for the same case, but for its date and command lines.
+        let case = crash_case::parse_case(text, Format::Toml).unwrap();
+        let mut rec = reconstruct(&case);
+        let assessment = crash_mc::agreement::assess(&case, &rec, true);
+        assessment.apply(&mut rec);
+        let (_, scene) = crash_case::parse_case_with_scenes(text, Format::Toml).unwrap();
+        let extras = crash_report::html::ReportExtras {
+            scene,
+            agreement: Some(assessment.notes),
+            ..Default::default()
+        };
+        assert_eq!(html, crash_report::html_report(&case, text, &rec, None, &extras));
+        assert!(html.starts_with("<!DOCTYPE html>"), "{}", &html[..40]);
+        let bad = handle("POST", "/api/report?mode=x", None, text.as_bytes(), &ServeOptions::default(), "");
+        assert_eq!(bad.status, 400);
+    }
+
+    #[test]
     fn every_example_of_the_repository_is_offered() {
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
         let mut on_disk: Vec<String> = std::fs::read_dir(dir)
