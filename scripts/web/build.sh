@@ -32,12 +32,14 @@ export CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1
 export CARGO_PROFILE_RELEASE_PANIC=abort
 cargo build --locked --release -p crash-wasm --target wasm32-unknown-unknown --target-dir target/wasm
 
-mkdir -p "$out"
-wasm-bindgen --target no-modules --no-typescript --out-dir "$out" \
-  target/wasm/wasm32-unknown-unknown/release/crash_wasm.wasm
-# The features rustc's wasm32 target enables by default, named for older
-# binaryen releases (Debian's 108), which do not detect all of them.
+mkdir -p "$out" target/wasm/opt
+# wasm-opt before wasm-bindgen: Debian's binaryen 108 run on wasm-bindgen's
+# output retypes its externref table, and the glue then fails in the
+# browser ("WebAssembly.Table.set(): Argument 1 is invalid for table").
+# The features named are those rustc's wasm32 target enables by default
+# (binaryen 108 does not detect them all).
 wasm-opt -O3 --enable-bulk-memory --enable-sign-ext --enable-mutable-globals \
   --enable-nontrapping-float-to-int --enable-reference-types --enable-multivalue \
-  "$out/crash_wasm_bg.wasm" -o "$out/crash_wasm_bg.wasm"
+  target/wasm/wasm32-unknown-unknown/release/crash_wasm.wasm -o target/wasm/opt/crash_wasm.wasm
+wasm-bindgen --target no-modules --no-typescript --out-dir "$out" target/wasm/opt/crash_wasm.wasm
 echo "built $out/crash_wasm.js and $out/crash_wasm_bg.wasm ($(wc -c < "$out/crash_wasm_bg.wasm") bytes after wasm-opt)"

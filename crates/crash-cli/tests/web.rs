@@ -197,15 +197,29 @@ fn command_json(args: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
+/// Wait for `expr`, and on a timeout say what the page shows: its error
+/// line and the console's errors.
+fn wait(page: &mut cdp::Page, expr: &str, what: &str) {
+    let started = std::time::Instant::now();
+    while page.eval(&format!("!!({expr})")) != json!(true) {
+        if started.elapsed().as_secs() > 90 {
+            let shown = page.eval("document.querySelector('#error') && document.querySelector('#error').textContent");
+            panic!("timed out waiting for {what}: the page says {shown}; console: {:?}", page.errors());
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+}
+
 /// The page's current example as a user picks it from the list.
 fn pick(page: &mut cdp::Page, name: &str) {
-    page.wait("!document.querySelector('#status').textContent", "the page at rest");
+    wait(page, "!document.querySelector('#status').textContent", "the page at rest");
     page.eval("CRASH_LAST.run = null");
     page.eval(&format!(
         "(() => {{ const s = document.querySelector('#examples'); s.value = {}; s.dispatchEvent(new Event('change')); }})()",
         json!(name)
     ));
-    page.wait(
+    wait(
+        page,
         "CRASH_LAST.run !== null && !document.querySelector('#status').textContent",
         &format!("the results of {name}"),
     );
@@ -237,7 +251,7 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     );
     let url = format!("file://{}", site.join("index.html").display());
     page.call("Page.navigate", json!({ "url": url }));
-    page.wait(
+    wait(&mut page, 
         "typeof CRASH_LAST === 'object' && CRASH_LAST.run !== null && document.querySelector('#svgs svg')",
         "the first results from the WebAssembly engine",
     );
@@ -270,14 +284,14 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     pick(&mut page, "intersection.toml");
     page.eval("CRASH_LAST.run = null");
     page.eval("(() => { const s = document.querySelector('#mode'); s.value = 'crash3'; s.dispatchEvent(new Event('change')); })()");
-    page.wait("CRASH_LAST.run !== null && CRASH_LAST.run.result.mode === 'crash3'", "the crash3 results");
+    wait(&mut page, "CRASH_LAST.run !== null && CRASH_LAST.run.result.mode === 'crash3'", "the crash3 results");
     let cli = command_json(&["run", "examples/intersection.toml", "--json", "--mode", "crash3"]);
     same(&page.eval("CRASH_LAST.run.result"), &cli, 1e-12, "crash3", &mut worst);
     page.eval("(() => { const s = document.querySelector('#mode'); s.value = ''; s.dispatchEvent(new Event('change')); })()");
 
     // Compare modes.
     page.click("document.querySelector('#compare')");
-    page.wait("/Revised − CRASH3/.test(document.querySelector('#extra').innerText) && document.querySelector('#extra table')", "the comparison");
+    wait(&mut page, "/Revised − CRASH3/.test(document.querySelector('#extra').innerText) && document.querySelector('#extra table')", "the comparison");
 
     // Speed: reconstructions in the browser (the native figure: cargo bench -p crash-wasm).
     let per_run = page.eval(
@@ -302,7 +316,7 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     page.type_into("document.querySelector('#seed')", "7");
     page.eval("CRASH_LAST.mc = null");
     page.click("document.querySelector('#mc')");
-    page.wait("document.querySelector('#mc-outputs')", "the Monte Carlo result");
+    wait(&mut page, "document.querySelector('#mc-outputs')", "the Monte Carlo result");
     let mc = page.eval("CRASH_LAST.mc");
     let cli = command_json(&[
         "mc",
@@ -311,11 +325,12 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
         "100000",
         "--seed",
         "7",
+        "--all",
         "--json",
     ]);
     let median = |v: &Value, name: &str| -> f64 {
         let o = v["outputs"].as_array().unwrap().iter().find(|o| o["name"] == name).unwrap();
-        o["percentiles"].as_array().unwrap().iter().find(|p| p["p"] == json!(50.0)).unwrap()["value"]
+        o["percentiles"].as_array().unwrap().iter().find(|p| p["p"].as_f64() == Some(50.0)).unwrap()["value"]
             .as_f64()
             .unwrap()
     };
@@ -337,12 +352,12 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     // A long run: its progress, then cancelled.
     page.type_into("document.querySelector('#samples')", "200000");
     page.click("document.querySelector('#mc')");
-    page.wait(
+    wait(&mut page, 
         "!document.querySelector('#cancel').disabled && / of 200000 samples/.test(document.querySelector('#extra').innerText)",
         "the Monte Carlo progress",
     );
     page.click("document.querySelector('#cancel')");
-    page.wait("document.querySelector('#mc-cancelled')", "the cancelled run");
+    wait(&mut page, "document.querySelector('#mc-cancelled')", "the cancelled run");
     assert_eq!(page.eval("document.querySelector('#mc').disabled"), json!(false));
 
     // The HTML report, downloaded.
