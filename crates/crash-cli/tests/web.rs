@@ -23,7 +23,10 @@ use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .unwrap()
 }
 
 fn crash() -> Command {
@@ -62,7 +65,10 @@ fn without_an_engine_it_says_how_to_build_one() {
         .get_output()
         .clone();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("crash_wasm_bg.wasm") && err.contains("scripts/web/build.sh"), "{err}");
+    assert!(
+        err.contains("crash_wasm_bg.wasm") && err.contains("scripts/web/build.sh"),
+        "{err}"
+    );
     assert!(!d.join("site/index.html").exists(), "nothing written");
 }
 
@@ -110,7 +116,12 @@ fn it_writes_the_page_the_engine_and_the_examples() {
         let p = entry.unwrap().path();
         if p.extension().is_some_and(|e| e == "toml") {
             let copy = site.join("examples").join(p.file_name().unwrap());
-            assert_eq!(std::fs::read(&copy).unwrap(), std::fs::read(&p).unwrap(), "{}", copy.display());
+            assert_eq!(
+                std::fs::read(&copy).unwrap(),
+                std::fs::read(&p).unwrap(),
+                "{}",
+                copy.display()
+            );
             examples += 1;
         }
     }
@@ -193,7 +204,11 @@ fn same(a: &Value, b: &Value, rel: f64, at: &str, worst: &mut f64) {
 
 fn command_json(args: &[&str]) -> Value {
     let out = crash().args(args).output().unwrap();
-    assert!(out.status.code().is_some_and(|c| c == 0), "crash {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.code().is_some_and(|c| c == 0),
+        "crash {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
@@ -204,7 +219,10 @@ fn wait(page: &mut cdp::Page, expr: &str, what: &str) {
     while page.eval(&format!("!!({expr})")) != json!(true) {
         if started.elapsed().as_secs() > 90 {
             let shown = page.eval("document.querySelector('#error') && document.querySelector('#error').textContent");
-            panic!("timed out waiting for {what}: the page says {shown}; console: {:?}", page.errors());
+            panic!(
+                "timed out waiting for {what}: the page says {shown}; console: {:?}",
+                page.errors()
+            );
         }
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
@@ -212,7 +230,11 @@ fn wait(page: &mut cdp::Page, expr: &str, what: &str) {
 
 /// The page's current example as a user picks it from the list.
 fn pick(page: &mut cdp::Page, name: &str) {
-    wait(page, "!document.querySelector('#status').textContent", "the page at rest");
+    wait(
+        page,
+        "!document.querySelector('#status').textContent",
+        "the page at rest",
+    );
     page.eval("CRASH_LAST.run = null");
     page.eval(&format!(
         "(() => {{ const s = document.querySelector('#examples'); s.value = {}; s.dispatchEvent(new Event('change')); }})()",
@@ -229,13 +251,22 @@ fn pick(page: &mut cdp::Page, name: &str) {
 fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     let Some(engine) = engine() else { return };
     let Some(bin) = chromium() else {
-        assert!(std::env::var_os("CI").is_none(), "chromium is required for the browser tests in CI");
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "chromium is required for the browser tests in CI"
+        );
         eprintln!("chromium not found: the browser test of crash web is skipped");
         return;
     };
     let d = scratch("web-site");
     let site = d.join("site");
-    crash().args(["web", "-o"]).arg(&site).arg("--engine").arg(&engine).assert().success();
+    crash()
+        .args(["web", "-o"])
+        .arg(&site)
+        .arg("--engine")
+        .arg(&engine)
+        .assert()
+        .success();
     let wasm_bytes = std::fs::metadata(site.join("crash_wasm_bg.wasm")).unwrap().len();
     let engine_js = std::fs::metadata(site.join("engine.js")).unwrap().len();
     eprintln!("web: crash_wasm_bg.wasm {wasm_bytes} bytes after wasm-opt; engine.js (glue + base64) {engine_js} bytes");
@@ -251,7 +282,8 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     );
     let url = format!("file://{}", site.join("index.html").display());
     page.call("Page.navigate", json!({ "url": url }));
-    wait(&mut page, 
+    wait(
+        &mut page,
         "typeof CRASH_LAST === 'object' && CRASH_LAST.run !== null && document.querySelector('#svgs svg')",
         "the first results from the WebAssembly engine",
     );
@@ -278,34 +310,49 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
             "{name}: the pairs table"
         );
     }
-    eprintln!("web: {} examples, largest relative difference page vs crash run --json: {worst:e}", names.len());
+    eprintln!(
+        "web: {} examples, largest relative difference page vs crash run --json: {worst:e}",
+        names.len()
+    );
 
     // Mode: crash3 from the page's selector, against `crash run --mode crash3`.
     pick(&mut page, "intersection.toml");
     page.eval("CRASH_LAST.run = null");
     page.eval("(() => { const s = document.querySelector('#mode'); s.value = 'crash3'; s.dispatchEvent(new Event('change')); })()");
-    wait(&mut page, "CRASH_LAST.run !== null && CRASH_LAST.run.result.mode === 'crash3'", "the crash3 results");
+    wait(
+        &mut page,
+        "CRASH_LAST.run !== null && CRASH_LAST.run.result.mode === 'crash3'",
+        "the crash3 results",
+    );
     let cli = command_json(&["run", "examples/intersection.toml", "--json", "--mode", "crash3"]);
     same(&page.eval("CRASH_LAST.run.result"), &cli, 1e-12, "crash3", &mut worst);
-    page.eval("(() => { const s = document.querySelector('#mode'); s.value = ''; s.dispatchEvent(new Event('change')); })()");
+    page.eval(
+        "(() => { const s = document.querySelector('#mode'); s.value = ''; s.dispatchEvent(new Event('change')); })()",
+    );
 
     // Compare modes.
     page.click("document.querySelector('#compare')");
-    wait(&mut page, "/Revised − CRASH3/.test(document.querySelector('#extra').innerText) && document.querySelector('#extra table')", "the comparison");
+    wait(
+        &mut page,
+        "/Revised − CRASH3/.test(document.querySelector('#extra').innerText) && document.querySelector('#extra table')",
+        "the comparison",
+    );
 
     // Speed: reconstructions in the browser (the native figure: cargo bench -p crash-wasm).
+    // The fastest of 10 rounds each: the machine may be shared.
     let per_run = page.eval(
-        "(() => { const t = document.querySelector('#text').value; engine.bench_reconstruct(t, 20); \
-         const t0 = performance.now(); const n = engine.bench_reconstruct(t, 2000); \
-         return [(performance.now() - t0) / 2000 * 1000, n]; })()",
+        "(() => { const t = document.querySelector('#text').value; let best = Infinity; \
+         for (let r = 0; r < 10; r++) { const t0 = performance.now(); engine.bench_reconstruct(t, 500); \
+         best = Math.min(best, (performance.now() - t0) / 500 * 1000); } return [best]; })()",
     );
     let api_run = page.eval(
-        "(() => { const t = document.querySelector('#text').value; const t0 = performance.now(); \
-         for (let i = 0; i < 100; i++) engine.call('POST', '/api/run', t).free(); \
-         return (performance.now() - t0) / 100; })()",
+        "(() => { const t = document.querySelector('#text').value; let best = Infinity; \
+         for (let r = 0; r < 10; r++) { const t0 = performance.now(); \
+         for (let i = 0; i < 10; i++) engine.call('POST', '/api/run', t).free(); \
+         best = Math.min(best, (performance.now() - t0) / 10); } return best; })()",
     );
     eprintln!(
-        "web: intersection.toml in the browser: one reconstruction {:.2} µs; the page's whole answer (POST /api/run) {:.2} ms",
+        "web: intersection.toml in the browser: one reconstruction {:.2} µs; the page's whole answer (POST /api/run) {:.2} ms (fastest of 10 rounds)",
         per_run[0].as_f64().unwrap(),
         api_run.as_f64().unwrap()
     );
@@ -316,7 +363,11 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     page.type_into("document.querySelector('#seed')", "7");
     page.eval("CRASH_LAST.mc = null");
     page.click("document.querySelector('#mc')");
-    wait(&mut page, "document.querySelector('#mc-outputs')", "the Monte Carlo result");
+    wait(
+        &mut page,
+        "document.querySelector('#mc-outputs')",
+        "the Monte Carlo result",
+    );
     let mc = page.eval("CRASH_LAST.mc");
     let cli = command_json(&[
         "mc",
@@ -329,8 +380,18 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
         "--json",
     ]);
     let median = |v: &Value, name: &str| -> f64 {
-        let o = v["outputs"].as_array().unwrap().iter().find(|o| o["name"] == name).unwrap();
-        o["percentiles"].as_array().unwrap().iter().find(|p| p["p"].as_f64() == Some(50.0)).unwrap()["value"]
+        let o = v["outputs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|o| o["name"] == name)
+            .unwrap();
+        o["percentiles"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["p"].as_f64() == Some(50.0))
+            .unwrap()["value"]
             .as_f64()
             .unwrap()
     };
@@ -352,13 +413,32 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     // A long run: its progress, then cancelled.
     page.type_into("document.querySelector('#samples')", "200000");
     page.click("document.querySelector('#mc')");
-    wait(&mut page, 
+    wait(
+        &mut page,
         "!document.querySelector('#cancel').disabled && / of 200000 samples/.test(document.querySelector('#extra').innerText)",
         "the Monte Carlo progress",
     );
     page.click("document.querySelector('#cancel')");
-    wait(&mut page, "document.querySelector('#mc-cancelled')", "the cancelled run");
+    wait(
+        &mut page,
+        "document.querySelector('#mc-cancelled')",
+        "the cancelled run",
+    );
     assert_eq!(page.eval("document.querySelector('#mc').disabled"), json!(false));
+
+    // Sensitivity and refine, in the page's engine too.
+    page.click("document.querySelector('#sensitivity')");
+    wait(
+        &mut page,
+        "document.querySelector('#tornado svg rect')",
+        "the tornado chart",
+    );
+    page.click("document.querySelector('#refine')");
+    wait(
+        &mut page,
+        "document.querySelector('#refined-inputs')",
+        "the refined inputs",
+    );
 
     // The HTML report, downloaded.
     let downloads = d.join("downloads");
@@ -372,13 +452,20 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     let started = std::time::Instant::now();
     let begun = loop {
         session.call("Browser.getVersion", json!({}));
-        if let Some(e) = session.events.iter().find(|e| e["method"] == "Browser.downloadWillBegin") {
+        if let Some(e) = session
+            .events
+            .iter()
+            .find(|e| e["method"] == "Browser.downloadWillBegin")
+        {
             break e.clone();
         }
         assert!(started.elapsed().as_secs() < 30, "no download: {:?}", session.events);
         std::thread::sleep(std::time::Duration::from_millis(100));
     };
-    assert_eq!(begun["params"]["suggestedFilename"], "uncertain-intersection-report.html");
+    assert_eq!(
+        begun["params"]["suggestedFilename"],
+        "uncertain-intersection-report.html"
+    );
 
     let shots = root().join("target/screenshots");
     std::fs::create_dir_all(&shots).unwrap();

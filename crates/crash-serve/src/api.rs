@@ -44,24 +44,43 @@ const PAGE: &str = include_str!("page.html");
 /// name, text), offered by the page and written by `crash web`.
 pub const EXAMPLES: &[(&str, &str)] = &[
     ("barrier.toml", include_str!("../../../examples/barrier.toml")),
-    ("corner-impact.toml", include_str!("../../../examples/corner-impact.toml")),
+    (
+        "corner-impact.toml",
+        include_str!("../../../examples/corner-impact.toml"),
+    ),
     ("intersection.toml", include_str!("../../../examples/intersection.toml")),
-    ("no-crush-data.toml", include_str!("../../../examples/no-crush-data.toml")),
-    ("oblique-front-to-side.toml", include_str!("../../../examples/oblique-front-to-side.toml")),
+    (
+        "no-crush-data.toml",
+        include_str!("../../../examples/no-crush-data.toml"),
+    ),
+    (
+        "oblique-front-to-side.toml",
+        include_str!("../../../examples/oblique-front-to-side.toml"),
+    ),
     ("rear-axial.toml", include_str!("../../../examples/rear-axial.toml")),
-    ("scene-intersection.toml", include_str!("../../../examples/scene-intersection.toml")),
+    (
+        "scene-intersection.toml",
+        include_str!("../../../examples/scene-intersection.toml"),
+    ),
     ("scene-runout.toml", include_str!("../../../examples/scene-runout.toml")),
     ("sideswipe.toml", include_str!("../../../examples/sideswipe.toml")),
     ("stopped.toml", include_str!("../../../examples/stopped.toml")),
     ("together.toml", include_str!("../../../examples/together.toml")),
-    ("uncertain-intersection.toml", include_str!("../../../examples/uncertain-intersection.toml")),
+    (
+        "uncertain-intersection.toml",
+        include_str!("../../../examples/uncertain-intersection.toml"),
+    ),
 ];
 
 /// The page, with the example cases written into it.
 pub fn page() -> String {
     // JSON is a JS literal; `<` escaped so that no `</script>` in a case
     // can end the script.
-    let js = |v: &Value| serde_json::to_string(v).unwrap_or_else(|_| "null".into()).replace('<', "\\u003c");
+    let js = |v: &Value| {
+        serde_json::to_string(v)
+            .unwrap_or_else(|_| "null".into())
+            .replace('<', "\\u003c")
+    };
     let examples: Map<String, Value> = EXAMPLES.iter().map(|(n, t)| (n.to_string(), json!(t))).collect();
     PAGE.replace("\"__EXAMPLE__\"", &js(&json!(crash_case::TEMPLATE)))
         .replace("\"__EXAMPLES__\"", &js(&Value::Object(examples)))
@@ -71,11 +90,7 @@ pub fn page() -> String {
 /// engine, `engine.js` beside it (wasm-bindgen's glue and the module, which
 /// the page then uses in place of this API).
 pub fn static_page() -> String {
-    page().replacen(
-        "<!--crash-web-engine-->",
-        "<script src=\"engine.js\"></script>",
-        1,
-    )
+    page().replacen("<!--crash-web-engine-->", "<script src=\"engine.js\"></script>", 1)
 }
 
 /// One answer.
@@ -196,7 +211,10 @@ pub fn case_of(body: &[u8]) -> Result<Case, Reply> {
         )
     })?;
     if text.trim().is_empty() {
-        return Err(Reply::error(400, "the request body is empty: send the case file's TOML text"));
+        return Err(Reply::error(
+            400,
+            "the request body is empty: send the case file's TOML text",
+        ));
     }
     crash_case::parse_case(text, Format::Toml).map_err(|e| Reply::json(400, &case_error(&e)))
 }
@@ -712,7 +730,14 @@ mod tests {
     #[test]
     fn the_report_is_crash_reports_html() {
         let text = include_str!("../../../examples/corner-impact.toml");
-        let r = handle("POST", "/api/report", None, text.as_bytes(), &ServeOptions::default(), "");
+        let r = handle(
+            "POST",
+            "/api/report",
+            None,
+            text.as_bytes(),
+            &ServeOptions::default(),
+            "",
+        );
         assert_eq!(r.status, 200);
         let v: Value = serde_json::from_slice(&r.body).unwrap();
         let html = v["html"].as_str().unwrap();
@@ -729,7 +754,14 @@ mod tests {
         };
         assert_eq!(html, crash_report::html_report(&case, text, &rec, None, &extras));
         assert!(html.starts_with("<!DOCTYPE html>"), "{}", &html[..40]);
-        let bad = handle("POST", "/api/report?mode=x", None, text.as_bytes(), &ServeOptions::default(), "");
+        let bad = handle(
+            "POST",
+            "/api/report?mode=x",
+            None,
+            text.as_bytes(),
+            &ServeOptions::default(),
+            "",
+        );
         assert_eq!(bad.status, 400);
     }
 
