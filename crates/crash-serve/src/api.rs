@@ -13,6 +13,7 @@
 //! | `POST /api/sensitivity` | case TOML | `crash sensitivity --json` |
 //! | `POST /api/refine` | case TOML | `crash refine --json`, with `refined_case: {text, kept_uncertainty, notes}` |
 //! | `POST /api/batch[?mode=revised\|crash3]` | CSV of cases | `{summary, csv}`: `crash batch`'s summary and output |
+//! | `POST /api/report[?mode=revised\|crash3]` | case TOML | `{html}`: `crash report`'s HTML report (no Monte Carlo, no date) |
 //!
 //! A Monte Carlo run named by `job` (letters, digits, `-`, `_`) can be
 //! followed and cancelled: its samples are run chunk after chunk (the

@@ -3,7 +3,7 @@
 //!
 //! One self-contained page (`GET /`, no resource from the network) and a
 //! small JSON API that it calls ([`api`]): `POST /api/run`,
-//! `/api/compare`, `/api/mc`, `/api/sensitivity` and `/api/refine`, each
+//! `/api/compare`, `/api/mc`, `/api/sensitivity`, `/api/refine` and `/api/report`, each
 //! with the case's TOML text as the body, `/api/batch` with a CSV of cases,
 //! and the progress and cancellation of a Monte Carlo run. The server is synchronous ([`tiny_http`]), listens on the
 //! loopback interface only, serves requests on a few worker threads, refuses
