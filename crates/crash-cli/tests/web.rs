@@ -426,6 +426,12 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     );
     assert_eq!(page.eval("document.querySelector('#mc').disabled"), json!(false));
 
+    // No batch without the server: its input hidden, the route refused.
+    assert_eq!(page.eval("document.querySelector('#batchlabel').hidden"), json!(true));
+    let batch = page.eval("(() => { const a = engine.call('POST', '/api/batch', 'a,b\\n1,2\\n'); const r = [a.status, a.body]; a.free(); return r; })()");
+    assert_eq!(batch[0], json!(501), "{batch}");
+    assert!(batch[1].as_str().unwrap().contains("crash batch"), "{batch}");
+
     // Sensitivity and refine, in the page's engine too.
     page.click("document.querySelector('#sensitivity')");
     wait(

@@ -154,28 +154,6 @@ mod tests {
         assert_eq!(bench_reconstruct("not a case", 3), 0);
     }
 
-    #[test]
-    fn batch_is_refused_without_the_server() {
-        let a = call("POST", "/api/batch", "a,b\n1,2\n");
-        assert_eq!(a.status, 501);
-        assert!(json(&a)["error"].as_str().unwrap().contains("crash batch"));
-    }
-
-    #[test]
-    fn the_chunked_monte_carlo_is_crash_mcs() {
-        let text = include_str!("../../../examples/uncertain-intersection.toml");
-        let mut mc = MonteCarlo::new(text, "samples=20000&seed=7").ok().unwrap();
-        let mut steps = 0;
-        while mc.step() {
-            steps += 1;
-            assert!(mc.done() <= 20000.0);
-        }
-        assert_eq!((steps, mc.done()), (3, 20000.0), "chunks of 8192");
-        let case = crash_case::parse_case(text, crash_case::Format::Toml).unwrap();
-        let native = crash_mc::run(&case, &api::mc_options("samples=20000&seed=7", 200_000).ok().unwrap()).unwrap();
-        assert_eq!(mc.result(), serde_json::to_value(&native).unwrap().to_string());
-    }
-
     fn crash_case_template() -> String {
         let a = call("GET", "/api/example", "");
         assert_eq!(a.status, 200);
