@@ -1,9 +1,12 @@
-//! End-to-end throughput of `run_batch`: generate N damage-only rows, run
-//! the batch (read, compute, write), print rows per second.
+//! End-to-end throughput of `run_batch`: generate N rows, run the batch
+//! (read, compute, write), print rows per second.
 //!
 //! ```sh
-//! cargo run --release -p crash-batch --example bench -- 1000000
+//! cargo run --release -p crash-batch --example bench -- 1000000             # damage-only rows (sample::damage_only_rows)
+//! cargo run --release -p crash-batch --example bench -- 1000000 --a17       # row A-17 of examples/batch-damage-only.csv, N times
+//! cargo run --release -p crash-batch --example bench -- 1000000 --full      # site data and damage (sample::full_rows)
 //! cargo run --release -p crash-batch --example bench -- 1000000 --threads 1
+//! cargo run --release -p crash-batch --example bench -- 1000000 --write-only FILE   # write the input, do not run
 //! ```
 
 use std::time::Instant;
@@ -21,13 +24,35 @@ fn cpu_times() -> Option<(f64, f64)> {
     Some((user / 100.0, system / 100.0)) // USER_HZ, 100 on Linux
 }
 
+/// Row A-17 of examples/batch-damage-only.csv (6-point crush on both
+/// vehicles, A and B given, a class), `n` times.
+fn a17_rows(n: usize) -> String {
+    let example = include_str!("../../../examples/batch-damage-only.csv");
+    let mut lines = example.lines();
+    let header = lines.next().unwrap_or_default();
+    let a17 = lines.find(|l| l.starts_with("A-17,")).unwrap_or_default();
+    let mut out = String::with_capacity((n + 1) * (a17.len() + 1));
+    out.push_str(header);
+    out.push('\n');
+    for _ in 0..n {
+        out.push_str(a17);
+        out.push('\n');
+    }
+    out
+}
+
 fn main() {
     let mut args = std::env::args().skip(1);
     let mut rows = 1_000_000usize;
     let mut threads = None;
+    let mut kind = "damage";
+    let mut write_only = None;
     while let Some(a) = args.next() {
         match a.as_str() {
             "--threads" => threads = args.next().and_then(|t| t.parse().ok()),
+            "--a17" => kind = "a17",
+            "--full" => kind = "full",
+            "--write-only" => write_only = args.next(),
             n => rows = n.replace('_', "").parse().expect("a row count"),
         }
     }
@@ -36,7 +61,17 @@ fn main() {
     let input = dir.join("input.csv");
     let output = dir.join("output.csv");
     let t = Instant::now();
-    std::fs::write(&input, crash_batch::sample::damage_only_rows(rows, 42)).expect("the input is written");
+    let text = match kind {
+        "a17" => a17_rows(rows),
+        "full" => crash_batch::sample::full_rows(rows, 42),
+        _ => crash_batch::sample::damage_only_rows(rows, 42),
+    };
+    if let Some(path) = write_only {
+        std::fs::write(&path, text).expect("the input is written");
+        let _ = std::fs::remove_dir_all(&dir);
+        return;
+    }
+    std::fs::write(&input, text).expect("the input is written");
     let generated = t.elapsed();
     let options = BatchOptions {
         threads,

@@ -9,6 +9,10 @@
 //!   every core and written in order, so memory does not grow with the
 //!   file; the output appears (by rename) only when complete. The columns
 //!   are in `docs/batch.md`.
+//! - [`run_table`]: the same rows held in memory, column by column
+//!   (slices of doubles and of texts in, result columns of doubles and
+//!   texts out), with the same rules, results and messages (one row
+//!   computation serves both); no text is parsed or written.
 //! - [`accuracy_report`]: the bundled NHTSA full-width rigid-barrier tests,
 //!   each test's impact speed predicted from its crush with coefficients
 //!   from that vehicle's other tests (leave one out), against generic
@@ -33,10 +37,12 @@ mod run;
 /// Generated inputs for benchmarks and tests.
 #[doc(hidden)]
 pub mod sample;
+mod table;
 
 pub use accuracy::{accuracy_report, AccuracyOptions};
 pub use error::{Error, ErrorKind, RowError};
 pub use run::{run_batch, BatchOptions, InputFormat, OutputFormat, Progress, Summary, DEFAULT_DIGITS, KEPT_ERRORS};
+pub use table::{run_table, Column, TableOptions, TableResults, TextColumn, Values};
 
 /// The per-vehicle input columns as a markdown table (docs/batch.md has it).
 pub fn column_reference() -> String {

@@ -27,15 +27,45 @@ use crate::error::{shorten, ErrorKind, RowError};
 /// Distinct NHTSA queries remembered per intercept (memory stays bounded).
 const CACHE_LIMIT: usize = 100_000;
 
+/// One field of a row as given: bytes of a file (a CSV field, a JSON
+/// Lines value's text, a text held in memory) or a double held in memory.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Field<'a> {
+    Bytes(&'a [u8]),
+    /// A double from a column of numbers (NaN: blank).
+    Number(f64),
+}
+
+impl Field<'_> {
+    /// The field as written, for a message: the text, or the number as a
+    /// file would hold it ([`number_text`]).
+    pub(crate) fn shown(self) -> String {
+        match self {
+            Field::Bytes(b) => shorten(&String::from_utf8_lossy(b.trim_ascii())),
+            Field::Number(x) => number_text(x),
+        }
+    }
+}
+
+/// A double as a file would hold it: an integer without a fraction, else
+/// the shortest text that reads back to the same double (`inf`, `NaN`).
+pub(crate) fn number_text(x: f64) -> String {
+    if x.is_finite() && x.fract() == 0.0 && x.abs() < 1e15 {
+        itoa::Buffer::new().format(x as i64).to_string()
+    } else {
+        ryu::Buffer::new().format(x).to_string()
+    }
+}
+
 /// One field as read.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Val<'a> {
     Blank,
-    /// A number, SI, with its column and its text.
+    /// A number, SI, with its column (its text is asked for only by a
+    /// message: [`Check::error`]).
     Num {
         si: f64,
         col: u32,
-        raw: &'a [u8],
     },
     /// A text field, trimmed.
     Text {
@@ -125,7 +155,7 @@ fn not_utf8(schema: &Schema, i: usize, field: &[u8], line: u64) -> RowError {
 /// single fields (not a number, NaN, a column given twice).
 pub(crate) fn read_values<'a>(
     schema: &Schema,
-    field_of: impl Fn(usize) -> &'a [u8],
+    field_of: impl Fn(usize) -> Field<'a>,
     line: u64,
     errors: &mut Vec<RowError>,
 ) -> Values<'a> {
@@ -134,20 +164,9 @@ pub(crate) fn read_values<'a>(
         mode: Val::Blank,
     };
     for (i, role) in schema.roles.iter().enumerate() {
-        let field = field_of(i).trim_ascii();
-        if field.is_empty() {
-            continue;
-        }
-        let col = i as u32;
         let (vehicle, slot, class, factor) = match *role {
             Role::Through | Role::Case(CaseColumn::Title) => continue,
-            Role::Case(CaseColumn::Mode) => {
-                match text(field) {
-                    Some(t) => out.mode = Val::Text { text: t, col },
-                    None => errors.push(not_utf8(schema, i, field, line)),
-                }
-                continue;
-            }
+            Role::Case(CaseColumn::Mode) => (usize::MAX, Slot::Name, Class::Text, 1.0),
             Role::Value {
                 vehicle,
                 slot,
@@ -155,38 +174,63 @@ pub(crate) fn read_values<'a>(
                 factor,
             } => (vehicle, slot, class, factor),
         };
-        let cell = &mut out.v[vehicle][slot as usize];
-        if let Val::Num { col: other, .. } | Val::Text { col: other, .. } = *cell {
-            errors.push(RowError {
-                line,
-                column: schema.names[i].clone(),
-                value: shorten(&String::from_utf8_lossy(field)),
-                rule: format!(
-                    "given twice: {} gives it too; leave one of the two blank",
-                    schema.names[other as usize]
-                ),
-                kind: ErrorKind::Conflict,
-            });
+        let given = field_of(i);
+        let field = match given {
+            Field::Bytes(b) => b.trim_ascii(),
+            Field::Number(x) if x.is_nan() => continue,
+            Field::Number(_) => b"",
+        };
+        if field.is_empty() && matches!(given, Field::Bytes(_)) {
             continue;
         }
-        if class == Class::Text {
-            match text(field) {
-                Some(t) => *cell = Val::Text { text: t, col },
-                None => {
-                    *cell = Val::Broken;
-                    errors.push(not_utf8(schema, i, field, line));
-                }
-            }
-            continue;
-        }
+        let col = i as u32;
         let fail = |rule: String, kind| RowError {
             line,
             column: schema.names[i].clone(),
-            value: shorten(&String::from_utf8_lossy(field)),
+            value: given.shown(),
             rule,
             kind,
         };
-        match crate::num::parse(field) {
+        let cell = if vehicle == usize::MAX {
+            &mut out.mode
+        } else {
+            &mut out.v[vehicle][slot as usize]
+        };
+        if let Val::Num { col: other, .. } | Val::Text { col: other, .. } = *cell {
+            errors.push(fail(
+                format!(
+                    "given twice: {} gives it too; leave one of the two blank",
+                    schema.names[other as usize]
+                ),
+                ErrorKind::Conflict,
+            ));
+            continue;
+        }
+        let x = match given {
+            // A text column is given as text (the in-memory table turns
+            // its numbers into their text first: crate::table).
+            Field::Number(_) if class == Class::Text => {
+                *cell = Val::Broken;
+                errors.push(fail("a number where a word belongs".into(), ErrorKind::UnknownWord));
+                continue;
+            }
+            Field::Number(x) => Some(x),
+            Field::Bytes(_) if class == Class::Text => {
+                match text(field) {
+                    Some(t) => *cell = Val::Text { text: t, col },
+                    None => {
+                        // An unreadable mode leaves the row's default.
+                        if vehicle != usize::MAX {
+                            *cell = Val::Broken;
+                        }
+                        errors.push(not_utf8(schema, i, field, line));
+                    }
+                }
+                continue;
+            }
+            Field::Bytes(_) => crate::num::parse(field),
+        };
+        match x {
             None => {
                 *cell = Val::Broken;
                 let t = String::from_utf8_lossy(field);
@@ -203,7 +247,7 @@ pub(crate) fn read_values<'a>(
             }
             // Finite, an angle within its turns: as in a case file.
             Some(x) => match source::value_rule(x * factor, class == Class::Angle) {
-                Ok(si) => *cell = Val::Num { si, col, raw: field },
+                Ok(si) => *cell = Val::Num { si, col },
                 Err(rule) => {
                     *cell = Val::Broken;
                     errors.push(fail(rule, ErrorKind::OutOfRange));
@@ -224,6 +268,8 @@ struct Check<'r, 'a> {
     before: usize,
     /// The vehicle read now (0 or 1).
     v: usize,
+    /// A column's field of this row as written (for messages).
+    shown: &'r dyn Fn(usize) -> String,
 }
 
 impl<'a> Check<'_, 'a> {
@@ -257,10 +303,7 @@ impl<'a> Check<'_, 'a> {
             _ => self.values.v[self.v][self.slot(key) as usize],
         };
         let (column, value) = match at {
-            Val::Num { col, raw, .. } => (
-                self.schema.names[col as usize].clone(),
-                shorten(&String::from_utf8_lossy(raw)),
-            ),
+            Val::Num { col, .. } => (self.schema.names[col as usize].clone(), (self.shown)(col as usize)),
             Val::Text { text, col } => (self.schema.names[col as usize].clone(), shorten(text)),
             Val::Blank | Val::Broken => (self.schema.name_of(self.v, self.slot(key)), String::new()),
         };
@@ -437,7 +480,8 @@ impl Flat for Check<'_, '_> {
 
 /// Check a row and fill `case` with it (crash-case's builder,
 /// [`crash_case::row::case`]); `false` (and `errors`) when it breaks a
-/// rule. `case` must come from [`blank_case`] (or a previous call).
+/// rule. `case` must come from [`blank_case`] (or a previous call);
+/// `shown` gives a column's field as written, for the messages.
 pub(crate) fn build(
     ctx: &Context,
     values: &Values,
@@ -445,6 +489,7 @@ pub(crate) fn build(
     errors: &mut Vec<RowError>,
     case: &mut Case,
     spare: &mut Spare,
+    shown: &dyn Fn(usize) -> String,
 ) -> bool {
     let mut check = Check {
         schema: ctx.schema,
@@ -453,6 +498,7 @@ pub(crate) fn build(
         before: errors.len(),
         errors,
         v: 0,
+        shown,
     };
     let lookup = |query: &str, intercept: f64| ctx.nhtsa.stiffness(query, intercept);
     crash_case::row::case(&mut check, ctx.schema.system, ctx.mode, &lookup, case, spare)

@@ -10,7 +10,7 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use crash_core::case::Mode;
-use crash_core::reconstruct::{reconstruct_into, Reconstruction};
+use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use crash_core::units::UnitSystem;
 use rayon::prelude::*;
 
@@ -18,7 +18,7 @@ use crate::columns;
 use crate::error::{shorten, Error, ErrorKind, RowError};
 use crate::input::{self, json_text, Chunk, Ordered, Rows, Source};
 use crate::output::{self, encode_results, CsvSink, ResultColumn, Sink};
-use crate::row::{self, Context, NhtsaCache, Spare};
+use crate::row::{self, Context, Field, NhtsaCache, Spare};
 
 /// Rows computed by one task of the thread pool.
 const TASK_ROWS: usize = 256;
@@ -214,7 +214,7 @@ impl fmt::Display for Summary {
 
 /// Counts of one task, merged in input order.
 #[derive(Default)]
-struct Stats {
+pub(crate) struct Stats {
     rows: u64,
     computed: u64,
     failed: u64,
@@ -234,7 +234,7 @@ fn count(list: &mut Vec<(&'static str, u64)>, code: &'static str, n: u64) {
 }
 
 impl Stats {
-    fn merge(&mut self, other: Stats) {
+    pub(crate) fn merge(&mut self, other: Stats) {
         self.rows += other.rows;
         self.computed += other.computed;
         self.failed += other.failed;
@@ -254,7 +254,41 @@ impl Stats {
         }
     }
 
-    fn row(&mut self, errors: &[RowError], rec: Option<&Reconstruction>) {
+    /// The summary of a run that these counts are the whole of.
+    pub(crate) fn summary(
+        self,
+        input: String,
+        output: String,
+        units: UnitSystem,
+        threads: usize,
+        started: Instant,
+    ) -> Summary {
+        let mut failures: Vec<(ErrorKind, u64)> = ErrorKind::ALL
+            .iter()
+            .zip(self.failures)
+            .filter(|(_, n)| *n > 0)
+            .map(|(k, n)| (*k, n))
+            .collect();
+        failures.sort_by_key(|(k, n)| (std::cmp::Reverse(*n), *k));
+        let mut warnings: Vec<(String, u64)> = self.warnings.into_iter().map(|(c, n)| (c.to_string(), n)).collect();
+        warnings.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+        Summary {
+            input,
+            output,
+            rows: self.rows,
+            computed: self.computed,
+            failed: self.failed,
+            failures,
+            errors: self.errors,
+            errors_not_kept: self.errors_not_kept,
+            warnings,
+            units,
+            threads,
+            elapsed: started.elapsed(),
+        }
+    }
+
+    pub(crate) fn row(&mut self, errors: &[RowError], rec: Option<&Reconstruction>) {
         self.rows += 1;
         match errors.first() {
             None => {
@@ -287,17 +321,17 @@ impl Stats {
 }
 
 /// Per-thread storage, reused row after row.
-struct Scratch {
+pub(crate) struct Scratch {
     case: crash_core::case::Case,
-    rec: Reconstruction,
+    pub(crate) rec: Reconstruction,
     spare: Spare,
-    errors: Vec<RowError>,
-    text: String,
+    pub(crate) errors: Vec<RowError>,
+    pub(crate) text: String,
     json_fields: Vec<String>,
 }
 
 impl Scratch {
-    fn new(units: UnitSystem, columns: usize) -> Scratch {
+    pub(crate) fn new(units: UnitSystem, columns: usize) -> Scratch {
         Scratch {
             case: row::blank_case(units),
             rec: Reconstruction::blank(Mode::Revised),
@@ -310,14 +344,40 @@ impl Scratch {
 }
 
 /// Everything a row needs.
-struct Engine<'s> {
-    ctx: Context<'s>,
-    results: &'s [ResultColumn],
-    delimiter: Option<u8>,
+pub(crate) struct Engine<'s> {
+    pub(crate) ctx: Context<'s>,
+    pub(crate) results: &'s [ResultColumn],
+    pub(crate) delimiter: Option<u8>,
 }
 
 impl Engine<'_> {
-    /// Compute one row given its fields and write it to `sink`.
+    /// The one row computation of every input (a file's rows, a table in
+    /// memory): the fields read and checked, the case built, reconstructed
+    /// into `s.rec`. `false` when the row breaks a rule (its errors are in
+    /// `s.errors`, which may hold errors found before, such as a field count).
+    pub(crate) fn compute<'a>(&self, line: u64, field_of: impl Fn(usize) -> Field<'a> + Copy, s: &mut Scratch) -> bool {
+        if !s.errors.is_empty() {
+            return false;
+        }
+        let values = row::read_values(self.ctx.schema, field_of, line, &mut s.errors);
+        let shown = |col: usize| field_of(col).shown();
+        let ok = row::build(
+            &self.ctx,
+            &values,
+            line,
+            &mut s.errors,
+            &mut s.case,
+            &mut s.spare,
+            &shown,
+        ) && s.errors.is_empty();
+        if ok {
+            // The output has the warnings' codes, never their text.
+            reconstruct_codes_into(&s.case, &mut s.rec);
+        }
+        ok
+    }
+
+    /// Compute one row of a file given its fields and write it to `sink`.
     /// `whole`: the input fields as one piece of CSV, when they can be
     /// written back as they came.
     fn row<'a, S: Sink>(
@@ -329,20 +389,11 @@ impl Engine<'_> {
         sink: &mut S,
         stats: &mut Stats,
     ) {
-        let schema = self.ctx.schema;
-        let ok = if s.errors.is_empty() {
-            let values = row::read_values(schema, field_of, line, &mut s.errors);
-            row::build(&self.ctx, &values, line, &mut s.errors, &mut s.case, &mut s.spare) && s.errors.is_empty()
-        } else {
-            false
-        };
-        if ok {
-            reconstruct_into(&s.case, &mut s.rec);
-        }
+        let ok = self.compute(line, move |i| Field::Bytes(field_of(i)), s);
         match whole {
             Some(bytes) => sink.inputs(bytes),
             None => {
-                for i in 0..schema.names.len() {
+                for i in 0..self.ctx.schema.names.len() {
                     sink.input(field_of(i), false);
                 }
             }
@@ -754,18 +805,7 @@ pub fn run_batch(input: impl AsRef<Path>, output: impl AsRef<Path>, options: &Ba
         .chain(results.iter().map(|c| c.name.as_str()))
         .collect();
 
-    let pool = match options.threads {
-        Some(n) => Some(
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| Error::Options(format!("cannot start {n} threads: {e}")))?,
-        ),
-        None => None,
-    };
-    let threads = pool
-        .as_ref()
-        .map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+    let (pool, threads) = thread_pool(options.threads)?;
     let progress = progress_bar(options.progress, total_bytes);
 
     let (temp, file) = if to_stdout {
@@ -811,29 +851,26 @@ pub fn run_batch(input: impl AsRef<Path>, output: impl AsRef<Path>, options: &Ba
     if let Some(t) = temp {
         t.commit().map_err(write_error)?;
     }
-    let mut failures: Vec<(ErrorKind, u64)> = ErrorKind::ALL
-        .iter()
-        .zip(stats.failures)
-        .filter(|(_, n)| *n > 0)
-        .map(|(k, n)| (*k, n))
-        .collect();
-    failures.sort_by_key(|(k, n)| (std::cmp::Reverse(*n), *k));
-    let mut warnings: Vec<(String, u64)> = stats.warnings.into_iter().map(|(c, n)| (c.to_string(), n)).collect();
-    warnings.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
-    Ok(Summary {
-        input: input_name,
-        output: output_name,
-        rows: stats.rows,
-        computed: stats.computed,
-        failed: stats.failed,
-        failures,
-        errors: stats.errors,
-        errors_not_kept: stats.errors_not_kept,
-        warnings,
-        units: schema.system,
-        threads,
-        elapsed: started.elapsed(),
-    })
+    Ok(stats.summary(input_name, output_name, schema.system, threads, started))
+}
+
+/// A pool of `threads` threads (`None`: rayon's global pool, every core)
+/// and the number of threads that will compute.
+pub(crate) fn thread_pool(threads: Option<usize>) -> Result<(Option<rayon::ThreadPool>, usize), Error> {
+    let pool = match threads {
+        Some(0) => return Err(Error::Options("the number of threads must be at least 1".into())),
+        Some(n) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| Error::Options(format!("cannot start {n} threads: {e}")))?,
+        ),
+        None => None,
+    };
+    let threads = pool
+        .as_ref()
+        .map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+    Ok((pool, threads))
 }
 
 fn progress_bar(progress: Progress, total: Option<u64>) -> indicatif::ProgressBar {

@@ -385,6 +385,18 @@ pub fn assess(case: &Case, rec: &Reconstruction, drivers: bool) -> Assessment {
     }
 }
 
+/// One reconstruction with its pairs judged as `crash run` reports them:
+/// reconstruct, [`assess`] (with `drivers`, the inputs that would move the
+/// pairs that disagree most), and the verdict put into the warnings. The
+/// command line and the Python package both call this, so they cannot
+/// drift apart.
+pub fn reconstruct_judged(case: &Case, drivers: bool) -> (Reconstruction, AgreementNotes) {
+    let mut rec = crash_core::reconstruct::reconstruct(case);
+    let assessment = assess(case, &rec, drivers);
+    assessment.apply(&mut rec);
+    (rec, assessment.notes)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

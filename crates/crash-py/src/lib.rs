@@ -15,7 +15,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crash_case::{CaseError as CaseFileError, Format};
 use crash_core::case::{Case, Mode};
-use crash_core::reconstruct::{reconstruct, Reconstruction};
+use crash_core::reconstruct::Reconstruction;
 use crash_core::rules::Word;
 use crash_core::units::UnitSystem;
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyRuntimeError, PyValueError};
@@ -214,12 +214,9 @@ fn json_text(value: &serde_json::Value) -> PyResult<String> {
 }
 
 /// One reconstruction with its pair check, as `crash run --json` makes it
-/// (the command's `reconstruct_judged(case, false, …)`: reconstruct, then
-/// judge the pairs with the case's uncertain inputs, crash-mc's `assess`).
+/// (crash-mc's `reconstruct_judged`, the command's own, without drivers).
 fn judged(case: &Case) -> Reconstruction {
-    let mut rec = reconstruct(case);
-    crash_mc::agreement::assess(case, &rec, false).apply(&mut rec);
-    rec
+    crash_mc::agreement::reconstruct_judged(case, false).0
 }
 
 /// `crash run CASE --json [--mode M]`: the contract's JSON result, as text.

@@ -79,10 +79,7 @@ pub(crate) fn json_text(value: &serde_json::Value) -> Result<String, Failure> {
 /// `drivers`, also find the inputs that would move the pairs that disagree
 /// most. `path` is the case file as named, for the `crash refine` suggestion.
 pub(crate) fn reconstruct_judged(case: &Case, drivers: bool, path: Option<&str>) -> (Reconstruction, AgreementNotes) {
-    let mut rec = reconstruct(case);
-    let assessment = crash_mc::agreement::assess(case, &rec, drivers);
-    assessment.apply(&mut rec);
-    let mut notes = assessment.notes;
+    let (rec, mut notes) = crash_mc::agreement::reconstruct_judged(case, drivers);
     notes.case_path = path.filter(|p| *p != "-").map(str::to_string);
     (rec, notes)
 }

@@ -169,35 +169,24 @@ def result_columns(units: str = "us") -> List[str]:
     return list(_native.result_columns(units))
 
 
-def _is_missing(v: Any) -> bool:
-    """None, NaN, or a pandas missing value (NA, NaT)."""
-    if v is None:
-        return True
-    if isinstance(v, float):
-        return v != v
-    return type(v).__name__ in ("NAType", "NaTType")
-
-
-def _text_list(obj: Any, mask: Any, np: Any) -> List[Any]:
-    values = obj.tolist()
-    for i in np.flatnonzero(mask):
-        values[i] = None
-    return values
-
-
 def _native_column(values: Any, np: Any, pd: Any) -> Any:
-    """A column for the native module: bytes of float64 for numbers, else a
-    list of str, numbers and None (blanks)."""
+    """A column for the native module, without a copy where numpy allows it:
+    numbers as a contiguous float64 array (NaN: blank); texts as ``(codes,
+    distinct values)`` from pandas' ``factorize`` (code -1: blank), or
+    without pandas as a list of str, numbers and None (blanks)."""
     if pd is not None and isinstance(values, pd.Series):
         dtype = values.dtype
         if dtype.kind in "fiub" and not isinstance(dtype, pd.CategoricalDtype):
-            return values.to_numpy(dtype=np.float64, na_value=np.nan).tobytes()
-        return _text_list(values.to_numpy(dtype=object), pd.isna(values).to_numpy(), np)
+            return np.ascontiguousarray(values.to_numpy(dtype=np.float64, na_value=np.nan))
+        codes, uniques = pd.factorize(values)
+        return (np.ascontiguousarray(codes, dtype=np.int64), list(uniques))
     arr = np.asarray(values)
     if arr.dtype.kind in "fiub":
-        return np.ascontiguousarray(arr, dtype=np.float64).tobytes()
-    obj = arr.astype(object)
-    return _text_list(obj, np.array([_is_missing(v) for v in obj.tolist()], dtype=bool), np)
+        return np.ascontiguousarray(arr, dtype=np.float64)
+    if pd is not None:
+        codes, uniques = pd.factorize(arr.astype(object))
+        return (np.ascontiguousarray(codes, dtype=np.int64), list(uniques))
+    return arr.astype(object).tolist()
 
 
 def batch(
@@ -272,14 +261,16 @@ def batch(
     results = _native.batch(names, native, rows, mode, units, threads, digits)
     out: Dict[str, Any] = {}
     for name, kind, data in results:
-        if kind == "f":
-            out[name] = np.frombuffer(data, dtype=np.float64)
-        elif kind == "i":
-            out[name] = np.frombuffer(data, dtype=np.int64)
+        if kind == "s":
+            codes, values = data
+            out[name] = np.array(values, dtype=object)[codes]
         else:
-            out[name] = np.array(data, dtype=object)
+            out[name] = data
     if pd is not None:
-        inputs = pd.DataFrame({n: c for n, c in zip(names, columns)}) if index is None else table
+        if index is None:
+            inputs = pd.DataFrame({n: c for n, c in zip(names, columns)})
+        else:
+            inputs = table
         res = pd.DataFrame(out, index=inputs.index, copy=False)
         return pd.concat([inputs, res], axis=1)
     full: Dict[str, Any] = {n: np.asarray(c) for n, c in zip(names, columns)}
