@@ -9,12 +9,15 @@ writes them as a CSV file, then times
      write, sync, rename), wall clock;
   2. crash_revisited.batch(df) on the DataFrame pandas reads from that file
      (DataFrame in, DataFrame out; pandas' read_csv timed apart);
-  3. the same with digits=6 (crash batch's rounding: less text to read back);
+  3. the same with digits=6 (each result the double of crash batch's text);
   4. crash_revisited.batch(columns) on a dict of numpy arrays (no pandas
      frame in; still a DataFrame out when pandas is installed);
 
-and checks that the results agree (to the 6 significant digits crash batch
-writes). Not a test: the figures depend on the machine and its load.
+each one a wall-clock time of the whole call, and the CPU time of this
+process during it (user + system, every thread: what the run costs on a
+machine shared with others), and checks that the results agree (to the 6
+significant digits crash batch writes). Not a test: the figures depend on
+the machine and its load.
 
   python scripts/bench-python-batch.py [ROWS] [--threads N] [--crash PATH]
 
@@ -58,36 +61,34 @@ def main() -> None:
         print(f"{n} rows generated and written ({csv.stat().st_size / 1e6:.0f} MB) in {time.perf_counter() - t:.1f} s")
 
         t = time.perf_counter()
+        before = os.times()
         p = subprocess.run([args.crash, "batch", str(csv), "-o", str(out), *threads], capture_output=True, text=True)
         cli = time.perf_counter() - t
+        after = os.times()
+        cli_cpu = (after.children_user - before.children_user) + (after.children_system - before.children_system)
         if p.returncode != 0:
             sys.exit(p.stderr)
         print(f"crash batch (CSV file in, CSV file out, {out.stat().st_size / 1e6:.0f} MB):  "
-              f"{cli:6.2f} s  {n / cli:10,.0f} rows/s")
+              f"{cli:6.2f} s  {n / cli:10,.0f} rows/s   cpu {cli_cpu:6.2f} s")
 
         t = time.perf_counter()
         df = pd.read_csv(csv)
         read = time.perf_counter() - t
         print(f"pandas.read_csv of the same file (not counted below):      {read:6.2f} s")
 
-        t = time.perf_counter()
-        res = cr.batch(df, threads=args.threads)
-        py = time.perf_counter() - t
-        print(f"crash_revisited.batch(DataFrame) -> DataFrame:             {py:6.2f} s  {n / py:10,.0f} rows/s"
-              f"  ({py / cli:.2f} x crash batch's time)")
+        def timed(label, call):
+            t, before = time.perf_counter(), os.times()
+            result = call()
+            wall, after = time.perf_counter() - t, os.times()
+            cpu = (after.user - before.user) + (after.system - before.system)
+            print(f"{label:<58}{wall:6.2f} s  {n / wall:10,.0f} rows/s   cpu {cpu:6.2f} s"
+                  f"  ({wall / cli:.2f} x crash batch's time, {cpu / cli_cpu:.2f} x its cpu)")
+            return result
 
-        t = time.perf_counter()
-        res6 = cr.batch(df, threads=args.threads, digits=6)
-        py6 = time.perf_counter() - t
-        print(f"crash_revisited.batch(DataFrame, digits=6) -> DataFrame:   {py6:6.2f} s  {n / py6:10,.0f} rows/s"
-              f"  ({py6 / cli:.2f} x)")
-        del res6
-
-        t = time.perf_counter()
-        res2 = cr.batch(table, threads=args.threads)
-        py2 = time.perf_counter() - t
-        print(f"crash_revisited.batch(dict of numpy arrays) -> DataFrame:  {py2:6.2f} s  {n / py2:10,.0f} rows/s")
-        del res2
+        res = timed("crash_revisited.batch(DataFrame) -> DataFrame:", lambda: cr.batch(df, threads=args.threads))
+        timed("crash_revisited.batch(DataFrame, digits=6) -> DataFrame:",
+              lambda: cr.batch(df, threads=args.threads, digits=6))
+        timed("crash_revisited.batch(dict of numpy arrays) -> DataFrame:", lambda: cr.batch(table, threads=args.threads))
 
         check = ["v1_delta_v_damage_mph", "v2_delta_v_damage_mph", "v1_crush_energy_ft_lb",
                  "restitution_damage", "closing_speed_at_centroid_damage_mph"]

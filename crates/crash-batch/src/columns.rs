@@ -468,6 +468,12 @@ fn resolve(rest: &str) -> Result<(&'static Quantity, Option<&'static Unit>), Str
     })
 }
 
+/// Whether the values of a column are read (see `crate::reads_column`).
+pub(crate) fn reads(name: &str) -> bool {
+    let lower = name.trim().to_ascii_lowercase();
+    (lower.starts_with("v1_") || lower.starts_with("v2_") || lower == "mode") && !crate::output::is_result_name(&lower)
+}
+
 /// Resolve a header. `reserved` tells result column names (refused as
 /// input: an output file fed back in). Every problem of the header is
 /// returned together.

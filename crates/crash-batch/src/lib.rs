@@ -49,6 +49,14 @@ pub fn column_reference() -> String {
     columns::reference_table()
 }
 
+/// Whether a batch reads the values of a column of this name: a
+/// per-vehicle column (`v1_…`, `v2_…`, known or not: an unknown one is an
+/// error of the header) or `mode`. Any other column is carried through
+/// untouched, so a caller holding the values need not convert them.
+pub fn reads_column(name: &str) -> bool {
+    columns::reads(name)
+}
+
 /// The result column names in a unit system, in output order (after the
 /// input columns).
 pub fn result_column_names(units: crash_core::units::UnitSystem) -> Vec<String> {

@@ -9,8 +9,6 @@
 //! arrays that own the vectors crash-batch filled. The interpreter's lock
 //! is released while the rows are computed, on every core.
 
-use std::collections::HashMap;
-
 use crash_batch::{Column, TableOptions, Values};
 use crash_core::case::Mode;
 use crash_core::units::UnitSystem;
@@ -18,6 +16,7 @@ use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PyString, PyTuple};
+use rustc_hash::FxHashMap;
 
 /// A text column as the module received it, owned until the batch is done.
 struct Coded<'py> {
@@ -35,6 +34,8 @@ enum CodesOf<'py> {
 enum Given<'py> {
     Numbers(PyReadonlyArray1<'py, f64>),
     Texts(Coded<'py>),
+    /// A column the batch does not read (`crash_batch::reads_column`).
+    Unread,
 }
 
 /// A distinct text value: strings as they are, numbers as their shortest
@@ -62,11 +63,50 @@ fn text_of(item: &Bound<'_, PyAny>) -> PyResult<String> {
     item.str()?.extract::<String>()
 }
 
-/// A column: a float64 array, `(codes, values)` (int64 codes, -1 a blank),
-/// or a list of texts, numbers and None.
+/// Texts as codes into their distinct values: each distinct object is
+/// converted once (repeated texts are mostly the same objects; an object
+/// stays alive while the column holds it, so its address is not reused).
+fn coded<'py>(items: impl ExactSizeIterator<Item = Bound<'py, PyAny>>) -> PyResult<Coded<'py>> {
+    let mut seen: FxHashMap<usize, i64> = FxHashMap::default();
+    let mut values = Vec::new();
+    let mut codes = Vec::with_capacity(items.len());
+    for item in items {
+        let key = item.as_ptr() as usize;
+        let code = match seen.get(&key) {
+            Some(&c) => c,
+            None => {
+                let text = text_of(&item)?;
+                let c = if text.is_empty() {
+                    -1
+                } else {
+                    values.push(text);
+                    values.len() as i64 - 1
+                };
+                seen.insert(key, c);
+                c
+            }
+        };
+        codes.push(code);
+    }
+    Ok(Coded {
+        codes: CodesOf::Owned(codes),
+        values,
+    })
+}
+
+/// A column: `None` (not read), a float64 array, an object array, `(codes,
+/// values)` (int64 codes, -1 a blank), or a list of texts, numbers and None.
 fn read_column<'py>(c: &Bound<'py, PyAny>) -> PyResult<Given<'py>> {
+    if c.is_none() {
+        return Ok(Given::Unread);
+    }
     if let Ok(a) = c.extract::<PyReadonlyArray1<'py, f64>>() {
         return Ok(Given::Numbers(a));
+    }
+    if let Ok(a) = c.extract::<PyReadonlyArray1<'py, Py<PyAny>>>() {
+        let py = c.py();
+        let items = a.as_array();
+        return Ok(Given::Texts(coded(items.iter().map(|o| o.bind(py).clone()))?));
     }
     if let Ok(t) = c.cast::<PyTuple>() {
         if t.len() == 2 {
@@ -82,36 +122,17 @@ fn read_column<'py>(c: &Bound<'py, PyAny>) -> PyResult<Given<'py>> {
             }));
         }
     }
-    let list = c
-        .cast::<PyList>()
-        .map_err(|_| PyValueError::new_err("a float64 array, a (codes, values) pair or a list of texts expected"))?;
-    // Repeated texts are mostly the same objects: each is converted once.
-    let mut seen: HashMap<usize, i64> = HashMap::new();
-    let mut values = Vec::new();
-    let mut codes = Vec::with_capacity(list.len());
-    for item in list.iter() {
-        let key = item.as_ptr() as usize;
-        let code = match seen.get(&key) {
-            Some(&c) => c,
-            None => {
-                let text = text_of(&item)?;
-                let c = if text.is_empty() {
-                    -1
-                } else {
-                    values.push(text);
-                    values.len() as i64 - 1
-                };
-                // `item` stays alive (the list holds it), so its address is not reused.
-                seen.insert(key, c);
-                c
-            }
-        };
-        codes.push(code);
-    }
-    Ok(Given::Texts(Coded {
-        codes: CodesOf::Owned(codes),
-        values,
-    }))
+    let list = c.cast::<PyList>().map_err(|_| {
+        PyValueError::new_err("a float64 array, an object array, a (codes, values) pair or a list of texts expected")
+    })?;
+    Ok(Given::Texts(coded(list.iter())?))
+}
+
+/// Which of the named columns a batch reads (`crash_batch::reads_column`):
+/// the others need not be converted.
+#[pyfunction]
+pub(crate) fn reads_columns(names: Vec<String>) -> Vec<bool> {
+    names.iter().map(|n| crash_batch::reads_column(n)).collect()
 }
 
 /// The batch of `crash batch` over columns: `names[i]` holds `columns[i]`
@@ -160,12 +181,19 @@ pub(crate) fn batch<'py>(
         .iter()
         .map(|g| match g {
             Given::Texts(t) => t.values.iter().map(String::as_str).collect(),
-            Given::Numbers(_) => Vec::new(),
+            Given::Numbers(_) | Given::Unread => Vec::new(),
         })
         .collect();
+    // What a column that is not read holds: blanks.
+    let blanks = if given.iter().any(|g| matches!(g, Given::Unread)) {
+        vec![f64::NAN; rows]
+    } else {
+        Vec::new()
+    };
     let mut table = Vec::with_capacity(given.len());
     for ((name, g), values) in names.iter().zip(&given).zip(&values) {
         let column = match g {
+            Given::Unread => Column::Numbers(&blanks),
             Given::Numbers(a) => Column::Numbers(
                 a.as_slice()
                     .map_err(|e| PyValueError::new_err(format!("column {name:?}: {e} (pass a contiguous array)")))?,

@@ -204,3 +204,65 @@ def test_a_pyarrow_table(nhtsa_rows):
     _, df = nhtsa_rows
     ours = cr.batch(pa.Table.from_pandas(df, preserve_index=False))
     pd.testing.assert_frame_equal(ours, cr.batch(df))
+
+
+def test_every_input_form_gives_the_same_results():
+    """numpy float and object arrays, lists, pandas categorical and string
+    dtypes, a pyarrow-backed frame: the same rows give the same results."""
+    table = with_bad_rows(damage_only(300, seed=9))
+    base = cr.batch(table)
+    as_lists = {k: list(v) for k, v in table.items()}
+    pd.testing.assert_frame_equal(cr.batch(as_lists), base)
+    frame = pd.DataFrame(table)
+    for c in ("v1_face", "v2_face", "v1_class", "v2_nhtsa_vehicle", "mode"):
+        frame[c] = frame[c].astype("category")
+    ours = cr.batch(frame)
+    for c in cr.result_columns("us"):
+        assert list(ours[c].fillna(-1)) == list(base[c].fillna(-1)), c
+    frame = pd.DataFrame(table)
+    for c in ("v1_face", "v2_face", "v1_nhtsa_vehicle"):
+        frame[c] = frame[c].astype("string")
+    ours = cr.batch(frame)
+    for c in cr.result_columns("us"):
+        assert list(ours[c].fillna(-1)) == list(base[c].fillna(-1)), c
+
+
+def test_results_are_numpy_arrays_of_their_own():
+    """Numbers are float64, the line int64, texts str; the arrays are the
+    batch's own (writable, not views of a buffer)."""
+    table = damage_only(50, seed=3)
+    out = cr.batch(table)
+    v = out["v1_delta_v_damage_mph"].to_numpy()
+    assert v.dtype == np.float64 and np.isfinite(v).all()
+    assert out["input_line"].to_numpy().tolist() == list(range(2, 52))
+    assert set(out["error"]) == {""}
+    assert all(isinstance(w, str) for w in out["warnings"])
+
+
+def test_columns_not_read_are_carried_whatever_they_hold():
+    """A column that is not a batch quantity is not converted: any objects
+    pass through, untouched, in their place."""
+    table = damage_only(20, seed=4)
+    table["notes"] = np.array([{"k": i} for i in range(20)], dtype=object)
+    out = cr.batch(table)
+    assert [d["k"] for d in out["notes"]] == list(range(20))
+    assert (out["error"] == "").all()
+
+
+def test_numbers_in_text_columns_and_text_in_number_columns():
+    """A class given as numbers is its text; a number column given as text
+    is read as a file's field is (and refused with the file's words)."""
+    table = damage_only(40, seed=6)
+    base = cr.batch(table)
+    t = dict(table)
+    t["v1_class"] = np.array([float(c) if c is not None else np.nan for c in table["v1_class"]])
+    pd.testing.assert_frame_equal(cr.batch(t)[cr.result_columns("us")], base[cr.result_columns("us")])
+    t = dict(table)
+    t["v1_weight_lb"] = np.array([str(int(w)) for w in table["v1_weight_lb"]], dtype=object)
+    t["v1_weight_lb"][5] = "12,5"
+    ours = cr.batch(t)
+    assert 'v1_weight_lb = "12,5": not a number (a decimal comma? write 12.5)' in ours["error"][5]
+    ok = [i for i in range(40) if i != 5]
+    np.testing.assert_array_equal(
+        ours["v1_delta_v_damage_mph"].to_numpy()[ok], base["v1_delta_v_damage_mph"].to_numpy()[ok]
+    )

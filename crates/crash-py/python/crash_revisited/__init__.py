@@ -171,22 +171,24 @@ def result_columns(units: str = "us") -> List[str]:
 
 def _native_column(values: Any, np: Any, pd: Any) -> Any:
     """A column for the native module, without a copy where numpy allows it:
-    numbers as a contiguous float64 array (NaN: blank); texts as ``(codes,
-    distinct values)`` from pandas' ``factorize`` (code -1: blank), or
-    without pandas as a list of str, numbers and None (blanks)."""
+    numbers as a contiguous float64 array (NaN: blank); texts as an object
+    array (str, numbers, None: blank), or as ``(codes, distinct values)``
+    for pandas' categorical and string dtypes (code -1: blank)."""
     if pd is not None and isinstance(values, pd.Series):
         dtype = values.dtype
-        if dtype.kind in "fiub" and not isinstance(dtype, pd.CategoricalDtype):
+        if isinstance(dtype, pd.CategoricalDtype):
+            codes = values.cat.codes.to_numpy()
+            return (np.ascontiguousarray(codes, dtype=np.int64), list(dtype.categories))
+        if dtype.kind in "fiub":
             return np.ascontiguousarray(values.to_numpy(dtype=np.float64, na_value=np.nan))
+        if dtype == object:
+            return values.to_numpy()
         codes, uniques = pd.factorize(values)
         return (np.ascontiguousarray(codes, dtype=np.int64), list(uniques))
     arr = np.asarray(values)
     if arr.dtype.kind in "fiub":
         return np.ascontiguousarray(arr, dtype=np.float64)
-    if pd is not None:
-        codes, uniques = pd.factorize(arr.astype(object))
-        return (np.ascontiguousarray(codes, dtype=np.int64), list(uniques))
-    return arr.astype(object).tolist()
+    return arr if arr.dtype == object else arr.astype(object)
 
 
 def batch(
@@ -210,8 +212,9 @@ def batch(
         (default: metric when every input column with a unit is metric).
     :param threads: threads computing (default: all cores).
     :param digits: significant digits of the result numbers, 1-15, as
-        ``crash batch`` rounds its CSV (it writes 6); ``None`` (default): every
-        digit, the doubles of :func:`run`. Fewer digits is faster.
+        ``crash batch`` rounds its CSV (it writes 6: each result is then the
+        double that text reads back as); ``None`` (default): every digit,
+        the doubles of :func:`run`.
     :returns: a pandas DataFrame with the input's index when pandas is
         installed, else a dict of numpy arrays. Result numbers are float64
         (NaN where the JSON has null), ``input_line`` int64 (the row's line in
@@ -257,7 +260,9 @@ def batch(
             f"a table is a pandas DataFrame, a dict of columns or a pyarrow Table, not {type(table).__name__}"
         )
 
-    native = [_native_column(c, np, pd) for c in columns]
+    # Columns the batch does not read (case_id, notes…) are not converted.
+    read = _native.reads_columns(names)
+    native = [_native_column(c, np, pd) if r else None for c, r in zip(columns, read)]
     results = _native.batch(names, native, rows, mode, units, threads, digits)
     out: Dict[str, Any] = {}
     for name, kind, data in results:
