@@ -130,6 +130,21 @@ fn assert_same(table: &TableResults, file: &(Vec<String>, Vec<HashMap<String, St
     }
 }
 
+/// The same columns, number for number (bit for bit: NaN is NaN).
+fn assert_equal(a: &TableResults, b: &TableResults) {
+    assert_eq!(a.columns.len(), b.columns.len());
+    for ((na, va), (nb, vb)) in a.columns.iter().zip(&b.columns) {
+        assert_eq!(na, nb);
+        match (va, vb) {
+            (Values::Numbers(x), Values::Numbers(y)) => {
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(x), bits(y), "{na}");
+            }
+            _ => assert_eq!(va, vb, "{na}"),
+        }
+    }
+}
+
 /// Damage-only rows with some broken ones (each a rule of its own), as CSV text.
 fn with_broken_rows(n: usize, seed: u64) -> String {
     let text = damage_only_rows(n, seed);
@@ -175,9 +190,7 @@ fn damage_only_rows_with_broken_ones_give_what_the_file_gives() {
             _ => None,
         })
         .unwrap();
-    assert!(error
-        .get(2)
-        .starts_with("line 5: v1_damage_width_in = \"-72\": must be > 0"));
+    assert_eq!(error.get(2), "line 4: v1_damage_width_in = \"-72\": must be > 0");
     assert!(error.get(6).contains("v1_weight_lb = \"heavy\": not a number"));
     assert_eq!(error.get(0), "");
 }
@@ -203,16 +216,18 @@ fn numbers_keep_the_words_of_the_file() {
     let (w, c) = (col(&t, "v1_damage_width_in"), col(&t, "v2_weight_lb"));
     t.numbers.get_mut(&w).unwrap()[2] = -72.0;
     t.numbers.get_mut(&c).unwrap()[4] = f64::INFINITY;
+    // The class column holds numbers; the same as texts.
     let class = col(&t, "v1_class");
-    let as_numbers: Vec<f64> = t.texts[&class]
+    let as_texts: Vec<Option<String>> = t.numbers[&class]
         .iter()
-        .map(|s| s.as_deref().map_or(f64::NAN, |s| s.parse().unwrap()))
+        .map(|x| (!x.is_nan()).then(|| format!("{x}")))
         .collect();
-    let table = run(&t, false, &TableOptions::default()).unwrap();
-    t.texts.remove(&class);
-    t.numbers.insert(class, as_numbers);
     let numbered = run(&t, false, &TableOptions::default()).unwrap();
-    assert_eq!(table.columns, numbered.columns, "a class as a number is its text");
+    let as_numbers = t.numbers.remove(&class).unwrap();
+    assert!(as_numbers.iter().any(|x| !x.is_nan()));
+    t.texts.insert(class, as_texts);
+    let worded = run(&t, false, &TableOptions::default()).unwrap();
+    assert_equal(&numbered, &worded);
     let Some((_, Values::Texts(error))) = numbered.columns.iter().find(|(n, _)| n == "error") else {
         panic!("no error column")
     };
@@ -242,7 +257,7 @@ fn threads_and_digits() {
         },
     )
     .unwrap();
-    assert_eq!(one.columns, two.columns);
+    assert_equal(&one, &two);
     // Six digits: the doubles of crash batch's own CSV.
     let dir = temp_dir("table-digits");
     let (input, output) = (dir.join("in.csv"), dir.join("out.csv"));
