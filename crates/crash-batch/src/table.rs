@@ -250,23 +250,8 @@ impl Sink for SliceSink<'_> {
     }
 }
 
-/// Reconstruct every row of a table held in memory: `columns[i]` is the
-/// column named `names[i]` (the batch columns of `docs/batch.md`; any
-/// other name is carried by the caller, not read), all of one length.
-/// Gives the result columns of `crash batch` (after its input columns),
-/// one value a row, none lost: a row that breaks a rule has blank
-/// results and its errors in `error`, with the line it would have in a CSV
-/// file with a header (row + 2).
-///
-/// Errors: the names cannot be used ([`Error::Header`], every problem),
-/// columns of different lengths, a code outside its dictionary, options
-/// out of range ([`Error::Options`]).
-pub fn run_table<N: AsRef<str>>(
-    names: &[N],
-    columns: &[Column<'_>],
-    options: &TableOptions,
-) -> Result<TableResults, Error> {
-    let started = Instant::now();
+/// The table's shape and options checked: its number of rows.
+fn check_shape<N: AsRef<str>>(names: &[N], columns: &[Column<'_>], options: &TableOptions) -> Result<usize, Error> {
     if names.len() != columns.len() {
         return Err(Error::Options(format!(
             "{} names for {} columns: one name per column",
@@ -287,11 +272,12 @@ pub fn run_table<N: AsRef<str>>(
             )));
         }
     }
-    let header: Vec<String> = names.iter().map(|n| n.as_ref().trim().to_string()).collect();
-    let schema = columns::schema(header, options.units, output::is_result_name).map_err(|problems| Error::Header {
-        path: "the table".into(),
-        problems,
-    })?;
+    Ok(rows)
+}
+
+/// How each column is read: skipped (carried by the caller), as numbers,
+/// as texts or as codes into its values (checked against them).
+fn readers_of<'a>(schema: &columns::Schema, columns: &[Column<'a>]) -> Result<Vec<Reader<'a>>, Error> {
     let mut readers = Vec::with_capacity(columns.len());
     for ((role, name), column) in schema.roles.iter().zip(&schema.names).zip(columns) {
         let text = match role {
@@ -317,6 +303,75 @@ pub fn run_table<N: AsRef<str>>(
             }
         });
     }
+
+    Ok(readers)
+}
+
+/// One dictionary per text column, in row order: the tasks' own
+/// dictionaries merged and their codes rewritten to the merged ones.
+fn merge_dictionaries(
+    done: Vec<(Vec<Vec<String>>, Stats)>,
+    codes: &mut [Vec<u32>],
+    rows: usize,
+) -> (Stats, Vec<(Vec<String>, HashMap<String, u32>)>) {
+    let texts = codes.len();
+    let mut stats = Stats::default();
+    let mut merged: Vec<(Vec<String>, HashMap<String, u32>)> =
+        (0..texts).map(|_| (vec![String::new()], HashMap::new())).collect();
+    for (t, (dictionaries, task_stats)) in done.into_iter().enumerate() {
+        stats.merge(task_stats);
+        let range = t * TASK_ROWS..((t + 1) * TASK_ROWS).min(rows);
+        for ((dict, (values, index)), column) in dictionaries.into_iter().zip(&mut merged).zip(codes.iter_mut()) {
+            if dict.len() == 1 {
+                continue; // every row blank: code 0 in both
+            }
+            let map: Vec<u32> = dict
+                .into_iter()
+                .enumerate()
+                .map(|(k, text)| {
+                    if k == 0 {
+                        return 0;
+                    }
+                    *index.entry(text).or_insert_with_key(|text| {
+                        values.push(text.clone());
+                        values.len() as u32 - 1
+                    })
+                })
+                .collect();
+            if let Some(part) = column.get_mut(range.clone()) {
+                for c in part {
+                    *c = map.get(*c as usize).copied().unwrap_or(0);
+                }
+            }
+        }
+    }
+    (stats, merged)
+}
+
+/// Reconstruct every row of a table held in memory: `columns[i]` is the
+/// column named `names[i]` (the batch columns of `docs/batch.md`; any
+/// other name is carried by the caller, not read), all of one length.
+/// Gives the result columns of `crash batch` (after its input columns),
+/// one value a row, none lost: a row that breaks a rule has blank
+/// results and its errors in `error`, with the line it would have in a CSV
+/// file with a header (row + 2).
+///
+/// Errors: the names cannot be used ([`Error::Header`], every problem),
+/// columns of different lengths, a code outside its dictionary, options
+/// out of range ([`Error::Options`]).
+pub fn run_table<N: AsRef<str>>(
+    names: &[N],
+    columns: &[Column<'_>],
+    options: &TableOptions,
+) -> Result<TableResults, Error> {
+    let started = Instant::now();
+    let rows = check_shape(names, columns, options)?;
+    let header: Vec<String> = names.iter().map(|n| n.as_ref().trim().to_string()).collect();
+    let schema = columns::schema(header, options.units, output::is_result_name).map_err(|problems| Error::Header {
+        path: "the table".into(),
+        problems,
+    })?;
+    let readers = readers_of(&schema, columns)?;
 
     let results = output::result_columns(schema.system);
     let mut counts = (0, 0, 0);
@@ -399,37 +454,7 @@ pub fn run_table<N: AsRef<str>>(
         None => compute(),
     };
 
-    // One dictionary per text column, in row order.
-    let mut stats = Stats::default();
-    let mut merged: Vec<(Vec<String>, HashMap<String, u32>)> =
-        (0..texts).map(|_| (vec![String::new()], HashMap::new())).collect();
-    for (t, (dictionaries, task_stats)) in done.into_iter().enumerate() {
-        stats.merge(task_stats);
-        let range = t * TASK_ROWS..((t + 1) * TASK_ROWS).min(rows);
-        for ((dict, (values, index)), column) in dictionaries.into_iter().zip(&mut merged).zip(&mut codes) {
-            if dict.len() == 1 {
-                continue; // every row blank: code 0 in both
-            }
-            let map: Vec<u32> = dict
-                .into_iter()
-                .enumerate()
-                .map(|(k, text)| {
-                    if k == 0 {
-                        return 0;
-                    }
-                    *index.entry(text).or_insert_with_key(|text| {
-                        values.push(text.clone());
-                        values.len() as u32 - 1
-                    })
-                })
-                .collect();
-            if let Some(part) = column.get_mut(range.clone()) {
-                for c in part {
-                    *c = map.get(*c as usize).copied().unwrap_or(0);
-                }
-            }
-        }
-    }
+    let (stats, merged) = merge_dictionaries(done, &mut codes, rows);
     let mut numbers = numbers.into_iter();
     let mut integers = integers.into_iter();
     let mut texts = codes.into_iter().zip(merged);

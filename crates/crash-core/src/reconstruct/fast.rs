@@ -33,7 +33,7 @@
 
 use super::{heading, DamageResult, DamageVehicle, PdofSource, Reconstruction, Separation, SiteResult, SiteVehicle};
 use crate::angle::wrap;
-use crate::case::{Case, Mode, Oblique, ReboundFactor};
+use crate::case::{Case, Damage, Mode, Oblique, ReboundFactor};
 use crate::uncertain::Target;
 use crate::units::DEGREE;
 use crate::{crush, damage, momentum, spin};
@@ -325,6 +325,7 @@ fn separation(case: &Case, out: &mut [Separation; 2]) -> bool {
 }
 
 /// One vehicle's crush quantities (`damage_branch.rs`, `crush_of`).
+#[derive(Clone, Copy)]
 struct Crush {
     energy: f64,
     factor: f64,
@@ -342,123 +343,16 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
         return None;
     };
     let damages = [d1, d2];
-    // The adopted force directions (`adopted_pdofs`): the momentum PDOFs
-    // when credible by Coulomb's law, else the estimates (limited).
-    let credible = site
-        .vehicles
-        .iter()
-        .all(|o| o.force_angle_from_normal.is_some_and(|xi_r| xi_r.abs() <= limit));
-    let mut adopted = [(0.0, PdofSource::Normal); 2];
-    for i in 0..2 {
-        let d = damages[i];
-        let normal = d.surface_normal();
-        let estimate = d
-            .pdof
-            .map(|p| (p, PdofSource::Estimated))
-            .unwrap_or((normal, PdofSource::Normal));
-        adopted[i] = match case.mode {
-            Mode::Crash3 => (estimate.0, PdofSource::Crash3Adjusted),
-            Mode::Revised => match site.vehicles[i].pdof {
-                Some(p) if credible => (p, PdofSource::Momentum),
-                _ => {
-                    let xi_r = momentum::force_angle_from_normal(normal, estimate.0);
-                    if xi_r.abs() > limit {
-                        (wrap(normal - limit.copysign(xi_r)), PdofSource::EstimatedLimited)
-                    } else {
-                        estimate
-                    }
-                }
-            },
-        };
-    }
-    if crash3 {
-        let space = |i: usize, p: f64| heading(&case.vehicles[i]) + p - PI;
-        let mis = wrap(space(0, adopted[0].0) - space(1, adopted[1].0) - PI);
-        if mis.abs() > 1e-12 {
-            let turn = (0.5 * mis).clamp(-7.5 * DEGREE, 7.5 * DEGREE);
-            adopted[0].0 = wrap(adopted[0].0 - turn);
-            adopted[1].0 = wrap(adopted[1].0 + turn);
-        }
-    }
-    // Crush, lever arm and γ of each vehicle (`vehicle_crush`, `crush_of`).
+    let adopted = adopted_pdofs(case, site, damages, limit);
     let mut vehicles: [DamageVehicle; 2] = Default::default();
-    let mut crushes = [
-        Crush {
-            energy: 0.0,
-            factor: 1.0,
-            mean: 0.0,
-            force: 0.0,
-        },
-        Crush {
-            energy: 0.0,
-            factor: 1.0,
-            mean: 0.0,
-            force: 0.0,
-        },
-    ];
+    let mut crushes = [Crush {
+        energy: 0.0,
+        factor: 1.0,
+        mean: 0.0,
+        force: 0.0,
+    }; 2];
     for i in 0..2 {
-        let v = &case.vehicles[i];
-        let d = damages[i];
-        let (pdof, source) = adopted[i];
-        let normal = d.surface_normal();
-        let xi_r = momentum::force_angle_from_normal(normal, pdof);
-        let stiffness = if crash3 {
-            super::damage_branch::crash3_stiffness(d.stiffness)
-        } else {
-            d.stiffness
-        };
-        let (widths, depths) = (d.profile.segment_widths(), d.profile.depths());
-        let part_width: f64 = widths.iter().sum();
-        let (e, f, cos, force_cos) = if factor_mode {
-            (
-                crush::crush_energy(stiffness, &d.profile),
-                crush::crash3_oblique_factor(xi_r, case.options.oblique_factor_cap),
-                1.0,
-                1.0, // cos 0: the force as measured
-            )
-        } else {
-            let trig = xi_r.sin_cos();
-            match crush::oblique_crush_energy_from_trig(stiffness, widths, depths, trig) {
-                Ok(e) => (e, 1.0, trig.1, trig.1),
-                Err(_) => return None,
-            }
-        };
-        // Summed over the one part as `crush_of` sums over the parts.
-        let (mut energy, mut factored, mut depth_area, mut width, mut force) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        energy += e;
-        factored += e * f;
-        depth_area += crush::crushed_area(widths, depths) / cos;
-        width += part_width;
-        force += crush::crush_force_from_cos(stiffness, widths, depths, force_cos);
-        let c = Crush {
-            energy,
-            factor: if energy > 0.0 { factored / energy } else { 1.0 },
-            mean: if width > 0.0 { depth_area / width } else { 0.0 },
-            force,
-        };
-        let centroid = shared.centroids[i];
-        let h = damage::lever_arm(centroid, pdof - PI);
-        vehicles[i] = DamageVehicle {
-            pdof: Some(pdof),
-            pdof_source: Some(source),
-            delta_v_direction: Some(wrap(pdof - PI - v.approach_sideslip)),
-            force_angle_estimated: d.pdof.map(|p| momentum::force_angle_from_normal(normal, p)),
-            crush_angle: Some(xi_r),
-            crush_energy: Some(c.energy),
-            oblique_factor: Some(c.factor),
-            energy_equivalent_speed: Some((2.0 * c.energy / v.mass).sqrt()),
-            mean_crush: Some(c.mean),
-            reconstructed_crush: None,
-            crush_centroid: Some(centroid),
-            lever_arm: Some(h),
-            effective_mass_factor: Some(damage::effective_mass_factor(h, v.yaw_radius)),
-            delta_v: None,
-            yaw_rate: None,
-            impact_speed: None,
-            crosswise_residual: None,
-            crush_force: Some(c.force),
-        };
-        crushes[i] = c;
+        (vehicles[i], crushes[i]) = vehicle_crush(case, shared, i, damages[i], adopted[i], factor_mode)?;
     }
     // ε, R_s, the rebound factor and E* (`equivalent_energy`).
     let total_crush: f64 = crushes.iter().map(|c| c.mean).sum();
@@ -531,6 +425,123 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
         closing_speed_at_centroid: Some(inverse_mass_sum / (1.0 + eps)),
     };
     Some(Extras { damage_direction_trig })
+}
+
+/// The adopted force directions (`adopted_pdofs`): the momentum PDOFs
+/// when credible by Coulomb's law, else the estimates (limited); CRASH3's
+/// turn to make them colinear.
+fn adopted_pdofs(case: &Case, site: &SiteResult, damages: [&Damage; 2], limit: f64) -> [(f64, PdofSource); 2] {
+    let crash3 = case.mode == Mode::Crash3;
+    let credible = site
+        .vehicles
+        .iter()
+        .all(|o| o.force_angle_from_normal.is_some_and(|xi_r| xi_r.abs() <= limit));
+    let mut adopted = [(0.0, PdofSource::Normal); 2];
+    for i in 0..2 {
+        let d = damages[i];
+        let normal = d.surface_normal();
+        let estimate = d
+            .pdof
+            .map(|p| (p, PdofSource::Estimated))
+            .unwrap_or((normal, PdofSource::Normal));
+        adopted[i] = match case.mode {
+            Mode::Crash3 => (estimate.0, PdofSource::Crash3Adjusted),
+            Mode::Revised => match site.vehicles[i].pdof {
+                Some(p) if credible => (p, PdofSource::Momentum),
+                _ => {
+                    let xi_r = momentum::force_angle_from_normal(normal, estimate.0);
+                    if xi_r.abs() > limit {
+                        (wrap(normal - limit.copysign(xi_r)), PdofSource::EstimatedLimited)
+                    } else {
+                        estimate
+                    }
+                }
+            },
+        };
+    }
+    if crash3 {
+        let space = |i: usize, p: f64| heading(&case.vehicles[i]) + p - PI;
+        let mis = wrap(space(0, adopted[0].0) - space(1, adopted[1].0) - PI);
+        if mis.abs() > 1e-12 {
+            let turn = (0.5 * mis).clamp(-7.5 * DEGREE, 7.5 * DEGREE);
+            adopted[0].0 = wrap(adopted[0].0 - turn);
+            adopted[1].0 = wrap(adopted[1].0 + turn);
+        }
+    }
+    adopted
+}
+
+/// One vehicle's crush, lever arm and γ (`vehicle_crush`, `crush_of`) at
+/// its adopted force direction; `None` where the oblique conversion fails.
+fn vehicle_crush(
+    case: &Case,
+    shared: &Shared,
+    i: usize,
+    d: &Damage,
+    (pdof, source): (f64, PdofSource),
+    factor_mode: bool,
+) -> Option<(DamageVehicle, Crush)> {
+    let crash3 = case.mode == Mode::Crash3;
+    let v = &case.vehicles[i];
+    let normal = d.surface_normal();
+    let xi_r = momentum::force_angle_from_normal(normal, pdof);
+    let stiffness = if crash3 {
+        super::damage_branch::crash3_stiffness(d.stiffness)
+    } else {
+        d.stiffness
+    };
+    let (widths, depths) = (d.profile.segment_widths(), d.profile.depths());
+    let part_width: f64 = widths.iter().sum();
+    let (e, f, cos, force_cos) = if factor_mode {
+        (
+            crush::crush_energy(stiffness, &d.profile),
+            crush::crash3_oblique_factor(xi_r, case.options.oblique_factor_cap),
+            1.0,
+            1.0, // cos 0: the force as measured
+        )
+    } else {
+        let trig = xi_r.sin_cos();
+        match crush::oblique_crush_energy_from_trig(stiffness, widths, depths, trig) {
+            Ok(e) => (e, 1.0, trig.1, trig.1),
+            Err(_) => return None,
+        }
+    };
+    // Summed over the one part as `crush_of` sums over the parts.
+    let (mut energy, mut factored, mut depth_area, mut width, mut force) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    energy += e;
+    factored += e * f;
+    depth_area += crush::crushed_area(widths, depths) / cos;
+    width += part_width;
+    force += crush::crush_force_from_cos(stiffness, widths, depths, force_cos);
+    let c = Crush {
+        energy,
+        factor: if energy > 0.0 { factored / energy } else { 1.0 },
+        mean: if width > 0.0 { depth_area / width } else { 0.0 },
+        force,
+    };
+    let centroid = shared.centroids[i];
+    let h = damage::lever_arm(centroid, pdof - PI);
+    let vehicle = DamageVehicle {
+        pdof: Some(pdof),
+        pdof_source: Some(source),
+        delta_v_direction: Some(wrap(pdof - PI - v.approach_sideslip)),
+        force_angle_estimated: d.pdof.map(|p| momentum::force_angle_from_normal(normal, p)),
+        crush_angle: Some(xi_r),
+        crush_energy: Some(c.energy),
+        oblique_factor: Some(c.factor),
+        energy_equivalent_speed: Some((2.0 * c.energy / v.mass).sqrt()),
+        mean_crush: Some(c.mean),
+        reconstructed_crush: None,
+        crush_centroid: Some(centroid),
+        lever_arm: Some(h),
+        effective_mass_factor: Some(damage::effective_mass_factor(h, v.yaw_radius)),
+        delta_v: None,
+        yaw_rate: None,
+        impact_speed: None,
+        crosswise_residual: None,
+        crush_force: Some(c.force),
+    };
+    Some((vehicle, c))
 }
 
 /// 2.2 from the trigonometry of the courses: (U_Δo, ξ_Δo), the direction
