@@ -307,17 +307,19 @@ fn readers_of<'a>(schema: &columns::Schema, columns: &[Column<'a>]) -> Result<Ve
     Ok(readers)
 }
 
+/// A text column's distinct values (`values[0]` is "") and their codes.
+type Dictionary = (Vec<String>, HashMap<String, u32>);
+
 /// One dictionary per text column, in row order: the tasks' own
 /// dictionaries merged and their codes rewritten to the merged ones.
 fn merge_dictionaries(
     done: Vec<(Vec<Vec<String>>, Stats)>,
     codes: &mut [Vec<u32>],
     rows: usize,
-) -> (Stats, Vec<(Vec<String>, HashMap<String, u32>)>) {
+) -> (Stats, Vec<Dictionary>) {
     let texts = codes.len();
     let mut stats = Stats::default();
-    let mut merged: Vec<(Vec<String>, HashMap<String, u32>)> =
-        (0..texts).map(|_| (vec![String::new()], HashMap::new())).collect();
+    let mut merged: Vec<Dictionary> = (0..texts).map(|_| (vec![String::new()], HashMap::new())).collect();
     for (t, (dictionaries, task_stats)) in done.into_iter().enumerate() {
         stats.merge(task_stats);
         let range = t * TASK_ROWS..((t + 1) * TASK_ROWS).min(rows);
