@@ -27,9 +27,10 @@ struct Crush {
     force: f64,
 }
 
-/// The force direction adopted by the damage branch (body PDOF, source).
-fn adopted_pdofs(case: &Case, site: &SiteResult, notes: &mut Notes) -> [(f64, PdofSource); 2] {
-    let limit = momentum::coulomb_limit(case.options.vehicle_friction);
+/// The force direction adopted by the damage branch (body PDOF, source),
+/// `limit` Coulomb's angle of the case's vehicle friction (2.4). The
+/// samplers' kernel calls it too (`fast.rs`), with messages off.
+pub(super) fn adopted_pdofs(case: &Case, site: &SiteResult, limit: f64, notes: &mut Notes) -> [(f64, PdofSource); 2] {
     let mut adopted = [(0.0, PdofSource::Normal); 2];
     // The estimates (or face normals) before any limiting, for the message.
     let mut estimates = [0.0; 2];
@@ -292,7 +293,12 @@ pub(super) fn damage_branch(
         o.crush_centroid = super::located_centroid(case, i);
     }
     let Some(movers) = movers(case, notes) else { return };
-    let adopted = adopted_pdofs(case, site, notes);
+    let adopted = adopted_pdofs(
+        case,
+        site,
+        momentum::coulomb_limit(case.options.vehicle_friction),
+        notes,
+    );
     let crushes = crush_all(case, movers, &adopted, &mut rec.vehicles, notes);
     if movers.iter().any(|&i| crushes[i].is_none()) {
         return;

@@ -31,11 +31,10 @@
 //! an oblique conversion that fails, no restitution from 2.7), it returns
 //! `false` and the sample is reconstructed in full.
 
-use super::{heading, DamageResult, DamageVehicle, PdofSource, Reconstruction, Separation, SiteResult, SiteVehicle};
+use super::{DamageResult, DamageVehicle, PdofSource, Reconstruction, Separation, SiteResult, SiteVehicle};
 use crate::angle::wrap;
 use crate::case::{Case, Damage, Mode, Oblique, ReboundFactor};
 use crate::uncertain::Target;
-use crate::units::DEGREE;
 use crate::{crush, damage, momentum, spin};
 use std::f64::consts::PI;
 
@@ -343,7 +342,14 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
         return None;
     };
     let damages = [d1, d2];
-    let adopted = adopted_pdofs(case, site, damages, limit);
+    // The branch's own choice of force directions; its warnings are not
+    // kept (a warning never changes a value).
+    let mut silent = super::Notes {
+        show: crate::warning::Show(case.units),
+        list: Vec::new(),
+        messages: false,
+    };
+    let adopted = super::damage_branch::adopted_pdofs(case, site, limit, &mut silent);
     let mut vehicles: [DamageVehicle; 2] = Default::default();
     let mut crushes = [Crush {
         energy: 0.0,
@@ -425,50 +431,6 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
         closing_speed_at_centroid: Some(inverse_mass_sum / (1.0 + eps)),
     };
     Some(Extras { damage_direction_trig })
-}
-
-/// The adopted force directions (`adopted_pdofs`): the momentum PDOFs
-/// when credible by Coulomb's law, else the estimates (limited); CRASH3's
-/// turn to make them colinear.
-fn adopted_pdofs(case: &Case, site: &SiteResult, damages: [&Damage; 2], limit: f64) -> [(f64, PdofSource); 2] {
-    let crash3 = case.mode == Mode::Crash3;
-    let credible = site
-        .vehicles
-        .iter()
-        .all(|o| o.force_angle_from_normal.is_some_and(|xi_r| xi_r.abs() <= limit));
-    let mut adopted = [(0.0, PdofSource::Normal); 2];
-    for i in 0..2 {
-        let d = damages[i];
-        let normal = d.surface_normal();
-        let estimate = d
-            .pdof
-            .map(|p| (p, PdofSource::Estimated))
-            .unwrap_or((normal, PdofSource::Normal));
-        adopted[i] = match case.mode {
-            Mode::Crash3 => (estimate.0, PdofSource::Crash3Adjusted),
-            Mode::Revised => match site.vehicles[i].pdof {
-                Some(p) if credible => (p, PdofSource::Momentum),
-                _ => {
-                    let xi_r = momentum::force_angle_from_normal(normal, estimate.0);
-                    if xi_r.abs() > limit {
-                        (wrap(normal - limit.copysign(xi_r)), PdofSource::EstimatedLimited)
-                    } else {
-                        estimate
-                    }
-                }
-            },
-        };
-    }
-    if crash3 {
-        let space = |i: usize, p: f64| heading(&case.vehicles[i]) + p - PI;
-        let mis = wrap(space(0, adopted[0].0) - space(1, adopted[1].0) - PI);
-        if mis.abs() > 1e-12 {
-            let turn = (0.5 * mis).clamp(-7.5 * DEGREE, 7.5 * DEGREE);
-            adopted[0].0 = wrap(adopted[0].0 - turn);
-            adopted[1].0 = wrap(adopted[1].0 + turn);
-        }
-    }
-    adopted
 }
 
 /// One vehicle's crush, lever arm and γ (`vehicle_crush`, `crush_of`) at
