@@ -266,7 +266,7 @@ fn run(mut case: Case, query: &str, scenes: &crash_case::Surveyed) -> Result<Val
     set_mode(&mut case, query)?;
     let (rec, agreement) = judged(&case, true);
     Ok(json!({
-        "result": crash_report::json::result(&case, &rec),
+        "result": crash_report::json::result_surveyed(&case, &rec, scenes),
         "svg": svgs(&case, &rec, scenes),
         "warning_help": warning_help(&rec),
         "agreement": agreement,
