@@ -4,8 +4,8 @@
 For every examples/*.toml (and, once, a pipe whose reader quits early): `crash run EX --json` (numbers equal to 1e-12
 relative, or 1e-12 absolute in the case's units for values that are
 rounding noise about 0, such as a stopped vehicle's impact speed: the two
-C libraries' sines differ in the last bit; 1e-9 for the simulation pair's
-survey spread, which comes from a finite-difference Jacobian; everything
+C libraries' sines differ in the last bit; 1e-9 for the simulation pairs,
+which come through a finite-difference Jacobian; everything
 else exactly), `crash run EX` and `crash compare EX`
 (text byte for byte, apart from line endings), and the exit codes. The
 Windows executable runs under Wine through scripts/windows/wine-runner.sh.
@@ -21,10 +21,10 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 RUNNER = ROOT / "scripts" / "windows" / "wine-runner.sh"
 TOLERANCE = 1e-12
-# The simulation pair's survey spread passes the survey through the
-# inverse's finite-difference Jacobian (relative step 1e-4), which turns
-# the two C libraries' last-bit differences (1e-16) into about 1e-11.
-FINITE_DIFFERENCE_KEYS = ("survey_sigma",)
+# The simulation pairs pass the survey through the inverse's
+# finite-difference Jacobian (relative step 1e-4), which turns the two C
+# libraries' last-bit differences (1e-16) into about 1e-11.
+FINITE_DIFFERENCE_PART = ".simulation_pairs["
 FINITE_DIFFERENCE_TOLERANCE = 1e-9
 
 
@@ -38,7 +38,7 @@ def same(a, b, path):
     if isinstance(a, bool) or isinstance(b, bool) or a is None or b is None:
         return None if a == b else f"{path}: {a!r} != {b!r}"
     if isinstance(a, (int, float)) and isinstance(b, (int, float)):
-        tol = FINITE_DIFFERENCE_TOLERANCE if path.rsplit(".", 1)[-1] in FINITE_DIFFERENCE_KEYS else TOLERANCE
+        tol = FINITE_DIFFERENCE_TOLERANCE if FINITE_DIFFERENCE_PART in path else TOLERANCE
         if a == b or math.isclose(a, b, rel_tol=tol, abs_tol=tol):
             return None
         return f"{path}: {a!r} != {b!r}"
