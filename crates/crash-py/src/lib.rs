@@ -228,7 +228,14 @@ fn run(py: Python<'_>, source: String, kind: &str, mode: Option<&str>) -> PyResu
     if let Some(m) = mode {
         loaded.case.mode = m;
     }
-    let value = py.detach(|| guarded(|| crash_report::json::result(&loaded.case, &judged(&loaded.case))))?;
+    // As `crash run --json`: with the simulation pairs of the case's scenes.
+    let value = py.detach(|| {
+        guarded(|| {
+            let scenes =
+                crash_case::parse_case_with_scenes(&loaded.text, loaded.format).map_or([None, None], |(_, s)| s);
+            crash_report::json::result_surveyed(&loaded.case, &judged(&loaded.case), &scenes)
+        })
+    })?;
     json_text(&value)
 }
 
