@@ -309,13 +309,7 @@ impl Stats {
                     if x > a.max {
                         a.max = x;
                     }
-                    // Branch-free: slot 0 below the range, 1..=BINS the
-                    // bins, BINS + 1 at or above it.
-                    const TOP: f64 = (BINS + 1) as f64;
-                    let t = (x - slot.lo) * slot.inv_width + 1.0;
-                    let t = if t > 0.0 { t } else { 0.0 };
-                    let t = if t < TOP { t } else { TOP };
-                    row[t as i32 as usize] += 1;
+                    row[bin(slot, x)] += 1;
                 }
                 Some(_) => a.non_finite += 1,
                 None => {
@@ -376,12 +370,7 @@ impl Stats {
                     if x > a.max {
                         a.max = x;
                     }
-                    // As in `push`: slot 0 below the range, BINS + 1 above.
-                    const TOP: f64 = (BINS + 1) as f64;
-                    let t = (x - slot.lo) * slot.inv_width + 1.0;
-                    let t = if t > 0.0 { t } else { 0.0 };
-                    let t = if t < TOP { t } else { TOP };
-                    row[t as i32 as usize] += 1;
+                    row[bin(slot, x)] += 1;
                 } else {
                     a.non_finite += 1;
                 }
@@ -557,7 +546,6 @@ impl Stats {
 /// held in registers across the block.
 #[inline]
 fn add_values(a: &mut Acc, slot: &Slot, row: &mut [u64], values: &[f64]) {
-    const TOP: f64 = (BINS + 1) as f64;
     let (mut n, mut sum, mut sum2, mut min, mut max, mut non_finite) = (a.n, a.sum, a.sum2, a.min, a.max, a.non_finite);
     let row: &mut [u64; ROW] = row.try_into().expect("a histogram row has ROW counts");
     for &x in values {
@@ -573,13 +561,21 @@ fn add_values(a: &mut Acc, slot: &Slot, row: &mut [u64], values: &[f64]) {
         // extremes (x is finite).
         min = if x < min { x } else { min };
         max = if x > max { x } else { max };
-        let t = (x - slot.lo) * slot.inv_width + 1.0;
-        let t = if t > 0.0 { t } else { 0.0 };
-        let t = if t < TOP { t } else { TOP };
-        // Through i32: f64 → i32 is one conversion, f64 → usize several.
-        row[t as i32 as usize] += 1;
+        row[bin(slot, x)] += 1;
     }
     (a.n, a.sum, a.sum2, a.min, a.max, a.non_finite) = (n, sum, sum2, min, max, non_finite);
+}
+
+/// The histogram slot of a finite `x`: 0 below the range, 1..=BINS the
+/// bins, BINS + 1 at or above it. Branch-free selects; through i32, since
+/// f64 → i32 is one conversion and f64 → usize several.
+#[inline(always)]
+fn bin(slot: &Slot, x: f64) -> usize {
+    const TOP: f64 = (BINS + 1) as f64;
+    let t = (x - slot.lo) * slot.inv_width + 1.0;
+    let t = if t > 0.0 { t } else { 0.0 };
+    let t = if t < TOP { t } else { TOP };
+    t as i32 as usize
 }
 
 fn code_bit(codes: &mut Vec<&'static str>, code: &'static str) -> u64 {
