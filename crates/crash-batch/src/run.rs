@@ -14,7 +14,7 @@ use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use crash_core::units::UnitSystem;
 use rayon::prelude::*;
 
-use crate::columns;
+use crate::columns::{self, Schema};
 use crate::error::{shorten, Error, ErrorKind, RowError};
 use crate::input::{self, json_text, Chunk, Ordered, Rows, Source};
 use crate::output::{self, encode_results, CsvSink, ResultColumn, Sink};
@@ -350,7 +350,23 @@ pub(crate) struct Engine<'s> {
     pub(crate) delimiter: Option<u8>,
 }
 
-impl Engine<'_> {
+impl<'s> Engine<'s> {
+    /// The engine of one run: its schema, mode and NHTSA cache, the result
+    /// columns it writes, the input's field delimiter (None: not text).
+    pub(crate) fn new(
+        schema: &'s Schema,
+        mode: Mode,
+        nhtsa: &'s NhtsaCache,
+        results: &'s [ResultColumn],
+        delimiter: Option<u8>,
+    ) -> Self {
+        Engine {
+            ctx: Context { schema, mode, nhtsa },
+            results,
+            delimiter,
+        }
+    }
+
     /// The one row computation of every input (a file's rows, a table in
     /// memory): the fields read and checked, the case built, reconstructed
     /// into `s.rec`. `false` when the row breaks a rule (its errors are in
@@ -780,15 +796,7 @@ pub fn run_batch(input: impl AsRef<Path>, output: impl AsRef<Path>, options: &Ba
         })?;
     let results = output::result_columns(schema.system);
     let nhtsa = NhtsaCache::default();
-    let engine = Engine {
-        ctx: Context {
-            schema: &schema,
-            mode: options.mode,
-            nhtsa: &nhtsa,
-        },
-        results: &results,
-        delimiter: header.delimiter,
-    };
+    let engine = Engine::new(&schema, options.mode, &nhtsa, &results, header.delimiter);
     let output_name = if to_stdout {
         "standard output".to_string()
     } else {

@@ -20,7 +20,7 @@ use crate::columns::{self, CaseColumn, Class, Role};
 use crate::error::Error;
 use crate::num::{self, Digits};
 use crate::output::{self, encode_results, Sink, Source};
-use crate::row::{number_text, Context, Field, NhtsaCache};
+use crate::row::{number_text, Field, NhtsaCache};
 use crate::run::{thread_pool, Engine, Scratch, Stats, Summary};
 
 /// Rows computed by one task of the thread pool.
@@ -410,15 +410,7 @@ pub fn run_table<N: AsRef<str>>(
     };
 
     let nhtsa = NhtsaCache::default();
-    let engine = Engine {
-        ctx: Context {
-            schema: &schema,
-            mode: options.mode,
-            nhtsa: &nhtsa,
-        },
-        results: &results,
-        delimiter: None,
-    };
+    let engine = Engine::new(&schema, options.mode, &nhtsa, &results, None);
     let (pool, threads) = thread_pool(options.threads)?;
     let units = schema.system;
     let texts = counts.2;

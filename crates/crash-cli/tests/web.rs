@@ -52,19 +52,25 @@ fn fake_engine(dir: &Path, module: &[u8]) {
 
 const EMPTY_MODULE: &[u8] = b"\0asm\x01\0\0\0";
 
-#[test]
-fn without_an_engine_it_says_how_to_build_one() {
-    let d = scratch("web-none");
+/// `crash web -o d/site --engine d/<engine>` fails with exit code 1: its
+/// message.
+fn refused(d: &Path, engine: &str) -> String {
     let out = crash()
         .args(["web", "-o"])
         .arg(d.join("site"))
         .arg("--engine")
-        .arg(d.join("no-such-folder"))
+        .arg(d.join(engine))
         .assert()
         .code(1)
         .get_output()
         .clone();
-    let err = String::from_utf8_lossy(&out.stderr);
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn without_an_engine_it_says_how_to_build_one() {
+    let d = scratch("web-none");
+    let err = refused(&d, "no-such-folder");
     assert!(
         err.contains("crash_wasm_bg.wasm") && err.contains("scripts/web/build.sh"),
         "{err}"
@@ -76,16 +82,7 @@ fn without_an_engine_it_says_how_to_build_one() {
 fn a_file_that_is_not_a_module_is_refused_by_name() {
     let d = scratch("web-broken");
     fake_engine(&d.join("engine"), b"<html>not wasm</html>");
-    let out = crash()
-        .args(["web", "-o"])
-        .arg(d.join("site"))
-        .arg("--engine")
-        .arg(d.join("engine"))
-        .assert()
-        .code(1)
-        .get_output()
-        .clone();
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(&d, "engine");
     assert!(
         err.contains("crash_wasm_bg.wasm") && err.contains("not a WebAssembly module"),
         "{err}"
@@ -130,15 +127,6 @@ fn it_writes_the_page_the_engine_and_the_examples() {
 
 // ---- in the browser ----
 
-fn chromium() -> Option<PathBuf> {
-    let candidates = [
-        std::env::var("CHROMIUM").ok(),
-        Some("/usr/bin/chromium".into()),
-        Some("/usr/bin/chromium-browser".into()),
-    ];
-    candidates.into_iter().flatten().map(PathBuf::from).find(|p| p.exists())
-}
-
 /// The built engine, or None (and why) when the test cannot run here.
 fn engine() -> Option<PathBuf> {
     let given = std::env::var_os("CRASH_WEB_ENGINE").map(PathBuf::from);
@@ -154,24 +142,6 @@ fn engine() -> Option<PathBuf> {
         return None;
     }
     Some(dir)
-}
-
-/// The flags of crates/crash-serve/tests/browser.rs (a root, offline,
-/// sandboxed machine).
-fn headless(bin: &Path, profile: &Path) -> std::process::Command {
-    let mut c = std::process::Command::new(bin);
-    c.args([
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-quic",
-        "--no-first-run",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-    ]);
-    c.arg(format!("--user-data-dir={}", profile.display()));
-    c
 }
 
 /// `a` and `b` are the same JSON: the same keys, strings, booleans and
@@ -257,14 +227,7 @@ fn pick(page: &mut cdp::Page, name: &str) {
 #[test]
 fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     let Some(engine) = engine() else { return };
-    let Some(bin) = chromium() else {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "chromium is required for the browser tests in CI"
-        );
-        eprintln!("chromium not found: the browser test of crash web is skipped");
-        return;
-    };
+    let Some(bin) = cdp::chromium() else { return };
     let d = scratch("web-site");
     let site = d.join("site");
     crash()
@@ -278,7 +241,7 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
     let engine_js = std::fs::metadata(site.join("engine.js")).unwrap().len();
     eprintln!("web: crash_wasm_bg.wasm {wasm_bytes} bytes after wasm-opt; engine.js (glue + base64) {engine_js} bytes");
 
-    let browser = cdp::Browser::launch(headless(&bin, &d.join("profile")));
+    let browser = cdp::Browser::launch(cdp::headless(&bin, &d.join("profile")));
     let mut page = browser.page();
     for domain in ["Runtime.enable", "Log.enable", "Page.enable"] {
         page.call(domain, json!({}));

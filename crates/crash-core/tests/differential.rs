@@ -372,6 +372,31 @@ fn ref_slide(x: &SpinIn, u_f: f64, t_f: f64, method: RefMethod) -> RefRunout {
     }
 }
 
+/// A spin result from the quadratic's (T, U_s, |ψ̇_s|), α1, the final
+/// translation (U_f, T_f) and ρ*.
+fn ref_spin(
+    x: &SpinIn,
+    (time, u_s, yaw): (f64, f64, f64),
+    alpha1: f64,
+    (u_f, t_f): (f64, f64),
+    rho: f64,
+    rounds: u32,
+    converged: bool,
+) -> RefRunout {
+    RefRunout {
+        method: RefMethod::Spin,
+        u_s,
+        yaw: yaw.copysign(x.psi),
+        time,
+        u_f,
+        t_f,
+        rho,
+        t1: ref_endwise(alpha1, yaw, x),
+        rounds,
+        converged,
+    }
+}
+
 const PLAIN_ROUNDS: u32 = 100_000;
 
 /// The paper's plain fixed-point iteration (revised mode): start α1 = α5 =
@@ -396,18 +421,7 @@ fn ref_revised(x: &SpinIn) -> Result<RefRunout, RefErr> {
             if u_s < 0.0 {
                 return Err(RefErr::NegativeSpeed);
             }
-            return Ok(RefRunout {
-                method: RefMethod::Spin,
-                u_s,
-                yaw: yaw.copysign(x.psi),
-                time: t,
-                u_f,
-                t_f,
-                rho,
-                t1: ref_endwise(a[1], yaw, x),
-                rounds: round,
-                converged: true,
-            });
+            return Ok(ref_spin(x, (t, u_s, yaw), a[1], (u_f, t_f), rho, round, true));
         }
         rho = next;
         last_step = step;
@@ -485,18 +499,7 @@ fn ref_crash3(x: &SpinIn) -> Crash3Ref {
     let by_trial = kept * 1000.0 >= 500.0;
     let small_angle = x.psi.abs() <= 20.0 * DEG;
     let ambiguous = !small_angle && by_radius != by_trial;
-    let spin_result = RefRunout {
-        method: RefMethod::Spin,
-        u_s,
-        yaw: yaw.copysign(x.psi),
-        time: t,
-        u_f,
-        t_f,
-        rho,
-        t1: ref_endwise(a[1], yaw, x),
-        rounds: walks,
-        converged,
-    };
+    let spin_result = ref_spin(x, (t, u_s, yaw), a[1], (u_f, t_f), rho, walks, converged);
     if by_radius || small_angle {
         let skid = RefRunout {
             method: RefMethod::Skid,

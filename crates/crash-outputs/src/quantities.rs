@@ -108,310 +108,61 @@ use Section::{Damage, Momentum, Separation};
 
 /// Per-vehicle quantities, in the report's order (JSON objects are keyed,
 /// so their order there does not matter).
+#[rustfmt::skip]
 pub const VEHICLE: &[Field<VehicleGet>] = &[
     // Separation, from the run-out.
-    f(
-        "separation_speed",
-        "U_s, separation speed",
-        "1.6a",
-        Speed,
-        Separation,
-        |r, i| r.separation[i].speed,
-    ),
-    f(
-        "separation_yaw_rate",
-        "ψ̇_s, separation yaw rate",
-        "1.6b",
-        YawRate,
-        Separation,
-        |r, i| r.separation[i].yaw_rate,
-    ),
-    nested(
-        "spin",
-        f("spin_time", "T, spin time", "1.6c", Time, Separation, |r, i| {
-            r.separation[i]
-                .runout
-                .filter(|r| r.method != crash_core::spin::RunoutMethod::Slide)
-                .map(|r| r.spin_time)
-        }),
-    ),
-    nested(
-        "spin",
-        f(
-            "post_spin_speed",
-            "U_f, post-spin speed",
-            "1.1",
-            Speed,
-            Separation,
-            |r, i| r.separation[i].runout.map(|r| r.post_spin_speed),
-        ),
-    ),
-    nested(
-        "spin",
-        f(
-            "post_spin_time",
-            "post-spin time U_f/θμg",
-            "1.1",
-            Time,
-            Separation,
-            |r, i| r.separation[i].runout.map(|r| r.post_spin_time),
-        ),
-    ),
-    nested(
-        "spin",
-        f(
-            "rho_star",
-            "ρ*, instant-centre radius (kin)",
-            "1.9",
-            Ratio,
-            Separation,
-            |r, i| r.separation[i].runout.map(|r| r.rho_star).filter(|x| x.is_finite()),
-        ),
-    ),
+    f("separation_speed", "U_s, separation speed", "1.6a", Speed, Separation, |r, i| r.separation[i].speed),
+    f("separation_yaw_rate", "ψ̇_s, separation yaw rate", "1.6b", YawRate, Separation, |r, i| r.separation[i].yaw_rate),
+    nested("spin", f("spin_time", "T, spin time", "1.6c", Time, Separation, |r, i| r.separation[i].runout.filter(|r| r.method != crash_core::spin::RunoutMethod::Slide).map(|r| r.spin_time))),
+    nested("spin", f("post_spin_speed", "U_f, post-spin speed", "1.1", Speed, Separation, |r, i| r.separation[i].runout.map(|r| r.post_spin_speed))),
+    nested("spin", f("post_spin_time", "post-spin time U_f/θμg", "1.1", Time, Separation, |r, i| r.separation[i].runout.map(|r| r.post_spin_time))),
+    nested("spin", f("rho_star", "ρ*, instant-centre radius (kin)", "1.9", Ratio, Separation, |r, i| r.separation[i].runout.map(|r| r.rho_star).filter(|x| x.is_finite()))),
     // Momentum solution.
-    f("impact_speed", "U_o, impact speed", "2.1", Speed, Momentum, |r, i| {
-        r.site.vehicles[i].impact_speed
-    }),
-    f("delta_v", "U_Δ, delta-V", "2.3", Speed, Momentum, |r, i| {
-        r.site.vehicles[i].delta_v
-    }),
-    f(
-        "delta_v_direction",
-        "ξ_Δ, delta-V direction from course",
-        "2.3",
-        Angle,
-        Momentum,
-        |r, i| r.site.vehicles[i].delta_v_direction,
-    ),
-    f(
-        "force_angle_from_normal",
-        "ξ_r, force angle from normal",
-        "2.4",
-        Angle,
-        Momentum,
-        |r, i| r.site.vehicles[i].force_angle_from_normal,
-    ),
-    f(
-        "lever_arm_site",
-        "h, force-line offset (momentum)",
-        "4.5a",
-        Length,
-        Momentum,
-        |r, i| r.site.vehicles[i].lever_arm,
-    ),
-    f("peak_force", "F, peak force", "2.5", Force, Momentum, |r, i| {
-        r.site.vehicles[i].peak_force
-    }),
+    f("impact_speed", "U_o, impact speed", "2.1", Speed, Momentum, |r, i| r.site.vehicles[i].impact_speed),
+    f("delta_v", "U_Δ, delta-V", "2.3", Speed, Momentum, |r, i| r.site.vehicles[i].delta_v),
+    f("delta_v_direction", "ξ_Δ, delta-V direction from course", "2.3", Angle, Momentum, |r, i| r.site.vehicles[i].delta_v_direction),
+    f("force_angle_from_normal", "ξ_r, force angle from normal", "2.4", Angle, Momentum, |r, i| r.site.vehicles[i].force_angle_from_normal),
+    f("lever_arm_site", "h, force-line offset (momentum)", "4.5a", Length, Momentum, |r, i| r.site.vehicles[i].lever_arm),
+    f("peak_force", "F, peak force", "2.5", Force, Momentum, |r, i| r.site.vehicles[i].peak_force),
     // Damage solution.
-    f(
-        "crush_angle",
-        "ξ_c, crush angle from normal",
-        "3.2c",
-        Angle,
-        Damage,
-        |r, i| r.damage.vehicles[i].crush_angle,
-    ),
-    f("crush_energy", "E_c, crush energy", "3.2b", Energy, Damage, |r, i| {
-        r.damage.vehicles[i].crush_energy
-    }),
-    f(
-        "oblique_factor",
-        "1 + tan² α (CRASH3 factor)",
-        "4.3b",
-        Ratio,
-        Damage,
-        |r, i| r.damage.vehicles[i].oblique_factor,
-    ),
-    f(
-        "energy_equivalent_speed",
-        "EES, energy-equivalent speed",
-        "",
-        Speed,
-        Damage,
-        |r, i| r.damage.vehicles[i].energy_equivalent_speed,
-    ),
-    f("mean_crush", "C*, mean crush", "3.3", Length, Damage, |r, i| {
-        r.damage.vehicles[i].mean_crush
-    }),
-    f("crush_force", "F_c', crush force", "3.5", Force, Damage, |r, i| {
-        r.damage.vehicles[i].crush_force
-    }),
-    nested(
-        "crush_centroid",
-        f("x", "crush centroid x (forward)", "", Length, Damage, |r, i| {
-            r.damage.vehicles[i].crush_centroid.map(|c| c.0)
-        }),
-    ),
-    nested(
-        "crush_centroid",
-        f("y", "crush centroid y (right)", "", Length, Damage, |r, i| {
-            r.damage.vehicles[i].crush_centroid.map(|c| c.1)
-        }),
-    ),
-    f("lever_arm", "h, force-line offset", "4.5a", Length, Damage, |r, i| {
-        r.damage.vehicles[i].lever_arm
-    }),
-    f(
-        "effective_mass_factor",
-        "γ, effective mass factor",
-        "4.5b",
-        Ratio,
-        Damage,
-        |r, i| r.damage.vehicles[i].effective_mass_factor,
-    ),
-    f("delta_v_damage", "U'_Δ, delta-V", "4.6a,b", Speed, Damage, |r, i| {
-        r.damage.vehicles[i].delta_v
-    }),
-    f(
-        "delta_v_direction_damage",
-        "ξ'_Δ, delta-V direction from course",
-        "",
-        Angle,
-        Damage,
-        |r, i| r.damage.vehicles[i].delta_v_direction,
-    ),
-    f(
-        "yaw_rate_damage",
-        "ψ̇'_s, separation yaw rate",
-        "4.6c",
-        YawRate,
-        Damage,
-        |r, i| r.damage.vehicles[i].yaw_rate,
-    ),
-    f(
-        "impact_speed_damage",
-        "U'_o, impact speed",
-        "5.1",
-        Speed,
-        Damage,
-        |r, i| r.damage.vehicles[i].impact_speed,
-    ),
-    f(
-        "crosswise_residual_damage",
-        "  crosswise residual",
-        "5.1",
-        Speed,
-        Damage,
-        |r, i| r.damage.vehicles[i].crosswise_residual,
-    ),
+    f("crush_angle", "ξ_c, crush angle from normal", "3.2c", Angle, Damage, |r, i| r.damage.vehicles[i].crush_angle),
+    f("crush_energy", "E_c, crush energy", "3.2b", Energy, Damage, |r, i| r.damage.vehicles[i].crush_energy),
+    f("oblique_factor", "1 + tan² α (CRASH3 factor)", "4.3b", Ratio, Damage, |r, i| r.damage.vehicles[i].oblique_factor),
+    f("energy_equivalent_speed", "EES, energy-equivalent speed", "", Speed, Damage, |r, i| r.damage.vehicles[i].energy_equivalent_speed),
+    f("mean_crush", "C*, mean crush", "3.3", Length, Damage, |r, i| r.damage.vehicles[i].mean_crush),
+    f("crush_force", "F_c', crush force", "3.5", Force, Damage, |r, i| r.damage.vehicles[i].crush_force),
+    nested("crush_centroid", f("x", "crush centroid x (forward)", "", Length, Damage, |r, i| r.damage.vehicles[i].crush_centroid.map(|c| c.0))),
+    nested("crush_centroid", f("y", "crush centroid y (right)", "", Length, Damage, |r, i| r.damage.vehicles[i].crush_centroid.map(|c| c.1))),
+    f("lever_arm", "h, force-line offset", "4.5a", Length, Damage, |r, i| r.damage.vehicles[i].lever_arm),
+    f("effective_mass_factor", "γ, effective mass factor", "4.5b", Ratio, Damage, |r, i| r.damage.vehicles[i].effective_mass_factor),
+    f("delta_v_damage", "U'_Δ, delta-V", "4.6a,b", Speed, Damage, |r, i| r.damage.vehicles[i].delta_v),
+    f("delta_v_direction_damage", "ξ'_Δ, delta-V direction from course", "", Angle, Damage, |r, i| r.damage.vehicles[i].delta_v_direction),
+    f("yaw_rate_damage", "ψ̇'_s, separation yaw rate", "4.6c", YawRate, Damage, |r, i| r.damage.vehicles[i].yaw_rate),
+    f("impact_speed_damage", "U'_o, impact speed", "5.1", Speed, Damage, |r, i| r.damage.vehicles[i].impact_speed),
+    f("crosswise_residual_damage", "  crosswise residual", "5.1", Speed, Damage, |r, i| r.damage.vehicles[i].crosswise_residual),
     // Shown another way in the report.
-    f("pdof_clock", "PDOF clock", "2.3", Ratio, Section::None, |r, i| {
-        r.site.vehicles[i].pdof.or(r.damage.vehicles[i].pdof).map(clock)
-    }),
-    f("pdof", "PDOF from momentum", "2.3", Angle, Section::None, |r, i| {
-        r.site.vehicles[i].pdof
-    }),
-    f(
-        "pdof_damage",
-        "PDOF used by the damage branch",
-        "",
-        Angle,
-        Section::None,
-        |r, i| r.damage.vehicles[i].pdof,
-    ),
-    f(
-        "force_angle_estimated",
-        "ξ_n − estimated PDOF",
-        "",
-        Angle,
-        Section::None,
-        |r, i| r.damage.vehicles[i].force_angle_estimated,
-    ),
+    f("pdof_clock", "PDOF clock", "2.3", Ratio, Section::None, |r, i| r.site.vehicles[i].pdof.or(r.damage.vehicles[i].pdof).map(clock)),
+    f("pdof", "PDOF from momentum", "2.3", Angle, Section::None, |r, i| r.site.vehicles[i].pdof),
+    f("pdof_damage", "PDOF used by the damage branch", "", Angle, Section::None, |r, i| r.damage.vehicles[i].pdof),
+    f("force_angle_estimated", "ξ_n − estimated PDOF", "", Angle, Section::None, |r, i| r.damage.vehicles[i].force_angle_estimated),
 ];
 
 /// Whole-case quantities.
+#[rustfmt::skip]
 pub const CASE: &[Field<CaseGet>] = &[
-    f("closing_speed", "U_Δo, closing speed", "2.2", Speed, Momentum, |r| {
-        r.site.closing_speed
-    }),
-    nested(
-        "separation_speed_at_centroid",
-        f(
-            "site",
-            "U_Δs, separation at crush centroids",
-            "2.6",
-            Speed,
-            Momentum,
-            |r| r.site.separation_speed_at_centroid,
-        ),
-    ),
-    nested(
-        "restitution",
-        f(
-            "site",
-            "ε, restitution from trajectories",
-            "2.7",
-            Ratio,
-            Momentum,
-            |r| r.site.restitution,
-        ),
-    ),
-    nested(
-        "restitution",
-        f("damage", "ε', restitution", "3.4", Ratio, Damage, |r| {
-            r.damage.restitution
-        }),
-    ),
-    f("scraping_factor", "R_s, scraping factor", "4.3b", Ratio, Damage, |r| {
-        r.damage.scraping_factor
-    }),
-    f("rebound_factor", "rebound factor", "4.3b", Ratio, Damage, |r| {
-        r.damage.rebound_factor
-    }),
-    f(
-        "equivalent_energy",
-        "E*, equivalent energy",
-        "4.3b",
-        Energy,
-        Damage,
-        |r| r.damage.equivalent_energy,
-    ),
-    nested(
-        "separation_speed_at_centroid",
-        f(
-            "damage",
-            "U'_Δs, separation at centroids",
-            "4.6d",
-            Speed,
-            Damage,
-            |r| r.damage.separation_speed_at_centroid,
-        ),
-    ),
-    f("closing_speed_damage", "closing speed", "2.2+5.1", Speed, Damage, |r| {
-        r.damage.closing_speed
-    }),
-    f(
-        "closing_speed_at_centroid_damage",
-        "ż_o, centroid closing speed",
-        "4.3a",
-        Speed,
-        Damage,
-        |r| r.damage.closing_speed_at_centroid,
-    ),
-    f(
-        "closing_direction",
-        "closing direction from ν_o1",
-        "2.2",
-        Angle,
-        Section::None,
-        |r| r.site.closing_direction,
-    ),
-    f(
-        "closing_direction_damage",
-        "closing direction from ν_o1",
-        "2.2+5.1",
-        Angle,
-        Section::None,
-        |r| r.damage.closing_direction,
-    ),
-    f(
-        "common_velocity_check",
-        "CRASH3 common-velocity check",
-        "",
-        Speed,
-        Section::None,
-        |r| r.site.common_velocity_check,
-    ),
+    f("closing_speed", "U_Δo, closing speed", "2.2", Speed, Momentum, |r| r.site.closing_speed),
+    nested("separation_speed_at_centroid", f("site", "U_Δs, separation at crush centroids", "2.6", Speed, Momentum, |r| r.site.separation_speed_at_centroid)),
+    nested("restitution", f("site", "ε, restitution from trajectories", "2.7", Ratio, Momentum, |r| r.site.restitution)),
+    nested("restitution", f("damage", "ε', restitution", "3.4", Ratio, Damage, |r| r.damage.restitution)),
+    f("scraping_factor", "R_s, scraping factor", "4.3b", Ratio, Damage, |r| r.damage.scraping_factor),
+    f("rebound_factor", "rebound factor", "4.3b", Ratio, Damage, |r| r.damage.rebound_factor),
+    f("equivalent_energy", "E*, equivalent energy", "4.3b", Energy, Damage, |r| r.damage.equivalent_energy),
+    nested("separation_speed_at_centroid", f("damage", "U'_Δs, separation at centroids", "4.6d", Speed, Damage, |r| r.damage.separation_speed_at_centroid)),
+    f("closing_speed_damage", "closing speed", "2.2+5.1", Speed, Damage, |r| r.damage.closing_speed),
+    f("closing_speed_at_centroid_damage", "ż_o, centroid closing speed", "4.3a", Speed, Damage, |r| r.damage.closing_speed_at_centroid),
+    f("closing_direction", "closing direction from ν_o1", "2.2", Angle, Section::None, |r| r.site.closing_direction),
+    f("closing_direction_damage", "closing direction from ν_o1", "2.2+5.1", Angle, Section::None, |r| r.damage.closing_direction),
+    f("common_velocity_check", "CRASH3 common-velocity check", "", Speed, Section::None, |r| r.site.common_velocity_check),
 ];
 
 /// The plain name of a row of the paired outputs

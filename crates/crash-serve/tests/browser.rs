@@ -19,37 +19,11 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn chromium() -> Option<PathBuf> {
-    let candidates = [
-        std::env::var("CHROMIUM").ok(),
-        Some("/usr/bin/chromium".into()),
-        Some("/usr/bin/chromium-browser".into()),
-    ];
-    let found = candidates.into_iter().flatten().map(PathBuf::from).find(|p| p.exists());
-    if found.is_none() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "chromium is required for the browser tests in CI (.ci/run installs it)"
-        );
-        eprintln!("chromium not found: browser end-to-end tests skipped (set CHROMIUM or install chromium)");
-    }
-    found
+    cdp::chromium()
 }
 
-/// The flags a root, offline, sandboxed machine needs (env/machines/rust.md).
-fn headless(bin: &PathBuf, profile: &str) -> Command {
-    let mut c = Command::new(bin);
-    c.args([
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-quic",
-        "--no-first-run",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-    ]);
-    c.arg(format!("--user-data-dir={}", artefacts().join(profile).display()));
-    c
+fn headless(bin: &std::path::Path, profile: &str) -> Command {
+    cdp::headless(bin, &artefacts().join(profile))
 }
 
 fn artefacts() -> PathBuf {

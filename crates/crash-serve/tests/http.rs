@@ -79,6 +79,16 @@ fn example() -> String {
     crash_case::TEMPLATE.to_string()
 }
 
+/// The entry of `outputs` named `name` in an mc or sensitivity answer.
+fn output<'a>(v: &'a Value, name: &str) -> &'a Value {
+    v["outputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|o| o["name"] == name)
+        .unwrap_or_else(|| panic!("{name} in the outputs"))
+}
+
 #[test]
 fn page_is_self_contained_html() {
     let addr = start();
@@ -203,12 +213,7 @@ fn monte_carlo() {
     assert_eq!(v["samples"], 2000);
     assert_eq!(v["seed"], 7);
     assert_eq!(v["inputs"].as_array().map(Vec::len), Some(1));
-    let speed = v["outputs"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|o| o["name"] == "vehicle[1].impact_speed")
-        .expect("vehicle[1].impact_speed");
+    let speed = output(&v, "vehicle[1].impact_speed");
     assert!(speed["mean"].as_f64().unwrap() > 0.0);
     assert!(speed["sd"].as_f64().unwrap() > 0.0);
 
@@ -328,12 +333,7 @@ fn sensitivity_and_refine() {
     let a = request(addr, "POST", "/api/sensitivity", UNCERTAIN.as_bytes());
     assert_eq!(a.status, 200, "{}", a.text());
     let v = a.json();
-    let speed = v["outputs"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|o| o["name"] == "vehicle[1].impact_speed")
-        .expect("vehicle[1].impact_speed");
+    let speed = output(&v, "vehicle[1].impact_speed");
     assert!(!speed["effects"].as_array().unwrap().is_empty());
     assert!(speed["effects"][0]["per_sd"].is_number());
 

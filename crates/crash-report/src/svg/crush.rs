@@ -219,13 +219,7 @@ impl<'a> Profile<'a> {
     /// above or below a front or rear), then the centroid inward of the
     /// face, then h on the far side of the mass centre from the foot.
     fn labels(&self, svg: &mut Svg, depths: &[Depth]) {
-        let (l, t, wd, ht) = self.fr.area;
-        let mut placer = Placer::new(Rect {
-            x0: l + 2.0,
-            y0: t + 2.0,
-            x1: l + wd - 2.0,
-            y1: t + ht - 2.0,
-        });
+        let mut placer = Placer::inside(self.fr.area, 2.0);
         let cm = self.fr.map((0.0, 0.0));
         placer.block(Rect::around(cm, 16.0, 16.0));
         let centroid = self.r.crush_centroid.map(|c| self.px(c));

@@ -133,6 +133,17 @@ impl Placer {
             segments: Vec::new(),
         }
     }
+    /// A placer for a plot area `(left, top, width, height)` less a
+    /// margin on every side.
+    pub fn inside(area: (f64, f64, f64, f64), margin: f64) -> Placer {
+        let (l, t, w, h) = area;
+        Placer::new(Rect {
+            x0: l + margin,
+            y0: t + margin,
+            x1: l + w - margin,
+            y1: t + h - margin,
+        })
+    }
     /// A mark or another fixed text labels must not cover.
     pub fn block(&mut self, r: Rect) {
         self.boxes.push(r);

@@ -573,13 +573,7 @@ impl<'a> Drawn<'a> {
     /// inside the rear half of each outline; each velocity beside its arrow;
     /// the later poses, the ends of rotation and the barrier.
     fn labels(&self, svg: &mut Svg) {
-        let (l, t, w, h) = self.fr.area;
-        let mut placer = Placer::new(Rect {
-            x0: l + 2.0,
-            y0: t + 2.0,
-            x1: l + w - 2.0,
-            y1: t + h - 2.0,
-        });
+        let mut placer = Placer::inside(self.fr.area, 2.0);
         placer.block(glyph_box(self.glyph));
         for (i, p) in self.placed() {
             placer.block(Rect::around(self.px(pt(&p.impact)), 11.0, 11.0));

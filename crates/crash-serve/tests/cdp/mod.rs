@@ -5,9 +5,47 @@
 use serde_json::{json, Value};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
+
+/// The system chromium (`CHROMIUM`, or Debian's), or None after saying so.
+/// In CI (where `CI` is set) it must be there, so that the browser tests
+/// cannot pass unrun.
+pub fn chromium() -> Option<PathBuf> {
+    let candidates = [
+        std::env::var("CHROMIUM").ok(),
+        Some("/usr/bin/chromium".into()),
+        Some("/usr/bin/chromium-browser".into()),
+    ];
+    let found = candidates.into_iter().flatten().map(PathBuf::from).find(|p| p.exists());
+    if found.is_none() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "chromium is required for the browser tests in CI (.ci/run installs it)"
+        );
+        eprintln!("chromium not found: browser end-to-end tests skipped (set CHROMIUM or install chromium)");
+    }
+    found
+}
+
+/// `bin` headless with the flags a root, offline, sandboxed machine needs
+/// (env/machines/rust.md), its profile in `profile`.
+pub fn headless(bin: &Path, profile: &Path) -> Command {
+    let mut c = Command::new(bin);
+    c.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+    ]);
+    c.arg(format!("--user-data-dir={}", profile.display()));
+    c
+}
 
 /// A headless chromium with remote debugging, killed when dropped.
 pub struct Browser {
