@@ -1,5 +1,7 @@
 //! The little linear algebra the refinement needs: a dense symmetric
-//! positive-definite solve (Cholesky) for systems of a few dozen unknowns.
+//! positive-definite solve (Cholesky) for systems of a few dozen unknowns,
+//! and the symmetric eigen-decomposition (cyclic Jacobi) of the verdict.
+//! Both are checked over random matrices of known spectrum (proptest).
 
 /// Solve A x = b for a symmetric positive-definite A (row-major, n × n).
 /// `None` when A is not positive definite.
@@ -135,6 +137,151 @@ mod tests {
             for j in 0..3 {
                 let r: f64 = (0..3).map(|k| l[k] * v[k][i] * v[k][j]).sum();
                 assert_relative_eq!(r, a[i * 3 + j], epsilon = 1e-12);
+            }
+        }
+    }
+
+    // ---- over random inputs (proptest) ----
+    //
+    // A matrix with a chosen spectrum, A = Q Λ Qᵀ with Q a product of
+    // random plane rotations (orthogonal by construction, written here
+    // separately from the solver's own rotations), so that the true
+    // eigenvalues are known: distinct, repeated, zero (rank-deficient,
+    // as the verdict's covariance of pair rows often is), negative, and
+    // spread over many orders of magnitude.
+
+    use proptest::prelude::*;
+
+    fn rotations(n: usize, angles: &[(usize, usize, f64)]) -> Vec<f64> {
+        let mut q = vec![0.0; n * n];
+        for i in 0..n {
+            q[i * n + i] = 1.0;
+        }
+        for &(i, j, t) in angles {
+            let (i, j) = (i % n, j % n);
+            if i == j {
+                continue;
+            }
+            let (c, s) = (t.cos(), t.sin());
+            for k in 0..n {
+                let (a, b) = (q[k * n + i], q[k * n + j]);
+                q[k * n + i] = c * a - s * b;
+                q[k * n + j] = s * a + c * b;
+            }
+        }
+        q
+    }
+
+    fn with_spectrum(q: &[f64], lambda: &[f64]) -> Vec<f64> {
+        let n = lambda.len();
+        let mut a = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                a[i * n + j] = (0..n).map(|k| q[i * n + k] * lambda[k] * q[j * n + k]).sum();
+            }
+        }
+        // Exactly symmetric, as the verdict's covariances are built.
+        for i in 0..n {
+            for j in 0..i {
+                a[j * n + i] = a[i * n + j];
+            }
+        }
+        a
+    }
+
+    /// Eigenvalues: from a few kinds of spectrum, scaled by 10^e.
+    fn spectrum() -> impl Strategy<Value = Vec<f64>> {
+        (1usize..=12, -6i32..=6, 0u8..4).prop_flat_map(|(n, e, kind)| {
+            let scale = 10f64.powi(e);
+            prop::collection::vec(-1.0f64..1.0, n).prop_map(move |u| {
+                u.iter()
+                    .enumerate()
+                    .map(|(k, &x)| {
+                        scale
+                            * match kind {
+                                0 => x,              // any sign
+                                1 => x.abs() + 1e-3, // positive definite
+                                2 => {
+                                    if k % 3 == 0 {
+                                        0.0
+                                    } else {
+                                        x.abs()
+                                    }
+                                } // rank-deficient
+                                _ => {
+                                    if k % 2 == 0 {
+                                        0.5
+                                    } else {
+                                        x
+                                    }
+                                } // repeated values
+                            }
+                    })
+                    .collect()
+            })
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(400))]
+
+        #[test]
+        fn eigen_recovers_a_known_spectrum(
+            lambda in spectrum(),
+            angles in prop::collection::vec((0usize..12, 0usize..12, -3.2f64..3.2), 0..40),
+        ) {
+            let n = lambda.len();
+            let a = with_spectrum(&rotations(n, &angles), &lambda);
+            let (values, vectors) = symmetric_eigen(&a, n);
+            let big = lambda.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
+            // The eigenvalues, sorted, are the chosen ones.
+            let (mut got, mut want) = (values.clone(), lambda.clone());
+            got.sort_by(f64::total_cmp);
+            want.sort_by(f64::total_cmp);
+            for (g, w) in got.iter().zip(&want) {
+                prop_assert!((g - w).abs() <= 1e-12 * big * n as f64, "eigenvalue {g} for {w} (n {n})");
+            }
+            // The vectors are orthonormal and rebuild A.
+            for k in 0..n {
+                for l in 0..n {
+                    let dot: f64 = (0..n).map(|i| vectors[k][i] * vectors[l][i]).sum();
+                    let want = if k == l { 1.0 } else { 0.0 };
+                    prop_assert!((dot - want).abs() <= 1e-12 * n as f64, "v{k}·v{l} = {dot}");
+                }
+            }
+            for i in 0..n {
+                for j in 0..n {
+                    let r: f64 = (0..n).map(|k| values[k] * vectors[k][i] * vectors[k][j]).sum();
+                    prop_assert!((r - a[i * n + j]).abs() <= 1e-12 * big * n as f64, "A[{i}][{j}] {} rebuilt as {r}", a[i * n + j]);
+                }
+            }
+        }
+
+        #[test]
+        fn cholesky_solves_positive_definite_systems_and_refuses_the_rest(
+            lambda in spectrum(),
+            angles in prop::collection::vec((0usize..12, 0usize..12, -3.2f64..3.2), 0..40),
+            b in prop::collection::vec(-10.0f64..10.0, 12),
+        ) {
+            let n = lambda.len();
+            let a = with_spectrum(&rotations(n, &angles), &lambda);
+            let b = &b[..n];
+            let least = lambda.iter().fold(f64::INFINITY, |m, x| m.min(*x));
+            let big = lambda.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            match cholesky_solve(&a, b) {
+                Some(x) => {
+                    // A x = b, to the conditioning of A.
+                    prop_assert!(least > 0.0 || least.abs() <= 1e-12 * big, "solved an indefinite A (λ_min {least})");
+                    let cond = big / least.max(f64::MIN_POSITIVE);
+                    if cond < 1e8 {
+                        for i in 0..n {
+                            let r: f64 = (0..n).map(|j| a[i * n + j] * x[j]).sum();
+                            prop_assert!((r - b[i]).abs() <= 1e-13 * cond * (1.0 + b[i].abs()) * n as f64, "row {i}: {r} for {}", b[i]);
+                        }
+                    }
+                }
+                // Refused only when A is not (numerically) positive definite.
+                None => prop_assert!(least <= 1e-10 * big, "refused a positive-definite A (λ_min {least}, λ_max {big})"),
             }
         }
     }
