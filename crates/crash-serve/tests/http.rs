@@ -81,9 +81,8 @@ fn example() -> String {
 
 /// The entry of `outputs` named `name` in an mc or sensitivity answer.
 fn output<'a>(v: &'a Value, name: &str) -> &'a Value {
-    v["outputs"]
-        .as_array()
-        .unwrap()
+    let outputs = v["outputs"].as_array().expect("outputs");
+    outputs
         .iter()
         .find(|o| o["name"] == name)
         .unwrap_or_else(|| panic!("{name} in the outputs"))
