@@ -29,6 +29,8 @@ pub(crate) enum Class {
     StiffnessB,
     /// Stiffness G, force.
     StiffnessG,
+    /// A time (an event data recorder's).
+    Time,
     /// A pure number (friction, braking fraction).
     Number,
     /// Text (name, face, class, vehicle query, mode).
@@ -75,6 +77,7 @@ const B_UNITS: &[Unit] = &[
     unit("kn_m2", 1e3, SI),
 ];
 const G_UNITS: &[Unit] = &[unit("lb", POUND_FORCE, US), unit("n", 1.0, SI), unit("kn", 1e3, SI)];
+const TIME_UNITS: &[Unit] = &[unit("s", 1.0, None), unit("ms", 1e-3, None)];
 
 impl Class {
     /// The units a column of this class may end with; empty for unitless.
@@ -89,6 +92,7 @@ impl Class {
             Class::StiffnessA => A_UNITS,
             Class::StiffnessB => B_UNITS,
             Class::StiffnessG => G_UNITS,
+            Class::Time => TIME_UNITS,
             Class::Number | Class::Text => &[],
         }
     }
@@ -133,10 +137,19 @@ pub(crate) enum Slot {
     Class,
     NhtsaVehicle,
     NhtsaIntercept,
+    EdrSpeed,
+    EdrTime,
+    EdrDeceleration,
+    EdrImpactSpeed,
+    EdrLongitudinal,
+    EdrLateral,
+    EdrWindow,
+    EdrRecordsLateral,
+    EdrComplete,
 }
 
 /// Number of [`Slot`]s.
-pub(crate) const SLOTS: usize = Slot::NhtsaIntercept as usize + 1;
+pub(crate) const SLOTS: usize = Slot::EdrComplete as usize + 1;
 
 /// The crush slots C1 … C6, in order.
 pub(crate) const CRUSH: [Slot; 6] = [Slot::C1, Slot::C2, Slot::C3, Slot::C4, Slot::C5, Slot::C6];
@@ -315,6 +328,60 @@ pub(crate) const QUANTITIES: &[Quantity] = &[
         Slot::NhtsaIntercept,
         Class::Speed,
         "assumed intercept V_o for nhtsa_vehicle, ≥ 0 and < 30 mph (default 5 mph)",
+    ),
+    q(
+        &["edr_speed"],
+        Slot::EdrSpeed,
+        Class::Speed,
+        "event data recorder: pre-crash speed, ≥ 0 (with edr_time_before_impact)",
+    ),
+    q(
+        &["edr_time_before_impact"],
+        Slot::EdrTime,
+        Class::Time,
+        "how long before impact edr_speed was recorded, ≥ 0",
+    ),
+    q(
+        &["edr_deceleration"],
+        Slot::EdrDeceleration,
+        Class::Number,
+        "braking between edr_speed and impact, in g, 0–2 (default 0)",
+    ),
+    q(
+        &["edr_impact_speed"],
+        Slot::EdrImpactSpeed,
+        Class::Speed,
+        "the recorder's speed at impact, ≥ 0 (instead of edr_speed)",
+    ),
+    q(
+        &["edr_delta_v_longitudinal"],
+        Slot::EdrLongitudinal,
+        Class::Speed,
+        "maximum longitudinal delta-V, forward + (a frontal impact is −)",
+    ),
+    q(
+        &["edr_delta_v_lateral"],
+        Slot::EdrLateral,
+        Class::Speed,
+        "maximum lateral delta-V, to the right + (an impact on the right is −)",
+    ),
+    q(
+        &["edr_window"],
+        Slot::EdrWindow,
+        Class::Time,
+        "delta-V recording window, > 0 (default 250 ms)",
+    ),
+    q(
+        &["edr_records_lateral"],
+        Slot::EdrRecordsLateral,
+        Class::Text,
+        "true or false (yes, no): the recorder records a lateral delta-V (default true)",
+    ),
+    q(
+        &["edr_complete"],
+        Slot::EdrComplete,
+        Class::Text,
+        "true or false (yes, no): the event was recorded complete (default true)",
     ),
 ];
 

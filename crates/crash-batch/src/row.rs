@@ -361,6 +361,17 @@ fn slot_of(key: Key) -> Slot {
         Key::Face => Slot::Face,
         Key::Class => Slot::Class,
         Key::TestsVehicle | Key::Stiffness => Slot::NhtsaVehicle,
+        Key::EdrSpeed => Slot::EdrSpeed,
+        Key::EdrTime => Slot::EdrTime,
+        Key::EdrDeceleration => Slot::EdrDeceleration,
+        Key::EdrImpactSpeed => Slot::EdrImpactSpeed,
+        Key::EdrLongitudinal => Slot::EdrLongitudinal,
+        Key::EdrLateral => Slot::EdrLateral,
+        Key::EdrWindow => Slot::EdrWindow,
+        Key::EdrRecordsLateral => Slot::EdrRecordsLateral,
+        Key::EdrComplete => Slot::EdrComplete,
+        // The recorder as a whole: reported at its speed, the first value it lacks.
+        Key::Edr => Slot::EdrSpeed,
         Key::Mode => unreachable!("the mode is the row's (Check::val)"),
     }
 }

@@ -439,6 +439,16 @@ impl TreeFields<'_, '_> {
             SeparationCourse => "separation_course",
             Name => "name",
             Mode => "mode",
+            EdrSpeed => "speed",
+            EdrTime => "time_before_impact",
+            EdrDeceleration => "deceleration",
+            EdrImpactSpeed => "impact_speed",
+            EdrLongitudinal => "delta_v_longitudinal",
+            EdrLateral => "delta_v_lateral",
+            EdrWindow => "window",
+            EdrRecordsLateral => "records_lateral",
+            EdrComplete => "complete",
+            Edr => "",
         }
     }
 
@@ -448,8 +458,8 @@ impl TreeFields<'_, '_> {
         let path = self.section.path_of(name);
         let node = self.section.get(name);
         match key {
-            // The stiffness table itself.
-            crate::source::Key::Stiffness => (
+            // The stiffness table or the recorder's table itself.
+            crate::source::Key::Stiffness | crate::source::Key::Edr => (
                 self.section.path.to_string(),
                 Node::Table(self.section.entries.to_vec()).render(),
             ),

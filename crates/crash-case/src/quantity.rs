@@ -123,6 +123,9 @@ const UNITS: &[(&str, Dimension, f64)] = {
         ("1/s", SpeedPerLength, 1.0),
         ("/s", SpeedPerLength, 1.0),
         ("s^-1", SpeedPerLength, 1.0),
+        // times (an event data recorder's, issue 12)
+        ("s", Time, 1.0),
+        ("ms", Time, 0.001),
         // pure numbers
         ("%", Ratio, 0.01),
     ]
@@ -144,7 +147,7 @@ fn hint(dim: Dimension) -> &'static str {
         Inertia => "lb·ft·s^2, kg·m^2",
         SpeedPerLength => "mph/in, km/h/cm, m/s/m, 1/s",
         Ratio => "a bare number, or %",
-        Time => "s",
+        Time => "s, ms",
     }
 }
 

@@ -98,6 +98,19 @@ const SITE_KEYS: &[Key] = &[
     Key::Braking,
 ];
 
+/// The keys whose presence means the vehicle has an event data recorder.
+const EDR_KEYS: &[Key] = &[
+    Key::EdrSpeed,
+    Key::EdrTime,
+    Key::EdrDeceleration,
+    Key::EdrImpactSpeed,
+    Key::EdrLongitudinal,
+    Key::EdrLateral,
+    Key::EdrWindow,
+    Key::EdrRecordsLateral,
+    Key::EdrComplete,
+];
+
 /// The most crush points of a row: C1 … C6.
 pub const CRUSH_POINTS: usize = 6;
 
@@ -135,6 +148,7 @@ struct VehicleIn {
     separation_yaw_rate: Option<f64>,
     trajectory: Option<Trajectory>,
     damage: Option<DamageIn>,
+    recorder: Option<crash_core::edr::Recorder>,
 }
 
 /// Both results of a check, or the first failure, keeping every error reported.
@@ -170,8 +184,14 @@ fn vehicle<F: Flat>(f: &mut F, lookup: &impl Fn(&str, f64) -> Result<Stiffness, 
     } else {
         Ok(None)
     };
+    let recorder = if any(f, EDR_KEYS) {
+        recorder(f).map(Some)
+    } else {
+        Ok(None)
+    };
     let (mass, front_axle, rear_axle, yaw_radius, length, width, overhang) =
         all!(mass, a, b, k, length, width, overhang)?;
+    let recorder = recorder?;
     let (sideslip, separation_course, separation_speed, separation_yaw_rate, trajectory, damage) = all!(
         sideslip,
         separation_course,
@@ -196,7 +216,17 @@ fn vehicle<F: Flat>(f: &mut F, lookup: &impl Fn(&str, f64) -> Result<Stiffness, 
         separation_yaw_rate,
         trajectory,
         damage,
+        recorder,
     })
+}
+
+/// The event data recorder as a row's columns give it (the shared rules:
+/// `source::recorder`); its yes/no columns as words, default true.
+fn recorder<F: Flat>(f: &mut F) -> Read<crash_core::edr::Recorder, F> {
+    let lateral = f.word::<bool>(Key::EdrRecordsLateral).map(|b| b.unwrap_or(true));
+    let complete = f.word::<bool>(Key::EdrComplete).map(|b| b.unwrap_or(true));
+    let (lateral, complete) = (lateral?, complete?);
+    source::recorder(f, lateral, complete)
 }
 
 /// The run-out as its keys give it; μ required, θ default 1.
@@ -509,6 +539,7 @@ pub fn case<F: Flat>(
         v.trajectory = given.trajectory;
         v.stopped = false;
         v.fixed = false;
+        v.recorder = given.recorder;
         let Some(d) = given.damage else {
             spare.profiles[i] = kept;
             continue;

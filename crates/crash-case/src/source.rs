@@ -88,6 +88,26 @@ pub enum Key {
     Name,
     /// `mode`: the case's mode word (not a vehicle's).
     Mode,
+    /// `edr.speed`: the recorder's pre-crash speed.
+    EdrSpeed,
+    /// `edr.time_before_impact`: when the speed was recorded.
+    EdrTime,
+    /// `edr.deceleration`: the braking (in g) between then and impact.
+    EdrDeceleration,
+    /// `edr.impact_speed`: the recorder's speed at impact, given directly.
+    EdrImpactSpeed,
+    /// `edr.delta_v_longitudinal`: the maximum longitudinal delta-V.
+    EdrLongitudinal,
+    /// `edr.delta_v_lateral`: the maximum lateral delta-V.
+    EdrLateral,
+    /// `edr.window`: the delta-V recording window.
+    EdrWindow,
+    /// `edr.records_lateral`: whether the recorder records a lateral delta-V.
+    EdrRecordsLateral,
+    /// `edr.complete`: whether the event was recorded complete.
+    EdrComplete,
+    /// `edr`: the recorder as a whole.
+    Edr,
 }
 
 impl Key {
@@ -104,6 +124,9 @@ impl Key {
             Key::SpinDistance | Key::FinalDistance => (Length, Ground),
             Key::SeparationSpeed | Key::TestsIntercept => (Dimension::Speed, Vehicle),
             Key::SeparationYawRate => (Dimension::YawRate, Vehicle),
+            Key::EdrSpeed | Key::EdrImpactSpeed | Key::EdrLongitudinal | Key::EdrLateral => (Dimension::Speed, Vehicle),
+            Key::EdrTime | Key::EdrWindow => (Dimension::Time, Vehicle),
+            Key::EdrDeceleration | Key::EdrRecordsLateral | Key::EdrComplete | Key::Edr => (Dimension::Ratio, Vehicle),
             Key::StiffnessA => (Dimension::ForcePerLength, Vehicle),
             Key::StiffnessB => (Dimension::ForcePerArea, Vehicle),
             Key::StiffnessG => (Dimension::Force, Vehicle),
@@ -570,4 +593,99 @@ pub fn pdof_rule<F: Fields>(f: &mut F, pdof: f64, normal: f64, surface: &str) ->
         None => Ok(()),
         Some(rule) => Err(f.broken(Key::Pdof, rule, Fault::Inconsistent)),
     }
+}
+
+/// A vehicle's event data recorder (`[vehicle.edr]`, issue 12), its rules
+/// written once for a case file and a batch row: a speed ≥ 0, either
+/// before impact (with the time before impact ≥ 0, a recording time after
+/// impact refused, and the deceleration 0–2 g, default 0) or at impact
+/// (`impact_speed`, not with those); delta-V components of any sign, a
+/// lateral one only from a recorder that records it (`records_lateral`,
+/// default true); the window > 0 (default 250 ms, 49 CFR § 563.7); at least
+/// a speed or a delta-V. `complete` (default true) and `records_lateral`
+/// are read by the source (a case file's true/false, a row's word).
+#[inline]
+pub fn recorder<F: Fields>(f: &mut F, records_lateral: bool, complete: bool) -> Read<crash_core::edr::Recorder, F> {
+    use crash_core::edr::{Recorder, DELTA_V_WINDOW};
+    use crash_core::units::G;
+    let speed = f.number(Key::EdrSpeed, Interval::NON_NEGATIVE);
+    let time = f.number(Key::EdrTime, Interval::ANY);
+    let deceleration = f.number(Key::EdrDeceleration, Interval::ANY);
+    let at_impact = f.number(Key::EdrImpactSpeed, Interval::NON_NEGATIVE);
+    let longitudinal = f.number(Key::EdrLongitudinal, Interval::ANY);
+    let lateral = f.number(Key::EdrLateral, Interval::ANY);
+    let window = f.number(Key::EdrWindow, Interval::ANY);
+    let mut failed: Option<F::Reported> = None;
+    let mut fail = |f: &mut F, key: Key, rule: String, fault: Fault| {
+        failed = Some(f.broken(key, rule, fault));
+    };
+    if let Ok(Some(t)) = time {
+        if t < 0.0 {
+            fail(f, Key::EdrTime, "a recording time after impact: the pre-crash speed is recorded before impact, so the time before impact must be ≥ 0 s".into(), Fault::OutOfRange);
+        }
+    }
+    if let Ok(Some(a)) = deceleration {
+        if !(0.0..=2.0).contains(&a) {
+            fail(f, Key::EdrDeceleration, "the braking between the recorded speed and impact is a deceleration in g: must be ≥ 0 and ≤ 2".into(), Fault::OutOfRange);
+        }
+    }
+    if let Ok(Some(w)) = window {
+        if w <= 0.0 {
+            fail(f, Key::EdrWindow, "the recording window is a duration from the start of the event: must be > 0 s (Part 563 requires 250 ms, or the end of the event plus 30 ms)".into(), Fault::OutOfRange);
+        }
+    }
+    if let (Ok(Some(_)), false) = (&lateral, records_lateral) {
+        fail(f, Key::EdrLateral, "a lateral delta-V from a recorder that records only longitudinal (records_lateral = false)".into(), Fault::Inconsistent);
+    }
+    if let Ok(Some(_)) = at_impact {
+        if matches!(speed, Ok(Some(_))) {
+            fail(f, Key::EdrImpactSpeed, "give the pre-crash speed (speed, time_before_impact, deceleration) or the speed at impact, not both".into(), Fault::Conflict);
+        } else {
+            for key in [Key::EdrTime, Key::EdrDeceleration] {
+                let given = match key {
+                    Key::EdrTime => matches!(time, Ok(Some(_))),
+                    _ => matches!(deceleration, Ok(Some(_))),
+                };
+                if given {
+                    fail(f, key, "belongs to a pre-crash speed (speed), not to a speed at impact (impact_speed)".into(), Fault::Conflict);
+                }
+            }
+        }
+    }
+    if !matches!(speed, Ok(Some(_))) && !matches!(at_impact, Ok(Some(_))) {
+        for (key, given) in [
+            (Key::EdrTime, matches!(time, Ok(Some(_)))),
+            (Key::EdrDeceleration, matches!(deceleration, Ok(Some(_)))),
+        ] {
+            if given && matches!(speed, Ok(None)) {
+                fail(f, key, "needs the recorded pre-crash speed (speed) it belongs to".into(), Fault::Inconsistent);
+            }
+        }
+    }
+    let nothing = [&speed, &at_impact, &longitudinal, &lateral]
+        .iter()
+        .all(|x| matches!(x, Ok(None)));
+    if nothing {
+        fail(f, Key::Edr, "gives neither a speed nor a delta-V: a recorder needs speed, impact_speed, delta_v_longitudinal or delta_v_lateral".into(), Fault::Inconsistent);
+    }
+    if let (Ok(Some(_)), Ok(None)) = (&speed, &time) {
+        let what = "how long before impact the pre-crash speed was recorded (0 to 5 s; 0 for the last sample at impact)";
+        failed = Some(f.missing(Key::EdrTime, what));
+    }
+    let (speed, time, deceleration, at_impact) = (speed?, time?, deceleration?, at_impact?);
+    let (longitudinal, lateral, window) = (longitudinal?, lateral?, window?);
+    if let Some(reported) = failed {
+        return Err(reported);
+    }
+    Ok(Recorder {
+        speed: speed.or(at_impact),
+        seconds_before_impact: time.unwrap_or(0.0),
+        deceleration: deceleration.unwrap_or(0.0) * G,
+        at_impact: at_impact.is_some(),
+        delta_v_longitudinal: longitudinal,
+        delta_v_lateral: lateral,
+        records_lateral,
+        window: window.unwrap_or(DELTA_V_WINDOW),
+        complete,
+    })
 }

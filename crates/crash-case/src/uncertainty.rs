@@ -49,7 +49,8 @@ const ALIASES: &[(&str, &str)] = &[
 pub const SUPPORTED: &str = "weight or mass, front_axle, rear_axle, yaw_radius, approach_course, \
     approach_sideslip, approach_yaw_rate, separation_course, separation_speed, separation_yaw_rate; \
     trajectory spin_angle, spin_distance, final_distance, friction, braking; damage width, crush[k], \
-    offset, pdof, scrape, stiffness A, B, G; options vehicle_friction, restitution";
+    offset, pdof, scrape, stiffness A, B, G; edr speed, impact_speed, delta_v_longitudinal, \
+    delta_v_lateral; options vehicle_friction, restitution";
 
 /// An uncertain input as read, before it is matched to the built case.
 #[derive(Clone, Debug)]
@@ -111,6 +112,9 @@ pub fn target_of(path: &str) -> Option<Target> {
         "damage.stiffness.A" => StiffnessA(i),
         "damage.stiffness.B" => StiffnessB(i),
         "damage.stiffness.G" => StiffnessG(i),
+        "edr.speed" | "edr.impact_speed" => RecorderSpeed(i),
+        "edr.delta_v_longitudinal" => RecorderLongitudinal(i),
+        "edr.delta_v_lateral" => RecorderLateral(i),
         _ => {
             let k = index(rest.strip_prefix("damage.crush[")?.strip_suffix(']')?)?;
             Crush(i, k.checked_sub(1)?)
@@ -272,6 +276,31 @@ pub(crate) fn read(
             Err(ctx.error(at, value, rule))
         }
     }
+}
+
+/// Record the uncertainty an input has by default (SI), unless the case
+/// gave it one at `path`: a normal of standard deviation `sd` about the
+/// value read, unbounded (a recorder's figures, 49 CFR § 563.8; issue 12).
+pub(crate) fn by_default(ctx: &mut Ctx, path: String, nominal: f64, sd: f64, dim: Dimension) {
+    let Some(target) = target_of(&path) else { return };
+    if ctx.uncertain.iter().any(|r| r.path == path) {
+        return;
+    }
+    let written = ctx.show(nominal, dim, LengthKind::Vehicle);
+    ctx.uncertain.push(Read {
+        path,
+        written,
+        target,
+        distribution: Distribution::Normal {
+            mean: nominal,
+            sd,
+            min: if matches!(target, Target::RecorderSpeed(_)) { 0.0 } else { f64::NEG_INFINITY },
+            max: f64::INFINITY,
+        },
+        nominal,
+        dimension: dim,
+        kind: LengthKind::Vehicle,
+    });
 }
 
 /// "unknown key in an uncertainty; did you mean "sd"?".

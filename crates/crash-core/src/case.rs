@@ -634,6 +634,8 @@ pub struct Vehicle {
     /// A rigid barrier or fixed object, not a vehicle: it does not move,
     /// has no mass to speak of in the momentum balance, and is not crushed.
     pub fixed: bool,
+    /// What its event data recorder reported (`[vehicle.edr]`), if read.
+    pub recorder: Option<crate::edr::Recorder>,
 }
 
 impl Vehicle {
@@ -808,6 +810,7 @@ impl Vehicle {
             damage: None,
             stopped: false,
             fixed: false,
+            recorder: None,
         }
     }
 }

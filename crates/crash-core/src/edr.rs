@@ -3,15 +3,24 @@
 //! regulation requires of the recorded elements, and the equations that
 //! bring a recording to the reconstruction's quantities.
 //!
-//! Not yet read from case files nor paired with the branches: this module
-//! holds the pure parts (the figures of 49 CFR Part 563 and the three
-//! conversions), each tested against hand calculations.
+//! The pure parts (the figures of 49 CFR Part 563 and the conversions,
+//! each tested against hand calculations), what a case holds of a
+//! recorder ([`Recorder`], read from `[vehicle.edr]` by `crash-case`), the
+//! warnings its known limits call for ([`warn_inputs`]), and the triples
+//! recorder / site (2.1, 2.3) / damage (5.1, 4.6) judged against the
+//! recorder's accuracy ([`checks`], docs/edr.md).
 //!
 //! Axes are the recorders' own (SAE J211/J670, as Part 563 reports them):
 //! x forward, y to the right; a frontal impact gives a negative
 //! longitudinal delta-V, an impact on the right side a negative lateral one.
 
-use crate::units::KMH;
+use crate::agreement::PairKind;
+use crate::case::Case;
+use crate::reconstruct::{Notes, Reconstruction};
+use crate::uncertain::Target;
+use crate::units::{Dimension, KMH};
+use crate::warning::Code;
+use serde::Serialize;
 
 /// The accuracy a recorded element must have: its reported value lies
 /// within ±(relative |x| + absolute) of the true one, reported in steps of
@@ -146,6 +155,541 @@ pub fn body_components(delta_v: f64, pdof: f64) -> (f64, f64) {
     let (s, c) = pdof.sin_cos();
     (-delta_v * c, -delta_v * s)
 }
+
+
+/// What a vehicle's event data recorder reported (SI, the recorder's axes:
+/// x forward, y to the right), as `[vehicle.edr]` gives it.
+///
+/// Invariants kept by its builder (`crash-case`): every value finite; the
+/// speed ≥ 0, the time before impact ≥ 0 and ≤ [`PRE_CRASH_INTERVAL`], the
+/// deceleration ≥ 0 (all 0 for a speed at impact); the window > 0; no
+/// lateral delta-V when the recorder does not record one.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Recorder {
+    /// The speed recorded (m/s): the pre-crash sample, or the speed at
+    /// impact when [`Recorder::at_impact`].
+    pub speed: Option<f64>,
+    /// t, how long before impact the speed was recorded (s, ≥ 0).
+    pub seconds_before_impact: f64,
+    /// a, the deceleration between the sample and impact (m/s², ≥ 0).
+    pub deceleration: f64,
+    /// The speed was given at impact directly (`impact_speed`).
+    pub at_impact: bool,
+    /// Maximum longitudinal delta-V (m/s, forward positive).
+    pub delta_v_longitudinal: Option<f64>,
+    /// Maximum lateral delta-V (m/s, to the right positive).
+    pub delta_v_lateral: Option<f64>,
+    /// The recorder records a lateral delta-V.
+    pub records_lateral: bool,
+    /// The delta-V recording window (s), default [`DELTA_V_WINDOW`].
+    pub window: f64,
+    /// The event was recorded complete (the module says so).
+    pub complete: bool,
+}
+
+impl Default for Recorder {
+    fn default() -> Recorder {
+        Recorder {
+            speed: None,
+            seconds_before_impact: 0.0,
+            deceleration: 0.0,
+            at_impact: false,
+            delta_v_longitudinal: None,
+            delta_v_lateral: None,
+            records_lateral: true,
+            window: DELTA_V_WINDOW,
+            complete: true,
+        }
+    }
+}
+
+impl Recorder {
+    /// The impact speed the recording gives (m/s): the speed at impact, or
+    /// [`impact_speed_from_recorded`] of the pre-crash sample.
+    pub fn impact_speed(&self) -> Option<f64> {
+        let v = self.speed?;
+        Some(if self.at_impact {
+            v
+        } else {
+            impact_speed_from_recorded(v, self.seconds_before_impact, self.deceleration)
+        })
+    }
+}
+
+/// The recorded quantities that meet the branches' results.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RecorderQuantity {
+    /// U_o: the recorder's against 2.1 and 5.1.
+    ImpactSpeed,
+    /// ΔV_x: the recorder's against 2.3 and 4.6a,b resolved on the body axes.
+    DeltaVLongitudinal,
+    /// ΔV_y: as the longitudinal.
+    DeltaVLateral,
+}
+
+impl RecorderQuantity {
+    /// All three, in the order the outputs list them.
+    pub const ALL: [RecorderQuantity; 3] = [
+        RecorderQuantity::ImpactSpeed,
+        RecorderQuantity::DeltaVLongitudinal,
+        RecorderQuantity::DeltaVLateral,
+    ];
+
+    /// The JSON key.
+    pub const fn key(self) -> &'static str {
+        match self {
+            RecorderQuantity::ImpactSpeed => "impact_speed",
+            RecorderQuantity::DeltaVLongitudinal => "delta_v_longitudinal",
+            RecorderQuantity::DeltaVLateral => "delta_v_lateral",
+        }
+    }
+
+    /// The plain name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            RecorderQuantity::ImpactSpeed => "impact speed",
+            RecorderQuantity::DeltaVLongitudinal => "longitudinal delta-V",
+            RecorderQuantity::DeltaVLateral => "lateral delta-V",
+        }
+    }
+
+    /// The site branch's equation.
+    pub const fn site_equation(self) -> &'static str {
+        match self {
+            RecorderQuantity::ImpactSpeed => "2.1",
+            _ => "2.3",
+        }
+    }
+
+    /// The damage branch's equation for vehicle `i` (0, 1).
+    pub const fn damage_equation(self, i: usize) -> &'static str {
+        match (self, i) {
+            (RecorderQuantity::ImpactSpeed, _) => "5.1",
+            (_, 0) => "4.6a",
+            _ => "4.6b",
+        }
+    }
+
+    /// The uncertain input the recorder's value is ([`Target`]).
+    pub const fn target(self, i: usize) -> Target {
+        match self {
+            RecorderQuantity::ImpactSpeed => Target::RecorderSpeed(i),
+            RecorderQuantity::DeltaVLongitudinal => Target::RecorderLongitudinal(i),
+            RecorderQuantity::DeltaVLateral => Target::RecorderLateral(i),
+        }
+    }
+
+    /// The pair kind whose branch model errors apply.
+    const fn kind(self) -> PairKind {
+        match self {
+            RecorderQuantity::ImpactSpeed => PairKind::ImpactSpeed,
+            _ => PairKind::DeltaV,
+        }
+    }
+}
+
+/// One branch's value judged against the recorder's (SI).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Judged {
+    /// branch − recorder.
+    pub difference: f64,
+    /// √(σ_branch² + σ_recorder²).
+    pub sigma: f64,
+    /// k σ.
+    pub limit: f64,
+    /// |difference| > limit.
+    pub disagrees: bool,
+}
+
+/// Judge a branch's value against a recorder's.
+///
+/// Formula: disagrees ⇔ |branch − recorder| > k √(σ_branch² + σ_recorder²),
+/// σ_branch the branch's model error at `branch_scale` (the pair's
+/// [`crate::agreement::ModelError`]), σ_recorder the recorder's standard
+/// uncertainty (Part 563's accuracy by [`Accuracy::standard_uncertainty`],
+/// or the case's).
+/// Units: SI (m/s).
+/// Reference: as [`crate::agreement::judge`]; the accuracy 49 CFR § 563.8.
+///
+/// # Examples
+///
+/// 40 mph (17.88 m/s) from 2.1 against 42 mph recorded, σ_site 1 m/s and
+/// σ_recorder 0.18 m/s (√(1/3 + 1/12) km/h): σ = 1.016 m/s, 2σ = 2.03 m/s
+/// > 0.894 m/s, agreeing.
+///
+/// ```
+/// use crash_core::edr::judge_recorder;
+/// use crash_core::units::MPH;
+///
+/// let j = judge_recorder(40.0 * MPH, 1.0, 42.0 * MPH, 0.179_284, 2.0).unwrap();
+/// assert!((j.difference + 2.0 * MPH).abs() < 1e-12);
+/// assert!((j.sigma - 1.015_95).abs() < 1e-4 && !j.disagrees);
+/// ```
+pub fn judge_recorder(branch: f64, branch_sigma: f64, recorder: f64, recorder_sigma: f64, sigmas: f64) -> Option<Judged> {
+    if !(branch.is_finite() && recorder.is_finite() && branch_sigma.is_finite() && recorder_sigma.is_finite()) {
+        return None;
+    }
+    let difference = branch - recorder;
+    let sigma = branch_sigma.hypot(recorder_sigma);
+    let limit = sigmas * sigma;
+    Some(Judged {
+        difference,
+        sigma,
+        limit,
+        disagrees: difference.abs() > limit,
+    })
+}
+
+/// One row of the triple recorder / site / damage of one vehicle (SI).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct RecorderRow {
+    /// The vehicle (0, 1).
+    pub vehicle: usize,
+    /// Which quantity.
+    pub quantity: RecorderQuantity,
+    /// The recorder's value (an impact speed through
+    /// [`impact_speed_from_recorded`]; a delta-V as recorded).
+    pub recorder: f64,
+    /// Its standard uncertainty.
+    pub recorder_sigma: f64,
+    /// The site branch's value (2.1, or 2.3 on the body axes).
+    pub site: Option<f64>,
+    /// The damage branch's value (5.1, or 4.6a,b on the body axes).
+    pub damage: Option<f64>,
+    /// The site value judged against the recorder's (`None`: no site value,
+    /// or the site branch was solved with this recorded speed).
+    pub site_check: Option<Judged>,
+    /// The damage value judged against the recorder's.
+    pub damage_check: Option<Judged>,
+    /// The site branch used this recorded speed (a run-out was missing):
+    /// its value is the recorder's, not independent evidence.
+    pub site_from_recorder: bool,
+}
+
+/// The surplus of the momentum solution when one impact speed is recorded
+/// and both run-outs are known: the other vehicle's speed from momentum
+/// with the recorded one ([`crate::momentum::impact_speed_with_known`]) and
+/// the crosswise residual, which 2.1 with exact data leaves at 0 (SI).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct MomentumSurplus {
+    /// The vehicle whose impact speed is recorded (0, 1).
+    pub known: usize,
+    /// Its recorded impact speed.
+    pub known_speed: f64,
+    /// The other vehicle's impact speed from momentum with it.
+    pub other_speed: f64,
+    /// The momentum across the other's course left over (as a speed).
+    pub residual: f64,
+    /// The residual judged against 0 ([`judge_recorder`] with the spread
+    /// the recorder's σ and the site's model error give it).
+    pub check: Option<Judged>,
+}
+
+/// Every recorder row of a result and the momentum surplus.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct RecorderCheck {
+    /// The triples, vehicle 1's first, in the order of [`RecorderQuantity::ALL`].
+    pub rows: Vec<RecorderRow>,
+    /// The momentum surplus of each recorded impact speed.
+    pub surplus: Vec<MomentumSurplus>,
+}
+
+impl RecorderCheck {
+    /// True when a row or the surplus disagrees.
+    pub fn any_disagrees(&self) -> bool {
+        self.rows.iter().any(|r| {
+            r.site_check.is_some_and(|j| j.disagrees) || r.damage_check.is_some_and(|j| j.disagrees)
+        }) || self.surplus.iter().any(|s| s.check.is_some_and(|j| j.disagrees))
+    }
+}
+
+/// The standard uncertainty of a recorded value: the case's stated spread
+/// of that input (`case.uncertain`), else Part 563's accuracy.
+///
+/// Formula: u = sd of the stated distribution, or
+/// [`Accuracy::standard_uncertainty`] of [`SPEED_INDICATED`] or [`DELTA_V`].
+/// Units: m/s.
+/// Reference: 49 CFR § 563.8, Table III.
+pub fn recorder_sigma(case: &Case, target: Target, value: f64) -> f64 {
+    if let Some(u) = case.uncertain.iter().find(|u| u.target == target) {
+        return u.distribution.sd();
+    }
+    match target {
+        Target::RecorderSpeed(_) => SPEED_INDICATED.standard_uncertainty(value),
+        _ => DELTA_V.standard_uncertainty(value),
+    }
+}
+
+/// The vehicle whose recorded impact speed the site branch solves with,
+/// and that speed: when neither vehicle is stopped or fixed, exactly one
+/// separation speed is missing, both separation courses are known and a
+/// vehicle has a recorded impact speed (the other vehicle's first when both
+/// have: the one whose run-out is missing is then found from it).
+pub(crate) fn site_known_speed(case: &Case, speeds: [Option<f64>; 2], courses: [Option<f64>; 2]) -> Option<(usize, f64, usize)> {
+    let [v1, v2] = &case.vehicles;
+    if v1.stopped || v2.stopped || v1.fixed || v2.fixed || case.together {
+        return None;
+    }
+    if courses.iter().any(Option::is_none) {
+        return None;
+    }
+    let missing = match speeds {
+        [None, Some(_)] => 0,
+        [Some(_), None] => 1,
+        _ => return None,
+    };
+    let recorded = |i: usize| case.vehicles[i].recorder.as_ref().and_then(Recorder::impact_speed);
+    [1 - missing, missing]
+        .into_iter()
+        .find_map(|k| recorded(k).map(|u| (k, u, missing)))
+}
+
+/// The triples and the momentum surplus of a finished result.
+///
+/// Formula: per row [`judge_recorder`]; the delta-V components by
+/// [`body_components`] of each branch's (U_Δ, PDOF); σ_branch the case's
+/// model error of the impact-speed or delta-V pair (a component's at the
+/// branch's |U_Δ|); the surplus by [`crate::momentum::impact_speed_with_known`],
+/// its σ = √((M_k/M_m) |sin(ν_o,k − ν_o,m)| σ_recorder)² + σ_site(U_o,m)²).
+/// Units: SI.
+/// Reference: docs/edr.md; Fonda 2.1, 2.3, 4.6a,b, 5.1.
+pub fn checks(case: &Case, rec: &Reconstruction) -> RecorderCheck {
+    let mut out = RecorderCheck::default();
+    if case.vehicles.iter().all(|v| v.recorder.is_none()) {
+        return out;
+    }
+    let options = &case.options.agreement;
+    let sigmas = options.sigmas;
+    let judged = !options.is_off();
+    let site_known = site_known_speed(
+        case,
+        [rec.separation[0].speed, rec.separation[1].speed],
+        [rec.separation[0].course, rec.separation[1].course],
+    );
+    for (i, v) in case.vehicles.iter().enumerate() {
+        let Some(r) = &v.recorder else { continue };
+        let s = &rec.site.vehicles[i];
+        let d = &rec.damage.vehicles[i];
+        let components = |dv: Option<f64>, pdof: Option<f64>| Some(body_components(dv?, pdof?));
+        let site_c = components(s.delta_v, s.pdof);
+        let damage_c = components(d.delta_v, d.pdof);
+        for q in RecorderQuantity::ALL {
+            let (recorded, site, damage) = match q {
+                RecorderQuantity::ImpactSpeed => (r.impact_speed(), s.impact_speed, d.impact_speed),
+                RecorderQuantity::DeltaVLongitudinal => {
+                    (r.delta_v_longitudinal, site_c.map(|c| c.0), damage_c.map(|c| c.0))
+                }
+                RecorderQuantity::DeltaVLateral => (r.delta_v_lateral, site_c.map(|c| c.1), damage_c.map(|c| c.1)),
+            };
+            let Some(recorded) = recorded else { continue };
+            let recorder_sigma = recorder_sigma(case, q.target(i), recorded);
+            let tol = options.tolerance(q.kind());
+            let scale = |value: f64, magnitude: Option<f64>| match q {
+                RecorderQuantity::ImpactSpeed => value,
+                _ => magnitude.unwrap_or(value),
+            };
+            let from_recorder = q == RecorderQuantity::ImpactSpeed && site_known.is_some_and(|(k, _, _)| k == i);
+            let site_check = site.filter(|_| judged && !from_recorder).and_then(|x| {
+                judge_recorder(x, tol.site.sigma(scale(x, s.delta_v)), recorded, recorder_sigma, sigmas)
+            });
+            let damage_check = damage.filter(|_| judged).and_then(|x| {
+                judge_recorder(x, tol.damage.sigma(scale(x, d.delta_v)), recorded, recorder_sigma, sigmas)
+            });
+            out.rows.push(RecorderRow {
+                vehicle: i,
+                quantity: q,
+                recorder: recorded,
+                recorder_sigma,
+                site,
+                damage,
+                site_check,
+                damage_check,
+                site_from_recorder: from_recorder,
+            });
+        }
+        if let Some(surplus) = surplus(case, rec, i, r) {
+            out.surplus.push(surplus);
+        }
+    }
+    out
+}
+
+/// The momentum surplus of vehicle `k`'s recorded impact speed (see
+/// [`checks`]); `None` unless both separation velocities are known, no
+/// vehicle is stopped or fixed and the vehicles separated.
+fn surplus(case: &Case, rec: &Reconstruction, k: usize, r: &Recorder) -> Option<MomentumSurplus> {
+    let [v1, v2] = &case.vehicles;
+    if v1.stopped || v2.stopped || v1.fixed || v2.fixed || case.together {
+        return None;
+    }
+    let known_speed = r.impact_speed()?;
+    let sep = [
+        (rec.separation[0].speed?, rec.separation[0].course?),
+        (rec.separation[1].speed?, rec.separation[1].course?),
+    ];
+    let courses = [v1.approach_course, v2.approach_course];
+    let masses = [v1.mass, v2.mass];
+    let (other_speed, residual) = crate::momentum::impact_speed_with_known(sep, courses, masses, k, known_speed);
+    let m = 1 - k;
+    let options = &case.options.agreement;
+    let check = (!options.is_off()).then_some(()).and_then(|_| {
+        let lever = masses[k] / masses[m] * (courses[k] - courses[m]).sin().abs();
+        let from_recorder = lever * recorder_sigma(case, Target::RecorderSpeed(k), known_speed);
+        let site = options.tolerance(PairKind::ImpactSpeed).site.sigma(other_speed);
+        judge_recorder(residual, site, 0.0, from_recorder, options.sigmas)
+    });
+    Some(MomentumSurplus {
+        known: k,
+        known_speed,
+        other_speed,
+        residual,
+        check,
+    })
+}
+
+/// The estimated duration of the crash pulse of a vehicle from its own
+/// inputs: its deepest residual crush over its recorded speed change.
+///
+/// Formula: T ≈ 2 C_max / |ΔV|, |ΔV| = √(ΔV_x² + ΔV_y²): a constant
+/// deceleration that removes ΔV over the crush depth C_max takes 2 C/ΔV.
+/// Residual crush is less than the dynamic crush (rebound), so the estimate
+/// is low, and the warning it raises conservative. \[CHOICE\]
+/// Units: C in m, ΔV in m/s; returns s.
+/// Reference: uniform deceleration (s = ½ v t); docs/edr.md, Limits.
+///
+/// # Examples
+///
+/// 0.40 m of crush and 40 km/h (11.11 m/s): T = 0.8 / 11.11 = 72 ms.
+///
+/// ```
+/// use crash_core::edr::estimated_pulse;
+/// use crash_core::units::KMH;
+///
+/// assert!((estimated_pulse(0.40, 40.0 * KMH) - 0.072).abs() < 1e-12);
+/// ```
+pub fn estimated_pulse(crush: f64, delta_v: f64) -> f64 {
+    2.0 * crush / delta_v.abs()
+}
+
+/// The warnings a recording's known limits call for, from the inputs:
+/// an incomplete event, a window shorter than the estimated pulse, a speed
+/// under braking, a value at the end of its required range.
+pub(crate) fn warn_inputs(case: &Case, notes: &mut Notes) {
+    for (i, v) in case.vehicles.iter().enumerate() {
+        let Some(r) = &v.recorder else { continue };
+        let n = i + 1;
+        let has_delta_v = r.delta_v_longitudinal.is_some() || r.delta_v_lateral.is_some();
+        if has_delta_v && !r.complete {
+            notes.warn(Code::RecorderIncomplete, |_| {
+                format!("vehicle {n}: its recorder marks the event incomplete: the recorded delta-V may miss the end of the pulse (rebound) or a later event, and read low")
+            });
+        }
+        let dv = r.delta_v_longitudinal.unwrap_or(0.0).hypot(r.delta_v_lateral.unwrap_or(0.0));
+        let deepest = v.damage.as_ref().map_or(0.0, |d| d.crush().iter().fold(0.0f64, |a, &c| a.max(c)));
+        if has_delta_v && dv > 0.0 && deepest > 0.0 {
+            let pulse = estimated_pulse(deepest, dv);
+            if pulse > r.window {
+                notes.warn(Code::RecorderWindowShort, |show| {
+                    format!(
+                        "vehicle {n}: the crash pulse estimated from its deepest crush {} and recorded delta-V {} lasts about {:.0} ms (2 C/ΔV), longer than the recording window {:.0} ms: the recorded delta-V may miss the end of the pulse and read low",
+                        show.length(deepest),
+                        show.speed(dv),
+                        pulse * 1000.0,
+                        r.window * 1000.0
+                    )
+                });
+            }
+        }
+        if r.speed.is_some() && !r.at_impact && r.deceleration > 0.0 {
+            notes.warn(Code::RecorderSpeedBraking, |_| {
+                format!(
+                    "vehicle {n}: braking at {:.2} g between the recorded speed and impact: a recorder speed from wheel speeds can read high or low under braking (wheel slip, ABS cycling); check it against the site data",
+                    r.deceleration / crate::units::G
+                )
+            });
+        }
+        let clipped = [r.delta_v_longitudinal, r.delta_v_lateral]
+            .into_iter()
+            .flatten()
+            .any(|x| x.abs() >= DELTA_V_RANGE)
+            || r.speed.is_some_and(|s| s >= SPEED_RANGE);
+        if clipped {
+            notes.warn(Code::RecorderRange, |_| {
+                format!("vehicle {n}: a recorded value is at or beyond the range Part 563 requires (±100 km/h delta-V, 200 km/h speed): it may be clipped, and its accuracy is not required there")
+            });
+        }
+    }
+}
+
+/// The warnings of the finished result: the site branch solved with a
+/// recorded speed, a recorder row or the momentum surplus disagreeing.
+pub(crate) fn warn_results(case: &Case, rec: &Reconstruction, notes: &mut Notes) {
+    if case.vehicles.iter().all(|v| v.recorder.is_none()) {
+        return;
+    }
+    let check = checks(case, rec);
+    let bad: Vec<&RecorderRow> = check
+        .rows
+        .iter()
+        .filter(|r| r.site_check.is_some_and(|j| j.disagrees) || r.damage_check.is_some_and(|j| j.disagrees))
+        .collect();
+    if !bad.is_empty() {
+        notes.warn(Code::RecorderDisagrees, |show| {
+            let list: Vec<String> = bad
+                .iter()
+                .map(|r| {
+                    let mut parts = Vec::new();
+                    for (what, eq, value, j) in [
+                        ("site", r.quantity.site_equation(), r.site, r.site_check),
+                        ("damage", r.quantity.damage_equation(r.vehicle), r.damage, r.damage_check),
+                    ] {
+                        if let (Some(x), Some(j)) = (value, j) {
+                            if j.disagrees {
+                                parts.push(format!(
+                                    "{what} {} ({eq}) differs by {} beyond ±{}",
+                                    show.speed(x),
+                                    show.speed(j.difference),
+                                    show.speed(j.limit)
+                                ));
+                            }
+                        }
+                    }
+                    format!(
+                        "{}, vehicle {}: recorder {} ± {} (1 σ); {}",
+                        r.quantity.name(),
+                        r.vehicle + 1,
+                        show.speed(r.recorder),
+                        show.speed(r.recorder_sigma),
+                        parts.join(", ")
+                    )
+                })
+                .collect();
+            format!(
+                "the event data recorder disagrees beyond {} σ of its accuracy and the branch's model error: {}",
+                case.options.agreement.sigmas,
+                list.join("; ")
+            )
+        });
+    }
+    for s in check.surplus.iter().filter(|s| s.check.is_some_and(|j| j.disagrees)) {
+        notes.warn(Code::RecorderMomentumResidual, |show| {
+            format!(
+                "vehicle {}'s recorded impact speed {} leaves {} of momentum across vehicle {}'s course (as a speed) beyond ±{}: the recorder, the separation data and the approach courses do not all agree (momentum with the known speed gives vehicle {} {})",
+                s.known + 1,
+                show.speed(s.known_speed),
+                show.speed(s.residual.abs()),
+                2 - s.known,
+                show.speed(s.check.map_or(0.0, |j| j.limit)),
+                2 - s.known,
+                show.speed(s.other_speed)
+            )
+        });
+    }
+}
+
+/// The dimension of every recorded value (a speed).
+pub const DIMENSION: Dimension = Dimension::Speed;
 
 #[cfg(test)]
 mod tests {

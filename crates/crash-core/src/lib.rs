@@ -233,6 +233,7 @@
 //!         damage: None,
 //!         stopped: false,
 //!         fixed: false,
+//!         recorder: None,
 //!     }
 //! }
 //!

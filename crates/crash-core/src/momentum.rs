@@ -244,6 +244,109 @@ pub fn restitution_from_trajectories(separation_at_centroid: f64, approach_sum: 
     (approach_sum.abs() > 1e-12).then(|| -separation_at_centroid / approach_sum)
 }
 
+/// The other vehicle's impact speed when one vehicle's is known (a
+/// stopped vehicle's 0, or a recorder's): the momentum left for it, along
+/// its own course, and the crosswise part that the known speed leaves over.
+///
+/// Formula: P = M_k v_s,k + M_m v_s,m (the separation momenta, vectors);
+/// U_o,m = (P − M_k U_k e_k)·e_m / M_m, residual = (P − M_k U_k e_k)·e_m⊥ / M_m,
+/// e the unit vector of an approach course ν_o, e⊥ it turned +90°.
+/// Units: speeds m/s (any one unit), angles rad, masses kg (any one unit);
+/// returns (U_o,m, residual) in the speeds' unit.
+/// Reference: conservation of linear momentum, as Fonda's 2.1 (which it
+/// replaces when one speed is known: 2.1's two unknowns become one, and
+/// the second equation is left over as the residual).
+///
+/// # Examples
+///
+/// Equal masses, vehicle 1 known at 30 on 0°, vehicle 2 on 90°, both
+/// leaving at (15, 10): P = (30, 20), so vehicle 2 gets (30, 20) − (30, 0)
+/// = (0, 20): 20 along its course, no residual.
+///
+/// ```
+/// use crash_core::momentum::impact_speed_with_known;
+/// use crash_core::units::DEGREE;
+///
+/// let s = (15f64.hypot(10.0), 10f64.atan2(15.0));
+/// let (u2, across) = impact_speed_with_known([s, s], [0.0, 90.0 * DEGREE], [1.0, 1.0], 0, 30.0);
+/// assert!((u2 - 20.0).abs() < 1e-9 && across.abs() < 1e-9);
+/// ```
+pub fn impact_speed_with_known(
+    separation: [(f64, f64); 2],
+    approach_courses: [f64; 2],
+    masses: [f64; 2],
+    known: usize,
+    known_speed: f64,
+) -> (f64, f64) {
+    let (k, m) = (known.min(1), 1 - known.min(1));
+    let [(u1, n1), (u2, n2)] = separation;
+    let px = masses[0] * u1 * n1.cos() + masses[1] * u2 * n2.cos() - masses[k] * known_speed * approach_courses[k].cos();
+    let py = masses[0] * u1 * n1.sin() + masses[1] * u2 * n2.sin() - masses[k] * known_speed * approach_courses[k].sin();
+    let (s, c) = approach_courses[m].sin_cos();
+    ((px * c + py * s) / masses[m], (-px * s + py * c) / masses[m])
+}
+
+/// Impact speed of one vehicle and separation speed of one vehicle when the
+/// other impact speed is known and that separation speed is not (its
+/// run-out was not measured; its separation course was): 2.1's two
+/// equations with two other unknowns.
+///
+/// Formula: M_k U_k e_k + M_m U_m e_m = M_o v_s,o + M_j U_s,j e_s,j, with k
+/// the vehicle of known speed U_k, m the other, j the vehicle whose
+/// separation speed is unknown and o the one whose is known; that is
+/// U_m e_m − q U_s,j e_s,j = c, q = M_j / M_m, c = (M_o v_s,o − M_k U_k e_k) / M_m,
+/// solved by Cramer's rule with D = e_m × (−q e_s,j) = −q sin(ν_s,j − ν_o,m):
+/// U_m = (c × (−q e_s,j)) / D, U_s,j = (e_m × c) / D (× the plane cross
+/// product). `None` when e_m and e_s,j are parallel (|D| < 1e-9 q).
+/// Units: speeds m/s, angles rad, masses kg; returns (U_o,m, U_s,j).
+/// Reference: conservation of linear momentum, as Fonda's 2.1.
+///
+/// # Examples
+///
+/// Equal masses, vehicle 1 known at 30 on 0° leaving at (15, 10);
+/// vehicle 2 on 90° leaving on the same course atan2(10, 15) at unknown
+/// speed: (30, 0) + U_2 (0, 1) = (15, 10) + U_s2 (15, 10)/18.03, so
+/// U_s2 = 18.03 (the common velocity) and U_2 = 20.
+///
+/// ```
+/// use crash_core::momentum::speeds_with_known_and_course;
+/// use crash_core::units::DEGREE;
+///
+/// let nu = 10f64.atan2(15.0);
+/// let (u2, u_s2) = speeds_with_known_and_course(
+///     [(15f64.hypot(10.0), nu), (f64::NAN, nu)], [0.0, 90.0 * DEGREE], [1.0, 1.0], 0, 30.0, 1,
+/// ).unwrap();
+/// assert!((u2 - 20.0).abs() < 1e-9 && (u_s2 - 15f64.hypot(10.0)).abs() < 1e-9);
+/// ```
+pub fn speeds_with_known_and_course(
+    separation: [(f64, f64); 2],
+    approach_courses: [f64; 2],
+    masses: [f64; 2],
+    known: usize,
+    known_speed: f64,
+    unknown_separation: usize,
+) -> Option<(f64, f64)> {
+    let (k, m) = (known.min(1), 1 - known.min(1));
+    let j = unknown_separation.min(1);
+    let o = 1 - j;
+    // The known momenta, over M_m: the other separation and −M_k U_k e_k.
+    let (uo, no) = separation[o];
+    let cx = (masses[o] * uo * no.cos() - masses[k] * known_speed * approach_courses[k].cos()) / masses[m];
+    let cy = (masses[o] * uo * no.sin() - masses[k] * known_speed * approach_courses[k].sin()) / masses[m];
+    let q = masses[j] / masses[m];
+    let (em_y, em_x) = approach_courses[m].sin_cos();
+    let (es_y, es_x) = separation[j].1.sin_cos();
+    // Columns: U_m → e_m, U_s,j → −q e_s,j.
+    let (bx, by) = (-q * es_x, -q * es_y);
+    let det = em_x * by - em_y * bx;
+    if det.abs() < 1e-9 * q.max(1e-300) {
+        return None;
+    }
+    let u_m = (cx * by - cy * bx) / det;
+    let u_sj = (em_x * cy - em_y * cx) / det;
+    Some((u_m, u_sj))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

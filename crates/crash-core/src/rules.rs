@@ -97,6 +97,11 @@ pub trait Word: Copy + 'static {
     }
 }
 
+/// A yes/no field as a batch row writes it (`true`, `false`, `yes`, `no`).
+impl Word for bool {
+    const WORDS: &'static [(&'static str, Self)] = &[("true", true), ("false", false), ("yes", true), ("no", false)];
+}
+
 impl Word for crate::case::Mode {
     const WORDS: &'static [(&'static str, Self)] = &[("revised", Self::Revised), ("crash3", Self::Crash3)];
 }

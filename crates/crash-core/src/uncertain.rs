@@ -134,6 +134,12 @@ pub enum Target {
     VehicleFriction,
     /// ε given in the options instead of 3.4.
     Restitution,
+    /// The recorder's speed (`edr.speed` or `edr.impact_speed`).
+    RecorderSpeed(usize),
+    /// The recorder's maximum longitudinal delta-V.
+    RecorderLongitudinal(usize),
+    /// The recorder's maximum lateral delta-V.
+    RecorderLateral(usize),
 }
 
 impl Target {
@@ -167,7 +173,10 @@ impl Target {
             | StiffnessA(i)
             | StiffnessB(i)
             | StiffnessG(i)
-            | Scrape(i) => Some(i),
+            | Scrape(i)
+            | RecorderSpeed(i)
+            | RecorderLongitudinal(i)
+            | RecorderLateral(i) => Some(i),
             VehicleFriction | Restitution => None,
         }
     }
@@ -181,6 +190,9 @@ impl Target {
         }
         fn d(v: Option<&Vehicle>) -> Option<&Damage> {
             v.and_then(|v| v.damage.as_ref())
+        }
+        fn r(v: Option<&Vehicle>) -> Option<&crate::edr::Recorder> {
+            v.and_then(|v| v.recorder.as_ref())
         }
         match *self {
             Mass(_) => v.map(|v| v.mass),
@@ -208,6 +220,9 @@ impl Target {
             Scrape(_) => d(v).map(|d| d.scrape),
             VehicleFriction => Some(case.options.vehicle_friction),
             Restitution => case.options.restitution,
+            RecorderSpeed(_) => r(v).and_then(|r| r.speed),
+            RecorderLongitudinal(_) => r(v).and_then(|r| r.delta_v_longitudinal),
+            RecorderLateral(_) => r(v).and_then(|r| r.delta_v_lateral),
         }
     }
 
@@ -249,6 +264,12 @@ impl Target {
             Scrape(i) => dmg(case, i).map(|d| &mut d.scrape),
             VehicleFriction => Some(&mut case.options.vehicle_friction),
             Restitution => case.options.restitution.as_mut(),
+            RecorderSpeed(i) => case.vehicles[i].recorder.as_mut().and_then(|r| r.speed.as_mut()),
+            RecorderLongitudinal(i) => case.vehicles[i]
+                .recorder
+                .as_mut()
+                .and_then(|r| r.delta_v_longitudinal.as_mut()),
+            RecorderLateral(i) => case.vehicles[i].recorder.as_mut().and_then(|r| r.delta_v_lateral.as_mut()),
         };
         match slot {
             Some(s) => {

@@ -83,11 +83,25 @@ pub enum Code {
     SpinOutsideFit,
     /// `pairs_disagree`
     PairsDisagree,
+    /// `recorder_incomplete`
+    RecorderIncomplete,
+    /// `recorder_window_short`
+    RecorderWindowShort,
+    /// `recorder_speed_braking`
+    RecorderSpeedBraking,
+    /// `recorder_range`
+    RecorderRange,
+    /// `site_from_recorder`
+    SiteFromRecorder,
+    /// `recorder_disagrees`
+    RecorderDisagrees,
+    /// `recorder_momentum_residual`
+    RecorderMomentumResidual,
 }
 
 impl Code {
     /// Every code, in the order of `docs/output.md`.
-    pub const ALL: [Code; 37] = [
+    pub const ALL: [Code; 44] = [
         Code::NoSiteData,
         Code::AxialImpact,
         Code::CoursesClose,
@@ -125,6 +139,13 @@ impl Code {
         Code::ScrapeDominates,
         Code::SpinOutsideFit,
         Code::PairsDisagree,
+        Code::RecorderIncomplete,
+        Code::RecorderWindowShort,
+        Code::RecorderSpeedBraking,
+        Code::RecorderRange,
+        Code::SiteFromRecorder,
+        Code::RecorderDisagrees,
+        Code::RecorderMomentumResidual,
     ];
 
     /// The stable string form, as the JSON writes it.
@@ -167,6 +188,13 @@ impl Code {
             Code::ScrapeDominates => "scrape_dominates",
             Code::SpinOutsideFit => "spin_outside_fit",
             Code::PairsDisagree => "pairs_disagree",
+            Code::RecorderIncomplete => "recorder_incomplete",
+            Code::RecorderWindowShort => "recorder_window_short",
+            Code::RecorderSpeedBraking => "recorder_speed_braking",
+            Code::RecorderRange => "recorder_range",
+            Code::SiteFromRecorder => "site_from_recorder",
+            Code::RecorderDisagrees => "recorder_disagrees",
+            Code::RecorderMomentumResidual => "recorder_momentum_residual",
         }
     }
 

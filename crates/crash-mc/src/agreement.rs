@@ -123,6 +123,19 @@ pub fn typical(target: Target, value: f64) -> Option<(Typical, (f64, f64), Dimen
         ),
         VehicleFriction => (Typical::abs(0.10), (1e-6, 2.0), Ratio, Vehicle),
         Restitution => (Typical::abs(0.05), (0.0, 0.999), Ratio, Vehicle),
+        // A recorder's figures: 49 CFR § 563.8 (crash_core::edr).
+        RecorderSpeed(_) => (
+            Typical::abs(crash_core::edr::SPEED_INDICATED.standard_uncertainty(value)),
+            positive,
+            Speed,
+            Vehicle,
+        ),
+        RecorderLongitudinal(_) | RecorderLateral(_) => (
+            Typical::abs(crash_core::edr::DELTA_V.standard_uncertainty(value)),
+            angle,
+            Speed,
+            Vehicle,
+        ),
         ApproachYawRate(_) | StiffnessG(_) | Scrape(_) => return None,
     })
 }
@@ -157,6 +170,9 @@ pub fn path_of(target: Target, units: UnitSystem) -> String {
         Scrape(i) => v(i, "damage.scrape"),
         VehicleFriction => "options.vehicle_friction".into(),
         Restitution => "options.restitution".into(),
+        RecorderSpeed(i) => v(i, "edr.speed"),
+        RecorderLongitudinal(i) => v(i, "edr.delta_v_longitudinal"),
+        RecorderLateral(i) => v(i, "edr.delta_v_lateral"),
     }
 }
 

@@ -13,6 +13,7 @@
 
 pub mod agreement;
 pub mod quantities;
+pub mod recorder;
 pub mod simulation;
 pub mod units;
 

@@ -205,6 +205,7 @@ pub fn html_report(
     r.momentum(&mut s);
     r.crush(&mut s);
     r.pairs(&mut s);
+    s.push_str(&crate::recorder::html(r.case, r.rec));
     r.warnings(&mut s);
     r.uncertainty(&mut s);
     r.record(&mut s, case_text);
@@ -1075,7 +1076,13 @@ fn target_label(t: Target) -> Option<&'static str> {
         StiffnessB(_) => input::STIFFNESS_B,
         StiffnessG(_) => input::STIFFNESS_G,
         Scrape(_) => input::SCRAPE,
-        ApproachYawRate(_) | SeparationYawRate(_) | VehicleFriction | Restitution => return None,
+        ApproachYawRate(_)
+        | SeparationYawRate(_)
+        | VehicleFriction
+        | Restitution
+        | RecorderSpeed(_)
+        | RecorderLongitudinal(_)
+        | RecorderLateral(_) => return None,
     })
 }
 

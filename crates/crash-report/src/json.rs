@@ -133,6 +133,9 @@ pub fn result(case: &Case, rec: &Reconstruction) -> Value {
 /// the vehicles with a surveyed rest but no judged row under
 /// `simulation_not_judged`: new keys beside the contract's (whose `pairs`
 /// are site against damage); both empty when no vehicle has a surveyed rest.
+/// The recorders' triples (issue 12) under `recorder_checks` and the
+/// momentum surplus of a recorded impact speed under `recorder_surplus`:
+/// both empty when no vehicle has a recorder.
 pub fn result_surveyed(case: &Case, rec: &Reconstruction, surveyed: &crate::svg::Surveyed) -> Value {
     let mut m = result(case, rec);
     let check = if surveyed.iter().any(Option::is_some) {
@@ -143,5 +146,9 @@ pub fn result_surveyed(case: &Case, rec: &Reconstruction, surveyed: &crate::svg:
     let (rows, not_judged) = crash_outputs::simulation::rows(Out(case.units), &check);
     m["simulation_pairs"] = serde_json::to_value(rows).unwrap_or(Value::Null);
     m["simulation_not_judged"] = serde_json::to_value(not_judged).unwrap_or(Value::Null);
+    // The event data recorders' triples (issue 12): empty without a recorder.
+    let (rows, surplus) = crash_outputs::recorder::rows(Out(case.units), &crash_core::edr::checks(case, rec));
+    m["recorder_checks"] = serde_json::to_value(rows).unwrap_or(Value::Null);
+    m["recorder_surplus"] = serde_json::to_value(surplus).unwrap_or(Value::Null);
     m
 }

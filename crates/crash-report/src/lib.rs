@@ -17,6 +17,7 @@ pub mod html;
 mod inputs;
 pub mod json;
 pub mod quantities;
+pub mod recorder;
 pub mod svg;
 pub mod text;
 pub mod warnings;

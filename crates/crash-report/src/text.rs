@@ -211,6 +211,7 @@ fn report_full(
         results(&mut t, case, rec, o, section);
     }
     pairs(&mut t, rec, o);
+    crate::recorder::text(&mut t.out, case, rec, style);
     if let Some(scenes) = surveyed {
         simulation_pairs(&mut t, case, rec, o, scenes);
     }

@@ -2,6 +2,7 @@
 //! defaults filled, every rule checked once, every error collected.
 
 mod damage;
+mod edr;
 mod scene;
 mod trajectory;
 mod vehicle;

@@ -43,6 +43,7 @@ pub(crate) const VEHICLE_KEYS: &[&str] = &[
     "scene",
     "trajectory",
     "damage",
+    "edr",
 ];
 
 /// Keys a barrier (`barrier = true`) may not have: it does not move before
@@ -59,6 +60,7 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
         (STIFFNESS_KEYS, "[vehicle.damage] stiffness = { ... }"),
         (SCENE_KEYS, "[vehicle.scene]"),
         (WHEEL_KEYS, "[vehicle.trajectory] wheels = { ... }"),
+        (super::edr::EDR_KEYS, "[vehicle.edr]"),
     ];
     let v = ctx.section(&path, node, VEHICLE_KEYS, elsewhere)?;
     let barrier = ctx.opt_bool(&v, "barrier");
@@ -114,6 +116,11 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
         }
     };
 
+    let recorder = v
+        .get("edr")
+        .map(|node| super::edr::recorder(ctx, &v.path_of("edr"), node))
+        .transpose();
+
     barrier?;
     let body = case::Body {
         mass: mass?,
@@ -133,6 +140,7 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
         trajectory: trajectory?,
         damage: damage?,
         stopped: stopped?,
+        recorder: recorder?,
         ..Vehicle::new(name?, body, courses.approach_course?)
     })
 }

@@ -59,6 +59,9 @@ pub enum Unsupported {
     /// The fixed approach courses are within the axial limit: the momentum
     /// solution never applies.
     Axial,
+    /// A vehicle has an event data recorder (its triples and the momentum
+    /// with a known speed are the full path's, issue 12).
+    Recorder,
 }
 
 impl std::fmt::Display for Unsupported {
@@ -72,6 +75,7 @@ impl std::fmt::Display for Unsupported {
             Unsupported::NoCrush => "a vehicle without measured crush",
             Unsupported::Corner => "a corner damage",
             Unsupported::Axial => "an axial impact",
+            Unsupported::Recorder => "an event data recorder",
         })
     }
 }
@@ -122,6 +126,9 @@ impl Kernel {
         }
         if case.vehicles.iter().any(|v| v.stopped) {
             return Err(Unsupported::Stopped);
+        }
+        if case.vehicles.iter().any(|v| v.recorder.is_some()) {
+            return Err(Unsupported::Recorder);
         }
         for v in &case.vehicles {
             match &v.damage {

@@ -300,12 +300,15 @@ fn reconstruct_with(case: &Case, rec: &mut Reconstruction, messages: bool) {
         messages,
     };
     crate::plausibility::inputs(case, &mut notes);
+    crate::edr::warn_inputs(case, &mut notes);
     // Each stage writes into the reused result: no copy of it a sample.
     rec.mode = case.mode;
     separation::separation(case, &mut rec.separation, &mut notes);
     site::site_branch(case, &rec.separation, &mut rec.site, &mut notes);
     damage_branch::damage_branch(case, &rec.separation, &rec.site, &mut rec.damage, &mut notes);
     crate::plausibility::results(case, &rec.site, &rec.damage, &mut notes);
+    // The recorder's triples read the whole result (issue 12).
+    crate::edr::warn_results(case, rec, &mut notes);
     // Last: the pairs judged against the branches' model errors.
     if messages {
         crate::agreement::check(case, rec, &mut notes.list);

@@ -12,16 +12,24 @@ use std::f64::consts::PI;
 /// Below this speed change (m/s, 0.1 mph) the momentum solution has no direction.
 pub(super) const NO_SPEED_CHANGE: f64 = 0.1 * crate::units::MPH;
 
-/// Impact speeds when one vehicle was stopped (U_o = 0): the other's from
-/// the total momentum along its own course; any crosswise momentum left is
-/// a residual that the site data should make small.
+/// Impact speeds when one vehicle's is known: a stopped vehicle's 0, or a
+/// recorder's when a run-out is missing (issue 12: the same solution with
+/// another known speed). The other's from the total momentum along its own
+/// course; any crosswise momentum left is a residual that the site data
+/// should make small.
 ///
-/// Formula: U_o,a = (M_a v_s,a + M_b v_s,b)·e_a / M_a, U_o,b = 0, e_a the
-/// unit vector of ν_o,a; residual = (M_a v_s,a + M_b v_s,b)·e_a⊥ / M_a.
+/// Formula: U_o,m = (M_a v_s,a + M_b v_s,b − M_k U_k e_k)·e_m / M_m, U_o,k = U_k,
+/// e the unit vector of ν_o; residual the same with e_m⊥
+/// ([`momentum::impact_speed_with_known`]).
 /// Units: m/s, rad, kg.
 /// Reference: conservation of linear momentum, as 2.1 (which it replaces
 /// when one speed is known; it holds for axial impacts too).
-fn stopped_solution(case: &Case, separation: Velocities, notes: &mut Notes) -> Option<(f64, f64)> {
+fn known_solution(
+    case: &Case,
+    separation: Velocities,
+    known: Option<(usize, f64, usize)>,
+    notes: &mut Notes,
+) -> Option<(f64, f64)> {
     let [v1, v2] = &case.vehicles;
     if v1.stopped && v2.stopped {
         notes.warn(Code::BothStopped, |_| {
@@ -29,15 +37,15 @@ fn stopped_solution(case: &Case, separation: Velocities, notes: &mut Notes) -> O
         });
         return None;
     }
-    let a = if v1.stopped { 1 } else { 0 };
-    let (va, vb) = (&case.vehicles[a], &case.vehicles[1 - a]);
-    let (sa, sb) = (separation[a], separation[1 - a]);
-    let px = va.mass * sa.0 * sa.1.cos() + vb.mass * sb.0 * sb.1.cos();
-    let py = va.mass * sa.0 * sa.1.sin() + vb.mass * sb.0 * sb.1.sin();
-    let (c, s) = (va.approach_course.cos(), va.approach_course.sin());
-    let along = (px * c + py * s) / va.mass;
-    let across = (-px * s + py * c) / va.mass;
-    if across.abs() > STOPPED_RESIDUAL.max(0.1 * along.abs()) {
+    // k: the vehicle of known speed; a: the other, whose speed is found.
+    let (k, u_k) = match known {
+        Some((k, u, _)) => (k, u),
+        None => (if v1.stopped { 0 } else { 1 }, 0.0),
+    };
+    let a = 1 - k;
+    let courses = [v1.approach_course, v2.approach_course];
+    let (along, across) = momentum::impact_speed_with_known(separation, courses, [v1.mass, v2.mass], k, u_k);
+    if known.is_none() && across.abs() > STOPPED_RESIDUAL.max(0.1 * along.abs()) {
         notes.warn(
             Code::StoppedResidual,
             |show| format!(
@@ -49,7 +57,10 @@ fn stopped_solution(case: &Case, separation: Velocities, notes: &mut Notes) -> O
             ),
         );
     }
-    Some(if a == 0 { (along, 0.0) } else { (0.0, along) })
+    let mut speeds = [0.0; 2];
+    speeds[a] = along;
+    speeds[k] = u_k;
+    Some((speeds[0], speeds[1]))
 }
 
 /// A crosswise momentum residual below this (as a speed) is not reported.
@@ -64,10 +75,16 @@ type Velocities = [(f64, f64); 2];
 pub(super) fn site_branch(case: &Case, separation: &[Separation; 2], rec: &mut SiteResult, notes: &mut Notes) {
     // In place: the sampler reuses one result (no copy of it a sample).
     *rec = SiteResult::default();
-    let Some(velocities) = separation_state(case, separation, notes) else {
+    // A recorded impact speed stands in for a missing run-out (issue 12).
+    let known = crate::edr::site_known_speed(
+        case,
+        [separation[0].speed, separation[1].speed],
+        [separation[0].course, separation[1].course],
+    );
+    let Some(velocities) = separation_state(case, separation, known, notes) else {
         return;
     };
-    let Some(speeds) = impact_speeds(case, velocities, notes) else {
+    let Some(speeds) = impact_speeds(case, velocities, known, notes) else {
         return;
     };
     let Some(force_space) = speed_changes(case, velocities, speeds, rec, notes) else {
@@ -82,7 +99,15 @@ pub(super) fn site_branch(case: &Case, separation: &[Separation; 2], rec: &mut S
 
 /// The separation velocities (U_s, ν_s) of both vehicles, or why the
 /// momentum solution cannot be had (a fixed object, missing site data).
-fn separation_state(case: &Case, out: &[Separation; 2], notes: &mut Notes) -> Option<Velocities> {
+/// With a `known` impact speed (vehicle, speed, vehicle whose separation
+/// speed is missing) the missing speed is solved from momentum
+/// ([`momentum::speeds_with_known_and_course`]).
+fn separation_state(
+    case: &Case,
+    out: &[Separation; 2],
+    known: Option<(usize, f64, usize)>,
+    notes: &mut Notes,
+) -> Option<Velocities> {
     if let Some(j) = case.vehicles.iter().position(|v| v.fixed) {
         notes.warn(
             Code::FixedObject,
@@ -92,6 +117,9 @@ fn separation_state(case: &Case, out: &[Separation; 2], notes: &mut Notes) -> Op
             ),
         );
         return None;
+    }
+    if let Some((k, u_k, j)) = known {
+        return solved_separation(case, out, (k, u_k, j), notes);
     }
     let (Some(u_s1), Some(u_s2)) = (out[0].speed, out[1].speed) else {
         notes.warn(Code::NoSiteData, |_| "the momentum solution needs the separation speed of both vehicles (separation_speed or [vehicle.trajectory])".into());
@@ -106,13 +134,53 @@ fn separation_state(case: &Case, out: &[Separation; 2], notes: &mut Notes) -> Op
     Some([(u_s1, nu_s1), (u_s2, nu_s2)])
 }
 
+/// The separation velocities when vehicle `j`'s separation speed is
+/// missing and vehicle `k`'s impact speed `u_k` is recorded: U_s,j from
+/// momentum with the known speed, along the known separation course.
+fn solved_separation(
+    case: &Case,
+    out: &[Separation; 2],
+    (k, u_k, j): (usize, f64, usize),
+    notes: &mut Notes,
+) -> Option<Velocities> {
+    let [v1, v2] = &case.vehicles;
+    let o = 1 - j;
+    let (Some(nu_j), Some(u_o), Some(nu_o)) = (out[j].course, out[o].speed, out[o].course) else {
+        return None;
+    };
+    let mut separation = [(0.0, 0.0); 2];
+    separation[o] = (u_o, nu_o);
+    separation[j] = (f64::NAN, nu_j);
+    let courses = [v1.approach_course, v2.approach_course];
+    let Some((_, u_sj)) = momentum::speeds_with_known_and_course(separation, courses, [v1.mass, v2.mass], k, u_k, j)
+    else {
+        notes.warn(Code::NoSiteData, |_| format!(
+            "vehicle {}'s separation speed is missing and its separation course is parallel to vehicle {}'s approach course: momentum with vehicle {}'s recorded impact speed cannot give it",
+            j + 1, 2 - k, k + 1
+        ));
+        return None;
+    };
+    notes.warn(Code::SiteFromRecorder, |show| format!(
+        "vehicle {}'s separation speed is not given: momentum with vehicle {}'s recorded impact speed {} gives it as {}; vehicle {}'s site impact speed is the recorder's, not independent evidence",
+        j + 1, k + 1, show.speed(u_k), show.speed(u_sj), k + 1
+    ));
+    separation[j].0 = u_sj;
+    Some(separation)
+}
+
 /// Impact speeds U_o1, U_o2 from the separation velocities (2.1, or the
-/// stopped-vehicle solution), with the checks of the approach courses.
-fn impact_speeds(case: &Case, separation: Velocities, notes: &mut Notes) -> Option<(f64, f64)> {
+/// solution with one known speed: a stopped vehicle's or a recorder's), with
+/// the checks of the approach courses.
+fn impact_speeds(
+    case: &Case,
+    separation: Velocities,
+    known: Option<(usize, f64, usize)>,
+    notes: &mut Notes,
+) -> Option<(f64, f64)> {
     let [v1, v2] = &case.vehicles;
     let r = v2.mass / v1.mass;
-    let (u_o1, u_o2) = if v1.stopped || v2.stopped {
-        stopped_solution(case, separation, notes)?
+    let (u_o1, u_o2) = if v1.stopped || v2.stopped || known.is_some() {
+        known_solution(case, separation, known, notes)?
     } else {
         let between = wrap(v1.approach_course - v2.approach_course).abs();
         let apart = between.min(PI - between); // angle between the course lines

@@ -1,0 +1,118 @@
+//! The event data recorders' triples in the readable reports (issue 12):
+//! each recorded value beside the site branch's and the damage branch's,
+//! their differences judged against the recorder's accuracy (docs/edr.md),
+//! and the momentum surplus of a recorded impact speed. The JSON writes the
+//! same rows (`crash_outputs::recorder`).
+
+use crash_core::case::Case;
+use crash_core::reconstruct::Reconstruction;
+use crash_outputs::recorder::{RecorderRow, SurplusRow};
+use crash_outputs::Out;
+use std::fmt::Write;
+
+use crate::text::{show, Style};
+
+/// The rows of a case in its units; both empty without a recorder.
+pub fn rows(case: &Case, rec: &Reconstruction) -> (Vec<RecorderRow>, Vec<SurplusRow>) {
+    crash_outputs::recorder::rows(Out(case.units), &crash_core::edr::checks(case, rec))
+}
+
+/// "+1.2 ± 2.1 agree", "not judged: the recorder's" or "—".
+fn verdict(difference: Option<f64>, limit: Option<f64>, disagrees: Option<bool>, from_recorder: bool) -> String {
+    if from_recorder {
+        return "(the recorder's)".into();
+    }
+    match (difference, limit, disagrees) {
+        (Some(d), Some(l), Some(bad)) => format!(
+            "{:+.1} ± {:.1} {}",
+            d,
+            l,
+            if bad { "disagree" } else { "agree" }
+        ),
+        _ => "—".into(),
+    }
+}
+
+/// The text section: nothing without a recorder.
+pub(crate) fn text(out: &mut String, case: &Case, rec: &Reconstruction, style: Style) {
+    let (rows, surplus) = rows(case, rec);
+    if rows.is_empty() {
+        return;
+    }
+    let _ = writeln!(out);
+    let head = format!(
+        "{:<36}{:>16}{:>16}{:>16}{:>24}{:>24}",
+        "Event data recorder vs site and damage", "recorder ± σ", "site (eq.)", "damage (eq.)", "site − recorder", "damage − recorder"
+    );
+    let _ = writeln!(out, "{}", style.heading(&head));
+    for r in &rows {
+        let unit = r.unit;
+        let _ = writeln!(
+            out,
+            "  {:<34}{:>16}{:>16}{:>16}{:>24}{:>24}",
+            r.quantity,
+            format!("{} ± {:.1}", show(Some(r.recorder), 1, unit), r.recorder_sigma),
+            format!("{} ({})", show(r.site, 1, ""), r.site_equation),
+            format!("{} ({})", show(r.damage, 1, ""), r.damage_equation),
+            verdict(r.site_difference, r.site_limit, r.site_disagrees, r.site_from_recorder),
+            verdict(r.damage_difference, r.damage_limit, r.damage_disagrees, false),
+        );
+    }
+    for s in &surplus {
+        let _ = writeln!(
+            out,
+            "  momentum with vehicle {}'s recorded {}: vehicle {} at {}, residual across its course {}",
+            s.vehicle,
+            show(Some(s.recorded_speed), 1, s.unit),
+            s.other_vehicle,
+            show(Some(s.other_speed), 1, s.unit),
+            verdict(Some(s.residual), s.limit, s.disagrees, false)
+        );
+    }
+    let _ = writeln!(
+        out,
+        "  {}",
+        style.dim("(delta-V on the vehicle's axes, x forward, y right; ± is k σ: the recorder's accuracy, 49 CFR § 563.8, and the branch's model error; docs/edr.md)")
+    );
+}
+
+/// The HTML table: empty without a recorder.
+pub(crate) fn html(case: &Case, rec: &Reconstruction) -> String {
+    let (rows, surplus) = rows(case, rec);
+    if rows.is_empty() {
+        return String::new();
+    }
+    let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+    let mut h = String::from(
+        "<section id=\"recorder\"><h2>Event data recorder vs site and damage</h2>\n<table class=\"pairs\"><thead><tr><th>quantity</th><th>recorder ± σ</th><th>site (eq.)</th><th>damage (eq.)</th><th>site − recorder</th><th>damage − recorder</th></tr></thead><tbody>\n",
+    );
+    for r in &rows {
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{} ± {:.1}</td><td>{} ({})</td><td>{} ({})</td><td>{}</td><td>{}</td></tr>",
+            esc(&r.quantity),
+            show(Some(r.recorder), 1, r.unit),
+            r.recorder_sigma,
+            show(r.site, 1, ""),
+            r.site_equation,
+            show(r.damage, 1, ""),
+            r.damage_equation,
+            esc(&verdict(r.site_difference, r.site_limit, r.site_disagrees, r.site_from_recorder)),
+            esc(&verdict(r.damage_difference, r.damage_limit, r.damage_disagrees, false)),
+        );
+    }
+    h.push_str("</tbody></table>\n");
+    for s in &surplus {
+        let _ = writeln!(
+            h,
+            "<p>Momentum with vehicle {}'s recorded {}: vehicle {} at {}, residual across its course {}.</p>",
+            s.vehicle,
+            show(Some(s.recorded_speed), 1, s.unit),
+            s.other_vehicle,
+            show(Some(s.other_speed), 1, s.unit),
+            esc(&verdict(Some(s.residual), s.limit, s.disagrees, false))
+        );
+    }
+    h.push_str("<p class=\"note\">Delta-V on the vehicle's axes (x forward, y right); ± is k σ of the recorder's accuracy (49 CFR § 563.8) and the branch's model error (docs/edr.md).</p></section>\n");
+    h
+}
