@@ -587,7 +587,13 @@ pub(crate) fn warn_inputs(case: &Case, notes: &mut Notes) {
         }
         let dv = r.delta_v_longitudinal.unwrap_or(0.0).hypot(r.delta_v_lateral.unwrap_or(0.0));
         let deepest = v.damage.as_ref().map_or(0.0, |d| d.crush().iter().fold(0.0f64, |a, &c| a.max(c)));
-        if has_delta_v && dv > 0.0 && deepest > 0.0 {
+        // A longitudinal-only recorder gives the whole delta-V only of a
+        // frontal or rear impact: elsewhere its part would overstate T.
+        let whole = r.records_lateral
+            || v.damage
+                .as_ref()
+                .is_some_and(|d| matches!(d.face, crate::case::Face::Front | crate::case::Face::Rear));
+        if has_delta_v && whole && dv > 0.0 && deepest > 0.0 {
             let pulse = estimated_pulse(deepest, dv);
             if pulse > r.window {
                 notes.warn(Code::RecorderWindowShort, |show| {
