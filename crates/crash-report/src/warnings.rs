@@ -208,6 +208,41 @@ pub const WARNINGS: &[Help] = &[
         "The two halves of a paired output (site data against damage data) differ by more than the tolerance: k σ (k = 2 by default), σ combining the two branches' model errors and, when the case has uncertain inputs, the spread they imply. The message names each such pair, its two values, the difference and the tolerance; the report adds the inputs that would move it most.",
         "An input behind one of the halves is probably wrong: check those the report names (trajectories, courses, stiffness, crush, PDOF). Give the measured inputs their uncertainty and run `crash refine CASE` to reconcile the pairs within it, or to learn that they cannot be; the tolerances are options agreement_sigmas and [options.model_error] (docs/output.md).",
     ),
+    h(
+        Code::RecorderIncomplete,
+        "The event data recorder marks the event incomplete: its delta-V may miss the end of the pulse (rebound after the recording stopped) or a later impact of a multi-event crash, and read low.",
+        "Read the recorder's delta-V as a lower bound; check whether the module locked a later event, and weigh the site and damage values more (docs/edr.md, Limits).",
+    ),
+    h(
+        Code::RecorderWindowShort,
+        "The crash pulse estimated from the vehicle's deepest crush and its recorded delta-V (T ≈ 2 C/ΔV) lasts longer than the recorder's window: the recorded delta-V may stop before the pulse ends and read low.",
+        "Prefer the site and damage delta-V where they are larger; a longer window (Part 563: 250 ms) or the module's full pulse data settle it (docs/edr.md, Limits).",
+    ),
+    h(
+        Code::RecorderSpeedBraking,
+        "The vehicle was braking between the recorded pre-crash speed and impact: a recorder's speed comes from the wheel speeds, which under braking (wheel slip, ABS cycling) depart from the vehicle's, and the impact speed also depends on the deceleration assumed.",
+        "Check the recorded speed against the site data (the triple's site half) and state the deceleration's uncertainty; the recorder's pre-crash samples (0.5 s apart) and brake switch give the braking's start (docs/edr.md, Limits).",
+    ),
+    h(
+        Code::RecorderRange,
+        "A recorded value is at or beyond the range 49 CFR § 563.8 requires (±100 km/h delta-V, 0–200 km/h speed): it may be clipped, and the stated accuracy does not apply there.",
+        "Treat the value as a bound; give it a wider uncertainty ({ value, sd }) or leave it out.",
+    ),
+    h(
+        Code::SiteFromRecorder,
+        "A vehicle's separation speed was not given: the momentum solution used the other vehicle's recorded impact speed (the momentum with a known speed, as with a stopped vehicle) to find it and the other impact speed; that vehicle's site impact speed is then the recorder's, not independent evidence.",
+        "Measure the run-out if it can be had: with it the momentum solution is over-determined and the recorder is checked against it (docs/edr.md, Over-determined momentum).",
+    ),
+    h(
+        Code::RecorderDisagrees,
+        "A recorded value (impact speed, longitudinal or lateral delta-V) differs from the site or the damage value by more than k σ, σ combining the recorder's accuracy (49 CFR § 563.8, or the case's) and the branch's model error.",
+        "Check the recorder's limits (incomplete event, short window, braking, the module's location) and the inputs behind the branch's value; the report's recorder table gives each difference (docs/edr.md).",
+    ),
+    h(
+        Code::RecorderMomentumResidual,
+        "With a vehicle's impact speed recorded and both run-outs known, momentum is over-determined: the momentum left across the other vehicle's course, as a speed, exceeds k σ of the recorder's accuracy and the site's model error.",
+        "The recorder, the separation data and the approach courses do not all agree: check the approach courses and separation courses first, then the recorded speed (docs/edr.md, Over-determined momentum).",
+    ),
 ];
 
 /// The explanation of a warning code.
