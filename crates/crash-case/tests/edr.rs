@@ -281,3 +281,12 @@ fn a_barrier_has_no_recorder() {
     let errors = common::field_errors(text);
     assert!(errors.iter().any(|e| e.path.starts_with("vehicle[2].edr")), "{errors:?}");
 }
+
+#[test]
+fn the_samplers_fast_kernel_refuses_a_recorder() {
+    // The kernel has no recorder path: the full reconstruction handles it.
+    use crash_core::reconstruct::fast::{Kernel, Unsupported};
+    let case = ok(&case_text(&edr1(), "", ""));
+    assert_eq!(Kernel::new(&case, &[]).err(), Some(Unsupported::Recorder));
+    assert_eq!(Unsupported::Recorder.to_string(), "an event data recorder");
+}
