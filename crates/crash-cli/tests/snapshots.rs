@@ -20,3 +20,10 @@ fn compare_report_oblique() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/oblique-front-to-side.toml");
     insta::assert_snapshot!(stdout(&["compare", path, "--color", "never"]));
 }
+
+#[test]
+fn edr_intersection_report() {
+    // Issue 12: the recorder's triples in the readable report.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/edr-intersection.toml");
+    insta::assert_snapshot!(stdout(&["run", path, "--color", "never"]));
+}

@@ -17,6 +17,49 @@ pub fn rows(case: &Case, rec: &Reconstruction) -> (Vec<RecorderRow>, Vec<Surplus
     crash_outputs::recorder::rows(Out(case.units), &crash_core::edr::checks(case, rec))
 }
 
+/// What each recorder reported, and the impact speed it gives, in words:
+/// "vehicle 2 (SUV): speed 34.2 mph (55 km/h) 1.00 s before impact, braking
+/// 0.20 g: U_o = max(0, v − f g t) = 29.8 mph (48 km/h); ΔV_x …".
+fn recordings(case: &Case) -> Vec<String> {
+    use crash_core::units::{Dimension, G, KMH};
+    let o = Out(case.units);
+    let unit = o.symbol(Dimension::Speed);
+    let sp = |x: f64| format!("{} ({:.0} km/h)", show(Some(o.dim(x, Dimension::Speed)), 1, unit), x / KMH);
+    let mut out = Vec::new();
+    for (i, v) in case.vehicles.iter().enumerate() {
+        let Some(r) = &v.recorder else { continue };
+        let mut parts = Vec::new();
+        if let (Some(s), Some(u)) = (r.speed, r.impact_speed()) {
+            parts.push(if r.at_impact {
+                format!("speed at impact {}", sp(s))
+            } else {
+                format!(
+                    "speed {} {:.2} s before impact, braking {:.2} g: U_o = max(0, v − f g t) = {}",
+                    sp(s),
+                    r.seconds_before_impact,
+                    r.deceleration / G,
+                    sp(u)
+                )
+            });
+        }
+        if let Some(x) = r.delta_v_longitudinal {
+            parts.push(format!("ΔV_x {}", sp(x)));
+        }
+        match r.delta_v_lateral {
+            Some(y) => parts.push(format!("ΔV_y {}", sp(y))),
+            None if !r.records_lateral => parts.push("no lateral delta-V recorded".into()),
+            None => {}
+        }
+        parts.push(format!(
+            "window {:.0} ms, event {}",
+            r.window * 1000.0,
+            if r.complete { "complete" } else { "incomplete" }
+        ));
+        out.push(format!("vehicle {} ({}): {}", i + 1, v.name, parts.join("; ")));
+    }
+    out
+}
+
 /// "+1.2 ± 2.1 agree", "not judged: the recorder's" or "—".
 fn verdict(difference: Option<f64>, limit: Option<f64>, disagrees: Option<bool>, from_recorder: bool) -> String {
     if from_recorder {
@@ -45,6 +88,9 @@ pub(crate) fn text(out: &mut String, case: &Case, rec: &Reconstruction, style: S
         "Event data recorder vs site and damage", "recorder ± σ", "site (eq.)", "damage (eq.)", "site − recorder", "damage − recorder"
     );
     let _ = writeln!(out, "{}", style.heading(&head));
+    for line in recordings(case) {
+        let _ = writeln!(out, "  recorded, {line}");
+    }
     for r in &rows {
         let unit = r.unit;
         let _ = writeln!(
@@ -83,8 +129,12 @@ pub(crate) fn html(case: &Case, rec: &Reconstruction) -> String {
         return String::new();
     }
     let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
-    let mut h = String::from(
-        "<section id=\"recorder\"><h2>Event data recorder vs site and damage</h2>\n<table class=\"pairs\"><thead><tr><th>quantity</th><th>recorder ± σ</th><th>site (eq.)</th><th>damage (eq.)</th><th>site − recorder</th><th>damage − recorder</th></tr></thead><tbody>\n",
+    let mut h = String::from("<section id=\"recorder\"><h2>Event data recorder vs site and damage</h2>\n<ul>\n");
+    for line in recordings(case) {
+        let _ = writeln!(h, "<li>Recorded, {}</li>", esc(&line));
+    }
+    h.push_str(
+        "</ul>\n<table class=\"pairs\"><thead><tr><th>quantity</th><th>recorder ± σ</th><th>site (eq.)</th><th>damage (eq.)</th><th>site − recorder</th><th>damage − recorder</th></tr></thead><tbody>\n",
     );
     for r in &rows {
         let _ = writeln!(

@@ -49,6 +49,10 @@ pub const EXAMPLES: &[(&str, &str)] = &[
         "corner-impact.toml",
         include_str!("../../../examples/corner-impact.toml"),
     ),
+    (
+        "edr-intersection.toml",
+        include_str!("../../../examples/edr-intersection.toml"),
+    ),
     ("intersection.toml", include_str!("../../../examples/intersection.toml")),
     (
         "no-crush-data.toml",

@@ -40,10 +40,10 @@ pub(crate) const VEHICLE_KEYS: &[&str] = &[
     "separation_course",
     "separation_speed",
     "separation_yaw_rate",
+    "edr",
     "scene",
     "trajectory",
     "damage",
-    "edr",
 ];
 
 /// Keys a barrier (`barrier = true`) may not have: it does not move before
