@@ -29,7 +29,11 @@ fn case_rule(edr: &str, path: &str) -> String {
 /// Run damage-only rows with the extra columns `names` and one set of
 /// values per row; the output rows.
 fn run(names: &[&str], values: &[&[&str]]) -> Vec<std::collections::HashMap<String, String>> {
-    let rows: Vec<String> = damage_only_rows(values.len(), 7).lines().skip(1).map(str::to_string).collect();
+    let rows: Vec<String> = damage_only_rows(values.len(), 7)
+        .lines()
+        .skip(1)
+        .map(str::to_string)
+        .collect();
     let mut text = format!("{DAMAGE_ONLY_HEADER},{}\n", names.join(","));
     for (row, extra) in rows.iter().zip(values) {
         text.push_str(&format!("{row},{}\n", extra.join(",")));
@@ -94,7 +98,10 @@ fn recorder_columns_are_read_and_refused_with_the_case_files_words() {
         "{}",
         rows[2]["error"]
     );
-    let after = case_rule("speed = 60\ntime_before_impact = -0.5", "vehicle[1].edr.time_before_impact");
+    let after = case_rule(
+        "speed = 60\ntime_before_impact = -0.5",
+        "vehicle[1].edr.time_before_impact",
+    );
     assert!(after.contains("after impact"));
     assert!(
         rows[3]["error"].contains(&format!("v1_edr_time_before_impact_s = \"-0.5\": {after}")),
@@ -118,6 +125,8 @@ fn a_recorder_column_needs_its_unit() {
         progress: Progress::Never,
         ..BatchOptions::default()
     };
-    let e = run_batch(&input, &dir.join("out.csv"), &options).unwrap_err().to_string();
+    let e = run_batch(&input, dir.join("out.csv"), &options)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("edr_window_s") && e.contains("edr_window_ms"), "{e}");
 }

@@ -626,7 +626,12 @@ pub fn recorder<F: Fields>(f: &mut F, records_lateral: bool, complete: bool) -> 
     }
     if let Ok(Some(a)) = deceleration {
         if !(0.0..=2.0).contains(&a) {
-            fail(f, Key::EdrDeceleration, "the braking between the recorded speed and impact is a deceleration in g: must be ≥ 0 and ≤ 2".into(), Fault::OutOfRange);
+            fail(
+                f,
+                Key::EdrDeceleration,
+                "the braking between the recorded speed and impact is a deceleration in g: must be ≥ 0 and ≤ 2".into(),
+                Fault::OutOfRange,
+            );
         }
     }
     if let Ok(Some(w)) = window {
@@ -635,11 +640,22 @@ pub fn recorder<F: Fields>(f: &mut F, records_lateral: bool, complete: bool) -> 
         }
     }
     if let (Ok(Some(_)), false) = (&lateral, records_lateral) {
-        fail(f, Key::EdrLateral, "a lateral delta-V from a recorder that records only longitudinal (records_lateral = false)".into(), Fault::Inconsistent);
+        fail(
+            f,
+            Key::EdrLateral,
+            "a lateral delta-V from a recorder that records only longitudinal (records_lateral = false)".into(),
+            Fault::Inconsistent,
+        );
     }
     if let Ok(Some(_)) = at_impact {
         if matches!(speed, Ok(Some(_))) {
-            fail(f, Key::EdrImpactSpeed, "give the pre-crash speed (speed, time_before_impact, deceleration) or the speed at impact, not both".into(), Fault::Conflict);
+            fail(
+                f,
+                Key::EdrImpactSpeed,
+                "give the pre-crash speed (speed, time_before_impact, deceleration) or the speed at impact, not both"
+                    .into(),
+                Fault::Conflict,
+            );
         } else {
             for key in [Key::EdrTime, Key::EdrDeceleration] {
                 let given = match key {
@@ -647,7 +663,12 @@ pub fn recorder<F: Fields>(f: &mut F, records_lateral: bool, complete: bool) -> 
                     _ => matches!(deceleration, Ok(Some(_))),
                 };
                 if given {
-                    fail(f, key, "belongs to a pre-crash speed (speed), not to a speed at impact (impact_speed)".into(), Fault::Conflict);
+                    fail(
+                        f,
+                        key,
+                        "belongs to a pre-crash speed (speed), not to a speed at impact (impact_speed)".into(),
+                        Fault::Conflict,
+                    );
                 }
             }
         }
@@ -658,7 +679,12 @@ pub fn recorder<F: Fields>(f: &mut F, records_lateral: bool, complete: bool) -> 
             (Key::EdrDeceleration, matches!(deceleration, Ok(Some(_)))),
         ] {
             if given && matches!(speed, Ok(None)) {
-                fail(f, key, "needs the recorded pre-crash speed (speed) it belongs to".into(), Fault::Inconsistent);
+                fail(
+                    f,
+                    key,
+                    "needs the recorded pre-crash speed (speed) it belongs to".into(),
+                    Fault::Inconsistent,
+                );
             }
         }
     }
@@ -669,7 +695,8 @@ pub fn recorder<F: Fields>(f: &mut F, records_lateral: bool, complete: bool) -> 
         fail(f, Key::Edr, "gives neither a speed nor a delta-V: a recorder needs speed, impact_speed, delta_v_longitudinal or delta_v_lateral".into(), Fault::Inconsistent);
     }
     if let (Ok(Some(_)), Ok(None)) = (&speed, &time) {
-        let what = "how long before impact the pre-crash speed was recorded (0 to 5 s; 0 for the last sample at impact)";
+        let what =
+            "how long before impact the pre-crash speed was recorded (0 to 5 s; 0 for the last sample at impact)";
         failed = Some(f.missing(Key::EdrTime, what));
     }
     let (speed, time, deceleration, at_impact) = (speed?, time?, deceleration?, at_impact?);

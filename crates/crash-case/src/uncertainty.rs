@@ -294,7 +294,11 @@ pub(crate) fn by_default(ctx: &mut Ctx, path: String, nominal: f64, sd: f64, dim
         distribution: Distribution::Normal {
             mean: nominal,
             sd,
-            min: if matches!(target, Target::RecorderSpeed(_)) { 0.0 } else { f64::NEG_INFINITY },
+            min: if matches!(target, Target::RecorderSpeed(_)) {
+                0.0
+            } else {
+                f64::NEG_INFINITY
+            },
             max: f64::INFINITY,
         },
         nominal,

@@ -44,7 +44,11 @@ fn case_text(edr1: &str, edr2: &str, v2_separation: &str) -> String {
         )
     };
     let both = format!("separation_course = {NU_S}\nseparation_speed = {U_S}");
-    let second = if v2_separation.is_empty() { both.as_str() } else { v2_separation };
+    let second = if v2_separation.is_empty() {
+        both.as_str()
+    } else {
+        v2_separation
+    };
     format!(
         "title = \"forward-built intersection\"\nunits = \"us\"\n\n{}{}",
         vehicle(1, 0.0, &both, edr1),
@@ -94,9 +98,22 @@ fn a_forward_built_case_returns_the_recorder_values_it_implies() {
     // Over-determined momentum: vehicle 1's 30 mph gives vehicle 2 its
     // 20 mph with nothing left across its course, and conversely.
     assert_eq!(check.surplus.len(), 2);
-    close(check.surplus[0].other_speed / MPH, 20.0, 1e-9, "vehicle 2 from vehicle 1's speed");
-    close(check.surplus[1].other_speed / MPH, 30.0, 1e-9, "vehicle 1 from vehicle 2's speed");
-    assert!(check.surplus.iter().all(|s| s.residual.abs() < 1e-9 && !s.check.unwrap().disagrees));
+    close(
+        check.surplus[0].other_speed / MPH,
+        20.0,
+        1e-9,
+        "vehicle 2 from vehicle 1's speed",
+    );
+    close(
+        check.surplus[1].other_speed / MPH,
+        30.0,
+        1e-9,
+        "vehicle 1 from vehicle 2's speed",
+    );
+    assert!(check
+        .surplus
+        .iter()
+        .all(|s| s.residual.abs() < 1e-9 && !s.check.unwrap().disagrees));
     let codes: Vec<&str> = rec.warnings.iter().map(|w| w.code.as_str()).collect();
     assert!(!codes.contains(&"recorder_disagrees"), "{codes:?}");
     assert!(!codes.contains(&"recorder_momentum_residual"), "{codes:?}");
@@ -115,11 +132,20 @@ fn a_recorder_beyond_its_accuracy_is_flagged_and_one_within_is_not() {
     let row = checks(&case, &rec).rows[0];
     let j = row.site_check.unwrap();
     close(j.difference / MPH, -6.0, 1e-9, "site − recorder");
-    close(j.limit / MPH, 2.0 * (1.0f64 + (0.645_497_224 * KMH / MPH).powi(2)).sqrt(), 1e-6, "2σ");
+    close(
+        j.limit / MPH,
+        2.0 * (1.0f64 + (0.645_497_224 * KMH / MPH).powi(2)).sqrt(),
+        1e-6,
+        "2σ",
+    );
     assert!(j.disagrees);
     let flagged: Vec<_> = rec.warnings.iter().filter(|w| w.code == "recorder_disagrees").collect();
     assert_eq!(flagged.len(), 1, "{:?}", rec.warnings);
-    assert!(flagged[0].message.contains("impact speed, vehicle 2"), "{}", flagged[0].message);
+    assert!(
+        flagged[0].message.contains("impact speed, vehicle 2"),
+        "{}",
+        flagged[0].message
+    );
     // The momentum surplus sees it too: 26 mph on 90° leaves 6 mph × M2/M1
     // × |sin 90°| = 6 mph across vehicle 1's course.
     let s = checks(&case, &rec).surplus[0];
@@ -172,8 +198,17 @@ fn the_recorded_speed_stands_in_for_a_missing_run_out() {
     let rec = reconstruct(&case);
     close(rec.site.vehicles[0].impact_speed.unwrap() / MPH, 30.0, 1e-9, "U_o1");
     close(rec.site.vehicles[1].impact_speed.unwrap() / MPH, 20.0, 1e-9, "U_o2");
-    close(rec.site.vehicles[1].delta_v.unwrap() / MPH, 325f64.sqrt(), 1e-9, "ΔV2 = |(15, −10)|");
-    assert!(rec.warnings.iter().any(|w| w.code == "site_from_recorder"), "{:?}", rec.warnings);
+    close(
+        rec.site.vehicles[1].delta_v.unwrap() / MPH,
+        325f64.sqrt(),
+        1e-9,
+        "ΔV2 = |(15, −10)|",
+    );
+    assert!(
+        rec.warnings.iter().any(|w| w.code == "site_from_recorder"),
+        "{:?}",
+        rec.warnings
+    );
     let row = checks(&case, &rec).rows[0];
     assert!(row.site_from_recorder && row.site_check.is_none());
     // Without the recorder the momentum solution has no data.
@@ -226,11 +261,31 @@ fn impossible_recordings_name_field_value_and_rule() {
         "3",
         "≤ 2",
     );
-    refused("speed = -5\ntime_before_impact = 1", "vehicle[1].edr.speed", "-5", "≥ 0");
+    refused(
+        "speed = -5\ntime_before_impact = 1",
+        "vehicle[1].edr.speed",
+        "-5",
+        "≥ 0",
+    );
     refused("speed = 40", "vehicle[1].edr.time_before_impact", "", "missing");
-    refused("complete = false", "vehicle[1].edr", "{ complete = false }", "neither a speed nor a delta-V");
-    refused("windw = 0.15\nspeed = 40\ntime_before_impact = 1", "vehicle[1].edr.windw", "", "did you mean \"window\"");
-    refused("delta_v_longitudinal = -10\ncomplete = \"no\"", "vehicle[1].edr.complete", "\"no\"", "true or false");
+    refused(
+        "complete = false",
+        "vehicle[1].edr",
+        "{ complete = false }",
+        "neither a speed nor a delta-V",
+    );
+    refused(
+        "windw = 0.15\nspeed = 40\ntime_before_impact = 1",
+        "vehicle[1].edr.windw",
+        "",
+        "did you mean \"window\"",
+    );
+    refused(
+        "delta_v_longitudinal = -10\ncomplete = \"no\"",
+        "vehicle[1].edr.complete",
+        "\"no\"",
+        "true or false",
+    );
 }
 
 #[test]
@@ -247,7 +302,12 @@ fn the_known_limits_raise_their_warnings_from_the_inputs() {
     // A recorded 40 mph less 0.5 g for 1 s: 17.8816 − 4.903 325 = 12.978 275 m/s.
     let case = ok(&case_text(&braked, "", ""));
     let rec = reconstruct(&case);
-    close(checks(&case, &rec).rows[0].recorder, 40.0 * MPH - 0.5 * G, 1e-12, "U_o by hand");
+    close(
+        checks(&case, &rec).rows[0].recorder,
+        40.0 * MPH - 0.5 * G,
+        1e-12,
+        "U_o by hand",
+    );
 }
 
 #[test]
@@ -268,7 +328,10 @@ fn a_window_shorter_than_the_pulse_is_warned() {
                 1,
             );
         let case = ok(&text);
-        reconstruct(&case).warnings.iter().any(|w| w.code == "recorder_window_short")
+        reconstruct(&case)
+            .warnings
+            .iter()
+            .any(|w| w.code == "recorder_window_short")
     };
     assert!(damaged("150 ms"));
     assert!(!damaged("250 ms"));
@@ -279,7 +342,10 @@ fn a_barrier_has_no_recorder() {
     let text = "[[vehicle]]\nname = \"car\"\nweight = 3000\nfront_axle = 42\nrear_axle = 60\nyaw_radius = 50\napproach_course = 0\n\n\
                 [[vehicle]]\nbarrier = true\n\n[vehicle.edr]\nspeed = 30\ntime_before_impact = 0\n";
     let errors = common::field_errors(text);
-    assert!(errors.iter().any(|e| e.path.starts_with("vehicle[2].edr")), "{errors:?}");
+    assert!(
+        errors.iter().any(|e| e.path.starts_with("vehicle[2].edr")),
+        "{errors:?}"
+    );
 }
 
 #[test]

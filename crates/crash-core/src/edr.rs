@@ -156,7 +156,6 @@ pub fn body_components(delta_v: f64, pdof: f64) -> (f64, f64) {
     (-delta_v * c, -delta_v * s)
 }
 
-
 /// What a vehicle's event data recorder reported (SI, the recorder's axes:
 /// x forward, y to the right), as `[vehicle.edr]` gives it.
 ///
@@ -326,7 +325,13 @@ pub struct Judged {
 /// assert!((j.difference + 2.0 * MPH).abs() < 1e-12);
 /// assert!((j.sigma - 1.015_95).abs() < 1e-4 && !j.disagrees);
 /// ```
-pub fn judge_recorder(branch: f64, branch_sigma: f64, recorder: f64, recorder_sigma: f64, sigmas: f64) -> Option<Judged> {
+pub fn judge_recorder(
+    branch: f64,
+    branch_sigma: f64,
+    recorder: f64,
+    recorder_sigma: f64,
+    sigmas: f64,
+) -> Option<Judged> {
     if !(branch.is_finite() && recorder.is_finite() && branch_sigma.is_finite() && recorder_sigma.is_finite()) {
         return None;
     }
@@ -398,9 +403,10 @@ pub struct RecorderCheck {
 impl RecorderCheck {
     /// True when a row or the surplus disagrees.
     pub fn any_disagrees(&self) -> bool {
-        self.rows.iter().any(|r| {
-            r.site_check.is_some_and(|j| j.disagrees) || r.damage_check.is_some_and(|j| j.disagrees)
-        }) || self.surplus.iter().any(|s| s.check.is_some_and(|j| j.disagrees))
+        self.rows
+            .iter()
+            .any(|r| r.site_check.is_some_and(|j| j.disagrees) || r.damage_check.is_some_and(|j| j.disagrees))
+            || self.surplus.iter().any(|s| s.check.is_some_and(|j| j.disagrees))
     }
 }
 
@@ -426,7 +432,11 @@ pub fn recorder_sigma(case: &Case, target: Target, value: f64) -> f64 {
 /// separation speed is missing, both separation courses are known and a
 /// vehicle has a recorded impact speed (the other vehicle's first when both
 /// have: the one whose run-out is missing is then found from it).
-pub(crate) fn site_known_speed(case: &Case, speeds: [Option<f64>; 2], courses: [Option<f64>; 2]) -> Option<(usize, f64, usize)> {
+pub(crate) fn site_known_speed(
+    case: &Case,
+    speeds: [Option<f64>; 2],
+    courses: [Option<f64>; 2],
+) -> Option<(usize, f64, usize)> {
     let [v1, v2] = &case.vehicles;
     if v1.stopped || v2.stopped || v1.fixed || v2.fixed || case.together {
         return None;
@@ -490,11 +500,17 @@ pub fn checks(case: &Case, rec: &Reconstruction) -> RecorderCheck {
                 _ => magnitude.unwrap_or(value),
             };
             let from_recorder = q == RecorderQuantity::ImpactSpeed && site_known.is_some_and(|(k, _, _)| k == i);
-            let site_check = site.filter(|_| judged && !from_recorder).and_then(|x| {
-                judge_recorder(x, tol.site.sigma(scale(x, s.delta_v)), recorded, recorder_sigma, sigmas)
-            });
+            let site_check = site
+                .filter(|_| judged && !from_recorder)
+                .and_then(|x| judge_recorder(x, tol.site.sigma(scale(x, s.delta_v)), recorded, recorder_sigma, sigmas));
             let damage_check = damage.filter(|_| judged).and_then(|x| {
-                judge_recorder(x, tol.damage.sigma(scale(x, d.delta_v)), recorded, recorder_sigma, sigmas)
+                judge_recorder(
+                    x,
+                    tol.damage.sigma(scale(x, d.delta_v)),
+                    recorded,
+                    recorder_sigma,
+                    sigmas,
+                )
             });
             out.rows.push(RecorderRow {
                 vehicle: i,
@@ -585,8 +601,14 @@ pub(crate) fn warn_inputs(case: &Case, notes: &mut Notes) {
                 format!("vehicle {n}: its recorder marks the event incomplete: the recorded delta-V may miss the end of the pulse (rebound) or a later event, and read low")
             });
         }
-        let dv = r.delta_v_longitudinal.unwrap_or(0.0).hypot(r.delta_v_lateral.unwrap_or(0.0));
-        let deepest = v.damage.as_ref().map_or(0.0, |d| d.crush().iter().fold(0.0f64, |a, &c| a.max(c)));
+        let dv = r
+            .delta_v_longitudinal
+            .unwrap_or(0.0)
+            .hypot(r.delta_v_lateral.unwrap_or(0.0));
+        let deepest = v
+            .damage
+            .as_ref()
+            .map_or(0.0, |d| d.crush().iter().fold(0.0f64, |a, &c| a.max(c)));
         // A longitudinal-only recorder gives the whole delta-V only of a
         // frontal or rear impact: elsewhere its part would overstate T.
         let whole = r.records_lateral
@@ -648,7 +670,12 @@ pub(crate) fn warn_results(case: &Case, rec: &Reconstruction, notes: &mut Notes)
                     let mut parts = Vec::new();
                     for (what, eq, value, j) in [
                         ("site", r.quantity.site_equation(), r.site, r.site_check),
-                        ("damage", r.quantity.damage_equation(r.vehicle), r.damage, r.damage_check),
+                        (
+                            "damage",
+                            r.quantity.damage_equation(r.vehicle),
+                            r.damage,
+                            r.damage_check,
+                        ),
                     ] {
                         if let (Some(x), Some(j)) = (value, j) {
                             if j.disagrees {

@@ -280,8 +280,10 @@ pub fn impact_speed_with_known(
 ) -> (f64, f64) {
     let (k, m) = (known.min(1), 1 - known.min(1));
     let [(u1, n1), (u2, n2)] = separation;
-    let px = masses[0] * u1 * n1.cos() + masses[1] * u2 * n2.cos() - masses[k] * known_speed * approach_courses[k].cos();
-    let py = masses[0] * u1 * n1.sin() + masses[1] * u2 * n2.sin() - masses[k] * known_speed * approach_courses[k].sin();
+    let px =
+        masses[0] * u1 * n1.cos() + masses[1] * u2 * n2.cos() - masses[k] * known_speed * approach_courses[k].cos();
+    let py =
+        masses[0] * u1 * n1.sin() + masses[1] * u2 * n2.sin() - masses[k] * known_speed * approach_courses[k].sin();
     let (s, c) = approach_courses[m].sin_cos();
     ((px * c + py * s) / masses[m], (-px * s + py * c) / masses[m])
 }

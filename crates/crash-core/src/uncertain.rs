@@ -269,7 +269,10 @@ impl Target {
                 .recorder
                 .as_mut()
                 .and_then(|r| r.delta_v_longitudinal.as_mut()),
-            RecorderLateral(i) => case.vehicles[i].recorder.as_mut().and_then(|r| r.delta_v_lateral.as_mut()),
+            RecorderLateral(i) => case.vehicles[i]
+                .recorder
+                .as_mut()
+                .and_then(|r| r.delta_v_lateral.as_mut()),
         };
         match slot {
             Some(s) => {

@@ -46,6 +46,8 @@
 //! Measured on the synthetic-truth study (docs/validation.md): false alarms
 //! on clean cases, and the share of planted errors it flags.
 
+mod recorder;
+
 use crate::inputs::Inputs;
 use crate::sensitivity::{difference, Evaluator};
 use crate::solve::{solve, LeastSquares, SolveOptions};
@@ -199,6 +201,8 @@ struct Problem<'a> {
     /// Indices into `Reconstruction::pairs()` and their dimensions.
     pairs: Vec<(usize, Dimension)>,
     sigma: Vec<f64>,
+    /// The event data recorders' rows, after the pairs' (issue 12).
+    recorder: recorder::Evidence,
 }
 
 impl Problem<'_> {
@@ -225,11 +229,12 @@ impl Problem<'_> {
 
     /// Scaled residuals [r_k/σ_k; z_i]; `None` where a pair has no value.
     fn residuals(&mut self, z: &[f64]) -> Option<Vec<f64>> {
-        let (d, _) = self.differences(z);
+        let (d, rec) = self.differences(z);
         let mut r = Vec::with_capacity(d.len() + z.len());
         for (dk, s) in d.iter().zip(&self.sigma) {
             r.push((*dk)? / s);
         }
+        r.extend(self.recorder.residuals(self.ev.case(), &rec)?);
         r.extend_from_slice(z);
         Some(r)
     }
@@ -244,6 +249,7 @@ impl Problem<'_> {
             .zip(&self.sigma)
             .map(|(row, s)| row.iter().map(|v| v / s).collect())
             .collect();
+        jac.extend(recorder::jacobian(self, z));
         for j in 0..n {
             let mut row = vec![0.0; n];
             row[j] = 1.0;
@@ -351,6 +357,7 @@ fn set_up<'a>(
         hi,
         pairs,
         sigma: vec![1.0; m],
+        recorder: recorder::Evidence::new(case, &nominal),
     };
     let jac0 = pb.jacobian_differences(&vec![0.0; n]);
     let priors = crash_core::agreement::priors_with_stated(case);
@@ -1125,7 +1132,8 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
         let mut k: Vec<PairKind> = s.pb.pairs.iter().map(|&(idx, _)| crate::refine::kind_of(idx)).collect();
         k.sort_by_key(|x| x.index());
         k.dedup();
-        k.len()
+        // Each recorder row is one more independent difference (issue 12).
+        k.len() + s.pb.recorder.len()
     };
     let (reconciled, mut notes) = findings(solution.cost, test.as_ref(), (chi2_99(kinds), kinds), m, &worst, &moves);
     let (dof, limit) = test

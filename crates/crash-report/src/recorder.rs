@@ -24,7 +24,13 @@ fn recordings(case: &Case) -> Vec<String> {
     use crash_core::units::{Dimension, G, KMH};
     let o = Out(case.units);
     let unit = o.symbol(Dimension::Speed);
-    let sp = |x: f64| format!("{} ({:.0} km/h)", show(Some(o.dim(x, Dimension::Speed)), 1, unit), x / KMH);
+    let sp = |x: f64| {
+        format!(
+            "{} ({:.0} km/h)",
+            show(Some(o.dim(x, Dimension::Speed)), 1, unit),
+            x / KMH
+        )
+    };
     let mut out = Vec::new();
     for (i, v) in case.vehicles.iter().enumerate() {
         let Some(r) = &v.recorder else { continue };
@@ -66,12 +72,7 @@ fn verdict(difference: Option<f64>, limit: Option<f64>, disagrees: Option<bool>,
         return "(the recorder's)".into();
     }
     match (difference, limit, disagrees) {
-        (Some(d), Some(l), Some(bad)) => format!(
-            "{:+.1} ± {:.1} {}",
-            d,
-            l,
-            if bad { "disagree" } else { "agree" }
-        ),
+        (Some(d), Some(l), Some(bad)) => format!("{:+.1} ± {:.1} {}", d, l, if bad { "disagree" } else { "agree" }),
         _ => "—".into(),
     }
 }
@@ -85,7 +86,12 @@ pub(crate) fn text(out: &mut String, case: &Case, rec: &Reconstruction, style: S
     let _ = writeln!(out);
     let head = format!(
         "{:<36}{:>16}{:>16}{:>16}{:>24}{:>24}",
-        "Event data recorder vs site and damage", "recorder ± σ", "site (eq.)", "damage (eq.)", "site − recorder", "damage − recorder"
+        "Event data recorder vs site and damage",
+        "recorder ± σ",
+        "site (eq.)",
+        "damage (eq.)",
+        "site − recorder",
+        "damage − recorder"
     );
     let _ = writeln!(out, "{}", style.heading(&head));
     for line in recordings(case) {
@@ -147,7 +153,12 @@ pub(crate) fn html(case: &Case, rec: &Reconstruction) -> String {
             r.site_equation,
             show(r.damage, 1, ""),
             r.damage_equation,
-            esc(&verdict(r.site_difference, r.site_limit, r.site_disagrees, r.site_from_recorder)),
+            esc(&verdict(
+                r.site_difference,
+                r.site_limit,
+                r.site_disagrees,
+                r.site_from_recorder
+            )),
             esc(&verdict(r.damage_difference, r.damage_limit, r.damage_disagrees, false)),
         );
     }

@@ -1,0 +1,133 @@
+//! The event data recorders as evidence of the refinement (issue 12): each
+//! recorded value that a branch also gives (impact speed, longitudinal and
+//! lateral delta-V; `crash_core::edr::checks`) adds the residual
+//!
+//! r = (branch(x) − recorder(x)) / σ_branch,
+//!
+//! σ_branch the branch's model error of the impact-speed or delta-V pair at
+//! the nominal inputs. The recorded value is itself an uncertain input of
+//! the case (its Part 563 σ, or the case's), so its uncertainty enters as
+//! that input's penalty z; the rows beside the pairs' reconcile the
+//! recorder with the branches within both.
+
+use super::{Problem, STEP};
+use crash_core::agreement::PairKind;
+use crash_core::case::Case;
+use crash_core::edr::{checks, RecorderQuantity};
+use crash_core::reconstruct::Reconstruction;
+
+/// Which branch a row compares with the recorder.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Branch {
+    Site,
+    Damage,
+}
+
+/// The recorder rows of a refinement and their σ (SI).
+#[derive(Clone, Debug, Default)]
+pub(super) struct Evidence {
+    rows: Vec<(usize, RecorderQuantity, Branch)>,
+    sigma: Vec<f64>,
+}
+
+impl Evidence {
+    /// The rows with both values at the nominal inputs (a site value that
+    /// is the recorder's own, a missing run-out's, is no evidence).
+    pub(super) fn new(case: &Case, nominal: &Reconstruction) -> Evidence {
+        let mut out = Evidence::default();
+        let priors = crash_core::agreement::priors_with_stated(case);
+        for row in checks(case, nominal).rows {
+            let kind = match row.quantity {
+                RecorderQuantity::ImpactSpeed => PairKind::ImpactSpeed,
+                _ => PairKind::DeltaV,
+            };
+            let tolerance = priors.tolerance(kind);
+            let scale = |value: f64, branch: Branch| match row.quantity {
+                RecorderQuantity::ImpactSpeed => value,
+                _ => {
+                    let v = &nominal;
+                    match branch {
+                        Branch::Site => v.site.vehicles[row.vehicle].delta_v,
+                        Branch::Damage => v.damage.vehicles[row.vehicle].delta_v,
+                    }
+                    .unwrap_or(value)
+                }
+            };
+            if let Some(x) = row.site.filter(|_| !row.site_from_recorder) {
+                out.rows.push((row.vehicle, row.quantity, Branch::Site));
+                out.sigma.push(tolerance.site.sigma(scale(x, Branch::Site)));
+            }
+            if let Some(x) = row.damage {
+                out.rows.push((row.vehicle, row.quantity, Branch::Damage));
+                out.sigma.push(tolerance.damage.sigma(scale(x, Branch::Damage)));
+            }
+        }
+        out
+    }
+
+    /// How many rows.
+    pub(super) fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// branch − recorder of each row (SI) for the case as evaluated.
+    fn differences(&self, case: &Case, rec: &Reconstruction) -> Vec<Option<f64>> {
+        let all = checks(case, rec).rows;
+        self.rows
+            .iter()
+            .map(|&(i, q, branch)| {
+                let row = all.iter().find(|r| r.vehicle == i && r.quantity == q)?;
+                let value = match branch {
+                    Branch::Site => row.site,
+                    Branch::Damage => row.damage,
+                }?;
+                Some(value - row.recorder)
+            })
+            .collect()
+    }
+
+    /// The scaled residuals r/σ; `None` where a row has no value.
+    pub(super) fn residuals(&self, case: &Case, rec: &Reconstruction) -> Option<Vec<f64>> {
+        self.differences(case, rec)
+            .iter()
+            .zip(&self.sigma)
+            .map(|(d, s)| d.map(|d| d / s))
+            .collect()
+    }
+}
+
+/// ∂(scaled recorder residuals)/∂z_j, central where possible (one-sided at
+/// a bound), as the pairs' rows.
+pub(super) fn jacobian(pb: &mut Problem, z: &[f64]) -> Vec<Vec<f64>> {
+    let n = z.len();
+    let q = pb.recorder.len();
+    let mut jac = vec![vec![0.0; n]; q];
+    if q == 0 {
+        return jac;
+    }
+    let at = |pb: &mut Problem, zz: &[f64]| {
+        let x = pb.x(zz);
+        let rec = pb.ev.eval(&x);
+        pb.recorder.differences(pb.ev.case(), &rec)
+    };
+    let d0 = at(pb, z);
+    for j in 0..n {
+        let a = (z[j] - STEP).max(pb.lo[j]);
+        let b = (z[j] + STEP).min(pb.hi[j]);
+        let mut zz = z.to_vec();
+        zz[j] = a;
+        let da = at(pb, &zz);
+        zz[j] = b;
+        let db = at(pb, &zz);
+        for k in 0..q {
+            let slope = match (da[k], d0[k], db[k]) {
+                (Some(ya), _, Some(yb)) if b > a => (yb - ya) / (b - a),
+                (Some(ya), Some(y0), None) if z[j] > a => (y0 - ya) / (z[j] - a),
+                (None, Some(y0), Some(yb)) if b > z[j] => (yb - y0) / (b - z[j]),
+                _ => 0.0,
+            };
+            jac[k][j] = slope / pb.recorder.sigma[k];
+        }
+    }
+    jac
+}
