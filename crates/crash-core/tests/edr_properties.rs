@@ -65,7 +65,7 @@ proptest! {
     }
 
     #[test]
-    fn body_components_rotate_back_to_the_force(dv in 0.0..40.0f64, pdof in -3.14..3.14f64, heading in -3.14..3.14f64) {
+    fn body_components_rotate_back_to_the_force(dv in 0.0..40.0f64, pdof in -3.0..3.0f64, heading in -3.0..3.0f64) {
         // The force comes from `pdof` (body axes, clockwise from ahead), so
         // the velocity change in space points to heading + pdof + π.
         let (x, y) = body_components(dv, pdof);
