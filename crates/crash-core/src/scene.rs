@@ -159,6 +159,41 @@ pub struct Scene {
     /// Intermediate points of the mass centre's path from separation to
     /// rest (neither included; repeating them is harmless).
     pub path: Vec<Point>,
+    /// The survey's stated uncertainty (`survey_uncertainty`, else
+    /// [`Survey::TYPICAL`]).
+    pub survey: Survey,
+}
+
+/// The uncertainty of a scene's survey, 1 sd: the spread the pair "spin
+/// analysis vs simulation" gives the simulation's half through the
+/// inverse's Jacobian (`crate::simulate::InverseSolution::uncertainty`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Survey {
+    /// σ of each coordinate (X, Y) of a surveyed position (m).
+    pub position: f64,
+    /// σ of a surveyed heading (rad).
+    pub heading: f64,
+}
+
+impl Survey {
+    /// What a case that states none gets: 0.15 m and 2°
+    /// ([`crate::agreement::SURVEY_SIGMA`]). \[CHOICE\] typical of a
+    /// tape-and-wheel survey of tyre marks (docs/simulation.md).
+    pub const TYPICAL: Survey = Survey {
+        position: crate::agreement::SURVEY_SIGMA.0,
+        heading: crate::agreement::SURVEY_SIGMA.1,
+    };
+    /// The largest position σ a case may state (m): 10 m is no longer a
+    /// survey of the rest position.
+    pub const MAX_POSITION: f64 = 10.0;
+    /// The largest heading σ a case may state (rad): 45°.
+    pub const MAX_HEADING: f64 = std::f64::consts::FRAC_PI_4;
+}
+
+impl Default for Survey {
+    fn default() -> Survey {
+        Survey::TYPICAL
+    }
 }
 
 /// What the separation course points at.

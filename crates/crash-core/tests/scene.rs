@@ -24,6 +24,7 @@ fn scene(h0: f64, end: Option<Pose>, rest: Pose, path: &[(f64, f64)]) -> Scene {
         end_of_rotation: end,
         rest,
         path: path.iter().map(|&(x, y)| Point::new(x, y)).collect(),
+        survey: scene::Survey::TYPICAL,
     }
 }
 

@@ -114,6 +114,19 @@ fn origin(heading: f64) -> Pose {
     }
 }
 
+/// A run-out of the forward properties: the body, U 1–25 m/s, the sideslip
+/// (any), ψ̇ ±8 rad/s, θ 0–1, μ 0.3–1.
+fn run_out_strategy() -> impl Strategy<Value = (Body, f64, f64, f64, f64, f64)> {
+    (
+        body_strategy(),
+        1.0..25.0f64,
+        -PI..PI,
+        -8.0..8.0f64,
+        0.0..=1.0f64,
+        0.3..1.0f64,
+    )
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(400))]
 
@@ -121,14 +134,7 @@ proptest! {
     /// separation speeds 1–25 m/s, any sideslip, yaw rates ±8 rad/s, θ 0–1,
     /// μ 0.3–1: within the stated error (1 cm or 1e-4 of the distance, 0.01°).
     #[test]
-    fn forward_matches_a_plain_small_step_reference(
-        body in body_strategy(),
-        speed in 1.0..25.0f64,
-        slip in -PI..PI,
-        yaw in -8.0..8.0f64,
-        theta in 0.0..=1.0f64,
-        mu in 0.3..1.0f64,
-    ) {
+    fn forward_matches_a_plain_small_step_reference((body, speed, slip, yaw, theta, mu) in run_out_strategy()) {
         let tyres = Tyres::from_case(theta, mu);
         let start = State::at_separation(origin(0.0), speed, slip, yaw);
         let end = simulate_end(&body, &tyres, &Ground::level(mu), start, &Options::default()).unwrap();
@@ -150,14 +156,7 @@ proptest! {
     /// with the motion but not error-controlled, and slow run-outs, whose
     /// energy is small beside the tolerance in metres, come nearest).
     #[test]
-    fn work_equals_the_kinetic_energy_lost(
-        body in body_strategy(),
-        speed in 1.0..25.0f64,
-        slip in -PI..PI,
-        yaw in -8.0..8.0f64,
-        theta in 0.0..=1.0f64,
-        mu in 0.3..1.0f64,
-    ) {
+    fn work_equals_the_kinetic_energy_lost((body, speed, slip, yaw, theta, mu) in run_out_strategy()) {
         let tyres = Tyres::from_case(theta, mu);
         let start = State::at_separation(origin(0.4), speed, 0.4 + slip, yaw);
         let e = simulate_end(&body, &tyres, &Ground::level(mu), start, &Options::default()).unwrap();

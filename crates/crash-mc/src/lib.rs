@@ -43,7 +43,7 @@ pub mod stats;
 
 pub use error::Error;
 pub use mc::{run, McOptions, MonteCarlo};
-pub use refine::{refine, Refinement};
+pub use refine::{refine, refine_surveyed, Refinement};
 pub use sensitivity::{sensitivity, Sensitivity};
 
 /// A number to four significant digits ("0.7512", "25.21", "33038"):

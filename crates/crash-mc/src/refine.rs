@@ -57,6 +57,9 @@ use crash_core::uncertain::Distribution;
 use crash_core::units::{Dimension, LengthKind};
 use serde::Serialize;
 
+mod simulation;
+pub use simulation::{refine_surveyed, SimulationChange};
+
 /// The kinds of pair that are reconciled (the impact force and the closing
 /// speed are left out: the first is an idealisation "to assist in
 /// refinement" only, the second follows from the impact speeds).
@@ -96,6 +99,9 @@ pub struct Refinement {
     /// Index into `inputs` of the one that moved most (in sd).
     pub most_moved: Option<usize>,
     pub pairs: Vec<PairChange>,
+    /// The pair "spin analysis vs simulation" before and after, when the
+    /// case has scene data ([`refine_surveyed`]; reconciled beside `pairs`).
+    pub simulation_pairs: Vec<SimulationChange>,
     /// Φ at the nominal inputs and after refinement.
     pub objective_before: f64,
     pub objective_after: f64,
@@ -198,6 +204,8 @@ struct Problem<'a> {
     hi: Vec<f64>,
     /// Indices into `Reconstruction::pairs()` and their dimensions.
     pairs: Vec<(usize, Dimension)>,
+    /// The rows of the pair "spin analysis vs simulation", after `pairs`.
+    simulation: simulation::Rows,
     sigma: Vec<f64>,
 }
 
@@ -215,11 +223,12 @@ impl Problem<'_> {
         let x = self.x(z);
         let rec = self.ev.eval(&x);
         let all = rec.pairs();
-        let d = self
+        let mut d: Vec<Option<f64>> = self
             .pairs
             .iter()
             .map(|&(k, dim)| Some(difference(dim, all[k].damage?, all[k].site?)))
             .collect();
+        d.extend(self.simulation.values(&x, &self.x0, &rec));
         (d, rec)
     }
 
@@ -255,7 +264,7 @@ impl Problem<'_> {
     /// ∂(pair differences)/∂z_j (SI per sd), central where possible.
     fn jacobian_differences(&mut self, z: &[f64]) -> Vec<Vec<f64>> {
         let n = z.len();
-        let m = self.pairs.len();
+        let m = self.pairs.len() + self.simulation.len();
         let mut jac = vec![vec![0.0; n]; m];
         let (d0, _) = self.differences(z);
         for j in 0..n {
@@ -267,7 +276,10 @@ impl Problem<'_> {
             zz[j] = b;
             let (db, _) = self.differences(&zz);
             for k in 0..m {
-                let dim = self.pairs[k].1;
+                let dim = self
+                    .pairs
+                    .get(k)
+                    .map_or_else(|| self.simulation.dim(k - self.pairs.len()), |p| p.1);
                 jac[k][j] = match (da[k], d0[k], db[k]) {
                     (Some(ya), _, Some(yb)) if b > a => difference(dim, yb, ya) / (b - a),
                     (Some(ya), Some(y0), None) if z[j] > a => difference(dim, y0, ya) / (z[j] - a),
@@ -325,6 +337,7 @@ fn set_up<'a>(
     free: Vec<usize>,
     lo: Vec<f64>,
     hi: Vec<f64>,
+    simulation: simulation::Rows,
 ) -> Result<SetUp<'a>, Error> {
     let x0 = inputs.nominals();
     let sd: Vec<f64> = free.iter().map(|&i| inputs.list[i].sd).collect();
@@ -340,7 +353,7 @@ fn set_up<'a>(
     if pairs.is_empty() {
         return Err(Error::NoPairs);
     }
-    let m = pairs.len();
+    let m = pairs.len() + simulation.len();
     let n = free.len();
     let mut pb = Problem {
         ev,
@@ -350,6 +363,7 @@ fn set_up<'a>(
         lo,
         hi,
         pairs,
+        simulation,
         sigma: vec![1.0; m],
     };
     let jac0 = pb.jacobian_differences(&vec![0.0; n]);
@@ -357,9 +371,14 @@ fn set_up<'a>(
     let mut model = vec![0.0; m];
     let mut propagated = vec![0.0; m];
     for k in 0..m {
-        let p = &rows[pb.pairs[k].0];
-        let tolerance = priors.tolerance(p.kind);
-        model[k] = tolerance.sigma(p.site.unwrap_or(0.0), p.damage.unwrap_or(0.0));
+        model[k] = match pb.pairs.get(k) {
+            Some(&(idx, _)) => {
+                let p = &rows[idx];
+                let tolerance = priors.tolerance(p.kind);
+                tolerance.sigma(p.site.unwrap_or(0.0), p.damage.unwrap_or(0.0))
+            }
+            None => pb.simulation.stated(k - pb.pairs.len()),
+        };
         propagated[k] = norm2(&jac0[k]).sqrt();
         pb.sigma[k] = propagated[k].hypot(model[k]);
     }
@@ -990,11 +1009,14 @@ fn verdict_test(
     for k in 0..=iterations + 1 {
         let x = s.pb.x(&z);
         let rec = s.pb.ev.eval(&x);
-        let Some(r) = row_values(&rows, &rec) else {
+        let Some(mut r) = row_values(&rows, &rec) else {
             return last;
         };
-        let jac = row_jacobian(&mut s.pb, &rows, &z, &r);
-        let columns = model_columns(case, &rec, &rows, &base);
+        let mut jac = row_jacobian(&mut s.pb, &rows, &z, &r);
+        let mut columns = model_columns(case, &rec, &rows, &base);
+        if simulation::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns).is_none() {
+            return last;
+        }
         let y: Vec<f64> = r
             .iter()
             .zip(&jac)
@@ -1019,9 +1041,10 @@ fn verdict_test(
             // Converged: one more linearisation, at the fixed point.
             let x = s.pb.x(&z);
             let rec = s.pb.ev.eval(&x);
-            if let Some(r) = row_values(&rows, &rec) {
-                let jac = row_jacobian(&mut s.pb, &rows, &z, &r);
-                let columns = model_columns(case, &rec, &rows, &base);
+            if let Some(mut r) = row_values(&rows, &rec) {
+                let mut jac = row_jacobian(&mut s.pb, &rows, &z, &r);
+                let mut columns = model_columns(case, &rec, &rows, &base);
+                let _ = simulation::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns);
                 let y: Vec<f64> = r
                     .iter()
                     .zip(&jac)
@@ -1069,19 +1092,26 @@ pub fn test(case: &Case, iterations: usize) -> Result<PairTest, Error> {
     let x0 = inputs.nominals();
     let free: Vec<usize> = (0..inputs.len()).filter(|&i| inputs.list[i].sd > 0.0).collect();
     let (lo, hi) = bounds(&inputs, &x0, &free);
-    let mut s = set_up(case, &inputs, free.clone(), lo, hi)?;
+    let mut s = set_up(case, &inputs, free.clone(), lo, hi, simulation::Rows::default())?;
     let combination = crate::combine::combine(case)?;
     verdict_test(&mut s, case, &combination, iterations).ok_or(Error::NoPairs)
 }
 
 /// Refine the case's uncertain inputs so that its paired outputs agree.
 pub fn refine(case: &Case) -> Result<Refinement, Error> {
+    refine_with(case, &[None, None])
+}
+
+/// [`refine`], with the pair "spin analysis vs simulation" of `scenes`
+/// reconciled too ([`refine_surveyed`]).
+fn refine_with(case: &Case, scenes: &[Option<crash_core::scene::Scene>; 2]) -> Result<Refinement, Error> {
     let inputs = Inputs::new(case)?;
     let x0 = inputs.nominals();
     let free: Vec<usize> = (0..inputs.len()).filter(|&i| inputs.list[i].sd > 0.0).collect();
     let (lo, hi) = bounds(&inputs, &x0, &free);
-    let mut s = set_up(case, &inputs, free.clone(), lo.clone(), hi.clone())?;
-    let (m, n) = (s.pb.pairs.len(), free.len());
+    let rows = simulation::Rows::new(case, &inputs, scenes);
+    let mut s = set_up(case, &inputs, free.clone(), lo.clone(), hi.clone(), rows)?;
+    let (m, n) = (s.pb.pairs.len() + s.pb.simulation.len(), free.len());
     let combined = crate::combine::combine(case)?;
     let test = verdict_test(&mut s, case, &combined, VERDICT_ITERATIONS);
     let z0 = vec![0.0; n];
@@ -1108,11 +1138,20 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
         .filter(|&i| moves[i].moved_sd.abs() > 0.0)
         .max_by(|&a, &b| moves[a].moved_sd.abs().total_cmp(&moves[b].moved_sd.abs()));
     let changes = pair_changes(case, &s, &rec_after, &d_after);
+    let p = s.pb.pairs.len();
+    let simulation_pairs =
+        s.pb.simulation
+            .changes(case, (&x, &s.pb.x0, &rec_after), &s.pb.sigma[p..], &s.propagated[p..]);
+    let names: Vec<String> = changes
+        .iter()
+        .map(|c| c.quantity.clone())
+        .chain(s.pb.simulation.names())
+        .collect();
     let mut worst: Vec<(String, f64)> = d_after
         .iter()
         .zip(&s.pb.sigma)
         .enumerate()
-        .filter_map(|(k, (d, sg))| d.map(|d| (changes[k].quantity.clone(), (d / sg).abs())))
+        .filter_map(|(k, (d, sg))| d.map(|d| (names[k].clone(), (d / sg).abs())))
         .collect();
     worst.sort_by(|a, b| b.1.total_cmp(&a.1));
     // The verdict's degrees of freedom: each kind of pair once. The two
@@ -1141,6 +1180,7 @@ pub fn refine(case: &Case) -> Result<Refinement, Error> {
         inputs: moves,
         most_moved,
         pairs: changes,
+        simulation_pairs,
         objective_before: solution.cost_before,
         objective_after: solution.cost,
         pairs_chi2_before: norm2(&r0[..m]),

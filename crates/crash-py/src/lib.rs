@@ -304,7 +304,10 @@ fn refine(py: Python<'_>, source: String, kind: &str) -> PyResult<(String, Strin
     let loaded = load(py, &Source::new(source, kind)?)?;
     let result = py.detach(|| {
         guarded(|| {
-            crash_mc::refine(&loaded.case).map(|r| {
+            // With the case's surveyed scenes, as `crash refine`.
+            let scenes =
+                crash_case::parse_case_with_scenes(&loaded.text, loaded.format).map_or([None, None], |(_, s)| s);
+            crash_mc::refine_surveyed(&loaded.case, &scenes).map(|r| {
                 let rewritten = crash_mc::rewrite::refined_text(&loaded.text, loaded.format, &loaded.case, &r);
                 (r, rewritten)
             })

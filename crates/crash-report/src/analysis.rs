@@ -385,11 +385,48 @@ pub fn refine_text(r: &Refinement) -> String {
         "  (before, after: the difference damage − site, in the unit of the row; \
          σ: its expected spread, σ² = σ_model² + σ_inputs²; moved: refined − nominal in sd of the input)"
     );
+    refine_simulation_text(&mut s, r);
     let _ = writeln!(s);
     for f in &r.findings {
         let _ = writeln!(s, "{f}");
     }
     s
+}
+
+/// The pair "spin analysis vs simulation" of a refinement with scene data
+/// (nothing without).
+fn refine_simulation_text(s: &mut String, r: &Refinement) {
+    if r.simulation_pairs.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        s,
+        "\n{:<44} {:>8} {:>8} {:>8} {:>8} {:>10} {:>10}",
+        "Spin analysis vs simulation", "unit", "σ", "σ_stated", "σ_inputs", "before", "after"
+    );
+    for p in &r.simulation_pairs {
+        let _ = writeln!(
+            s,
+            "  {:<42} {:>8} {:>8} {:>8} {:>8} {:>10} {:>10}",
+            p.quantity,
+            p.unit,
+            num(p.spread),
+            num(p.stated_spread),
+            num(p.input_spread),
+            num(p.difference_before),
+            p.difference_after.map_or("—".into(), num),
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  (before, after: the difference simulation − spin analysis ({}); σ_stated: the two models' priors and \
+         the survey's spread; the simulation's value moved with the inputs to first order, docs/simulation.md)",
+        r.simulation_pairs
+            .iter()
+            .map(|p| p.spin_equation)
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
 }
 
 #[cfg(test)]

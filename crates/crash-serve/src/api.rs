@@ -576,7 +576,8 @@ fn sensitivity(case: &Case) -> Result<Value, Reply> {
 /// `crash refine --json`, with the refined case's text written from the
 /// case's own text (as `crash refine -o`).
 fn refine(case: &Case, text: &str) -> Result<Value, Reply> {
-    let r = crash_mc::refine(case).map_err(analysis_error)?;
+    // With the case's surveyed scenes, as `crash refine`.
+    let r = crash_mc::refine_surveyed(case, &surveyed(text.as_bytes())).map_err(analysis_error)?;
     let mut v = serde_json::to_value(&r).map_err(|e| Reply::error(500, &format!("cannot write the result: {e}")))?;
     let written = crash_mc::rewrite::refined_text(text, Format::Toml, case, &r)
         .map_err(|e| Reply::error(500, &format!("cannot write the refined case: {e}")))?;

@@ -14,7 +14,18 @@ use crate::fields::{plain, Checked, Ctx, Range, Section};
 use crate::tree::Node;
 
 /// Keys of `[vehicle.scene]`.
-pub(crate) const SCENE_KEYS: &[&str] = &["approach", "impact", "separation", "end_of_rotation", "rest", "path"];
+pub(crate) const SCENE_KEYS: &[&str] = &[
+    "approach",
+    "impact",
+    "separation",
+    "end_of_rotation",
+    "rest",
+    "path",
+    "survey_uncertainty",
+];
+
+/// Keys of `survey_uncertainty`.
+const SURVEY_KEYS: &[&str] = &["position", "heading"];
 
 /// Keys of a position with its heading.
 const POSE_KEYS: &[&str] = &["x", "y", "heading"];
@@ -98,8 +109,20 @@ pub(crate) fn read(ctx: &mut Ctx, path: String, node: &Node, stopped: bool) -> C
         }
     };
 
-    let (approach, impact, separation, end_of_rotation, rest, points) =
-        (approach?, impact?, separation?, end_of_rotation?, rest?, points?);
+    let survey = match s.get("survey_uncertainty") {
+        None => Ok(scene::Survey::TYPICAL),
+        Some(node) => survey_uncertainty(ctx, s.path_of("survey_uncertainty"), node),
+    };
+
+    let (approach, impact, separation, end_of_rotation, rest, points, survey) = (
+        approach?,
+        impact?,
+        separation?,
+        end_of_rotation?,
+        rest?,
+        points?,
+        survey?,
+    );
     let impact = Pose {
         at: impact.0,
         heading: impact.1.unwrap_or(0.0),
@@ -127,6 +150,7 @@ pub(crate) fn read(ctx: &mut Ctx, path: String, node: &Node, stopped: bool) -> C
         end_of_rotation,
         rest,
         path: points,
+        survey,
     };
     match scene::reduce(&data) {
         Ok(reduction) => Ok(SceneRead {
@@ -231,6 +255,48 @@ fn pose(ctx: &mut Ctx, path: String, node: &Node, heading_required: bool) -> Che
         ctx.opt_quantity(&t, "heading", Angle, Body, Range::ANY)
     };
     Ok((Point::new(x?, y?), heading?))
+}
+
+/// `survey_uncertainty = { position, heading }`: the survey's σ of each
+/// coordinate and of each heading, each optional (default
+/// [`scene::Survey::TYPICAL`]), 0 up to [`scene::Survey::MAX_POSITION`] and
+/// [`scene::Survey::MAX_HEADING`].
+fn survey_uncertainty(ctx: &mut Ctx, path: String, node: &Node) -> Checked<scene::Survey> {
+    let elsewhere: &[(&[&str], &str)] = &[(POSE_KEYS, "impact, separation, end_of_rotation or rest")];
+    let t = ctx.section(&path, node, SURVEY_KEYS, elsewhere)?;
+    let typical = scene::Survey::TYPICAL;
+    let position = ctx
+        .quantity_or(&t, "position", Length, Ground, Range::NON_NEGATIVE, typical.position)
+        .and_then(|v| at_most(ctx, &t, "position", v, scene::Survey::MAX_POSITION, Length, Ground));
+    let heading = ctx
+        .quantity_or(&t, "heading", Angle, Body, Range::NON_NEGATIVE, typical.heading)
+        .and_then(|v| at_most(ctx, &t, "heading", v, scene::Survey::MAX_HEADING, Angle, Body));
+    Ok(scene::Survey {
+        position: position?,
+        heading: heading?,
+    })
+}
+
+/// `v` of `t.key` if at most `max` (SI), else an error naming the bound
+/// in the case's unit.
+fn at_most(
+    ctx: &mut Ctx,
+    t: &Section,
+    key: &str,
+    v: f64,
+    max: f64,
+    dim: crash_core::units::Dimension,
+    kind: crash_core::units::LengthKind,
+) -> Checked<f64> {
+    if v <= max {
+        return Ok(v);
+    }
+    let value = t.get(key).map(Node::render).unwrap_or_default();
+    let rule = format!(
+        "a survey's uncertainty (1 sd) must be at most {}: beyond it the survey does not locate the vehicle",
+        ctx.show(max, dim, kind)
+    );
+    Err(ctx.error(t.path_of(key), value, rule))
 }
 
 /// `{ x, y }`: a point (the approach point).

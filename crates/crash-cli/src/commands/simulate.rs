@@ -50,6 +50,16 @@ impl Units {
     fn speed_unit(&self) -> &'static str {
         self.0.symbol(Dimension::Speed, LengthKind::Ground)
     }
+    /// "U_s 25.0 mph, course ν_s -49.1°, yaw rate ψ̇_s 61.0 deg/s".
+    fn state(&self, speed: f64, course: f64, yaw_rate: f64) -> String {
+        format!(
+            "U_s {:.1} {}, course ν_s {:.1}°, yaw rate ψ̇_s {:.1} deg/s",
+            self.speed(speed),
+            self.speed_unit(),
+            course.to_degrees(),
+            yaw_rate.to_degrees()
+        )
+    }
 }
 
 pub(crate) fn simulate_case(path: &str, vehicle: Option<usize>, output: Option<&str>) -> Result<(), Failure> {
@@ -107,7 +117,7 @@ pub(crate) fn simulate_case(path: &str, vehicle: Option<usize>, output: Option<&
 fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path, u: &Units) {
     let v = &case.vehicles[i];
     let s = &setup.run;
-    let (g, sp) = (u.ground_unit(), u.speed_unit());
+    let g = u.ground_unit();
     let end = &sim.end;
     let _ = writeln!(text, "\nVehicle {} ({})", i + 1, v.name);
     let from = if setup.scene.is_some() {
@@ -124,10 +134,8 @@ fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path,
     );
     let _ = writeln!(
         text,
-        "  separation state (the reconstruction's): U_s {:.1} {sp}, course ν_s {:.1}°, yaw rate ψ̇_s {:.1} deg/s{}",
-        u.speed(s.speed),
-        s.course.to_degrees(),
-        s.yaw_rate.to_degrees(),
+        "  separation state (the reconstruction's): {}{}",
+        u.state(s.speed, s.course, s.yaw_rate),
         if s.yaw_rate_assumed {
             " (none given: 0 assumed)"
         } else {
@@ -209,10 +217,8 @@ fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path,
         Ok(fit) => {
             let _ = writeln!(
                 text,
-                "  separation state that the simulation needs to reach the surveyed rest: U_s {:.1} {sp}, course ν_s {:.1}°, yaw rate ψ̇_s {:.1} deg/s (residual {:.3} {g}, {:+.2}°{})",
-                u.speed(fit.speed),
-                fit.course.to_degrees(),
-                fit.yaw_rate.to_degrees(),
+                "  separation state that the simulation needs to reach the surveyed rest: {} (residual {:.3} {g}, {:+.2}°{})",
+                u.state(fit.speed, fit.course, fit.yaw_rate),
                 u.ground(fit.residual_distance),
                 fit.residual_heading.to_degrees(),
                 if fit.converged { "" } else { "; not converged" }

@@ -88,24 +88,26 @@ pub(crate) fn sensitivity(path: &str, json: bool) -> Result<(), Failure> {
 pub(crate) fn refine(path: &str, json: bool, output: Option<String>) -> Result<(), Failure> {
     // The refined file is written from the case's own text: read it once
     // (standard input cannot be read twice), then validate it as `load` does.
-    let (case, text) = match (&output, path) {
-        (None, _) => (load(path)?, None),
+    // With its surveyed scenes: the pair "spin analysis vs simulation" is
+    // evidence too (docs/simulation.md).
+    let ((case, scenes), text) = match (&output, path) {
+        (None, _) => (load_with_scenes(path)?, None),
         (Some(_), "-") => {
             let (text, _) = crash_case::read_case_text("-").map_err(|e| Failure::Invalid(e.to_string()))?;
-            let case = crash_case::parse_case(&text, crash_case::Format::Toml).map_err(|e| {
+            let read = crash_case::parse_case_with_scenes(&text, crash_case::Format::Toml).map_err(|e| {
                 Failure::Invalid(format!(
                     "-: {e}\n(standard input is read as TOML; give a .json path for JSON)"
                 ))
             })?;
-            (case, Some((text, crash_case::Format::Toml)))
+            (read, Some((text, crash_case::Format::Toml)))
         }
         (Some(_), _) => {
-            let case = load(path)?;
+            let read = load_with_scenes(path)?;
             let (text, format) = crash_case::read_case_text(path).map_err(|e| Failure::Invalid(e.to_string()))?;
-            (case, Some((text, format)))
+            (read, Some((text, format)))
         }
     };
-    let refinement = crash_mc::refine(&case).map_err(|e| analysis_failure(path, e))?;
+    let refinement = crash_mc::refine_surveyed(&case, &scenes).map_err(|e| analysis_failure(path, e))?;
     let written = match (&output, &text) {
         (Some(out), Some((text, format))) => {
             let rewritten = crash_mc::rewrite::refined_text(text, *format, &case, &refinement)

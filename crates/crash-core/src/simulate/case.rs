@@ -6,7 +6,7 @@
 //! `crate::agreement::judge_simulation`).
 
 use super::{solve_separation, Body, Ground, InverseError, InverseOptions, InverseSolution, Tyres};
-use crate::agreement::{judge_simulation, SimulationPair, SimulationQuantity, SURVEY_SIGMA};
+use crate::agreement::{judge_simulation, SimulationPair, SimulationQuantity};
 use crate::case::Case;
 use crate::reconstruct::Reconstruction;
 use crate::scene::{Point, Pose, Scene};
@@ -171,8 +171,10 @@ pub struct SimulationCheck {
 /// run-out solution (1.6) and a surveyed separation and rest pose: the
 /// spin analysis's U_s and ψ̇_s against those [`to_surveyed_rest`] finds
 /// (started from the spin analysis's), judged by
-/// [`crate::agreement::judge_simulation`] with the survey's spread
-/// [`SURVEY_SIGMA`] through the inverse's Jacobian and the case's k.
+/// [`crate::agreement::judge_simulation`] with the survey's spread (the
+/// scene's [`crate::scene::Survey`]: `survey_uncertainty`, else
+/// [`crate::agreement::SURVEY_SIGMA`]) through the inverse's Jacobian and
+/// the case's k.
 /// A vehicle whose inverse does not reach the surveyed rest within its
 /// tolerance is not judged (`not_judged` says so).
 ///
@@ -213,7 +215,7 @@ pub fn simulation_pairs(case: &Case, rec: &Reconstruction, scenes: &[Option<Scen
                 continue;
             }
         };
-        let spread = fit.uncertainty(SURVEY_SIGMA.0, SURVEY_SIGMA.1);
+        let spread = fit.uncertainty(scene.survey.position, scene.survey.heading);
         for (quantity, spin, simulation, s) in [
             (
                 SimulationQuantity::SeparationSpeed,

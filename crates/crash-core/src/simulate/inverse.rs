@@ -70,6 +70,21 @@ impl InverseSolution {
             (0..3).map(|j| inv[i][j] * inv[i][j] * var[j]).sum::<f64>().sqrt()
         }))
     }
+
+    /// The survey's errors as they move (U_s, ν_s, ψ̇_s): column j is the
+    /// move of the solution for one sd of survey measurement j (the rest
+    /// X, Y, ψ), so that Σ_p = C Cᵀ keeps the correlations that
+    /// [`InverseSolution::uncertainty`] (√ of its diagonal) drops.
+    ///
+    /// Formula: C = J⁻¹ diag(σ_p, σ_p, σ_ψ).
+    /// Units: σ_p in m, σ_ψ in rad; rows (m/s, rad, rad/s); `None` when J
+    /// is singular.
+    /// Reference: first-order propagation of the survey's error.
+    pub fn survey_columns(&self, sigma_position: f64, sigma_heading: f64) -> Option<[[f64; 3]; 3]> {
+        let inv = inverse3(&self.jacobian)?;
+        let sd = [sigma_position, sigma_position, sigma_heading];
+        Some(std::array::from_fn(|i| std::array::from_fn(|j| inv[i][j] * sd[j])))
+    }
 }
 
 /// Why no separation state was found.
