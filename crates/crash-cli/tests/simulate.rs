@@ -13,6 +13,12 @@ fn example(name: &str) -> std::path::PathBuf {
         .join(name)
 }
 
+/// The standard output of `crash COMMAND EXAMPLE`.
+fn stdout_of(command: &str, name: &str) -> String {
+    let out = crash().arg(command).arg(example(name)).output().unwrap();
+    String::from_utf8(out.stdout).unwrap()
+}
+
 fn scratch(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("crash-simulate-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -123,12 +129,7 @@ fn without_scene_data_it_starts_at_the_origin_and_has_no_residual() {
 
 #[test]
 fn prints_the_pair_spin_analysis_vs_simulation() {
-    let out = crash()
-        .arg("simulate")
-        .arg(example("scene-intersection.toml"))
-        .output()
-        .unwrap();
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = stdout_of("simulate", "scene-intersection.toml");
     assert!(
         text.contains("Spin analysis (1.6) vs simulation to the surveyed rest"),
         "{text}"
@@ -181,4 +182,102 @@ fn the_json_result_has_the_pair_under_its_own_key() {
 fn without_a_surveyed_rest_the_pair_is_empty() {
     let json = run_json("intersection.toml");
     assert_eq!(json["simulation_pairs"].as_array().unwrap().len(), 0);
+}
+
+#[test]
+fn the_residual_at_rest_and_at_the_end_of_rotation_is_reported() {
+    // docs/simulation.md: both vehicles stop about 7.2 ft from the surveyed
+    // rest (+23.9° and −5.2°); both scenes survey the end of rotation.
+    let text = stdout_of("simulate", "scene-intersection.toml");
+    assert_eq!(text.matches("surveyed end of rotation:").count(), 2, "{text}");
+    assert_eq!(
+        text.matches("survey uncertainty (1 sd): 0.49 ft on each coordinate, 2.0° on the heading (the typical figure")
+            .count(),
+        2,
+        "{text}"
+    );
+    let report = stdout_of("run", "scene-intersection.toml");
+    for want in [
+        "Sedan: simulated from the reconstruction's separation state, rest 7.23 ft from the surveyed rest, heading +23.9°; end of rotation",
+        "SUV: simulated from the reconstruction's separation state, rest 7.20 ft from the surveyed rest, heading -5.2°; end of rotation",
+    ] {
+        assert!(report.contains(want), "missing {want:?} in\n{report}");
+    }
+    // Without scene data, the report has no such line.
+    assert!(!stdout_of("run", "intersection.toml").contains("simulated from the reconstruction"));
+}
+
+#[test]
+fn the_stated_survey_uncertainty_sets_the_survey_spread() {
+    // Halving the survey's σ (0.15 m → 0.075 m, 2° → 1°) halves the pair's
+    // survey part exactly (first order): the JSON's survey_sigma.
+    let text = std::fs::read_to_string(example("scene-intersection.toml"))
+        .unwrap()
+        .replacen(
+        "rest = { x = 24.0, y = -28.1, heading = 61 }",
+        "rest = { x = 24.0, y = -28.1, heading = 61 }\nsurvey_uncertainty = { position = \"0.075 m\", heading = 1 }",
+        1,
+    );
+    let path = scratch("survey.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = crash().args(["run", "--json"]).arg(&path).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let stated: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let typical = run_json("scene-intersection.toml");
+    for k in 0..4 {
+        let (a, b) = (&stated["simulation_pairs"][k], &typical["simulation_pairs"][k]);
+        let ratio = a["survey_sigma"].as_f64().unwrap() / b["survey_sigma"].as_f64().unwrap();
+        let sedan = a["vehicle"].as_u64() == Some(1);
+        let want = if sedan { 0.5 } else { 1.0 };
+        assert!((ratio - want).abs() < 1e-9, "row {k}: ratio {ratio}");
+    }
+    // A broken value is refused with its path, value and rule (exit 2).
+    let bad = std::fs::read_to_string(&path).unwrap().replace("\"0.075 m\"", "-1");
+    std::fs::write(&path, bad).unwrap();
+    let out = crash().arg("run").arg(&path).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("vehicle[1].scene.survey_uncertainty.position = -1: must be ≥ 0"),
+        "{err}"
+    );
+}
+
+#[test]
+fn refine_reconciles_the_pair_of_a_surveyed_case() {
+    // examples/scene-intersection.toml with μ and θ uncertain: refine lists
+    // the four rows of the pair, in its report and its JSON.
+    let text = std::fs::read_to_string(example("scene-intersection.toml"))
+        .unwrap()
+        .replace("friction = 0.75", "friction = { value = 0.75, sd = 0.05 }")
+        .replace("braking = 0.3", "braking = { value = 0.3, sd = 0.1 }");
+    let path = scratch("refine.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = crash().args(["refine", "--json"]).arg(&path).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = json["simulation_pairs"].as_array().unwrap();
+    assert_eq!(rows.len(), 4, "{rows:?}");
+    for row in rows {
+        let number = |v: &serde_json::Value| v.as_f64().unwrap();
+        let (s, st, inp) = (
+            number(&row["spread"]),
+            number(&row["nominal"]["sigma"]),
+            number(&row["input_spread"]),
+        );
+        assert!((s - st.hypot(inp)).abs() < 1e-9 * s, "{row}");
+        let before = |k: &str| number(&row["nominal"][k]);
+        assert!((before("simulation") - before("spin") - before("difference")).abs() < 1e-9);
+    }
+    let out = crash().arg("refine").arg(&path).output().unwrap();
+    let report = String::from_utf8(out.stdout).unwrap();
+    assert!(report.contains("Spin analysis vs simulation"), "{report}");
+    // Without scene data the refine JSON has the key, empty.
+    let out = crash()
+        .args(["refine", "--json"])
+        .arg(example("uncertain-intersection.toml"))
+        .output()
+        .unwrap();
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["simulation_pairs"].as_array().map(Vec::len), Some(0));
 }

@@ -91,15 +91,19 @@ fn refine_moves_a_disagreeing_simulation_pair_toward_agreement() {
     // a tenth of the pair's σ.
     for (row, fresh) in surveyed.simulation_pairs.iter().zip(&after) {
         let si = |v: f64| case.units.to_si(v, fresh.quantity.dimension(), LengthKind::Vehicle);
-        let off = (si(row.simulation_after) - fresh.simulation).abs();
+        let off = (si(row.after.simulation) - fresh.simulation).abs();
         assert!(
             off < 0.1 * fresh.sigma,
             "{}: first order off by {off} (σ {})",
-            row.quantity,
+            row.nominal.quantity,
             fresh.sigma
         );
-        let d = si(row.difference_after.unwrap());
-        assert!((d - fresh.difference).abs() < 0.1 * fresh.sigma, "{}", row.quantity);
+        let d = si(row.after.difference.unwrap());
+        assert!(
+            (d - fresh.difference).abs() < 0.1 * fresh.sigma,
+            "{}",
+            row.nominal.quantity
+        );
     }
     // The spin angle, which only the spin analysis reads, moved down (the
     // sedan's 1.6b yaw rate is above the simulation's).

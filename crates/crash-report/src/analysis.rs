@@ -399,23 +399,29 @@ fn refine_simulation_text(s: &mut String, r: &Refinement) {
     if r.simulation_pairs.is_empty() {
         return;
     }
-    let _ = writeln!(
-        s,
-        "\n{:<44} {:>8} {:>8} {:>8} {:>8} {:>10} {:>10}",
-        "Spin analysis vs simulation", "unit", "σ", "σ_stated", "σ_inputs", "before", "after"
-    );
-    for p in &r.simulation_pairs {
-        let _ = writeln!(
-            s,
-            "  {:<42} {:>8} {:>8} {:>8} {:>8} {:>10} {:>10}",
-            p.quantity,
-            p.unit,
-            num(p.spread),
-            num(p.stated_spread),
-            num(p.input_spread),
-            num(p.difference_before),
-            p.difference_after.map_or("—".into(), num),
-        );
+    let head = [
+        "Spin analysis vs simulation",
+        "unit",
+        "σ",
+        "σ_stated",
+        "σ_inputs",
+        "before",
+        "after",
+    ];
+    let rows = r.simulation_pairs.iter().map(|p| {
+        let (n, after) = (&p.nominal, p.after.difference.map_or("—".into(), num));
+        let [a, b, c, d] = [p.spread, n.sigma, p.input_spread, n.difference].map(num);
+        [n.quantity.clone(), n.unit.to_string(), a, b, c, d, after]
+    });
+    for (i, cells) in std::iter::once(head.map(String::from)).chain(rows).enumerate() {
+        // The columns of the pairs' table above: 44 (42 indented), 8 × 4, 10 × 2.
+        let (lead, width) = if i == 0 { ("\n", 44) } else { ("  ", 42) };
+        let mut line = format!("{lead}{:<width$}", cells[0]);
+        for (k, cell) in cells.iter().enumerate().skip(1) {
+            let w = if k < 5 { 8 } else { 10 };
+            line += &format!(" {cell:>w$}");
+        }
+        let _ = writeln!(s, "{line}");
     }
     let _ = writeln!(
         s,
@@ -423,7 +429,7 @@ fn refine_simulation_text(s: &mut String, r: &Refinement) {
          the survey's spread; the simulation's value moved with the inputs to first order, docs/simulation.md)",
         r.simulation_pairs
             .iter()
-            .map(|p| p.spin_equation)
+            .map(|p| p.nominal.spin_equation)
             .collect::<Vec<_>>()
             .join(", ")
     );

@@ -782,8 +782,80 @@ impl Report<'_> {
             );
         }
         let _ = writeln!(s, "</table>");
+        self.simulation_pairs(s);
         self.combined(s);
         let _ = writeln!(s, "</section>");
+    }
+
+    /// The pair "spin analysis vs simulation" and the forward residuals, for
+    /// a case with surveyed scenes (nothing without: issue 18).
+    fn simulation_pairs(&self, s: &mut String) {
+        let scenes = &self.extras.scene;
+        if scenes.iter().all(Option::is_none) {
+            return;
+        }
+        let o = self.o;
+        let check = crash_core::simulate::case::simulation_pairs(self.case, self.rec, scenes);
+        let (rows, not_judged) = crash_outputs::simulation::rows(o, &check);
+        let residuals = crash_core::simulate::case::forward_residuals(self.case, self.rec, scenes);
+        if rows.is_empty() && not_judged.is_empty() && residuals.iter().all(|(_, r)| r.is_err()) {
+            return;
+        }
+        let _ = writeln!(
+            s,
+            "<h3>Spin analysis vs simulation to the surveyed rest</h3>\n<p class=\"note\">Each vehicle's separation speed and yaw rate from the spin analysis (1.6) against those the run-out simulation needs to reach the surveyed rest pose (docs/simulation.md). A row disagrees when its difference exceeds the tolerance, {} σ: σ is the root-sum-square of both models' priors and the survey's spread through the inverse's Jacobian (the scene's <span class=\"code\">survey_uncertainty</span>, else 0.15 m and 2°).</p>",
+            crate::agreement::short(self.case.options.agreement.sigmas)
+        );
+        if !rows.is_empty() {
+            let _ = writeln!(
+                s,
+                "<table>\n<tr><th>quantity</th><th>spin analysis</th><th class=\"eq\">eq.</th><th>simulation</th><th>difference</th><th>σ</th><th>of which survey</th><th>tolerance</th><th>agreement</th></tr>"
+            );
+        }
+        for (r, p) in rows.iter().zip(&check.pairs) {
+            let dim = p.quantity.dimension();
+            let (d, unit) = (decimals(dim, o.0), o.display(dim));
+            let v = |x: f64| format!("<td class=\"num\">{}</td>", esc(&show(Some(x), d, unit)));
+            let of = |x: f64, of: f64| if of > 0.0 { x.abs() / of } else { f64::INFINITY };
+            let mut row = format!("<tr><td>{}</td>", esc(&r.quantity));
+            row += &v(r.spin);
+            row += &format!("<td class=\"eq\">({})</td>", esc(r.spin_equation));
+            for x in [r.simulation, r.difference, r.sigma] {
+                row += &v(x);
+            }
+            row += &r.survey_sigma.map_or("<td class=\"num\">—</td>".into(), v);
+            row += &v(r.limit).replacen('>', ">±", 1);
+            let verdict = if r.disagrees { ", disagrees" } else { "" };
+            let z = of(r.difference, r.sigma);
+            row += &format!(
+                "<td>{} {z:.1} σ{verdict}</td></tr>",
+                agreement_bar(Some(of(r.difference, r.limit)))
+            );
+            let _ = writeln!(s, "{row}");
+        }
+        if !rows.is_empty() {
+            let _ = writeln!(s, "</table>");
+        }
+        let mut notes: Vec<String> = not_judged
+            .iter()
+            .map(|n| format!("Not judged: {}.", n.reason))
+            .collect();
+        for (i, r) in &residuals {
+            if let Ok(r) = r {
+                notes.push(format!(
+                    "{}, simulated from the reconstruction's separation state: {}.",
+                    self.case.vehicles[*i].name,
+                    crate::text::residual_words(o, r)
+                ));
+            }
+        }
+        if !notes.is_empty() {
+            let _ = writeln!(s, "<ul>");
+            for n in notes {
+                let _ = writeln!(s, "<li>{}</li>", esc(&n));
+            }
+            let _ = writeln!(s, "</ul>");
+        }
     }
 
     /// The combined best estimates (when the command layer computed them):

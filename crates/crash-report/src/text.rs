@@ -349,7 +349,8 @@ fn simulation_pairs(t: &mut Table, case: &Case, rec: &Reconstruction, o: Out, sc
     }
     let check = crash_core::simulate::case::simulation_pairs(case, rec, scenes);
     let (rows, not_judged) = crash_outputs::simulation::rows(o, &check);
-    if rows.is_empty() && not_judged.is_empty() {
+    let residuals = crash_core::simulate::case::forward_residuals(case, rec, scenes);
+    if rows.is_empty() && not_judged.is_empty() && residuals.iter().all(|(_, r)| r.is_err()) {
         return;
     }
     let _ = writeln!(t.out);
@@ -374,12 +375,48 @@ fn simulation_pairs(t: &mut Table, case: &Case, rec: &Reconstruction, o: Out, sc
     for n in &not_judged {
         let _ = writeln!(t.out, "  not judged: {}", n.reason);
     }
+    for (i, r) in &residuals {
+        if let Ok(r) = r {
+            let _ = writeln!(
+                t.out,
+                "  {}: simulated from the reconstruction's separation state, {}",
+                case.vehicles[*i].name,
+                residual_words(o, r)
+            );
+        }
+    }
     let _ = writeln!(
         t.out,
         "  {}",
         t.style
             .dim("(± is k σ: both models' priors and the survey's spread; docs/simulation.md)")
     );
+}
+
+/// The forward residual in words: "rest 7.20 ft from the surveyed rest,
+/// heading +24.0°; end of rotation 3.10 ft, heading +5.0°".
+pub(crate) fn residual_words(o: Out, r: &crash_core::simulate::case::Residual) -> String {
+    let d = decimals(Dimension::Length, o.0) + 1;
+    let ground = |m: f64| format!("{:.d$} {}", o.distance(m), o.distance_symbol());
+    let mut words = format!(
+        "rest {} from the surveyed rest, heading {:+.1}°{}",
+        ground(r.rest_distance),
+        r.rest_heading.to_degrees(),
+        if r.stopped {
+            ""
+        } else {
+            " (not at rest: the time limit)"
+        }
+    );
+    if let Some((_, distance, heading)) = r.end_of_rotation {
+        let _ = write!(
+            words,
+            "; end of rotation {} from the surveyed, heading {:+.1}°",
+            ground(distance),
+            heading.to_degrees()
+        );
+    }
+    words
 }
 
 fn warnings(t: &mut Table, rec: &Reconstruction) {

@@ -50,6 +50,20 @@ impl Units {
     fn speed_unit(&self) -> &'static str {
         self.0.symbol(Dimension::Speed, LengthKind::Ground)
     }
+    /// "X 24.0 ft, Y -28.1 ft, heading 61.0°; residual 7.23 ft, heading
+    /// +23.9°": a surveyed pose and the simulated one's distance and heading
+    /// from it.
+    fn residual(&self, surveyed: crash_core::scene::Pose, simulated: crash_core::scene::Pose) -> String {
+        let g = self.ground_unit();
+        format!(
+            "X {:.1} {g}, Y {:.1} {g}, heading {:.1}°; residual {:.2} {g}, heading {:+.1}°",
+            self.ground(surveyed.at.x),
+            self.ground(surveyed.at.y),
+            surveyed.heading.to_degrees(),
+            self.ground(simulated.at.distance(surveyed.at)),
+            (simulated.heading - surveyed.heading).to_degrees()
+        )
+    }
     /// "U_s 25.0 mph, course ν_s -49.1°, yaw rate ψ̇_s 61.0 deg/s".
     fn state(&self, speed: f64, course: f64, yaw_rate: f64) -> String {
         format!(
@@ -194,15 +208,28 @@ fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path,
         let _ = writeln!(text, "  no surveyed rest position: no residual");
         return;
     };
-    let rest = scene.rest;
+    let _ = writeln!(text, "  surveyed rest: {}", u.residual(scene.rest, r.pose()));
+    if let Some(surveyed) = scene.end_of_rotation {
+        let stop = Options::default().stop_speed;
+        let simulated = crash_core::simulate::case::end_of_rotation(sim, s.body.yaw_radius(), stop);
+        let _ = writeln!(
+            text,
+            "  surveyed end of rotation: {}",
+            simulated.map_or("the simulated vehicle does not rotate".into(), |p| u
+                .residual(surveyed, p))
+        );
+    }
+    let survey = scene.survey;
     let _ = writeln!(
         text,
-        "  surveyed rest: X {:.1} {g}, Y {:.1} {g}, heading {:.1}°; residual {:.2} {g}, heading {:+.1}°",
-        u.ground(rest.at.x),
-        u.ground(rest.at.y),
-        rest.heading.to_degrees(),
-        u.ground(r.pose().at.distance(rest.at)),
-        (r.heading - rest.heading).to_degrees()
+        "  survey uncertainty (1 sd): {:.2} {g} on each coordinate, {:.1}° on the heading ({})",
+        u.ground(survey.position),
+        survey.heading.to_degrees(),
+        if survey == crash_core::scene::Survey::TYPICAL {
+            "the typical figure; [vehicle.scene] survey_uncertainty states the case's"
+        } else {
+            "the case's survey_uncertainty"
+        }
     );
     let guess = Some((s.speed, s.course, s.yaw_rate));
     match solve_separation(
@@ -210,7 +237,7 @@ fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path,
         &s.tyres,
         &s.ground,
         s.start,
-        rest,
+        scene.rest,
         guess,
         &InverseOptions::default(),
     ) {

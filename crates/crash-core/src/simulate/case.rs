@@ -237,3 +237,86 @@ pub fn simulation_pairs(case: &Case, rec: &Reconstruction, scenes: &[Option<Scen
     }
     check
 }
+
+/// The simulated pose at the end of rotation: the last recorded state at
+/// which the yaw rate still moved the body's radius of gyration by at
+/// least `stop_speed` (|ψ̇| k ≥ 5 mm/s by default), as `End::rotation_distance`
+/// counts it; `None` when it never did.
+///
+/// Formula: the last sample with |r| k ≥ v_stop.
+/// Units: k in m, v_stop in m/s; the pose in m, rad.
+/// Reference: docs/simulation.md, "The model" (at rest).
+pub fn end_of_rotation(path: &super::Path, yaw_radius: f64, stop_speed: f64) -> Option<Pose> {
+    path.samples
+        .iter()
+        .rev()
+        .find(|s| s.state.yaw_rate.abs() * yaw_radius >= stop_speed)
+        .map(|s| s.state.pose())
+}
+
+/// A vehicle's run-out simulated from the reconstruction's separation
+/// state against its surveyed poses: the residual at rest, and at the end
+/// of rotation where the scene surveys one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Residual {
+    /// The vehicle (0 or 1).
+    pub vehicle: usize,
+    /// The simulated rest pose (m, rad).
+    pub rest: Pose,
+    /// Distance from the simulated to the surveyed rest position (m).
+    pub rest_distance: f64,
+    /// Simulated − surveyed rest heading (rad, full turns kept).
+    pub rest_heading: f64,
+    /// Where the scene surveys the end of rotation: the simulated pose
+    /// there ([`end_of_rotation`]), its distance from the surveyed position
+    /// (m) and its heading error (rad); `None` when not surveyed or the
+    /// simulated vehicle never rotated.
+    pub end_of_rotation: Option<(Pose, f64, f64)>,
+    /// False when the simulation reached its time limit before rest.
+    pub stopped: bool,
+}
+
+/// The forward residuals of every vehicle with a surveyed scene: the
+/// run-out simulated from `rec`'s separation state ([`setup`]) against the
+/// surveyed rest pose and end of rotation; for a vehicle that cannot be
+/// simulated, why not.
+///
+/// Formula: residual distance = |P_sim − P_surveyed|, heading ψ_sim −
+/// ψ_surveyed (full turns kept), at rest and at the end of rotation.
+/// Units: SI.
+/// Reference: issue 18 ("Forward: … the residual (distance and heading
+/// error at rest, and at the end of rotation where surveyed)").
+pub fn forward_residuals(
+    case: &Case,
+    rec: &Reconstruction,
+    scenes: &[Option<Scene>; 2],
+) -> Vec<(usize, Result<Residual, NotSimulated>)> {
+    let options = super::Options {
+        record_every: 1,
+        ..super::Options::default()
+    };
+    let mut out = Vec::new();
+    for (i, scene) in scenes.iter().enumerate() {
+        let Some(scene) = scene else { continue };
+        let residual = setup(case, rec, i, Some(scene)).and_then(|r| {
+            let initial = super::State::at_separation(r.start, r.speed, r.course, r.yaw_rate);
+            let path = super::simulate(&r.body, &r.tyres, &r.ground, initial, &options)
+                .map_err(|e| NotSimulated(format!("vehicle {}: {e}", i + 1)))?;
+            let rest = path.end.rest.pose();
+            let end_of_rotation = scene.end_of_rotation.and_then(|surveyed| {
+                let sim = end_of_rotation(&path, r.body.yaw_radius(), options.stop_speed)?;
+                Some((sim, sim.at.distance(surveyed.at), sim.heading - surveyed.heading))
+            });
+            Ok(Residual {
+                vehicle: i,
+                rest,
+                rest_distance: rest.at.distance(scene.rest.at),
+                rest_heading: rest.heading - scene.rest.heading,
+                end_of_rotation,
+                stopped: path.end.stopped,
+            })
+        });
+        out.push((i, residual));
+    }
+    out
+}

@@ -40,7 +40,7 @@ use crash_core::case::Case;
 use crash_core::reconstruct::Reconstruction;
 use crash_core::scene::Scene;
 use crash_core::simulate::case::{simulation_pairs, to_surveyed_rest, vehicle_setup};
-use crash_core::units::{Dimension, LengthKind};
+use crash_core::units::Dimension;
 use serde::Serialize;
 
 /// Central-difference step of the simulation's slopes, in sd of the input:
@@ -84,9 +84,9 @@ impl Rows {
         let check = simulation_pairs(case, &rec, scenes);
         let x0 = inputs.nominals();
         let mut out = Rows::default();
-        for vehicle in 0..2 {
+        for (vehicle, scene) in scenes.iter().enumerate() {
             let pairs: Vec<SimulationPair> = check.pairs.iter().filter(|p| p.vehicle == vehicle).copied().collect();
-            let (Some(scene), false) = (&scenes[vehicle], pairs.is_empty()) else {
+            let (Some(scene), false) = (scene, pairs.is_empty()) else {
                 continue;
             };
             // The nominal answer, as `simulation_pairs` found it.
@@ -197,12 +197,13 @@ impl Rows {
             out.push(col);
         }
         for (vehicle, columns) in &self.survey {
+            // Column j: one sd of survey measurement j (rest X, Y, ψ).
             for j in 0..3 {
                 let mut col = vec![0.0; m];
                 for (k, row) in self.rows.iter().enumerate() {
                     if row.pair.vehicle == *vehicle {
                         let q = usize::from(row.pair.quantity == SimulationQuantity::SeparationYawRate);
-                        col[pairs + k] = columns[q][j];
+                        col[pairs + k] = columns[q].get(j).copied().unwrap_or(0.0);
                     }
                 }
                 if col.iter().any(|v| *v != 0.0) {
@@ -281,31 +282,27 @@ pub(super) fn extend_test(
 }
 
 /// One row of the simulation pair before and after the refinement, in case
-/// units.
+/// units: `nominal`, the judged row at the nominal inputs as `crash run
+/// --json` writes it (its `sigma` the pair's stated spread: both models'
+/// priors and the survey's); `input_spread`, the part of σ propagated from
+/// the stated inputs (first order); `spread`, the refinement's σ,
+/// √(sigma² + input_spread²); `after`, the row at the refined inputs.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SimulationChange {
-    /// "separation speed, vehicle 1".
-    pub quantity: String,
-    /// 1 or 2.
-    pub vehicle: usize,
-    /// "separation_speed" or "separation_yaw_rate".
-    pub key: &'static str,
-    pub unit: &'static str,
-    /// The spin analysis's equation (1.6a, 1.6b).
-    pub spin_equation: &'static str,
-    /// σ of the difference: the root-sum-square of the two below.
-    pub spread: f64,
-    /// The pair's stated spread: the two models' priors and the survey's.
-    pub stated_spread: f64,
-    /// The part propagated from the stated inputs.
+    pub nominal: crash_outputs::simulation::SimulationRow,
     pub input_spread: f64,
-    pub spin_before: f64,
-    pub simulation_before: f64,
-    pub difference_before: f64,
-    pub spin_after: Option<f64>,
-    /// The simulation's value at the refined inputs (first order).
-    pub simulation_after: f64,
-    pub difference_after: Option<f64>,
+    pub spread: f64,
+    pub after: Halves,
+}
+
+/// The halves of a row at the refined inputs and their difference,
+/// simulation − spin analysis (the simulation moved to first order);
+/// `None` where the spin analysis has no solution there.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Halves {
+    pub spin: Option<f64>,
+    pub simulation: f64,
+    pub difference: Option<f64>,
 }
 
 impl Rows {
@@ -318,30 +315,28 @@ impl Rows {
         sigma: &[f64],
         propagated: &[f64],
     ) -> Vec<SimulationChange> {
-        let units = case.units;
+        let out = crash_outputs::Out(case.units);
         let after = self.values(x, x0, rec);
-        self.rows
-            .iter()
+        let check = crash_core::simulate::case::SimulationCheck {
+            pairs: self.rows.iter().map(|r| r.pair).collect(),
+            not_judged: Vec::new(),
+        };
+        let (nominal, _) = crash_outputs::simulation::rows(out, &check);
+        nominal
+            .into_iter()
             .enumerate()
-            .map(|(k, row)| {
-                let p = &row.pair;
-                let dim = p.quantity.dimension();
-                let c = |v: f64| units.from_si(v, dim, LengthKind::Vehicle);
+            .map(|(k, nominal)| {
+                let p = &self.rows[k].pair;
+                let c = |v: f64| out.dim(v, p.quantity.dimension());
                 SimulationChange {
-                    quantity: format!("{}, vehicle {}", p.quantity.name(), p.vehicle + 1),
-                    vehicle: p.vehicle + 1,
-                    key: p.quantity.key(),
-                    unit: units.symbol(dim, LengthKind::Vehicle),
-                    spin_equation: p.quantity.spin_equation(),
-                    spread: c(sigma[k]),
-                    stated_spread: c(p.sigma),
+                    nominal,
                     input_spread: c(propagated[k]),
-                    spin_before: c(p.spin),
-                    simulation_before: c(p.simulation),
-                    difference_before: c(p.difference),
-                    spin_after: spin_value(rec, p.vehicle, p.quantity).map(c),
-                    simulation_after: c(self.simulation(k, x, x0)),
-                    difference_after: after[k].map(c),
+                    spread: c(sigma[k]),
+                    after: Halves {
+                        spin: spin_value(rec, p.vehicle, p.quantity).map(c),
+                        simulation: c(self.simulation(k, x, x0)),
+                        difference: after[k].map(c),
+                    },
                 }
             })
             .collect()
