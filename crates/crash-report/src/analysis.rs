@@ -385,11 +385,54 @@ pub fn refine_text(r: &Refinement) -> String {
         "  (before, after: the difference damage − site, in the unit of the row; \
          σ: its expected spread, σ² = σ_model² + σ_inputs²; moved: refined − nominal in sd of the input)"
     );
+    refine_simulation_text(&mut s, r);
     let _ = writeln!(s);
     for f in &r.findings {
         let _ = writeln!(s, "{f}");
     }
     s
+}
+
+/// The pair "spin analysis vs simulation" of a refinement with scene data
+/// (nothing without).
+fn refine_simulation_text(s: &mut String, r: &Refinement) {
+    if r.simulation_pairs.is_empty() {
+        return;
+    }
+    let head = [
+        "Spin analysis vs simulation",
+        "unit",
+        "σ",
+        "σ_stated",
+        "σ_inputs",
+        "before",
+        "after",
+    ];
+    let rows = r.simulation_pairs.iter().map(|p| {
+        let (n, after) = (&p.nominal, p.after.difference.map_or("—".into(), num));
+        let [a, b, c, d] = [p.spread, n.sigma, p.input_spread, n.difference].map(num);
+        [n.quantity.clone(), n.unit.to_string(), a, b, c, d, after]
+    });
+    for (i, cells) in std::iter::once(head.map(String::from)).chain(rows).enumerate() {
+        // The columns of the pairs' table above: 44 (42 indented), 8 × 4, 10 × 2.
+        let (lead, width) = if i == 0 { ("\n", 44) } else { ("  ", 42) };
+        let mut line = format!("{lead}{:<width$}", cells[0]);
+        for (k, cell) in cells.iter().enumerate().skip(1) {
+            let w = if k < 5 { 8 } else { 10 };
+            line += &format!(" {cell:>w$}");
+        }
+        let _ = writeln!(s, "{line}");
+    }
+    let _ = writeln!(
+        s,
+        "  (before, after: the difference simulation − spin analysis ({}); σ_stated: the two models' priors and \
+         the survey's spread; the simulation's value moved with the inputs to first order, docs/simulation.md)",
+        r.simulation_pairs
+            .iter()
+            .map(|p| p.nominal.spin_equation)
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
 }
 
 #[cfg(test)]

@@ -50,6 +50,30 @@ impl Units {
     fn speed_unit(&self) -> &'static str {
         self.0.symbol(Dimension::Speed, LengthKind::Ground)
     }
+    /// "X 24.0 ft, Y -28.1 ft, heading 61.0°; residual 7.23 ft, heading
+    /// +23.9°": a surveyed pose and the simulated one's distance and heading
+    /// from it.
+    fn residual(&self, surveyed: crash_core::scene::Pose, simulated: crash_core::scene::Pose) -> String {
+        let g = self.ground_unit();
+        format!(
+            "X {:.1} {g}, Y {:.1} {g}, heading {:.1}°; residual {:.2} {g}, heading {:+.1}°",
+            self.ground(surveyed.at.x),
+            self.ground(surveyed.at.y),
+            surveyed.heading.to_degrees(),
+            self.ground(simulated.at.distance(surveyed.at)),
+            (simulated.heading - surveyed.heading).to_degrees()
+        )
+    }
+    /// "U_s 25.0 mph, course ν_s -49.1°, yaw rate ψ̇_s 61.0 deg/s".
+    fn state(&self, speed: f64, course: f64, yaw_rate: f64) -> String {
+        format!(
+            "U_s {:.1} {}, course ν_s {:.1}°, yaw rate ψ̇_s {:.1} deg/s",
+            self.speed(speed),
+            self.speed_unit(),
+            course.to_degrees(),
+            yaw_rate.to_degrees()
+        )
+    }
 }
 
 pub(crate) fn simulate_case(path: &str, vehicle: Option<usize>, output: Option<&str>) -> Result<(), Failure> {
@@ -107,7 +131,7 @@ pub(crate) fn simulate_case(path: &str, vehicle: Option<usize>, output: Option<&
 fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path, u: &Units) {
     let v = &case.vehicles[i];
     let s = &setup.run;
-    let (g, sp) = (u.ground_unit(), u.speed_unit());
+    let g = u.ground_unit();
     let end = &sim.end;
     let _ = writeln!(text, "\nVehicle {} ({})", i + 1, v.name);
     let from = if setup.scene.is_some() {
@@ -124,10 +148,8 @@ fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path,
     );
     let _ = writeln!(
         text,
-        "  separation state (the reconstruction's): U_s {:.1} {sp}, course ν_s {:.1}°, yaw rate ψ̇_s {:.1} deg/s{}",
-        u.speed(s.speed),
-        s.course.to_degrees(),
-        s.yaw_rate.to_degrees(),
+        "  separation state (the reconstruction's): {}{}",
+        u.state(s.speed, s.course, s.yaw_rate),
         if s.yaw_rate_assumed {
             " (none given: 0 assumed)"
         } else {
@@ -186,15 +208,28 @@ fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path,
         let _ = writeln!(text, "  no surveyed rest position: no residual");
         return;
     };
-    let rest = scene.rest;
+    let _ = writeln!(text, "  surveyed rest: {}", u.residual(scene.rest, r.pose()));
+    if let Some(surveyed) = scene.end_of_rotation {
+        let stop = Options::default().stop_speed;
+        let simulated = crash_core::simulate::case::end_of_rotation(sim, s.body.yaw_radius(), stop);
+        let _ = writeln!(
+            text,
+            "  surveyed end of rotation: {}",
+            simulated.map_or("the simulated vehicle does not rotate".into(), |p| u
+                .residual(surveyed, p))
+        );
+    }
+    let survey = scene.survey;
     let _ = writeln!(
         text,
-        "  surveyed rest: X {:.1} {g}, Y {:.1} {g}, heading {:.1}°; residual {:.2} {g}, heading {:+.1}°",
-        u.ground(rest.at.x),
-        u.ground(rest.at.y),
-        rest.heading.to_degrees(),
-        u.ground(r.pose().at.distance(rest.at)),
-        (r.heading - rest.heading).to_degrees()
+        "  survey uncertainty (1 sd): {:.2} {g} on each coordinate, {:.1}° on the heading ({})",
+        u.ground(survey.position),
+        survey.heading.to_degrees(),
+        if survey == crash_core::scene::Survey::TYPICAL {
+            "the typical figure; [vehicle.scene] survey_uncertainty states the case's"
+        } else {
+            "the case's survey_uncertainty"
+        }
     );
     let guess = Some((s.speed, s.course, s.yaw_rate));
     match solve_separation(
@@ -202,17 +237,15 @@ fn describe(text: &mut String, case: &Case, i: usize, setup: &Setup, sim: &Path,
         &s.tyres,
         &s.ground,
         s.start,
-        rest,
+        scene.rest,
         guess,
         &InverseOptions::default(),
     ) {
         Ok(fit) => {
             let _ = writeln!(
                 text,
-                "  separation state that the simulation needs to reach the surveyed rest: U_s {:.1} {sp}, course ν_s {:.1}°, yaw rate ψ̇_s {:.1} deg/s (residual {:.3} {g}, {:+.2}°{})",
-                u.speed(fit.speed),
-                fit.course.to_degrees(),
-                fit.yaw_rate.to_degrees(),
+                "  separation state that the simulation needs to reach the surveyed rest: {} (residual {:.3} {g}, {:+.2}°{})",
+                u.state(fit.speed, fit.course, fit.yaw_rate),
                 u.ground(fit.residual_distance),
                 fit.residual_heading.to_degrees(),
                 if fit.converged { "" } else { "; not converged" }
