@@ -24,6 +24,16 @@ fn compare_report_oblique() {
 #[test]
 fn edr_intersection_report() {
     // Issue 12: the recorder's triples in the readable report.
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/edr-intersection.toml");
-    insta::assert_snapshot!(stdout(&["run", path, "--color", "never"]));
+    // Run from the repository's root with a relative path: the report
+    // quotes the path (its `crash refine …` hint), which must not depend on
+    // where the checkout is.
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+    let out = Command::cargo_bin("crash")
+        .unwrap()
+        .current_dir(root)
+        .args(["run", "examples/edr-intersection.toml", "--color", "never"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    insta::assert_snapshot!(String::from_utf8(out.stdout).unwrap());
 }
