@@ -22,6 +22,7 @@ use crate::outputs::Output;
 use crash_core::reconstruct::Reconstruction;
 use crash_core::warning::Warning;
 use serde::Serialize;
+use wide::f64x4;
 
 /// Bins of each output's histogram.
 pub const BINS: usize = 512;
@@ -177,15 +178,24 @@ impl Pilot {
 /// Samples a [`Block`] holds (one bit each in a `u64`).
 pub const BLOCK: usize = 64;
 
-/// The tracked outputs of up to [`BLOCK`] samples, output by output
-/// (structure of arrays), for [`Stats::push_block`]: each output's values
-/// in one run of memory, which the statistics then walk without a getter
-/// call or an `Option` per value.
+/// Outputs whose statistics [`Stats::push_block`] accumulates together,
+/// one per lane: each lane's sums in sample order, so the same bits as one
+/// output at a time.
+pub const LANES: usize = 4;
+
+/// One sample's values of the [`LANES`] outputs of a group.
+type Lanes = [f64; LANES];
+
+/// The tracked outputs of up to [`BLOCK`] samples in groups of [`LANES`]
+/// outputs (structure of arrays), for [`Stats::push_block`]: a group's
+/// values sample after sample in one run of memory, which the statistics
+/// then walk without a getter call or an `Option` per value.
 #[derive(Clone, Debug)]
 pub struct Block {
     len: usize,
-    /// Output k's values of samples 0 … len − 1 at k · BLOCK + j (NaN where missing).
-    values: Vec<f64>,
+    /// Output k = LANES · g + l of sample j at `values[g · BLOCK + j][l]`
+    /// (NaN where missing; the lanes past the last output hold 0).
+    values: Vec<Lanes>,
     /// Output k's samples with no value: bit j.
     missing: Vec<u64>,
     /// Sample j's warning codes, where it has an output missing.
@@ -197,7 +207,7 @@ impl Block {
     pub fn new(outputs: usize) -> Block {
         Block {
             len: 0,
-            values: vec![0.0; outputs * BLOCK],
+            values: vec![[0.0; LANES]; outputs.div_ceil(LANES) * BLOCK],
             missing: vec![0; outputs],
             masks: [0; BLOCK],
         }
@@ -225,14 +235,16 @@ impl Block {
     pub fn gather(&mut self, outputs: &[Output], rec: &Reconstruction) -> bool {
         let j = self.len;
         let mut all = true;
-        for (k, out) in outputs.iter().enumerate() {
-            self.values[k * BLOCK + j] = match out.get(rec) {
-                Some(x) => x,
-                None => {
-                    all = false;
-                    f64::NAN
-                }
-            };
+        for (group, values) in outputs.chunks(LANES).zip(self.values.chunks_exact_mut(BLOCK)) {
+            for (x, out) in values[j].iter_mut().zip(group) {
+                *x = match out.get(rec) {
+                    Some(x) => x,
+                    None => {
+                        all = false;
+                        f64::NAN
+                    }
+                };
+            }
         }
         all
     }
@@ -241,6 +253,12 @@ impl Block {
     #[inline]
     pub fn advance(&mut self) {
         self.len += 1;
+    }
+
+    /// Output k's value in sample j.
+    #[inline]
+    fn value(&self, k: usize, j: usize) -> f64 {
+        self.values[(k / LANES) * BLOCK + j][k % LANES]
     }
 }
 
@@ -297,21 +315,7 @@ impl Stats {
             .zip(hist.chunks_exact_mut(ROW))
         {
             match out.get(rec) {
-                Some(x) if x.is_finite() => {
-                    let d = x - slot.shift;
-                    a.n += 1;
-                    a.sum += d;
-                    a.sum2 += d * d;
-                    // x is finite: plain comparisons, rarely taken.
-                    if x < a.min {
-                        a.min = x;
-                    }
-                    if x > a.max {
-                        a.max = x;
-                    }
-                    row[bin(slot, x)] += 1;
-                }
-                Some(_) => a.non_finite += 1,
+                Some(x) => add_one(a, slot, row, x),
                 None => {
                     let bits = *mask.get_or_insert_with(|| mask_of(codes, &rec.warnings));
                     add_count(&mut a.missing, bits, 1);
@@ -336,46 +340,36 @@ impl Stats {
         block.masks[j] = mask_of(&mut self.codes, &rec.warnings);
     }
 
-    /// Add a block of samples, output by output: the same sums in the same
-    /// order as [`Stats::push`] sample by sample, so the same bits; the
-    /// block is emptied.
+    /// Add a block of samples, [`LANES`] outputs at a time: the same sums
+    /// in the same order as [`Stats::push`] sample by sample, so the same
+    /// bits; the block is emptied.
     pub fn push_block(&mut self, layout: &Layout, block: &mut Block) {
         let n = block.len;
         self.samples += n as u64;
         let Stats { accs, hist, .. } = self;
-        for (k, ((slot, a), row)) in layout
-            .slots
-            .iter()
-            .zip(accs.iter_mut())
-            .zip(hist.chunks_exact_mut(ROW))
-            .enumerate()
-        {
-            let values = &block.values[k * BLOCK..k * BLOCK + n];
-            let missing = block.missing[k];
-            if missing == 0 {
-                add_values(a, slot, row, values);
+        let outputs = layout.slots.len();
+        for g in 0..outputs.div_ceil(LANES) {
+            let ks = g * LANES..(g * LANES + LANES).min(outputs);
+            let values = &block.values[g * BLOCK..g * BLOCK + n];
+            if ks.len() == LANES && block.missing[ks.clone()].iter().all(|&m| m == 0) {
+                let accs: &mut [Acc; LANES] = (&mut accs[ks.clone()]).try_into().expect("LANES outputs");
+                let slots: &[Slot; LANES] = layout.slots[ks.clone()].try_into().expect("LANES outputs");
+                add_lanes(accs, slots, &mut hist[ks.start * ROW..ks.end * ROW], values);
                 continue;
             }
-            for (j, &x) in values.iter().enumerate() {
-                if missing & (1 << j) != 0 {
-                    add_count(&mut a.missing, block.masks[j], 1);
-                } else if x.is_finite() {
-                    let d = x - slot.shift;
-                    a.n += 1;
-                    a.sum += d;
-                    a.sum2 += d * d;
-                    if x < a.min {
-                        a.min = x;
+            // A partial group, or an output with a sample missing: output by output.
+            for k in ks {
+                let (slot, a, row) = (&layout.slots[k], &mut accs[k], &mut hist[k * ROW..(k + 1) * ROW]);
+                let missing = block.missing[k];
+                for j in 0..n {
+                    if missing & (1 << j) != 0 {
+                        add_count(&mut a.missing, block.masks[j], 1);
+                    } else {
+                        add_one(a, slot, row, block.value(k, j));
                     }
-                    if x > a.max {
-                        a.max = x;
-                    }
-                    row[bin(slot, x)] += 1;
-                } else {
-                    a.non_finite += 1;
                 }
+                block.missing[k] = 0;
             }
-            block.missing[k] = 0;
         }
         block.len = 0;
     }
@@ -541,29 +535,86 @@ impl Stats {
     }
 }
 
-/// Add `values`, every one present, to an output's moments and histogram:
-/// [`Stats::push`]'s arithmetic in the same order, with the accumulators
-/// held in registers across the block.
+/// Add one present value to an output's moments and histogram (a value
+/// that is NaN or infinite counts as non-finite).
 #[inline]
-fn add_values(a: &mut Acc, slot: &Slot, row: &mut [u64], values: &[f64]) {
-    let (mut n, mut sum, mut sum2, mut min, mut max, mut non_finite) = (a.n, a.sum, a.sum2, a.min, a.max, a.non_finite);
-    let row: &mut [u64; ROW] = row.try_into().expect("a histogram row has ROW counts");
-    for &x in values {
-        if !x.is_finite() {
-            non_finite += 1;
-            continue;
+fn add_one(a: &mut Acc, slot: &Slot, row: &mut [u64], x: f64) {
+    if !x.is_finite() {
+        a.non_finite += 1;
+        return;
+    }
+    let d = x - slot.shift;
+    a.n += 1;
+    a.sum += d;
+    a.sum2 += d * d;
+    if x < a.min {
+        a.min = x;
+    }
+    if x > a.max {
+        a.max = x;
+    }
+    row[bin(slot, x)] += 1;
+}
+
+/// Add a group's values, every one present, to its [`LANES`] outputs'
+/// moments and histograms (`rows`: their [`ROW`] counts one after the
+/// other): [`add_one`]'s arithmetic lane by lane in sample order, with the
+/// accumulators in registers across the block. A group with a value that
+/// is not finite goes through [`add_one`], output by output.
+#[inline]
+fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64], values: &[Lanes]) {
+    let rows: &mut [u64; LANES * ROW] = rows.try_into().expect("LANES histogram rows");
+    if !all_finite(values) {
+        for (l, ((a, slot), row)) in accs.iter_mut().zip(slots).zip(rows.chunks_exact_mut(ROW)).enumerate() {
+            for x in values {
+                add_one(a, slot, row, x[l]);
+            }
         }
-        let d = x - slot.shift;
-        n += 1;
+        return;
+    }
+    let lanes = |f: fn(&Slot) -> f64| f64x4::from_array(std::array::from_fn(|l| f(&slots[l])));
+    let (shift, lo, inv_width) = (lanes(|s| s.shift), lanes(|s| s.lo), lanes(|s| s.inv_width));
+    let mut sum = f64x4::from_array(std::array::from_fn(|l| accs[l].sum));
+    let mut sum2 = f64x4::from_array(std::array::from_fn(|l| accs[l].sum2));
+    let mut min = f64x4::from_array(std::array::from_fn(|l| accs[l].min));
+    let mut max = f64x4::from_array(std::array::from_fn(|l| accs[l].max));
+    let (zero, top) = (f64x4::splat(0.0), f64x4::splat((BINS + 1) as f64));
+    // Each lane's operations are add_one's in the same order (IEEE
+    // arithmetic rounds the same in a lane as in a scalar).
+    for &x in values {
+        let x = f64x4::from_array(x);
+        let d = x - shift;
         sum += d;
         sum2 += d * d;
-        // Selects rather than branches; the same comparisons, so the same
-        // extremes (x is finite).
-        min = if x < min { x } else { min };
-        max = if x > max { x } else { max };
-        row[bin(slot, x)] += 1;
+        // The same comparisons as add_one's, so the same extremes (x is finite).
+        min = x.simd_lt(min).select(x, min);
+        max = x.simd_gt(max).select(x, max);
+        // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated.
+        let t = (x - lo) * inv_width + f64x4::ONE;
+        let t = t.simd_gt(zero).select(t, zero);
+        let t = t.simd_lt(top).select(t, top);
+        for (l, b) in t.fast_trunc_int().to_array().into_iter().enumerate() {
+            rows[l * ROW + b as usize] += 1;
+        }
     }
-    (a.n, a.sum, a.sum2, a.min, a.max, a.non_finite) = (n, sum, sum2, min, max, non_finite);
+    let (sum, sum2, min, max) = (sum.to_array(), sum2.to_array(), min.to_array(), max.to_array());
+    for l in 0..LANES {
+        let a = &mut accs[l];
+        a.n += values.len() as u64;
+        (a.sum, a.sum2, a.min, a.max) = (sum[l], sum2[l], min[l], max[l]);
+    }
+}
+
+/// Every value finite.
+#[inline]
+fn all_finite(values: &[Lanes]) -> bool {
+    let mut all = true;
+    for x in values {
+        for v in x {
+            all &= v.abs() < f64::INFINITY;
+        }
+    }
+    all
 }
 
 /// The histogram slot of a finite `x`: 0 below the range, 1..=BINS the
@@ -571,11 +622,15 @@ fn add_values(a: &mut Acc, slot: &Slot, row: &mut [u64], values: &[f64]) {
 /// f64 → i32 is one conversion and f64 → usize several.
 #[inline(always)]
 fn bin(slot: &Slot, x: f64) -> usize {
-    const TOP: f64 = (BINS + 1) as f64;
-    let t = (x - slot.lo) * slot.inv_width + 1.0;
-    let t = if t > 0.0 { t } else { 0.0 };
-    let t = if t < TOP { t } else { TOP };
-    t as i32 as usize
+    slot_of((x - slot.lo) * slot.inv_width + 1.0)
+}
+
+/// The slot of t = (x − lo)/width + 1, clamped in integers: t ≤ −1
+/// truncates below 0, t in (−1, 0) to 0, NaN to 0: the same slots as
+/// clamping t to [0, BINS + 1] first.
+#[inline(always)]
+fn slot_of(t: f64) -> usize {
+    (t as i32).clamp(0, BINS as i32 + 1) as usize
 }
 
 fn code_bit(codes: &mut Vec<&'static str>, code: &'static str) -> u64 {
@@ -673,4 +728,73 @@ pub struct Histogram {
     /// Samples below lo and at or above lo + BINS·width.
     pub below: u64,
     pub above: u64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand_core::{Rng, SeedableRng};
+
+    /// A block of `n` samples of `k` outputs: values around 0 with a few
+    /// outside the histogram, NaN, ±∞ and −0 sprinkled in (one output in
+    /// `special` of them), and some outputs missing in some samples.
+    fn block(rng: &mut rand_xoshiro::Xoshiro256PlusPlus, k: usize, n: usize, special: u64) -> (Block, Vec<Vec<f64>>) {
+        let mut b = Block::new(k);
+        let mut columns = vec![Vec::new(); k];
+        for j in 0..n {
+            for (o, column) in columns.iter_mut().enumerate() {
+                let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+                let x = match rng.next_u64() % special {
+                    0 => [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 1e300][j % 5],
+                    _ => (u - 0.5) * 3.0 + o as f64,
+                };
+                b.values[(o / LANES) * BLOCK + j][o % LANES] = x;
+                if rng.next_u64().is_multiple_of(special * 4) {
+                    b.missing[o] |= 1 << j;
+                    b.masks[j] = 1 << (o % 3);
+                }
+                column.push(x);
+            }
+            b.len += 1;
+        }
+        (b, columns)
+    }
+
+    #[test]
+    fn a_block_in_lanes_gives_the_bits_of_one_value_at_a_time() {
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(3);
+        for (k, special) in [(37, 1000), (8, 40), (4, 1_000_000), (9, 7), (1, 5)] {
+            let mut pilot = Pilot::new(k);
+            for o in 0..k {
+                (pilot.n[o], pilot.sum[o], pilot.min[o], pilot.max[o]) =
+                    (10, 10.0 * o as f64, o as f64 - 1.0, o as f64 + 1.0);
+            }
+            let layout = pilot.layout();
+            let (mut lanes, mut plain) = (Stats::new(k), Stats::new(k));
+            lanes.codes = vec!["a", "b", "c"];
+            plain.codes = lanes.codes.clone();
+            for n in [64, 64, 17, 64] {
+                let (mut b, columns) = block(&mut rng, k, n, special);
+                // One value at a time: add_one, or the missing count.
+                plain.samples += n as u64;
+                for (o, column) in columns.iter().enumerate() {
+                    let (slot, row) = (&layout.slots[o], &mut plain.hist[o * ROW..(o + 1) * ROW]);
+                    for (j, &x) in column.iter().enumerate() {
+                        if b.missing[o] & (1 << j) != 0 {
+                            add_count(&mut plain.accs[o].missing, b.masks[j], 1);
+                        } else {
+                            add_one(&mut plain.accs[o], slot, row, x);
+                        }
+                    }
+                }
+                lanes.push_block(&layout, &mut b);
+                assert!(b.is_empty() && b.missing.iter().all(|&m| m == 0));
+            }
+            for (a, b) in lanes.accs.iter().zip(&plain.accs) {
+                assert_eq!(format!("{a:?}"), format!("{b:?}"));
+                assert_eq!((a.sum.to_bits(), a.sum2.to_bits()), (b.sum.to_bits(), b.sum2.to_bits()));
+            }
+            assert_eq!(lanes, plain);
+        }
+    }
 }
