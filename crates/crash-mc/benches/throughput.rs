@@ -2,7 +2,8 @@
 //! inputs (both run-outs spinning, both vehicles damaged): samples per
 //! second on one thread and on all threads, and the per-sample path alone
 //! (draw, write in place, reconstruct, accumulate) without the pilot run,
-//! and the reconstruction alone, full and by the fast path's kernel.
+//! the reconstruction alone, full and by the fast path's kernel, and the
+//! statistics alone (a block of samples gathered and accumulated).
 //!
 //! ```text
 //! cargo bench -p crash-mc --bench throughput
@@ -14,6 +15,7 @@ mod common;
 
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use crash_mc::mc::Plan;
+use crash_mc::stats::{Block, BLOCK};
 use crash_mc::{run, McOptions};
 use divan::counter::ItemsCount;
 
@@ -97,5 +99,34 @@ fn kernel_only(bencher: divan::Bencher) {
     bencher.counter(ItemsCount::new(1u64)).bench_local(|| {
         plan.inputs.sample_into(&mut rng, &mut work);
         kernel.reconstruct_into(divan::black_box(&work), &mut rec).is_some()
+    });
+}
+
+/// The statistics alone: the tracked outputs of a block of samples
+/// gathered through their getters and accumulated (`Stats::push_block`,
+/// four outputs at a time), per sample.
+#[divan::bench(sample_size = 50)]
+fn statistics_block(bencher: divan::Bencher) {
+    let case = common::intersection_ten_inputs();
+    let plan = Plan::new(&case, &options(None)).expect("valid inputs");
+    let mut work = case.clone();
+    let mut rng = crash_mc::mc::chunk_rng(1, 0);
+    let results: Vec<Reconstruction> = (0..BLOCK)
+        .map(|_| {
+            let mut rec = Reconstruction::blank(case.mode);
+            plan.sample_into(&mut rng, &mut work, &mut rec);
+            rec
+        })
+        .collect();
+    let mut stats = plan.stats();
+    let mut block = Block::new(plan.outputs.len());
+    bencher.counter(ItemsCount::new(BLOCK as u64)).bench_local(|| {
+        for rec in &results {
+            if !block.gather(&plan.outputs, divan::black_box(rec)) {
+                stats.mark_missing(&mut block, &plan.outputs, rec);
+            }
+            block.advance();
+        }
+        stats.push_block(&plan.layout, &mut block);
     });
 }
