@@ -587,14 +587,13 @@ fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64], v
         sum += d;
         sum2 += d * d;
         // The same comparisons as add_one's, so the same extremes (x is finite).
-        min = x.simd_lt(min).select(x, min);
-        max = x.simd_gt(max).select(x, max);
+        min = lt_select(x, min);
+        max = gt_select(x, max);
         // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated.
         let t = (x - lo) * inv_width + f64x4::ONE;
-        let t = t.simd_gt(zero).select(t, zero);
-        let t = t.simd_lt(top).select(t, top);
-        for (l, b) in t.fast_trunc_int().to_array().into_iter().enumerate() {
-            rows[l * ROW + b as usize] += 1;
+        let t = lt_select(gt_select(t, zero), top);
+        for (l, t) in t.to_array().into_iter().enumerate() {
+            rows[l * ROW + t as i32 as usize] += 1;
         }
     }
     let (sum, sum2, min, max) = (sum.to_array(), sum2.to_array(), min.to_array(), max.to_array());
@@ -602,6 +601,34 @@ fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64], v
         let a = &mut accs[l];
         a.n += values.len() as u64;
         (a.sum, a.sum2, a.min, a.max) = (sum[l], sum2[l], min[l], max[l]);
+    }
+}
+
+/// `if a < b { a } else { b }` in each lane: SSE2's `minpd` is exactly
+/// that (the second operand when they are equal, ±0 included, or one is
+/// NaN), so on x86-64 one instruction; elsewhere the comparison and select.
+#[inline(always)]
+fn lt_select(a: f64x4, b: f64x4) -> f64x4 {
+    #[cfg(target_feature = "sse2")]
+    {
+        a.fast_min(b)
+    }
+    #[cfg(not(target_feature = "sse2"))]
+    {
+        a.simd_lt(b).select(a, b)
+    }
+}
+
+/// `if a > b { a } else { b }` in each lane (SSE2's `maxpd`, as [`lt_select`]).
+#[inline(always)]
+fn gt_select(a: f64x4, b: f64x4) -> f64x4 {
+    #[cfg(target_feature = "sse2")]
+    {
+        a.fast_max(b)
+    }
+    #[cfg(not(target_feature = "sse2"))]
+    {
+        a.simd_gt(b).select(a, b)
     }
 }
 
@@ -758,6 +785,35 @@ mod tests {
             b.len += 1;
         }
         (b, columns)
+    }
+
+    #[test]
+    fn signed_zeros_keep_the_extremes_of_one_value_at_a_time() {
+        // min and max of +0 and −0 in either order: the first seen stays
+        // (x < min and x > max are false between them), as in add_one.
+        let mut pilot = Pilot::new(LANES);
+        for o in 0..LANES {
+            (pilot.n[o], pilot.sum[o], pilot.min[o], pilot.max[o]) = (1, 0.0, -1.0, 1.0);
+        }
+        let layout = pilot.layout();
+        let columns = [[0.0, -0.0, 0.0], [-0.0, 0.0, -0.0], [0.0, 0.0, -0.0], [-0.0, -0.0, 0.0]];
+        let mut b = Block::new(LANES);
+        let mut plain = Stats::new(LANES);
+        for j in 0..3 {
+            for o in 0..LANES {
+                b.values[j][o] = columns[o][j];
+                let row = &mut plain.hist[o * ROW..(o + 1) * ROW];
+                add_one(&mut plain.accs[o], &layout.slots[o], row, columns[o][j]);
+            }
+            b.len += 1;
+        }
+        plain.samples = 3;
+        let mut lanes = Stats::new(LANES);
+        lanes.push_block(&layout, &mut b);
+        for (a, p) in lanes.accs.iter().zip(&plain.accs) {
+            assert_eq!((a.min.to_bits(), a.max.to_bits()), (p.min.to_bits(), p.max.to_bits()));
+        }
+        assert_eq!(lanes, plain);
     }
 
     #[test]
