@@ -799,14 +799,14 @@ mod tests {
         let columns = [[0.0, -0.0, 0.0], [-0.0, 0.0, -0.0], [0.0, 0.0, -0.0], [-0.0, -0.0, 0.0]];
         let mut b = Block::new(LANES);
         let mut plain = Stats::new(LANES);
-        for j in 0..3 {
-            for o in 0..LANES {
-                b.values[j][o] = columns[o][j];
+        for (j, lanes) in b.values.iter_mut().take(3).enumerate() {
+            for (o, column) in columns.iter().enumerate() {
+                lanes[o] = column[j];
                 let row = &mut plain.hist[o * ROW..(o + 1) * ROW];
-                add_one(&mut plain.accs[o], &layout.slots[o], row, columns[o][j]);
+                add_one(&mut plain.accs[o], &layout.slots[o], row, column[j]);
             }
-            b.len += 1;
         }
+        b.len = 3;
         plain.samples = 3;
         let mut lanes = Stats::new(LANES);
         lanes.push_block(&layout, &mut b);
