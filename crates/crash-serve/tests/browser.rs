@@ -177,6 +177,29 @@ fn a_user_works_a_case_through_the_page() {
         "the enlarged diagram to close",
     );
 
+    // A case with an event data recorder: its triples beside the pairs
+    // (issue 12); a case with a scene: the spin analysis against the
+    // simulation to the surveyed rest (issue 18).
+    page.choose_file("#file", &example("edr-intersection.toml"));
+    page.wait(
+        "document.querySelector('#pairs').innerText.includes('Event data recorder')",
+        "the recorder's triples",
+    );
+    let recorder = page.eval("document.querySelector('#pairs').innerText");
+    let recorder = recorder.as_str().unwrap();
+    assert!(
+        recorder.contains("longitudinal delta-V, vehicle 1") && recorder.contains("recorder ± sd"),
+        "{recorder}"
+    );
+    page.screenshot(&shots.join("page-recorder.png"));
+    page.choose_file("#file", &example("scene-intersection.toml"));
+    page.wait(
+        "document.querySelector('#pairs').innerText.includes('Spin analysis vs simulation')",
+        "the simulation pairs",
+    );
+    let sim = page.eval("document.querySelector('#pairs').innerText");
+    assert!(sim.as_str().unwrap().contains("separation speed, vehicle 1"), "{sim}");
+
     // Open a case with uncertain inputs as a user does: the file chooser.
     page.choose_file("#file", &example("uncertain-intersection.toml"));
     page.wait(
