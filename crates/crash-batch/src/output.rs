@@ -13,11 +13,16 @@
 use std::collections::HashSet;
 use std::sync::OnceLock;
 
+use crash_core::case::Case;
+use crash_core::edr::{RecorderCheck, RecorderQuantity};
 use crash_core::reconstruct::{PdofSource, Reconstruction};
 use crash_core::spin::RunoutMethod;
 use crash_core::units::{LengthKind, UnitSystem};
 use crash_core::warning::Code;
 use crash_outputs::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
+use crash_outputs::recorder::{
+    RowFlag, RowNumber, SurplusFlag, SurplusNumber, ROW_FLAGS, ROW_NUMBERS, SURPLUS_FLAGS, SURPLUS_NUMBERS,
+};
 
 use crate::error::RowError;
 use crate::num::Digits;
@@ -33,6 +38,15 @@ pub(crate) enum Source {
     PdofFrom(usize),
     /// The run-out method of a vehicle (text).
     SpinMethod(usize),
+    /// A number of vehicle v's recorder triple (`recorder_checks`).
+    RecorderNumber(usize, RecorderQuantity, RowNumber),
+    /// A flag of vehicle v's recorder triple (text: true or false).
+    RecorderFlag(usize, RecorderQuantity, RowFlag),
+    /// A number of vehicle v's recorded impact speed's momentum surplus
+    /// (`recorder_surplus`).
+    SurplusNumber(usize, SurplusNumber),
+    /// A flag of that surplus (text: true or false).
+    SurplusFlag(usize, SurplusFlag),
     /// `momentum_rejected` (text: true or false).
     MomentumRejected,
     /// The warning codes, `;`-separated.
@@ -53,7 +67,17 @@ impl ResultColumn {
     #[cfg(feature = "parquet")]
     /// Whether the column holds numbers (else text; the line is an integer).
     pub(crate) fn is_number(&self) -> bool {
-        matches!(self.source, Source::Vehicle(..) | Source::Case(_))
+        self.source.is_number()
+    }
+}
+
+impl Source {
+    /// Whether the column holds numbers (else text; the line is an integer).
+    pub(crate) fn is_number(&self) -> bool {
+        matches!(
+            self,
+            Source::Vehicle(..) | Source::Case(_) | Source::RecorderNumber(..) | Source::SurplusNumber(..)
+        )
     }
 }
 
@@ -125,6 +149,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
             factor: system.factor(f.dim, k),
         });
     }
+    recorder_columns(system, &mut out);
     for (n, source) in [
         ("momentum_rejected", Source::MomentumRejected),
         ("warnings", Source::Warnings),
@@ -137,6 +162,66 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
         });
     }
     out
+}
+
+/// The recorder's columns of both vehicles (issue 12), named like the keys
+/// of `recorder_checks` and `recorder_surplus` flattened:
+/// `v1_delta_v_longitudinal_damage_difference_mph`,
+/// `v2_impact_speed_site_disagrees`, `v1_recorder_surplus_residual_mph`.
+/// Blank where the vehicle has no recorder or the value is not computed.
+fn recorder_columns(system: UnitSystem, out: &mut Vec<ResultColumn>) {
+    let k = LengthKind::Vehicle;
+    let dim = crash_core::edr::DIMENSION;
+    let unit = unit_ending(system.symbol(dim, k));
+    let factor = system.factor(dim, k);
+    for v in 0..2 {
+        let n = v + 1;
+        for q in RecorderQuantity::ALL {
+            let impact = q == RecorderQuantity::ImpactSpeed;
+            for &(key, repeated, get) in ROW_NUMBERS {
+                if impact && repeated {
+                    continue;
+                }
+                out.push(ResultColumn {
+                    name: format!("v{n}_{}_{key}_{unit}", q.key()),
+                    source: Source::RecorderNumber(v, q, get),
+                    factor,
+                });
+            }
+            for &(key, impact_only, get) in ROW_FLAGS {
+                if impact_only && !impact {
+                    continue;
+                }
+                out.push(ResultColumn {
+                    name: format!("v{n}_{}_{key}", q.key()),
+                    source: Source::RecorderFlag(v, q, get),
+                    factor: 1.0,
+                });
+            }
+        }
+        for &(key, get) in SURPLUS_NUMBERS {
+            out.push(ResultColumn {
+                name: format!("v{n}_recorder_surplus_{key}_{unit}"),
+                source: Source::SurplusNumber(v, get),
+                factor,
+            });
+        }
+        for &(key, get) in SURPLUS_FLAGS {
+            out.push(ResultColumn {
+                name: format!("v{n}_recorder_surplus_{key}"),
+                source: Source::SurplusFlag(v, get),
+                factor: 1.0,
+            });
+        }
+    }
+}
+
+fn flag(b: bool) -> &'static str {
+    if b {
+        "true"
+    } else {
+        "false"
+    }
 }
 
 /// Whether a (lower-case) name is a result column in either unit system.
@@ -202,10 +287,20 @@ pub(crate) fn encode_results<S: Sink>(
     sink: &mut S,
     columns: &[ResultColumn],
     line: u64,
+    case: &Case,
     rec: Option<&Reconstruction>,
     errors: &[RowError],
     scratch: &mut String,
 ) {
+    // The recorder's triples (empty, without allocating, when no vehicle
+    // has a recorder): the same `crash_core::edr::checks` as the JSON's.
+    let check = rec.map(|r| crash_core::edr::checks(case, r));
+    let row = |v: usize, q: RecorderQuantity| {
+        check
+            .as_ref()
+            .and_then(|c: &RecorderCheck| c.rows.iter().find(|r| r.vehicle == v && r.quantity == q))
+    };
+    let surplus = |v: usize| check.as_ref().and_then(|c| c.surplus.iter().find(|s| s.known == v));
     for c in columns {
         match c.source {
             Source::Line => sink.line(line),
@@ -219,6 +314,16 @@ pub(crate) fn encode_results<S: Sink>(
             }
             Source::PdofFrom(v) => sink.text(rec.and_then(|r| r.damage.vehicles[v].pdof_source).map(pdof_source)),
             Source::SpinMethod(v) => sink.text(rec.and_then(|r| r.separation[v].runout).map(|r| method(r.method))),
+            Source::RecorderNumber(v, q, get) => {
+                let x = row(v, q).and_then(get).map(|x| x / c.factor);
+                sink.number(x.filter(|x| x.is_finite()).map(denoise));
+            }
+            Source::RecorderFlag(v, q, get) => sink.text(row(v, q).and_then(get).map(flag)),
+            Source::SurplusNumber(v, get) => {
+                let x = surplus(v).and_then(get).map(|x| x / c.factor);
+                sink.number(x.filter(|x| x.is_finite()).map(denoise));
+            }
+            Source::SurplusFlag(v, get) => sink.text(surplus(v).and_then(get).map(flag)),
             Source::MomentumRejected => sink.text(rec.map(|r| if r.site.momentum_rejected { "true" } else { "false" })),
             Source::Warnings => {
                 scratch.clear();

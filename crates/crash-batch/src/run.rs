@@ -322,7 +322,7 @@ impl Stats {
 
 /// Per-thread storage, reused row after row.
 pub(crate) struct Scratch {
-    case: crash_core::case::Case,
+    pub(crate) case: crash_core::case::Case,
     pub(crate) rec: Reconstruction,
     spare: Spare,
     pub(crate) errors: Vec<RowError>,
@@ -415,7 +415,7 @@ impl<'s> Engine<'s> {
             }
         }
         let rec = ok.then_some(&s.rec);
-        encode_results(sink, self.results, line, rec, &s.errors, &mut s.text);
+        encode_results(sink, self.results, line, &s.case, rec, &s.errors, &mut s.text);
         stats.row(&s.errors, rec);
     }
 

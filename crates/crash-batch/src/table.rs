@@ -383,7 +383,7 @@ pub fn run_table<N: AsRef<str>>(
             let (n, i, t) = &mut counts;
             let (kind, k) = match c.source {
                 Source::Line => (Kind::Integer(*i), i),
-                Source::Vehicle(..) | Source::Case(_) => (Kind::Number(*n), n),
+                _ if c.source.is_number() => (Kind::Number(*n), n),
                 _ => (Kind::Text(*t), t),
             };
             *k += 1;
@@ -435,7 +435,7 @@ pub fn run_table<N: AsRef<str>>(
                         s.errors.clear();
                         let ok = engine.compute(line, |i| readers.get(i).map_or(Field::Bytes(b""), |c| c.field(r)), s);
                         let rec = ok.then_some(&s.rec);
-                        encode_results(&mut sink, &results, line, rec, &s.errors, &mut s.text);
+                        encode_results(&mut sink, &results, line, &s.case, rec, &s.errors, &mut s.text);
                         stats.row(&s.errors, rec);
                     }
                     (sink.dictionaries, stats)

@@ -130,3 +130,88 @@ fn a_recorder_column_needs_its_unit() {
         .to_string();
     assert!(e.contains("edr_window_s") && e.contains("edr_window_ms"), "{e}");
 }
+
+/// The recorder's result columns (issue 12): the triples beside the input,
+/// blank without a recorder and on a refused row, whose error keeps its
+/// place. Hand values: −25 km/h = −15.5343 mph; Part 563's σ of a delta-V
+/// is √((0.1 × 25)²/3 + 1²/12) = √(2.08333 + 0.08333) = 1.47196 km/h
+/// = 0.914637 mph; a pre-crash 60 km/h 1 s before impact at 0.2 g is
+/// 60 − 0.2 × 9.80665 × 3.6 = 52.9392 km/h = 32.8949 mph, σ √(1/3 + 1/12)
+/// = 0.645497 km/h = 0.401097 mph.
+#[test]
+fn recorder_result_columns_hold_the_triples() {
+    let names = [
+        "v1_edr_speed_kmh",
+        "v1_edr_time_before_impact_s",
+        "v1_edr_deceleration",
+        "v1_edr_delta_v_longitudinal_kmh",
+        "v1_edr_records_lateral",
+    ];
+    let rows = run(
+        &names,
+        &[
+            &["60", "1", "0.2", "-25", "false"],
+            &["", "", "", "", ""],
+            &["60", "-1", "", "-25", "false"],
+        ],
+    );
+    assert_eq!(rows.len(), 3, "none lost");
+    let num = |r: &std::collections::HashMap<String, String>, c: &str| -> f64 {
+        r.get(c)
+            .unwrap_or_else(|| panic!("no column {c}"))
+            .parse()
+            .unwrap_or_else(|_| panic!("{c} = {:?}", r[c]))
+    };
+    let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol;
+    let r = &rows[0];
+    assert_eq!(r["error"], "");
+    assert!(
+        close(num(r, "v1_delta_v_longitudinal_recorder_mph"), -15.5343, 1e-4),
+        "{}",
+        r["v1_delta_v_longitudinal_recorder_mph"]
+    );
+    assert!(close(
+        num(r, "v1_delta_v_longitudinal_recorder_sigma_mph"),
+        0.914637,
+        1e-5
+    ));
+    assert!(
+        close(num(r, "v1_impact_speed_recorder_mph"), 32.8949, 1e-4),
+        "{}",
+        r["v1_impact_speed_recorder_mph"]
+    );
+    assert!(close(num(r, "v1_impact_speed_recorder_sigma_mph"), 0.401097, 1e-5));
+    // A damage-only row: the damage half is judged, the site half is blank.
+    let damage = num(r, "v1_delta_v_longitudinal_damage_mph");
+    let diff = num(r, "v1_delta_v_longitudinal_damage_difference_mph");
+    assert!(
+        close(diff, damage - num(r, "v1_delta_v_longitudinal_recorder_mph"), 1e-4),
+        "{diff}"
+    );
+    let limit = num(r, "v1_delta_v_longitudinal_damage_limit_mph");
+    assert_eq!(
+        r["v1_delta_v_longitudinal_damage_disagrees"],
+        (diff.abs() > limit).to_string()
+    );
+    assert_eq!(r["v1_delta_v_longitudinal_site_mph"], "");
+    assert_eq!(r["v1_delta_v_longitudinal_site_disagrees"], "");
+    assert_eq!(r["v1_impact_speed_site_from_recorder"], "false");
+    // Not recorded: blank.
+    assert_eq!(r["v1_delta_v_lateral_recorder_mph"], "");
+    assert_eq!(r["v2_impact_speed_recorder_mph"], "");
+    assert_eq!(r["v1_recorder_surplus_residual_mph"], "", "no site data, no surplus");
+    // No recorder: every recorder column blank; a refused row: blank, its error in place.
+    for (k, row) in rows.iter().enumerate().skip(1) {
+        for (c, x) in row {
+            if common::is_recorder_column(&common::key_of(c)) && c.starts_with('v') && !c.contains("edr") {
+                assert_eq!(x, "", "row {k} {c}");
+            }
+        }
+    }
+    assert!(
+        rows[2]["error"].contains("v1_edr_time_before_impact_s = \"-1\""),
+        "{}",
+        rows[2]["error"]
+    );
+    assert_eq!(rows[2]["id"], "3");
+}

@@ -8,7 +8,7 @@ mod common;
 use std::collections::HashMap;
 use std::fmt::Write;
 
-use common::{case_text, close, key_of, oracle, read_input, read_output, temp_dir};
+use common::{case_text, close, is_recorder_column, key_of, oracle, read_input, read_output, temp_dir};
 use crash_batch::sample::{damage_only_rows, Rng};
 use crash_batch::{run_batch, BatchOptions, Progress};
 use serde_json::Value;
@@ -128,6 +128,7 @@ fn compare(name: &str, input: &str, units: &str) -> (usize, usize) {
                             let w = match (want.get(&key), parent) {
                                 (Some(w), _) => w,
                                 (None, Some(_)) => &Value::Null,
+                                (None, None) if is_recorder_column(&key) => &Value::Null,
                                 (None, None) => panic!("{column}: no key {key} in the JSON result"),
                             };
                             match w {
@@ -141,6 +142,7 @@ fn compare(name: &str, input: &str, units: &str) -> (usize, usize) {
                                     });
                                     assert!(close(g, w), "row {} {column}: {g} vs {w}", i + 2);
                                 }
+                                Value::Bool(b) => assert_eq!(cell, &b.to_string(), "row {} {column}", i + 2),
                                 other => panic!("{column}: {other}"),
                             }
                         }
@@ -208,7 +210,9 @@ v1_approach_course_deg,v1_separation_course_deg,v1_separation_speed_mph,v1_spin_
 v1_face,v1_damage_width_in,v1_offset_in,v1_c1_in,v1_c2_in,v1_c3_in,v1_c4_in,v1_c5_in,v1_c6_in,v1_pdof_deg,v1_scrape_in,v1_a_lb_in,v1_b_lb_in2,v1_g_lb,\
 v2_name,v2_weight_lb,v2_front_axle_in,v2_rear_axle_in,v2_yaw_radius_in,v2_length_in,v2_width_in,v2_front_overhang_in,\
 v2_approach_course_deg,v2_separation_course_deg,v2_separation_speed_mph,v2_spin_angle_deg,v2_spin_distance_ft,v2_final_distance_ft,v2_friction,v2_braking,\
-v2_face,v2_damage_width_in,v2_offset_in,v2_c1_in,v2_c2_in,v2_c3_in,v2_c4_in,v2_c5_in,v2_c6_in,v2_pdof_deg,v2_scrape_in,v2_a_lb_in,v2_b_lb_in2,v2_g_lb";
+v2_face,v2_damage_width_in,v2_offset_in,v2_c1_in,v2_c2_in,v2_c3_in,v2_c4_in,v2_c5_in,v2_c6_in,v2_pdof_deg,v2_scrape_in,v2_a_lb_in,v2_b_lb_in2,v2_g_lb,\
+v1_edr_delta_v_longitudinal_mph,v1_edr_delta_v_lateral_mph,v1_edr_records_lateral,v1_edr_impact_speed_mph,\
+v2_edr_speed_mph,v2_edr_time_before_impact_s,v2_edr_deceleration,v2_edr_delta_v_longitudinal_mph,v2_edr_complete";
     let mut text = format!("{header}\n");
     for i in 0..80 {
         let mode = ["revised", "crash3", ""][rng.pick(3)];
@@ -286,6 +290,32 @@ v2_face,v2_damage_width_in,v2_offset_in,v2_c1_in,v2_c2_in,v2_c3_in,v2_c4_in,v2_c
                     rng.range(40.0, 90.0)
                 }
             );
+        }
+        // Event data recorders (issue 12) on about half the rows: the
+        // recorder columns then hold the triples, else they are blank.
+        match rng.pick(4) {
+            0 => text.push_str(",,,,,,,,,"),
+            1 => {
+                let _ = write!(
+                    text,
+                    ",{:.1},{:.1},yes,{:.1},,,,,",
+                    rng.range(-5.0, 5.0),
+                    rng.range(-25.0, -5.0),
+                    rng.range(10.0, 45.0)
+                );
+            }
+            2 => {
+                let _ = write!(
+                    text,
+                    ",{:.1},,false,,{:.1},{:.1},{:.2},{:.1},no",
+                    rng.range(-5.0, 5.0),
+                    rng.range(15.0, 50.0),
+                    rng.range(0.5, 2.5),
+                    rng.range(0.0, 0.6),
+                    rng.range(-25.0, -5.0)
+                );
+            }
+            _ => text.push_str(",,,,,,,,,"),
         }
         text.push('\n');
     }

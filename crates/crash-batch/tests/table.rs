@@ -361,3 +361,44 @@ proptest! {
         assert_same(&table, &file, t.names.len());
     }
 }
+
+/// Rows with event data recorders (issue 12): the recorder's result
+/// columns, good and refused rows, bit for bit those of the file.
+#[test]
+fn recorder_rows_give_what_the_file_gives() {
+    let base = full_rows(120, 17);
+    let mut lines = base.lines();
+    let mut text = format!(
+        "{},v1_edr_delta_v_longitudinal_kmh,v1_edr_delta_v_lateral_kmh,v1_edr_impact_speed_kmh,v2_edr_speed_mph,v2_edr_time_before_impact_ms,v2_edr_records_lateral,v2_edr_delta_v_longitudinal_mph\n",
+        lines.next().unwrap()
+    );
+    for (i, line) in lines.enumerate() {
+        let extra = match i % 5 {
+            0 => ",,,,,,,",
+            1 => ",-20,-12,40,,,,",
+            2 => ",,,,28,500,no,-14",
+            3 => ",-20,,,30,-500,,", // refused: a recording after impact
+            _ => ",5,-30,55,22,1000,false,-9",
+        };
+        text.push_str(line);
+        text.push_str(extra);
+        text.push('\n');
+    }
+    let file = file_results(&text, "table-recorder");
+    let t = owned(&text);
+    let table = run(&t, true, &TableOptions::default()).unwrap();
+    assert_same(&table, &file, t.names.len());
+    // Mixed units: the results are in US units.
+    let with = file
+        .1
+        .iter()
+        .filter(|r| !r["v1_delta_v_longitudinal_site_difference_mph"].is_empty())
+        .count();
+    assert!(with > 20, "{with} rows with a judged recorder");
+    let refused = file
+        .1
+        .iter()
+        .filter(|r| r["error"].contains("edr_time_before_impact"))
+        .count();
+    assert_eq!(refused, 24, "every fifth row refused in place");
+}

@@ -113,3 +113,54 @@ pub fn rows(out: Out, check: &RecorderCheck) -> (Vec<RecorderRow>, Vec<SurplusRo
         .collect();
     (rows, surplus)
 }
+
+/// A number of a triple's row (SI), read from `crash_core::edr::RecorderRow`.
+pub type RowNumber = fn(&crash_core::edr::RecorderRow) -> Option<f64>;
+/// A flag of a triple's row.
+pub type RowFlag = fn(&crash_core::edr::RecorderRow) -> Option<bool>;
+/// A number of a momentum surplus (SI).
+pub type SurplusNumber = fn(&crash_core::edr::MomentumSurplus) -> Option<f64>;
+/// A flag of a momentum surplus.
+pub type SurplusFlag = fn(&crash_core::edr::MomentumSurplus) -> Option<bool>;
+
+/// The numbers of a triple's row, by their `recorder_checks` key: the
+/// batch's columns `v1_impact_speed_recorder_mph`, … (`site` and `damage`
+/// of the impact speed are the columns `impact_speed` and
+/// `impact_speed_damage` already: `repeated` is true for them).
+/// (key, repeated for the impact speed, getter.)
+#[rustfmt::skip]
+pub const ROW_NUMBERS: &[(&str, bool, RowNumber)] = &[
+    ("recorder", false, |r| Some(r.recorder)),
+    ("recorder_sigma", false, |r| Some(r.recorder_sigma)),
+    ("site", true, |r| r.site),
+    ("damage", true, |r| r.damage),
+    ("site_difference", false, |r| r.site_check.map(|j| j.difference)),
+    ("site_limit", false, |r| r.site_check.map(|j| j.limit)),
+    ("damage_difference", false, |r| r.damage_check.map(|j| j.difference)),
+    ("damage_limit", false, |r| r.damage_check.map(|j| j.limit)),
+];
+
+/// The flags of a triple's row, by their `recorder_checks` key (`true` /
+/// `false`); `site_from_recorder` only for the impact speed (the only
+/// quantity it can be true of): (key, impact speed only, getter).
+#[rustfmt::skip]
+pub const ROW_FLAGS: &[(&str, bool, RowFlag)] = &[
+    ("site_disagrees", false, |r| r.site_check.map(|j| j.disagrees)),
+    ("damage_disagrees", false, |r| r.damage_check.map(|j| j.disagrees)),
+    ("site_from_recorder", true, |r| Some(r.site_from_recorder)),
+];
+
+/// The numbers of a recorded impact speed's momentum surplus, by their
+/// `recorder_surplus` key (`recorded_speed` is the row's `recorder`).
+#[rustfmt::skip]
+pub const SURPLUS_NUMBERS: &[(&str, SurplusNumber)] = &[
+    ("other_speed", |s| Some(s.other_speed)),
+    ("residual", |s| Some(s.residual)),
+    ("limit", |s| s.check.map(|j| j.limit)),
+];
+
+/// The flags of a momentum surplus, by their `recorder_surplus` key.
+#[rustfmt::skip]
+pub const SURPLUS_FLAGS: &[(&str, SurplusFlag)] = &[
+    ("disagrees", |s| s.check.map(|j| j.disagrees)),
+];

@@ -63,6 +63,7 @@ const UNITS: &[(&str, &str)] = &[
     ("kn_m", "kN/m"),
     ("deg_s", "deg/s"),
     ("kmh", "km/h"),
+    ("ms", "ms"),
     ("mph", "mph"),
     ("deg", "deg"),
     ("lb", "lb"),
@@ -74,6 +75,17 @@ const UNITS: &[(&str, &str)] = &[
     ("kn", "kN"),
     ("m", "m"),
     ("n", "N"),
+    ("s", "s"),
+];
+
+/// The recorder's columns with a unit, without their `edr_` (issue 12).
+const RECORDER_UNIT_COLUMNS: &[&str] = &[
+    "speed",
+    "time_before_impact",
+    "impact_speed",
+    "delta_v_longitudinal",
+    "delta_v_lateral",
+    "window",
 ];
 
 /// The columns of a vehicle's own keys, named as in a case file.
@@ -116,7 +128,10 @@ fn split_unit(rest: &str) -> (&str, Option<&'static str>) {
     for (ending, unit) in UNITS {
         if let Some(base) = rest.strip_suffix(ending).and_then(|b| b.strip_suffix('_')) {
             let known = [VEHICLE_KEYS, &TRAJECTORY_KEYS[..3], &CRUSH_COLUMNS, DAMAGE_UNIT_COLUMNS];
-            if known.iter().any(|keys| keys.contains(&base)) {
+            let recorder = base
+                .strip_prefix("edr_")
+                .is_some_and(|b| RECORDER_UNIT_COLUMNS.contains(&b));
+            if recorder || known.iter().any(|keys| keys.contains(&base)) {
                 return (base, Some(unit));
             }
         }
@@ -238,6 +253,25 @@ pub fn case_text(row: &HashMap<String, String>, units: &str, courses: Option<[f6
                 let _ = writeln!(t, "stiffness = {{ {} }}", stiffness.join(", "));
             }
         }
+        // The event data recorder (issue 12): `edr_…` columns as `[vehicle.edr]`.
+        let mut edr = Vec::new();
+        for key in RECORDER_UNIT_COLUMNS {
+            if let Some(x) = q(v, &format!("edr_{key}")) {
+                edr.push(format!("{key} = {x}"));
+            }
+        }
+        if let Some((x, _)) = get(v, "edr_deceleration") {
+            edr.push(format!("deceleration = {x}"));
+        }
+        for key in ["records_lateral", "complete"] {
+            if let Some((x, _)) = get(v, &format!("edr_{key}")) {
+                let b = matches!(x.to_ascii_lowercase().as_str(), "true" | "yes");
+                edr.push(format!("{key} = {b}"));
+            }
+        }
+        if !edr.is_empty() {
+            let _ = writeln!(t, "[vehicle.edr]\n{}", edr.join("\n"));
+        }
     }
     t
 }
@@ -273,7 +307,47 @@ pub fn flatten(json: &Value) -> HashMap<String, Value> {
             _ => {}
         }
     }
+    // The recorder's triples (`recorder_checks`, issue 12) as the batch
+    // names them: `v1_delta_v_longitudinal_site_difference`; the surplus
+    // (`recorder_surplus`) as `v1_recorder_surplus_residual`.
+    for row in json["recorder_checks"].as_array().into_iter().flatten() {
+        let v = row["vehicle"].as_u64().unwrap();
+        let key = row["key"].as_str().unwrap();
+        for (k, x) in row.as_object().unwrap() {
+            if ["quantity", "vehicle", "key", "unit", "site_equation", "damage_equation"].contains(&k.as_str()) {
+                continue;
+            }
+            // The impact speed's site and damage values are the columns
+            // impact_speed and impact_speed_damage already.
+            if key == "impact_speed" && (k == "site" || k == "damage") {
+                continue;
+            }
+            out.insert(format!("v{v}_{key}_{k}"), x.clone());
+        }
+    }
+    for s in json["recorder_surplus"].as_array().into_iter().flatten() {
+        let v = s["vehicle"].as_u64().unwrap();
+        for k in ["other_speed", "residual", "limit", "disagrees"] {
+            out.insert(format!("v{v}_recorder_surplus_{k}"), s[k].clone());
+        }
+    }
     out
+}
+
+/// Whether a result column is one of the recorder's (blank without a
+/// recorder, where the JSON has no row).
+pub fn is_recorder_column(key: &str) -> bool {
+    key.get(3..).is_some_and(|k| {
+        [
+            "impact_speed_",
+            "delta_v_longitudinal_",
+            "delta_v_lateral_",
+            "recorder_surplus_",
+        ]
+        .iter()
+        .any(|p| k.starts_with(p))
+            && !["impact_speed_damage", "delta_v_lateral_x"].contains(&k)
+    })
 }
 
 /// A result column's name without its unit and `_result`: the flattened key.
@@ -296,7 +370,11 @@ pub fn key_of(column: &str) -> String {
 pub fn oracle(text: &str) -> Result<(HashMap<String, Value>, Value), String> {
     let case = crash_case::parse_case(text, crash_case::Format::Toml).map_err(|e| e.to_string())?;
     let rec = reconstruct(&case);
-    let json = crash_report::json::result(&case, &rec);
+    let mut json = crash_report::json::result(&case, &rec);
+    let (rows, surplus) =
+        crash_outputs::recorder::rows(crash_outputs::Out(case.units), &crash_core::edr::checks(&case, &rec));
+    json["recorder_checks"] = serde_json::to_value(rows).unwrap();
+    json["recorder_surplus"] = serde_json::to_value(surplus).unwrap();
     Ok((flatten(&json), json))
 }
 
