@@ -211,11 +211,21 @@ fn the_recorded_speed_stands_in_for_a_missing_run_out() {
     );
     let row = checks(&case, &rec).rows[0];
     assert!(row.site_from_recorder && row.site_check.is_none());
+    // The solved separation speed is an output of its own: sqrt(325) mph,
+    // the common velocity's; the run-out's (1.6a) stays unknown.
+    close(
+        rec.separation_speed_from_momentum[1].unwrap() / MPH,
+        U_S,
+        1e-9,
+        "U_s2 from momentum",
+    );
+    assert!(rec.separation_speed_from_momentum[0].is_none() && rec.separation[1].speed.is_none());
     // Without the recorder the momentum solution has no data.
     let case = ok(&case_text("", "", &format!("separation_course = {NU_S}")));
     let rec = reconstruct(&case);
     assert!(rec.site.vehicles[1].impact_speed.is_none());
     assert!(rec.warnings.iter().any(|w| w.code == "no_site_data"));
+    assert_eq!(rec.separation_speed_from_momentum, [None, None]);
 }
 
 #[test]

@@ -67,3 +67,77 @@ fn a_refused_recorder_exits_2_with_field_value_and_rule() {
     assert!(err.contains("-250 ms"), "{err}");
     assert!(err.contains("must be > 0 s"), "{err}");
 }
+
+/// The sedan's run-out left out: momentum with the SUV's recorded impact
+/// speed gives the sedan's separation speed, which is an output of its own
+/// (`vehicles[0].separation_speed_from_momentum`), in the JSON, the text
+/// and the HTML report; `separation_speed` (given or 1.6a) stays null.
+///
+/// By hand, from momentum in the ground frame with e(ν) = (cos ν, sin ν):
+/// across vehicle 1's approach course (ν_o1 = 0°, so the y component),
+/// M2 U2 sin ν_o2 = M1 U_s1 sin ν_s1 + M2 U_s2 sin ν_s2, hence
+/// U_s1 = M2 (U2 sin ν_o2 − U_s2 sin ν_s2) / (M1 sin ν_s1),
+/// with ν_o2 = −90°, ν_s1 = −49°, U2 the SUV's recorded impact speed and
+/// U_s2 its run-out's separation speed, both read from the JSON.
+#[test]
+fn the_solved_separation_speed_is_an_output() {
+    let full = std::fs::read_to_string(example("edr-intersection.toml")).unwrap();
+    let start = full.find("[vehicle.trajectory]").unwrap();
+    let end = start + full[start..].find("\n\n").unwrap();
+    let text = format!("{}{}", &full[..start], &full[end..]);
+    let out = crash()
+        .args(["run", "-", "--json"])
+        .write_stdin(text.clone())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v1 = &json["vehicles"][0];
+    assert!(v1["separation_speed"].is_null(), "{v1}");
+    assert!(json["vehicles"][1]["separation_speed_from_momentum"].is_null());
+    let solved = v1["separation_speed_from_momentum"].as_f64().unwrap();
+    let rows = json["recorder_checks"].as_array().unwrap();
+    let u2 = rows
+        .iter()
+        .find(|r| r["vehicle"] == 2 && r["key"] == "impact_speed")
+        .unwrap()["recorder"]
+        .as_f64()
+        .unwrap();
+    let us2 = json["vehicles"][1]["separation_speed"].as_f64().unwrap();
+    let (m1, m2) = (3000.0, 4200.0);
+    let (sin_o2, sin_s1, sin_s2) = (
+        (-90f64).to_radians().sin(),
+        (-49f64).to_radians().sin(),
+        (-69f64).to_radians().sin(),
+    );
+    let by_hand = m2 * (u2 * sin_o2 - us2 * sin_s2) / (m1 * sin_s1);
+    assert!((solved - by_hand).abs() < 1e-9 * by_hand, "{solved} vs {by_hand}");
+    assert!(json["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|w| w["code"] == "site_from_recorder"));
+    // The text report says it in the recorder's section.
+    let out = crash().args(["run", "-"]).write_stdin(text.clone()).output().unwrap();
+    let report = String::from_utf8_lossy(&out.stdout);
+    let line = format!(
+        "vehicle 1's separation speed from momentum with vehicle 2's recorded impact speed: U_s = {solved:.1} mph"
+    );
+    assert!(report.contains(&line), "{line}\n{report}");
+    // And the HTML report.
+    let dir = std::env::temp_dir().join(format!("crash-edr-solved-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let html = dir.join("r.html");
+    let out = crash()
+        .args(["report", "-", "--samples", "200", "-o", html.to_str().unwrap()])
+        .write_stdin(text)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(
+        page.contains(&line.replace('\'', "&#39;")) || page.contains(&line),
+        "{line}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -23,7 +23,15 @@ fn compare_report_oblique() {
 
 #[test]
 fn edr_intersection_report() {
-    // Issue 12: the recorder's triples in the readable report.
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/edr-intersection.toml");
-    insta::assert_snapshot!(stdout(&["run", path, "--color", "never"]));
+    // Issue 12: the recorder's triples in the readable report. Run from the
+    // workspace with a relative path: the report quotes the path (`crash
+    // refine PATH`), which must not be the checkout's.
+    let out = Command::cargo_bin("crash")
+        .unwrap()
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+        .args(["run", "examples/edr-intersection.toml", "--color", "never"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    insta::assert_snapshot!(String::from_utf8(out.stdout).unwrap());
 }

@@ -66,6 +66,26 @@ fn recordings(case: &Case) -> Vec<String> {
     out
 }
 
+/// The separation speeds solved from momentum with a recorded impact speed
+/// (`Reconstruction::separation_speed_from_momentum`, the JSON's
+/// `vehicles[].separation_speed_from_momentum`), in words.
+fn solved_separation(case: &Case, rec: &Reconstruction) -> Vec<String> {
+    use crash_core::units::Dimension;
+    let o = Out(case.units);
+    let unit = o.symbol(Dimension::Speed);
+    (0..2)
+        .filter_map(|j| {
+            let u = rec.separation_speed_from_momentum[j]?;
+            Some(format!(
+                "vehicle {}'s separation speed from momentum with vehicle {}'s recorded impact speed: U_s = {} (2.1 with one known speed, along its separation course; not the run-out's 1.6a)",
+                j + 1,
+                2 - j,
+                show(Some(o.dim(u, Dimension::Speed)), 1, unit)
+            ))
+        })
+        .collect()
+}
+
 /// "+1.2 ± 2.1 agree", "not judged: the recorder's" or "—".
 fn verdict(difference: Option<f64>, limit: Option<f64>, disagrees: Option<bool>, from_recorder: bool) -> String {
     if from_recorder {
@@ -121,6 +141,9 @@ pub(crate) fn text(out: &mut String, case: &Case, rec: &Reconstruction, style: S
             verdict(Some(s.residual), s.limit, s.disagrees, false)
         );
     }
+    for line in solved_separation(case, rec) {
+        let _ = writeln!(out, "  {line}");
+    }
     let _ = writeln!(
         out,
         "  {}",
@@ -173,6 +196,9 @@ pub(crate) fn html(case: &Case, rec: &Reconstruction) -> String {
             show(Some(s.other_speed), 1, s.unit),
             esc(&verdict(Some(s.residual), s.limit, s.disagrees, false))
         );
+    }
+    for line in solved_separation(case, rec) {
+        let _ = writeln!(h, "<p>{}.</p>", esc(&line));
     }
     h.push_str("<p class=\"note\">Delta-V on the vehicle's axes (x forward, y right); ± is k σ of the recorder's accuracy (49 CFR § 563.8) and the branch's model error (docs/edr.md).</p></section>\n");
     h

@@ -176,6 +176,13 @@ pub struct Reconstruction {
     pub site: SiteResult,
     /// The damage branch (crush → energy → ΔV, 3.2–5.1).
     pub damage: DamageResult,
+    /// U_s (m/s) of a vehicle whose separation speed was missing, solved by
+    /// the site branch from momentum with the other's recorded impact speed
+    /// and its separation course (issue 12,
+    /// [`crate::momentum::speeds_with_known_and_course`]; warning
+    /// `site_from_recorder`). `separation[i].speed` (given or 1.6a) stays
+    /// `None` for it: this is momentum's value, not the run-out's.
+    pub separation_speed_from_momentum: [Option<f64>; 2],
     /// The warnings raised, in the order found (plausibility of the inputs,
     /// the branches, plausibility of the results, then the pairs).
     pub warnings: Vec<Warning>,
@@ -304,7 +311,13 @@ fn reconstruct_with(case: &Case, rec: &mut Reconstruction, messages: bool) {
     // Each stage writes into the reused result: no copy of it a sample.
     rec.mode = case.mode;
     separation::separation(case, &mut rec.separation, &mut notes);
-    site::site_branch(case, &rec.separation, &mut rec.site, &mut notes);
+    site::site_branch(
+        case,
+        &rec.separation,
+        &mut rec.site,
+        &mut rec.separation_speed_from_momentum,
+        &mut notes,
+    );
     damage_branch::damage_branch(case, &rec.separation, &rec.site, &mut rec.damage, &mut notes);
     crate::plausibility::results(case, &rec.site, &rec.damage, &mut notes);
     // The recorder's triples read the whole result (issue 12).
@@ -337,6 +350,7 @@ impl Reconstruction {
             separation: Default::default(),
             site: SiteResult::default(),
             damage: DamageResult::default(),
+            separation_speed_from_momentum: [None; 2],
             warnings: Vec::new(),
         }
     }

@@ -71,10 +71,19 @@ type Velocities = [(f64, f64); 2];
 
 /// The site branch: momentum (2.1–2.3), force angle (2.4), peak force (2.5),
 /// separation at the crush centroids (2.6) and restitution (2.7), in that
-/// order; each step stops the branch when its result is missing.
-pub(super) fn site_branch(case: &Case, separation: &[Separation; 2], rec: &mut SiteResult, notes: &mut Notes) {
+/// order; each step stops the branch when its result is missing. `solved`:
+/// a missing separation speed solved from momentum with a recorded impact
+/// speed, else `None`.
+pub(super) fn site_branch(
+    case: &Case,
+    separation: &[Separation; 2],
+    rec: &mut SiteResult,
+    solved: &mut [Option<f64>; 2],
+    notes: &mut Notes,
+) {
     // In place: the sampler reuses one result (no copy of it a sample).
     *rec = SiteResult::default();
+    *solved = [None; 2];
     // A recorded impact speed stands in for a missing run-out (issue 12).
     let known = crate::edr::site_known_speed(
         case,
@@ -84,6 +93,9 @@ pub(super) fn site_branch(case: &Case, separation: &[Separation; 2], rec: &mut S
     let Some(velocities) = separation_state(case, separation, known, notes) else {
         return;
     };
+    if let Some((_, _, j)) = known {
+        solved[j] = Some(velocities[j].0);
+    }
     let Some(speeds) = impact_speeds(case, velocities, known, notes) else {
         return;
     };
