@@ -131,6 +131,13 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
                 factor: system.factor(f.dim, k),
             });
         }
+        // Issue 12: not in the catalogue's VEHICLE (docs/edr.md).
+        let f = &crash_outputs::recorder::SEPARATION_FROM_MOMENTUM;
+        out.push(ResultColumn {
+            name: name(&prefix, f.group, f.key, system.symbol(f.dim, k)),
+            source: Source::Vehicle(v, f),
+            factor: system.factor(f.dim, k),
+        });
         out.push(ResultColumn {
             name: format!("{prefix}pdof_source"),
             source: Source::PdofFrom(v),

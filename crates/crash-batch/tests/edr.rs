@@ -215,3 +215,48 @@ fn recorder_result_columns_hold_the_triples() {
     );
     assert_eq!(rows[2]["id"], "3");
 }
+
+/// A row with vehicle 2's separation speed left blank and vehicle 1's
+/// impact speed recorded (the forward-built case of crash-case's
+/// tests/edr.rs, by hand): two 3000 lb cars, 30 mph at 0° and 20 mph at
+/// 90°, leaving together at (15, 10) mph, i.e. U_s = √325 = 18.0278 mph at
+/// atan(10/15) = 33.690°. Momentum with the recorded 30 mph gives
+/// vehicle 2's 20 mph and its separation speed √325.
+#[test]
+fn a_solved_separation_speed_is_a_column() {
+    let dir = temp_dir("edr-solved");
+    let input = dir.join("in.csv");
+    let nu = 33.690_067_525_979_78;
+    let us = 325f64.sqrt();
+    let header = "v1_weight_lb,v1_front_axle_in,v1_rear_axle_in,v1_yaw_radius_in,v1_approach_course_deg,v1_separation_course_deg,v1_separation_speed_mph,v1_edr_impact_speed_mph,\
+v2_weight_lb,v2_front_axle_in,v2_rear_axle_in,v2_yaw_radius_in,v2_approach_course_deg,v2_separation_course_deg,v2_separation_speed_mph";
+    std::fs::write(
+        &input,
+        format!("{header}\n3000,42,60,50,0,{nu},{us},30,3000,42,60,50,90,{nu},\n3000,42,60,50,0,{nu},{us},,3000,42,60,50,90,{nu},{us}\n"),
+    )
+    .unwrap();
+    let out = dir.join("out.csv");
+    let options = BatchOptions {
+        progress: Progress::Never,
+        digits: None,
+        ..BatchOptions::default()
+    };
+    run_batch(&input, &out, &options).unwrap();
+    let rows = read_output(&out).1;
+    let r = &rows[0];
+    assert_eq!(r["error"], "");
+    let num = |c: &str| r[c].parse::<f64>().unwrap_or_else(|_| panic!("{c} = {:?}", r[c]));
+    assert!((num("v2_separation_speed_from_momentum_mph") - us).abs() < 1e-9);
+    assert_eq!(r["v2_separation_speed_result_mph"], "", "the run-out's stays blank");
+    assert_eq!(r["v1_separation_speed_from_momentum_mph"], "");
+    assert!((num("v2_impact_speed_mph") - 20.0).abs() < 1e-9);
+    assert_eq!(r["v1_impact_speed_site_from_recorder"], "true");
+    assert_eq!(
+        r["v1_impact_speed_site_disagrees"], "",
+        "the recorder's own: not judged"
+    );
+    assert!(r["warnings"].contains("site_from_recorder"), "{}", r["warnings"]);
+    // Without a recorder, the same row with both speeds: blank.
+    assert_eq!(rows[1]["v2_separation_speed_from_momentum_mph"], "");
+    assert_eq!(rows[1]["v1_impact_speed_recorder_mph"], "");
+}

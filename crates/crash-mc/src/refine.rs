@@ -1024,6 +1024,9 @@ fn verdict_test(
         if simulation::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns).is_none() {
             return last;
         }
+        if recorder::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns).is_none() {
+            return last;
+        }
         let y: Vec<f64> = r
             .iter()
             .zip(&jac)
@@ -1052,6 +1055,7 @@ fn verdict_test(
                 let mut jac = row_jacobian(&mut s.pb, &rows, &z, &r);
                 let mut columns = model_columns(case, &rec, &rows, &base);
                 let _ = simulation::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns);
+                let _ = recorder::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns);
                 let y: Vec<f64> = r
                     .iter()
                     .zip(&jac)

@@ -70,3 +70,40 @@ fn the_recorder_pulls_the_refinement_toward_it() {
         "{after} vs {alone}"
     );
 }
+
+/// The verdict's test (T², the w-test) takes the recorder's rows with the
+/// pairs': a recorded impact speed 31 % below both branches', with Part
+/// 563's default accuracy, cannot be reconciled; the example's own
+/// recorder can. By hand: 40 km/h less 0.2 g for 1 s is 11.111 − 1.961
+/// = 9.150 m/s (20.47 mph), against the site's 29.85 mph and the
+/// damage's 31.62 mph; its σ is √(1/3 + 1/12) = 0.645 km/h (0.40 mph).
+#[test]
+fn a_recorder_far_from_both_branches_cannot_be_reconciled() {
+    let far = case("40 km/h", true);
+    let row = *checks(&far, &reconstruct(&far))
+        .rows
+        .iter()
+        .find(|r| r.vehicle == 1 && r.quantity == RecorderQuantity::ImpactSpeed)
+        .unwrap();
+    assert!((row.recorder - (40.0 / 3.6 - 0.2 * 9.806_65)).abs() < 1e-9);
+    assert!(row.site_check.unwrap().disagrees && row.damage_check.unwrap().disagrees);
+    let r = refine(&far).unwrap();
+    assert!(!r.reconciled, "{:?}", r.findings);
+    assert!(r.findings[0].contains("cannot be reconciled"), "{}", r.findings[0]);
+    let test = r.test.as_ref().unwrap();
+    assert!(test.global_fails(), "T² = {} limit {}", test.statistic, test.limit);
+    // The pairs' 10 rows and the recorder's 8 (4 recorded values, each
+    // against both branches).
+    assert_eq!(test.differences.len(), 18);
+
+    let consistent = case("55 km/h", true);
+    let r = refine(&consistent).unwrap();
+    assert!(r.reconciled, "{:?}", r.findings);
+    let test = r.test.as_ref().unwrap();
+    assert!(!test.global_fails(), "T² = {} limit {}", test.statistic, test.limit);
+    assert_eq!(test.differences.len(), 18);
+    // Without a recorder: the pairs' 10 rows alone.
+    let without = case("40 km/h", false);
+    let r = refine(&without).unwrap();
+    assert_eq!(r.test.as_ref().unwrap().differences.len(), 10);
+}

@@ -145,7 +145,6 @@ pub const VEHICLE: &[Field<VehicleGet>] = &[
     f("pdof", "PDOF from momentum", "2.3", Angle, Section::None, |r, i| r.site.vehicles[i].pdof),
     f("pdof_damage", "PDOF used by the damage branch", "", Angle, Section::None, |r, i| r.damage.vehicles[i].pdof),
     f("force_angle_estimated", "ξ_n − estimated PDOF", "", Angle, Section::None, |r, i| r.damage.vehicles[i].force_angle_estimated),
-    f("separation_speed_from_momentum", "U_s, separation speed from momentum with the recorded impact speed", "2.1+EDR", Speed, Section::None, |r, i| r.separation_speed_from_momentum[i]),
 ];
 
 /// Whole-case quantities.

@@ -6,6 +6,7 @@
 //! under `recorder_checks` and `recorder_surplus` (beside the contract's
 //! `pairs`, whose rows are site against damage), the reports as a table.
 
+use crate::quantities::{Field, Section, VehicleGet};
 use crate::Out;
 use crash_core::edr::{RecorderCheck, DIMENSION};
 use serde::Serialize;
@@ -164,3 +165,22 @@ pub const SURPLUS_NUMBERS: &[(&str, SurplusNumber)] = &[
 pub const SURPLUS_FLAGS: &[(&str, SurplusFlag)] = &[
     ("disagrees", |s| s.check.map(|j| j.disagrees)),
 ];
+
+/// U_s of a vehicle whose separation speed was missing, solved from
+/// momentum with the other's recorded impact speed
+/// (`Reconstruction::separation_speed_from_momentum`): the JSON's
+/// `vehicles[].separation_speed_from_momentum` and the batch's
+/// `v1_separation_speed_from_momentum_mph`, null without a recorder.
+///
+/// Not a row of [`crate::quantities::VEHICLE`]: that list is also the Monte
+/// Carlo's outputs, and this value exists only for a recorder case with a
+/// missing run-out (the reports show it in the recorder's section).
+pub static SEPARATION_FROM_MOMENTUM: Field<VehicleGet> = Field {
+    key: "separation_speed_from_momentum",
+    label: "U_s, separation speed from momentum with the recorded impact speed",
+    eq: "2.1",
+    dim: DIMENSION,
+    section: Section::None,
+    group: None,
+    get: |r, i| r.separation_speed_from_momentum[i],
+};

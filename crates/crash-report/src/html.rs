@@ -152,6 +152,8 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("momentum", "Momentum diagram"),
     ("crush", "Crush profiles"),
     ("pairs", heading::PAIRS),
+    // Only when a vehicle has an event data recorder (issue 12).
+    ("recorder", crate::recorder::HEADING),
     ("warnings", heading::WARNINGS),
     ("uncertainty", "Uncertainty"),
     ("record", "Record"),
@@ -315,6 +317,7 @@ impl Report<'_> {
         for (id, name) in SECTIONS
             .iter()
             .filter(|(id, _)| *id != "uncertainty" || self.has_uncertainty())
+            .filter(|(id, _)| *id != "recorder" || self.case.vehicles.iter().any(|v| v.recorder.is_some()))
         {
             let _ = writeln!(s, "<li><a href=\"#{id}\">{}</a></li>", esc(name));
         }

@@ -37,6 +37,9 @@ fn vehicle(case: &Case, rec: &Reconstruction, i: usize, out: Out) -> Value {
     let mut m = Map::new();
     m.insert("name".into(), json!(case.vehicles[i].name));
     flat(VEHICLE, of, out, &mut m);
+    // Issue 12: a missing separation speed solved from a recorded impact speed.
+    let solved = &crash_outputs::recorder::SEPARATION_FROM_MOMENTUM;
+    m.insert(solved.key.into(), num(out.field(solved, solved.value(rec, i))));
     m.insert("pdof_source".into(), json!(v.pdof_source));
     let rebuilt = v
         .reconstructed_crush

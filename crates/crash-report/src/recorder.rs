@@ -12,6 +12,10 @@ use std::fmt::Write;
 
 use crate::text::{show, Style};
 
+/// The section's heading in the text and HTML reports (and the HTML
+/// report's contents, with the anchor `recorder`).
+pub const HEADING: &str = "Event data recorder vs site and damage";
+
 /// The rows of a case in its units; both empty without a recorder.
 pub fn rows(case: &Case, rec: &Reconstruction) -> (Vec<RecorderRow>, Vec<SurplusRow>) {
     crash_outputs::recorder::rows(Out(case.units), &crash_core::edr::checks(case, rec))
@@ -106,12 +110,7 @@ pub(crate) fn text(out: &mut String, case: &Case, rec: &Reconstruction, style: S
     let _ = writeln!(out);
     let head = format!(
         "{:<36}{:>16}{:>16}{:>16}{:>24}{:>24}",
-        "Event data recorder vs site and damage",
-        "recorder ± σ",
-        "site (eq.)",
-        "damage (eq.)",
-        "site − recorder",
-        "damage − recorder"
+        HEADING, "recorder ± σ", "site (eq.)", "damage (eq.)", "site − recorder", "damage − recorder"
     );
     let _ = writeln!(out, "{}", style.heading(&head));
     for line in recordings(case) {
@@ -158,7 +157,7 @@ pub(crate) fn html(case: &Case, rec: &Reconstruction) -> String {
         return String::new();
     }
     let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
-    let mut h = String::from("<section id=\"recorder\"><h2>Event data recorder vs site and damage</h2>\n<ul>\n");
+    let mut h = format!("<section id=\"recorder\"><h2>{}</h2>\n<ul>\n", esc(HEADING));
     for line in recordings(case) {
         let _ = writeln!(h, "<li>Recorded, {}</li>", esc(&line));
     }

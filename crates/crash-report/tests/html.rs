@@ -254,3 +254,28 @@ fn a_summary_from_bins_is_good_to_a_bin() {
     assert!((m.percentiles[2] - 2.95).abs() < 1e-12);
     assert!((m.sd - 0.5025).abs() < 1e-3);
 }
+
+/// The recorder's section is in the contents when, and only when, a
+/// vehicle has an event data recorder (issue 12): the other examples'
+/// contents are unchanged.
+#[test]
+fn the_recorder_section_is_in_the_contents_of_a_case_with_a_recorder() {
+    let link = "<li><a href=\"#recorder\">Event data recorder vs site and damage</a></li>";
+    let nav = |html: &str| {
+        let start = html.find("<nav>").unwrap();
+        let end = html[start..].find("</nav>").unwrap() + start;
+        html[start..end].to_string()
+    };
+    let with = report("edr-intersection", false, &extras());
+    let contents = nav(&with);
+    assert!(contents.contains(link), "{contents}");
+    // Between the pairs and the warnings, as in the page.
+    let at = |s: &str| contents.find(s).unwrap();
+    assert!(at("#pairs") < at("#recorder") && at("#recorder") < at("#warnings"));
+    assert!(with.contains("<section id=\"recorder\"><h2>Event data recorder vs site and damage</h2>"));
+    for name in EXAMPLES.iter().filter(|n| !n.starts_with("edr")) {
+        let html = report(name, false, &extras());
+        assert!(!nav(&html).contains("#recorder"), "{name}");
+        assert!(!html.contains("<section id=\"recorder\">"), "{name}");
+    }
+}

@@ -131,3 +131,56 @@ pub(super) fn jacobian(pb: &mut Problem, z: &[f64]) -> Vec<Vec<f64>> {
     }
     jac
 }
+
+/// Extend the verdict's linearised rows at z with the recorder's (after
+/// the pairs' and the simulation pair's, as
+/// [`super::simulation::extend_test`] does): their values branch − recorder
+/// (SI), their response to the inputs per sd (`jac`; the recorded values
+/// are uncertain inputs, so the recorder's own σ, Part 563's or the
+/// case's, is in J J^T), and one model-error column a row, σ_branch at the
+/// nominal inputs (the existing columns padded with zeros).
+///
+/// Each row's branch model error is its own column, independent of the
+/// pairs' model errors of that branch and kind \[CHOICE\]: the recorder
+/// is a third measurement, and a shared column would need the model-error
+/// draws of `crate::model_error` replayed through the triples.
+/// `None` when a row has no value at z. Nothing changes without rows, so a
+/// case without a recorder gets the test it had.
+pub(super) fn extend_test(
+    pb: &mut Problem,
+    z: &[f64],
+    r: &mut Vec<f64>,
+    jac: &mut Vec<Vec<f64>>,
+    columns: &mut Vec<Vec<f64>>,
+) -> Option<()> {
+    let q = pb.recorder.len();
+    if q == 0 {
+        return Some(());
+    }
+    let x = pb.x(z);
+    let rec = pb.ev.eval(&x);
+    let r0: Vec<f64> = pb
+        .recorder
+        .differences(pb.ev.case(), &rec)
+        .into_iter()
+        .map(|d| d.filter(|d| d.is_finite()))
+        .collect::<Option<_>>()?;
+    // `jacobian` gives the scaled rows (per σ_branch): back to SI per sd.
+    let rows: Vec<Vec<f64>> = jacobian(pb, z)
+        .into_iter()
+        .zip(&pb.recorder.sigma)
+        .map(|(row, s)| row.into_iter().map(|v| v * s).collect())
+        .collect();
+    let before = r.len();
+    for col in columns.iter_mut() {
+        col.resize(before + q, 0.0);
+    }
+    for (k, s) in pb.recorder.sigma.iter().enumerate() {
+        let mut col = vec![0.0; before + q];
+        col[before + k] = *s;
+        columns.push(col);
+    }
+    r.extend(r0);
+    jac.extend(rows);
+    Some(())
+}
