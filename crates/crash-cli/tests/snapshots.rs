@@ -23,14 +23,12 @@ fn compare_report_oblique() {
 
 #[test]
 fn edr_intersection_report() {
-    // Issue 12: the recorder's triples in the readable report.
-    // Run from the repository's root with a relative path: the report
-    // quotes the path (its `crash refine …` hint), which must not depend on
-    // where the checkout is.
-    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+    // Issue 12: the recorder's triples in the readable report. Run from the
+    // workspace with a relative path: the report quotes the path (`crash
+    // refine PATH`), which must not be the checkout's.
     let out = Command::cargo_bin("crash")
         .unwrap()
-        .current_dir(root)
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
         .args(["run", "examples/edr-intersection.toml", "--color", "never"])
         .output()
         .unwrap();
