@@ -1073,22 +1073,42 @@ fn verdict_test(
 
 /// ∂(rows)/∂z_j (SI per sd) at z, central where possible; `r0` the rows at z.
 fn row_jacobian(pb: &mut Problem, rows: &[Row], z: &[f64], r0: &[f64]) -> Vec<Vec<f64>> {
+    let y0: Vec<Option<f64>> = r0.iter().copied().map(Some).collect();
+    let at = |pb: &mut Problem, zz: &[f64]| {
+        let all = pair_values(&pb.ev.eval(&pb.x(zz)));
+        rows.iter().map(|r| r.value(&all).filter(|v| v.is_finite())).collect()
+    };
+    central_slopes(pb, z, &y0, at, |k, hi, lo| difference(rows[k].dim, hi, lo))
+}
+
+/// ∂y_k/∂z_j of the rows y = `at(pb, z)` (`None` where a row has no value
+/// there): central differences of [`STEP`] clipped to the bounds; one-sided
+/// from y0 = y(z) where one side has no value; 0 where neither has, or the
+/// input is pinned. `diff(k, hi, lo)` is row k's difference (angles
+/// wrapped). The one finite-difference rule of the pairs' rows, the
+/// simulation pair's and the recorder's.
+fn central_slopes(
+    pb: &mut Problem,
+    z: &[f64],
+    y0: &[Option<f64>],
+    mut at: impl FnMut(&mut Problem, &[f64]) -> Vec<Option<f64>>,
+    diff: impl Fn(usize, f64, f64) -> f64,
+) -> Vec<Vec<f64>> {
     let n = z.len();
-    let mut jac = vec![vec![0.0; n]; rows.len()];
+    let mut jac = vec![vec![0.0; n]; y0.len()];
     for j in 0..n {
         let a = (z[j] - STEP).max(pb.lo[j]);
         let b = (z[j] + STEP).min(pb.hi[j]);
         let mut zz = z.to_vec();
         zz[j] = a;
-        let ra = row_values(rows, &pb.ev.eval(&pb.x(&zz)));
+        let ya = at(pb, &zz);
         zz[j] = b;
-        let rb = row_values(rows, &pb.ev.eval(&pb.x(&zz)));
-        for (k, row) in rows.iter().enumerate() {
-            let dim = row.dim;
-            jac[k][j] = match (&ra, &rb) {
-                (Some(ya), Some(yb)) if b > a => difference(dim, yb[k], ya[k]) / (b - a),
-                (Some(ya), None) if z[j] > a => difference(dim, r0[k], ya[k]) / (z[j] - a),
-                (None, Some(yb)) if b > z[j] => difference(dim, yb[k], r0[k]) / (b - z[j]),
+        let yb = at(pb, &zz);
+        for (k, row) in jac.iter_mut().enumerate() {
+            row[j] = match (ya[k], y0[k], yb[k]) {
+                (Some(lo), _, Some(hi)) if b > a => diff(k, hi, lo) / (b - a),
+                (Some(lo), Some(mid), None) if z[j] > a => diff(k, mid, lo) / (z[j] - a),
+                (None, Some(mid), Some(hi)) if b > z[j] => diff(k, hi, mid) / (b - z[j]),
                 _ => 0.0,
             };
         }

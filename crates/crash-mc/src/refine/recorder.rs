@@ -10,7 +10,7 @@
 //! that input's penalty z; the rows beside the pairs' reconcile the
 //! recorder with the branches within both.
 
-use super::{Problem, STEP};
+use super::{central_slopes, Problem};
 use crash_core::agreement::PairKind;
 use crash_core::case::Case;
 use crash_core::edr::{checks, RecorderQuantity};
@@ -99,11 +99,8 @@ impl Evidence {
 /// ∂(scaled recorder residuals)/∂z_j, central where possible (one-sided at
 /// a bound), as the pairs' rows.
 pub(super) fn jacobian(pb: &mut Problem, z: &[f64]) -> Vec<Vec<f64>> {
-    let n = z.len();
-    let q = pb.recorder.len();
-    let mut jac = vec![vec![0.0; n]; q];
-    if q == 0 {
-        return jac;
+    if pb.recorder.len() == 0 {
+        return Vec::new();
     }
     let at = |pb: &mut Problem, zz: &[f64]| {
         let x = pb.x(zz);
@@ -111,22 +108,10 @@ pub(super) fn jacobian(pb: &mut Problem, z: &[f64]) -> Vec<Vec<f64>> {
         pb.recorder.differences(pb.ev.case(), &rec)
     };
     let d0 = at(pb, z);
-    for j in 0..n {
-        let a = (z[j] - STEP).max(pb.lo[j]);
-        let b = (z[j] + STEP).min(pb.hi[j]);
-        let mut zz = z.to_vec();
-        zz[j] = a;
-        let da = at(pb, &zz);
-        zz[j] = b;
-        let db = at(pb, &zz);
-        for k in 0..q {
-            let slope = match (da[k], d0[k], db[k]) {
-                (Some(ya), _, Some(yb)) if b > a => (yb - ya) / (b - a),
-                (Some(ya), Some(y0), None) if z[j] > a => (y0 - ya) / (z[j] - a),
-                (None, Some(y0), Some(yb)) if b > z[j] => (yb - y0) / (b - z[j]),
-                _ => 0.0,
-            };
-            jac[k][j] = slope / pb.recorder.sigma[k];
+    let mut jac = central_slopes(pb, z, &d0, at, |_, hi, lo| hi - lo);
+    for (row, s) in jac.iter_mut().zip(&pb.recorder.sigma) {
+        for v in row.iter_mut() {
+            *v /= s;
         }
     }
     jac

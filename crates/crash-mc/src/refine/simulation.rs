@@ -33,7 +33,7 @@
 //! A case without scene data has no rows, and its refinement is exactly
 //! what it was before (the same arithmetic, bit for bit).
 
-use super::{difference, Problem};
+use super::{central_slopes, difference, Problem};
 use crate::inputs::Inputs;
 use crash_core::agreement::{SimulationPair, SimulationQuantity};
 use crash_core::case::Case;
@@ -230,10 +230,10 @@ impl Rows {
 }
 
 /// Extend the verdict's linearised rows at z with the simulation pair's:
-/// their values `r`, their response to the inputs `jac` (per sd, central
-/// differences of [`super::STEP`] as the other rows), and the model-error
-/// columns (the existing ones padded with zeros). `None` when a row has no
-/// value at z or next to it. Nothing changes without rows.
+/// their values `r`, their response to the inputs `jac` (per sd, by the
+/// other rows' finite-difference rule, `super::central_slopes`), and the
+/// model-error columns (the existing ones padded with zeros). `None` when
+/// a row has no value at z. Nothing changes without rows.
 pub(super) fn extend_test(
     pb: &mut Problem,
     z: &[f64],
@@ -244,7 +244,7 @@ pub(super) fn extend_test(
     if pb.simulation.is_empty() {
         return Some(());
     }
-    let at = |pb: &mut Problem, z: &[f64]| -> Option<Vec<f64>> {
+    let at = |pb: &mut Problem, z: &[f64]| -> Vec<Option<f64>> {
         let x = pb.x(z);
         let rec = pb.ev.eval(&x);
         pb.simulation
@@ -253,24 +253,10 @@ pub(super) fn extend_test(
             .map(|v| v.filter(|v| v.is_finite()))
             .collect()
     };
-    let r0 = at(pb, z)?;
-    let n = z.len();
-    let mut rows = vec![vec![0.0; n]; r0.len()];
-    for j in 0..n {
-        let a = (z[j] - super::STEP).max(pb.lo[j]);
-        let b = (z[j] + super::STEP).min(pb.hi[j]);
-        if b <= a {
-            continue;
-        }
-        let mut zz = z.to_vec();
-        zz[j] = a;
-        let ya = at(pb, &zz)?;
-        zz[j] = b;
-        let yb = at(pb, &zz)?;
-        for (k, row) in rows.iter_mut().enumerate() {
-            row[j] = difference(pb.simulation.dim(k), yb[k], ya[k]) / (b - a);
-        }
-    }
+    let y0 = at(pb, z);
+    let r0: Vec<f64> = y0.iter().copied().collect::<Option<_>>()?;
+    let dims: Vec<Dimension> = (0..y0.len()).map(|k| pb.simulation.dim(k)).collect();
+    let rows = central_slopes(pb, z, &y0, at, |k, hi, lo| difference(dims[k], hi, lo));
     let pairs = r.len();
     for col in columns.iter_mut() {
         col.resize(pairs + r0.len(), 0.0);
