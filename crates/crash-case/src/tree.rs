@@ -224,6 +224,14 @@ fn from_json(value: serde_json::Value) -> Node {
 mod tests {
     use super::*;
 
+    /// The message of the syntax error `text` must have.
+    fn syntax_message(text: &str, format: Format) -> String {
+        match parse(text, format) {
+            Err(CaseError::Syntax { message, .. }) => message,
+            _ => panic!("expected a syntax error in {text:?}"),
+        }
+    }
+
     #[test]
     fn line_and_column_of_an_offset() {
         assert_eq!(line_column("ab\ncd", 4), (2, 2));
@@ -232,34 +240,25 @@ mod tests {
     }
 
     #[test]
-    fn toml_syntax_error_has_line_and_column() {
-        let Err(CaseError::Syntax { message, .. }) = parse("title = \"x\"\nunits = \n", Format::Toml) else {
-            panic!("expected a syntax error");
-        };
-        assert!(message.starts_with("line 2, column "), "{message}");
+    fn syntax_errors_have_line_and_column() {
+        for (text, format, start) in [
+            ("title = \"x\"\nunits = \n", Format::Toml, "line 2, column "),
+            ("{\n  \"title\": ,\n}", Format::Json, "line 2, column 12: "),
+        ] {
+            let message = syntax_message(text, format);
+            assert!(message.starts_with(start), "{text:?}: {message}");
+        }
     }
 
     #[test]
     fn bare_number_with_a_unit_is_told_to_be_quoted() {
         let text = "title = \"x\"\n[[vehicle]]\nweight = 3000 kg  # the car\n";
-        let Err(CaseError::Syntax { message, .. }) = parse(text, Format::Toml) else {
-            panic!("expected a syntax error");
-        };
+        let message = syntax_message(text, Format::Toml);
         assert!(message.starts_with("line 3, column "), "{message}");
         assert!(message.contains(r#"quote it, weight = "3000 kg""#), "{message}");
         // Other syntax errors get no such advice.
-        let Err(CaseError::Syntax { message, .. }) = parse("units = \n", Format::Toml) else {
-            panic!("expected a syntax error");
-        };
+        let message = syntax_message("units = \n", Format::Toml);
         assert!(!message.contains("quote"), "{message}");
-    }
-
-    #[test]
-    fn json_syntax_error_has_line_and_column() {
-        let Err(CaseError::Syntax { message, .. }) = parse("{\n  \"title\": ,\n}", Format::Json) else {
-            panic!("expected a syntax error");
-        };
-        assert!(message.starts_with("line 2, column 12: "), "{message}");
     }
 
     #[test]

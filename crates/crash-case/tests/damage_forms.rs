@@ -13,6 +13,11 @@ fn with_suv_damage(damage: &str) -> String {
     format!("{}{damage}", &BASE[..start])
 }
 
+/// The one error at `path` of the example with the SUV's damage `damage`.
+fn damage_error(damage: &str, path: &str) -> crash_case::FieldError {
+    error_at(&with_suv_damage(damage), path)
+}
+
 #[test]
 fn corner_part_is_read_with_its_own_face_and_coefficients() {
     let case = ok(&with_suv_damage(
@@ -42,9 +47,8 @@ stiffness = { A = 143, B = 50, G = 203 }
 
 #[test]
 fn corner_on_a_face_that_does_not_adjoin_is_refused() {
-    let e = error_at(
-        &with_suv_damage(
-            r#"[vehicle.damage]
+    let e = damage_error(
+        r#"[vehicle.damage]
 face = "front"
 width = 30
 crush = [0, 6, 12]
@@ -56,7 +60,6 @@ width = 20
 crush = [12, 5, 0]
 stiffness = { A = 143, B = 50 }
 "#,
-        ),
         "vehicle[2].damage.corner.face",
     );
     assert!(e.rule.contains("\"left\" or \"right\""), "{e}");
@@ -83,14 +86,12 @@ stiffness = { A = 356, B = 34, G = 1874 }
 
 #[test]
 fn segments_without_crush_are_refused() {
-    let e = error_at(
-        &with_suv_damage(
-            r#"[vehicle.damage]
+    let e = damage_error(
+        r#"[vehicle.damage]
 face = "front"
 segments = [10, 10]
 stiffness = { A = 356, B = 34 }
 "#,
-        ),
         "vehicle[2].damage.segments",
     );
     assert!(e.rule.contains("crush"), "{e}");
@@ -99,15 +100,13 @@ stiffness = { A = 356, B = 34 }
 #[test]
 fn crush_deeper_than_the_vehicle_is_refused() {
     // Review finding: 3 m of crush on a 4.9 m vehicle was accepted.
-    let e = error_at(
-        &with_suv_damage(
-            r#"[vehicle.damage]
+    let e = damage_error(
+        r#"[vehicle.damage]
 face = "front"
 width = 60
 crush = [9, 11, 200, 12]
 stiffness = { A = 356, B = 34 }
 "#,
-        ),
         "vehicle[2].damage.crush[3]",
     );
     assert!(e.rule.contains("length"), "{e}");

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{error_at, field_errors, ok, template_with, template_with_all};
+use common::{error_at, errors_at, field_errors, ok, template_with, template_with_all};
 use crash_case::{parse_case, CaseError, Format};
 
 /// The error at `path` of the template changed by `from` → `to`, displayed.
@@ -627,18 +627,16 @@ fn all_errors_of_a_file_are_reported_together() {
         ),
         ("# rho_cap = 0.30 ", "rho_cap = nan "),
     ]);
-    let errors = field_errors(&text);
-    let paths: Vec<&str> = errors.iter().map(|e| e.path.as_str()).collect();
-    assert_eq!(
-        paths,
-        [
+    let errors = errors_at(
+        &text,
+        &[
             "vehicle[1].wieght",
             "vehicle[1].weight",
             "vehicle[1].trajectory.friction",
             "vehicle[2].approach_course",
             "vehicle[2].damage.crush[3]",
             "options.rho_cap",
-        ]
+        ],
     );
     // The display lists every error on its own line.
     let shown = CaseError::Invalid(errors).to_string();

@@ -6,7 +6,7 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{assert_same_case, error_at, field_errors, ok};
+use common::{assert_same_case, error_at, errors_at, field_errors, ok};
 use crash_core::case::Case;
 use crash_core::reconstruct::reconstruct;
 use crash_core::units::{DEGREE, FOOT, G, INCH};
@@ -328,50 +328,59 @@ fn rest_heading_after_the_end_of_rotation() {
 
 #[test]
 fn scene_shapes_and_keys() {
-    assert_eq!(
-        scene_error("approach = { x = -10, y = 0 }", "approach = { x = 0, y = 0 }", "vehicle[1].scene.approach"),
-        "vehicle[1].scene.approach = { x = 0, y = 0 }: equals the impact position: no approach direction; give a point before impact, or approach_course"
-    );
-    assert_eq!(
-        scene_error("end_of_rotation", "end_of_rotaton", "vehicle[1].scene.end_of_rotaton"),
-        "vehicle[1].scene.end_of_rotaton: unknown key; did you mean \"end_of_rotation\"?"
-    );
-    assert_eq!(
-        scene_error(
+    // (replace, with, the path of the error, its message)
+    for (from, to, path, message) in [
+        (
+            "approach = { x = -10, y = 0 }",
+            "approach = { x = 0, y = 0 }",
+            "vehicle[1].scene.approach",
+            "vehicle[1].scene.approach = { x = 0, y = 0 }: equals the impact position: no approach direction; give a point before impact, or approach_course",
+        ),
+        (
+            "end_of_rotation",
+            "end_of_rotaton",
+            "vehicle[1].scene.end_of_rotaton",
+            "vehicle[1].scene.end_of_rotaton: unknown key; did you mean \"end_of_rotation\"?",
+        ),
+        (
             "y = 0, heading = 0",
             "y = 0, headng = 0",
-            "vehicle[1].scene.impact.headng"
+            "vehicle[1].scene.impact.headng",
+            "vehicle[1].scene.impact.headng: unknown key; did you mean \"heading\"?",
         ),
-        "vehicle[1].scene.impact.headng: unknown key; did you mean \"heading\"?"
-    );
-    assert_eq!(
-        scene_error("impact = { x = 0, y = 0, heading = 0 }\n", "", "vehicle[1].scene.impact"),
-        "vehicle[1].scene.impact: missing; required (mass-centre position and heading at impact, { x, y, heading } in m and deg)"
-    );
-    assert_eq!(
-        scene_error("x = -10, y = 0", "x = -10, y = 0, heading = 0", "vehicle[1].scene.approach.heading"),
-        "vehicle[1].scene.approach.heading: unknown key here; it belongs in impact, separation, end_of_rotation or rest (the approach point has no heading)"
-    );
-    assert_eq!(
-        scene_error(
+        (
+            "impact = { x = 0, y = 0, heading = 0 }\n",
+            "",
+            "vehicle[1].scene.impact",
+            "vehicle[1].scene.impact: missing; required (mass-centre position and heading at impact, { x, y, heading } in m and deg)",
+        ),
+        (
+            "x = -10, y = 0",
+            "x = -10, y = 0, heading = 0",
+            "vehicle[1].scene.approach.heading",
+            "vehicle[1].scene.approach.heading: unknown key here; it belongs in impact, separation, end_of_rotation or rest (the approach point has no heading)",
+        ),
+        (
             "rest = { x = 6, y = 20 }",
             "rest = { x = 6, y = 20 }\npath = [[1, 2, 3]]",
-            "vehicle[1].scene.path[1]"
+            "vehicle[1].scene.path[1]",
+            "vehicle[1].scene.path[1] = [1, 2, 3]: a path point is [x, y]: 2 coordinates, found 3",
         ),
-        "vehicle[1].scene.path[1] = [1, 2, 3]: a path point is [x, y]: 2 coordinates, found 3"
-    );
-    assert_eq!(
-        scene_error("rest = { x = 6, y = 20 }", "rest = { x = 6, y = 20 }\npath = [[1, \"2 furlongs\"]]", "vehicle[1].scene.path[1][2]"),
-        "vehicle[1].scene.path[1][2] = \"2 furlongs\": unknown unit \"furlongs\"; expected a length (in, ft, m, cm, mm)"
-    );
-    assert_eq!(
-        scene_error(
+        (
+            "rest = { x = 6, y = 20 }",
+            "rest = { x = 6, y = 20 }\npath = [[1, \"2 furlongs\"]]",
+            "vehicle[1].scene.path[1][2]",
+            "vehicle[1].scene.path[1][2] = \"2 furlongs\": unknown unit \"furlongs\"; expected a length (in, ft, m, cm, mm)",
+        ),
+        (
             "rest = { x = 6, y = 20 }",
             "rest = { x = 6, y = 20 }\npath = [5]",
-            "vehicle[1].scene.path[1]"
+            "vehicle[1].scene.path[1]",
+            "vehicle[1].scene.path[1] = 5: expected a point [x, y] or { x, y }, found an integer",
         ),
-        "vehicle[1].scene.path[1] = 5: expected a point [x, y] or { x, y }, found an integer"
-    );
+    ] {
+        assert_eq!(scene_error(from, to, path), message, "{from:?} → {to:?}");
+    }
     // The rest heading is required without an end of rotation.
     assert!(scene_error(
         "end_of_rotation = { x = 6, y = 8, heading = 120 }\n",
@@ -580,30 +589,41 @@ fn wheel_rules() {
     let w = |fl: &str| {
         format!("{{ front_left = {fl}, front_right = \"locked\", rear_left = \"locked\", rear_right = \"locked\" }}")
     };
-    assert_eq!(
-        e(&w("\"jammed\""), ".front_left"),
-        "vehicle[1].trajectory.wheels.front_left = \"jammed\": expected \"locked\", \"rolling\", or a braking fraction from 0 to 1"
-    );
-    assert_eq!(
-        e(&w("\"lockd\""), ".front_left"),
-        "vehicle[1].trajectory.wheels.front_left = \"lockd\": expected \"locked\", \"rolling\", or a braking fraction from 0 to 1; did you mean \"locked\"?"
-    );
-    assert_eq!(
-        e(&w("1.5"), ".front_left"),
-        "vehicle[1].trajectory.wheels.front_left = 1.5: must be ≥ 0 and ≤ 1"
-    );
-    assert_eq!(
-        e(&w("true"), ".front_left"),
-        "vehicle[1].trajectory.wheels.front_left = true: expected \"locked\", \"rolling\", or a braking fraction from 0 to 1; found a boolean"
-    );
-    assert_eq!(
-        e("{ front_left = \"locked\", front_right = \"locked\", rear_left = \"locked\" }", ".rear_right"),
-        "vehicle[1].trajectory.wheels.rear_right: missing; required (\"locked\", \"rolling\", or a braking fraction 0-1)"
-    );
-    assert_eq!(
-        e("{ front_lef = \"locked\" }", ".front_lef"),
-        "vehicle[1].trajectory.wheels.front_lef: unknown key; did you mean \"front_left\"?"
-    );
+    // (wheels, the key of the error, its message)
+    for (wheels, at, message) in [
+        (
+            w("\"jammed\""),
+            ".front_left",
+            "vehicle[1].trajectory.wheels.front_left = \"jammed\": expected \"locked\", \"rolling\", or a braking fraction from 0 to 1",
+        ),
+        (
+            w("\"lockd\""),
+            ".front_left",
+            "vehicle[1].trajectory.wheels.front_left = \"lockd\": expected \"locked\", \"rolling\", or a braking fraction from 0 to 1; did you mean \"locked\"?",
+        ),
+        (
+            w("1.5"),
+            ".front_left",
+            "vehicle[1].trajectory.wheels.front_left = 1.5: must be ≥ 0 and ≤ 1",
+        ),
+        (
+            w("true"),
+            ".front_left",
+            "vehicle[1].trajectory.wheels.front_left = true: expected \"locked\", \"rolling\", or a braking fraction from 0 to 1; found a boolean",
+        ),
+        (
+            "{ front_left = \"locked\", front_right = \"locked\", rear_left = \"locked\" }".to_string(),
+            ".rear_right",
+            "vehicle[1].trajectory.wheels.rear_right: missing; required (\"locked\", \"rolling\", or a braking fraction 0-1)",
+        ),
+        (
+            "{ front_lef = \"locked\" }".to_string(),
+            ".front_lef",
+            "vehicle[1].trajectory.wheels.front_lef: unknown key; did you mean \"front_left\"?",
+        ),
+    ] {
+        assert_eq!(e(&wheels, at), message, "{wheels}");
+    }
     let both = run_out(&format!("friction = 0.7\nbraking = 0.3\nwheels = {}", w("\"locked\"")));
     assert_eq!(
         error_at(&both, "vehicle[1].trajectory.wheels").rule,
@@ -722,16 +742,13 @@ rest = { x = 0, y = 0, heading = 45 }
 friction = 0.7
 "#,
     );
-    let errors = field_errors(&text);
-    let paths: Vec<&str> = errors.iter().map(|e| e.path.as_str()).collect();
-    assert_eq!(
-        paths,
-        [
+    errors_at(
+        &text,
+        &[
             "vehicle[1].scene.approach",
             "vehicle[1].scene.rest",
-            "vehicle[1].separation_course"
+            "vehicle[1].separation_course",
         ],
-        "{errors:#?}"
     );
     let _ = metres(0.0);
 }

@@ -10,7 +10,7 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{assert_same_case, error_at, field_errors, ok};
+use common::{assert_same_case, error_at, errors_at, field_errors, ok};
 use crash_case::{parse_case, uncertainty::target_of, Format, TEMPLATE};
 use crash_core::case::Case;
 use crash_core::reconstruct::reconstruct;
@@ -40,6 +40,11 @@ fn with_in(text: &str, old: &str, new: &str) -> String {
 fn only(case: &Case) -> &Uncertain {
     assert_eq!(case.uncertain.len(), 1, "{:?}", case.uncertain);
     &case.uncertain[0]
+}
+
+/// The one uncertain input of [`BASE`] with the line `old` replaced by `new`.
+fn uncertain_of(old: &str, new: &str) -> Uncertain {
+    only(&ok(&with(old, new))).clone()
 }
 
 /// Distributions alike to `rel`.
@@ -194,11 +199,10 @@ fn uniform_nominal_is_the_midpoint_unless_given() {
     ));
     assert_relative_eq!(only(&c).nominal, 0.72);
     // Mixed units: 30 ft = 9.144 m to 10 m, nominal 9.572 m.
-    let c = ok(&with(
+    let u = uncertain_of(
         "spin_distance = 45",
         "spin_distance = { min = \"30 ft\", max = \"10 m\" }",
-    ));
-    let u = only(&c);
+    );
     assert_eq!(u.target, Target::SpinDistance(0));
     assert_eq!((u.dimension, u.kind), (Dimension::Length, LengthKind::Ground));
     same_distribution(u.distribution, uniform(9.144, 10.0), 1e-12);
@@ -208,22 +212,14 @@ fn uniform_nominal_is_the_midpoint_unless_given() {
 #[test]
 fn plus_minus_is_a_uniform() {
     // 45 ± 1.5 ft: 43.5 × 0.3048 = 13.2588 m to 46.5 × 0.3048 = 14.1732 m.
-    let c = ok(&with(
-        "spin_distance = 45",
-        "spin_distance = { value = 45, plus_minus = 1.5 }",
-    ));
-    let u = only(&c);
+    let u = uncertain_of("spin_distance = 45", "spin_distance = { value = 45, plus_minus = 1.5 }");
     same_distribution(u.distribution, uniform(13.2588, 14.1732), 1e-12);
     assert_relative_eq!(u.nominal, 13.716, max_relative = 1e-12);
 }
 
 #[test]
 fn triangular_nominal_is_the_mode_unless_given() {
-    let c = ok(&with(
-        "friction = 0.75",
-        "friction = { min = 0.65, mode = 0.75, max = 0.85 }",
-    ));
-    let u = only(&c);
+    let u = uncertain_of("friction = 0.75", "friction = { min = 0.65, mode = 0.75, max = 0.85 }");
     assert_eq!(u.path, "vehicle[2].trajectory.friction");
     assert_eq!(u.target, Target::Friction(1));
     same_distribution(u.distribution, triangular(0.65, 0.75, 0.85), 1e-15);
@@ -831,17 +827,12 @@ fn an_approach_course_beside_a_scene_heading_is_fixed() {
 
 #[test]
 fn an_unknown_member_does_not_hide_the_other_rules() {
-    let errors = field_errors(&with(
-        "friction = 0.7",
-        "friction = { value = 0.7, sd = -0.05, colour = 3 }",
-    ));
-    let paths: Vec<&str> = errors.iter().map(|e| e.path.as_str()).collect();
-    assert_eq!(
-        paths,
-        [
+    errors_at(
+        &with("friction = 0.7", "friction = { value = 0.7, sd = -0.05, colour = 3 }"),
+        &[
             "vehicle[1].trajectory.friction.colour",
-            "vehicle[1].trajectory.friction.sd"
-        ]
+            "vehicle[1].trajectory.friction.sd",
+        ],
     );
 }
 

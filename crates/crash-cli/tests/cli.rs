@@ -4,24 +4,22 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{crash, examples_dir, stderr_with};
+use common::{bad_input, crash, examples_dir, stderr_with, succeeds};
 use serde_json::Value;
 
 fn run_json(path: &str, extra: &[&str]) -> Value {
-    let out = crash()
-        .arg("run")
-        .arg(examples_dir().join(path))
-        .arg("--json")
-        .args(extra)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(
+        crash()
+            .arg("run")
+            .arg(examples_dir().join(path))
+            .arg("--json")
+            .args(extra),
+    );
     serde_json::from_slice(&out.stdout).expect("one JSON object")
 }
 
 fn json_of_text(toml: &str) -> Value {
-    let out = crash().args(["run", "-", "--json"]).write_stdin(toml).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["run", "-", "--json"]).write_stdin(toml));
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
@@ -31,8 +29,7 @@ fn f(v: &Value) -> f64 {
 
 #[test]
 fn demo_prints_the_report() {
-    let out = crash().arg("demo").output().unwrap();
-    assert!(out.status.success());
+    let out = succeeds(crash().arg("demo"));
     let text = String::from_utf8(out.stdout).unwrap();
     for part in [
         "Inputs",
@@ -50,8 +47,7 @@ fn demo_prints_the_report() {
 
 #[test]
 fn example_template_runs_with_every_contract_key() {
-    let template = crash().arg("example").output().unwrap();
-    assert!(template.status.success());
+    let template = succeeds(crash().arg("example"));
     let d = json_of_text(&String::from_utf8(template.stdout).unwrap());
     for k in [
         "title",
@@ -121,8 +117,7 @@ fn every_example_runs_in_both_modes_and_compares() {
                 String::from_utf8_lossy(&out.stderr)
             );
         }
-        let out = crash().arg("compare").arg(&path).output().unwrap();
-        assert!(out.status.success());
+        let out = succeeds(crash().arg("compare").arg(&path));
         assert!(String::from_utf8(out.stdout).unwrap().contains("crash3"));
         let out = crash().arg("compare").arg(&path).arg("--json").output().unwrap();
         let v: Value = serde_json::from_slice(&out.stdout).unwrap();
@@ -201,64 +196,80 @@ fn intersection_metric() -> String {
     let lb = 0.453_592_37;
     let inch = 0.0254;
     let ft = 0.3048;
-    let veh = |w: f64, a: f64, b: f64, k: f64, l: f64, wd: f64, oh: f64| {
-        format!(
-            "mass = {}\nfront_axle = {}\nrear_axle = {}\nyaw_radius = {}\nlength = {}\nwidth = {}\nfront_overhang = {}\n",
-            w * lb, a * inch, b * inch, k * inch, l * inch, wd * inch, oh * inch
-        )
+    let inches = |c: &[f64]| {
+        let metres: Vec<String> = c.iter().map(|x| (x * inch).to_string()).collect();
+        format!("[{}]", metres.join(", "))
     };
-    let crush = |c: &[f64]| {
+    // One [[vehicle]] with its trajectory and damage, US values converted.
+    let vehicle = |size: [f64; 7], courses: [i32; 2], spin: [f64; 4], damage: (&str, f64, &[f64], &str)| {
+        let [w, a, b, k, l, wd, oh] = size;
+        let [spin_angle, spin_distance, final_distance, braking] = spin;
+        let (face, width, crush, rest) = damage;
         format!(
-            "[{}]",
-            c.iter().map(|x| (x * inch).to_string()).collect::<Vec<_>>().join(", ")
+            r#"[[vehicle]]
+mass = {}
+front_axle = {}
+rear_axle = {}
+yaw_radius = {}
+length = {}
+width = {}
+front_overhang = {}
+approach_course = {}
+separation_course = {}
+[vehicle.trajectory]
+spin_angle = {spin_angle}
+spin_distance = {}
+final_distance = {}
+friction = 0.75
+braking = {braking}
+[vehicle.damage]
+face = "{face}"
+width = {}
+crush = {}
+{rest}
+"#,
+            w * lb,
+            a * inch,
+            b * inch,
+            k * inch,
+            l * inch,
+            wd * inch,
+            oh * inch,
+            courses[0],
+            courses[1],
+            spin_distance * ft,
+            final_distance * ft,
+            width * inch,
+            inches(crush),
         )
     };
     format!(
-        r#"title = "metric"
-units = "metric"
-[[vehicle]]
-{v1}approach_course = 0
-separation_course = -49
-[vehicle.trajectory]
-spin_angle = 61
-spin_distance = {ss1}
-final_distance = {sf1}
-friction = 0.75
-braking = 0.3
-[vehicle.damage]
-face = "right"
-width = {l1}
-crush = {c1}
-offset = {o1}
-pdof = 65
-stiffness = {{ A = "143 lb/in", B = "50 lb/in^2", G = "203 lb" }}
-[[vehicle]]
-{v2}approach_course = -90
-separation_course = -69
-[vehicle.trajectory]
-spin_angle = 138
-spin_distance = {ss2}
-final_distance = {sf2}
-friction = 0.75
-braking = 0.25
-[vehicle.damage]
-face = "front"
-width = {l2}
-crush = {c2}
-pdof = -25
-stiffness = {{ A = "356 lb/in", B = "34 lb/in^2", G = "1874 lb" }}
-"#,
-        v1 = veh(3000.0, 42.0, 62.0, 50.0, 188.0, 70.0, 38.0),
-        v2 = veh(4200.0, 50.0, 64.0, 56.0, 192.0, 76.0, 36.0),
-        ss1 = 33.0 * ft,
-        sf1 = 4.0 * ft,
-        ss2 = 27.0 * ft,
-        sf2 = 6.0 * ft,
-        l1 = 70.0 * inch,
-        l2 = 60.0 * inch,
-        o1 = 20.0 * inch,
-        c1 = crush(&[4.0, 10.0, 15.0, 16.0, 11.0, 5.0]),
-        c2 = crush(&[9.0, 11.0, 12.0, 12.0, 11.0, 9.0]),
+        "title = \"metric\"\nunits = \"metric\"\n{}{}",
+        vehicle(
+            [3000.0, 42.0, 62.0, 50.0, 188.0, 70.0, 38.0],
+            [0, -49],
+            [61.0, 33.0, 4.0, 0.3],
+            (
+                "right",
+                70.0,
+                &[4.0, 10.0, 15.0, 16.0, 11.0, 5.0],
+                &format!(
+                    "offset = {}\npdof = 65\nstiffness = {{ A = \"143 lb/in\", B = \"50 lb/in^2\", G = \"203 lb\" }}",
+                    20.0 * inch
+                ),
+            ),
+        ),
+        vehicle(
+            [4200.0, 50.0, 64.0, 56.0, 192.0, 76.0, 36.0],
+            [-90, -69],
+            [138.0, 27.0, 6.0, 0.25],
+            (
+                "front",
+                60.0,
+                &[9.0, 11.0, 12.0, 12.0, 11.0, 9.0],
+                "pdof = -25\nstiffness = { A = \"356 lb/in\", B = \"34 lb/in^2\", G = \"1874 lb\" }",
+            ),
+        ),
     )
 }
 
@@ -367,9 +378,8 @@ fn bad_input_names_the_field_the_value_and_the_rule() {
 
 #[test]
 fn missing_file_and_bad_command_line_exit_2() {
-    let out = crash().args(["run", "no/such/case.toml"]).output().unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("no/such/case.toml"));
+    let err = bad_input(crash().args(["run", "no/such/case.toml"]));
+    assert!(err.contains("no/such/case.toml"), "{err}");
     let out = crash().args(["run", "x.toml", "--mode", "crash4"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     let out = crash().arg("frobnicate").output().unwrap();
@@ -378,8 +388,7 @@ fn missing_file_and_bad_command_line_exit_2() {
 
 #[test]
 fn stiffness_lookup_and_errors() {
-    let out = crash().args(["stiffness", "honda civic 2003"]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["stiffness", "honda civic 2003"]));
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
         text.contains("2003 HONDA CIVIC") && text.contains("stiffness = {"),
@@ -390,9 +399,8 @@ fn stiffness_lookup_and_errors() {
         .output()
         .unwrap();
     let _: Value = serde_json::from_slice(&out.stdout).expect("JSON");
-    let out = crash().args(["stiffness", "zzqx flibber"]).output().unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("no vehicle matches"));
+    let err = bad_input(crash().args(["stiffness", "zzqx flibber"]));
+    assert!(err.contains("no vehicle matches"), "{err}");
     let out = crash().args(["stiffness"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2), "a query or --fit is required");
 }
@@ -411,12 +419,7 @@ fn stiffness_fit_returns_known_coefficients() {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("tests.csv");
     std::fs::write(&path, csv).unwrap();
-    let out = crash()
-        .args(["stiffness", "--json", "--fit"])
-        .arg(&path)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["stiffness", "--json", "--fit"]).arg(&path));
     let d: Value = serde_json::from_slice(&out.stdout).unwrap();
     // B = (dV/dC)² M/w: 0.9 km/h/cm = 25 /s; M/w = 1500/1.7 = 882.35 kg/m → B = 551 470.6 N/m².
     // (The JSON gives 6 significant digits.)
@@ -434,14 +437,13 @@ fn report_and_plot_write_files() {
     let dir = std::env::temp_dir().join(format!("crash-report-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let html = dir.join("report.html");
-    let out = crash()
-        .args(["report"])
-        .arg(examples_dir().join("uncertain-intersection.toml"))
-        .args(["--both-modes", "--samples", "2000", "-o"])
-        .arg(&html)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    succeeds(
+        crash()
+            .args(["report"])
+            .arg(examples_dir().join("uncertain-intersection.toml"))
+            .args(["--both-modes", "--samples", "2000", "-o"])
+            .arg(&html),
+    );
     let text = std::fs::read_to_string(&html).unwrap();
     assert!(text.contains("<svg") && text.contains("2.1") && text.contains("SHA-256"));
     for bad in ["http://", "https://", "src=\"//", "@import"] {
@@ -449,14 +451,13 @@ fn report_and_plot_write_files() {
     }
     for (flag, name) in [("--scene", "scene.svg"), ("--momentum", "momentum.svg")] {
         let svg = dir.join(name);
-        let out = crash()
-            .arg("plot")
-            .arg(examples_dir().join("intersection.toml"))
-            .args([flag, "-o"])
-            .arg(&svg)
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        succeeds(
+            crash()
+                .arg("plot")
+                .arg(examples_dir().join("intersection.toml"))
+                .args([flag, "-o"])
+                .arg(&svg),
+        );
         assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<?xml"));
     }
     let out = crash()
@@ -481,14 +482,7 @@ fn batch_keeps_good_rows_and_reports_bad_ones() {
     let input = dir.join("in.csv");
     std::fs::write(&input, lines.join("\n")).unwrap();
     let output = dir.join("out.csv");
-    let out = crash()
-        .arg("batch")
-        .arg(&input)
-        .arg("-o")
-        .arg(&output)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().arg("batch").arg(&input).arg("-o").arg(&output));
     let text = std::fs::read_to_string(&output).unwrap();
     assert_eq!(
         text.lines().count(),
@@ -542,12 +536,7 @@ fn template() -> String {
 }
 
 fn text_of(toml: &str) -> String {
-    let out = crash()
-        .args(["run", "-", "--color", "never"])
-        .write_stdin(toml)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["run", "-", "--color", "never"]).write_stdin(toml));
     String::from_utf8(out.stdout).unwrap()
 }
 
@@ -824,19 +813,18 @@ mod terminal_messages {
         let v: Value = serde_json::from_str(&json).unwrap();
         assert_relative_eq!(f(&v["intercept_held"]["mph"]), 7.0, epsilon = 1e-9);
         assert_relative_eq!(f(&v["intercept"]["mph"]), 7.0, epsilon = 1e-3);
-        let out = crash()
-            .args([
-                "stiffness",
-                "--fit",
-                "examples/stiffness-tests.csv",
-                "--intercept",
-                "-1",
-            ])
-            .current_dir(examples_dir().join(".."))
-            .output()
-            .unwrap();
-        assert_eq!(out.status.code(), Some(2));
-        assert!(String::from_utf8_lossy(&out.stderr).contains("--intercept -1"));
+        let err = bad_input(
+            crash()
+                .args([
+                    "stiffness",
+                    "--fit",
+                    "examples/stiffness-tests.csv",
+                    "--intercept",
+                    "-1",
+                ])
+                .current_dir(examples_dir().join("..")),
+        );
+        assert!(err.contains("--intercept -1"), "{err}");
     }
 
     #[test]

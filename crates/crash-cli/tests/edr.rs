@@ -5,12 +5,11 @@
 
 mod common;
 
-use common::{crash, example};
+use common::{bad_input, crash, example, succeeds};
 use serde_json::Value;
 
 fn json(path: &std::path::Path) -> Value {
-    let out = crash().arg("run").arg(path).arg("--json").output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().arg("run").arg(path).arg("--json"));
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
@@ -60,9 +59,7 @@ fn a_refused_recorder_exits_2_with_field_value_and_rule() {
     let text = std::fs::read_to_string(example("edr-intersection.toml"))
         .unwrap()
         .replacen("window = \"250 ms\"", "window = \"-250 ms\"", 1);
-    let out = crash().args(["run", "-"]).write_stdin(text).output().unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = bad_input(crash().args(["run", "-"]).write_stdin(text));
     assert!(err.contains("vehicle[2].edr.window"), "{err}");
     assert!(err.contains("-250 ms"), "{err}");
     assert!(err.contains("must be > 0 s"), "{err}");
@@ -85,12 +82,7 @@ fn the_solved_separation_speed_is_an_output() {
     let start = full.find("[vehicle.trajectory]").unwrap();
     let end = start + full[start..].find("\n\n").unwrap();
     let text = format!("{}{}", &full[..start], &full[end..]);
-    let out = crash()
-        .args(["run", "-", "--json"])
-        .write_stdin(text.clone())
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["run", "-", "--json"]).write_stdin(text.clone()));
     let json: Value = serde_json::from_slice(&out.stdout).unwrap();
     let v1 = &json["vehicles"][0];
     assert!(v1["separation_speed"].is_null(), "{v1}");
@@ -128,12 +120,11 @@ fn the_solved_separation_speed_is_an_output() {
     let dir = std::env::temp_dir().join(format!("crash-edr-solved-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let html = dir.join("r.html");
-    let out = crash()
-        .args(["report", "-", "--samples", "200", "-o", html.to_str().unwrap()])
-        .write_stdin(text)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    succeeds(
+        crash()
+            .args(["report", "-", "--samples", "200", "-o", html.to_str().unwrap()])
+            .write_stdin(text),
+    );
     let page = std::fs::read_to_string(&html).unwrap();
     assert!(
         page.contains(&line.replace('\'', "&#39;")) || page.contains(&line),

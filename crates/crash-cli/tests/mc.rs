@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{crash, example};
+use common::{bad_input, crash, example, succeeds};
 use serde_json::Value;
 
 /// examples/intersection.toml with ten inputs given uncertainties in the
@@ -41,8 +41,7 @@ fn uncertain_case() -> String {
 }
 
 fn json_of(args: &[&str], stdin: &str) -> Value {
-    let out = crash().args(args).write_stdin(stdin).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(args).write_stdin(stdin));
     serde_json::from_slice(&out.stdout).expect("one JSON object")
 }
 
@@ -133,12 +132,7 @@ fn sensitivity_ranks_the_inputs() {
     let r = &o["range"];
     assert!(r["min"].as_f64().unwrap() < o["nominal"].as_f64().unwrap());
     assert!(r["max"].as_f64().unwrap() > o["nominal"].as_f64().unwrap());
-    let out = crash()
-        .args(["sensitivity", "-"])
-        .write_stdin(uncertain_case())
-        .output()
-        .unwrap();
-    assert!(out.status.success());
+    let out = succeeds(crash().args(["sensitivity", "-"]).write_stdin(uncertain_case()));
     assert!(String::from_utf8_lossy(&out.stdout).contains("range method"));
 }
 
@@ -175,8 +169,7 @@ fn refine_writes_a_case_that_runs_with_the_refined_results() {
     assert!(written.contains("sd = 0.05 }"), "uncertainty kept");
     // `crash run` on the refined file: the pairs' differences are the
     // refinement's "after" values (to the 6 digits the file holds).
-    let run = crash().arg("run").arg(&refined).arg("--json").output().unwrap();
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let run = succeeds(crash().arg("run").arg(&refined).arg("--json"));
     let run: Value = serde_json::from_slice(&run.stdout).unwrap();
     for p in v["pairs"].as_array().unwrap() {
         let q = run["pairs"]
@@ -192,8 +185,7 @@ fn refine_writes_a_case_that_runs_with_the_refined_results() {
         assert!((a - b).abs() < 2e-3 * (1.0 + a.abs()), "{}: {a} vs {b}", p["quantity"]);
     }
     // The refined file refines again (its uncertainties read back).
-    let again = crash().arg("refine").arg(&refined).output().unwrap();
-    assert!(again.status.success());
+    succeeds(crash().arg("refine").arg(&refined));
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -234,13 +226,8 @@ fn refine_without_pairs_exits_2() {
     let text = std::fs::read_to_string(example("barrier.toml"))
         .unwrap()
         .replace("weight = 3150", "weight = { value = 3150, sd = 50 }");
-    let out = crash()
-        .args(["refine", "-"])
-        .write_stdin(text.clone())
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("no paired output"));
+    let err = bad_input(crash().args(["refine", "-"]).write_stdin(text.clone()));
+    assert!(err.contains("no paired output"), "{err}");
     // mc still runs on it: the momentum outputs have no value in any
     // sample, and the reasons (sets of warning codes) account for them all.
     let v = json_of(&["mc", "-", "--samples", "500", "--json"], &text);

@@ -1,17 +1,9 @@
 //! `crash simulate` through the real binary (issue 18): the printout, the
 //! CSV path, one vehicle, and the errors for what a case lacks.
 
-use assert_cmd::Command;
+mod common;
 
-fn crash() -> Command {
-    Command::cargo_bin("crash").expect("the binary builds")
-}
-
-fn example(name: &str) -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(name)
-}
+use common::{bad_input, crash, example, succeeds};
 
 /// The standard output of `crash COMMAND EXAMPLE`.
 fn stdout_of(command: &str, name: &str) -> String {
@@ -27,12 +19,7 @@ fn scratch(name: &str) -> std::path::PathBuf {
 
 #[test]
 fn simulates_both_vehicles_of_a_surveyed_case() {
-    let out = crash()
-        .arg("simulate")
-        .arg(example("scene-intersection.toml"))
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().arg("simulate").arg(example("scene-intersection.toml")));
     let text = String::from_utf8(out.stdout).unwrap();
     for want in [
         "Vehicle 1 (Sedan)",
@@ -56,14 +43,13 @@ fn simulates_both_vehicles_of_a_surveyed_case() {
 #[test]
 fn writes_the_path_as_csv_in_the_case_units() {
     let csv = scratch("path.csv");
-    let out = crash()
-        .arg("simulate")
-        .arg(example("scene-intersection.toml"))
-        .args(["--vehicle", "2", "-o"])
-        .arg(&csv)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(
+        crash()
+            .arg("simulate")
+            .arg(example("scene-intersection.toml"))
+            .args(["--vehicle", "2", "-o"])
+            .arg(&csv),
+    );
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("Vehicle 2") && !text.contains("Vehicle 1"), "{text}");
     let body = std::fs::read_to_string(&csv).unwrap();
@@ -96,33 +82,25 @@ fn writes_the_path_as_csv_in_the_case_units() {
 
 #[test]
 fn a_case_without_a_run_out_is_bad_input_naming_what_is_missing() {
-    let out = crash().arg("simulate").arg(example("barrier.toml")).output().unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8(out.stderr).unwrap();
+    let err = bad_input(crash().arg("simulate").arg(example("barrier.toml")));
     assert!(err.contains("vehicle 1: no [vehicle.trajectory]"), "{err}");
     assert!(err.contains("vehicle 2 is a fixed object"), "{err}");
 }
 
 #[test]
 fn a_vehicle_that_is_not_1_or_2_is_bad_input() {
-    let out = crash()
-        .arg("simulate")
-        .arg(example("intersection.toml"))
-        .args(["--vehicle", "3"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("the vehicle is 1 or 2"));
+    let err = bad_input(
+        crash()
+            .arg("simulate")
+            .arg(example("intersection.toml"))
+            .args(["--vehicle", "3"]),
+    );
+    assert!(err.contains("the vehicle is 1 or 2"), "{err}");
 }
 
 #[test]
 fn without_scene_data_it_starts_at_the_origin_and_has_no_residual() {
-    let out = crash()
-        .arg("simulate")
-        .arg(example("intersection.toml"))
-        .output()
-        .unwrap();
-    assert!(out.status.success());
+    let out = succeeds(crash().arg("simulate").arg(example("intersection.toml")));
     let text = String::from_utf8(out.stdout).unwrap();
     assert_eq!(text.matches("no surveyed rest position").count(), 2, "{text}");
 }
@@ -145,8 +123,7 @@ fn prints_the_pair_spin_analysis_vs_simulation() {
 }
 
 fn run_json(name: &str) -> serde_json::Value {
-    let out = crash().args(["run", "--json"]).arg(example(name)).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["run", "--json"]).arg(example(name)));
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
@@ -220,8 +197,7 @@ fn the_stated_survey_uncertainty_sets_the_survey_spread() {
     );
     let path = scratch("survey.toml");
     std::fs::write(&path, text).unwrap();
-    let out = crash().args(["run", "--json"]).arg(&path).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["run", "--json"]).arg(&path));
     let stated: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let typical = run_json("scene-intersection.toml");
     for k in 0..4 {
@@ -234,9 +210,7 @@ fn the_stated_survey_uncertainty_sets_the_survey_spread() {
     // A broken value is refused with its path, value and rule (exit 2).
     let bad = std::fs::read_to_string(&path).unwrap().replace("\"0.075 m\"", "-1");
     std::fs::write(&path, bad).unwrap();
-    let out = crash().arg("run").arg(&path).output().unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = bad_input(crash().arg("run").arg(&path));
     assert!(
         err.contains("vehicle[1].scene.survey_uncertainty.position = -1: must be ≥ 0"),
         "{err}"
@@ -253,8 +227,7 @@ fn refine_reconciles_the_pair_of_a_surveyed_case() {
         .replace("braking = 0.3", "braking = { value = 0.3, sd = 0.1 }");
     let path = scratch("refine.toml");
     std::fs::write(&path, text).unwrap();
-    let out = crash().args(["refine", "--json"]).arg(&path).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["refine", "--json"]).arg(&path));
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let rows = json["simulation_pairs"].as_array().unwrap();
     assert_eq!(rows.len(), 4, "{rows:?}");

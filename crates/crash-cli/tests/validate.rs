@@ -3,16 +3,12 @@
 
 mod common;
 
-use common::crash;
+use common::{crash, succeeds};
 use serde_json::Value;
 
 #[test]
 fn json_summary_of_a_small_study() {
-    let out = crash()
-        .args(["validate", "--cases", "3", "--samples", "0", "--json"])
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["validate", "--cases", "3", "--samples", "0", "--json"]));
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["cases"], 3);
     assert_eq!(v["seed"], 1);
@@ -24,12 +20,11 @@ fn json_summary_of_a_small_study() {
 #[test]
 fn output_directory_gets_the_tables_and_figures() {
     let dir = std::env::temp_dir().join(format!("crash-validate-cli-{}", std::process::id()));
-    let out = crash()
-        .args(["validate", "--cases", "2", "--samples", "0", "-o"])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(
+        crash()
+            .args(["validate", "--cases", "2", "--samples", "0", "-o"])
+            .arg(&dir),
+    );
     assert!(String::from_utf8_lossy(&out.stdout).contains("### Errors against the truth"));
     for name in [
         "summary.md",

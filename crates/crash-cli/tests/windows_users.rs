@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{crash, example, stderr_with};
+use common::{crash, example, stderr_with, succeeds};
 use std::path::Path;
 
 /// A fresh folder of this test's own (tests run in parallel).
@@ -29,8 +29,7 @@ fn only_one_file_in(dir: &Path) {
 }
 
 fn json_of(path: &Path) -> serde_json::Value {
-    let out = crash().arg("run").arg(path).arg("--json").output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().arg("run").arg(path).arg("--json"));
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
@@ -93,14 +92,7 @@ fn names_with_spaces_and_accented_letters_are_read_and_written() {
     std::fs::copy(example("intersection.toml"), &case).unwrap();
     assert_eq!(json_of(&case), json_of(&example("intersection.toml")));
     let report = sub.join("Bericht Müller.html");
-    let out = crash()
-        .arg("report")
-        .arg(&case)
-        .arg("-o")
-        .arg(&report)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    succeeds(crash().arg("report").arg(&case).arg("-o").arg(&report));
     assert!(std::fs::read_to_string(&report).unwrap().contains("<html"));
 }
 
@@ -108,8 +100,7 @@ fn names_with_spaces_and_accented_letters_are_read_and_written() {
 fn the_report_on_a_console_that_is_not_a_terminal_has_no_colour_codes() {
     // Output to a file or pipe (and a Windows console without ANSI) gets
     // plain text: no escape sequences.
-    let out = crash().arg("run").arg(example("intersection.toml")).output().unwrap();
-    assert!(out.status.success());
+    let out = succeeds(crash().arg("run").arg(example("intersection.toml")));
     assert!(!out.stdout.contains(&0x1B), "an escape sequence in piped output");
     let never = crash()
         .args(["--color", "never", "run"])
@@ -150,12 +141,7 @@ fn a_dash_reads_the_case_from_standard_input() {
     // Notepad's bytes through a pipe: the byte-order mark is read there too.
     let text = std::fs::read_to_string(example("intersection.toml")).unwrap();
     let piped = [&[0xEF, 0xBB, 0xBF][..], text.replace('\n', "\r\n").as_bytes()].concat();
-    let out = crash()
-        .args(["run", "-", "--json"])
-        .write_stdin(piped)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["run", "-", "--json"]).write_stdin(piped));
     let from_stdin: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(from_stdin, json_of(&example("intersection.toml")));
 }
@@ -169,14 +155,13 @@ fn batch_output_replaces_a_file_of_that_name_whole() {
     let output = dir.path().join("results.csv");
     std::fs::write(&output, "an old file\n".repeat(1000)).unwrap();
     for _ in 0..2 {
-        let out = crash()
-            .arg("batch")
-            .arg(example("batch-damage-only.csv"))
-            .arg("-o")
-            .arg(&output)
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        succeeds(
+            crash()
+                .arg("batch")
+                .arg(example("batch-damage-only.csv"))
+                .arg("-o")
+                .arg(&output),
+        );
     }
     let text = std::fs::read_to_string(&output).unwrap();
     assert!(!text.contains("an old file"));
@@ -233,8 +218,7 @@ fn paths_with_a_drive_letter_and_backslashes_are_read() {
     // An absolute Windows path as a user types it: C:\...\rear.toml.
     let typed = std::path::absolute(&case).unwrap().to_string_lossy().replace('/', "\\");
     assert!(typed.as_bytes()[1] == b':' && typed.contains('\\'), "{typed}");
-    let out = crash().args(["run", &typed, "--json"]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = succeeds(crash().args(["run", &typed, "--json"]));
     let by_typed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(by_typed, json_of(&example("rear-axial.toml")));
 }

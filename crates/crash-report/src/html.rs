@@ -172,6 +172,15 @@ pub fn case_hash(case_text: &str) -> String {
         .collect()
 }
 
+/// The mode the case is not in: the other reconstruction of a report in
+/// both modes.
+pub fn other_mode(mode: Mode) -> Mode {
+    match mode {
+        Mode::Revised => Mode::Crash3,
+        Mode::Crash3 => Mode::Revised,
+    }
+}
+
 /// The whole report as one HTML document.
 ///
 /// `case_text` is the case file as read (its SHA-256 is printed);
@@ -996,26 +1005,28 @@ impl Report<'_> {
         }
         if !x.histograms.is_empty() {
             self.summary_table(s);
-            let _ = writeln!(s, "<h3>Distributions</h3>\n<div class=\"grid\">");
-            for h in &x.histograms {
-                let named = Histogram {
-                    output: self.output_name(&h.output),
-                    ..h.clone()
-                };
-                let _ = writeln!(s, "<figure>{}</figure>", histogram(&named));
-            }
-            let _ = writeln!(s, "</div>");
+            figure_grid(
+                s,
+                "Distributions",
+                x.histograms.iter().map(|h| {
+                    histogram(&Histogram {
+                        output: self.output_name(&h.output),
+                        ..h.clone()
+                    })
+                }),
+            );
         }
         if !x.tornado.is_empty() {
-            let _ = writeln!(s, "<h3>Sensitivities</h3>\n<div class=\"grid\">");
-            for t in &x.tornado {
-                let named = Tornado {
-                    output: self.output_name(&t.output),
-                    ..t.clone()
-                };
-                let _ = writeln!(s, "<figure>{}</figure>", tornado(&named));
-            }
-            let _ = writeln!(s, "</div>");
+            figure_grid(
+                s,
+                "Sensitivities",
+                x.tornado.iter().map(|t| {
+                    tornado(&Tornado {
+                        output: self.output_name(&t.output),
+                        ..t.clone()
+                    })
+                }),
+            );
         }
         let _ = writeln!(s, "</section>");
     }
@@ -1124,6 +1135,15 @@ impl Report<'_> {
             heading::EQUATIONS_NOTE
         );
     }
+}
+
+/// A titled grid of figures, one `<figure>` each.
+fn figure_grid(s: &mut String, title: &str, figures: impl Iterator<Item = String>) {
+    let _ = writeln!(s, "<h3>{title}</h3>\n<div class=\"grid\">");
+    for figure in figures {
+        let _ = writeln!(s, "<figure>{figure}</figure>");
+    }
+    let _ = writeln!(s, "</div>");
 }
 
 /// The case-file label of an uncertain input's target, where the inputs table has it.

@@ -115,15 +115,18 @@ mod tests {
 
     #[test]
     fn clock_positions_read_as_clocks() {
-        let c = |deg: f64| clock_words(deg.to_radians());
-        assert_eq!(c(65.0), "2:10 o'clock");
-        assert_eq!(c(0.0), "12:00 o'clock");
-        assert_eq!(c(90.0), "3:00 o'clock");
-        assert_eq!(c(-90.0), "9:00 o'clock");
-        assert_eq!(c(-5.0), "11:50 o'clock");
-        assert_eq!(c(5.0), "12:10 o'clock");
-        // Just under 1 o'clock rounds to 1:00, not 13:00; just under 12 to 12:00.
-        assert_eq!(c(29.999), "1:00 o'clock");
-        assert_eq!(c(359.999), "12:00 o'clock");
+        for (deg, words) in [
+            (65.0, "2:10 o'clock"),
+            (0.0, "12:00 o'clock"),
+            (90.0, "3:00 o'clock"),
+            (-90.0, "9:00 o'clock"),
+            (-5.0, "11:50 o'clock"),
+            (5.0, "12:10 o'clock"),
+            // Just under 1 o'clock rounds to 1:00, not 13:00; just under 12 to 12:00.
+            (29.999, "1:00 o'clock"),
+            (359.999, "12:00 o'clock"),
+        ] {
+            assert_eq!(clock_words(f64::to_radians(deg)), words, "{deg} deg");
+        }
     }
 }

@@ -5,20 +5,15 @@
 mod common;
 
 use common::{example_text, load, parse, EXAMPLES};
-use crash_core::case::Mode;
 use crash_core::reconstruct::reconstruct;
-use crash_report::html::{case_hash, Histogram, Summary, Tornado, TornadoBar};
+use crash_report::html::{case_hash, other_mode, Histogram, Summary, Tornado, TornadoBar};
 use crash_report::{html_report, ReportExtras};
 
 fn report(name: &str, both: bool, extras: &ReportExtras) -> String {
     let (case, rec) = load(name, None);
     let other = both.then(|| {
         let mut c = case.clone();
-        c.mode = if case.mode == Mode::Revised {
-            Mode::Crash3
-        } else {
-            Mode::Revised
-        };
+        c.mode = other_mode(case.mode);
         reconstruct(&c)
     });
     html_report(&case, &example_text(name), &rec, other.as_ref(), extras)

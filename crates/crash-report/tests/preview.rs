@@ -6,7 +6,7 @@
 mod common;
 
 use common::{example_text, load, EXAMPLES};
-use crash_core::case::Mode;
+use crash_report::html::other_mode;
 use crash_report::{html_report, plot_svg, Plot, ReportExtras};
 
 #[test]
@@ -16,11 +16,7 @@ fn write_previews() {
     std::fs::create_dir_all(&dir).unwrap();
     for name in EXAMPLES {
         let (case, rec) = load(name, None);
-        let other_mode = if case.mode == Mode::Revised {
-            Mode::Crash3
-        } else {
-            Mode::Revised
-        };
+        let other_mode = other_mode(case.mode);
         let (_, other) = load(name, Some(other_mode));
         for (which, tag) in [
             (Plot::Scene, "scene"),

@@ -674,6 +674,11 @@ fn batch(body: &[u8], query: &str) -> Reply {
 mod tests {
     use super::*;
 
+    /// The reply to a POST of `body` to `url`, with the default options.
+    fn post(url: &str, body: &str) -> Reply {
+        handle("POST", url, None, body.as_bytes(), &ServeOptions::default(), "")
+    }
+
     #[test]
     fn hosts() {
         assert!(host_allowed(None));
@@ -695,14 +700,7 @@ mod tests {
     fn the_example_names_the_pair_that_disagrees_and_what_moves_it() {
         // Issue 9, finding 3.9: the template's impact forces of vehicle 1
         // (61,344 lb from 2.5, 31,130 lb from 3.5) disagree beyond 2 σ.
-        let r = handle(
-            "POST",
-            "/api/run",
-            None,
-            crash_case::TEMPLATE.as_bytes(),
-            &ServeOptions::default(),
-            "",
-        );
+        let r = post("/api/run", crash_case::TEMPLATE);
         assert_eq!(r.status, 200);
         let v: Value = serde_json::from_slice(&r.body).unwrap();
         let w = v["result"]["warnings"].as_array().unwrap();
@@ -736,14 +734,7 @@ mod tests {
     #[test]
     fn the_report_is_crash_reports_html() {
         let text = include_str!("../../../examples/corner-impact.toml");
-        let r = handle(
-            "POST",
-            "/api/report",
-            None,
-            text.as_bytes(),
-            &ServeOptions::default(),
-            "",
-        );
+        let r = post("/api/report", text);
         assert_eq!(r.status, 200);
         let v: Value = serde_json::from_slice(&r.body).unwrap();
         let html = v["html"].as_str().unwrap();
@@ -760,14 +751,7 @@ mod tests {
         };
         assert_eq!(html, crash_report::html_report(&case, text, &rec, None, &extras));
         assert!(html.starts_with("<!DOCTYPE html>"), "{}", &html[..40]);
-        let bad = handle(
-            "POST",
-            "/api/report?mode=x",
-            None,
-            text.as_bytes(),
-            &ServeOptions::default(),
-            "",
-        );
+        let bad = post("/api/report?mode=x", text);
         assert_eq!(bad.status, 400);
     }
 

@@ -89,37 +89,23 @@ pub struct Table1Class {
 /// exactly as printed (class 1 is marked * there: its weight was corrected
 /// to W = 2173 + 296 = 2469 lb).
 pub const TABLE_1: [Table1Class; 5] = [
-    Table1Class {
-        class: 1,
-        front: (7.7, 1.20),
-        side: (2.2, 1.06),
-        rear: (10.4, 1.08),
-    },
-    Table1Class {
-        class: 2,
-        front: (6.5, 1.09),
-        side: (2.8, 1.35),
-        rear: (10.1, 1.06),
-    },
-    Table1Class {
-        class: 3,
-        front: (6.8, 1.19),
-        side: (3.7, 1.21),
-        rear: (9.9, 1.06),
-    },
-    Table1Class {
-        class: 4,
-        front: (9.2, 0.87),
-        side: (3.0, 1.07),
-        rear: (15.0, 0.54),
-    },
-    Table1Class {
-        class: 5,
-        front: (7.6, 0.87),
-        side: (3.7, 0.98),
-        rear: (5.1, 1.20),
-    },
+    table_1_row(1, (7.7, 1.20), (2.2, 1.06), (10.4, 1.08)),
+    table_1_row(2, (6.5, 1.09), (2.8, 1.35), (10.1, 1.06)),
+    table_1_row(3, (6.8, 1.19), (3.7, 1.21), (9.9, 1.06)),
+    table_1_row(4, (9.2, 0.87), (3.0, 1.07), (15.0, 0.54)),
+    table_1_row(5, (7.6, 0.87), (3.7, 0.98), (5.1, 1.20)),
 ];
+
+/// A row of Table 1: the class, then (V_o mph, dV/dC mph/in) of its front,
+/// sides and rear.
+const fn table_1_row(class: u8, front: (f64, f64), side: (f64, f64), rear: (f64, f64)) -> Table1Class {
+    Table1Class {
+        class,
+        front,
+        side,
+        rear,
+    }
+}
 
 /// The Table 1 line of a class and face.
 ///
@@ -164,17 +150,10 @@ pub fn default_test_width(_face: Face, vehicle_width: f64, _vehicle_length: f64)
 
 /// Check a new intercept for the rotation: 0 ≤ V_o' < 30 mph.
 fn check_rotation_intercept(new_intercept: f64) -> Result<(), Error> {
-    if new_intercept.is_finite() && (0.0..ROTATION_SPEED).contains(&new_intercept) {
-        Ok(())
-    } else {
-        Err(Error::BadIntercept {
-            value_mph: format!("{:.4}", new_intercept / MPH)
-                .trim_end_matches('0')
-                .trim_end_matches('.')
-                .to_string(),
-            rule: "must be ≥ 0 and below the 30 mph speed the line is rotated about",
-        })
-    }
+    crate::error::check_below_30_mph(
+        new_intercept,
+        "must be ≥ 0 and below the 30 mph speed the line is rotated about",
+    )
 }
 
 /// A barrier line rotated about its 30 mph point to a new intercept.

@@ -5,7 +5,6 @@ use std::collections::BTreeMap;
 
 use crash_core::case::Stiffness;
 use crash_core::stiffness::square_completing_G;
-use crash_core::units::MPH;
 
 use crate::derive::{derive_test, DerivedTest};
 use crate::records::{self, count_reasons, ParsedTests, SkipReason, Skipped, VehicleKey};
@@ -103,17 +102,10 @@ pub struct VehicleStiffness {
 
 /// Check an assumed intercept: 0 ≤ V_o < 30 mph.
 pub fn check_intercept(intercept: f64) -> Result<(), Error> {
-    if intercept.is_finite() && (0.0..30.0 * MPH).contains(&intercept) {
-        Ok(())
-    } else {
-        Err(Error::BadIntercept {
-            value_mph: format!("{:.4}", intercept / MPH)
-                .trim_end_matches('0')
-                .trim_end_matches('.')
-                .to_string(),
-            rule: "must be ≥ 0 and below 30 mph (an assumed barrier speed with no residual crush)",
-        })
-    }
+    crate::error::check_below_30_mph(
+        intercept,
+        "must be ≥ 0 and below 30 mph (an assumed barrier speed with no residual crush)",
+    )
 }
 
 impl Dataset {
@@ -295,7 +287,7 @@ mod tests {
     use super::*;
     use crate::derive::DEFAULT_INTERCEPT;
     use crash_core::crush::crush_energy;
-    use crash_core::units::{INCH, KMH, POUND_FORCE};
+    use crash_core::units::{INCH, KMH, MPH, POUND_FORCE};
 
     fn data() -> Dataset {
         Dataset::nhtsa(DEFAULT_INTERCEPT).unwrap()

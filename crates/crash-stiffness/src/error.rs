@@ -1,5 +1,7 @@
 //! Errors of the stiffness crate: each names the broken rule and the value.
 
+use crash_core::units::MPH;
+
 use crate::fit::FitError;
 
 /// Why a stiffness could not be given.
@@ -73,4 +75,20 @@ pub enum Error {
     /// The least-squares fit failed.
     #[error("fit: {0}")]
     Fit(#[from] FitError),
+}
+
+/// An intercept V_o (m/s) with 0 ≤ V_o < 30 mph, or [`Error::BadIntercept`]
+/// with `rule`, the rule as the caller's users know it.
+pub(crate) fn check_below_30_mph(intercept: f64, rule: &'static str) -> Result<(), Error> {
+    if intercept.is_finite() && (0.0..30.0 * MPH).contains(&intercept) {
+        Ok(())
+    } else {
+        Err(Error::BadIntercept {
+            value_mph: format!("{:.4}", intercept / MPH)
+                .trim_end_matches('0')
+                .trim_end_matches('.')
+                .to_string(),
+            rule,
+        })
+    }
 }

@@ -480,17 +480,22 @@ mod tests {
             .collect()
     }
 
+    /// Uniform profiles of one 1500 kg vehicle at 32, 48 and 56 km/h.
+    fn uniform_one_mass() -> Vec<FitTest> {
+        synthetic(&[
+            (&[1.0, 1.0], 1500.0, 32.0),
+            (&[1.0, 1.0], 1500.0, 48.0),
+            (&[1.0, 1.0], 1500.0, 56.0),
+        ])
+    }
+
     fn close(x: f64, y: f64, rel: f64) -> bool {
         (x - y).abs() <= rel * y.abs()
     }
 
     #[test]
     fn uniform_profiles_one_mass_recover_a_and_b() {
-        let tests = synthetic(&[
-            (&[1.0, 1.0], 1500.0, 32.0),
-            (&[1.0, 1.0], 1500.0, 48.0),
-            (&[1.0, 1.0], 1500.0, 56.0),
-        ]);
+        let tests = uniform_one_mass();
         let f = fit(&tests).unwrap();
         let t = truth();
         assert!(close(f.stiffness.A, t.A, 1e-6), "{} vs {}", f.stiffness.A, t.A);
@@ -507,11 +512,7 @@ mod tests {
 
     #[test]
     fn a_held_intercept_is_kept_and_moves_b() {
-        let tests = synthetic(&[
-            (&[1.0, 1.0], 1500.0, 32.0),
-            (&[1.0, 1.0], 1500.0, 48.0),
-            (&[1.0, 1.0], 1500.0, 56.0),
-        ]);
+        let tests = uniform_one_mass();
         let free = fit(&tests).unwrap();
         // Held at the free fit's own V_o: the same line.
         let same = fit_with_intercept(&tests, free.intercept).unwrap();

@@ -246,20 +246,20 @@ mod tests {
     }
 
     fn catalogue() -> Vec<VehicleKey> {
-        vec![
-            key("HONDA", "CIVIC", 2001),
-            key("HONDA", "CIVIC", 2002),
-            key("HONDA", "CIVIC", 2003),
-            key("HONDA", "CIVIC", 2022),
-            key("HONDA", "CIVIC HYBRID", 2012),
-            key("HONDA", "ACCORD", 2003),
-            key("CHEVROLET", "CITATION", 1980),
-            key("CHEVROLET", "S-10", 1999),
-            key("FORD", "F150 PICKUP", 1997),
-            key("NISSAN", "2000", 1980),
-            key("NISSAN", "SENTRA", 2000),
-            key("MAZDA", "CX-5", 2023),
-        ]
+        let civics = [2001, 2002, 2003, 2022].map(|year| key("HONDA", "CIVIC", year));
+        civics
+            .into_iter()
+            .chain([
+                key("HONDA", "CIVIC HYBRID", 2012),
+                key("HONDA", "ACCORD", 2003),
+                key("CHEVROLET", "CITATION", 1980),
+                key("CHEVROLET", "S-10", 1999),
+                key("FORD", "F150 PICKUP", 1997),
+                key("NISSAN", "2000", 1980),
+                key("NISSAN", "SENTRA", 2000),
+                key("MAZDA", "CX-5", 2023),
+            ])
+            .collect()
     }
 
     fn top(query: &str) -> Match {

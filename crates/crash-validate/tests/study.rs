@@ -1,9 +1,10 @@
 //! The study's machinery: determinism, the measured case, planted errors,
 //! the outputs.
 
+use crash_core::case::Case;
 use crash_core::reconstruct::reconstruct;
 use crash_core::uncertain::Target;
-use crash_validate::generate::{generate, GenOptions};
+use crash_validate::generate::{generate, GenOptions, Truth};
 use crash_validate::measure::{measure, measured_case, planted, Errors, Plant};
 use crash_validate::study::{case_rng, run, StudyOptions};
 
@@ -15,6 +16,17 @@ fn small(threads: usize) -> StudyOptions {
         threads: Some(threads),
         ..Default::default()
     }
+}
+
+/// Case `index` of seed 3, generated and measured with the default errors:
+/// the truth, the errors and the measured case.
+fn measured_default(index: usize) -> (Truth, Errors, Case) {
+    let mut rng = case_rng(3, index);
+    let truth = generate(&mut rng, &GenOptions::default());
+    let e = Errors::default();
+    let m = measure(&truth, &e, &mut rng);
+    let case = measured_case(&truth, &m, &e, "t".into());
+    (truth, e, case)
 }
 
 #[test]
@@ -32,11 +44,7 @@ fn the_study_does_not_depend_on_the_number_of_threads() {
 
 #[test]
 fn the_measured_case_states_every_uncertainty_and_samples() {
-    let mut rng = case_rng(3, 0);
-    let truth = generate(&mut rng, &GenOptions::default());
-    let e = Errors::default();
-    let m = measure(&truth, &e, &mut rng);
-    let case = measured_case(&truth, &m, &e, "t".into());
+    let (truth, _, case) = measured_default(0);
     // 2 × (mass, U_s, ν_s, ψ̇_s, 6 crush depths, PDOF, A, B) = 26.
     assert_eq!(case.uncertain.len(), 26);
     let inputs = crash_mc::inputs::Inputs::new(&case).expect("every stated input samples");
@@ -53,11 +61,7 @@ fn the_measured_case_states_every_uncertainty_and_samples() {
 
 #[test]
 fn planted_errors_move_the_value_and_keep_the_spread() {
-    let mut rng = case_rng(3, 1);
-    let truth = generate(&mut rng, &GenOptions::default());
-    let e = Errors::default();
-    let m = measure(&truth, &e, &mut rng);
-    let case = measured_case(&truth, &m, &e, "t".into());
+    let (_, e, case) = measured_default(1);
     let p = planted(
         &case,
         Plant::Crush {

@@ -67,34 +67,10 @@ pub(crate) fn read(ctx: &mut Ctx, path: String, node: &Node, stopped: bool) -> C
             }
         }
     };
-    let impact = match s.get("impact") {
-        None => Err(ctx.missing(
-            s.path_of("impact"),
-            &format!(
-                "mass-centre position and heading at impact, {{ x, y, heading }} in {} and deg",
-                ctx.symbol(Length, Ground)
-            ),
-        )),
-        Some(node) => pose(ctx, s.path_of("impact"), node, true),
-    };
-    let separation = match s.get("separation") {
-        None => Ok(None),
-        Some(node) => pose(ctx, s.path_of("separation"), node, false).map(Some),
-    };
-    let end_of_rotation = match s.get("end_of_rotation") {
-        None => Ok(None),
-        Some(node) => pose(ctx, s.path_of("end_of_rotation"), node, true).map(Some),
-    };
-    let rest = match s.get("rest") {
-        None => Err(ctx.missing(
-            s.path_of("rest"),
-            &format!(
-                "mass-centre position and heading at rest, {{ x, y, heading }} in {} and deg",
-                ctx.symbol(Length, Ground)
-            ),
-        )),
-        Some(node) => pose(ctx, s.path_of("rest"), node, !s.has("end_of_rotation")),
-    };
+    let impact = required_pose(ctx, &s, "impact", true);
+    let separation = optional_pose(ctx, &s, "separation", false);
+    let end_of_rotation = optional_pose(ctx, &s, "end_of_rotation", true);
+    let rest = required_pose(ctx, &s, "rest", !s.has("end_of_rotation"));
     let points = match ctx.opt_array(&s, "path") {
         Err(e) => Err(e),
         Ok(None) => Ok(Vec::new()),
@@ -232,6 +208,33 @@ fn report(ctx: &mut Ctx, s: &Section, data: &Scene, e: SceneError) -> crate::fie
             );
             ctx.error(at, shown, rule)
         }
+    }
+}
+
+/// The pose at `key` ("impact", "rest") of the scene, which must be given.
+fn required_pose(ctx: &mut Ctx, s: &Section, key: &str, heading_required: bool) -> Checked<(Point, Option<f64>)> {
+    match s.get(key) {
+        None => Err(ctx.missing(
+            s.path_of(key),
+            &format!(
+                "mass-centre position and heading at {key}, {{ x, y, heading }} in {} and deg",
+                ctx.symbol(Length, Ground)
+            ),
+        )),
+        Some(node) => pose(ctx, s.path_of(key), node, heading_required),
+    }
+}
+
+/// The pose at `key` ("separation", "end_of_rotation") of the scene, if given.
+fn optional_pose(
+    ctx: &mut Ctx,
+    s: &Section,
+    key: &str,
+    heading_required: bool,
+) -> Checked<Option<(Point, Option<f64>)>> {
+    match s.get(key) {
+        None => Ok(None),
+        Some(node) => pose(ctx, s.path_of(key), node, heading_required).map(Some),
     }
 }
 

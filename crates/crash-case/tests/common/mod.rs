@@ -19,6 +19,15 @@ pub fn field_errors(text: &str) -> Vec<FieldError> {
     }
 }
 
+/// Parse TOML that must be invalid with errors at exactly `paths`, in that
+/// order; its field errors.
+pub fn errors_at(text: &str, paths: &[&str]) -> Vec<FieldError> {
+    let errors = field_errors(text);
+    let got: Vec<&str> = errors.iter().map(|e| e.path.as_str()).collect();
+    assert_eq!(got, paths, "{errors:#?}");
+    errors
+}
+
 /// The one field error of `text` at `path`, or a panic listing them all.
 pub fn error_at(text: &str, path: &str) -> FieldError {
     let errors = field_errors(text);

@@ -22,7 +22,7 @@ pub(crate) use web::web;
 
 use crate::cli::ModeArg;
 use crash_case::CaseError;
-use crash_core::case::{Case, Mode};
+use crash_core::case::Case;
 use crash_core::reconstruct::{reconstruct, Reconstruction};
 use crash_report::agreement::AgreementNotes;
 use crash_report::text::Style;

@@ -18,11 +18,7 @@ pub(crate) fn report(
     let (rec, notes) = reconstruct_judged(&case, true, Some(path));
     let other = both_modes.then(|| {
         let mut c = case.clone();
-        c.mode = if case.mode == Mode::Revised {
-            Mode::Crash3
-        } else {
-            Mode::Revised
-        };
+        c.mode = crash_report::html::other_mode(case.mode);
         reconstruct_judged(&c, false, None).0
     });
     let mut extras = crash_report::html::ReportExtras {

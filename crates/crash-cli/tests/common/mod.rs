@@ -27,3 +27,18 @@ pub fn stderr_with(out: &std::process::Output, needles: &[&str]) -> String {
     }
     err
 }
+
+/// The output of `command`, which must succeed (its standard error says why not).
+pub fn succeeds(command: &mut Command) -> std::process::Output {
+    let out = command.output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    out
+}
+
+/// The standard error of `command`, which must exit with 2 (bad input).
+pub fn bad_input(command: &mut Command) -> String {
+    let out = command.output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    err
+}

@@ -43,64 +43,7 @@ pub fn load(name: &str, mode: Option<Mode>) -> (Case, Reconstruction) {
 }
 
 /// The intersection example written in metric units (kg, m, km/h, N/m, N/m², N).
-pub const METRIC_INTERSECTION: &str = r#"
-title = "Intersection, metric"
-units = "metric"
-
-[[vehicle]]
-name = "Sedan"
-mass = 1360.8
-front_axle = 1.067
-rear_axle = 1.575
-yaw_radius = 1.27
-length = 4.775
-width = 1.778
-front_overhang = 0.965
-approach_course = 0
-separation_course = -49
-
-[vehicle.trajectory]
-spin_angle = 61
-spin_distance = 10.06
-final_distance = 1.22
-friction = 0.75
-braking = 0.3
-
-[vehicle.damage]
-face = "right"
-width = 1.778
-crush = [0.1016, 0.254, 0.381, 0.4064, 0.2794, 0.127]
-offset = 0.508
-pdof = 65
-stiffness = { A = 25040, B = 344740, G = 903 }
-
-[[vehicle]]
-name = "SUV"
-mass = 1905.1
-front_axle = 1.27
-rear_axle = 1.626
-yaw_radius = 1.422
-length = 4.877
-width = 1.93
-front_overhang = 0.914
-approach_course = -90
-separation_course = -69
-
-[vehicle.trajectory]
-spin_angle = 138
-spin_distance = 8.23
-final_distance = 1.83
-friction = 0.75
-braking = 0.25
-
-[vehicle.damage]
-face = "front"
-width = 1.524
-crush = [0.2286, 0.2794, 0.3048, 0.3048, 0.2794, 0.2286]
-offset = 0
-pdof = -25
-stiffness = { A = 62340, B = 234420, G = 8336 }
-"#;
+pub const METRIC_INTERSECTION: &str = include_str!("../fixtures/intersection-metric.toml");
 
 // ---- a small evaluator for the substitutions ----
 
@@ -116,6 +59,23 @@ enum Tok {
     Cube,
     Degree,
     Func(String),
+}
+
+/// The token a character stands for on its own, if it does.
+fn one_char(c: char) -> Option<Tok> {
+    Some(match c {
+        '+' => Tok::Op('+'),
+        '−' | '-' => Tok::Op('-'),
+        '×' | '*' | '·' => Tok::Op('*'),
+        '/' => Tok::Op('/'),
+        '(' | '[' | '{' => Tok::Open,
+        ')' | ']' | '}' => Tok::Close,
+        ',' => Tok::Comma,
+        '√' => Tok::Root,
+        '²' => Tok::Square,
+        '³' => Tok::Cube,
+        _ => return None,
+    })
 }
 
 fn tokens(s: &str) -> Vec<Tok> {
@@ -134,44 +94,8 @@ fn tokens(s: &str) -> Vec<Tok> {
                 let t: String = cs[start..i].iter().collect();
                 out.push(Tok::Num(t.parse().unwrap_or_else(|_| panic!("bad number {t} in {s}"))));
             }
-            '+' => {
-                out.push(Tok::Op('+'));
-                i += 1
-            }
-            '−' | '-' => {
-                out.push(Tok::Op('-'));
-                i += 1
-            }
-            '×' | '*' | '·' => {
-                out.push(Tok::Op('*'));
-                i += 1
-            }
-            '/' => {
-                out.push(Tok::Op('/'));
-                i += 1
-            }
-            '(' | '[' | '{' => {
-                out.push(Tok::Open);
-                i += 1
-            }
-            ')' | ']' | '}' => {
-                out.push(Tok::Close);
-                i += 1
-            }
-            ',' => {
-                out.push(Tok::Comma);
-                i += 1
-            }
-            '√' => {
-                out.push(Tok::Root);
-                i += 1
-            }
-            '²' => {
-                out.push(Tok::Square);
-                i += 1
-            }
-            '³' => {
-                out.push(Tok::Cube);
+            c if one_char(c).is_some() => {
+                out.extend(one_char(c));
                 i += 1
             }
             '°' => {
