@@ -412,6 +412,21 @@ fn check_bounds(m: &Members, range: Range, show: &impl Fn(f64) -> String) -> Res
     Ok(())
 }
 
+/// The member `value`, which the form requires; `what` says what it is.
+fn required_value(m: &Members, what: &str) -> Result<f64, Fault> {
+    m.value
+        .ok_or_else(|| fault(Some("value"), format!("missing; required ({what})")))
+}
+
+/// A spread member (`sd`, `plus_minus`), which must be > 0.
+fn positive(member: &'static str, x: f64) -> Result<(), Fault> {
+    if x <= 0.0 {
+        Err(fault(Some(member), "must be > 0"))
+    } else {
+        Ok(())
+    }
+}
+
 /// `{ value, sd[, min, max] }`: a normal, truncated to the bounds given or the field's.
 fn normal(m: &Members, sd: f64, range: Range, show: &impl Fn(f64) -> String) -> Result<(f64, Distribution), Fault> {
     if m.mode.is_some() {
@@ -420,15 +435,8 @@ fn normal(m: &Members, sd: f64, range: Range, show: &impl Fn(f64) -> String) -> 
             "a mode belongs to a triangular { min, mode, max }, not to a normal with sd",
         ));
     }
-    let Some(mean) = m.value else {
-        return Err(fault(
-            Some("value"),
-            "missing; required (the mean of the normal whose standard deviation is sd)",
-        ));
-    };
-    if sd <= 0.0 {
-        return Err(fault(Some("sd"), "must be > 0"));
-    }
+    let mean = required_value(m, "the mean of the normal whose standard deviation is sd")?;
+    positive("sd", sd)?;
     let (field_lo, field_hi) = range.bounds();
     let (lo, hi) = (m.min.unwrap_or(field_lo), m.max.unwrap_or(field_hi));
     if lo >= hi {
@@ -464,15 +472,8 @@ fn plus_minus(m: &Members, pm: f64, range: Range, show: &impl Fn(f64) -> String)
             ));
         }
     }
-    let Some(v) = m.value else {
-        return Err(fault(
-            Some("value"),
-            "missing; required (the centre of value ± plus_minus)",
-        ));
-    };
-    if pm <= 0.0 {
-        return Err(fault(Some("plus_minus"), "must be > 0"));
-    }
+    let v = required_value(m, "the centre of value ± plus_minus")?;
+    positive("plus_minus", pm)?;
     let (lo, hi) = (v - pm, v + pm);
     if lo >= hi {
         // So small beside the value that v ± pm rounds to v itself.

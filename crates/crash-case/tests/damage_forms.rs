@@ -18,10 +18,8 @@ fn damage_error(damage: &str, path: &str) -> crash_case::FieldError {
     error_at(&with_suv_damage(damage), path)
 }
 
-#[test]
-fn corner_part_is_read_with_its_own_face_and_coefficients() {
-    let case = ok(&with_suv_damage(
-        r#"[vehicle.damage]
+/// The SUV's front damage with a corner part on the right side.
+const CORNER: &str = r#"[vehicle.damage]
 face = "front"
 width = 30
 crush = [0, 6, 12]
@@ -34,8 +32,11 @@ face = "right"
 width = 20
 crush = [12, 5, 0]
 stiffness = { A = 143, B = 50, G = 203 }
-"#,
-    ));
+"#;
+
+#[test]
+fn corner_part_is_read_with_its_own_face_and_coefficients() {
+    let case = ok(&with_suv_damage(CORNER));
     let d = case.vehicles[1].damage.as_ref().unwrap();
     let c = d.corner.as_ref().expect("corner part");
     assert_eq!(c.face, Face::Right);
@@ -47,21 +48,12 @@ stiffness = { A = 143, B = 50, G = 203 }
 
 #[test]
 fn corner_on_a_face_that_does_not_adjoin_is_refused() {
-    let e = damage_error(
-        r#"[vehicle.damage]
-face = "front"
-width = 30
-crush = [0, 6, 12]
-stiffness = { A = 356, B = 34 }
-
-[vehicle.damage.corner]
-face = "rear"
-width = 20
-crush = [12, 5, 0]
-stiffness = { A = 143, B = 50 }
-"#,
-        "vehicle[2].damage.corner.face",
+    // The corner part of CORNER on the rear instead of the right.
+    let rear = CORNER.replace(
+        "[vehicle.damage.corner]\nface = \"right\"",
+        "[vehicle.damage.corner]\nface = \"rear\"",
     );
+    let e = damage_error(&rear, "vehicle[2].damage.corner.face");
     assert!(e.rule.contains("\"left\" or \"right\""), "{e}");
 }
 

@@ -131,20 +131,24 @@ fn us_scene_in_feet_gives_the_same_case_as_typed_inputs() {
     assert_relative_eq!(t.final_distance, 12.0 * FOOT, max_relative = 1e-12);
 }
 
+/// Vehicle 1 approaching on course 0 with the `[vehicle.scene]` lines
+/// `scene`, its run-out at friction 0.7.
+fn surveyed(scene: &str) -> Case {
+    ok(&metric(&format!(
+        "approach_course = 0\n[vehicle.scene]\n{scene}[vehicle.trajectory]\nfriction = 0.7\n"
+    )))
+}
+
 #[test]
 fn curved_path_full_turns_and_negative_rotation() {
     // (0, 0) → (3, 4) → (3, 10) → rest (11, 16) m: s_s = 5 + 6 + 10 = 21 m;
     // heading 0 → 410 (full turns kept): ψ_s = 410°; ν_s to (3, 4).
-    let c = ok(&metric(
-        r#"approach_course = 0
-[vehicle.scene]
-impact = { x = 0, y = 0, heading = 0 }
+    let c = surveyed(
+        r#"impact = { x = 0, y = 0, heading = 0 }
 path = [[3, 4], [3, 10]]
 rest = { x = 11, y = 16, heading = 410 }
-[vehicle.trajectory]
-friction = 0.7
 "#,
-    ));
+    );
     let v = &c.vehicles[0];
     let t = v.trajectory.as_ref().unwrap();
     assert_relative_eq!(t.spin_distance, 21.0, max_relative = 1e-15);
@@ -154,17 +158,13 @@ friction = 0.7
     assert!(derived(&c, 0, "s_s").1.ends_with("through 2 path points"));
     // The same path as tables, rotating anticlockwise: 30° → −100°, ψ_s = −130°;
     // the end of rotation at the second path point: s_s = 11 m, s_f = 10 m.
-    let c = ok(&metric(
-        r#"approach_course = 0
-[vehicle.scene]
-impact = { x = 0, y = 0, heading = 30 }
+    let c = surveyed(
+        r#"impact = { x = 0, y = 0, heading = 30 }
 path = [{ x = 3, y = 4 }, { x = 3, y = 10 }]
 end_of_rotation = { x = 3, y = 10, heading = -100 }
 rest = { x = 11, y = 16, heading = -100 }
-[vehicle.trajectory]
-friction = 0.7
 "#,
-    ));
+    );
     let t = c.vehicles[0].trajectory.as_ref().unwrap();
     assert_relative_eq!(t.spin_angle / DEGREE, -130.0, max_relative = 1e-12);
     assert_relative_eq!(t.spin_distance, 11.0, max_relative = 1e-15);
@@ -177,16 +177,12 @@ friction = 0.7
 fn separation_apart_from_impact() {
     // Separation at (1, 1) with heading 10° (impact heading 0): ν_s from (1, 1)
     // to rest (1, 11) is 90°, s_s = 10 m, ψ_s = 100° − 10° = 90°.
-    let c = ok(&metric(
-        r#"approach_course = 0
-[vehicle.scene]
-impact = { x = 0, y = 0, heading = 0 }
+    let c = surveyed(
+        r#"impact = { x = 0, y = 0, heading = 0 }
 separation = { x = 1, y = 1, heading = 10 }
 rest = { x = 1, y = 11, heading = 100 }
-[vehicle.trajectory]
-friction = 0.7
 "#,
-    ));
+    );
     let v = &c.vehicles[0];
     let t = v.trajectory.as_ref().unwrap();
     assert_relative_eq!(v.separation_course.unwrap(), 90.0 * DEGREE, max_relative = 1e-15);

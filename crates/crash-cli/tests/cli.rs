@@ -4,7 +4,7 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{bad_input, crash, examples_dir, stderr_with, succeeds};
+use common::{bad_input, crash, examples_dir, stderr_with, stdout_with, succeeds};
 use serde_json::Value;
 
 fn run_json(path: &str, extra: &[&str]) -> Value {
@@ -30,17 +30,17 @@ fn f(v: &Value) -> f64 {
 #[test]
 fn demo_prints_the_report() {
     let out = succeeds(crash().arg("demo"));
-    let text = String::from_utf8(out.stdout).unwrap();
-    for part in [
-        "Inputs",
-        "Momentum solution",
-        "Damage solution",
-        "Paired outputs",
-        "(2.1)",
-        "(4.6a,b)",
-    ] {
-        assert!(text.contains(part), "missing {part}");
-    }
+    let text = stdout_with(
+        &out,
+        &[
+            "Inputs",
+            "Momentum solution",
+            "Damage solution",
+            "Paired outputs",
+            "(2.1)",
+            "(4.6a,b)",
+        ],
+    );
     // Not a terminal: no colour codes.
     assert!(!text.contains('\u{1b}'));
 }

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{bad_input, crash, example, succeeds};
+use common::{bad_input, crash, example, stdout_with, succeeds};
 
 /// The standard output of `crash COMMAND EXAMPLE`.
 fn stdout_of(command: &str, name: &str) -> String {
@@ -20,17 +20,17 @@ fn scratch(name: &str) -> std::path::PathBuf {
 #[test]
 fn simulates_both_vehicles_of_a_surveyed_case() {
     let out = succeeds(crash().arg("simulate").arg(example("scene-intersection.toml")));
-    let text = String::from_utf8(out.stdout).unwrap();
-    for want in [
-        "Vehicle 1 (Sedan)",
-        "Vehicle 2 (SUV)",
-        "rest: X",
-        "total rotation",
-        "surveyed rest",
-        "residual",
-    ] {
-        assert!(text.contains(want), "missing {want:?} in\n{text}");
-    }
+    let text = stdout_with(
+        &out,
+        &[
+            "Vehicle 1 (Sedan)",
+            "Vehicle 2 (SUV)",
+            "rest: X",
+            "total rotation",
+            "surveyed rest",
+            "residual",
+        ],
+    );
     // The fitted separation state reaches the surveyed rest.
     assert_eq!(
         text.matches("separation state that the simulation needs").count(),

@@ -19,6 +19,15 @@ pub fn example(name: &str) -> PathBuf {
     examples_dir().join(name)
 }
 
+/// The standard output of `out`, which must contain every one of `needles`.
+pub fn stdout_with(out: &std::process::Output, needles: &[&str]) -> String {
+    let text = String::from_utf8(out.stdout.clone()).expect("UTF-8");
+    for needle in needles {
+        assert!(text.contains(needle), "no {needle:?} in:\n{text}");
+    }
+    text
+}
+
 /// The standard error of `out`, which must contain every one of `needles`.
 pub fn stderr_with(out: &std::process::Output, needles: &[&str]) -> String {
     let err = String::from_utf8_lossy(&out.stderr).into_owned();
