@@ -2,12 +2,12 @@
 //! layout or to any number in it shows up as a reviewed diff
 //! (`cargo insta review`, or delete the .snap and re-run to accept).
 
-use assert_cmd::Command;
+mod common;
+
+use common::{crash, succeeds};
 
 fn stdout(args: &[&str]) -> String {
-    let out = Command::cargo_bin("crash").unwrap().args(args).output().unwrap();
-    assert!(out.status.success());
-    String::from_utf8(out.stdout).unwrap()
+    String::from_utf8(succeeds(crash().args(args)).stdout).unwrap()
 }
 
 #[test]
@@ -26,12 +26,10 @@ fn edr_intersection_report() {
     // Issue 12: the recorder's triples in the readable report. Run from the
     // workspace with a relative path: the report quotes the path (`crash
     // refine PATH`), which must not be the checkout's.
-    let out = Command::cargo_bin("crash")
-        .unwrap()
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-        .args(["run", "examples/edr-intersection.toml", "--color", "never"])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
+    let out = succeeds(
+        crash()
+            .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+            .args(["run", "examples/edr-intersection.toml", "--color", "never"]),
+    );
     insta::assert_snapshot!(String::from_utf8(out.stdout).unwrap());
 }
