@@ -232,6 +232,13 @@ fn a_user_works_a_case_through_the_page() {
     page.wait("document.querySelector('#mc-cancelled')", "the cancelled run");
     assert_eq!(page.eval("document.querySelector('#mc').disabled"), json!(false));
 
+    // Compare modes: the differences table under its heading.
+    page.click("document.querySelector('#compare')");
+    page.wait(
+        "(() => { const x = document.querySelector('#extra'); const h = x.querySelector('h2'); return h && h.textContent === 'Revised − CRASH3' && x.querySelectorAll('td').length > 0; })()",
+        "the comparison of the modes",
+    );
+
     // Sensitivity: a tornado chart.
     page.click("document.querySelector('#sensitivity')");
     page.wait("document.querySelector('#tornado svg rect')", "the tornado chart");
