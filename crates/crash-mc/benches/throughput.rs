@@ -103,10 +103,23 @@ fn kernel_only(bencher: divan::Bencher) {
 }
 
 /// The statistics alone: the tracked outputs of a block of samples
-/// gathered through their getters and accumulated (`Stats::push_block`,
-/// four outputs at a time), per sample.
+/// gathered as the run gathers them (the default outputs in straight-line
+/// code, `Block::for_outputs`) and accumulated (`Stats::push_block`, four
+/// outputs at a time), per sample.
 #[divan::bench(sample_size = 50)]
 fn statistics_block(bencher: divan::Bencher) {
+    statistics(bencher, Block::for_outputs);
+}
+
+/// [`statistics_block`] with every output read through its `match` of
+/// fields (`Block::new`: the path of a selection other than the default),
+/// for the gathering's share.
+#[divan::bench(sample_size = 50)]
+fn statistics_block_by_match(bencher: divan::Bencher) {
+    statistics(bencher, |outputs| Block::new(outputs.len()));
+}
+
+fn statistics(bencher: divan::Bencher, new_block: fn(&[crash_mc::outputs::Output]) -> Block) {
     let case = common::intersection_ten_inputs();
     let plan = Plan::new(&case, &options(None)).expect("valid inputs");
     let mut work = case.clone();
@@ -119,7 +132,7 @@ fn statistics_block(bencher: divan::Bencher) {
         })
         .collect();
     let mut stats = plan.stats();
-    let mut block = Block::new(plan.outputs.len());
+    let mut block = new_block(&plan.outputs);
     bencher.counter(ItemsCount::new(BLOCK as u64)).bench_local(|| {
         for rec in &results {
             if !block.gather(&plan.outputs, divan::black_box(rec)) {

@@ -120,10 +120,14 @@ impl Input {
     /// Write `value` (SI) into the case, in place, without allocating.
     #[inline]
     pub fn set(&self, case: &mut Case, value: f64) {
-        if let (Some(seg), Target::DamageWidth(i)) = (&self.segments, self.uncertain.target) {
-            if let Some(d) = case.vehicles[i].damage.as_mut() {
-                // The nominal profile (the width below scales it).
-                let _ = d.profile.set_span(self.uncertain.nominal, seg);
+        // `segments` is only ever given for a damage width: test it first
+        // (one load; the pair of it and the target cost ≈ 3 a write).
+        if let Some(seg) = &self.segments {
+            if let Target::DamageWidth(i) = self.uncertain.target {
+                if let Some(d) = case.vehicles[i].damage.as_mut() {
+                    // The nominal profile (the width below scales it).
+                    let _ = d.profile.set_span(self.uncertain.nominal, seg);
+                }
             }
         }
         self.uncertain.target.set(case, value);
@@ -271,13 +275,17 @@ impl Inputs {
         self.list.is_empty()
     }
 
-    /// Draw every input in order and write it into the case.
+    /// Draw every input in order and write it into the case (from a copy
+    /// of the generator, written back at the end: its state can stay in
+    /// registers across the inputs).
     #[inline]
-    pub fn sample_into<R: Rng + ?Sized>(&self, rng: &mut R, case: &mut Case) {
+    pub fn sample_into<R: Rng + Clone>(&self, rng: &mut R, case: &mut Case) {
+        let mut local = rng.clone();
         for input in &self.list {
-            let x = input.sample(rng);
+            let x = input.sample(&mut local);
             input.set(case, x);
         }
+        *rng = local;
     }
 
     /// Write the given values (SI, one per input) into the case.

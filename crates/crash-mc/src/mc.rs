@@ -176,7 +176,7 @@ impl Plan {
         // than the reconstruction (crash_core::agreement).
         case.options.agreement = AgreementOptions::off();
         let mut rec = Reconstruction::blank(case.mode);
-        let mut block = Block::new(self.outputs.len());
+        let mut block = Block::for_outputs(&self.outputs);
         let errors = self.model_errors.as_ref();
         for _ in 0..len {
             self.inputs.sample_into(&mut rng, case);
@@ -252,7 +252,7 @@ fn sample(
     inputs.sample_into(rng, case);
     let fast = kernel
         .and_then(|k| k.reconstruct_into(case, rec))
-        .filter(|_| outputs.iter().all(|o| o.get(rec).is_some()));
+        .filter(|_| outputs.iter().all(|o| o.read(rec).is_some()));
     if fast.is_none() {
         reconstruct_codes_into(case, rec);
     }

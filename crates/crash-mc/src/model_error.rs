@@ -56,12 +56,25 @@ impl ModelErrors {
         }
     }
 
-    /// Draw one sample's z values (2 × [`KINDS`] standard normals).
-    pub fn draw<R: Rng + ?Sized>(rng: &mut R) -> Draws {
+    /// Draw one sample's z values (2 × [`KINDS`] standard normals): the
+    /// site branch's in kind order, then the damage branch's.
+    ///
+    /// Two plain loops over the arrays, not one over their chain: the same
+    /// draws in the same order, without the chain's `Option` per step
+    /// (≈ 25 instructions a normal). They draw from a copy of the
+    /// generator, written back at the end, so that its state can stay in
+    /// registers instead of being stored after every normal.
+    #[inline]
+    pub fn draw<R: Rng + Clone>(rng: &mut R) -> Draws {
         let mut d = Draws::default();
-        for z in d.site.iter_mut().chain(d.damage.iter_mut()) {
-            *z = StandardNormal.sample(rng);
+        let mut local = rng.clone();
+        for z in &mut d.site {
+            *z = StandardNormal.sample(&mut local);
         }
+        for z in &mut d.damage {
+            *z = StandardNormal.sample(&mut local);
+        }
+        *rng = local;
         d
     }
 
@@ -172,6 +185,22 @@ mod tests {
 
     fn options() -> AgreementOptions {
         AgreementOptions::default()
+    }
+
+    #[test]
+    fn the_draws_are_the_generators_normals_in_order() {
+        // The stream fixes a seed's report: site kinds 0..KINDS, then damage.
+        use rand_core::SeedableRng;
+        let mut a = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
+        let mut b = a.clone();
+        for _ in 0..1000 {
+            let d = ModelErrors::draw(&mut a);
+            for z in d.site.iter().chain(&d.damage) {
+                let want: f64 = StandardNormal.sample(&mut b);
+                assert_eq!(z.to_bits(), want.to_bits());
+            }
+        }
+        assert_eq!(a.next_u64(), b.next_u64());
     }
 
     #[test]

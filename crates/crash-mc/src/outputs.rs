@@ -4,6 +4,14 @@
 //! equations and units those lists give, read through their getter fn
 //! pointers. Values go to case units as [`crash_outputs::Out`]
 //! converts them: v / factor(dimension, vehicle length).
+//!
+//! The getters are the definition of every output. For reading many
+//! results (the Monte Carlo's gathering, [`Output::read`]) each output
+//! also carries the plain field of [`Reconstruction`] its getter returns,
+//! when probing shows there is one (`Field`): a direct read in one
+//! `match` instead of a call through a fn pointer. An output whose getter
+//! computes anything (the PDOF clock, a spin value, a centroid
+//! coordinate) keeps its getter.
 
 use crash_core::reconstruct::Reconstruction;
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
@@ -14,6 +22,214 @@ use crash_outputs::quantities::{CaseGet, VehicleGet, CASE, VEHICLE};
 enum Source {
     Vehicle(usize, VehicleGet),
     Case(CaseGet),
+}
+
+/// Every plain `Option<f64>` field of a [`Reconstruction`], by name: a
+/// fast path's direct read of it (`read`) and its slot (`slot`, for
+/// probing). `$name (path)` reads `rec.path`.
+macro_rules! fields {
+    ($($name:ident ($($path:tt)+)),* $(,)?) => {
+        /// A field an output's getter returns as it is, found by probing
+        /// (`Field::of`); `Getter` where there is none.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        #[allow(non_camel_case_types)]
+        enum Field {
+            Getter,
+            $($name,)*
+        }
+
+        impl Field {
+            /// Every field but `Getter`, in declaration order.
+            const ALL: &'static [Field] = &[$(Field::$name,)*];
+
+            /// The field's value; `None` for `Getter` (never read).
+            #[inline(always)]
+            fn read(self, rec: &Reconstruction) -> Option<f64> {
+                match self {
+                    Field::Getter => None,
+                    $(Field::$name => rec.$($path)+,)*
+                }
+            }
+
+            /// The field's slot, for probing (`None` for `Getter`).
+            fn slot(self, rec: &mut Reconstruction) -> Option<&mut Option<f64>> {
+                match self {
+                    Field::Getter => None,
+                    $(Field::$name => Some(&mut rec.$($path)+),)*
+                }
+            }
+        }
+    };
+}
+
+fields! {
+    separation_0_speed(separation[0].speed),
+    separation_0_yaw_rate(separation[0].yaw_rate),
+    separation_0_course(separation[0].course),
+    separation_1_speed(separation[1].speed),
+    separation_1_yaw_rate(separation[1].yaw_rate),
+    separation_1_course(separation[1].course),
+    site_0_impact_speed(site.vehicles[0].impact_speed),
+    site_0_delta_v(site.vehicles[0].delta_v),
+    site_0_delta_v_direction(site.vehicles[0].delta_v_direction),
+    site_0_pdof(site.vehicles[0].pdof),
+    site_0_force_angle_from_normal(site.vehicles[0].force_angle_from_normal),
+    site_0_lever_arm(site.vehicles[0].lever_arm),
+    site_0_peak_force(site.vehicles[0].peak_force),
+    site_1_impact_speed(site.vehicles[1].impact_speed),
+    site_1_delta_v(site.vehicles[1].delta_v),
+    site_1_delta_v_direction(site.vehicles[1].delta_v_direction),
+    site_1_pdof(site.vehicles[1].pdof),
+    site_1_force_angle_from_normal(site.vehicles[1].force_angle_from_normal),
+    site_1_lever_arm(site.vehicles[1].lever_arm),
+    site_1_peak_force(site.vehicles[1].peak_force),
+    site_closing_speed(site.closing_speed),
+    site_closing_direction(site.closing_direction),
+    site_restitution(site.restitution),
+    site_separation_speed_at_centroid(site.separation_speed_at_centroid),
+    site_common_velocity_check(site.common_velocity_check),
+    damage_0_pdof(damage.vehicles[0].pdof),
+    damage_0_delta_v_direction(damage.vehicles[0].delta_v_direction),
+    damage_0_force_angle_estimated(damage.vehicles[0].force_angle_estimated),
+    damage_0_crush_angle(damage.vehicles[0].crush_angle),
+    damage_0_crush_energy(damage.vehicles[0].crush_energy),
+    damage_0_oblique_factor(damage.vehicles[0].oblique_factor),
+    damage_0_energy_equivalent_speed(damage.vehicles[0].energy_equivalent_speed),
+    damage_0_mean_crush(damage.vehicles[0].mean_crush),
+    damage_0_lever_arm(damage.vehicles[0].lever_arm),
+    damage_0_effective_mass_factor(damage.vehicles[0].effective_mass_factor),
+    damage_0_delta_v(damage.vehicles[0].delta_v),
+    damage_0_yaw_rate(damage.vehicles[0].yaw_rate),
+    damage_0_impact_speed(damage.vehicles[0].impact_speed),
+    damage_0_crosswise_residual(damage.vehicles[0].crosswise_residual),
+    damage_0_crush_force(damage.vehicles[0].crush_force),
+    damage_1_pdof(damage.vehicles[1].pdof),
+    damage_1_delta_v_direction(damage.vehicles[1].delta_v_direction),
+    damage_1_force_angle_estimated(damage.vehicles[1].force_angle_estimated),
+    damage_1_crush_angle(damage.vehicles[1].crush_angle),
+    damage_1_crush_energy(damage.vehicles[1].crush_energy),
+    damage_1_oblique_factor(damage.vehicles[1].oblique_factor),
+    damage_1_energy_equivalent_speed(damage.vehicles[1].energy_equivalent_speed),
+    damage_1_mean_crush(damage.vehicles[1].mean_crush),
+    damage_1_lever_arm(damage.vehicles[1].lever_arm),
+    damage_1_effective_mass_factor(damage.vehicles[1].effective_mass_factor),
+    damage_1_delta_v(damage.vehicles[1].delta_v),
+    damage_1_yaw_rate(damage.vehicles[1].yaw_rate),
+    damage_1_impact_speed(damage.vehicles[1].impact_speed),
+    damage_1_crosswise_residual(damage.vehicles[1].crosswise_residual),
+    damage_1_crush_force(damage.vehicles[1].crush_force),
+    damage_closing_speed(damage.closing_speed),
+    damage_closing_direction(damage.closing_direction),
+    damage_equivalent_energy(damage.equivalent_energy),
+    damage_scraping_factor(damage.scraping_factor),
+    damage_rebound_factor(damage.rebound_factor),
+    damage_restitution(damage.restitution),
+    damage_separation_speed_at_centroid(damage.separation_speed_at_centroid),
+    damage_closing_speed_at_centroid(damage.closing_speed_at_centroid),
+    separation_speed_from_momentum_0(separation_speed_from_momentum[0]),
+    separation_speed_from_momentum_1(separation_speed_from_momentum[1]),
+}
+
+/// The default selection's outputs as the fields their getters return, in
+/// the selection's order: `DEFAULT_FIELDS`, and `read_default`, which
+/// reads them in straight-line code (no dispatch a value). Used only for
+/// outputs whose probed fields are exactly these ([`reads_default`]); a
+/// getter changed to return something else makes the Monte Carlo read
+/// through [`Output::read`] instead (and a test fail).
+macro_rules! straight {
+    ($($name:ident),* $(,)?) => {
+        const DEFAULT_FIELDS: &[Field] = &[$(Field::$name,)*];
+
+        /// `put(k, value)` for the k-th default output, k = 0, 1, …, in order.
+        #[inline(always)]
+        pub(crate) fn read_default(rec: &Reconstruction, mut put: impl FnMut(usize, Option<f64>)) {
+            let mut k = 0;
+            $(
+                put(k, Field::$name.read(rec));
+                k += 1;
+            )*
+            let _ = k;
+        }
+    };
+}
+
+straight! {
+    separation_0_speed, separation_0_yaw_rate, site_0_impact_speed, site_0_delta_v,
+    site_0_force_angle_from_normal, site_0_peak_force, damage_0_crush_energy,
+    damage_0_energy_equivalent_speed, damage_0_crush_force, damage_0_delta_v, damage_0_yaw_rate,
+    damage_0_impact_speed, site_0_pdof, damage_0_pdof, damage_0_force_angle_estimated,
+    separation_1_speed, separation_1_yaw_rate, site_1_impact_speed, site_1_delta_v,
+    site_1_force_angle_from_normal, site_1_peak_force, damage_1_crush_energy,
+    damage_1_energy_equivalent_speed, damage_1_crush_force, damage_1_delta_v, damage_1_yaw_rate,
+    damage_1_impact_speed, site_1_pdof, damage_1_pdof, damage_1_force_angle_estimated,
+    site_closing_speed, site_separation_speed_at_centroid, site_restitution, damage_restitution,
+    damage_equivalent_energy, damage_separation_speed_at_centroid, damage_closing_speed,
+}
+
+/// Outputs `read_default` reads: as many as the default selection.
+pub(crate) const DEFAULT_LEN: usize = DEFAULT_FIELDS.len();
+
+/// Whether `outputs` read, in order, the fields `read_default` reads (the
+/// default selection does): then `read_default`'s k-th value is
+/// `outputs[k].get(rec)`, bit for bit.
+pub fn reads_default(outputs: &[Output]) -> bool {
+    outputs.len() == DEFAULT_LEN && outputs.iter().zip(DEFAULT_FIELDS).all(|(o, f)| o.field == *f)
+}
+
+/// Results probed to find each getter's field: [`PROBES`] of them.
+const PROBES: usize = 64;
+
+/// Whether field `d` of probe `p` has a value: every field in probe 0,
+/// none in probe 1, a fixed pseudo-random half in the others.
+fn probe_has(p: usize, d: usize) -> bool {
+    match p {
+        0 => true,
+        1 => false,
+        _ => {
+            // SplitMix64's finaliser of (p, d).
+            let mut z = ((p as u64) << 32 | d as u64).wrapping_add(0x9e37_79b9_7f4a_7c15);
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            (z ^ (z >> 31)) & 1 == 1
+        }
+    }
+}
+
+/// The probes: field d of probe p, where it has a value, holds
+/// p · 1024 + d + 0.5 (a value naming both); everything else is blank.
+fn probes() -> Vec<Reconstruction> {
+    (0..PROBES)
+        .map(|p| {
+            let mut rec = Reconstruction::blank(crash_core::case::Mode::Revised);
+            for (d, field) in Field::ALL.iter().enumerate() {
+                if let Some(slot) = field.slot(&mut rec) {
+                    *slot = probe_has(p, d).then_some((p * 1024 + d) as f64 + 0.5);
+                }
+            }
+            rec
+        })
+        .collect()
+}
+
+impl Field {
+    /// The field `get` returns as it is on every probe (the same bits, or
+    /// none where the field has none), else `Getter`.
+    fn of(get: impl Fn(&Reconstruction) -> Option<f64>, probes: &[Reconstruction]) -> Field {
+        // Probe 0 has every field: a getter's value there names its field.
+        let Some(x) = get(&probes[0]) else {
+            return Field::Getter;
+        };
+        let d = x.floor().max(0.0) as usize;
+        let Some(&field) = Field::ALL.get(d).filter(|_| x.to_bits() == (d as f64 + 0.5).to_bits()) else {
+            return Field::Getter;
+        };
+        let same = |a: Option<f64>, b: Option<f64>| a.map(f64::to_bits) == b.map(f64::to_bits);
+        if probes.iter().all(|rec| same(get(rec), field.read(rec))) {
+            field
+        } else {
+            Field::Getter
+        }
+    }
 }
 
 /// One tracked output.
@@ -38,6 +254,8 @@ pub struct Output {
     /// The case unit ("mph", "deg", "" for a pure number).
     pub unit: &'static str,
     source: Source,
+    /// The field the getter returns as it is, or `Field::Getter`.
+    field: Field,
 }
 
 impl std::fmt::Debug for Output {
@@ -56,6 +274,22 @@ impl Output {
             Source::Vehicle(i, get) => get(rec, i),
             Source::Case(get) => get(rec),
         }
+    }
+
+    /// [`Output::get`]'s value, bit for bit, by a direct read of the field
+    /// its getter returns when it has one (found by probing the getter
+    /// when the output was made), else by the getter.
+    #[inline(always)]
+    pub fn read(&self, rec: &Reconstruction) -> Option<f64> {
+        match self.field {
+            Field::Getter => self.get(rec),
+            field => field.read(rec),
+        }
+    }
+
+    /// Whether [`Output::read`] reads a field directly (else it calls the getter).
+    pub fn is_direct(&self) -> bool {
+        self.field != Field::Getter
     }
 
     /// The report's label with the vehicle: "U_o, impact speed (vehicle 1)".
@@ -86,9 +320,11 @@ fn name(vehicle: Option<usize>, group: Option<&str>, key: &str) -> String {
 pub fn outputs(units: UnitSystem) -> Vec<Output> {
     let factor = |dim| units.factor(dim, LengthKind::Vehicle);
     let symbol = |dim| units.symbol(dim, LengthKind::Vehicle);
+    let probes = probes();
     let mut list = Vec::with_capacity(2 * VEHICLE.len() + CASE.len());
     for i in 0..2 {
         for f in VEHICLE {
+            let get = f.get;
             list.push(Output {
                 name: name(Some(i), f.group, f.key),
                 vehicle: Some(i),
@@ -99,7 +335,8 @@ pub fn outputs(units: UnitSystem) -> Vec<Output> {
                 dimension: f.dim,
                 factor: factor(f.dim),
                 unit: symbol(f.dim),
-                source: Source::Vehicle(i, f.get),
+                source: Source::Vehicle(i, get),
+                field: Field::of(|r| get(r, i), &probes),
             });
         }
     }
@@ -115,6 +352,7 @@ pub fn outputs(units: UnitSystem) -> Vec<Output> {
             factor: factor(f.dim),
             unit: symbol(f.dim),
             source: Source::Case(f.get),
+            field: Field::of(f.get, &probes),
         });
     }
     list
@@ -222,6 +460,161 @@ mod tests {
         .unwrap();
         // The catalogue's order, not the request's.
         assert_eq!(two[0].name, "vehicle[1].delta_v");
+    }
+
+    /// A result with every plain field, the run-outs and the centroids
+    /// given a value or none at random (finite values, NaN, ±∞, ±0).
+    fn random_result(rng: &mut rand_xoshiro::Xoshiro256PlusPlus) -> Reconstruction {
+        use rand_core::Rng;
+        let value = |rng: &mut rand_xoshiro::Xoshiro256PlusPlus| -> Option<f64> {
+            let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+            match rng.next_u64() % 16 {
+                0..=3 => None,
+                4 => Some([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 0.0][(rng.next_u64() % 5) as usize]),
+                _ => Some((u - 0.5) * 200.0),
+            }
+        };
+        let mut rec = Reconstruction::blank(crash_core::case::Mode::Revised);
+        for field in Field::ALL {
+            *field.slot(&mut rec).expect("a field") = value(rng);
+        }
+        for i in 0..2 {
+            rec.separation[i].runout = value(rng).map(|x| crash_core::spin::Runout {
+                method: [
+                    crash_core::spin::RunoutMethod::Slide,
+                    crash_core::spin::RunoutMethod::Spin,
+                    crash_core::spin::RunoutMethod::Skid,
+                ][(rng.next_u64() % 3) as usize],
+                separation_speed: x,
+                yaw_rate: x * 0.5,
+                spin_time: x + 1.0,
+                post_spin_speed: x * 2.0,
+                post_spin_time: x - 1.0,
+                rho_star: value(rng).unwrap_or(f64::INFINITY),
+                endwise_time: x,
+                iterations: 3,
+                converged: true,
+            });
+            rec.damage.vehicles[i].crush_centroid = value(rng).zip(value(rng));
+        }
+        rec
+    }
+
+    #[test]
+    fn the_direct_reads_equal_the_getters_on_random_results() {
+        use rand_core::SeedableRng;
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(17);
+        for units in [UnitSystem::Us, UnitSystem::Metric] {
+            let list = outputs(units);
+            for _ in 0..20_000 {
+                let rec = random_result(&mut rng);
+                for out in &list {
+                    assert_eq!(
+                        out.read(&rec).map(f64::to_bits),
+                        out.get(&rec).map(f64::to_bits),
+                        "{}",
+                        out.name
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn plain_fields_are_read_directly_and_computed_ones_through_their_getters() {
+        let list = outputs(UnitSystem::Us);
+        // Every default output is a plain field: the Monte Carlo reads it
+        // without a call.
+        for out in select(UnitSystem::Us, &Selection::Default).unwrap() {
+            assert!(out.is_direct(), "{}", out.name);
+        }
+        for out in &list {
+            let computed = out.group.is_some_and(|g| g == "spin" || g == "crush_centroid") || out.key == "pdof_clock";
+            assert_eq!(out.is_direct(), !computed, "{}", out.name);
+        }
+        // Each direct output reads a field of its own.
+        let fields: Vec<Field> = list.iter().map(|o| o.field).filter(|f| *f != Field::Getter).collect();
+        for f in &fields {
+            assert_eq!(fields.iter().filter(|g| *g == f).count(), 1, "{f:?}");
+        }
+    }
+
+    #[test]
+    fn the_default_selection_is_read_in_straight_line_code_with_its_getters_values() {
+        use rand_core::SeedableRng;
+        let list = select(UnitSystem::Us, &Selection::Default).unwrap();
+        assert!(reads_default(&list));
+        assert!(!reads_default(&outputs(UnitSystem::Us)));
+        assert!(!reads_default(&list[1..]));
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
+        for _ in 0..20_000 {
+            let rec = random_result(&mut rng);
+            let mut seen = 0;
+            read_default(&rec, |k, x| {
+                assert_eq!(k, seen);
+                assert_eq!(
+                    x.map(f64::to_bits),
+                    list[k].get(&rec).map(f64::to_bits),
+                    "{}",
+                    list[k].name
+                );
+                seen += 1;
+            });
+            assert_eq!(seen, list.len());
+        }
+    }
+
+    #[test]
+    fn a_block_gathered_in_straight_line_code_gives_the_statistics_of_the_getters() {
+        // The run's path (Block::for_outputs, gather, mark_missing,
+        // push_block) against Stats::push, which reads the getters.
+        use crate::stats::{Block, Pilot, Stats, BLOCK};
+        use rand_core::{Rng, SeedableRng};
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(23);
+        let list = select(UnitSystem::Us, &Selection::Default).unwrap();
+        let mut pilot = Pilot::new(list.len());
+        for _ in 0..200 {
+            pilot.push(&list, &random_result(&mut rng));
+        }
+        let layout = pilot.layout();
+        let mut block = Block::for_outputs(&list);
+        let (mut fast, mut plain) = (Stats::new(list.len()), Stats::new(list.len()));
+        for _ in 0..5 * BLOCK + 17 {
+            let mut rec = random_result(&mut rng);
+            if rng.next_u64() % 4 == 0 {
+                rec.warnings.push(crash_core::warning::Warning {
+                    code: crash_core::warning::Code::AxialImpact,
+                    message: String::new(),
+                });
+            }
+            let all = list.iter().all(|o| o.get(&rec).is_some());
+            assert_eq!(block.gather(&list, &rec), all);
+            if !all {
+                fast.mark_missing(&mut block, &list, &rec);
+            }
+            block.advance();
+            if block.is_full() {
+                fast.push_block(&layout, &mut block);
+            }
+            plain.push(&layout, &list, &rec);
+        }
+        fast.push_block(&layout, &mut block);
+        assert_eq!(format!("{fast:?}"), format!("{plain:?}"));
+        assert_eq!(fast, plain);
+    }
+
+    #[test]
+    fn a_getter_that_computes_is_not_taken_for_a_field() {
+        let probes = probes();
+        // Two fields, a transformed one, a constant, a field of another vehicle.
+        let or: CaseGet = |r| r.site.vehicles[0].pdof.or(r.damage.vehicles[0].pdof);
+        let scaled: CaseGet = |r| r.site.closing_speed.map(|x| x * 1.0000001);
+        let constant: CaseGet = |_| Some(0.5);
+        let plain: CaseGet = |r| r.damage.vehicles[1].crush_force;
+        assert_eq!(Field::of(or, &probes), Field::Getter);
+        assert_eq!(Field::of(scaled, &probes), Field::Getter);
+        assert_eq!(Field::of(constant, &probes), Field::Getter);
+        assert_eq!(Field::of(plain, &probes), Field::damage_1_crush_force);
     }
 
     #[test]

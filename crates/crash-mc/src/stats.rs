@@ -18,7 +18,7 @@
 //! results in chunk order gives the same bits whatever the number of
 //! threads that produced them.
 
-use crate::outputs::Output;
+use crate::outputs::{Output, DEFAULT_LEN};
 use crash_core::reconstruct::Reconstruction;
 use crash_core::warning::Warning;
 use serde::Serialize;
@@ -132,7 +132,7 @@ impl Pilot {
 
     pub fn push(&mut self, outputs: &[Output], rec: &Reconstruction) {
         for (k, out) in outputs.iter().enumerate() {
-            if let Some(x) = out.get(rec).filter(|x| x.is_finite()) {
+            if let Some(x) = out.read(rec).filter(|x| x.is_finite()) {
                 self.n[k] += 1;
                 self.sum[k] += x;
                 self.min[k] = self.min[k].min(x);
@@ -200,6 +200,9 @@ pub struct Block {
     missing: Vec<u64>,
     /// Sample j's warning codes, where it has an output missing.
     masks: [u64; BLOCK],
+    /// The outputs are the default selection's, read by
+    /// `outputs::read_default` in straight-line code.
+    default: bool,
 }
 
 impl Block {
@@ -210,6 +213,17 @@ impl Block {
             values: vec![[0.0; LANES]; outputs.div_ceil(LANES) * BLOCK],
             missing: vec![0; outputs],
             masks: [0; BLOCK],
+            default: false,
+        }
+    }
+
+    /// An empty block for `outputs`: [`Block::new`], with the default
+    /// selection's outputs read in straight-line code (the same values:
+    /// [`crate::outputs::reads_default`]).
+    pub fn for_outputs(outputs: &[Output]) -> Block {
+        Block {
+            default: crate::outputs::reads_default(outputs),
+            ..Block::new(outputs.len())
         }
     }
 
@@ -235,9 +249,24 @@ impl Block {
     pub fn gather(&mut self, outputs: &[Output], rec: &Reconstruction) -> bool {
         let j = self.len;
         let mut all = true;
+        if self.default && outputs.len() == DEFAULT_LEN {
+            const GROUPS: usize = DEFAULT_LEN.div_ceil(LANES);
+            let values: &mut [Lanes; GROUPS * BLOCK] = (&mut self.values[..]).try_into().expect("the default outputs");
+            assert!(j < BLOCK, "a full block is pushed before the next sample");
+            crate::outputs::read_default(rec, |k, x| {
+                values[(k / LANES) * BLOCK + j][k % LANES] = match x {
+                    Some(x) => x,
+                    None => {
+                        all = false;
+                        f64::NAN
+                    }
+                };
+            });
+            return all;
+        }
         for (group, values) in outputs.chunks(LANES).zip(self.values.chunks_exact_mut(BLOCK)) {
             for (x, out) in values[j].iter_mut().zip(group) {
-                *x = match out.get(rec) {
+                *x = match out.read(rec) {
                     Some(x) => x,
                     None => {
                         all = false;
@@ -333,7 +362,7 @@ impl Stats {
     pub fn mark_missing(&mut self, block: &mut Block, outputs: &[Output], rec: &Reconstruction) {
         let j = block.len;
         for (k, out) in outputs.iter().enumerate() {
-            if out.get(rec).is_none() {
+            if out.read(rec).is_none() {
                 block.missing[k] |= 1 << j;
             }
         }
