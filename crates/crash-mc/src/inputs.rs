@@ -82,6 +82,76 @@ impl Sampler {
     }
 }
 
+/// Where a drawn value goes, compiled once per input from its target: the
+/// plain `f64` fields a sampler writes most (a vehicle's, its trajectory's,
+/// its damage's offset, PDOF and stiffness) in place, inlined, with the
+/// same `Option` checks as [`Target::set`]; every other target (the crush
+/// profile's width and depths, whose setters keep its cached centroid in
+/// agreement, the options, the recorder) through [`Target::set`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Write {
+    Mass(usize),
+    SeparationCourse(usize),
+    SpinAngle(usize),
+    SpinDistance(usize),
+    FinalDistance(usize),
+    Friction(usize),
+    Braking(usize),
+    DamageOffset(usize),
+    Pdof(usize),
+    StiffnessA(usize),
+    StiffnessB(usize),
+    StiffnessG(usize),
+    Target(Target),
+}
+
+impl Write {
+    fn of(target: Target) -> Write {
+        match target {
+            Target::Mass(i) => Write::Mass(i),
+            Target::SeparationCourse(i) => Write::SeparationCourse(i),
+            Target::SpinAngle(i) => Write::SpinAngle(i),
+            Target::SpinDistance(i) => Write::SpinDistance(i),
+            Target::FinalDistance(i) => Write::FinalDistance(i),
+            Target::Friction(i) => Write::Friction(i),
+            Target::Braking(i) => Write::Braking(i),
+            Target::DamageOffset(i) => Write::DamageOffset(i),
+            Target::Pdof(i) => Write::Pdof(i),
+            Target::StiffnessA(i) => Write::StiffnessA(i),
+            Target::StiffnessB(i) => Write::StiffnessB(i),
+            Target::StiffnessG(i) => Write::StiffnessG(i),
+            t => Write::Target(t),
+        }
+    }
+
+    /// [`Target::set`] of the input's target, the same writes.
+    #[inline(always)]
+    fn set(self, case: &mut Case, value: f64) {
+        let v = &mut case.vehicles;
+        let slot = match self {
+            Write::Mass(i) => Some(&mut v[i].mass),
+            Write::SeparationCourse(i) => v[i].separation_course.as_mut(),
+            Write::SpinAngle(i) => v[i].trajectory.as_mut().map(|t| &mut t.spin_angle),
+            Write::SpinDistance(i) => v[i].trajectory.as_mut().map(|t| &mut t.spin_distance),
+            Write::FinalDistance(i) => v[i].trajectory.as_mut().map(|t| &mut t.final_distance),
+            Write::Friction(i) => v[i].trajectory.as_mut().map(|t| &mut t.friction),
+            Write::Braking(i) => v[i].trajectory.as_mut().map(|t| &mut t.braking),
+            Write::DamageOffset(i) => v[i].damage.as_mut().map(|d| &mut d.offset),
+            Write::Pdof(i) => v[i].damage.as_mut().and_then(|d| d.pdof.as_mut()),
+            Write::StiffnessA(i) => v[i].damage.as_mut().map(|d| &mut d.stiffness.A),
+            Write::StiffnessB(i) => v[i].damage.as_mut().map(|d| &mut d.stiffness.B),
+            Write::StiffnessG(i) => v[i].damage.as_mut().map(|d| &mut d.stiffness.G),
+            Write::Target(t) => {
+                t.set(case, value);
+                return;
+            }
+        };
+        if let Some(slot) = slot {
+            *slot = value;
+        }
+    }
+}
+
 /// One uncertain input, checked.
 #[derive(Clone, Debug)]
 pub struct Input {
@@ -100,6 +170,8 @@ pub struct Input {
     /// depends on what was written before.
     segments: Option<Vec<f64>>,
     sampler: Sampler,
+    /// Where [`Input::set`] writes (the target's, compiled once).
+    write: Write,
 }
 
 impl Input {
@@ -130,7 +202,7 @@ impl Input {
                 }
             }
         }
-        self.uncertain.target.set(case, value);
+        self.write.set(case, value);
     }
 
     /// Draw one value (SI).
@@ -262,6 +334,7 @@ impl Inputs {
                 sd: u.distribution.sd(),
                 segments,
                 sampler,
+                write: Write::of(u.target),
             });
         }
         Ok(Inputs { list })
@@ -369,5 +442,70 @@ impl InputSummary {
             "triangular" => format!("triangular, mode {}{u}{bounds}", g(self.mode.unwrap_or(self.nominal))),
             _ => format!("uniform{bounds}{u}"),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn case(text: &str) -> Case {
+        crash_case::parse_case(text, crash_case::Format::Toml).expect("the example parses")
+    }
+
+    #[test]
+    fn a_compiled_write_is_the_targets_own() {
+        // Every target of both vehicles, on cases with and without a
+        // trajectory, a damage and a PDOF: the same case after the write.
+        let cases = [
+            case(include_str!("../../../examples/uncertain-intersection.toml")),
+            case(include_str!("../../../examples/no-crush-data.toml")),
+            case(include_str!("../../../examples/barrier.toml")),
+            case(include_str!("../../../examples/sideswipe.toml")),
+        ];
+        let mut compiled = 0;
+        for base in &cases {
+            for i in 0..base.vehicles.len() {
+                let targets = [
+                    Target::Mass(i),
+                    Target::FrontAxle(i),
+                    Target::RearAxle(i),
+                    Target::YawRadius(i),
+                    Target::ApproachCourse(i),
+                    Target::ApproachSideslip(i),
+                    Target::ApproachYawRate(i),
+                    Target::SeparationCourse(i),
+                    Target::SeparationSpeed(i),
+                    Target::SeparationYawRate(i),
+                    Target::SpinAngle(i),
+                    Target::SpinDistance(i),
+                    Target::FinalDistance(i),
+                    Target::Friction(i),
+                    Target::Braking(i),
+                    Target::DamageWidth(i),
+                    Target::Crush(i, 1),
+                    Target::DamageOffset(i),
+                    Target::Pdof(i),
+                    Target::StiffnessA(i),
+                    Target::StiffnessB(i),
+                    Target::StiffnessG(i),
+                    Target::Scrape(i),
+                    Target::VehicleFriction,
+                    Target::Restitution,
+                    Target::RecorderSpeed(i),
+                ];
+                for target in targets {
+                    for value in [0.37, -2.5, 1234.5] {
+                        let (mut a, mut b) = (base.clone(), base.clone());
+                        let write = Write::of(target);
+                        compiled += usize::from(!matches!(write, Write::Target(_)));
+                        write.set(&mut a, value);
+                        target.set(&mut b, value);
+                        assert_eq!(format!("{a:?}"), format!("{b:?}"), "{target:?}");
+                    }
+                }
+            }
+        }
+        assert!(compiled > 0);
     }
 }

@@ -22,7 +22,8 @@ use crate::outputs::{Output, DEFAULT_LEN};
 use crash_core::reconstruct::Reconstruction;
 use crash_core::warning::Warning;
 use serde::Serialize;
-use wide::f64x4;
+use wide::bytemuck::cast;
+use wide::{f64x4, i64x4};
 
 /// Bins of each output's histogram.
 pub const BINS: usize = 512;
@@ -621,8 +622,8 @@ fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64], v
         // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated.
         let t = (x - lo) * inv_width + f64x4::ONE;
         let t = lt_select(gt_select(t, zero), top);
-        for (l, t) in t.to_array().into_iter().enumerate() {
-            rows[l * ROW + t as i32 as usize] += 1;
+        for (l, k) in truncated(t).into_iter().enumerate() {
+            rows[l * ROW + k as usize] += 1;
         }
     }
     let (sum, sum2, min, max) = (sum.to_array(), sum2.to_array(), min.to_array(), max.to_array());
@@ -659,6 +660,25 @@ fn gt_select(a: f64x4, b: f64x4) -> f64x4 {
     {
         a.simd_gt(b).select(a, b)
     }
+}
+
+/// 2^52: t + 2^52, for 0 ≤ t < 2^51, is t rounded to the nearest integer
+/// (ties to even) in the low bits of its mantissa.
+const TWO_52: f64 = 4_503_599_627_370_496.0;
+
+/// `t as i32` in each lane, for t in [0, BINS + 1] (never NaN: the clamp
+/// before gives 0 for NaN), by exact lane arithmetic instead of four
+/// saturating scalar conversions: s = t + 2^52 holds round(t) in its low
+/// bits, one too many where it rounded up (s − 2^52 > t: both sides
+/// exact), and round(t) − [rounded up] = ⌊t⌋ = t truncated (t ≥ 0).
+#[inline(always)]
+fn truncated(t: f64x4) -> [i64; LANES] {
+    let magic = f64x4::splat(TWO_52);
+    let s = t + magic;
+    // The comparison's all-ones lanes are −1 as integers.
+    let up: i64x4 = cast((s - magic).simd_gt(t));
+    let rounded: i64x4 = cast(s);
+    ((rounded + up) & i64x4::splat(0xffff)).to_array()
 }
 
 /// Every value finite.
@@ -814,6 +834,30 @@ mod tests {
             b.len += 1;
         }
         (b, columns)
+    }
+
+    #[test]
+    fn lanes_truncate_as_the_scalar_conversion() {
+        // Every clamped t: integers, their neighbours by an ulp, halves
+        // (the ties of the rounding), and random values, in [0, BINS + 1].
+        let mut ts = vec![0.0, -0.0, (BINS + 1) as f64, f64::MIN_POSITIVE, 0.5, 1.5, 2.5];
+        for k in 0..=BINS + 1 {
+            let x = k as f64;
+            ts.extend([x, x + 0.5, x - 0.5, x.next_up(), x.next_down(), x + 0.25, x + 0.75]);
+        }
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(9);
+        for _ in 0..100_000 {
+            ts.push((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * (BINS + 1) as f64);
+        }
+        let clamp = |t: f64x4| lt_select(gt_select(t, f64x4::splat(0.0)), f64x4::splat((BINS + 1) as f64));
+        for w in ts.chunks_exact(LANES) {
+            let t = clamp(f64x4::from_array(w.try_into().unwrap()));
+            let scalar = t.to_array().map(|t| t as i32 as i64);
+            assert_eq!(truncated(t), scalar, "{w:?}");
+        }
+        // Outside the range and NaN: clamped first, as add_lanes does.
+        let t = clamp(f64x4::from_array([-3.7, f64::NAN, 1e300, -0.2]));
+        assert_eq!(truncated(t), [0, 0, (BINS + 1) as i64, 0]);
     }
 
     #[test]
