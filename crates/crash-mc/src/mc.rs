@@ -252,7 +252,7 @@ fn sample(
     inputs.sample_into(rng, case);
     let fast = kernel
         .and_then(|k| k.reconstruct_into(case, rec))
-        .filter(|_| outputs.iter().all(|o| o.read(rec).is_some()));
+        .filter(|_| outputs.iter().all(|o| o.get(rec).is_some()));
     if fast.is_none() {
         reconstruct_codes_into(case, rec);
     }

@@ -6,12 +6,14 @@
 //! converts them: v / factor(dimension, vehicle length).
 //!
 //! The getters are the definition of every output. For reading many
-//! results (the Monte Carlo's gathering, [`Output::read`]) each output
-//! also carries the plain field of [`Reconstruction`] its getter returns,
-//! when probing shows there is one (`Field`): a direct read in one
-//! `match` instead of a call through a fn pointer. An output whose getter
-//! computes anything (the PDOF clock, a spin value, a centroid
-//! coordinate) keeps its getter.
+//! results (the Monte Carlo's gathering) each output also carries the
+//! plain field of [`Reconstruction`] its getter returns, when probing the
+//! getter shows there is one (`Field`). The default selection is then read
+//! in straight-line code (`read_default`, used only when the selection's
+//! probed fields are its fields in order: [`reads_default`]); any other
+//! selection from one copy of the result's fields ([`Fields`],
+//! [`Output::read_from`]). An output whose getter computes anything (the
+//! PDOF clock, a spin value, a centroid coordinate) keeps its getter.
 
 use crash_core::reconstruct::Reconstruction;
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
@@ -49,6 +51,12 @@ macro_rules! fields {
                     Field::Getter => None,
                     $(Field::$name => rec.$($path)+,)*
                 }
+            }
+
+            /// Every field's value, in the order of `ALL`.
+            #[inline(always)]
+            fn read_all(rec: &Reconstruction) -> [Option<f64>; FIELDS] {
+                [$(rec.$($path)+,)*]
             }
 
             /// The field's slot, for probing (`None` for `Getter`).
@@ -176,6 +184,22 @@ pub fn reads_default(outputs: &[Output]) -> bool {
     outputs.len() == DEFAULT_LEN && outputs.iter().zip(DEFAULT_FIELDS).all(|(o, f)| o.field == *f)
 }
 
+/// Number of plain fields (`Field::ALL`).
+const FIELDS: usize = Field::ALL.len();
+
+/// Every plain field of one result, read once for the outputs that read
+/// them ([`Output::read_from`]): one copy of the fields instead of a call
+/// or a dispatch an output.
+pub struct Fields([Option<f64>; FIELDS]);
+
+impl Fields {
+    /// The fields of `rec`.
+    #[inline(always)]
+    pub fn of(rec: &Reconstruction) -> Fields {
+        Fields(Field::read_all(rec))
+    }
+}
+
 /// Results probed to find each getter's field: [`PROBES`] of them.
 const PROBES: usize = 64;
 
@@ -256,6 +280,8 @@ pub struct Output {
     source: Source,
     /// The field the getter returns as it is, or `Field::Getter`.
     field: Field,
+    /// Its position in [`Fields`] (`usize::MAX` for `Field::Getter`).
+    index: usize,
 }
 
 impl std::fmt::Debug for Output {
@@ -276,14 +302,14 @@ impl Output {
         }
     }
 
-    /// [`Output::get`]'s value, bit for bit, by a direct read of the field
-    /// its getter returns when it has one (found by probing the getter
-    /// when the output was made), else by the getter.
+    /// [`Output::get`]'s value, bit for bit, from `fields`, the fields of
+    /// `rec`, when the getter returns one of them as it is (found by
+    /// probing the getter when the output was made); else by the getter.
     #[inline(always)]
-    pub fn read(&self, rec: &Reconstruction) -> Option<f64> {
-        match self.field {
-            Field::Getter => self.get(rec),
-            field => field.read(rec),
+    pub fn read_from(&self, fields: &Fields, rec: &Reconstruction) -> Option<f64> {
+        match fields.0.get(self.index) {
+            Some(x) => *x,
+            None => self.get(rec),
         }
     }
 
@@ -337,6 +363,7 @@ pub fn outputs(units: UnitSystem) -> Vec<Output> {
                 unit: symbol(f.dim),
                 source: Source::Vehicle(i, get),
                 field: Field::of(|r| get(r, i), &probes),
+                index: usize::MAX,
             });
         }
     }
@@ -353,7 +380,11 @@ pub fn outputs(units: UnitSystem) -> Vec<Output> {
             unit: symbol(f.dim),
             source: Source::Case(f.get),
             field: Field::of(f.get, &probes),
+            index: usize::MAX,
         });
+    }
+    for out in &mut list {
+        out.index = Field::ALL.iter().position(|f| *f == out.field).unwrap_or(usize::MAX);
     }
     list
 }
@@ -508,9 +539,18 @@ mod tests {
             let list = outputs(units);
             for _ in 0..20_000 {
                 let rec = random_result(&mut rng);
+                let fields = Fields::of(&rec);
                 for out in &list {
+                    if out.is_direct() {
+                        assert_eq!(
+                            out.field.read(&rec).map(f64::to_bits),
+                            out.get(&rec).map(f64::to_bits),
+                            "{}",
+                            out.name
+                        );
+                    }
                     assert_eq!(
-                        out.read(&rec).map(f64::to_bits),
+                        out.read_from(&fields, &rec).map(f64::to_bits),
                         out.get(&rec).map(f64::to_bits),
                         "{}",
                         out.name

@@ -133,7 +133,7 @@ impl Pilot {
 
     pub fn push(&mut self, outputs: &[Output], rec: &Reconstruction) {
         for (k, out) in outputs.iter().enumerate() {
-            if let Some(x) = out.read(rec).filter(|x| x.is_finite()) {
+            if let Some(x) = out.get(rec).filter(|x| x.is_finite()) {
                 self.n[k] += 1;
                 self.sum[k] += x;
                 self.min[k] = self.min[k].min(x);
@@ -265,9 +265,12 @@ impl Block {
             });
             return all;
         }
+        // Another selection: the result's fields copied once, each output
+        // read from them (or through its getter).
+        let fields = crate::outputs::Fields::of(rec);
         for (group, values) in outputs.chunks(LANES).zip(self.values.chunks_exact_mut(BLOCK)) {
             for (x, out) in values[j].iter_mut().zip(group) {
-                *x = match out.read(rec) {
+                *x = match out.read_from(&fields, rec) {
                     Some(x) => x,
                     None => {
                         all = false;
@@ -363,7 +366,7 @@ impl Stats {
     pub fn mark_missing(&mut self, block: &mut Block, outputs: &[Output], rec: &Reconstruction) {
         let j = block.len;
         for (k, out) in outputs.iter().enumerate() {
-            if out.read(rec).is_none() {
+            if out.get(rec).is_none() {
                 block.missing[k] |= 1 << j;
             }
         }
