@@ -162,7 +162,9 @@ impl Plan {
     /// worker's copy), adding to `stats`. The per-sample path: draw, write
     /// in place, reconstruct into one reused result (its warnings' storage
     /// kept; by the kernel where it can), move by the model error, read
-    /// through fn pointers into a block of [`BLOCK`](crate::stats::BLOCK) samples; each full
+    /// the tracked outputs (the default ones in straight-line code, others
+    /// from one copy of the result's fields: `Block::gather`) into a block
+    /// of [`BLOCK`](crate::stats::BLOCK) samples; each full
     /// block is accumulated output by output.
     pub fn run_chunk(&self, seed: u64, chunk: u64, samples: u64, case: &mut Case, stats: &mut Stats) {
         self.run_chunk_with(chunk_rng(seed, chunk), chunk_len(chunk, samples), case, stats);
