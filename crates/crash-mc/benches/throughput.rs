@@ -111,11 +111,11 @@ fn statistics_block(bencher: divan::Bencher) {
     statistics(bencher, Block::for_outputs);
 }
 
-/// [`statistics_block`] with every output read through its `match` of
-/// fields (`Block::new`: the path of a selection other than the default),
-/// for the gathering's share.
+/// [`statistics_block`] with the outputs read from one copy of the
+/// result's fields (`Block::new`: the path of a selection other than the
+/// default), for the gathering's share.
 #[divan::bench(sample_size = 50)]
-fn statistics_block_by_match(bencher: divan::Bencher) {
+fn statistics_block_from_fields(bencher: divan::Bencher) {
     statistics(bencher, |outputs| Block::new(outputs.len()));
 }
 
