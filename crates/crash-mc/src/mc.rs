@@ -162,7 +162,9 @@ impl Plan {
     /// worker's copy), adding to `stats`. The per-sample path: draw, write
     /// in place, reconstruct into one reused result (its warnings' storage
     /// kept; by the kernel where it can), move by the model error, read
-    /// through fn pointers into a block of [`BLOCK`](crate::stats::BLOCK) samples; each full
+    /// the tracked outputs (the default ones in straight-line code, others
+    /// from one copy of the result's fields: `Block::gather`) into a block
+    /// of [`BLOCK`](crate::stats::BLOCK) samples; each full
     /// block is accumulated output by output.
     pub fn run_chunk(&self, seed: u64, chunk: u64, samples: u64, case: &mut Case, stats: &mut Stats) {
         self.run_chunk_with(chunk_rng(seed, chunk), chunk_len(chunk, samples), case, stats);
@@ -176,7 +178,7 @@ impl Plan {
         // than the reconstruction (crash_core::agreement).
         case.options.agreement = AgreementOptions::off();
         let mut rec = Reconstruction::blank(case.mode);
-        let mut block = Block::new(self.outputs.len());
+        let mut block = Block::for_outputs(&self.outputs);
         let errors = self.model_errors.as_ref();
         for _ in 0..len {
             self.inputs.sample_into(&mut rng, case);
