@@ -24,6 +24,7 @@
 
 use crate::case::{Case, Mode, StiffnessSource, Vehicle};
 use crate::reconstruct::Reconstruction;
+use crate::trig;
 use crate::units::{Dimension, LengthKind, UnitSystem, DEGREE, MPH, POUND_FORCE};
 use crate::warning::Code;
 use crate::warning::Warning;
@@ -413,7 +414,7 @@ pub fn priors_with_stated(case: &Case) -> AgreementOptions {
 /// assert!((conditioning(0.0, 180.0 * DEGREE) - 57.30).abs() < 0.01);
 /// ```
 pub fn conditioning(course_1: f64, course_2: f64) -> f64 {
-    1.0 / (course_1 - course_2).sin().abs().max(DEGREE.sin())
+    1.0 / trig::sin(course_1 - course_2).abs().max(trig::sin(DEGREE))
 }
 
 /// Default k: a pair disagrees beyond 2 σ (about the two-sided 95 % limit

@@ -1,5 +1,6 @@
 //! Angles in the ground plane (SAE J670: clockwise positive seen from above).
 
+use crate::trig;
 use std::f64::consts::{PI, TAU};
 
 /// Wrap an angle into (−π, π].
@@ -25,7 +26,14 @@ pub fn wrap_positive(angle: f64) -> f64 {
     }
 }
 
-/// sin x and cos x together, as one call to the C library's `sincos`.
+/// sin x and cos x together, as one call to the C library's `sincos`: the
+/// platform's libm, not [`crate::trig::sin_cos`].
+///
+/// Kept on libm for the direction of ΔV from damage (ξ_Δ, 5.1) alone:
+/// crash-mc's model error moves 5.1 with this function, and its kernel
+/// oracle compares the kernel's sine and cosine of ξ_Δ with libm's; the
+/// three (here, [`crate::damage::approach_speed_from_damage`] and the
+/// kernel) switch to [`crate::trig::sin_cos`] together.
 ///
 /// `f64::sin_cos` is two calls (sin, then cos); the code generator fuses
 /// them into one `sincos` only when it sees both in one block, which the
@@ -44,7 +52,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 pub fn pol(x: f64, y: f64) -> (f64, f64) {
     // √(x² + y²) rather than `hypot`: speeds and distances are far from
     // overflow, and the library's hypot costs ten times as much (issue 10).
-    (norm(x, y), y.atan2(x))
+    (norm(x, y), trig::atan2(y, x))
 }
 
 /// The length of (x, y), [`pol`]'s first half.

@@ -7,6 +7,7 @@
 //! kilograms, speeds m/s, angles radians (SAE: clockwise positive seen from
 //! above), forces newtons, energies joules.
 
+use crate::trig;
 use serde::Serialize;
 use std::sync::OnceLock;
 
@@ -526,8 +527,11 @@ impl Damage {
         let Some(c) = &self.corner else { return n };
         let m = c.face.normal();
         let (w1, w2) = (self.width(), c.width());
-        let (x, y) = (w1 * n.cos() + w2 * m.cos(), w1 * n.sin() + w2 * m.sin());
-        y.atan2(x)
+        let (x, y) = (
+            w1 * trig::cos(n) + w2 * trig::cos(m),
+            w1 * trig::sin(n) + w2 * trig::sin(m),
+        );
+        trig::atan2(y, x)
     }
 
     /// Σ B L over the parts: the structure's stiffness across the damage

@@ -2,6 +2,7 @@
 //! crush (3.3), crush force (3.5) and the crush centroid.
 
 use crate::case::{CrushProfile, Face, Stiffness, Vehicle};
+use crate::trig;
 
 /// Crush energy over n trapezoidal segments of any widths.
 ///
@@ -83,7 +84,7 @@ pub struct ObliqueProfile {
 /// assert_eq!(oblique_profile(&inches(&[5.0]), &inches(&[0.0, 10.0]), 60f64.to_radians()), Err(1));
 /// ```
 pub fn oblique_profile(widths: &[f64], crush: &[f64], crush_angle: f64) -> Result<ObliqueProfile, usize> {
-    let (s, c) = crush_angle.sin_cos();
+    let (s, c) = trig::sin_cos(crush_angle);
     if c <= 1e-9 {
         return Err(1);
     }
@@ -115,7 +116,7 @@ pub fn oblique_crush_energy(
     crush: &[f64],
     crush_angle: f64,
 ) -> Result<f64, usize> {
-    oblique_crush_energy_from_trig(stiffness, widths, crush, crush_angle.sin_cos())
+    oblique_crush_energy_from_trig(stiffness, widths, crush, trig::sin_cos(crush_angle))
 }
 
 /// [`oblique_crush_energy`] with (sin, cos) ξ_c given (the fast path
@@ -169,7 +170,7 @@ pub fn mean_crush_measured(widths: &[f64], crush: &[f64]) -> f64 {
 /// Units: m, rad; returns m.
 /// Reference: Fonda, CRASH Revisited, eq. 3.3.
 pub fn mean_crush(widths: &[f64], crush: &[f64], crush_angle: f64) -> f64 {
-    mean_crush_measured(widths, crush) / crush_angle.cos()
+    mean_crush_measured(widths, crush) / trig::cos(crush_angle)
 }
 
 /// Crush force in the direction of crush.
@@ -201,7 +202,7 @@ pub fn mean_crush(widths: &[f64], crush: &[f64], crush_angle: f64) -> f64 {
 /// assert!((f / 47_276.4 - 1.0).abs() < 1e-5);
 /// ```
 pub fn crush_force(stiffness: Stiffness, widths: &[f64], crush: &[f64], crush_angle: f64) -> f64 {
-    crush_force_from_cos(stiffness, widths, crush, crush_angle.cos())
+    crush_force_from_cos(stiffness, widths, crush, trig::cos(crush_angle))
 }
 
 /// [`crush_force`] with cos ξ_c given (shared with 3.2 and 3.3 by the fast

@@ -3,6 +3,7 @@
 //! rate from damage (4.6), approach speeds from damage (5.1).
 
 use crate::case::ReboundFactor;
+use crate::trig;
 use crate::units::INCH;
 
 /// SMAC's restitution intercept ε0' = √(2 C0) with C0 = 0.064.
@@ -112,7 +113,7 @@ pub fn equivalent_energy(factored_crush_energies: f64, scraping: f64, rebound: f
 /// Reference: Fonda, CRASH Revisited, eq. 4.5a.
 pub fn lever_arm(centroid: (f64, f64), force_direction: f64) -> f64 {
     let (x, y) = centroid;
-    let (s, c) = force_direction.sin_cos();
+    let (s, c) = trig::sin_cos(force_direction);
     y * c - x * s
 }
 
@@ -231,7 +232,14 @@ pub fn centroid_closing_from_damage(restitution: f64, delta_v_1: f64, mass_ratio
 /// assert!(crosswise.abs() < 1e-12);
 /// ```
 pub fn approach_speed_from_damage(u_s: f64, nu_s: f64, nu_o: f64, delta_v: f64, xi_delta: f64) -> (f64, f64) {
-    approach_speed_from_trig(u_s, (nu_s - nu_o).sin_cos(), delta_v, xi_delta.sin_cos())
+    // ξ_Δ's sine and cosine by libm's `angle::sin_cos`, as crash-mc's model
+    // error moves this equation (see there); the other angle by `trig`.
+    approach_speed_from_trig(
+        u_s,
+        trig::sin_cos(nu_s - nu_o),
+        delta_v,
+        crate::angle::sin_cos(xi_delta),
+    )
 }
 
 /// [`approach_speed_from_damage`] with its sines and cosines given (the fast

@@ -17,6 +17,7 @@
 use crate::agreement::PairKind;
 use crate::case::Case;
 use crate::reconstruct::{Notes, Reconstruction};
+use crate::trig;
 use crate::uncertain::Target;
 use crate::units::{Dimension, KMH};
 use crate::warning::Code;
@@ -152,7 +153,7 @@ pub fn impact_speed_from_recorded(speed: f64, seconds_before_impact: f64, decele
 /// assert!((x + 25.980_762).abs() < 1e-6 && (y + 15.0).abs() < 1e-12);
 /// ```
 pub fn body_components(delta_v: f64, pdof: f64) -> (f64, f64) {
-    let (s, c) = pdof.sin_cos();
+    let (s, c) = trig::sin_cos(pdof);
     (-delta_v * c, -delta_v * s)
 }
 
@@ -550,7 +551,7 @@ fn surplus(case: &Case, rec: &Reconstruction, k: usize, r: &Recorder) -> Option<
     let m = 1 - k;
     let options = &case.options.agreement;
     let check = (!options.is_off()).then_some(()).and_then(|_| {
-        let lever = masses[k] / masses[m] * (courses[k] - courses[m]).sin().abs();
+        let lever = masses[k] / masses[m] * trig::sin(courses[k] - courses[m]).abs();
         let from_recorder = lever * recorder_sigma(case, Target::RecorderSpeed(k), known_speed);
         let site = options.tolerance(PairKind::ImpactSpeed).site.sigma(other_speed);
         judge_recorder(residual, site, 0.0, from_recorder, options.sigmas)

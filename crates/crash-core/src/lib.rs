@@ -191,6 +191,7 @@
 //! | [`format`](mod@format) | numbers written for people: significant digits, shortest exact form |
 //! | [`units`] | SI inside, US customary and metric at the edges: exact constants |
 //! | [`angle`] | wrapping, Cartesian to polar, clock directions |
+//! | [`trig`] | sin, cos, atan2 of our own: the same last bits on every platform and in SIMD lanes |
 //!
 //! # Example: a whole reconstruction
 //!
@@ -340,6 +341,7 @@ pub mod simulate;
 pub mod spin;
 pub mod stiffness;
 pub mod surface;
+pub mod trig;
 pub mod uncertain;
 pub mod units;
 pub mod warning;

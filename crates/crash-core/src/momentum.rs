@@ -2,6 +2,7 @@
 //! outputs built on it (eqs. 2.1–2.7).
 
 use crate::angle::{pol, wrap};
+use crate::trig;
 use std::f64::consts::PI;
 
 /// Impact speeds of both vehicles from conservation of linear momentum.
@@ -33,13 +34,13 @@ use std::f64::consts::PI;
 pub fn impact_speeds(separation: [(f64, f64); 2], approach_courses: [f64; 2], mass_ratio: f64) -> Option<(f64, f64)> {
     let [(u_s1, nu_s1), (u_s2, nu_s2)] = separation;
     let [nu_o1, nu_o2] = approach_courses;
-    let d = (nu_o1 - nu_o2).sin();
+    let d = trig::sin(nu_o1 - nu_o2);
     if d.abs() < 1e-12 {
         return None;
     }
     let sines = [
-        [(nu_s1 - nu_o1).sin(), (nu_s1 - nu_o2).sin()],
-        [(nu_s2 - nu_o1).sin(), (nu_s2 - nu_o2).sin()],
+        [trig::sin(nu_s1 - nu_o1), trig::sin(nu_s1 - nu_o2)],
+        [trig::sin(nu_s2 - nu_o1), trig::sin(nu_s2 - nu_o2)],
     ];
     Some(impact_speeds_from_sines([u_s1, u_s2], sines, d, mass_ratio))
 }
@@ -88,7 +89,7 @@ pub fn impact_speeds_from_sines(
 /// ```
 pub fn closing_velocity(u_o1: f64, nu_o1: f64, u_o2: f64, nu_o2: f64) -> (f64, f64) {
     // cos is even: cos(ν_o1 − ν_o2) = c
-    closing_velocity_from_trig(u_o1, u_o2, (nu_o2 - nu_o1).sin_cos())
+    closing_velocity_from_trig(u_o1, u_o2, trig::sin_cos(nu_o2 - nu_o1))
 }
 
 /// [`closing_velocity`] with (sin, cos)(ν_o2 − ν_o1) given: computed once
@@ -137,7 +138,7 @@ pub fn closing_speed_from_trig(u_o1: f64, u_o2: f64, (s, c): (f64, f64)) -> f64 
 /// assert!((pdof(0.0, xi) / DEGREE + 33.690_07).abs() < 1e-5);
 /// ```
 pub fn speed_change(u_s: f64, nu_s: f64, u_o: f64, nu_o: f64) -> (f64, f64) {
-    speed_change_from_trig(u_s, (nu_s - nu_o).sin_cos(), u_o)
+    speed_change_from_trig(u_s, trig::sin_cos(nu_s - nu_o), u_o)
 }
 
 /// [`speed_change`] with (sin, cos)(ν_s − ν_o) given (the fast path shares
@@ -211,7 +212,7 @@ pub fn peak_force(delta_v: f64, stiffness_b: f64, damage_width: f64, mass: f64) 
 /// Units: speeds in m/s, angles in rad, h in m, ψ̇ in rad/s; returns m/s.
 /// Reference: Fonda, CRASH Revisited, eq. 2.6 (one term).
 pub fn centroid_separation_term(u_s: f64, nu_s: f64, nu_o: f64, xi_delta: f64, h: f64, yaw_rate: f64) -> f64 {
-    centroid_separation_term_from_cos(u_s, (nu_s - (nu_o + xi_delta)).cos(), h, yaw_rate)
+    centroid_separation_term_from_cos(u_s, trig::cos(nu_s - (nu_o + xi_delta)), h, yaw_rate)
 }
 
 /// [`centroid_separation_term`] with cos(ν_s − (ν_o + ξ_Δ)) given (for
@@ -232,7 +233,7 @@ pub fn centroid_separation_term_from_cos(u_s: f64, cos_to_force_line: f64, h: f6
 /// Units: m/s, rad, m, rad/s; returns m/s.
 /// Reference: Fonda, CRASH Revisited, eq. 2.7 (one term of the denominator).
 pub fn centroid_approach_term(u_o: f64, xi_delta: f64, h: f64, approach_yaw_rate: f64) -> f64 {
-    u_o * xi_delta.cos() - h * approach_yaw_rate
+    u_o * trig::cos(xi_delta) - h * approach_yaw_rate
 }
 
 /// Coefficient of restitution from the trajectory data.
@@ -280,11 +281,11 @@ pub fn impact_speed_with_known(
 ) -> (f64, f64) {
     let (k, m) = (known.min(1), 1 - known.min(1));
     let [(u1, n1), (u2, n2)] = separation;
-    let px =
-        masses[0] * u1 * n1.cos() + masses[1] * u2 * n2.cos() - masses[k] * known_speed * approach_courses[k].cos();
-    let py =
-        masses[0] * u1 * n1.sin() + masses[1] * u2 * n2.sin() - masses[k] * known_speed * approach_courses[k].sin();
-    let (s, c) = approach_courses[m].sin_cos();
+    let px = masses[0] * u1 * trig::cos(n1) + masses[1] * u2 * trig::cos(n2)
+        - masses[k] * known_speed * trig::cos(approach_courses[k]);
+    let py = masses[0] * u1 * trig::sin(n1) + masses[1] * u2 * trig::sin(n2)
+        - masses[k] * known_speed * trig::sin(approach_courses[k]);
+    let (s, c) = trig::sin_cos(approach_courses[m]);
     ((px * c + py * s) / masses[m], (-px * s + py * c) / masses[m])
 }
 
@@ -333,11 +334,11 @@ pub fn speeds_with_known_and_course(
     let o = 1 - j;
     // The known momenta, over M_m: the other separation and −M_k U_k e_k.
     let (uo, no) = separation[o];
-    let cx = (masses[o] * uo * no.cos() - masses[k] * known_speed * approach_courses[k].cos()) / masses[m];
-    let cy = (masses[o] * uo * no.sin() - masses[k] * known_speed * approach_courses[k].sin()) / masses[m];
+    let cx = (masses[o] * uo * trig::cos(no) - masses[k] * known_speed * trig::cos(approach_courses[k])) / masses[m];
+    let cy = (masses[o] * uo * trig::sin(no) - masses[k] * known_speed * trig::sin(approach_courses[k])) / masses[m];
     let q = masses[j] / masses[m];
-    let (em_y, em_x) = approach_courses[m].sin_cos();
-    let (es_y, es_x) = separation[j].1.sin_cos();
+    let (em_y, em_x) = trig::sin_cos(approach_courses[m]);
+    let (es_y, es_x) = trig::sin_cos(separation[j].1);
     // Columns: U_m → e_m, U_s,j → −q e_s,j.
     let (bx, by) = (-q * es_x, -q * es_y);
     let det = em_x * by - em_y * bx;

@@ -15,6 +15,7 @@
 //! rotation splits it into the spin (s_s) and the final translation (s_f).
 
 use crate::angle::wrap;
+use crate::trig;
 
 /// Two points closer than this (m) are the same point: 1 µm.
 pub const SAME_POINT: f64 = 1e-6;
@@ -65,7 +66,7 @@ pub struct Pose {
 /// CRASH Revisited, Figure 1 (courses ν_o, ν_s).
 pub fn course(from: Point, to: Point) -> Option<f64> {
     let (dx, dy) = (to.x - from.x, to.y - from.y);
-    (dx.hypot(dy) >= SAME_POINT).then(|| dy.atan2(dx))
+    (dx.hypot(dy) >= SAME_POINT).then(|| trig::atan2(dy, dx))
 }
 
 /// Length of a polyline.

@@ -4,6 +4,7 @@
 use super::{heading, DamageResult, DamageVehicle, Notes, PdofSource, Separation, SiteResult};
 use crate::angle::wrap;
 use crate::case::{Case, CrushProfile, Damage, Mode, Oblique, ReboundFactor, Stiffness};
+use crate::trig;
 use crate::units::DEGREE;
 use crate::warning::Code;
 use crate::{crush, damage, momentum};
@@ -211,7 +212,7 @@ fn crush_of(
             )
         } else {
             match crush::oblique_crush_energy(p.stiffness, widths, crush, xi_r) {
-                Ok(e) => (e, 1.0, xi_r.cos()),
+                Ok(e) => (e, 1.0, trig::cos(xi_r)),
                 Err(j) => {
                     notes.warn(
                         Code::ObliqueProfileInvalid,
@@ -260,8 +261,8 @@ fn matching_contour(d: &Damage, other: &Damage, other_force: f64, crush_angle: f
         .collect();
     let shape: Vec<f64> = other.crush().iter().rev().cloned().collect();
     let mean_shape = crush::mean_crush_measured(&widths, &shape);
-    let cos = if crush_angle.cos() > 0.0 {
-        crush_angle.cos()
+    let cos = if trig::cos(crush_angle) > 0.0 {
+        trig::cos(crush_angle)
     } else {
         1.0
     };

@@ -34,6 +34,7 @@
 use super::{DamageResult, DamageVehicle, PdofSource, Reconstruction, Separation, SiteResult, SiteVehicle};
 use crate::angle::wrap;
 use crate::case::{Case, Damage, Mode, Oblique, ReboundFactor};
+use crate::trig;
 use crate::uncertain::Target;
 use crate::{crush, damage, momentum, spin};
 use std::f64::consts::PI;
@@ -151,11 +152,11 @@ impl Kernel {
         } else {
             let [v1, v2] = &case.vehicles;
             let (c1, c2) = (v1.approach_course, v2.approach_course);
-            let d = (c1 - c2).sin();
+            let d = trig::sin(c1 - c2);
             if axial(case) || d.abs() < 1e-12 {
                 return Err(Unsupported::Axial);
             }
-            Some((d, (c2 - c1).sin_cos()))
+            Some((d, trig::sin_cos(c2 - c1)))
         };
         let coulomb = (!varies(|t| matches!(t, Target::VehicleFriction)))
             .then(|| momentum::coulomb_limit(case.options.vehicle_friction));
@@ -201,16 +202,16 @@ impl Kernel {
         let (d, closing_trig) = match self.courses {
             Some(fixed) => fixed,
             None => {
-                let d = (c1 - c2).sin();
+                let d = trig::sin(c1 - c2);
                 if axial(case) || d.abs() < 1e-12 {
                     return None;
                 }
-                (d, (c2 - c1).sin_cos())
+                (d, trig::sin_cos(c2 - c1))
             }
         };
         // (sin, cos)(ν_s,i − ν_o,i): 2.1, 2.3 and 5.1 share them.
-        let own = [(nu_s1 - c1).sin_cos(), (nu_s2 - c2).sin_cos()];
-        let sines = [[own[0].0, (nu_s1 - c2).sin()], [(nu_s2 - c1).sin(), own[1].0]];
+        let own = [trig::sin_cos(nu_s1 - c1), trig::sin_cos(nu_s2 - c2)];
+        let sines = [[own[0].0, trig::sin(nu_s1 - c2)], [trig::sin(nu_s2 - c1), own[1].0]];
         let (u_o1, u_o2) = momentum::impact_speeds_from_sines([u_s1, u_s2], sines, d, r);
         let change_1 = momentum::speed_change_from_trig(u_s1, own[0], u_o1);
         if change_1.0 < super::site::NO_SPEED_CHANGE {
@@ -243,9 +244,9 @@ impl Kernel {
         // CRASH3's common-velocity check (`crash3_rejects`); cos(ν_s1 − e1)
         // is also vehicle 1's in 2.6.
         let e1 = c1 + changes[0].1;
-        let cos_11 = (nu_s1 - e1).cos();
+        let cos_11 = trig::cos(nu_s1 - e1);
         let check = case.mode == Mode::Crash3 || !self.skip.common_velocity_check;
-        let sep_cm = check.then(|| u_s1 * cos_11 - u_s2 * (nu_s2 - e1).cos());
+        let sep_cm = check.then(|| u_s1 * cos_11 - u_s2 * trig::cos(nu_s2 - e1));
         if case.mode == Mode::Crash3 && sep_cm.is_some_and(|x| x.abs() > case.options.common_velocity_limit) {
             return None;
         }
@@ -419,7 +420,8 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
             v.approach_yaw_rate,
         ));
         // No axial rounding: the courses are outside the axial limit here.
-        damage_direction_trig[i] = xi.sin_cos();
+        // libm's, as the model error's (`angle::sin_cos`).
+        damage_direction_trig[i] = crate::angle::sin_cos(xi);
         let (u_o, residual) = damage::approach_speed_from_trig(u_s, shared.own[i], dvs[i], damage_direction_trig[i]);
         o.impact_speed = Some(u_o);
         o.crosswise_residual = Some(residual);
@@ -469,7 +471,7 @@ fn vehicle_crush(
             1.0, // cos 0: the force as measured
         )
     } else {
-        let trig = xi_r.sin_cos();
+        let trig = trig::sin_cos(xi_r);
         match crush::oblique_crush_energy_from_trig(stiffness, widths, depths, trig) {
             Ok(e) => (e, 1.0, trig.1, trig.1),
             Err(_) => return None,

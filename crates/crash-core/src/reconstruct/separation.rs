@@ -3,6 +3,7 @@
 use super::{Notes, Separation};
 use crate::case::{Case, Mode};
 use crate::spin;
+use crate::trig;
 use crate::warning::Code;
 
 /// Separation state of both vehicles: run-out solution, U_s, ψ̇_s, ν_s
@@ -119,7 +120,10 @@ fn together(case: &Case, out: &mut [Separation; 2], notes: &mut Notes) {
         let v = &case.vehicles[i];
         super::located_centroid(case, i).map(|(x, y)| {
             let psi = super::heading(v);
-            (x * psi.cos() - y * psi.sin(), x * psi.sin() + y * psi.cos())
+            (
+                x * trig::cos(psi) - y * trig::sin(psi),
+                x * trig::sin(psi) + y * trig::cos(psi),
+            )
         })
     };
     // Mass centre of vehicle 2 relative to vehicle 1's: c1 (in space) − c2 (in space).

@@ -4,6 +4,7 @@
 use super::{Notes, Separation, SiteResult, SiteVehicle};
 use crate::angle::wrap;
 use crate::case::{Case, Mode};
+use crate::trig;
 use crate::units::DEGREE;
 use crate::warning::Code;
 use crate::{damage, momentum};
@@ -304,7 +305,7 @@ fn crash3_rejects(
 ) -> bool {
     let [(u_s1, nu_s1), (u_s2, nu_s2)] = separation;
     let e1 = force_space[0];
-    let sep_cm = u_s1 * (nu_s1 - e1).cos() - u_s2 * (nu_s2 - e1).cos();
+    let sep_cm = u_s1 * trig::cos(nu_s1 - e1) - u_s2 * trig::cos(nu_s2 - e1);
     rec.common_velocity_check = Some(sep_cm);
     if case.mode == Mode::Crash3 && sep_cm.abs() > case.options.common_velocity_limit {
         notes.warn(

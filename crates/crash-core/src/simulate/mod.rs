@@ -92,6 +92,7 @@ pub use inverse::{solve_separation, InverseError, InverseOptions, InverseSolutio
 
 use crate::case::Vehicle;
 use crate::scene::{Point, Pose};
+use crate::trig;
 use crate::units::{G, INCH};
 
 /// The allowance taken off the overall width for the track: 10 in
@@ -253,7 +254,7 @@ impl State {
     /// Units: m, rad, m/s, rad/s.
     /// Reference: EQUATIONS.md, Conventions (ν = ψ + β).
     pub fn at_separation(pose: Pose, speed: f64, course: f64, yaw_rate: f64) -> State {
-        let (sin, cos) = (course - pose.heading).sin_cos();
+        let (sin, cos) = trig::sin_cos(course - pose.heading);
         State {
             x: pose.at.x,
             y: pose.at.y,
@@ -272,7 +273,7 @@ impl State {
     /// ν = ψ + atan2(v, u), the direction of travel (rad); the heading
     /// when the vehicle does not move.
     pub fn course(&self) -> f64 {
-        self.heading + self.v.atan2(self.u)
+        self.heading + trig::atan2(self.v, self.u)
     }
 
     /// The mass centre and heading.
@@ -537,7 +538,7 @@ impl Model {
         let rear = 0.5 * weight * cos * body.front_axle / l;
         let (a, b, half) = (body.front_axle, body.rear_axle, 0.5 * body.track);
         let th = tyres.braking;
-        let (s, c) = tyres.steer.sin_cos();
+        let (s, c) = trig::sin_cos(tyres.steer);
         Model {
             mass: body.mass,
             inertia: body.yaw_inertia,
@@ -727,7 +728,7 @@ fn run(
     let model = Model::new(body, tyres, ground, o);
     let k = body.yaw_radius();
     let s = initial;
-    let (sin0, cos0) = s.heading.sin_cos();
+    let (sin0, cos0) = trig::sin_cos(s.heading);
     let mut y = [s.x, s.y, s.heading, s.u, s.v, s.yaw_rate, 0.0, 0.0, cos0, sin0];
     let initial_energy = model.energy(&y);
     // At rest: slower than the stop speed; or, on a grade, held in the
