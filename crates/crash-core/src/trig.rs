@@ -579,9 +579,9 @@ mod tests {
             assert_eq!(x.to_bits(), bits, "{x:e}");
         }
         // The rests of k·π/4: π/2's is Cephes' MOREBITS; the others scale.
-        assert_eq!(PIO2.1, 6.123_233_995_736_765_886_130e-17);
-        assert_eq!(PIO4.1, PIO2.1 / 2.0);
-        assert_eq!(PI.1, PIO2.1 * 2.0);
+        assert_eq!(PIO2.1.to_bits(), 6.123_233_995_736_765_886_130e-17f64.to_bits());
+        assert_eq!(PIO4.1.to_bits(), (PIO2.1 / 2.0).to_bits());
+        assert_eq!(PI.1.to_bits(), (PIO2.1 * 2.0).to_bits());
     }
 
     #[test]
