@@ -16,22 +16,20 @@
 //!
 //! - **sin, cos**: x = n·π/2 + r, n = x·2/π rounded to the nearest integer
 //!   (ties to even, by adding and subtracting 1.5·2⁵², exact), r by
-//!   Cody–Waite with π/2 in three parts of at most 33 significant bits
-//!   (fdlibm's `PIO2_1`, `PIO2_2`, `PIO2_3`) and a fourth for the rest:
-//!   n·part is exact for |n| < 2²⁰, the differences are summed exactly
-//!   (Knuth's two-sum), so r is known as a pair hi + lo to about 2⁻¹⁰⁰
-//!   absolutely. The polynomials on [−π/4, π/4] are fdlibm's
-//!   `__kernel_sin` and `__kernel_cos` (Sun Microsystems 1993, as in musl and
-//!   the Rust `libm` crate), which take the tail lo; the quadrant n mod 4
-//!   picks ±sin r or ±cos r by selects.
-//! - **atan2**: Cephes' `atan` (S. L. Moshier, Cephes Math Library 2.8,
-//!   `atan.c`): the ratio |y|/|x| reduced to t ∈ [−0.66, 0.66] from three
-//!   sectors (below 0.66, up to tan 3π/8, above), atan t = t + t·z·P(z)/Q(z)
-//!   with z = t², and the base angle added as k·π/4 in two parts. The left
-//!   half-plane is reduced in the same way (atan2(a, −b) = π − atan(a/b),
-//!   written as k·π/4 + atan of one ratio) so that no angle is subtracted
-//!   from π. IEEE 754's special cases (C99 F.9.1.4) are selected at the end.
-//!
+//!   fdlibm's `__rem_pio2` (Sun Microsystems 1993; musl
+//!   `src/math/__rem_pio2.c`), Cody–Waite with π/2 in parts of 33
+//!   significant bits (`PIO2_1`, `PIO2_2`, `PIO2_3`, each with its tail):
+//!   n·part is exact for |n| < 2²⁰, the first round gives r as a pair
+//!   hi + lo good to about 2⁻⁸⁵, and where r has cancelled (|r| < 2⁻¹⁵|x|,
+//!   < 2⁻⁴⁸|x|: x near a multiple of π/2) a second and a third round
+//!   carry it to 2⁻¹¹⁸ and 2⁻¹⁵¹. The polynomials on [−π/4, π/4] are
+//!   fdlibm's `__kernel_sin` and `__kernel_cos` (as in musl and the Rust
+//!   `libm` crate), which take the tail lo; the quadrant n mod 4 picks
+//!   ±sin r or ±cos r (the last two bits of n + 1.5·2⁵²). For |x| ≤ 0.78 (n = 0) the kernels take x
+//!   itself, which is what the reduction would give them.
+//! - A scalar takes the branches (a round that is not needed, the kernel
+//!   that is not picked, is not computed); lanes compute what any lane
+//!   needs and select. Each lane's value is the scalar's either way.
 //! # Range and accuracy
 //!
 //! - [`sin`], [`cos`], [`sin_cos`]: the reduction is exact for
@@ -41,9 +39,10 @@
 //!   library's. The program's angles are within a few turns.
 //! - [`atan2`], [`atan`]: every finite and infinite argument, except when
 //!   |x| + |y| overflows (both near `f64::MAX`), where the library is called.
-//! - Measured against glibc 2.x on x86-64 (`tests/trig.rs`, random inputs
-//!   over |x| ≤ 10⁴ and dense sweeps around the multiples of π/4): at most
-//!   1 ulp apart (see `docs/trig.md` for the figures).
+//! - Measured against glibc's libm on x86-64 (`tests/trig.rs`, random
+//!   inputs over |x| ≤ 10⁴, log-uniform down to 10⁻³⁰⁰, dense sweeps
+//!   around the multiples of π/4): sin and cos at most 1 ulp apart, atan2
+//!   at most 2 (`docs/trig.md`).
 //! - Exact values: sin(±0) = ±0, cos(±0) = 1, sin(−x) = −sin x and
 //!   cos(−x) = cos x bit for bit, [`sin_cos`]`(x)` = ([`sin`]`(x)`,
 //!   [`cos`]`(x)`) bit for bit, atan2 of zeros and infinities as C99 gives.
@@ -90,14 +89,34 @@ pub trait Lane:
     fn not(a: Self::Mask) -> Self::Mask;
     /// Any lane of the mask true.
     fn any(mask: Self::Mask) -> bool;
+    /// Every lane of the mask true.
+    fn all(mask: Self::Mask) -> bool;
     /// `if_true` in the lanes where `mask` holds, `if_false` elsewhere.
     fn select(mask: Self::Mask, if_true: Self, if_false: Self) -> Self;
+    /// `if_true()` in the lanes where `mask` holds, `if_false()` elsewhere.
+    /// A scalar evaluates only the one it takes; lanes evaluate both and
+    /// select (the same bits either way: each lane's value is the one the
+    /// scalar would compute).
+    fn pick(mask: Self::Mask, if_true: impl FnOnce() -> Self, if_false: impl FnOnce() -> Self) -> Self;
+    /// [`pick`](Lane::pick) for several values at once.
+    fn pick_n<const N: usize>(
+        mask: Self::Mask,
+        if_true: impl FnOnce() -> [Self; N],
+        if_false: impl FnOnce() -> [Self; N],
+    ) -> [Self; N];
+    /// `f()` in the lanes where `mask` holds, `base` elsewhere; `f` is not
+    /// evaluated where no lane needs it.
+    fn when<const N: usize>(mask: Self::Mask, base: [Self; N], f: impl FnOnce() -> [Self; N]) -> [Self; N];
     /// In the lanes where `mask` holds, `f` of those lanes of `args`;
     /// elsewhere `self`. The way out to the library for the arguments
     /// outside the documented ranges.
     fn patch(self, mask: Self::Mask, args: Self, f: impl Fn(f64) -> f64) -> Self;
     /// [`patch`](Lane::patch) for a function of two arguments.
     fn patch2(self, mask: Self::Mask, a: Self, b: Self, f: impl Fn(f64, f64) -> f64) -> Self;
+    /// The quadrant q = n mod 4 of `shifted` = n + 1.5·2⁵² (n a whole
+    /// number, |n| < 2⁵¹; its last two bits are q) as three masks: q odd,
+    /// q ∈ {2, 3} (sin negative), q ∈ {1, 2} (cos negative).
+    fn quadrant(shifted: Self) -> [Self::Mask; 3];
 }
 
 impl Lane for f64 {
@@ -152,11 +171,43 @@ impl Lane for f64 {
         mask
     }
     #[inline(always)]
+    fn all(mask: bool) -> bool {
+        mask
+    }
+    #[inline(always)]
     fn select(mask: bool, if_true: f64, if_false: f64) -> f64 {
         if mask {
             if_true
         } else {
             if_false
+        }
+    }
+    #[inline(always)]
+    fn pick(mask: bool, if_true: impl FnOnce() -> f64, if_false: impl FnOnce() -> f64) -> f64 {
+        if mask {
+            if_true()
+        } else {
+            if_false()
+        }
+    }
+    #[inline(always)]
+    fn pick_n<const N: usize>(
+        mask: bool,
+        if_true: impl FnOnce() -> [f64; N],
+        if_false: impl FnOnce() -> [f64; N],
+    ) -> [f64; N] {
+        if mask {
+            if_true()
+        } else {
+            if_false()
+        }
+    }
+    #[inline(always)]
+    fn when<const N: usize>(mask: bool, base: [f64; N], f: impl FnOnce() -> [f64; N]) -> [f64; N] {
+        if mask {
+            f()
+        } else {
+            base
         }
     }
     #[inline(always)]
@@ -174,6 +225,11 @@ impl Lane for f64 {
         } else {
             self
         }
+    }
+    #[inline(always)]
+    fn quadrant(shifted: f64) -> [bool; 3] {
+        let q = shifted.to_bits();
+        [q & 1 != 0, q & 2 != 0, q.wrapping_add(1) & 2 != 0]
     }
 }
 
@@ -228,8 +284,40 @@ impl Lane for wide::f64x4 {
         mask.any()
     }
     #[inline(always)]
+    fn all(mask: Self) -> bool {
+        mask.all()
+    }
+    #[inline(always)]
     fn select(mask: Self, if_true: Self, if_false: Self) -> Self {
         mask.select(if_true, if_false)
+    }
+    #[inline(always)]
+    fn pick(mask: Self, if_true: impl FnOnce() -> Self, if_false: impl FnOnce() -> Self) -> Self {
+        let [v] = Self::pick_n(mask, || [if_true()], || [if_false()]);
+        v
+    }
+    #[inline(always)]
+    fn pick_n<const N: usize>(
+        mask: Self,
+        if_true: impl FnOnce() -> [Self; N],
+        if_false: impl FnOnce() -> [Self; N],
+    ) -> [Self; N] {
+        if mask.all() {
+            return if_true();
+        }
+        if !mask.any() {
+            return if_false();
+        }
+        let (t, f) = (if_true(), if_false());
+        std::array::from_fn(|i| mask.select(t[i], f[i]))
+    }
+    #[inline(always)]
+    fn when<const N: usize>(mask: Self, base: [Self; N], f: impl FnOnce() -> [Self; N]) -> [Self; N] {
+        if !mask.any() {
+            return base;
+        }
+        let new = f();
+        std::array::from_fn(|i| mask.select(new[i], base[i]))
     }
     #[inline]
     fn patch(self, mask: Self, args: Self, f: impl Fn(f64) -> f64) -> Self {
@@ -257,6 +345,17 @@ impl Lane for wide::f64x4 {
         }
         wide::f64x4::from_array(out)
     }
+    #[inline(always)]
+    fn quadrant(shifted: Self) -> [Self; 3] {
+        let q = shifted.to_bits();
+        let (one, two) = (wide::u64x4::splat(1), wide::u64x4::splat(2));
+        [
+            (q & one).simd_eq(one),
+            (q & two).simd_eq(two),
+            ((q + one) & two).simd_eq(two),
+        ]
+        .map(wide::f64x4::from_bits)
+    }
 }
 
 /// The largest |x| that [`sin`], [`cos`] and [`sin_cos`] reduce exactly
@@ -274,9 +373,16 @@ const INV_PIO2: f64 = std::f64::consts::FRAC_2_PI;
 /// π/2 in parts (fdlibm's `e_rem_pio2.c`): the first 33 bits, the next 33
 /// bits, the next 33 bits, and the rest rounded.
 const PIO2_1: f64 = 1.570_796_326_734_125_614_17e+00; // 0x3FF921FB_54400000
+const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11; // 0x3DD0B461_1A626331
 const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11; // 0x3DD0B461_1A600000
+const PIO2_2T: f64 = 2.022_266_248_795_950_631_54e-21; // 0x3BA3198A_2E037073
 const PIO2_3: f64 = 2.022_266_248_711_166_455_80e-21; // 0x3BA3198A_2E000000
 const PIO2_3T: f64 = 8.478_427_660_368_899_569_97e-32; // 0x397B839A_252049C1
+/// 2⁻¹⁵ and 2⁻⁴⁸: a remainder below |x| times these has lost bits to
+/// cancellation, and takes the next round (fdlibm's exponent tests
+/// `ex − ey > 16`, `> 49`, with a margin).
+const ROUND_2: f64 = 3.051_757_812_5e-5;
+const ROUND_3: f64 = 3.552_713_678_800_501e-15;
 
 // fdlibm's __kernel_sin (k_sin.c, Sun Microsystems 1993; musl src/math/__sin.c):
 // sin x ≈ x + S1 x³ + … + S6 x¹³ on [−π/4, π/4], |error| < 2^−58.
@@ -296,40 +402,37 @@ const C4: f64 = -2.755_731_435_139_066_330_35e-07; // 0xBE927E4F_809C52AD
 const C5: f64 = 2.087_572_321_298_174_827_90e-09; // 0x3E21EE9E_BDB4B1C4
 const C6: f64 = -1.135_964_755_778_819_482_65e-11; // 0xBDA8FAE9_BE8838D4
 
-/// a − b = s + e exactly (Knuth's two-sum, no condition on the magnitudes).
+/// x = n·π/2 + (hi + lo): (hi, lo, n mod 4 as [`Lane::quadrant`]'s masks), hi + lo
+/// to about 2⁻⁸⁵ relative, more where the remainder cancels.
+/// fdlibm's `__rem_pio2` for |x| < 2²⁰·π/2 (musl `src/math/__rem_pio2.c`),
+/// with its second and third rounds where the remainder has cancelled.
 #[inline(always)]
-fn two_diff<L: Lane>(a: L, b: L) -> (L, L) {
-    let s = a - b;
-    let bb = s - a;
-    (s, (a - (s - bb)) - (b + bb))
-}
-
-/// a + b = s + e exactly (Knuth's two-sum).
-#[inline(always)]
-fn two_sum<L: Lane>(a: L, b: L) -> (L, L) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
-/// x = n·π/2 + (hi + lo): (hi, lo, n mod 4 as 0.0, 1.0, 2.0 or 3.0).
-/// Exact reduction for |x| ≤ [`REDUCTION_LIMIT`].
-#[inline(always)]
-fn reduce<L: Lane>(x: L) -> (L, L, L) {
+fn reduce<L: Lane>(x: L) -> (L, L, [L::Mask; 3]) {
     let to_int = L::splat(TO_INT);
-    let n = (x * L::splat(INV_PIO2) + to_int) - to_int;
+    let shifted = x * L::splat(INV_PIO2) + to_int;
+    let n = shifted - to_int;
     // Exact: n·PIO2_1 has at most 53 bits, and x and it are within a factor
     // of two of each other (Sterbenz) or n = 0.
-    let t = x - n * L::splat(PIO2_1);
-    let (s1, e1) = two_diff(t, n * L::splat(PIO2_2));
-    let (s2, e2) = two_diff(s1, n * L::splat(PIO2_3));
-    let tail = (e1 + e2) - n * L::splat(PIO2_3T);
-    let (hi, lo) = two_sum(s2, tail);
-    // n mod 4, exactly: n − 4·⌊n/4⌋.
-    let quarter = n * L::splat(0.25);
-    let rounded = (quarter + to_int) - to_int;
-    let floor = L::select(quarter.lt(rounded), rounded - L::splat(1.0), rounded);
-    (hi, lo, n - L::splat(4.0) * floor)
+    let r = x - n * L::splat(PIO2_1);
+    let w = n * L::splat(PIO2_1T);
+    let ax = x.abs();
+    let first = [r, w, r - w];
+    let round = |[t, _, _]: [L; 3], part: f64, tail: f64| {
+        let w = n * L::splat(part);
+        let r = t - w;
+        let w = n * L::splat(tail) - ((t - r) - w);
+        [r, w, r - w]
+    };
+    // The third round only where the second was taken (a lane that did not
+    // need the second cannot need the third: 2⁻⁴⁸ < 2⁻¹⁵).
+    let [r, w, hi] = L::when(first[2].abs().lt(ax * L::splat(ROUND_2)), first, || {
+        let second = round(first, PIO2_2, PIO2_2T);
+        L::when(second[2].abs().lt(ax * L::splat(ROUND_3)), second, || {
+            round(second, PIO2_3, PIO2_3T)
+        })
+    });
+    let lo = (r - hi) - w;
+    (hi, lo, L::quadrant(shifted))
 }
 
 /// fdlibm's `__kernel_sin(x, y, 1)`: sin(x + y) for |x + y| ≤ π/4, y the tail.
@@ -354,6 +457,17 @@ fn kernel_cos<L: Lane>(x: L, y: L) -> L {
     w + (((L::splat(1.0) - w) - hz) + (z * r - x * y))
 }
 
+/// Below this |x|, n = 0 (x·2/π < 0.4966): the reduction gives hi = x,
+/// lo = 0 and the first quadrant, so the kernels may take x directly (the
+/// same bits).
+const NO_REDUCTION: f64 = 0.78;
+
+/// Every lane within ±[`NO_REDUCTION`].
+#[inline(always)]
+fn all_small<L: Lane>(x: L) -> bool {
+    L::all(x.abs().le(L::splat(NO_REDUCTION)))
+}
+
 /// The lanes outside the exact reduction (NaN and ±∞ included).
 #[inline(always)]
 fn outside<L: Lane>(x: L) -> L::Mask {
@@ -363,36 +477,47 @@ fn outside<L: Lane>(x: L) -> L::Mask {
 /// sin x and cos x from the reduction: (sin, cos) in the quadrant of n.
 #[inline(always)]
 fn sin_cos_reduced<L: Lane>(x: L) -> (L, L) {
-    let (hi, lo, q) = reduce(x);
+    let (hi, lo, [odd, sin_negative, cos_negative]) = reduce(x);
     let (s, c) = (kernel_sin(hi, lo), kernel_cos(hi, lo));
     // q = 0: (s, c); 1: (c, −s); 2: (−s, −c); 3: (−c, s).
-    let odd = (q - L::splat(2.0)).abs().eq(L::splat(1.0));
-    let sin_negative = L::splat(1.5).lt(q);
-    let cos_negative = (q - L::splat(1.5)).abs().lt(L::splat(1.0));
-    let (sin, cos) = (L::select(odd, c, s), L::select(odd, s, c));
-    let sin = L::select(sin_negative, -sin, sin);
-    let cos = L::select(cos_negative, -cos, cos);
-    // sin(±0) = ±0 (the reduction's sums give +0 for −0).
-    (L::select(x.eq(L::splat(0.0)), x, sin), cos)
+    let [sin, cos] = L::pick_n(odd, || [c, s], || [s, c]);
+    (
+        L::pick(sin_negative, || -sin, || sin),
+        L::pick(cos_negative, || -cos, || cos),
+    )
 }
 
 /// sin x in every lane: [`sin`] of each lane, bit for bit.
 #[inline]
 pub fn sin_lanes<L: Lane>(x: L) -> L {
-    let (s, _) = sin_cos_reduced(x);
-    s.patch(outside(x), x, f64::sin)
+    if all_small(x) {
+        return kernel_sin(x, L::splat(0.0));
+    }
+    let (hi, lo, [odd, negative, _]) = reduce(x);
+    // q = 0: s, 1: c, 2: −s, 3: −c.
+    let sin = L::pick(odd, || kernel_cos(hi, lo), || kernel_sin(hi, lo));
+    L::pick(negative, || -sin, || sin).patch(outside(x), x, f64::sin)
 }
 
 /// cos x in every lane: [`cos`] of each lane, bit for bit.
 #[inline]
 pub fn cos_lanes<L: Lane>(x: L) -> L {
-    let (_, c) = sin_cos_reduced(x);
-    c.patch(outside(x), x, f64::cos)
+    if all_small(x) {
+        return kernel_cos(x, L::splat(0.0));
+    }
+    let (hi, lo, [odd, _, negative]) = reduce(x);
+    // q = 0: c, 1: −s, 2: −c, 3: s.
+    let cos = L::pick(odd, || kernel_sin(hi, lo), || kernel_cos(hi, lo));
+    L::pick(negative, || -cos, || cos).patch(outside(x), x, f64::cos)
 }
 
 /// (sin x, cos x) in every lane: [`sin_cos`] of each lane, bit for bit.
 #[inline]
 pub fn sin_cos_lanes<L: Lane>(x: L) -> (L, L) {
+    if all_small(x) {
+        let zero = L::splat(0.0);
+        return (kernel_sin(x, zero), kernel_cos(x, zero));
+    }
     let (s, c) = sin_cos_reduced(x);
     let out = outside(x);
     if L::any(out) {
@@ -440,8 +565,11 @@ pub fn atan2_lanes<L: Lane>(y: L, x: L) -> L {
     let (a, b) = (y.abs(), x.abs());
     // Both below 2⁻¹⁰⁰⁰: scaled by 2⁶⁰⁰ (exact) so that the sectors' products
     // T3P8·b and 0.66·b are not rounded as subnormals.
-    let scale = L::select((a + b).lt(L::splat(TINY)), L::splat(UNTINY), L::splat(1.0));
-    let (a, b) = (a * scale, b * scale);
+    let sum = a + b;
+    let [a, b, sum] = L::when(sum.lt(L::splat(TINY)), [a, b, sum], || {
+        let (a, b) = (a * L::splat(UNTINY), b * L::splat(UNTINY));
+        [a, b, a + b]
+    });
     let left = x.sign_negative();
     // The sectors of the angle θ of (b, a) in [0, π/2]: below atan 0.66,
     // above 3π/8, between.
@@ -449,34 +577,27 @@ pub fn atan2_lanes<L: Lane>(y: L, x: L) -> L {
     // (T3P8·b may overflow: a = ∞ is steep whatever b.)
     let steep = L::or((L::splat(T3P8) * b).lt(a), a.eq(inf));
     let flat = a.le(L::splat(0.66) * b);
-    let sum = a + b;
     // Right half-plane: θ = 0 + atan(a/b), π/4 + atan((a − b)/(a + b)),
     // π/2 + atan(−b/a). Left: π − θ = π + atan(−a/b),
     // 3π/4 + atan((b − a)/(a + b)), π/2 + atan(b/a).
-    let num = L::select(
-        steep,
-        L::select(left, b, -b),
-        L::select(flat, L::select(left, -a, a), L::select(left, b - a, a - b)),
-    );
-    let den = L::select(steep, a, L::select(flat, b, sum));
+    // [numerator, denominator, k·π/4, its rest].
     let zero = L::splat(0.0);
-    let base_hi = L::select(
+    let [num, den, base_hi, base_lo] = L::pick_n(
         steep,
-        L::splat(PIO2.0),
-        L::select(
-            flat,
-            L::select(left, L::splat(PI.0), zero),
-            L::select(left, L::splat(PI3O4.0), L::splat(PIO4.0)),
-        ),
-    );
-    let base_lo = L::select(
-        steep,
-        L::splat(PIO2.1),
-        L::select(
-            flat,
-            L::select(left, L::splat(PI.1), zero),
-            L::select(left, L::splat(PI3O4.1), L::splat(PIO4.1)),
-        ),
+        || [L::pick(left, || b, || -b), a, L::splat(PIO2.0), L::splat(PIO2.1)],
+        || {
+            L::pick_n(
+                flat,
+                || L::pick_n(left, || [-a, b, L::splat(PI.0), L::splat(PI.1)], || [a, b, zero, zero]),
+                || {
+                    L::pick_n(
+                        left,
+                        || [b - a, sum, L::splat(PI3O4.0), L::splat(PI3O4.1)],
+                        || [a - b, sum, L::splat(PIO4.0), L::splat(PIO4.1)],
+                    )
+                },
+            )
+        },
     );
     let t = num / den;
     let z = t * t;
@@ -484,14 +605,18 @@ pub fn atan2_lanes<L: Lane>(y: L, x: L) -> L {
     let q = ((((z + L::splat(Q0)) * z + L::splat(Q1)) * z + L::splat(Q2)) * z + L::splat(Q3)) * z + L::splat(Q4);
     let w = t * (z * p / q) + t;
     let theta = base_hi + (w + base_lo);
-    // Zeros and infinities (C99 F.9.1.4): atan2(±0, ±0) and atan2(±∞, ±∞).
+    // |x| + |y| is 0, ∞ or NaN only in the special cases (C99 F.9.1.4):
+    // atan2(±0, ±0), atan2(±∞, ±∞), a NaN, and |x| + |y| overflowing.
+    if !L::any(L::not(L::and(zero.lt(sum), sum.lt(inf)))) {
+        return L::select(y.sign_negative(), -theta, theta);
+    }
     let both_zero = sum.eq(zero);
     let both_inf = L::and(a.eq(inf), b.eq(inf));
     let theta = L::select(both_zero, L::select(left, L::splat(PI.0), zero), theta);
     let theta = L::select(both_inf, L::select(left, L::splat(PI3O4.0), L::splat(PIO4.0)), theta);
     let angle = L::select(y.sign_negative(), -theta, theta);
     let angle = L::select(L::or(x.is_nan(), y.is_nan()), x + y, angle);
-    // |x| + |y| overflowing (both near f64::MAX, neither infinite): the library.
+    // Both near f64::MAX, neither infinite: the library.
     let overflow = L::and(sum.eq(inf), L::and(a.lt(inf), b.lt(inf)));
     angle.patch2(overflow, y, x, f64::atan2)
 }
@@ -565,7 +690,11 @@ mod tests {
         let pairs = [
             (INV_PIO2, 0x3FE4_5F30_6DC9_C883u64),
             (PIO2_1, 0x3FF9_21FB_5440_0000),
+            (PIO2_1T, 0x3DD0_B461_1A62_6331),
             (PIO2_2, 0x3DD0_B461_1A60_0000),
+            (PIO2_2T, 0x3BA3_198A_2E03_7073),
+            (ROUND_2, 0x3F00_0000_0000_0000),
+            (ROUND_3, 0x3CF0_0000_0000_0000),
             (PIO2_3, 0x3BA3_198A_2E00_0000),
             (PIO2_3T, 0x397B_839A_2520_49C1),
             (S1, 0xBFC5_5555_5555_5549),

@@ -23,17 +23,22 @@ struct Worst {
     sin: (u64, f64),
     cos: (u64, f64),
     atan2: (u64, f64, f64),
-    /// How many values were compared, and how many differed at all.
-    compared: u64,
-    differ: u64,
+    /// Angles compared, and how many sines and cosines differed at all.
+    angles: u64,
+    sin_differ: u64,
+    cos_differ: u64,
+    /// Pairs compared, and how many arctangents differed at all.
+    ratios: u64,
+    atan2_differ: u64,
 }
 
 impl Worst {
     fn angle(&mut self, x: f64) {
         let (s, c) = sin_cos(x);
         let (ds, dc) = (ulps(s, x.sin()), ulps(c, x.cos()));
-        self.compared += 2;
-        self.differ += u64::from(ds > 0) + u64::from(dc > 0);
+        self.angles += 1;
+        self.sin_differ += u64::from(ds > 0);
+        self.cos_differ += u64::from(dc > 0);
         if ds > self.sin.0 {
             self.sin = (ds, x);
         }
@@ -43,8 +48,8 @@ impl Worst {
     }
     fn ratio(&mut self, y: f64, x: f64) {
         let d = ulps(atan2(y, x), y.atan2(x));
-        self.compared += 1;
-        self.differ += u64::from(d > 0);
+        self.ratios += 1;
+        self.atan2_differ += u64::from(d > 0);
         if d > self.atan2.0 {
             self.atan2 = (d, y, x);
         }
@@ -233,6 +238,25 @@ proptest! {
     ) {
         atan2_lanes_match_scalar(y, x)?;
     }
+}
+
+#[test]
+fn small_and_large_lanes_together_match_the_scalar() {
+    // One lane beyond 0.78 sends all four through the full reduction; the
+    // small lanes must come out as the scalar's shortcut gives them.
+    let mut rng = Mix(5);
+    for _ in 0..50_000 {
+        let small = [
+            0.78 * rng.unit(),
+            0.78 * rng.unit(),
+            1e-3 * rng.unit(),
+            0.779_999 * rng.unit().signum(),
+        ];
+        lanes_match_scalar(small).unwrap();
+        lanes_match_scalar([small[0], small[1], small[2], 3.0 * rng.unit()]).unwrap();
+        lanes_match_scalar([small[0], 100.0 * rng.unit(), small[2], small[3]]).unwrap();
+    }
+    lanes_match_scalar([0.78, -0.78, 0.780_000_000_000_001, -0.0]).unwrap();
 }
 
 #[test]
