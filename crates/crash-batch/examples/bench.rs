@@ -7,6 +7,7 @@
 //! cargo run --release -p crash-batch --example bench -- 1000000 --full      # site data and damage (sample::full_rows)
 //! cargo run --release -p crash-batch --example bench -- 1000000 --threads 1
 //! cargo run --release -p crash-batch --example bench -- 1000000 --write-only FILE   # write the input, do not run
+//! cargo run --release -p crash-batch --example bench -- --input IN.csv --output OUT.csv   # a given input; keep the output
 //! ```
 
 use std::time::Instant;
@@ -47,31 +48,37 @@ fn main() {
     let mut threads = None;
     let mut kind = "damage";
     let mut write_only = None;
+    let mut given_input = None;
+    let mut kept_output = None;
     while let Some(a) = args.next() {
         match a.as_str() {
             "--threads" => threads = args.next().and_then(|t| t.parse().ok()),
             "--a17" => kind = "a17",
             "--full" => kind = "full",
             "--write-only" => write_only = args.next(),
+            "--input" => given_input = args.next(),
+            "--output" => kept_output = args.next(),
             n => rows = n.replace('_', "").parse().expect("a row count"),
         }
     }
     let dir = std::env::temp_dir().join(format!("crash-batch-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a temporary directory");
-    let input = dir.join("input.csv");
-    let output = dir.join("output.csv");
+    let input = given_input.map_or_else(|| dir.join("input.csv"), std::path::PathBuf::from);
+    let output = kept_output.map_or_else(|| dir.join("output.csv"), std::path::PathBuf::from);
     let t = Instant::now();
-    let text = match kind {
-        "a17" => a17_rows(rows),
-        "full" => crash_batch::sample::full_rows(rows, 42),
-        _ => crash_batch::sample::damage_only_rows(rows, 42),
-    };
-    if let Some(path) = write_only {
-        std::fs::write(&path, text).expect("the input is written");
-        let _ = std::fs::remove_dir_all(&dir);
-        return;
+    if !input.exists() {
+        let text = match kind {
+            "a17" => a17_rows(rows),
+            "full" => crash_batch::sample::full_rows(rows, 42),
+            _ => crash_batch::sample::damage_only_rows(rows, 42),
+        };
+        if let Some(path) = write_only {
+            std::fs::write(&path, text).expect("the input is written");
+            let _ = std::fs::remove_dir_all(&dir);
+            return;
+        }
+        std::fs::write(&input, text).expect("the input is written");
     }
-    std::fs::write(&input, text).expect("the input is written");
     let generated = t.elapsed();
     let options = BatchOptions {
         threads,

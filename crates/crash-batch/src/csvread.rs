@@ -285,10 +285,33 @@ pub(crate) fn split_ends<'a>(out: &'a [u8], ends: &'a [usize]) -> impl Iterator<
 /// The fields of a plain record into `fields`.
 pub(crate) fn split_plain<'a>(record: &'a [u8], delimiter: u8, fields: &mut Vec<&'a [u8]>) {
     fields.clear();
-    // Fields are short: a plain loop beats a vector search per field.
+    // Eight bytes at a time (fields are short: a vector search per field,
+    // or memchr_iter's call per match, costs more): the delimiters of a
+    // word are the high bits of the bytes that are zero after the xor
+    // (exact, not the usual "has a zero byte" estimate, which can flag a
+    // byte after a zero).
+    const LOW: u64 = 0x7f7f_7f7f_7f7f_7f7f;
+    let pattern = u64::from_ne_bytes([delimiter; 8]);
     let mut start = 0;
-    for (i, &b) in record.iter().enumerate() {
+    let mut base = 0;
+    let mut words = record.chunks_exact(8);
+    for word in &mut words {
+        let mut w = [0u8; 8];
+        w.copy_from_slice(word);
+        let x = u64::from_le_bytes(w) ^ pattern;
+        // High bit set where the byte of x is zero.
+        let mut zero = !(((x & LOW) + LOW) | x | LOW);
+        while zero != 0 {
+            let i = base + (zero.trailing_zeros() / 8) as usize;
+            fields.push(&record[start..i]);
+            start = i + 1;
+            zero &= zero - 1;
+        }
+        base += 8;
+    }
+    for (k, &b) in words.remainder().iter().enumerate() {
         if b == delimiter {
+            let i = base + k;
             fields.push(&record[start..i]);
             start = i + 1;
         }
@@ -355,5 +378,21 @@ mod tests {
         assert_eq!(got[1].1, Kind::Unterminated);
         assert_eq!(got[1].0, 2);
         assert_eq!(got[2].2, ["2", "3"]);
+    }
+
+    #[test]
+    fn split_plain_splits_at_every_delimiter() {
+        let mut rng = crate::sample::Rng::new(5);
+        let alphabet = b",;\t a1.-\xff\x00\x80,,";
+        for _ in 0..20_000 {
+            let mut fields = Vec::new();
+            let len = rng.pick(70);
+            let record: Vec<u8> = (0..len).map(|_| alphabet[rng.pick(alphabet.len())]).collect();
+            for delimiter in [b',', b';', b'\t'] {
+                split_plain(&record, delimiter, &mut fields);
+                let want: Vec<&[u8]> = record.split(|&b| b == delimiter).collect();
+                assert_eq!(fields, want, "{record:?}");
+            }
+        }
     }
 }

@@ -97,8 +97,13 @@ fn fast(t: &[u8]) -> Option<f64> {
 pub(crate) struct Digits {
     digits: Option<u8>,
     ryu: ryu::Buffer,
-    out: [u8; 40],
+    /// The text is written at the front; the room after it lets the
+    /// copies below have a fixed length (no call to `memcpy`).
+    out: [u8; OUT],
 }
+
+/// Bytes of [`Digits`]'s buffer: a sign, 16 digits, a point and 16 zeros fit.
+const OUT: usize = 64;
 
 impl Digits {
     /// `digits`: 1–15 significant digits, or `None` for all (round trip).
@@ -106,7 +111,7 @@ impl Digits {
         Digits {
             digits: digits.map(|d| d.clamp(1, 15)),
             ryu: ryu::Buffer::new(),
-            out: [0; 40],
+            out: [0; OUT],
         }
     }
 
@@ -115,8 +120,47 @@ impl Digits {
         let Some(digits) = self.digits else {
             return self.ryu.format_finite(x).as_bytes();
         };
+        let n = self.text(x, digits);
+        &self.out[..n]
+    }
+
+    /// The text of a finite `x` and then `end`, appended to `bytes`.
+    #[inline]
+    pub(crate) fn write(&mut self, x: f64, end: u8, bytes: &mut Vec<u8>) {
+        let Some(digits) = self.digits else {
+            bytes.extend_from_slice(self.ryu.format_finite(x).as_bytes());
+            bytes.push(end);
+            return;
+        };
+        let n = self.text(x, digits);
+        self.out[n] = end;
+        // The whole buffer (a fixed length: two vector moves), then cut.
+        let at = bytes.len();
+        bytes.extend_from_slice(&self.out);
+        bytes.truncate(at + n + 1);
+    }
+
+    /// [`Digits::fixed`], its code made for 6 digits (the default) apart.
+    #[inline]
+    fn text(&mut self, x: f64, digits: u8) -> usize {
+        if digits == 6 {
+            self.fixed(x, 6)
+        } else {
+            self.fixed(x, digits)
+        }
+    }
+
+    /// The text of a finite `x` with `digits` significant digits at the
+    /// front of `out`: its length.
+    ///
+    /// The text is `m × 10^(e − n + 1)` for the n-digit integer m nearest
+    /// `|x| · 10^(n − 1 − e)`: in positional form (trailing zeros of the
+    /// fraction dropped) for 10⁻⁷ ≤ |x| < 10¹⁶, else with an exponent.
+    #[inline(always)]
+    fn fixed(&mut self, x: f64, digits: u8) -> usize {
         if x == 0.0 {
-            return b"0";
+            self.out[0] = b'0';
+            return 1;
         }
         let a = x.abs();
         // Decimal exponent e, 10^e ≤ a < 10^(e+1): from the binary
@@ -148,16 +192,75 @@ impl Digits {
         if !(-7..=15).contains(&e) {
             return self.exponent_form(x, digits);
         }
-        // m × 10^(e − n + 1): `fraction` digits after the point, trailing zeros dropped.
+        if m >= top || m < top / 10 {
+            // Not n digits after the second try (10^e misjudged by one).
+            return self.general(x, m, e, n);
+        }
+        // The n digits of m, then zeros.
+        let n = digits as usize;
+        let mut d = [b'0'; 32];
+        let mut j = n;
+        while j >= 2 {
+            j -= 2;
+            let k = (m % 100) as usize * 2;
+            m /= 100;
+            d[j] = PAIRS[k];
+            d[j + 1] = PAIRS[k + 1];
+        }
+        if j == 1 {
+            d[0] = b'0' + m as u8;
+        }
+        // Trailing zeros of the digits (fewer than n: the first is not 0).
+        let zeros = d[..n].iter().rev().take_while(|&&b| b == b'0').count();
+        let out = &mut self.out;
+        let mut p = 0;
+        if x < 0.0 {
+            out[0] = b'-';
+            p = 1;
+        }
+        let e = e as isize;
+        if e >= n as isize - 1 {
+            // An integer: the digits, then e − n + 1 zeros.
+            let e = e as usize;
+            out[p..p + 16].copy_from_slice(&d[..16]);
+            p += n;
+            out[p..p + 16].fill(b'0');
+            p + e + 1 - n
+        } else if e >= 0 {
+            // k integer digits, a point, the fraction's digits but its trailing zeros.
+            let k = e as usize + 1;
+            let fraction = n - k - zeros.min(n - k);
+            out[p..p + 16].copy_from_slice(&d[..16]);
+            p += k;
+            if fraction == 0 {
+                return p;
+            }
+            out[p] = b'.';
+            out[p + 1..p + 17].copy_from_slice(&d[k..k + 16]);
+            p + 1 + fraction
+        } else {
+            // 0.000ddd: −e − 1 zeros after the point.
+            out[p..p + 2].copy_from_slice(b"0.");
+            out[p + 2..p + 10].fill(b'0');
+            p += 2 + (-e - 1) as usize;
+            out[p..p + 16].copy_from_slice(&d[..16]);
+            p + n - zeros
+        }
+    }
+
+    /// m × 10^(e − n + 1) for any m (the digits written from the right,
+    /// then moved to the front): the rare case where m has not n digits.
+    #[cold]
+    fn general(&mut self, x: f64, mut m: u64, e: i32, n: i32) -> usize {
+        // `fraction` digits after the point, trailing zeros dropped.
         let mut fraction = n - 1 - e;
         while fraction > 0 && m.is_multiple_of(10) {
             m /= 10;
             fraction -= 1;
         }
-        // Written from the right into the last bytes of `out`.
         let out = &mut self.out;
         let mut p = out.len();
-        let two = |out: &mut [u8; 40], p: &mut usize, m: &mut u64| {
+        let two = |out: &mut [u8; OUT], p: &mut usize, m: &mut u64| {
             let d = (*m % 100) as usize * 2;
             *m /= 100;
             *p -= 2;
@@ -198,15 +301,18 @@ impl Digits {
             p -= 1;
             out[p] = b'-';
         }
-        &out[p..]
+        let len = out.len() - p;
+        out.copy_within(p.., 0);
+        len
     }
 
     /// Very large or small values: round through `format!` with an exponent.
-    fn exponent_form(&mut self, x: f64, digits: u8) -> &[u8] {
+    #[cold]
+    fn exponent_form(&mut self, x: f64, digits: u8) -> usize {
         let s = format!("{:.*e}", usize::from(digits - 1), x);
-        let n = s.len().min(self.out.len());
+        let n = s.len().min(self.out.len() - 1);
         self.out[..n].copy_from_slice(&s.as_bytes()[..n]);
-        &self.out[..n]
+        n
     }
 }
 
@@ -222,6 +328,128 @@ const SCALE: [f64; 47] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    // The formatter as it was before the fast path (the digits written
+    // from the right for every number): the reference of the output's text.
+    /// Writes doubles with a fixed number of significant digits, or (with
+    /// `None`) the shortest text that reads back to the same double.
+    struct Reference {
+        digits: Option<u8>,
+        ryu: ryu::Buffer,
+        out: [u8; 40],
+    }
+
+    impl Reference {
+        /// `digits`: 1–15 significant digits, or `None` for all (round trip).
+        fn new(digits: Option<u8>) -> Reference {
+            Reference {
+                digits: digits.map(|d| d.clamp(1, 15)),
+                ryu: ryu::Buffer::new(),
+                out: [0; 40],
+            }
+        }
+
+        /// The text of a finite `x`.
+        fn format(&mut self, x: f64) -> &[u8] {
+            let Some(digits) = self.digits else {
+                return self.ryu.format_finite(x).as_bytes();
+            };
+            if x == 0.0 {
+                return b"0";
+            }
+            let a = x.abs();
+            // Decimal exponent e, 10^e ≤ a < 10^(e+1): from the binary
+            // exponent (floor(e2 log10 2), 78913/2^18 ≈ log10 2), then one step.
+            let e2 = ((a.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+            let mut e = (e2 * 78913) >> 18;
+            if !(-8..=15).contains(&e) {
+                return self.exponent_form(x, digits);
+            }
+            if a >= SCALE[(e + 1 + SCALE_ZERO) as usize] {
+                e += 1;
+            }
+            let n = i32::from(digits);
+            let top = POW10_INT[digits as usize];
+            // m = a · 10^(n−1−e), rounded to an integer of n digits (positive
+            // and below 10^16: the plain conversion is exact enough).
+            let mut m = (a * SCALE[(n - 1 - e + SCALE_ZERO) as usize] + 0.5) as i64 as u64;
+            if m >= top {
+                // 9.999995 rounds up to 10.0000: one more integer digit.
+                m = (m + 5) / 10;
+                e += 1;
+            } else if m < top / 10 {
+                if e <= -8 {
+                    return self.exponent_form(x, digits);
+                }
+                e -= 1;
+                m = (a * SCALE[(n - 1 - e + SCALE_ZERO) as usize] + 0.5) as i64 as u64;
+            }
+            if !(-7..=15).contains(&e) {
+                return self.exponent_form(x, digits);
+            }
+            // m × 10^(e − n + 1): `fraction` digits after the point, trailing zeros dropped.
+            let mut fraction = n - 1 - e;
+            while fraction > 0 && m.is_multiple_of(10) {
+                m /= 10;
+                fraction -= 1;
+            }
+            // Written from the right into the last bytes of `out`.
+            let out = &mut self.out;
+            let mut p = out.len();
+            let two = |out: &mut [u8; 40], p: &mut usize, m: &mut u64| {
+                let d = (*m % 100) as usize * 2;
+                *m /= 100;
+                *p -= 2;
+                out[*p] = PAIRS[d];
+                out[*p + 1] = PAIRS[d + 1];
+            };
+            if fraction > 0 {
+                let mut left = fraction;
+                while left >= 2 {
+                    two(out, &mut p, &mut m);
+                    left -= 2;
+                }
+                if left == 1 {
+                    p -= 1;
+                    out[p] = b'0' + (m % 10) as u8;
+                    m /= 10;
+                }
+                p -= 1;
+                out[p] = b'.';
+                if m == 0 {
+                    p -= 1;
+                    out[p] = b'0';
+                }
+            } else {
+                for _ in 0..-fraction {
+                    p -= 1;
+                    out[p] = b'0';
+                }
+            }
+            while m >= 10 {
+                two(out, &mut p, &mut m);
+            }
+            if m > 0 {
+                p -= 1;
+                out[p] = b'0' + m as u8;
+            }
+            if x < 0.0 {
+                p -= 1;
+                out[p] = b'-';
+            }
+            &out[p..]
+        }
+
+        /// Very large or small values: round through `format!` with an exponent.
+        fn exponent_form(&mut self, x: f64, digits: u8) -> &[u8] {
+            let s = format!("{:.*e}", usize::from(digits - 1), x);
+            let n = s.len().min(self.out.len());
+            self.out[..n].copy_from_slice(&s.as_bytes()[..n]);
+            &self.out[..n]
+        }
+    }
+
+
 
     #[test]
     fn parse_matches_the_standard_library() {
@@ -309,6 +537,57 @@ mod tests {
             let ulp = 10f64.powf(want.abs().log10().floor() - 5.0);
             assert!((got - want).abs() <= 1.01 * ulp, "{x}: {got} vs {want}");
             assert!((got - x).abs() <= 0.51 * ulp + 1e-300, "{x}: {got}");
+        }
+    }
+
+    /// Values where the text changes form or rounding carries: powers of
+    /// ten and their neighbours, halfway cases, the edges of the
+    /// positional range.
+    fn awkward() -> Vec<f64> {
+        let mut out = vec![0.0, -0.0, 1.0, -1.0, 0.5, 9.5, 99.5, 0.1, 0.2, 0.3, 1.0 / 3.0, 2.0 / 3.0];
+        for k in -12..=18 {
+            let p = 10f64.powi(k);
+            for f in [1.0, 1.5, 2.5, 9.99999, 9.999995, 9.9999995, 9.99999999999, 0.99999999999, 1.00000001, 1.25] {
+                let x = p * f;
+                for y in [x, -x, f64::from_bits(x.to_bits() + 1), f64::from_bits(x.to_bits() - 1)] {
+                    out.push(y);
+                }
+            }
+        }
+        out.extend([f64::MAX, f64::MIN_POSITIVE, 5e-324, 1e300, -1e-300, 123456789012345678.0]);
+        out
+    }
+
+    #[test]
+    fn the_fast_path_writes_the_reference_text() {
+        let mut rng = crate::sample::Rng::new(11);
+        let mut values = awkward();
+        for _ in 0..300_000 {
+            // Every scale the columns see, and any bits at all.
+            values.push(rng.range(-1.0, 1.0) * 10f64.powf(rng.range(-10.0, 18.0)));
+            let bits = f64::from_bits(rng.next_u64());
+            if bits.is_finite() {
+                values.push(bits);
+            }
+            // Short decimals (as the inputs are, and their quotients).
+            let short = (rng.next_u64() % 2_000_000) as f64 / POW10[rng.pick(7)];
+            values.push(short);
+            values.push(short / 25.4);
+        }
+        for digits in [Some(6), None, Some(1), Some(2), Some(3), Some(5), Some(7), Some(10), Some(15)] {
+            let mut fast = Digits::new(digits);
+            let mut reference = Reference::new(digits);
+            let mut bytes = Vec::new();
+            for &x in &values {
+                let want = reference.format(x).to_vec();
+                assert_eq!(fast.format(x), &want[..], "{x:e} at {digits:?} digits");
+                bytes.clear();
+                bytes.extend_from_slice(b"ab");
+                fast.write(x, b',', &mut bytes);
+                assert_eq!(&bytes[2..bytes.len() - 1], &want[..], "{x:e} at {digits:?} digits");
+                assert_eq!(&bytes[..2], b"ab");
+                assert_eq!(bytes.last(), Some(&b','));
+            }
         }
     }
 }

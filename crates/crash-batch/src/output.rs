@@ -61,6 +61,10 @@ pub(crate) struct ResultColumn {
     pub(crate) source: Source,
     /// SI value of one output unit.
     factor: f64,
+    /// On the first of a vehicle's consecutive recorder columns: how many
+    /// there are (written blank at once when that vehicle has no recorder
+    /// result); else 0.
+    run: usize,
 }
 
 impl ResultColumn {
@@ -72,6 +76,17 @@ impl ResultColumn {
 }
 
 impl Source {
+    /// The vehicle of a recorder column (`recorder_checks`, `recorder_surplus`).
+    fn recorder_vehicle(&self) -> Option<usize> {
+        match *self {
+            Source::RecorderNumber(v, ..)
+            | Source::RecorderFlag(v, ..)
+            | Source::SurplusNumber(v, _)
+            | Source::SurplusFlag(v, _) => Some(v),
+            _ => None,
+        }
+    }
+
     /// Whether the column holds numbers (else text; the line is an integer).
     pub(crate) fn is_number(&self) -> bool {
         matches!(
@@ -121,6 +136,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
         name: "input_line".into(),
         source: Source::Line,
         factor: 1.0,
+        run: 0,
     }];
     for v in 0..2 {
         let prefix = format!("v{}_", v + 1);
@@ -129,6 +145,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
                 name: name(&prefix, f.group, f.key, system.symbol(f.dim, k)),
                 source: Source::Vehicle(v, f),
                 factor: system.factor(f.dim, k),
+                run: 0,
             });
         }
         // Issue 12: not in the catalogue's VEHICLE (docs/edr.md).
@@ -137,16 +154,19 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
             name: name(&prefix, f.group, f.key, system.symbol(f.dim, k)),
             source: Source::Vehicle(v, f),
             factor: system.factor(f.dim, k),
+            run: 0,
         });
         out.push(ResultColumn {
             name: format!("{prefix}pdof_source"),
             source: Source::PdofFrom(v),
             factor: 1.0,
+            run: 0,
         });
         out.push(ResultColumn {
             name: format!("{prefix}spin_method"),
             source: Source::SpinMethod(v),
             factor: 1.0,
+            run: 0,
         });
     }
     for f in CASE {
@@ -154,9 +174,26 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
             name: name("", f.group, f.key, system.symbol(f.dim, k)),
             source: Source::Case(f),
             factor: system.factor(f.dim, k),
+            run: 0,
         });
     }
     recorder_columns(system, &mut out);
+    // Each vehicle's recorder columns follow each other: their run's length
+    // on the first.
+    let mut i = 0;
+    while i < out.len() {
+        match out[i].source.recorder_vehicle() {
+            Some(v) => {
+                let n = out[i..]
+                    .iter()
+                    .take_while(|c| c.source.recorder_vehicle() == Some(v))
+                    .count();
+                out[i].run = n;
+                i += n;
+            }
+            None => i += 1,
+        }
+    }
     for (n, source) in [
         ("momentum_rejected", Source::MomentumRejected),
         ("warnings", Source::Warnings),
@@ -166,6 +203,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
             name: n.into(),
             source,
             factor: 1.0,
+            run: 0,
         });
     }
     out
@@ -193,6 +231,7 @@ fn recorder_columns(system: UnitSystem, out: &mut Vec<ResultColumn>) {
                     name: format!("v{n}_{}_{key}_{unit}", q.key()),
                     source: Source::RecorderNumber(v, q, get),
                     factor,
+                    run: 0,
                 });
             }
             for &(key, impact_only, get) in ROW_FLAGS {
@@ -203,6 +242,7 @@ fn recorder_columns(system: UnitSystem, out: &mut Vec<ResultColumn>) {
                     name: format!("v{n}_{}_{key}", q.key()),
                     source: Source::RecorderFlag(v, q, get),
                     factor: 1.0,
+                    run: 0,
                 });
             }
         }
@@ -211,6 +251,7 @@ fn recorder_columns(system: UnitSystem, out: &mut Vec<ResultColumn>) {
                 name: format!("v{n}_recorder_surplus_{key}_{unit}"),
                 source: Source::SurplusNumber(v, get),
                 factor,
+                run: 0,
             });
         }
         for &(key, get) in SURPLUS_FLAGS {
@@ -218,6 +259,7 @@ fn recorder_columns(system: UnitSystem, out: &mut Vec<ResultColumn>) {
                 name: format!("v{n}_recorder_surplus_{key}"),
                 source: Source::SurplusFlag(v, get),
                 factor: 1.0,
+                run: 0,
             });
         }
     }
@@ -285,6 +327,16 @@ pub(crate) trait Sink: Send {
     fn number(&mut self, x: Option<f64>);
     /// A text, or blank (`None`).
     fn text(&mut self, s: Option<&str>);
+    /// Blank fields for these columns (numbers or texts as they hold).
+    fn blanks(&mut self, columns: &[ResultColumn]) {
+        for c in columns {
+            if c.source.is_number() {
+                self.number(None);
+            } else {
+                self.text(None);
+            }
+        }
+    }
     /// The row is complete.
     fn end_row(&mut self);
 }
@@ -308,7 +360,25 @@ pub(crate) fn encode_results<S: Sink>(
             .and_then(|c: &RecorderCheck| c.rows.iter().find(|r| r.vehicle == v && r.quantity == q))
     };
     let surplus = |v: usize| check.as_ref().and_then(|c| c.surplus.iter().find(|s| s.known == v));
-    for c in columns {
+    // Whether vehicle v has any recorder result (else its recorder columns are all blank).
+    let recorded = |v: usize| {
+        check
+            .as_ref()
+            .is_some_and(|c| c.rows.iter().any(|r| r.vehicle == v) || c.surplus.iter().any(|s| s.known == v))
+    };
+    let mut i = 0;
+    while i < columns.len() {
+        let c = &columns[i];
+        if c.run > 0 {
+            if let Some(v) = c.source.recorder_vehicle() {
+                if !recorded(v) {
+                    sink.blanks(&columns[i..i + c.run]);
+                    i += c.run;
+                    continue;
+                }
+            }
+        }
+        i += 1;
         match c.source {
             Source::Line => sink.line(line),
             Source::Vehicle(v, f) => {
@@ -476,22 +546,29 @@ impl Sink for CsvSink {
         self.bytes.extend_from_slice(csv);
         self.bytes.push(b',');
     }
+    #[inline]
     fn line(&mut self, line: u64) {
         let s = self.integers.format(line);
         self.bytes.extend_from_slice(s.as_bytes());
         self.bytes.push(b',');
     }
+    #[inline]
     fn number(&mut self, x: Option<f64>) {
-        if let Some(x) = x {
-            self.bytes.extend_from_slice(self.numbers.format(x));
+        match x {
+            Some(x) => self.numbers.write(x, b',', &mut self.bytes),
+            None => self.bytes.push(b','),
         }
-        self.bytes.push(b',');
     }
+    #[inline]
     fn text(&mut self, s: Option<&str>) {
         if let Some(s) = s {
             self.escaped(s.as_bytes());
         }
         self.bytes.push(b',');
+    }
+    #[inline]
+    fn blanks(&mut self, columns: &[ResultColumn]) {
+        self.bytes.resize(self.bytes.len() + columns.len(), b',');
     }
     /// Every field is followed by a comma; the row's last becomes the line end.
     fn end_row(&mut self) {

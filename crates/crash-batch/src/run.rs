@@ -493,7 +493,7 @@ impl<'s> Engine<'s> {
             && delimiter == b','
             && fields.len() == n
             && memchr::memchr(b'\r', bytes).is_none()
-            && std::str::from_utf8(bytes).is_ok();
+            && (bytes.is_ascii() || std::str::from_utf8(bytes).is_ok());
         self.row(
             line,
             whole.then_some(bytes),
