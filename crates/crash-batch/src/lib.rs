@@ -24,6 +24,9 @@
 #![forbid(unsafe_code)]
 
 mod accuracy;
+/// The pieces of a row for the benchmarks.
+#[doc(hidden)]
+pub mod bench;
 mod columns;
 mod csvread;
 mod error;

@@ -52,12 +52,25 @@ const POW10_INT: [u64; 17] = [
 
 /// Decimal text (ASCII blanks around it allowed) to a double, exactly as
 /// `str::parse::<f64>` would give it; `None` when it is not a number.
+#[inline]
 pub(crate) fn parse(field: &[u8]) -> Option<f64> {
-    let t = field.trim_ascii();
-    fast(t).or_else(|| std::str::from_utf8(t).ok()?.parse::<f64>().ok())
+    // Trimmed only when a blank is at an end (the usual field has none).
+    let t = match (field.first(), field.last()) {
+        (Some(a), Some(b)) if !a.is_ascii_whitespace() && !b.is_ascii_whitespace() => field,
+        _ => field.trim_ascii(),
+    };
+    fast(t).or_else(|| slow(t))
+}
+
+/// Anything [`fast`] does not take: the standard library's parser.
+#[cold]
+#[inline(never)]
+fn slow(t: &[u8]) -> Option<f64> {
+    std::str::from_utf8(t).ok()?.parse::<f64>().ok()
 }
 
 /// `[+-]digits[.digits]` with at most 15 digits: m / 10^k, exact.
+#[inline]
 fn fast(t: &[u8]) -> Option<f64> {
     if t.len() > 17 {
         return None;
@@ -67,25 +80,41 @@ fn fast(t: &[u8]) -> Option<f64> {
         b'+' => (false, &t[1..]),
         _ => (false, t),
     };
+    // The integer digits, then (after a point) the fraction's.
     let mut mantissa: u64 = 0;
-    let mut point = usize::MAX;
-    for (i, &b) in digits.iter().enumerate() {
+    let mut i = 0;
+    while let Some(&b) = digits.get(i) {
         let d = b.wrapping_sub(b'0');
-        if d < 10 {
+        if d >= 10 {
+            break;
+        }
+        mantissa = mantissa * 10 + u64::from(d);
+        i += 1;
+    }
+    let mut fraction = 0;
+    if digits.get(i) == Some(&b'.') {
+        i += 1;
+        while let Some(&b) = digits.get(i) {
+            let d = b.wrapping_sub(b'0');
+            if d >= 10 {
+                break;
+            }
             mantissa = mantissa * 10 + u64::from(d);
-        } else if b == b'.' && point == usize::MAX {
-            point = i;
-        } else {
+            i += 1;
+            fraction += 1;
+        }
+        // The point is not a digit.
+        if i == 1 {
             return None;
         }
     }
-    let (count, fraction) = if point == usize::MAX {
-        (digits.len(), 0)
+    // Up to 15 digits (the point aside): the mantissa is below 2^53, exact as a double.
+    let count = if fraction > 0 || i > 0 && digits[i - 1] == b'.' {
+        i - 1
     } else {
-        (digits.len() - 1, digits.len() - 1 - point)
+        i
     };
-    // Up to 15 digits: the mantissa is below 2^53, exact as a double.
-    if count == 0 || count > 15 {
+    if i != digits.len() || count == 0 || count > 15 {
         return None;
     }
     let x = mantissa as f64 / POW10[fraction];
@@ -449,8 +478,6 @@ mod tests {
         }
     }
 
-
-
     #[test]
     fn parse_matches_the_standard_library() {
         for t in [
@@ -502,6 +529,20 @@ mod tests {
         }
     }
 
+    #[test]
+    fn parse_agrees_on_any_short_text() {
+        // Digits, points, signs, exponents and blanks in any order.
+        let alphabet = b"0123456789..--+e ";
+        let mut rng = crate::sample::Rng::new(9);
+        for _ in 0..300_000 {
+            let len = rng.pick(19);
+            let t: Vec<u8> = (0..len).map(|_| alphabet[rng.pick(alphabet.len())]).collect();
+            let text = std::str::from_utf8(&t).unwrap();
+            let want = text.trim_ascii().parse::<f64>().ok();
+            assert_eq!(parse(&t).map(f64::to_bits), want.map(f64::to_bits), "{text:?}");
+        }
+    }
+
     fn six(x: f64) -> String {
         let mut d = Digits::new(Some(6));
         String::from_utf8(d.format(x).to_vec()).unwrap()
@@ -544,17 +585,48 @@ mod tests {
     /// ten and their neighbours, halfway cases, the edges of the
     /// positional range.
     fn awkward() -> Vec<f64> {
-        let mut out = vec![0.0, -0.0, 1.0, -1.0, 0.5, 9.5, 99.5, 0.1, 0.2, 0.3, 1.0 / 3.0, 2.0 / 3.0];
+        let mut out = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            9.5,
+            99.5,
+            0.1,
+            0.2,
+            0.3,
+            1.0 / 3.0,
+            2.0 / 3.0,
+        ];
         for k in -12..=18 {
             let p = 10f64.powi(k);
-            for f in [1.0, 1.5, 2.5, 9.99999, 9.999995, 9.9999995, 9.99999999999, 0.99999999999, 1.00000001, 1.25] {
+            for f in [
+                1.0,
+                1.5,
+                2.5,
+                9.99999,
+                9.999995,
+                9.9999995,
+                9.99999999999,
+                0.99999999999,
+                1.00000001,
+                1.25,
+            ] {
                 let x = p * f;
                 for y in [x, -x, f64::from_bits(x.to_bits() + 1), f64::from_bits(x.to_bits() - 1)] {
                     out.push(y);
                 }
             }
         }
-        out.extend([f64::MAX, f64::MIN_POSITIVE, 5e-324, 1e300, -1e-300, 123456789012345678.0]);
+        out.extend([
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            5e-324,
+            1e300,
+            -1e-300,
+            123456789012345678.0,
+        ]);
         out
     }
 
@@ -574,7 +646,17 @@ mod tests {
             values.push(short);
             values.push(short / 25.4);
         }
-        for digits in [Some(6), None, Some(1), Some(2), Some(3), Some(5), Some(7), Some(10), Some(15)] {
+        for digits in [
+            Some(6),
+            None,
+            Some(1),
+            Some(2),
+            Some(3),
+            Some(5),
+            Some(7),
+            Some(10),
+            Some(15),
+        ] {
             let mut fast = Digits::new(digits);
             let mut reference = Reference::new(digits);
             let mut bytes = Vec::new();

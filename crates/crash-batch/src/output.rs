@@ -367,26 +367,27 @@ pub(crate) fn encode_results<S: Sink>(
             .is_some_and(|c| c.rows.iter().any(|r| r.vehicle == v) || c.surplus.iter().any(|s| s.known == v))
     };
     let mut i = 0;
-    while i < columns.len() {
-        let c = &columns[i];
-        if c.run > 0 {
-            if let Some(v) = c.source.recorder_vehicle() {
-                if !recorded(v) {
-                    sink.blanks(&columns[i..i + c.run]);
-                    i += c.run;
-                    continue;
-                }
-            }
-        }
+    while let Some(c) = columns.get(i) {
         i += 1;
         match c.source {
+            // The first of a vehicle's recorder columns, when it has no
+            // recorder result: all its recorder columns blank at once.
+            Source::RecorderNumber(v, ..)
+            | Source::RecorderFlag(v, ..)
+            | Source::SurplusNumber(v, _)
+            | Source::SurplusFlag(v, _)
+                if c.run > 0 && !recorded(v) =>
+            {
+                sink.blanks(&columns[i - 1..i - 1 + c.run]);
+                i += c.run - 1;
+            }
             Source::Line => sink.line(line),
             Source::Vehicle(v, f) => {
-                let x = rec.and_then(|r| f.value(r, v)).map(|x| x / c.factor);
+                let x = rec.and_then(|r| (f.get)(r, v)).map(|x| x / c.factor);
                 sink.number(x.filter(|x| x.is_finite()).map(denoise));
             }
             Source::Case(f) => {
-                let x = rec.and_then(|r| f.value(r)).map(|x| x / c.factor);
+                let x = rec.and_then(|r| (f.get)(r)).map(|x| x / c.factor);
                 sink.number(x.filter(|x| x.is_finite()).map(denoise));
             }
             Source::PdofFrom(v) => sink.text(rec.and_then(|r| r.damage.vehicles[v].pdof_source).map(pdof_source)),

@@ -153,6 +153,7 @@ fn not_utf8(schema: &Schema, i: usize, field: &[u8], line: u64) -> RowError {
 
 /// Read the fields of a row into their quantities (SI), with the errors of
 /// single fields (not a number, NaN, a column given twice).
+#[inline]
 pub(crate) fn read_values<'a>(
     schema: &Schema,
     field_of: impl Fn(usize) -> Field<'a>,

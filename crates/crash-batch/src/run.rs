@@ -419,7 +419,7 @@ impl<'s> Engine<'s> {
         stats.row(&s.errors, rec);
     }
 
-    fn csv_row<'a, S: Sink>(
+    pub(crate) fn csv_row<'a, S: Sink>(
         &self,
         data: &'a [u8],
         record: &crate::csvread::Record,
