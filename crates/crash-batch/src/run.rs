@@ -419,7 +419,7 @@ impl<'s> Engine<'s> {
         stats.row(&s.errors, rec);
     }
 
-    fn csv_row<'a, S: Sink>(
+    pub(crate) fn csv_row<'a, S: Sink>(
         &self,
         data: &'a [u8],
         record: &crate::csvread::Record,
@@ -493,7 +493,7 @@ impl<'s> Engine<'s> {
             && delimiter == b','
             && fields.len() == n
             && memchr::memchr(b'\r', bytes).is_none()
-            && std::str::from_utf8(bytes).is_ok();
+            && (bytes.is_ascii() || std::str::from_utf8(bytes).is_ok());
         self.row(
             line,
             whole.then_some(bytes),
