@@ -26,22 +26,15 @@ pub fn wrap_positive(angle: f64) -> f64 {
     }
 }
 
-/// sin x and cos x together, as one call to the C library's `sincos`: the
-/// platform's libm, not [`crate::trig::sin_cos`].
+/// sin x and cos x together: [`crate::trig::sin_cos`], the program's own
+/// trigonometry (the same bits on every platform and in SIMD lanes).
 ///
-/// Kept on libm for the direction of ΔV from damage (ξ_Δ, 5.1) alone:
-/// crash-mc's model error moves 5.1 with this function, and its kernel
-/// oracle compares the kernel's sine and cosine of ξ_Δ with libm's; the
-/// three (here, [`crate::damage::approach_speed_from_damage`] and the
-/// kernel) switch to [`crate::trig::sin_cos`] together.
-///
-/// `f64::sin_cos` is two calls (sin, then cos); the code generator fuses
-/// them into one `sincos` only when it sees both in one block, which the
-/// callers' branches often prevent. Kept out of line so that it always
-/// sees them together: about half the cost of the two (issue 10).
-#[inline(never)]
+/// Kept as the name that the direction of ΔV from damage (ξ_Δ, 5.1), the
+/// kernel and crash-mc's model error call, so that the three share one
+/// function (the kernel oracle compares their sines and cosines bit for bit).
+#[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    (x.sin(), x.cos())
+    crate::trig::sin_cos(x)
 }
 
 /// Cartesian to polar: Pol[x, y] = (√(x² + y²), atan2(y, x)).

@@ -232,8 +232,8 @@ pub fn centroid_closing_from_damage(restitution: f64, delta_v_1: f64, mass_ratio
 /// assert!(crosswise.abs() < 1e-12);
 /// ```
 pub fn approach_speed_from_damage(u_s: f64, nu_s: f64, nu_o: f64, delta_v: f64, xi_delta: f64) -> (f64, f64) {
-    // ξ_Δ's sine and cosine by libm's `angle::sin_cos`, as crash-mc's model
-    // error moves this equation (see there); the other angle by `trig`.
+    // ξ_Δ's sine and cosine by `angle::sin_cos`, the function crash-mc's
+    // model error moves this equation with.
     approach_speed_from_trig(
         u_s,
         trig::sin_cos(nu_s - nu_o),

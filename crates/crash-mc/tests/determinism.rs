@@ -4,6 +4,7 @@
 
 mod common;
 
+use crash_core::agreement::AgreementOptions;
 use crash_core::reconstruct::reconstruct;
 use crash_mc::mc::{chunk_len, chunk_rng, chunks, Plan, CHUNK};
 use crash_mc::{run, McOptions};
@@ -41,6 +42,11 @@ fn parallel_sampler_equals_a_plain_loop_bit_for_bit() {
     // from its own generator, added to the total in chunk order.
     let plan = Plan::new(&case, &options(1)).unwrap();
     let mut work = case.clone();
+    // As the run does (Plan::run_chunk_with): no sample's pairs are judged,
+    // so a sample with no value is explained by the same warnings (an
+    // output that is always missing would otherwise list `pairs_disagree`
+    // in the loop's reasons and not in the run's).
+    work.options.agreement = AgreementOptions::off();
     let mut total = plan.stats();
     for c in 0..chunks(SAMPLES) {
         let mut rng = chunk_rng(SEED, c);

@@ -153,7 +153,7 @@ fn compare(name: &str, base: &Case, varying: &[Target], skip: Skip, n: usize, se
                 let xi = full.damage.vehicles[i].delta_v_direction.unwrap();
                 assert_eq!(
                     format!("{:?}", extras.damage_direction_trig[i]),
-                    format!("{:?}", xi.sin_cos())
+                    format!("{:?}", crash_core::trig::sin_cos(xi))
                 );
             }
             if skip.closing_directions {

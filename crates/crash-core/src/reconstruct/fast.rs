@@ -82,7 +82,7 @@ impl std::fmt::Display for Unsupported {
 }
 
 /// Outputs a sampler does not read, which the kernel then leaves out
-/// (`None`): each costs a libm call or two a sample.
+/// (`None`): each costs a trigonometric call or two a sample.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Skip {
     /// ξ_Δo of both branches (`site.closing_direction`,
@@ -420,7 +420,7 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
             v.approach_yaw_rate,
         ));
         // No axial rounding: the courses are outside the axial limit here.
-        // libm's, as the model error's (`angle::sin_cos`).
+        // The model error's function (`angle::sin_cos`).
         damage_direction_trig[i] = crate::angle::sin_cos(xi);
         let (u_o, residual) = damage::approach_speed_from_trig(u_s, shared.own[i], dvs[i], damage_direction_trig[i]);
         o.impact_speed = Some(u_o);
