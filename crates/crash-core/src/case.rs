@@ -461,6 +461,31 @@ impl std::fmt::Display for ProfileError {
 
 impl std::error::Error for ProfileError {}
 
+/// The width, crush depths and segment widths of a damage or a damage part,
+/// read from its `profile` (one definition for [`Damage`] and
+/// [`DamagePart`]; the three strings are the methods' documentation).
+macro_rules! profile_accessors {
+    ($width:literal, $crush:literal, $segments:literal $(,)?) => {
+        #[doc = $width]
+        #[inline]
+        pub fn width(&self) -> f64 {
+            self.profile.width()
+        }
+
+        #[doc = $crush]
+        #[inline]
+        pub fn crush(&self) -> &[f64] {
+            self.profile.depths()
+        }
+
+        #[doc = $segments]
+        #[inline]
+        pub fn segment_widths(&self) -> &[f64] {
+            self.profile.segment_widths()
+        }
+    };
+}
+
 impl Damage {
     /// A damage on `face` with crush depths over segments, checked: n + 1
     /// depths over n widths (the crush functions pair them one to one), the
@@ -498,24 +523,10 @@ impl Damage {
         Ok(Damage::on(face, CrushProfile::even(width, crush)?, stiffness))
     }
 
-    /// L, damage width (m): the sum of the segment widths when crush was
-    /// measured ([`CrushProfile::width`]).
-    #[inline]
-    pub fn width(&self) -> f64 {
-        self.profile.width()
-    }
-
-    /// Crush depths C_0 … C_n (m), clockwise seen from above; empty when
-    /// none was measured.
-    #[inline]
-    pub fn crush(&self) -> &[f64] {
-        self.profile.depths()
-    }
-
-    /// w_j, the widths of the n segments between crush points (m).
-    #[inline]
-    pub fn segment_widths(&self) -> &[f64] {
-        self.profile.segment_widths()
+    profile_accessors! {
+        "L, damage width (m): the sum of the segment widths when crush was measured ([`CrushProfile::width`]).",
+        "Crush depths C_0 … C_n (m), clockwise seen from above; empty when none was measured.",
+        "w_j, the widths of the n segments between crush points (m).",
     }
 
     /// ξ_n, the outward normal of the developed damaged surface (rad): the
@@ -579,22 +590,10 @@ pub struct DamagePart {
 }
 
 impl DamagePart {
-    /// Width of this part along its face (m).
-    #[inline]
-    pub fn width(&self) -> f64 {
-        self.profile.width()
-    }
-
-    /// Crush depths (m), clockwise seen from above.
-    #[inline]
-    pub fn crush(&self) -> &[f64] {
-        self.profile.depths()
-    }
-
-    /// Segment widths (m).
-    #[inline]
-    pub fn segment_widths(&self) -> &[f64] {
-        self.profile.segment_widths()
+    profile_accessors! {
+        "Width of this part along its face (m).",
+        "Crush depths (m), clockwise seen from above.",
+        "Segment widths (m).",
     }
 }
 

@@ -654,6 +654,12 @@ enum Caps {
     Above,
 }
 
+/// The `known` run-outs, then `n` × [`scale`] random ones ([`random_runout`]).
+fn runouts(g: &mut Gen, known: &[SpinIn], n: u64, caps: Caps) -> Vec<SpinIn> {
+    let random = (0..n * scale()).map(|_| random_runout(g, caps));
+    known.iter().copied().chain(random).collect()
+}
+
 /// Random run-outs over the whole accepted range.
 fn random_runout(g: &mut Gen, caps: Caps) -> SpinIn {
     // ψ_s: uniform or log-uniform over 0.5°–720°, either sign; 2 % exactly 0.
@@ -770,12 +776,7 @@ fn run_revised(test: &'static str, seed: u64, inputs: &[SpinIn]) -> Checker {
 #[test]
 fn revised_spin_matches_the_plain_iteration() {
     let mut g = Gen::new("revised_spin", 0x5eed_0001);
-    let n = 40_000 * scale();
-    let inputs: Vec<SpinIn> = REVISED_REGRESSIONS
-        .iter()
-        .copied()
-        .chain((0..n).map(|_| random_runout(&mut g, Caps::Paper)))
-        .collect();
+    let inputs = runouts(&mut g, REVISED_REGRESSIONS, 40_000, Caps::Paper);
     run_revised("revised_spin", g.seed, &inputs).finish();
 }
 
@@ -928,12 +929,7 @@ fn regression_cap_above_paper_lands_on_the_cap() {
 #[ignore = "outside the accepted range: options.rho_cap > 0.30 is refused by the case layer since this finding (several fixed points; see REVISED_ABOVE_CAP)"]
 fn revised_spin_above_the_paper_cap_matches_the_plain_iteration() {
     let mut g = Gen::new("revised_spin_above_cap", 0x5eed_000c);
-    let n = 10_000 * scale();
-    let inputs: Vec<SpinIn> = REVISED_ABOVE_CAP
-        .iter()
-        .copied()
-        .chain((0..n).map(|_| random_runout(&mut g, Caps::Above)))
-        .collect();
+    let inputs = runouts(&mut g, REVISED_ABOVE_CAP, 10_000, Caps::Above);
     let c = run_revised("revised_spin_above_cap", g.seed, &inputs);
     let mut bins = [(0u64, 0u64); 7];
     // Tally by cap for the report (re-run per case is cheap).

@@ -176,6 +176,43 @@ pub fn path_of(target: Target, units: UnitSystem) -> String {
     }
 }
 
+/// Every numeric input of vehicle `i` (0-based) a case file can make
+/// uncertain, the recorder's excepted, in the order of the vehicle's table:
+/// one crush depth a measured point of its damage. Whether `case` has a
+/// value for each is [`Target::get`]'s to say.
+pub fn vehicle_inputs(case: &Case, i: usize) -> Vec<Target> {
+    use Target::*;
+    let points = case.vehicles[i].damage.as_ref().map_or(0, |d| d.crush().len());
+    let mut list = vec![
+        Mass(i),
+        FrontAxle(i),
+        RearAxle(i),
+        YawRadius(i),
+        ApproachCourse(i),
+        ApproachSideslip(i),
+        ApproachYawRate(i),
+        SeparationCourse(i),
+        SeparationSpeed(i),
+        SeparationYawRate(i),
+        SpinAngle(i),
+        SpinDistance(i),
+        FinalDistance(i),
+        Friction(i),
+        Braking(i),
+        DamageWidth(i),
+    ];
+    list.extend((0..points).map(|k| Crush(i, k)));
+    list.extend([
+        DamageOffset(i),
+        Pdof(i),
+        StiffnessA(i),
+        StiffnessB(i),
+        StiffnessG(i),
+        Scrape(i),
+    ]);
+    list
+}
+
 /// Every numeric input the case has (a fixed object's excepted), each as a
 /// normal of its typical measurement uncertainty around the case's value,
 /// cut to the input's bounds: the catalogue the drivers of a case without
@@ -187,27 +224,9 @@ pub fn typical_uncertainties(case: &Case) -> Vec<Uncertain> {
         if v.fixed {
             continue;
         }
-        targets.extend([
-            Mass(i),
-            FrontAxle(i),
-            RearAxle(i),
-            YawRadius(i),
-            ApproachCourse(i),
-            ApproachSideslip(i),
-            SeparationCourse(i),
-            SeparationSpeed(i),
-            SeparationYawRate(i),
-            SpinAngle(i),
-            SpinDistance(i),
-            FinalDistance(i),
-            Friction(i),
-            Braking(i),
-            DamageWidth(i),
-        ]);
-        if let Some(d) = &v.damage {
-            targets.extend((0..d.crush().len()).map(|k| Crush(i, k)));
-        }
-        targets.extend([DamageOffset(i), Pdof(i), StiffnessA(i), StiffnessB(i), Scrape(i)]);
+        // The approach yaw rate and G are listed but have no typical
+        // uncertainty (`typical`): they are not varied.
+        targets.extend(vehicle_inputs(case, i));
     }
     targets.extend([VehicleFriction, Restitution]);
     targets

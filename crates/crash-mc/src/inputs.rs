@@ -37,17 +37,36 @@ enum Sampler {
         min: f64,
         max: f64,
     },
-    /// Normal by inverse CDF; the interval [lo, hi] in standard units, on
-    /// the lower side (`flip` when the case's interval was reflected).
-    NormalInverse {
-        mean: f64,
-        sd: f64,
-        p_lo: f64,
-        p_hi: f64,
-        flip: bool,
-        min: f64,
-        max: f64,
-    },
+    /// Normal by inverse CDF.
+    NormalInverse(InverseNormal),
+}
+
+/// A normal truncated to [min, max], drawn by its inverse CDF on
+/// [p_lo, p_hi] = [Φ(lo), Φ(hi)], the interval in standard units on the
+/// lower side (`flip` when the case's interval was reflected).
+#[derive(Clone, Copy, Debug)]
+struct InverseNormal {
+    mean: f64,
+    sd: f64,
+    p_lo: f64,
+    p_hi: f64,
+    flip: bool,
+    min: f64,
+    max: f64,
+}
+
+impl InverseNormal {
+    #[inline]
+    fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
+        let u: f64 = StandardUniform.sample(rng);
+        let z = normal::quantile(self.p_lo + u * (self.p_hi - self.p_lo));
+        let x = if self.flip {
+            self.mean - self.sd * z
+        } else {
+            self.mean + self.sd * z
+        };
+        x.clamp(self.min, self.max)
+    }
 }
 
 impl Sampler {
@@ -64,20 +83,7 @@ impl Sampler {
                     break x;
                 }
             },
-            Sampler::NormalInverse {
-                mean,
-                sd,
-                p_lo,
-                p_hi,
-                flip,
-                min,
-                max,
-            } => {
-                let u: f64 = StandardUniform.sample(rng);
-                let z = normal::quantile(p_lo + u * (p_hi - p_lo));
-                let x = if flip { mean - sd * z } else { mean + sd * z };
-                x.clamp(min, max)
-            }
+            Sampler::NormalInverse(ref n) => n.sample(rng),
         }
     }
 }
@@ -294,7 +300,7 @@ fn check(u: &Uncertain) -> Result<Sampler, Error> {
                     format!("the bounds [{min}, {max}] keep no mass of the normal (mean {mean}, sd {sd})"),
                 ));
             }
-            Ok(Sampler::NormalInverse {
+            Ok(Sampler::NormalInverse(InverseNormal {
                 mean,
                 sd,
                 p_lo,
@@ -302,7 +308,7 @@ fn check(u: &Uncertain) -> Result<Sampler, Error> {
                 flip,
                 min,
                 max,
-            })
+            }))
         }
     }
 }

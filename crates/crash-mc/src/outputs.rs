@@ -30,7 +30,23 @@ enum Source {
 /// fast path's direct read of it (`read`) and its slot (`slot`, for
 /// probing). `$name (path)` reads `rec.path`.
 macro_rules! fields {
-    ($($name:ident ($($path:tt)+)),* $(,)?) => {
+    // The list written as `[root] { name_0 name_1: field, … }` for the
+    // fields every vehicle has (`$name_i (root[i].field)`, vehicle 0's
+    // first, then vehicle 1's, in order) and `$name (path),` for the others;
+    // gathered into the plain list, in order, for the `@plain` arm.
+    (@gather [$($done:tt)*]) => {
+        fields!(@plain $($done)*);
+    };
+    (@gather [$($done:tt)*] [$a:ident] { $($n0:ident $n1:ident: $f:ident),* $(,)? } $($rest:tt)*) => {
+        fields!(@gather [$($done)* $($n0 ($a[0].$f),)* $($n1 ($a[1].$f),)*] $($rest)*);
+    };
+    (@gather [$($done:tt)*] [$a:ident . $b:ident] { $($n0:ident $n1:ident: $f:ident),* $(,)? } $($rest:tt)*) => {
+        fields!(@gather [$($done)* $($n0 ($a.$b[0].$f),)* $($n1 ($a.$b[1].$f),)*] $($rest)*);
+    };
+    (@gather [$($done:tt)*] $name:ident ($($path:tt)+), $($rest:tt)*) => {
+        fields!(@gather [$($done)* $name ($($path)+),] $($rest)*);
+    };
+    (@plain $($name:ident ($($path:tt)+)),* $(,)?) => {
         /// A field an output's getter returns as it is, found by probing
         /// (`Field::of`); `Getter` where there is none.
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -68,64 +84,48 @@ macro_rules! fields {
             }
         }
     };
+    ($($list:tt)*) => {
+        fields!(@gather [] $($list)*);
+    };
 }
 
 fields! {
-    separation_0_speed(separation[0].speed),
-    separation_0_yaw_rate(separation[0].yaw_rate),
-    separation_0_course(separation[0].course),
-    separation_1_speed(separation[1].speed),
-    separation_1_yaw_rate(separation[1].yaw_rate),
-    separation_1_course(separation[1].course),
-    site_0_impact_speed(site.vehicles[0].impact_speed),
-    site_0_delta_v(site.vehicles[0].delta_v),
-    site_0_delta_v_direction(site.vehicles[0].delta_v_direction),
-    site_0_pdof(site.vehicles[0].pdof),
-    site_0_force_angle_from_normal(site.vehicles[0].force_angle_from_normal),
-    site_0_lever_arm(site.vehicles[0].lever_arm),
-    site_0_peak_force(site.vehicles[0].peak_force),
-    site_1_impact_speed(site.vehicles[1].impact_speed),
-    site_1_delta_v(site.vehicles[1].delta_v),
-    site_1_delta_v_direction(site.vehicles[1].delta_v_direction),
-    site_1_pdof(site.vehicles[1].pdof),
-    site_1_force_angle_from_normal(site.vehicles[1].force_angle_from_normal),
-    site_1_lever_arm(site.vehicles[1].lever_arm),
-    site_1_peak_force(site.vehicles[1].peak_force),
+    [separation] {
+        separation_0_speed separation_1_speed: speed,
+        separation_0_yaw_rate separation_1_yaw_rate: yaw_rate,
+        separation_0_course separation_1_course: course,
+    }
+    [site.vehicles] {
+        site_0_impact_speed site_1_impact_speed: impact_speed,
+        site_0_delta_v site_1_delta_v: delta_v,
+        site_0_delta_v_direction site_1_delta_v_direction: delta_v_direction,
+        site_0_pdof site_1_pdof: pdof,
+        site_0_force_angle_from_normal site_1_force_angle_from_normal: force_angle_from_normal,
+        site_0_lever_arm site_1_lever_arm: lever_arm,
+        site_0_peak_force site_1_peak_force: peak_force,
+    }
     site_closing_speed(site.closing_speed),
     site_closing_direction(site.closing_direction),
     site_restitution(site.restitution),
     site_separation_speed_at_centroid(site.separation_speed_at_centroid),
     site_common_velocity_check(site.common_velocity_check),
-    damage_0_pdof(damage.vehicles[0].pdof),
-    damage_0_delta_v_direction(damage.vehicles[0].delta_v_direction),
-    damage_0_force_angle_estimated(damage.vehicles[0].force_angle_estimated),
-    damage_0_crush_angle(damage.vehicles[0].crush_angle),
-    damage_0_crush_energy(damage.vehicles[0].crush_energy),
-    damage_0_oblique_factor(damage.vehicles[0].oblique_factor),
-    damage_0_energy_equivalent_speed(damage.vehicles[0].energy_equivalent_speed),
-    damage_0_mean_crush(damage.vehicles[0].mean_crush),
-    damage_0_lever_arm(damage.vehicles[0].lever_arm),
-    damage_0_effective_mass_factor(damage.vehicles[0].effective_mass_factor),
-    damage_0_delta_v(damage.vehicles[0].delta_v),
-    damage_0_yaw_rate(damage.vehicles[0].yaw_rate),
-    damage_0_impact_speed(damage.vehicles[0].impact_speed),
-    damage_0_crosswise_residual(damage.vehicles[0].crosswise_residual),
-    damage_0_crush_force(damage.vehicles[0].crush_force),
-    damage_1_pdof(damage.vehicles[1].pdof),
-    damage_1_delta_v_direction(damage.vehicles[1].delta_v_direction),
-    damage_1_force_angle_estimated(damage.vehicles[1].force_angle_estimated),
-    damage_1_crush_angle(damage.vehicles[1].crush_angle),
-    damage_1_crush_energy(damage.vehicles[1].crush_energy),
-    damage_1_oblique_factor(damage.vehicles[1].oblique_factor),
-    damage_1_energy_equivalent_speed(damage.vehicles[1].energy_equivalent_speed),
-    damage_1_mean_crush(damage.vehicles[1].mean_crush),
-    damage_1_lever_arm(damage.vehicles[1].lever_arm),
-    damage_1_effective_mass_factor(damage.vehicles[1].effective_mass_factor),
-    damage_1_delta_v(damage.vehicles[1].delta_v),
-    damage_1_yaw_rate(damage.vehicles[1].yaw_rate),
-    damage_1_impact_speed(damage.vehicles[1].impact_speed),
-    damage_1_crosswise_residual(damage.vehicles[1].crosswise_residual),
-    damage_1_crush_force(damage.vehicles[1].crush_force),
+    [damage.vehicles] {
+        damage_0_pdof damage_1_pdof: pdof,
+        damage_0_delta_v_direction damage_1_delta_v_direction: delta_v_direction,
+        damage_0_force_angle_estimated damage_1_force_angle_estimated: force_angle_estimated,
+        damage_0_crush_angle damage_1_crush_angle: crush_angle,
+        damage_0_crush_energy damage_1_crush_energy: crush_energy,
+        damage_0_oblique_factor damage_1_oblique_factor: oblique_factor,
+        damage_0_energy_equivalent_speed damage_1_energy_equivalent_speed: energy_equivalent_speed,
+        damage_0_mean_crush damage_1_mean_crush: mean_crush,
+        damage_0_lever_arm damage_1_lever_arm: lever_arm,
+        damage_0_effective_mass_factor damage_1_effective_mass_factor: effective_mass_factor,
+        damage_0_delta_v damage_1_delta_v: delta_v,
+        damage_0_yaw_rate damage_1_yaw_rate: yaw_rate,
+        damage_0_impact_speed damage_1_impact_speed: impact_speed,
+        damage_0_crosswise_residual damage_1_crosswise_residual: crosswise_residual,
+        damage_0_crush_force damage_1_crush_force: crush_force,
+    }
     damage_closing_speed(damage.closing_speed),
     damage_closing_direction(damage.closing_direction),
     damage_equivalent_energy(damage.equivalent_energy),

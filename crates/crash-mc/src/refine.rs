@@ -1013,26 +1013,28 @@ fn verdict_test(
     let n = s.pb.free.len();
     let mut z = vec![0.0; n];
     let mut last = None;
+    let linearise = |pb: &mut Problem, z: &[f64], partial: bool| -> Option<Linearised> {
+        let x = pb.x(z);
+        let rec = pb.ev.eval(&x);
+        let r = row_values(&rows, &rec)?;
+        let jac = row_jacobian(pb, &rows, z, &r);
+        let columns = model_columns(case, &rec, &rows, &base);
+        let mut test = Linearised { r, jac, columns };
+        // A row set without a value at z fails the whole, or with
+        // `partial` is left out.
+        if simulation::extend_test(pb, z, &mut test).is_none() && !partial {
+            return None;
+        }
+        if recorder::extend_test(pb, z, &mut test).is_none() && !partial {
+            return None;
+        }
+        Some(test)
+    };
     for k in 0..=iterations + 1 {
-        let x = s.pb.x(&z);
-        let rec = s.pb.ev.eval(&x);
-        let Some(mut r) = row_values(&rows, &rec) else {
+        let Some(t) = linearise(&mut s.pb, &z, false) else {
             return last;
         };
-        let mut jac = row_jacobian(&mut s.pb, &rows, &z, &r);
-        let mut columns = model_columns(case, &rec, &rows, &base);
-        if simulation::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns).is_none() {
-            return last;
-        }
-        if recorder::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns).is_none() {
-            return last;
-        }
-        let y: Vec<f64> = r
-            .iter()
-            .zip(&jac)
-            .map(|(rk, row)| rk - row.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>())
-            .collect();
-        let Some((test, cy)) = pair_test(&y, &jac, &columns, &hyps) else {
+        let Some((test, cy)) = pair_test(&t.at_nominal(&z), &t.jac, &t.columns, &hyps) else {
             return last;
         };
         last = Some(test);
@@ -1041,7 +1043,7 @@ fn verdict_test(
         }
         let next: Vec<f64> = (0..n)
             .map(|j| {
-                let v = -jac.iter().zip(&cy).map(|(row, c)| row[j] * c).sum::<f64>();
+                let v = -t.jac.iter().zip(&cy).map(|(row, c)| row[j] * c).sum::<f64>();
                 v.clamp(s.pb.lo[j], s.pb.hi[j])
             })
             .collect();
@@ -1049,19 +1051,8 @@ fn verdict_test(
         z = next;
         if step < 1e-4 {
             // Converged: one more linearisation, at the fixed point.
-            let x = s.pb.x(&z);
-            let rec = s.pb.ev.eval(&x);
-            if let Some(mut r) = row_values(&rows, &rec) {
-                let mut jac = row_jacobian(&mut s.pb, &rows, &z, &r);
-                let mut columns = model_columns(case, &rec, &rows, &base);
-                let _ = simulation::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns);
-                let _ = recorder::extend_test(&mut s.pb, &z, &mut r, &mut jac, &mut columns);
-                let y: Vec<f64> = r
-                    .iter()
-                    .zip(&jac)
-                    .map(|(rk, row)| rk - row.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>())
-                    .collect();
-                if let Some((test, _)) = pair_test(&y, &jac, &columns, &hyps) {
+            if let Some(t) = linearise(&mut s.pb, &z, true) {
+                if let Some((test, _)) = pair_test(&t.at_nominal(&z), &t.jac, &t.columns, &hyps) {
                     last = Some(test);
                 }
             }
@@ -1069,6 +1060,39 @@ fn verdict_test(
         }
     }
     last
+}
+
+/// The verdict's test linearised at z: the rows' values `r` (SI), their
+/// slopes in the free inputs `jac` (per sd), and the model-error columns,
+/// each as long as `r`.
+struct Linearised {
+    r: Vec<f64>,
+    jac: Vec<Vec<f64>>,
+    columns: Vec<Vec<f64>>,
+}
+
+impl Linearised {
+    /// Add rows: their values, their slopes, and model-error columns of
+    /// their own (as long as all the rows with these); the existing columns
+    /// padded with zeros.
+    fn extend(&mut self, r: Vec<f64>, jac: Vec<Vec<f64>>, columns: impl IntoIterator<Item = Vec<f64>>) {
+        let len = self.r.len() + r.len();
+        for col in self.columns.iter_mut() {
+            col.resize(len, 0.0);
+        }
+        self.columns.extend(columns);
+        self.r.extend(r);
+        self.jac.extend(jac);
+    }
+
+    /// y = r(z) − J z: the rows the linearisation predicts at the nominal inputs.
+    fn at_nominal(&self, z: &[f64]) -> Vec<f64> {
+        self.r
+            .iter()
+            .zip(&self.jac)
+            .map(|(rk, row)| rk - row.iter().zip(z).map(|(a, b)| a * b).sum::<f64>())
+            .collect()
+    }
 }
 
 /// ∂(rows)/∂z_j (SI per sd) at z, central where possible; `r0` the rows at z.

@@ -6,7 +6,7 @@ mod common;
 
 use crash_core::case::{Case, CrushProfile, Trajectory};
 use crash_core::uncertain::{Distribution, Target};
-use crash_core::units::{Dimension, LengthKind, FOOT, FOOT_POUND, G, INCH, MPH};
+use crash_core::units::{FOOT, FOOT_POUND, G, INCH, MPH};
 use crash_mc::{run, McOptions};
 
 const SAMPLES: u64 = 40_000;
@@ -43,14 +43,7 @@ fn skid_speed_with_uniform_friction() {
         braking: 1.0,
         final_drag: None,
     });
-    common::give(
-        &mut case,
-        "vehicle[1].trajectory.friction",
-        Target::Friction(0),
-        Distribution::Uniform { min: a, max: b },
-        Dimension::Ratio,
-        LengthKind::Vehicle,
-    );
+    common::give(&mut case, Target::Friction(0), Distribution::Uniform { min: a, max: b });
     let mc = run(&case, &options()).unwrap();
     let o = mc.output("vehicle[1].separation_speed").unwrap();
     assert_eq!(o.count, SAMPLES);
@@ -134,7 +127,6 @@ fn crush_energy_with_normal_crush_depths() {
         let t = Target::Crush(0, k);
         common::give(
             &mut case,
-            &format!("vehicle[1].damage.crush[{}]", k + 1),
             t,
             Distribution::Normal {
                 mean: c,
@@ -142,8 +134,6 @@ fn crush_energy_with_normal_crush_depths() {
                 min: 0.0,
                 max: f64::INFINITY,
             },
-            Dimension::Length,
-            LengthKind::Vehicle,
         );
     }
     let mc = run(&case, &options()).unwrap();
@@ -182,7 +172,6 @@ fn truncated_normal_input_has_the_truncated_moments() {
     let t = Target::Friction(1);
     common::give(
         &mut case,
-        "vehicle[2].trajectory.friction",
         t,
         Distribution::Normal {
             mean: 0.75,
@@ -190,14 +179,11 @@ fn truncated_normal_input_has_the_truncated_moments() {
             min: 0.7,
             max: 0.8,
         },
-        Dimension::Ratio,
-        LengthKind::Vehicle,
     );
     // One more, one-sided and far in the tail (mass 2.3 %): N(0, 1) on [2, ∞).
     case.vehicles[0].separation_speed = Some(10.0);
     common::give(
         &mut case,
-        "vehicle[1].separation_speed",
         Target::SeparationSpeed(0),
         Distribution::Normal {
             mean: 10.0,
@@ -205,8 +191,6 @@ fn truncated_normal_input_has_the_truncated_moments() {
             min: 12.0,
             max: f64::INFINITY,
         },
-        Dimension::Speed,
-        LengthKind::Vehicle,
     );
     let mc = run(&case, &options()).unwrap();
     let n = SAMPLES as f64;

@@ -18,28 +18,26 @@ use rand_core::SeedableRng;
 use rand_distr::{Distribution as _, StandardUniform};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-const EXAMPLES: [(&str, &str); 12] = [
-    ("barrier", include_str!("../../../examples/barrier.toml")),
-    ("corner-impact", include_str!("../../../examples/corner-impact.toml")),
-    ("intersection", include_str!("../../../examples/intersection.toml")),
-    ("no-crush-data", include_str!("../../../examples/no-crush-data.toml")),
-    (
-        "oblique-front-to-side",
-        include_str!("../../../examples/oblique-front-to-side.toml"),
-    ),
-    ("rear-axial", include_str!("../../../examples/rear-axial.toml")),
-    (
-        "scene-intersection",
-        include_str!("../../../examples/scene-intersection.toml"),
-    ),
-    ("scene-runout", include_str!("../../../examples/scene-runout.toml")),
-    ("sideswipe", include_str!("../../../examples/sideswipe.toml")),
-    ("stopped", include_str!("../../../examples/stopped.toml")),
-    ("together", include_str!("../../../examples/together.toml")),
-    (
-        "uncertain-intersection",
-        include_str!("../../../examples/uncertain-intersection.toml"),
-    ),
+/// `(name, the text of examples/name.toml)` for each name.
+macro_rules! examples {
+    ($($name:literal),* $(,)?) => {
+        [$(($name, include_str!(concat!("../../../examples/", $name, ".toml"))),)*]
+    };
+}
+
+const EXAMPLES: [(&str, &str); 12] = examples![
+    "barrier",
+    "corner-impact",
+    "intersection",
+    "no-crush-data",
+    "oblique-front-to-side",
+    "rear-axial",
+    "scene-intersection",
+    "scene-runout",
+    "sideswipe",
+    "stopped",
+    "together",
+    "uncertain-intersection",
 ];
 
 fn parse(text: &str) -> Case {
@@ -51,32 +49,7 @@ fn targets(case: &Case) -> Vec<Target> {
     use Target::*;
     let mut list = vec![VehicleFriction, Restitution];
     for i in 0..2 {
-        list.extend([
-            Mass(i),
-            YawRadius(i),
-            FrontAxle(i),
-            RearAxle(i),
-            ApproachCourse(i),
-            ApproachSideslip(i),
-            ApproachYawRate(i),
-            SeparationCourse(i),
-            SeparationSpeed(i),
-            SeparationYawRate(i),
-            SpinAngle(i),
-            SpinDistance(i),
-            FinalDistance(i),
-            Friction(i),
-            Braking(i),
-            DamageWidth(i),
-            DamageOffset(i),
-            Pdof(i),
-            StiffnessA(i),
-            StiffnessB(i),
-            StiffnessG(i),
-            Scrape(i),
-        ]);
-        let points = case.vehicles[i].damage.as_ref().map_or(0, |d| d.crush().len());
-        list.extend((0..points).map(|k| Crush(i, k)));
+        list.extend(crash_mc::agreement::vehicle_inputs(case, i));
     }
     list.retain(|t| t.get(case).is_some());
     list

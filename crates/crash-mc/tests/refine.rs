@@ -6,48 +6,31 @@ mod common;
 use crash_core::case::Case;
 use crash_core::reconstruct::reconstruct;
 use crash_core::uncertain::{Distribution, Target};
-use crash_core::units::{Dimension, LengthKind, DEGREE, FOOT, POUND_MASS};
+use crash_core::units::{DEGREE, FOOT, POUND_MASS};
 use crash_mc::refine;
 
 /// examples/intersection.toml with eight uncertain inputs: both frictions
 /// (sd 0.05), both spin distances (sd 1 ft), both PDOFs (sd 5°), both
 /// weights (± 100 lb, uniform).
 fn eight_inputs(mut c: Case) -> Case {
-    use Dimension::*;
-    use LengthKind::{Ground, Vehicle};
     let inf = f64::INFINITY;
     for i in 0..2 {
-        let n = i + 1;
         let t = Target::Friction(i);
         let d = common::normal(&c, t, 0.05, 0.1, 1.5);
-        common::give(
-            &mut c,
-            &format!("vehicle[{n}].trajectory.friction"),
-            t,
-            d,
-            Ratio,
-            Vehicle,
-        );
+        common::give(&mut c, t, d);
         let t = Target::SpinDistance(i);
         let d = common::normal(&c, t, 1.0 * FOOT, 0.0, inf);
-        common::give(
-            &mut c,
-            &format!("vehicle[{n}].trajectory.spin_distance"),
-            t,
-            d,
-            Length,
-            Ground,
-        );
+        common::give(&mut c, t, d);
         let t = Target::Pdof(i);
         let d = common::normal(&c, t, 5.0 * DEGREE, -inf, inf);
-        common::give(&mut c, &format!("vehicle[{n}].damage.pdof"), t, d, Angle, Vehicle);
+        common::give(&mut c, t, d);
         let t = Target::Mass(i);
         let m = t.get(&c).unwrap();
         let d = Distribution::Uniform {
             min: m - 100.0 * POUND_MASS,
             max: m + 100.0 * POUND_MASS,
         };
-        common::give(&mut c, &format!("vehicle[{n}].weight"), t, d, Mass, Vehicle);
+        common::give(&mut c, t, d);
     }
     c
 }
@@ -120,24 +103,10 @@ fn an_input_that_cannot_explain_the_pairs_is_reported() {
             min: lo,
             max: 0.80,
         };
-        common::give(
-            &mut case,
-            &format!("vehicle[{}].trajectory.friction", i + 1),
-            t,
-            d,
-            Dimension::Ratio,
-            LengthKind::Vehicle,
-        );
+        common::give(&mut case, t, d);
         let t = Target::SpinDistance(i);
         let d = common::normal(&case, t, 0.3 * FOOT, 0.0, inf);
-        common::give(
-            &mut case,
-            &format!("vehicle[{}].trajectory.spin_distance", i + 1),
-            t,
-            d,
-            Dimension::Length,
-            LengthKind::Ground,
-        );
+        common::give(&mut case, t, d);
     }
     set_nominal(&mut case, 0, 0.45);
     // With the default model-error priors the damage evidence is too loose

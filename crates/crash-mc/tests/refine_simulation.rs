@@ -11,7 +11,7 @@ use crash_core::reconstruct::reconstruct;
 use crash_core::scene::Scene;
 use crash_core::simulate::case::simulation_pairs;
 use crash_core::uncertain::Target;
-use crash_core::units::{Dimension, LengthKind, DEGREE, FOOT};
+use crash_core::units::{LengthKind, DEGREE, FOOT};
 use crash_mc::{refine, refine_surveyed};
 
 const SCENE: &str = include_str!("../../../examples/scene-intersection.toml");
@@ -28,29 +28,14 @@ fn disagreeing() -> (Case, [Option<Scene>; 2]) {
     for i in 0..2 {
         let t = Target::Friction(i);
         let d = common::normal(&c, t, 0.05, 0.1, 1.5);
-        let path = format!("vehicle[{}].trajectory.friction", i + 1);
-        common::give(&mut c, &path, t, d, Dimension::Ratio, LengthKind::Vehicle);
+        common::give(&mut c, t, d);
     }
     let t = Target::SpinAngle(0);
     let d = common::normal(&c, t, 10.0 * DEGREE, -inf, inf);
-    common::give(
-        &mut c,
-        "vehicle[1].trajectory.spin_angle",
-        t,
-        d,
-        Dimension::Angle,
-        LengthKind::Vehicle,
-    );
+    common::give(&mut c, t, d);
     let t = Target::SpinDistance(0);
     let d = common::normal(&c, t, FOOT, 0.0, inf);
-    common::give(
-        &mut c,
-        "vehicle[1].trajectory.spin_distance",
-        t,
-        d,
-        Dimension::Length,
-        LengthKind::Ground,
-    );
+    common::give(&mut c, t, d);
     (c, scenes)
 }
 

@@ -7,7 +7,7 @@ mod common;
 use crash_core::case::{Case, Trajectory};
 use crash_core::reconstruct::reconstruct;
 use crash_core::uncertain::{Distribution, Target};
-use crash_core::units::{Dimension, LengthKind, DEGREE, FOOT, G, MPH, POUND_MASS};
+use crash_core::units::{DEGREE, FOOT, G, MPH, POUND_MASS};
 use crash_mc::sensitivity;
 
 fn effect<'a>(s: &'a sensitivity::Sensitivity, output: &str, input: &str) -> &'a sensitivity::Effect {
@@ -31,14 +31,7 @@ fn derivative_of_a_slide_speed_with_respect_to_friction_is_analytic() {
     });
     let t = Target::Friction(0);
     let d = common::normal(&case, t, 0.05, 0.1, 1.5);
-    common::give(
-        &mut case,
-        "vehicle[1].trajectory.friction",
-        t,
-        d,
-        Dimension::Ratio,
-        LengthKind::Vehicle,
-    );
+    common::give(&mut case, t, d);
     let sens = sensitivity(&case).unwrap();
     let e = effect(&sens, "vehicle[1].separation_speed", "vehicle[1].trajectory.friction");
     let u = (2.0 * theta * mu * G * s).sqrt();
@@ -100,7 +93,6 @@ fn range_method_equals_brute_force_on_three_inputs() {
     let f0 = 0.75;
     common::give(
         &mut case,
-        "vehicle[1].trajectory.friction",
         Target::Friction(0),
         Distribution::Normal {
             mean: f0,
@@ -108,33 +100,25 @@ fn range_method_equals_brute_force_on_three_inputs() {
             min: 0.0,
             max: 0.8,
         },
-        Dimension::Ratio,
-        LengthKind::Vehicle,
     );
     let s0 = 27.0 * FOOT;
     common::give(
         &mut case,
-        "vehicle[2].trajectory.spin_distance",
         Target::SpinDistance(1),
         Distribution::Uniform {
             min: s0 - 2.0 * FOOT,
             max: s0 + 1.0 * FOOT,
         },
-        Dimension::Length,
-        LengthKind::Ground,
     );
     let c0 = -90.0 * DEGREE;
     common::give(
         &mut case,
-        "vehicle[2].approach_course",
         Target::ApproachCourse(1),
         Distribution::Triangular {
             min: c0 - 3.0 * DEGREE,
             mode: c0,
             max: c0 + 2.0 * DEGREE,
         },
-        Dimension::Angle,
-        LengthKind::Vehicle,
     );
     let sens = sensitivity(&case).unwrap();
     assert_eq!(sens.corners, 8);
@@ -189,49 +173,21 @@ fn beyond_sixteen_ranged_inputs_corners_are_sampled() {
         for k in 0..6 {
             let t = Target::Crush(i, k);
             let d = common::normal(&case, t, 0.02, 0.0, f64::INFINITY);
-            common::give(
-                &mut case,
-                &format!("vehicle[{}].damage.crush[{}]", i + 1, k + 1),
-                t,
-                d,
-                Dimension::Length,
-                LengthKind::Vehicle,
-            );
+            common::give(&mut case, t, d);
         }
         let t = Target::Friction(i);
         let d = common::normal(&case, t, 0.05, 0.1, 1.5);
-        common::give(
-            &mut case,
-            &format!("vehicle[{}].trajectory.friction", i + 1),
-            t,
-            d,
-            Dimension::Ratio,
-            LengthKind::Vehicle,
-        );
+        common::give(&mut case, t, d);
         let t = Target::SpinDistance(i);
         let d = common::normal(&case, t, 0.3, 0.0, f64::INFINITY);
-        common::give(
-            &mut case,
-            &format!("vehicle[{}].trajectory.spin_distance", i + 1),
-            t,
-            d,
-            Dimension::Length,
-            LengthKind::Ground,
-        );
+        common::give(&mut case, t, d);
         let t = Target::Mass(i);
         let m = t.get(&case).unwrap();
         let d = Distribution::Uniform {
             min: 0.97 * m,
             max: 1.03 * m,
         };
-        common::give(
-            &mut case,
-            &format!("vehicle[{}].weight", i + 1),
-            t,
-            d,
-            Dimension::Mass,
-            LengthKind::Vehicle,
-        );
+        common::give(&mut case, t, d);
     }
     let sens = sensitivity(&case).unwrap();
     assert!(sens.corners_sampled);

@@ -10,7 +10,7 @@
 //! that input's penalty z; the rows beside the pairs' reconcile the
 //! recorder with the branches within both.
 
-use super::{central_slopes, Problem};
+use super::{central_slopes, Linearised, Problem};
 use crash_core::agreement::PairKind;
 use crash_core::case::Case;
 use crash_core::edr::{checks, RecorderQuantity};
@@ -131,13 +131,7 @@ pub(super) fn jacobian(pb: &mut Problem, z: &[f64]) -> Vec<Vec<f64>> {
 /// draws of `crate::model_error` replayed through the triples.
 /// `None` when a row has no value at z. Nothing changes without rows, so a
 /// case without a recorder gets the test it had.
-pub(super) fn extend_test(
-    pb: &mut Problem,
-    z: &[f64],
-    r: &mut Vec<f64>,
-    jac: &mut Vec<Vec<f64>>,
-    columns: &mut Vec<Vec<f64>>,
-) -> Option<()> {
+pub(super) fn extend_test(pb: &mut Problem, z: &[f64], test: &mut Linearised) -> Option<()> {
     let q = pb.recorder.len();
     if q == 0 {
         return Some(());
@@ -156,16 +150,12 @@ pub(super) fn extend_test(
         .zip(&pb.recorder.sigma)
         .map(|(row, s)| row.into_iter().map(|v| v * s).collect())
         .collect();
-    let before = r.len();
-    for col in columns.iter_mut() {
-        col.resize(before + q, 0.0);
-    }
-    for (k, s) in pb.recorder.sigma.iter().enumerate() {
+    let before = test.r.len();
+    let own = pb.recorder.sigma.iter().enumerate().map(|(k, s)| {
         let mut col = vec![0.0; before + q];
         col[before + k] = *s;
-        columns.push(col);
-    }
-    r.extend(r0);
-    jac.extend(rows);
+        col
+    });
+    test.extend(r0, rows, own);
     Some(())
 }

@@ -33,7 +33,7 @@
 //! A case without scene data has no rows, and its refinement is exactly
 //! what it was before (the same arithmetic, bit for bit).
 
-use super::{central_slopes, difference, Problem};
+use super::{central_slopes, difference, Linearised, Problem};
 use crate::inputs::Inputs;
 use crash_core::agreement::{SimulationPair, SimulationQuantity};
 use crash_core::case::Case;
@@ -234,13 +234,7 @@ impl Rows {
 /// other rows' finite-difference rule, `super::central_slopes`), and the
 /// model-error columns (the existing ones padded with zeros). `None` when
 /// a row has no value at z. Nothing changes without rows.
-pub(super) fn extend_test(
-    pb: &mut Problem,
-    z: &[f64],
-    r: &mut Vec<f64>,
-    jac: &mut Vec<Vec<f64>>,
-    columns: &mut Vec<Vec<f64>>,
-) -> Option<()> {
+pub(super) fn extend_test(pb: &mut Problem, z: &[f64], test: &mut Linearised) -> Option<()> {
     if pb.simulation.is_empty() {
         return Some(());
     }
@@ -257,13 +251,8 @@ pub(super) fn extend_test(
     let r0: Vec<f64> = y0.iter().copied().collect::<Option<_>>()?;
     let dims: Vec<Dimension> = (0..y0.len()).map(|k| pb.simulation.dim(k)).collect();
     let rows = central_slopes(pb, z, &y0, at, |k, hi, lo| difference(dims[k], hi, lo));
-    let pairs = r.len();
-    for col in columns.iter_mut() {
-        col.resize(pairs + r0.len(), 0.0);
-    }
-    columns.extend(pb.simulation.model_columns(pairs));
-    r.extend(r0);
-    jac.extend(rows);
+    let own = pb.simulation.model_columns(test.r.len());
+    test.extend(r0, rows, own);
     Some(())
 }
 

@@ -5,7 +5,8 @@
 
 use crash_core::case::Case;
 use crash_core::uncertain::{Distribution, Target, Uncertain};
-use crash_core::units::{Dimension, LengthKind, DEGREE, FOOT, INCH, POUND_FORCE, POUND_MASS};
+use crash_core::units::{DEGREE, FOOT, INCH, POUND_FORCE, POUND_MASS};
+use crash_mc::agreement::{path_of, typical};
 
 pub const INTERSECTION: &str = include_str!("../../../../examples/intersection.toml");
 
@@ -14,18 +15,14 @@ pub fn intersection() -> Case {
     crash_case::parse_case(INTERSECTION, crash_case::Format::Toml).expect("the example parses")
 }
 
-/// Give `target` of `case` the distribution, at its current value.
-pub fn give(
-    case: &mut Case,
-    path: &str,
-    target: Target,
-    distribution: Distribution,
-    dimension: Dimension,
-    kind: LengthKind,
-) {
+/// Give `target` of `case` the distribution, at its current value, under
+/// the case-file path, dimension and length kind crash-mc gives that input
+/// (`crash_mc::agreement::path_of`, `typical`).
+pub fn give(case: &mut Case, target: Target, distribution: Distribution) {
     let nominal = target.get(case).expect("the case has the input");
+    let (_, _, dimension, kind) = typical(target, nominal).expect("an input crash-mc varies");
     case.uncertain.push(Uncertain {
-        path: path.to_string(),
+        path: path_of(target, case.units),
         target,
         distribution,
         nominal,
@@ -48,32 +45,15 @@ pub fn normal(case: &Case, target: Target, sd: f64, min: f64, max: f64) -> Distr
 /// both spin distances, both weights, both PDOFs, the sedan's B and one
 /// crush depth of the SUV.
 pub fn intersection_ten_inputs() -> Case {
-    use Dimension::*;
-    use LengthKind::{Ground, Vehicle};
     let mut c = intersection();
     let inf = f64::INFINITY;
     for i in 0..2 {
-        let n = i + 1;
         let t = Target::Friction(i);
         let d = normal(&c, t, 0.05, 0.1, 1.5);
-        give(
-            &mut c,
-            &format!("vehicle[{n}].trajectory.friction"),
-            t,
-            d,
-            Ratio,
-            Vehicle,
-        );
+        give(&mut c, t, d);
         let t = Target::SpinDistance(i);
         let d = normal(&c, t, 1.0 * FOOT, 0.0, inf);
-        give(
-            &mut c,
-            &format!("vehicle[{n}].trajectory.spin_distance"),
-            t,
-            d,
-            Length,
-            Ground,
-        );
+        give(&mut c, t, d);
     }
     for (i, w) in [(0, 3000.0), (1, 4200.0)] {
         let t = Target::Mass(i);
@@ -81,28 +61,25 @@ pub fn intersection_ten_inputs() -> Case {
             min: (w - 100.0) * POUND_MASS,
             max: (w + 100.0) * POUND_MASS,
         };
-        give(&mut c, &format!("vehicle[{}].weight", i + 1), t, d, Mass, Vehicle);
+        give(&mut c, t, d);
     }
     for i in 0..2 {
         let t = Target::Pdof(i);
         let d = normal(&c, t, 5.0 * DEGREE, -inf, inf);
-        give(&mut c, &format!("vehicle[{}].damage.pdof", i + 1), t, d, Angle, Vehicle);
+        give(&mut c, t, d);
     }
     let psi = POUND_FORCE / (INCH * INCH);
     give(
         &mut c,
-        "vehicle[1].damage.stiffness.B",
         Target::StiffnessB(0),
         Distribution::Triangular {
             min: 45.0 * psi,
             mode: 50.0 * psi,
             max: 55.0 * psi,
         },
-        ForcePerArea,
-        Vehicle,
     );
     let t = Target::Crush(1, 2);
     let d = normal(&c, t, 1.0 * INCH, 0.0, inf);
-    give(&mut c, "vehicle[2].damage.crush[3]", t, d, Length, Vehicle);
+    give(&mut c, t, d);
     c
 }
