@@ -340,48 +340,47 @@ fn name(vehicle: Option<usize>, group: Option<&str>, key: &str) -> String {
     s
 }
 
+/// The output of quantity `f` (of vehicle `vehicle`, or the case's),
+/// read through `source`, its probed `field`; its position in [`Fields`]
+/// is set by [`outputs`].
+fn output<G>(
+    f: &crash_outputs::quantities::Field<G>,
+    vehicle: Option<usize>,
+    units: UnitSystem,
+    source: Source,
+    field: Field,
+) -> Output {
+    Output {
+        name: name(vehicle, f.group, f.key),
+        vehicle,
+        group: f.group,
+        key: f.key,
+        label: f.label,
+        equation: f.eq,
+        dimension: f.dim,
+        factor: units.factor(f.dim, LengthKind::Vehicle),
+        unit: units.symbol(f.dim, LengthKind::Vehicle),
+        source,
+        field,
+        index: usize::MAX,
+    }
+}
+
 /// Every output, in the report's order: vehicle 1's quantities, vehicle
 /// 2's, then the whole case's; values converted to `units` by
 /// [`crash_outputs::Out`].
 pub fn outputs(units: UnitSystem) -> Vec<Output> {
-    let factor = |dim| units.factor(dim, LengthKind::Vehicle);
-    let symbol = |dim| units.symbol(dim, LengthKind::Vehicle);
     let probes = probes();
     let mut list = Vec::with_capacity(2 * VEHICLE.len() + CASE.len());
     for i in 0..2 {
         for f in VEHICLE {
             let get = f.get;
-            list.push(Output {
-                name: name(Some(i), f.group, f.key),
-                vehicle: Some(i),
-                group: f.group,
-                key: f.key,
-                label: f.label,
-                equation: f.eq,
-                dimension: f.dim,
-                factor: factor(f.dim),
-                unit: symbol(f.dim),
-                source: Source::Vehicle(i, get),
-                field: Field::of(|r| get(r, i), &probes),
-                index: usize::MAX,
-            });
+            let field = Field::of(|r| get(r, i), &probes);
+            list.push(output(f, Some(i), units, Source::Vehicle(i, get), field));
         }
     }
     for f in CASE {
-        list.push(Output {
-            name: name(None, f.group, f.key),
-            vehicle: None,
-            group: f.group,
-            key: f.key,
-            label: f.label,
-            equation: f.eq,
-            dimension: f.dim,
-            factor: factor(f.dim),
-            unit: symbol(f.dim),
-            source: Source::Case(f.get),
-            field: Field::of(f.get, &probes),
-            index: usize::MAX,
-        });
+        list.push(output(f, None, units, Source::Case(f.get), Field::of(f.get, &probes)));
     }
     for out in &mut list {
         out.index = Field::ALL.iter().position(|f| *f == out.field).unwrap_or(usize::MAX);

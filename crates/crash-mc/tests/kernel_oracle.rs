@@ -18,26 +18,28 @@ use rand_core::SeedableRng;
 use rand_distr::{Distribution as _, StandardUniform};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-/// `(name, the text of examples/name.toml)` for each name.
-macro_rules! examples {
-    ($($name:literal),* $(,)?) => {
-        [$(($name, include_str!(concat!("../../../examples/", $name, ".toml"))),)*]
-    };
-}
-
-const EXAMPLES: [(&str, &str); 12] = examples![
-    "barrier",
-    "corner-impact",
-    "intersection",
-    "no-crush-data",
-    "oblique-front-to-side",
-    "rear-axial",
-    "scene-intersection",
-    "scene-runout",
-    "sideswipe",
-    "stopped",
-    "together",
-    "uncertain-intersection",
+const EXAMPLES: [(&str, &str); 12] = [
+    ("barrier", include_str!("../../../examples/barrier.toml")),
+    ("corner-impact", include_str!("../../../examples/corner-impact.toml")),
+    ("intersection", include_str!("../../../examples/intersection.toml")),
+    ("no-crush-data", include_str!("../../../examples/no-crush-data.toml")),
+    (
+        "oblique-front-to-side",
+        include_str!("../../../examples/oblique-front-to-side.toml"),
+    ),
+    ("rear-axial", include_str!("../../../examples/rear-axial.toml")),
+    (
+        "scene-intersection",
+        include_str!("../../../examples/scene-intersection.toml"),
+    ),
+    ("scene-runout", include_str!("../../../examples/scene-runout.toml")),
+    ("sideswipe", include_str!("../../../examples/sideswipe.toml")),
+    ("stopped", include_str!("../../../examples/stopped.toml")),
+    ("together", include_str!("../../../examples/together.toml")),
+    (
+        "uncertain-intersection",
+        include_str!("../../../examples/uncertain-intersection.toml"),
+    ),
 ];
 
 fn parse(text: &str) -> Case {
