@@ -51,32 +51,7 @@ fn targets(case: &Case) -> Vec<Target> {
     use Target::*;
     let mut list = vec![VehicleFriction, Restitution];
     for i in 0..2 {
-        list.extend([
-            Mass(i),
-            YawRadius(i),
-            FrontAxle(i),
-            RearAxle(i),
-            ApproachCourse(i),
-            ApproachSideslip(i),
-            ApproachYawRate(i),
-            SeparationCourse(i),
-            SeparationSpeed(i),
-            SeparationYawRate(i),
-            SpinAngle(i),
-            SpinDistance(i),
-            FinalDistance(i),
-            Friction(i),
-            Braking(i),
-            DamageWidth(i),
-            DamageOffset(i),
-            Pdof(i),
-            StiffnessA(i),
-            StiffnessB(i),
-            StiffnessG(i),
-            Scrape(i),
-        ]);
-        let points = case.vehicles[i].damage.as_ref().map_or(0, |d| d.crush().len());
-        list.extend((0..points).map(|k| Crush(i, k)));
+        list.extend(crash_mc::agreement::vehicle_inputs(case, i));
     }
     list.retain(|t| t.get(case).is_some());
     list
