@@ -36,6 +36,40 @@ use rand_distr::{Distribution as _, StandardNormal};
 pub struct ModelErrors {
     site: [ModelError; KINDS],
     damage: [ModelError; KINDS],
+    /// Every prior's two parts are non-negative numbers (not NaN, no −0):
+    /// σ is then a plain compare-and-select ([`sigma`]).
+    plain: bool,
+}
+
+/// σ of `e` at `value`, [`ModelError::sigma`] bit for bit, cheaper when
+/// `plain` (every prior's `relative` and `absolute` are not NaN and have
+/// their sign bit clear).
+///
+/// `f64::max` handles a NaN operand (≈ 5 instructions a move); the select
+/// `if p > a { p } else { a }` is one `maxsd`. They agree when `plain`:
+/// p = relative·|value| is then NaN or a number with its sign bit clear
+/// (both factors have it clear), and so is a = absolute, not NaN. A NaN
+/// p gives a in both (`max` ignores the NaN, `p > a` is false); otherwise
+/// both give the larger, and where p == a the two have the same bits (only
+/// +0 and −0 are equal with different bits, and neither is −0).
+#[inline]
+fn sigma(e: ModelError, value: f64, plain: bool) -> f64 {
+    if plain {
+        let p = e.relative * value.abs();
+        if p > e.absolute {
+            p
+        } else {
+            e.absolute
+        }
+    } else {
+        e.sigma(value)
+    }
+}
+
+/// Whether `e`'s parts let [`sigma`] select instead of `f64::max`.
+fn is_plain(e: &ModelError) -> bool {
+    let part = |x: f64| !x.is_nan() && x.is_sign_positive();
+    part(e.relative) && part(e.absolute)
 }
 
 /// One sample's draws: z per kind, for the site and the damage branch.
@@ -50,10 +84,10 @@ pub struct Draws {
 impl ModelErrors {
     /// The priors of `options` (the case's, after `priors_with_stated`).
     pub fn new(options: &AgreementOptions) -> ModelErrors {
-        ModelErrors {
-            site: PairKind::ALL.map(|k| options.tolerance(k).site),
-            damage: PairKind::ALL.map(|k| options.tolerance(k).damage),
-        }
+        let site = PairKind::ALL.map(|k| options.tolerance(k).site);
+        let damage = PairKind::ALL.map(|k| options.tolerance(k).damage);
+        let plain = site.iter().chain(&damage).all(is_plain);
+        ModelErrors { site, damage, plain }
     }
 
     /// Draw one sample's z values (2 × [`KINDS`] standard normals): the
@@ -95,16 +129,17 @@ impl ModelErrors {
     ) {
         use PairKind::*;
         // Move one value by its branch's prior for `kind`: v + σ(v)·z.
+        let plain = self.plain;
         let shift = |e: ModelError, z: f64, x: &mut Option<f64>| {
             if let Some(v) = x.as_mut() {
-                *v += e.sigma(*v) * z;
+                *v += sigma(e, *v, plain) * z;
             }
         };
         let site = |k: PairKind, x: &mut Option<f64>| shift(self.site[k.index()], draws.site[k.index()], x);
         let damage = |k: PairKind, x: &mut Option<f64>| shift(self.damage[k.index()], draws.damage[k.index()], x);
         let (site_angle, damage_angle) = (
-            (self.site[ForceAngle.index()], draws.site[ForceAngle.index()]),
-            (self.damage[ForceAngle.index()], draws.damage[ForceAngle.index()]),
+            (self.site[ForceAngle.index()], draws.site[ForceAngle.index()], plain),
+            (self.damage[ForceAngle.index()], draws.damage[ForceAngle.index()], plain),
         );
         let Reconstruction {
             separation,
@@ -163,9 +198,9 @@ impl ModelErrors {
 
 /// A force-angle error δ = σ·z: the force angle moves by δ, the PDOF and
 /// the ΔV direction of the same branch by −δ (each wrapped to (−π, π]).
-fn angle((e, z): (ModelError, f64), force_angle: &mut Option<f64>, turned: [&mut Option<f64>; 2]) {
+fn angle((e, z, plain): (ModelError, f64, bool), force_angle: &mut Option<f64>, turned: [&mut Option<f64>; 2]) {
     // The angle's prior is absolute: σ does not depend on the value.
-    let delta = e.sigma(force_angle.unwrap_or(0.0)) * z;
+    let delta = sigma(e, force_angle.unwrap_or(0.0), plain) * z;
     if let Some(a) = force_angle.as_mut() {
         *a = crash_core::angle::wrap(*a + delta);
     }
@@ -185,6 +220,71 @@ mod tests {
 
     fn options() -> AgreementOptions {
         AgreementOptions::default()
+    }
+
+    #[test]
+    fn the_selected_sigma_is_the_priors_bit_for_bit() {
+        // Over the default priors, edge values (signed zeros, infinities,
+        // NaN, subnormals) and random ones: `sigma` with `plain` gives
+        // `ModelError::sigma`'s bits, and `plain` is refused for a part
+        // that is NaN or has its sign bit set (−0 included).
+        use rand_core::SeedableRng;
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(3);
+        let edges = [
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            5e-324,
+            -5e-324,
+            1.0,
+            -1.0,
+            MPH,
+            -MPH,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let mut errors: Vec<ModelError> = crash_core::agreement::DEFAULT_TOLERANCES
+            .iter()
+            .flat_map(|t| [t.site, t.damage])
+            .collect();
+        for &relative in &[0.0, 0.05, 0.15, 1.0, f64::INFINITY] {
+            for &absolute in &[0.0, MPH, 1.0, f64::INFINITY] {
+                errors.push(ModelError::new(relative, absolute));
+            }
+        }
+        let bits = |x: f64| if x.is_nan() { u64::MAX } else { x.to_bits() };
+        let mut compared = 0;
+        for e in &errors {
+            assert!(is_plain(e), "{e:?}");
+            let random = (0..2000).map(|_| {
+                let u: f64 = rand_distr::Distribution::sample(&rand_distr::StandardUniform, &mut rng);
+                (u - 0.5) * 4.0 * e.absolute.max(1.0) / e.relative.max(1e-3)
+            });
+            for v in edges.iter().copied().chain(random) {
+                assert_eq!(bits(sigma(*e, v, true)), bits(e.sigma(v)), "{e:?} at {v}");
+                compared += 1;
+            }
+        }
+        assert!(compared > 40_000);
+        for bad in [
+            ModelError::new(-0.0, MPH),
+            ModelError::new(0.05, -0.0),
+            ModelError::new(-0.05, MPH),
+            ModelError::new(f64::NAN, MPH),
+            ModelError::new(0.05, f64::NAN),
+        ] {
+            assert!(!is_plain(&bad), "{bad:?}");
+        }
+        // Not plain: the prior's own function.
+        let e = ModelError::new(0.05, -0.0);
+        for v in edges {
+            assert_eq!(bits(sigma(e, v, false)), bits(e.sigma(v)));
+        }
+        // The default options' priors are plain, so a run takes the select.
+        assert!(ModelErrors::new(&options()).plain);
     }
 
     #[test]

@@ -345,7 +345,28 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
     let crash3 = case.mode == Mode::Crash3;
     let factor_mode = crash3 || case.options.oblique == Oblique::Factor;
     let limit = shared.limit;
-    let site = &rec.site;
+    // The result is written where it stays (`rec.damage`), not built and
+    // then moved in: the move was two `memcpy` calls a sample (≈ 176
+    // instructions). Destructured without `..`, so that a field added to
+    // `DamageResult` must be set here.
+    let Reconstruction {
+        separation,
+        site,
+        damage:
+            DamageResult {
+                vehicles,
+                closing_speed,
+                closing_direction,
+                equivalent_energy,
+                scraping_factor,
+                rebound_factor,
+                restitution,
+                separation_speed_at_centroid,
+                closing_speed_at_centroid,
+            },
+        ..
+    } = rec;
+    let site = &*site;
     let (Some(d1), Some(d2)) = (&case.vehicles[0].damage, &case.vehicles[1].damage) else {
         return None;
     };
@@ -358,7 +379,6 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
         messages: false,
     };
     let adopted = super::damage_branch::adopted_pdofs(case, site, limit, &mut silent);
-    let mut vehicles: [DamageVehicle; 2] = Default::default();
     let mut crushes = [Crush {
         energy: 0.0,
         factor: 1.0,
@@ -409,7 +429,7 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
     for i in 0..2 {
         let v = &case.vehicles[i];
         let o = &mut vehicles[i];
-        let (Some(u_s), Some(xi)) = (rec.separation[i].speed, o.delta_v_direction) else {
+        let (Some(u_s), Some(xi)) = (separation[i].speed, o.delta_v_direction) else {
             return None;
         };
         o.delta_v = Some(dvs[i]);
@@ -428,17 +448,14 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
         approach[i] = u_o;
     }
     let (closing, closing_dir) = closing_velocity(approach[0], approach[1], shared.closing_trig, skip);
-    rec.damage = DamageResult {
-        vehicles,
-        closing_speed: Some(closing),
-        closing_direction: closing_dir,
-        equivalent_energy: Some(e_star),
-        scraping_factor: Some(r_s),
-        rebound_factor: Some(rebound),
-        restitution: Some(eps),
-        separation_speed_at_centroid: Some(eps * inverse_mass_sum / (1.0 + eps)),
-        closing_speed_at_centroid: Some(inverse_mass_sum / (1.0 + eps)),
-    };
+    *closing_speed = Some(closing);
+    *closing_direction = closing_dir;
+    *equivalent_energy = Some(e_star);
+    *scraping_factor = Some(r_s);
+    *rebound_factor = Some(rebound);
+    *restitution = Some(eps);
+    *separation_speed_at_centroid = Some(eps * inverse_mass_sum / (1.0 + eps));
+    *closing_speed_at_centroid = Some(inverse_mass_sum / (1.0 + eps));
     Some(Extras { damage_direction_trig })
 }
 
