@@ -500,7 +500,8 @@ pub fn case<F: Flat>(
     if f.reported() {
         return false;
     }
-    let (Ok(mode), Ok(courses), [Ok(v1), Ok(v2)]) = (mode, courses, vehicles) else {
+    // By reference: a vehicle moved out of the array is a copy of it.
+    let (Ok(mode), Ok(courses), [Ok(v1), Ok(v2)]) = (mode, courses, &vehicles) else {
         return false;
     };
     case.units = units;
@@ -513,10 +514,8 @@ pub fn case<F: Flat>(
         name.clear();
         match f.text(Key::Name) {
             Some(text) => name.push_str(text),
-            None => {
-                use std::fmt::Write;
-                let _ = write!(name, "Vehicle {}", i + 1);
-            }
+            // "Vehicle 1", "Vehicle 2": no formatting machinery a row.
+            None => name.push_str(["Vehicle 1", "Vehicle 2"][i]),
         }
         // The crush profile's storage is kept for the next input with damage.
         let kept = v.damage.take().map(|d| d.profile).or_else(|| spare.profiles[i].take());
@@ -536,11 +535,11 @@ pub fn case<F: Flat>(
         v.separation_course = given.separation_course;
         v.separation_speed = given.separation_speed;
         v.separation_yaw_rate = given.separation_yaw_rate;
-        v.trajectory = given.trajectory;
+        v.trajectory = given.trajectory.clone();
         v.stopped = false;
         v.fixed = false;
         v.recorder = given.recorder;
-        let Some(d) = given.damage else {
+        let Some(d) = &given.damage else {
             spare.profiles[i] = kept;
             continue;
         };

@@ -201,26 +201,7 @@ pub struct PairValues {
 /// without allocating (the source of [`Reconstruction::pairs`]).
 pub fn pair_values(rec: &Reconstruction) -> [PairValues; PAIR_COUNT] {
     PAIR_ROWS.map(|(kind, vehicle)| {
-        let (site, damage) = match (kind, vehicle) {
-            (PairKind::SeparationYawRate, Some(i)) => (rec.separation[i].yaw_rate, rec.damage.vehicles[i].yaw_rate),
-            (PairKind::ImpactForce, Some(i)) => (rec.site.vehicles[i].peak_force, rec.damage.vehicles[i].crush_force),
-            (PairKind::ImpactSpeed, Some(i)) => {
-                (rec.site.vehicles[i].impact_speed, rec.damage.vehicles[i].impact_speed)
-            }
-            (PairKind::DeltaV, Some(i)) => (rec.site.vehicles[i].delta_v, rec.damage.vehicles[i].delta_v),
-            (PairKind::ForceAngle, Some(i)) => (
-                rec.site.vehicles[i].force_angle_from_normal,
-                rec.damage.vehicles[i].force_angle_estimated,
-            ),
-            (PairKind::CentroidSeparationSpeed, _) => (
-                rec.site.separation_speed_at_centroid,
-                rec.damage.separation_speed_at_centroid,
-            ),
-            (PairKind::Restitution, _) => (rec.site.restitution, rec.damage.restitution),
-            (PairKind::ClosingSpeed, _) => (rec.site.closing_speed, rec.damage.closing_speed),
-            // A per-vehicle kind always has its vehicle in PAIR_ROWS.
-            _ => (None, None),
-        };
+        let (site, damage) = halves(rec, kind, vehicle);
         PairValues {
             kind,
             vehicle,
@@ -228,6 +209,29 @@ pub fn pair_values(rec: &Reconstruction) -> [PairValues; PAIR_COUNT] {
             damage,
         }
     })
+}
+
+/// The site and damage halves of one row of [`PAIR_ROWS`].
+#[inline(always)]
+fn halves(rec: &Reconstruction, kind: PairKind, vehicle: Option<usize>) -> (Option<f64>, Option<f64>) {
+    match (kind, vehicle) {
+        (PairKind::SeparationYawRate, Some(i)) => (rec.separation[i].yaw_rate, rec.damage.vehicles[i].yaw_rate),
+        (PairKind::ImpactForce, Some(i)) => (rec.site.vehicles[i].peak_force, rec.damage.vehicles[i].crush_force),
+        (PairKind::ImpactSpeed, Some(i)) => (rec.site.vehicles[i].impact_speed, rec.damage.vehicles[i].impact_speed),
+        (PairKind::DeltaV, Some(i)) => (rec.site.vehicles[i].delta_v, rec.damage.vehicles[i].delta_v),
+        (PairKind::ForceAngle, Some(i)) => (
+            rec.site.vehicles[i].force_angle_from_normal,
+            rec.damage.vehicles[i].force_angle_estimated,
+        ),
+        (PairKind::CentroidSeparationSpeed, _) => (
+            rec.site.separation_speed_at_centroid,
+            rec.damage.separation_speed_at_centroid,
+        ),
+        (PairKind::Restitution, _) => (rec.site.restitution, rec.damage.restitution),
+        (PairKind::ClosingSpeed, _) => (rec.site.closing_speed, rec.damage.closing_speed),
+        // A per-vehicle kind always has its vehicle in PAIR_ROWS.
+        _ => (None, None),
+    }
 }
 
 /// One branch's model error for one kind of pair, as one standard
@@ -717,10 +721,39 @@ pub fn check(case: &Case, rec: &Reconstruction, list: &mut Vec<Warning>) {
     }
 }
 
-/// True when [`check`] would raise its warning (nothing formatted).
+/// Whether one row of [`PAIR_ROWS`] has both halves and [`judge`] finds
+/// them disagreeing (inlined: with a constant row, its halves are two loads).
+#[inline(always)]
+fn row_disagrees(rec: &Reconstruction, options: &AgreementOptions, kind: PairKind, vehicle: Option<usize>) -> bool {
+    let (Some(site), Some(damage)) = halves(rec, kind, vehicle) else {
+        return false;
+    };
+    let pair = PairValues {
+        kind,
+        vehicle,
+        site: Some(site),
+        damage: Some(damage),
+    };
+    judged_in(rec.mode, kind)
+        && judge(&pair, options.tolerance(kind), options.sigmas, None).is_some_and(|v| v.disagrees)
+}
+
+/// True when [`check`] would raise its warning (nothing formatted): the
+/// same [`judge`] of the same pairs, stopping at the first that disagrees,
+/// without the table of verdicts (a batch row's path, where most pairs
+/// lack a half).
 pub(crate) fn any_disagree(case: &Case, rec: &Reconstruction) -> bool {
     let options = &case.options.agreement;
-    !options.is_off() && verdicts(rec, options, None).iter().flatten().any(|v| v.disagrees)
+    if options.is_off() {
+        return false;
+    }
+    // Row by row with constant indices, so that each row's halves are two
+    // loads (no loop over the table, no match a row).
+    macro_rules! rows {
+        ($($k:literal)+) => { $(row_disagrees(rec, options, PAIR_ROWS[$k].0, PAIR_ROWS[$k].1))||+ };
+    }
+    const _: () = assert!(PAIR_COUNT == 13, "any_disagree lists every row of PAIR_ROWS");
+    rows!(0 1 2 3 4 5 6 7 8 9 10 11 12)
 }
 
 // ---------------------------------------------------------------------
