@@ -1,11 +1,32 @@
-//! crash_core::trig against the platform's libm (within 2 ulp; the maximum
+//! crash_core::trig against glibc's libm (within 2 ulp; the maximum
 //! printed with `--nocapture`) and its f64x4 lanes against its scalar (bit
 //! for bit).
+//!
+//! The accuracy reference is glibc's libm alone: the Windows C runtime's
+//! sin and cos (under Wine, where CI runs the Windows tests) are off by up
+//! to 4·10^11 ulp near multiples of π (sin(−8168.1409), cos(171.2163)),
+//! which is one reason the program has its own trigonometry. Elsewhere the
+//! comparisons with libm are left out; the lanes against the scalar and the
+//! exact values hold everywhere.
 
 use crash_core::trig::{self, atan, atan2, cos, sin, sin_cos};
 use proptest::prelude::*;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use wide::f64x4;
+
+/// libm is the accuracy reference only where it is glibc's (see above).
+const GLIBC: bool = cfg!(all(target_os = "linux", target_env = "gnu"));
+
+/// A double's bits, every NaN as the one quiet NaN: a NaN's sign and
+/// payload differ between libm's (taken beyond the exact reduction and for
+/// ±∞) and the lanes' arithmetic on some platforms, and mean nothing here.
+fn bits(x: f64) -> u64 {
+    if x.is_nan() {
+        f64::NAN.to_bits()
+    } else {
+        x.to_bits()
+    }
+}
 
 /// The distance in units in the last place between two finite doubles
 /// (−0 and +0 are 0 apart).
@@ -73,6 +94,10 @@ impl Mix {
 }
 
 #[test]
+#[cfg_attr(
+    not(all(target_os = "linux", target_env = "gnu")),
+    ignore = "the accuracy reference is glibc's libm (see the file's doc)"
+)]
 fn within_two_ulp_of_libm_on_sweeps() {
     let mut worst = Worst::default();
     let mut rng = Mix(17);
@@ -128,23 +153,23 @@ fn lanes_match_scalar(x: [f64; 4]) -> Result<(), TestCaseError> {
     let (s, c) = trig::sin_cos_lanes(v);
     let (s1, c1) = (trig::sin_lanes(v), trig::cos_lanes(v));
     for l in 0..4 {
-        let want = (sin(x[l]).to_bits(), cos(x[l]).to_bits());
+        let want = (bits(sin(x[l])), bits(cos(x[l])));
         prop_assert_eq!(
-            (s.to_array()[l].to_bits(), c.to_array()[l].to_bits()),
+            (bits(s.to_array()[l]), bits(c.to_array()[l])),
             want,
             "lane {} of {:?}",
             l,
             x
         );
         prop_assert_eq!(
-            (s1.to_array()[l].to_bits(), c1.to_array()[l].to_bits()),
+            (bits(s1.to_array()[l]), bits(c1.to_array()[l])),
             want,
             "lane {} of {:?}",
             l,
             x
         );
         let (s2, c2) = sin_cos(x[l]);
-        prop_assert_eq!((s2.to_bits(), c2.to_bits()), want);
+        prop_assert_eq!((bits(s2), bits(c2)), want);
     }
     Ok(())
 }
@@ -153,16 +178,9 @@ fn atan2_lanes_match_scalar(y: [f64; 4], x: [f64; 4]) -> Result<(), TestCaseErro
     let got = trig::atan2_lanes(f64x4::from_array(y), f64x4::from_array(x)).to_array();
     let got_atan = trig::atan_lanes(f64x4::from_array(y)).to_array();
     for l in 0..4 {
-        prop_assert_eq!(
-            got[l].to_bits(),
-            atan2(y[l], x[l]).to_bits(),
-            "lane {} of {:?} / {:?}",
-            l,
-            y,
-            x
-        );
-        prop_assert_eq!(got_atan[l].to_bits(), atan(y[l]).to_bits());
-        prop_assert_eq!(atan(y[l]).to_bits(), atan2(y[l], 1.0).to_bits());
+        prop_assert_eq!(bits(got[l]), bits(atan2(y[l], x[l])), "lane {} of {:?} / {:?}", l, y, x);
+        prop_assert_eq!(bits(got_atan[l]), bits(atan(y[l])));
+        prop_assert_eq!(bits(atan(y[l])), bits(atan2(y[l], 1.0)));
     }
     Ok(())
 }
@@ -215,8 +233,10 @@ proptest! {
 
     #[test]
     fn sin_cos_within_two_ulp(x in -1e4..1e4f64) {
-        prop_assert!(ulps(sin(x), x.sin()) <= 2, "sin {}", x);
-        prop_assert!(ulps(cos(x), x.cos()) <= 2, "cos {}", x);
+        if GLIBC {
+            prop_assert!(ulps(sin(x), x.sin()) <= 2, "sin {}", x);
+            prop_assert!(ulps(cos(x), x.cos()) <= 2, "cos {}", x);
+        }
         prop_assert_eq!(sin(-x).to_bits(), (-sin(x)).to_bits());
         prop_assert_eq!(cos(-x).to_bits(), cos(x).to_bits());
     }
@@ -272,7 +292,6 @@ fn lanes_of_the_specials_match_the_scalar() {
 
 #[test]
 fn exact_values() {
-    let bits = |x: f64| x.to_bits();
     assert_eq!(bits(sin(0.0)), bits(0.0));
     assert_eq!(bits(sin(-0.0)), bits(-0.0));
     assert_eq!(bits(cos(0.0)), bits(1.0));
@@ -284,7 +303,10 @@ fn exact_values() {
         assert!(sin(x).is_nan() && cos(x).is_nan() && sin_cos(x).0.is_nan() && sin_cos(x).1.is_nan());
     }
     // Beyond the exact reduction: the library's values.
+    // (black_box: the compiler would fold the library's value of a constant
+    // with the host's libm, not the target's.)
     for x in [2e6, -3.5e7, 1e300] {
+        let x = std::hint::black_box(x);
         assert_eq!(bits(sin(x)), bits(x.sin()));
         assert_eq!(bits(cos(x)), bits(x.cos()));
     }
