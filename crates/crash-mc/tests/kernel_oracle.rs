@@ -9,7 +9,7 @@
 
 use crash_core::case::{Case, Mode, Oblique};
 use crash_core::reconstruct::fast::{Kernel, Skip, Unsupported};
-use crash_core::reconstruct::{reconstruct, Reconstruction};
+use crash_core::reconstruct::{reconstruct, reconstruct_codes_into, Reconstruction};
 use crash_core::uncertain::{Distribution, Target, Uncertain};
 use crash_core::units::{Dimension, LengthKind, DEGREE};
 use crash_mc::mc::{chunks, Plan, CHUNK};
@@ -104,6 +104,8 @@ fn complete(rec: &Reconstruction) -> bool {
 struct Tally {
     fast: u64,
     declined: u64,
+    /// Samples whose pairs disagree (the codes-only check raised it too).
+    disagree: u64,
 }
 
 /// Vary `varying` of `base` `n` times; each time run the kernel compiled
@@ -122,6 +124,14 @@ fn compare(name: &str, base: &Case, varying: &[Target], skip: Skip, n: usize, se
             t.set(&mut case, value);
         }
         let mut full = reconstruct(&case);
+        // The samplers' and the batch's path: the same values and the same
+        // warning codes, the pairs judged by `any_disagree` instead of the
+        // table of verdicts.
+        let mut coded = Reconstruction::blank(base.mode);
+        reconstruct_codes_into(&case, &mut coded);
+        let codes = |r: &Reconstruction| r.warnings.iter().map(|w| w.code).collect::<Vec<_>>();
+        assert_eq!(codes(&coded), codes(&full), "{name}, sample {s}: the codes differ");
+        tally.disagree += u64::from(codes(&full).contains(&crash_core::agreement::CODE));
         if let Some(extras) = kernel.reconstruct_into(&case, &mut rec) {
             tally.fast += 1;
             for i in 0..2 {
@@ -214,6 +224,9 @@ fn the_kernel_equals_the_full_reconstruction_on_random_cases() {
         let fast: u64 = supported.iter().filter(|(l, _)| l == name).map(|(_, t)| t.fast).sum();
         assert!(fast > least, "{name}: only {fast} of 6000 samples on the fast path");
     }
+    // The codes-only pair check was met with disagreeing pairs.
+    let disagree: u64 = supported.iter().map(|(_, t)| t.disagree).sum();
+    assert!(disagree > 100, "only {disagree} samples with pairs that disagree");
 }
 
 #[test]
