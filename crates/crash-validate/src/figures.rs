@@ -514,32 +514,86 @@ pub fn error_histograms(s: &Summary, q: Quantity) -> String {
     svg.finish(&format!("{} errors", q.name()))
 }
 
+/// A chart of shares as horizontal bars, one row each under a title, with
+/// a percent axis below: the frame of [`coverage_bars`] and [`verdict_bars`].
+struct Bars {
+    svg: Svg,
+    left: f64,
+    width: f64,
+    /// The bottom of the last row, where the axis runs.
+    bottom: f64,
+}
+
+impl Bars {
+    const TOP: f64 = 40.0;
+    const BAR_H: f64 = 18.0;
+
+    /// The canvas for `rows` bars right of a `left` margin (their labels),
+    /// `width` wide, under `title`.
+    fn new(left: f64, width: f64, rows: usize, title: &str) -> Bars {
+        let bottom = Bars::row_y(rows);
+        let mut svg = Svg::new(left + width + 30.0, bottom + 50.0);
+        svg.text((left + width + 30.0) / 2.0, 22.0, title, 14.0, "middle");
+        Bars {
+            svg,
+            left,
+            width,
+            bottom,
+        }
+    }
+    /// The top of row `k`.
+    fn row_y(k: usize) -> f64 {
+        Bars::TOP + k as f64 * (Bars::BAR_H + 6.0)
+    }
+    /// The bar of the row at `y`, `length` from the left edge, and the
+    /// error bar from `a` to `b` across it.
+    fn bar(&mut self, y: f64, length: f64, colour: &str, (a, b): (f64, f64)) {
+        let h = Bars::BAR_H;
+        self.svg.rect(self.left, y, length, h, colour);
+        self.svg.line((a, y + h / 2.0), (b, y + h / 2.0), "#000", 1.2, false);
+        self.svg.line((a, y + 3.0), (a, y + h - 3.0), "#000", 1.2, false);
+        self.svg.line((b, y + 3.0), (b, y + h - 3.0), "#000", 1.2, false);
+    }
+    /// The label of the row at `y`, right-aligned in the left margin.
+    fn label(&mut self, y: f64, s: &str) {
+        self.svg.text(self.left - 6.0, y + Bars::BAR_H - 5.0, s, 10.5, "end");
+    }
+    /// The percent axis (`ticks` as shares, placed by `x_of`) with its
+    /// `caption`, and the finished SVG titled `title`.
+    fn finish(mut self, ticks: &[f64], x_of: impl Fn(f64) -> f64, caption: &str, title: &str) -> String {
+        let yb = self.bottom;
+        for &p in ticks {
+            self.svg.line((x_of(p), yb), (x_of(p), yb + 4.0), "#444", 1.0, false);
+            self.svg
+                .text(x_of(p), yb + 16.0, &format!("{:.0}", 100.0 * p), 10.0, "middle");
+        }
+        self.svg
+            .text(self.left + self.width / 2.0, yb + 34.0, caption, 10.5, "middle");
+        self.svg.finish(title)
+    }
+}
+
 /// Coverage of every interval row with ± 2 se, against 95 % ± 2 %.
 pub fn coverage_bars(s: &Summary) -> String {
     let rows = &s.coverage;
-    let (left, top, width, bar_h) = (390.0, 40.0, 360.0, 18.0);
-    let h = top + rows.len() as f64 * (bar_h + 6.0) + 50.0;
-    let mut svg = Svg::new(left + width + 30.0, h);
-    svg.text(
-        (left + width + 30.0) / 2.0,
-        22.0,
-        &format!("coverage of the stated 95 % intervals, {} cases (± 2 se)", s.cases),
-        14.0,
-        "middle",
-    );
+    let (left, width) = (390.0, 360.0);
+    let title = format!("coverage of the stated 95 % intervals, {} cases (± 2 se)", s.cases);
+    let mut chart = Bars::new(left, width, rows.len(), &title);
     let (lo, hi) = (0.3, 1.0);
     let x_of = |p: f64| left + (p.clamp(lo, hi) - lo) / (hi - lo) * width;
-    let yb = top + rows.len() as f64 * (bar_h + 6.0);
-    svg.rect(
+    let (top, yb) = (Bars::TOP, chart.bottom);
+    chart.svg.rect(
         x_of(0.93),
         top - 4.0,
         x_of(0.97) - x_of(0.93),
         yb - top + 4.0,
         "#e8f4e8",
     );
-    svg.line((x_of(0.95), top - 4.0), (x_of(0.95), yb), "#2ca02c", 1.2, true);
+    chart
+        .svg
+        .line((x_of(0.95), top - 4.0), (x_of(0.95), yb), "#2ca02c", 1.2, true);
     for (k, r) in rows.iter().enumerate() {
-        let y = top + k as f64 * (bar_h + 6.0);
+        let y = Bars::row_y(k);
         let colour = if r.interval.starts_with("crash mc") {
             COLOURS[0]
         } else if r.interval.starts_with("combined") {
@@ -550,40 +604,25 @@ pub fn coverage_bars(s: &Summary) -> String {
             COLOURS[1]
         };
         if r.rate.is_finite() && r.rate < lo {
-            svg.text(
+            chart.svg.text(
                 left + 4.0,
-                y + bar_h - 5.0,
+                y + Bars::BAR_H - 5.0,
                 &format!("◀ {:.1} %", 100.0 * r.rate),
                 10.0,
                 "start",
             );
         } else if r.rate.is_finite() {
-            svg.rect(left, y, x_of(r.rate) - left, bar_h, colour);
-            let (a, b) = (x_of(r.rate - 2.0 * r.se), x_of(r.rate + 2.0 * r.se));
-            svg.line((a, y + bar_h / 2.0), (b, y + bar_h / 2.0), "#000", 1.2, false);
-            svg.line((a, y + 3.0), (a, y + bar_h - 3.0), "#000", 1.2, false);
-            svg.line((b, y + 3.0), (b, y + bar_h - 3.0), "#000", 1.2, false);
+            let error = (x_of(r.rate - 2.0 * r.se), x_of(r.rate + 2.0 * r.se));
+            chart.bar(y, x_of(r.rate) - left, colour, error);
         }
-        svg.text(
-            left - 6.0,
-            y + bar_h - 5.0,
-            &format!("{}: {} ({:.1} %)", r.interval, r.output, 100.0 * r.rate),
-            10.5,
-            "end",
-        );
+        chart.label(y, &format!("{}: {} ({:.1} %)", r.interval, r.output, 100.0 * r.rate));
     }
-    for p in [0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0] {
-        svg.line((x_of(p), yb), (x_of(p), yb + 4.0), "#444", 1.0, false);
-        svg.text(x_of(p), yb + 16.0, &format!("{:.0}", 100.0 * p), 10.0, "middle");
-    }
-    svg.text(
-        left + width / 2.0,
-        yb + 34.0,
+    chart.finish(
+        &[0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0],
+        x_of,
         "share of the truths covered (%); shaded: 95 ± 2 %",
-        10.5,
-        "middle",
-    );
-    svg.finish("coverage of the stated 95 % intervals")
+        "coverage of the stated 95 % intervals",
+    )
 }
 
 /// Refine's verdict: the share of each kind of case flagged "cannot be
@@ -591,20 +630,12 @@ pub fn coverage_bars(s: &Summary) -> String {
 /// plants above their detectable size that were flagged (a tick).
 pub fn verdict_bars(s: &Summary) -> String {
     let rows = &s.verdicts;
-    let (left, top, width, bar_h) = (250.0, 40.0, 420.0, 18.0);
-    let h = top + rows.len() as f64 * (bar_h + 6.0) + 50.0;
-    let mut svg = Svg::new(left + width + 30.0, h);
-    svg.text(
-        (left + width + 30.0) / 2.0,
-        22.0,
-        &format!("refine's verdict \"cannot be reconciled\", {} cases (± 2 se)", s.cases),
-        14.0,
-        "middle",
-    );
+    let (left, width) = (250.0, 420.0);
+    let title = format!("refine's verdict \"cannot be reconciled\", {} cases (± 2 se)", s.cases);
+    let mut chart = Bars::new(left, width, rows.len(), &title);
     let x_of = |p: f64| left + p.clamp(0.0, 1.0) * width;
-    let yb = top + rows.len() as f64 * (bar_h + 6.0);
     for (k, r) in rows.iter().enumerate() {
-        let y = top + k as f64 * (bar_h + 6.0);
+        let y = Bars::row_y(k);
         let colour = if r.cases.starts_with("clean") {
             "#7f7f7f"
         } else if r.cases.starts_with("separation") {
@@ -613,37 +644,25 @@ pub fn verdict_bars(s: &Summary) -> String {
             COLOURS[2]
         };
         if r.rate.is_finite() {
-            svg.rect(left, y, (x_of(r.rate) - left).max(0.5), bar_h, colour);
-            let (a, b) = (x_of(r.rate - 2.0 * r.se), x_of(r.rate + 2.0 * r.se));
-            svg.line((a, y + bar_h / 2.0), (b, y + bar_h / 2.0), "#000", 1.2, false);
-            svg.line((a, y + 3.0), (a, y + bar_h - 3.0), "#000", 1.2, false);
-            svg.line((b, y + 3.0), (b, y + bar_h - 3.0), "#000", 1.2, false);
+            let error = (x_of(r.rate - 2.0 * r.se), x_of(r.rate + 2.0 * r.se));
+            chart.bar(y, (x_of(r.rate) - left).max(0.5), colour, error);
         }
         if let (Some(n), Some(d)) = (r.detectable, r.detectable_flagged_rate) {
             if n > 0 && d.is_finite() {
-                svg.line((x_of(d), y - 1.0), (x_of(d), y + bar_h + 1.0), "#d62728", 2.0, false);
+                let h = Bars::BAR_H;
+                chart
+                    .svg
+                    .line((x_of(d), y - 1.0), (x_of(d), y + h + 1.0), "#d62728", 2.0, false);
             }
         }
-        svg.text(
-            left - 6.0,
-            y + bar_h - 5.0,
-            &format!("{} ({:.1} %)", r.cases, 100.0 * r.rate),
-            10.5,
-            "end",
-        );
+        chart.label(y, &format!("{} ({:.1} %)", r.cases, 100.0 * r.rate));
     }
-    for p in [0.0, 0.2, 0.4, 0.6, 0.8, 1.0] {
-        svg.line((x_of(p), yb), (x_of(p), yb + 4.0), "#444", 1.0, false);
-        svg.text(x_of(p), yb + 16.0, &format!("{:.0}", 100.0 * p), 10.0, "middle");
-    }
-    svg.text(
-        left + width / 2.0,
-        yb + 34.0,
+    chart.finish(
+        &[0.0, 0.2, 0.4, 0.6, 0.8, 1.0],
+        x_of,
         "share flagged (%); red tick: share flagged of the plants above their detectable size",
-        10.5,
-        "middle",
-    );
-    svg.finish("refine's verdict")
+        "refine's verdict",
+    )
 }
 
 /// Calibration: empirical against nominal coverage of ± z intervals for
