@@ -1005,30 +1005,33 @@ impl Report<'_> {
         }
         if !x.histograms.is_empty() {
             self.summary_table(s);
-            figure_grid(
-                s,
-                "Distributions",
-                x.histograms.iter().map(|h| {
-                    histogram(&Histogram {
-                        output: self.output_name(&h.output),
-                        ..h.clone()
-                    })
-                }),
-            );
         }
-        if !x.tornado.is_empty() {
-            figure_grid(
-                s,
-                "Sensitivities",
-                x.tornado.iter().map(|t| {
-                    tornado(&Tornado {
-                        output: self.output_name(&t.output),
-                        ..t.clone()
-                    })
-                }),
-            );
-        }
+        self.charts(s, "Distributions", &x.histograms, |h| &mut h.output, histogram);
+        self.charts(s, "Sensitivities", &x.tornado, |t| &mut t.output, tornado);
         let _ = writeln!(s, "</section>");
+    }
+
+    /// The grid of `title` with a chart of each of `items` (none when there
+    /// are none), drawn by `draw` once its `output` is named as the rest of
+    /// the report names it.
+    fn charts<T: Clone>(
+        &self,
+        s: &mut String,
+        title: &str,
+        items: &[T],
+        output: impl Fn(&mut T) -> &mut String,
+        draw: impl Fn(&T) -> String,
+    ) {
+        if items.is_empty() {
+            return;
+        }
+        let named = items.iter().map(|item| {
+            let mut item = item.clone();
+            let name = output(&mut item);
+            *name = self.output_name(name);
+            draw(&item)
+        });
+        figure_grid(s, title, named);
     }
 
     /// An output as the rest of the report names it: the catalogue's label
