@@ -532,8 +532,8 @@ impl Report<'_> {
                 "converted to the force direction (3.2c,d)"
             },
             match opts.lever_arm {
-                LeverArm::Mean => crate::formulas::LEVER_ARM_MEAN.text,
-                LeverArm::Geometric => crate::formulas::LEVER_ARM_GEOMETRIC.text,
+                LeverArm::Mean => const { crate::formulas::get("LEVER_ARM_MEAN").text },
+                LeverArm::Geometric => const { crate::formulas::get("LEVER_ARM_GEOMETRIC").text },
             },
             opts.vehicle_friction,
             if crash3 {

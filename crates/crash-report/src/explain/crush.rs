@@ -52,7 +52,7 @@ type ForceFill = fn(&Force<'_>) -> Option<Fill>;
 
 const FORCE: &[Def<ForceFill>] = &[
     Def {
-        formula: f::PDOF_DAMAGE,
+        formula: f::get("PDOF_DAMAGE"),
         quantity: Quantity::Words("PDOF used by the damage branch"),
         fill: |c| {
             let x = c.on.x;
@@ -70,7 +70,7 @@ const FORCE: &[Def<ForceFill>] = &[
         },
     },
     Def {
-        formula: f::DELTA_V_DIRECTION_DAMAGE,
+        formula: f::get("DELTA_V_DIRECTION_DAMAGE"),
         quantity: Quantity::Vehicle("delta_v_direction_damage"),
         fill: |c| {
             let (x, xi) = (c.on.x, c.on.dmg().delta_v_direction?);
@@ -190,7 +190,7 @@ type PartFill = fn(&OnPart<'_>) -> Option<Fill>;
 /// 3.2c,d where the crush is converted to the force direction, then 3.2b.
 const PART: &[Def<PartFill>] = &[
     Def {
-        formula: f::OBLIQUE_CRUSH,
+        formula: f::get("OBLIQUE_CRUSH"),
         quantity: Quantity::Words("C'_j, crush along the force{part}"),
         fill: |c| {
             let (x, conv) = (c.on.x, c.converted.as_ref()?);
@@ -211,7 +211,7 @@ const PART: &[Def<PartFill>] = &[
         },
     },
     Def {
-        formula: f::OBLIQUE_WIDTHS,
+        formula: f::get("OBLIQUE_WIDTHS"),
         quantity: Quantity::Words("w'_j, segment widths across the force{part}"),
         fill: |c| {
             let (x, conv) = (c.on.x, c.converted.as_ref()?);
@@ -227,12 +227,12 @@ const PART: &[Def<PartFill>] = &[
         },
     },
     Def {
-        formula: f::CRUSH_ENERGY,
+        formula: f::get("CRUSH_ENERGY"),
         quantity: Quantity::Part("crush_energy"),
         fill: |c| if c.converted.is_none() { c.energy_step() } else { None },
     },
     Def {
-        formula: f::CRUSH_ENERGY_OBLIQUE,
+        formula: f::get("CRUSH_ENERGY_OBLIQUE"),
         quantity: Quantity::Part("crush_energy"),
         fill: |c| if c.converted.is_some() { c.energy_step() } else { None },
     },
@@ -292,7 +292,7 @@ type CrushedFill = fn(&Crushed<'_>) -> Option<Fill>;
 
 const ENERGY: &[Def<CrushedFill>] = &[
     Def {
-        formula: f::CRUSH_ENERGY_CORNER,
+        formula: f::get("CRUSH_ENERGY_CORNER"),
         quantity: Quantity::Vehicle("crush_energy"),
         fill: |c| {
             let x = c.on.x;
@@ -309,7 +309,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         },
     },
     Def {
-        formula: f::ENERGY_EQUIVALENT_SPEED,
+        formula: f::get("ENERGY_EQUIVALENT_SPEED"),
         quantity: Quantity::Vehicle("energy_equivalent_speed"),
         fill: |c| {
             let (x, ees) = (c.on.x, c.on.dmg().energy_equivalent_speed?);
@@ -318,7 +318,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         },
     },
     Def {
-        formula: f::MEAN_CRUSH,
+        formula: f::get("MEAN_CRUSH"),
         quantity: Quantity::Vehicle("mean_crush"),
         fill: |c| {
             let [one] = &c.parts[..] else { return None };
@@ -331,7 +331,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         },
     },
     Def {
-        formula: f::MEAN_CRUSH_CORNER,
+        formula: f::get("MEAN_CRUSH_CORNER"),
         quantity: Quantity::Vehicle("mean_crush"),
         fill: |c| {
             let [a, b] = &c.parts[..] else { return None };
@@ -348,7 +348,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         },
     },
     Def {
-        formula: f::CRUSH_FORCE,
+        formula: f::get("CRUSH_FORCE"),
         quantity: Quantity::Vehicle("crush_force"),
         fill: |c| {
             let (x, force) = (c.on.x, c.on.dmg().crush_force?);
@@ -372,12 +372,12 @@ const ENERGY: &[Def<CrushedFill>] = &[
         },
     },
     Def {
-        formula: f::OBLIQUE_FACTOR,
+        formula: f::get("OBLIQUE_FACTOR"),
         quantity: Quantity::Vehicle("oblique_factor"),
         fill: |c| c.on.x.factor_mode().then(|| oblique_factor(c)),
     },
     Def {
-        formula: f::LEVER_ARM,
+        formula: f::get("LEVER_ARM"),
         quantity: Quantity::Vehicle("lever_arm"),
         fill: |c| {
             let (x, h, centroid) = (c.on.x, c.on.dmg().lever_arm?, c.on.dmg().crush_centroid?);
@@ -392,7 +392,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         },
     },
     Def {
-        formula: f::EFFECTIVE_MASS_FACTOR,
+        formula: f::get("EFFECTIVE_MASS_FACTOR"),
         quantity: Quantity::Vehicle("effective_mass_factor"),
         fill: |c| {
             let (x, r) = (c.on.x, c.on.dmg());

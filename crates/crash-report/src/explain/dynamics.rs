@@ -142,17 +142,17 @@ const REBOUND: Quantity = Quantity::Case(None, "rebound_factor");
 /// 3.4 and 4.3b, each step only after the one before it was found.
 const ENERGY: &[Def<BothFill>] = &[
     Def {
-        formula: f::RESTITUTION_CRASH3,
+        formula: f::get("RESTITUTION_CRASH3"),
         quantity: RESTITUTION,
         fill: |b| b.crash3().then(|| Fill::taken(show(Some(b.eps), 3, ""), "")),
     },
     Def {
-        formula: f::RESTITUTION_TOGETHER,
+        formula: f::get("RESTITUTION_TOGETHER"),
         quantity: RESTITUTION,
         fill: |b| (!b.crash3() && b.x.case.together).then(|| Fill::taken(show(Some(b.eps), 3, ""), "")),
     },
     Def {
-        formula: f::RESTITUTION_GIVEN,
+        formula: f::get("RESTITUTION_GIVEN"),
         quantity: RESTITUTION,
         fill: |b| {
             let given = b.x.case.options.restitution?;
@@ -160,7 +160,7 @@ const ENERGY: &[Def<BothFill>] = &[
         },
     },
     Def {
-        formula: f::RESTITUTION_CRUSH,
+        formula: f::get("RESTITUTION_CRUSH"),
         quantity: RESTITUTION,
         fill: |b| {
             let computed = !b.crash3() && !b.x.case.together && b.x.case.options.restitution.is_none();
@@ -168,7 +168,7 @@ const ENERGY: &[Def<BothFill>] = &[
         },
     },
     Def {
-        formula: f::SCRAPING_CRASH3,
+        formula: f::get("SCRAPING_CRASH3"),
         quantity: SCRAPING,
         fill: |b| {
             let r_s = b.x.rec.damage.scraping_factor?;
@@ -176,7 +176,7 @@ const ENERGY: &[Def<BothFill>] = &[
         },
     },
     Def {
-        formula: f::SCRAPING,
+        formula: f::get("SCRAPING"),
         quantity: SCRAPING,
         fill: |b| {
             let r_s = b.x.rec.damage.scraping_factor?;
@@ -184,7 +184,7 @@ const ENERGY: &[Def<BothFill>] = &[
         },
     },
     Def {
-        formula: f::REBOUND_BARRIER,
+        formula: f::get("REBOUND_BARRIER"),
         quantity: REBOUND,
         fill: |b| match rebound_reading(b)? {
             ReboundFactor::Barrier => rebound(
@@ -196,7 +196,7 @@ const ENERGY: &[Def<BothFill>] = &[
         },
     },
     Def {
-        formula: f::REBOUND_FULL,
+        formula: f::get("REBOUND_FULL"),
         quantity: REBOUND,
         fill: |b| match rebound_reading(b)? {
             ReboundFactor::Full => rebound(
@@ -208,7 +208,7 @@ const ENERGY: &[Def<BothFill>] = &[
         },
     },
     Def {
-        formula: f::EQUIVALENT_ENERGY,
+        formula: f::get("EQUIVALENT_ENERGY"),
         quantity: Quantity::Case(None, "equivalent_energy"),
         fill: equivalent_energy,
     },
@@ -308,7 +308,7 @@ const DELTA_V: Quantity = Quantity::Vehicle("delta_v_damage");
 /// 4.6a,b: against a fixed object, or vehicle 1's then vehicle 2's.
 const SPEED_CHANGE: &[Def<OfFill>] = &[
     Def {
-        formula: f::DELTA_V_DAMAGE_FIXED,
+        formula: f::get("DELTA_V_DAMAGE_FIXED"),
         quantity: DELTA_V,
         fill: |o| {
             let (b, x) = (o.b, o.b.x);
@@ -319,7 +319,7 @@ const SPEED_CHANGE: &[Def<OfFill>] = &[
         },
     },
     Def {
-        formula: f::DELTA_V_DAMAGE_1,
+        formula: f::get("DELTA_V_DAMAGE_1"),
         quantity: DELTA_V,
         fill: |o| {
             let (b, x) = (o.b, o.b.x);
@@ -329,7 +329,7 @@ const SPEED_CHANGE: &[Def<OfFill>] = &[
         },
     },
     Def {
-        formula: f::DELTA_V_DAMAGE_2,
+        formula: f::get("DELTA_V_DAMAGE_2"),
         quantity: DELTA_V,
         fill: |o| {
             let (b, x) = (o.b, o.b.x);
@@ -361,7 +361,7 @@ fn both_delta_v(o: &Of, at: usize) -> Option<[f64; 2]> {
 
 /// 4.6c: the separation yaw rate from damage.
 const YAW_RATE: &[Def<OfFill>] = &[Def {
-    formula: f::YAW_RATE_DAMAGE,
+    formula: f::get("YAW_RATE_DAMAGE"),
     quantity: Quantity::Vehicle("yaw_rate_damage"),
     fill: |o| {
         let x = o.b.x;
@@ -390,12 +390,12 @@ const YAW_RATE: &[Def<OfFill>] = &[Def {
 /// 4.6d and 4.3a: the crush centroids' separation and closing speeds.
 const CENTROIDS: &[Def<BothFill>] = &[
     Def {
-        formula: f::CENTROID_SEPARATION_DAMAGE_FIXED,
+        formula: f::get("CENTROID_SEPARATION_DAMAGE_FIXED"),
         quantity: Quantity::Case(Some("separation_speed_at_centroid"), "damage"),
         fill: |b| b.fixed.and(centroid_separation(b)),
     },
     Def {
-        formula: f::CENTROID_SEPARATION_DAMAGE,
+        formula: f::get("CENTROID_SEPARATION_DAMAGE"),
         quantity: Quantity::Case(Some("separation_speed_at_centroid"), "damage"),
         fill: |b| {
             if b.fixed.is_none() {
@@ -406,12 +406,12 @@ const CENTROIDS: &[Def<BothFill>] = &[
         },
     },
     Def {
-        formula: f::CENTROID_CLOSING_DAMAGE_FIXED,
+        formula: f::get("CENTROID_CLOSING_DAMAGE_FIXED"),
         quantity: Quantity::Case(None, "closing_speed_at_centroid_damage"),
         fill: |b| b.fixed.and(centroid_closing(b)),
     },
     Def {
-        formula: f::CENTROID_CLOSING_DAMAGE,
+        formula: f::get("CENTROID_CLOSING_DAMAGE"),
         quantity: Quantity::Case(None, "closing_speed_at_centroid_damage"),
         fill: |b| if b.fixed.is_none() { centroid_closing(b) } else { None },
     },
@@ -439,7 +439,7 @@ fn centroid_closing(b: &Both) -> Option<Fill> {
 /// 5.1: the approach speed from damage and the crosswise residual.
 const APPROACH: &[Def<OfFill>] = &[
     Def {
-        formula: f::IMPACT_SPEED_DAMAGE,
+        formula: f::get("IMPACT_SPEED_DAMAGE"),
         quantity: Quantity::Vehicle("impact_speed_damage"),
         fill: |o| {
             let (along, _) = approach_terms(o)?;
@@ -448,7 +448,7 @@ const APPROACH: &[Def<OfFill>] = &[
         },
     },
     Def {
-        formula: f::CROSSWISE_RESIDUAL,
+        formula: f::get("CROSSWISE_RESIDUAL"),
         quantity: Quantity::Words("crosswise residual"),
         fill: |o| {
             let (_, across) = approach_terms(o)?;

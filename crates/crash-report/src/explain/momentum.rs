@@ -131,7 +131,7 @@ type SiteFill = fn(&Site<'_>) -> Option<Fill>;
 type OfFill = fn(&Of<'_>) -> Option<Fill>;
 
 const RATIO: &[Def<SiteFill>] = &[Def {
-    formula: f::MASS_RATIO,
+    formula: f::get("MASS_RATIO"),
     quantity: Quantity::Words("R, mass ratio"),
     fill: |s| {
         let [v1, v2] = &s.x.case.vehicles;
@@ -155,12 +155,12 @@ fn moving(x: &Ctx) -> usize {
 /// 2.1 with one vehicle stopped: the moving one's, then the stopped one's.
 const ONE_STOPPED: &[Def<OfFill>] = &[
     Def {
-        formula: f::IMPACT_SPEED_OTHER_STOPPED,
+        formula: f::get("IMPACT_SPEED_OTHER_STOPPED"),
         quantity: IMPACT_SPEED,
         fill: |o| (o.i == moving(o.x())).then(|| impact_speed_other_stopped(o)),
     },
     Def {
-        formula: f::STOPPED,
+        formula: f::get("STOPPED"),
         quantity: IMPACT_SPEED,
         fill: |o| (o.i != moving(o.x())).then(|| Fill::taken(o.x().res(0.0, Dimension::Speed), "")),
     },
@@ -191,12 +191,12 @@ fn impact_speed_other_stopped(o: &Of) -> Fill {
 /// 2.1a for vehicle 1, 2.1b for vehicle 2.
 const IMPACT: &[Def<OfFill>] = &[
     Def {
-        formula: f::IMPACT_SPEED_1,
+        formula: f::get("IMPACT_SPEED_1"),
         quantity: IMPACT_SPEED,
         fill: |o| (o.i == 0).then(|| impact_speed(o)),
     },
     Def {
-        formula: f::IMPACT_SPEED_2,
+        formula: f::get("IMPACT_SPEED_2"),
         quantity: IMPACT_SPEED,
         fill: |o| (o.i == 1).then(|| impact_speed(o)),
     },
@@ -264,12 +264,12 @@ const CLOSING_DIRECTION: Quantity = Quantity::Words("ξ_Δo, closing direction f
 /// 2.2 from the momentum solution's impact speeds.
 const CLOSING: &[Def<ClosingFill>] = &[
     Def {
-        formula: f::CLOSING_SPEED,
+        formula: f::get("CLOSING_SPEED"),
         quantity: Quantity::Case(None, "closing_speed"),
         fill: |c| c.speed("Pol[x, y], the magnitude"),
     },
     Def {
-        formula: f::CLOSING_DIRECTION,
+        formula: f::get("CLOSING_DIRECTION"),
         quantity: CLOSING_DIRECTION,
         fill: |c| c.direction(),
     },
@@ -278,12 +278,12 @@ const CLOSING: &[Def<ClosingFill>] = &[
 /// 2.2 from the damage branch's impact speeds (5.1).
 pub(super) const CLOSING_DAMAGE: &[Def<ClosingFill>] = &[
     Def {
-        formula: f::CLOSING_SPEED_DAMAGE,
+        formula: f::get("CLOSING_SPEED_DAMAGE"),
         quantity: Quantity::Words("closing speed from the damage branch's impact speeds"),
         fill: |c| c.speed("2.2 with the impact speeds of 5.1"),
     },
     Def {
-        formula: f::CLOSING_DIRECTION_DAMAGE,
+        formula: f::get("CLOSING_DIRECTION_DAMAGE"),
         quantity: CLOSING_DIRECTION,
         fill: |c| c.direction(),
     },
@@ -294,17 +294,17 @@ pub(super) const CLOSING_DAMAGE: &[Def<ClosingFill>] = &[
 const PER_VEHICLE: &[&[Def<OfFill>]] = &[
     SPEED_CHANGE,
     &[Def {
-        formula: f::FORCE_ANGLE_FROM_NORMAL,
+        formula: f::get("FORCE_ANGLE_FROM_NORMAL"),
         quantity: Quantity::Vehicle("force_angle_from_normal"),
         fill: force_angle,
     }],
     &[Def {
-        formula: f::LEVER_ARM_SITE,
+        formula: f::get("LEVER_ARM_SITE"),
         quantity: Quantity::Vehicle("lever_arm_site"),
         fill: lever_arm,
     }],
     &[Def {
-        formula: f::PEAK_FORCE,
+        formula: f::get("PEAK_FORCE"),
         quantity: Quantity::Vehicle("peak_force"),
         fill: peak_force,
     }],
@@ -314,7 +314,7 @@ const PER_VEHICLE: &[&[Def<OfFill>]] = &[
 const SPEED_CHANGE: &[Def<OfFill>] =
     &[
         Def {
-            formula: f::DELTA_V,
+            formula: f::get("DELTA_V"),
             quantity: Quantity::Vehicle("delta_v"),
             fill: |o| {
                 let dv = o.site().delta_v?;
@@ -328,7 +328,7 @@ const SPEED_CHANGE: &[Def<OfFill>] =
             },
         },
         Def {
-            formula: f::DELTA_V_DIRECTION,
+            formula: f::get("DELTA_V_DIRECTION"),
             quantity: Quantity::Vehicle("delta_v_direction"),
             fill: |o| {
                 let xi = o.s.xi(o.i)?;
@@ -341,7 +341,7 @@ const SPEED_CHANGE: &[Def<OfFill>] =
             },
         },
         Def {
-            formula: f::PDOF,
+            formula: f::get("PDOF"),
             quantity: Quantity::Words("PDOF from momentum"),
             fill: |o| {
                 let (xi, pdof, x) = (o.s.xi(o.i)?, o.site().pdof?, o.x());
@@ -416,7 +416,7 @@ fn peak_force(o: &Of) -> Option<Fill> {
 /// restitution from the trajectories.
 const CENTROIDS: &[Def<SiteFill>] = &[
     Def {
-        formula: f::CENTROID_SEPARATION_TOGETHER,
+        formula: f::get("CENTROID_SEPARATION_TOGETHER"),
         quantity: Quantity::Case(Some("separation_speed_at_centroid"), "site"),
         fill: |s| {
             let sep = s.x.rec.site.separation_speed_at_centroid?;
@@ -426,7 +426,7 @@ const CENTROIDS: &[Def<SiteFill>] = &[
         },
     },
     Def {
-        formula: f::CENTROID_SEPARATION,
+        formula: f::get("CENTROID_SEPARATION"),
         quantity: Quantity::Case(Some("separation_speed_at_centroid"), "site"),
         fill: |s| {
             let (x, sep, arms) = (s.x, s.x.rec.site.separation_speed_at_centroid?, arms(s)?);
@@ -447,7 +447,7 @@ const CENTROIDS: &[Def<SiteFill>] = &[
         },
     },
     Def {
-        formula: f::RESTITUTION_SITE,
+        formula: f::get("RESTITUTION_SITE"),
         quantity: Quantity::Case(Some("restitution"), "site"),
         fill: |s| {
             let (x, sep, arms) = (s.x, s.x.rec.site.separation_speed_at_centroid?, arms(s)?);

@@ -29,7 +29,7 @@ const YAW: Quantity = Quantity::Vehicle("separation_yaw_rate");
 const GIVEN_NOTE: &str = "given: it overrides the run-out";
 
 const TOGETHER: &[Def<OnFill>] = &[Def {
-    formula: f::SEPARATION_SPEED_TOGETHER,
+    formula: f::get("SEPARATION_SPEED_TOGETHER"),
     quantity: US,
     fill: |on| {
         let u = on.sep().speed?;
@@ -42,7 +42,7 @@ const TOGETHER: &[Def<OnFill>] = &[Def {
 
 const GIVEN: &[Def<OnFill>] = &[
     Def {
-        formula: f::SEPARATION_SPEED_GIVEN,
+        formula: f::get("SEPARATION_SPEED_GIVEN"),
         quantity: US,
         fill: |on| {
             Some(Fill::taken(
@@ -52,7 +52,7 @@ const GIVEN: &[Def<OnFill>] = &[
         },
     },
     Def {
-        formula: f::SEPARATION_YAW_RATE_GIVEN,
+        formula: f::get("SEPARATION_YAW_RATE_GIVEN"),
         quantity: YAW,
         fill: |on| {
             Some(Fill::taken(
@@ -146,7 +146,7 @@ type RunFill = fn(&Run<'_>) -> Option<Fill>;
 
 const RUNOUT: &[Def<RunFill>] = &[
     Def {
-        formula: f::POST_SPIN_SPEED,
+        formula: f::get("POST_SPIN_SPEED"),
         quantity: Quantity::Vehicle("post_spin_speed"),
         fill: |r| {
             r.t.final_drag
@@ -155,34 +155,34 @@ const RUNOUT: &[Def<RunFill>] = &[
         },
     },
     Def {
-        formula: f::POST_SPIN_SPEED_DRAG,
+        formula: f::get("POST_SPIN_SPEED_DRAG"),
         quantity: Quantity::Vehicle("post_spin_speed"),
         fill: |r| r.t.final_drag.map(|d| post_spin(r, g(d))),
     },
     // No spin solution: a slide (ψ_s = 0), or CRASH3's skid switch from one.
     Def {
-        formula: f::SKID_WITHOUT_ROTATION,
+        formula: f::get("SKID_WITHOUT_ROTATION"),
         quantity: US,
         fill: |r| (!r.spins && r.run.method == RunoutMethod::Skid && r.solves_speed()).then(|| r.slide(true)),
     },
     Def {
-        formula: f::SLIDE,
+        formula: f::get("SLIDE"),
         quantity: US,
         fill: |r| (!r.spins && r.run.method == RunoutMethod::Slide && r.solves_speed()).then(|| r.slide(false)),
     },
     Def {
-        formula: f::NO_ROTATION,
+        formula: f::get("NO_ROTATION"),
         quantity: YAW,
         fill: |r| (!r.spins && r.solves_yaw()).then(|| Fill::taken(r.x().res(0.0, Dimension::YawRate), "")),
     },
     // The spin solution.
     Def {
-        formula: f::ALPHAS,
+        formula: f::get("ALPHAS"),
         quantity: Quantity::Words("α1 … α5, the SMAC fit at ρ* = {ρ*}"),
         fill: |r| r.spins.then(|| alphas_step(r)),
     },
     Def {
-        formula: f::SPIN_TIME_TOGETHER,
+        formula: f::get("SPIN_TIME_TOGETHER"),
         quantity: Quantity::Vehicle("spin_time"),
         fill: |r| {
             (r.spins && r.x().case.together).then(|| {
@@ -194,7 +194,7 @@ const RUNOUT: &[Def<RunFill>] = &[
         },
     },
     Def {
-        formula: f::SPIN_B,
+        formula: f::get("SPIN_B"),
         quantity: Quantity::Words("B, of the spin quadratic"),
         fill: |r| {
             (r.spins && !r.x().case.together).then(|| {
@@ -207,12 +207,12 @@ const RUNOUT: &[Def<RunFill>] = &[
         },
     },
     Def {
-        formula: f::SPIN_C,
+        formula: f::get("SPIN_C"),
         quantity: Quantity::Words("C, of the spin quadratic"),
         fill: |r| (r.spins && !r.x().case.together).then(|| spin_c(r)),
     },
     Def {
-        formula: f::SPIN_TIME,
+        formula: f::get("SPIN_TIME"),
         quantity: Quantity::Vehicle("spin_time"),
         fill: |r| {
             (r.spins && !r.x().case.together).then(|| {
@@ -226,12 +226,12 @@ const RUNOUT: &[Def<RunFill>] = &[
         },
     },
     Def {
-        formula: f::SKID_SWITCH,
+        formula: f::get("SKID_SWITCH"),
         quantity: US,
         fill: |r| (r.spins && r.run.method == RunoutMethod::Skid && r.solves_speed()).then(|| r.slide(true)),
     },
     Def {
-        formula: f::SEPARATION_SPEED,
+        formula: f::get("SEPARATION_SPEED"),
         quantity: US,
         fill: |r| {
             (r.spins && r.run.method != RunoutMethod::Skid && r.solves_speed()).then(|| {
@@ -246,7 +246,7 @@ const RUNOUT: &[Def<RunFill>] = &[
         },
     },
     Def {
-        formula: f::SEPARATION_YAW_RATE,
+        formula: f::get("SEPARATION_YAW_RATE"),
         quantity: YAW,
         fill: |r| {
             (r.spins && r.solves_yaw()).then(|| {
@@ -300,8 +300,14 @@ fn spin_c(r: &Run) -> Fill {
     let [a1, a2, a3, a4, a5] = &r.a;
     let axles = (g(x.len(v.front_axle)), g(x.len(v.rear_axle)));
     let (lambda_formula, lambda) = match x.case.options.lever_arm {
-        LeverArm::Mean => (f::LEVER_ARM_MEAN, format!("0.5 × ({} + {})", axles.0, axles.1)),
-        LeverArm::Geometric => (f::LEVER_ARM_GEOMETRIC, format!("√({} × {})", axles.0, axles.1)),
+        LeverArm::Mean => (
+            const { f::get("LEVER_ARM_MEAN") },
+            format!("0.5 × ({} + {})", axles.0, axles.1),
+        ),
+        LeverArm::Geometric => (
+            const { f::get("LEVER_ARM_GEOMETRIC") },
+            format!("√({} × {})", axles.0, axles.1),
+        ),
     };
     let kk = x.vehicle_to_ground(&g(x.len(v.yaw_radius)));
     let sub = format!(
