@@ -358,126 +358,6 @@ const SCALE: [f64; 47] = [
 mod tests {
     use super::*;
 
-    // The formatter as it was before the fast path (the digits written
-    // from the right for every number): the reference of the output's text.
-    /// Writes doubles with a fixed number of significant digits, or (with
-    /// `None`) the shortest text that reads back to the same double.
-    struct Reference {
-        digits: Option<u8>,
-        ryu: ryu::Buffer,
-        out: [u8; 40],
-    }
-
-    impl Reference {
-        /// `digits`: 1–15 significant digits, or `None` for all (round trip).
-        fn new(digits: Option<u8>) -> Reference {
-            Reference {
-                digits: digits.map(|d| d.clamp(1, 15)),
-                ryu: ryu::Buffer::new(),
-                out: [0; 40],
-            }
-        }
-
-        /// The text of a finite `x`.
-        fn format(&mut self, x: f64) -> &[u8] {
-            let Some(digits) = self.digits else {
-                return self.ryu.format_finite(x).as_bytes();
-            };
-            if x == 0.0 {
-                return b"0";
-            }
-            let a = x.abs();
-            // Decimal exponent e, 10^e ≤ a < 10^(e+1): from the binary
-            // exponent (floor(e2 log10 2), 78913/2^18 ≈ log10 2), then one step.
-            let e2 = ((a.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-            let mut e = (e2 * 78913) >> 18;
-            if !(-8..=15).contains(&e) {
-                return self.exponent_form(x, digits);
-            }
-            if a >= SCALE[(e + 1 + SCALE_ZERO) as usize] {
-                e += 1;
-            }
-            let n = i32::from(digits);
-            let top = POW10_INT[digits as usize];
-            // m = a · 10^(n−1−e), rounded to an integer of n digits (positive
-            // and below 10^16: the plain conversion is exact enough).
-            let mut m = (a * SCALE[(n - 1 - e + SCALE_ZERO) as usize] + 0.5) as i64 as u64;
-            if m >= top {
-                // 9.999995 rounds up to 10.0000: one more integer digit.
-                m = (m + 5) / 10;
-                e += 1;
-            } else if m < top / 10 {
-                if e <= -8 {
-                    return self.exponent_form(x, digits);
-                }
-                e -= 1;
-                m = (a * SCALE[(n - 1 - e + SCALE_ZERO) as usize] + 0.5) as i64 as u64;
-            }
-            if !(-7..=15).contains(&e) {
-                return self.exponent_form(x, digits);
-            }
-            // m × 10^(e − n + 1): `fraction` digits after the point, trailing zeros dropped.
-            let mut fraction = n - 1 - e;
-            while fraction > 0 && m.is_multiple_of(10) {
-                m /= 10;
-                fraction -= 1;
-            }
-            // Written from the right into the last bytes of `out`.
-            let out = &mut self.out;
-            let mut p = out.len();
-            let two = |out: &mut [u8; 40], p: &mut usize, m: &mut u64| {
-                let d = (*m % 100) as usize * 2;
-                *m /= 100;
-                *p -= 2;
-                out[*p] = PAIRS[d];
-                out[*p + 1] = PAIRS[d + 1];
-            };
-            if fraction > 0 {
-                let mut left = fraction;
-                while left >= 2 {
-                    two(out, &mut p, &mut m);
-                    left -= 2;
-                }
-                if left == 1 {
-                    p -= 1;
-                    out[p] = b'0' + (m % 10) as u8;
-                    m /= 10;
-                }
-                p -= 1;
-                out[p] = b'.';
-                if m == 0 {
-                    p -= 1;
-                    out[p] = b'0';
-                }
-            } else {
-                for _ in 0..-fraction {
-                    p -= 1;
-                    out[p] = b'0';
-                }
-            }
-            while m >= 10 {
-                two(out, &mut p, &mut m);
-            }
-            if m > 0 {
-                p -= 1;
-                out[p] = b'0' + m as u8;
-            }
-            if x < 0.0 {
-                p -= 1;
-                out[p] = b'-';
-            }
-            &out[p..]
-        }
-
-        /// Very large or small values: round through `format!` with an exponent.
-        fn exponent_form(&mut self, x: f64, digits: u8) -> &[u8] {
-            let s = format!("{:.*e}", usize::from(digits - 1), x);
-            let n = s.len().min(self.out.len());
-            self.out[..n].copy_from_slice(&s.as_bytes()[..n]);
-            &self.out[..n]
-        }
-    }
-
     #[test]
     fn parse_matches_the_standard_library() {
         for t in [
@@ -581,6 +461,28 @@ mod tests {
         }
     }
 
+    /// The rare path (no value of the tests reaches it: m has n digits
+    /// after the second try): m × 10^(e − n + 1), by hand.
+    #[test]
+    fn general_writes_any_digits_and_exponent() {
+        let mut d = Digits::new(Some(6));
+        for (x, m, e, n, want) in [
+            // 123450 × 10^−2, the trailing zero dropped.
+            (1234.5, 123_450, 3, 6, "1234.5"),
+            // Seven digits for six: 1000000 × 10^0.
+            (999_999.6, 1_000_000, 5, 6, "1000000"),
+            // 50000 × 10^−7 = 0.005, negative.
+            (-0.005, 50_000, -2, 6, "-0.005"),
+            // 50 × 10^14: the zeros after the digits.
+            (5e15, 50, 15, 2, "5000000000000000"),
+            // 7 × 10^−1: a single digit after the point.
+            (0.7, 7, -1, 1, "0.7"),
+        ] {
+            let len = d.general(x, m, e, n);
+            assert_eq!(std::str::from_utf8(&d.out[..len]).unwrap(), want, "{m} e{e} n{n}");
+        }
+    }
+
     /// Values where the text changes form or rounding carries: powers of
     /// ten and their neighbours, halfway cases, the edges of the
     /// positional range.
@@ -630,45 +532,236 @@ mod tests {
         out
     }
 
-    #[test]
-    fn the_fast_path_writes_the_reference_text() {
+    /// The values of the random draw: every scale the columns see, any
+    /// bits at all, and short decimals (as the inputs are) and their
+    /// quotients.
+    fn random() -> Vec<f64> {
         let mut rng = crate::sample::Rng::new(11);
-        let mut values = awkward();
+        let mut values = Vec::new();
         for _ in 0..300_000 {
-            // Every scale the columns see, and any bits at all.
             values.push(rng.range(-1.0, 1.0) * 10f64.powf(rng.range(-10.0, 18.0)));
             let bits = f64::from_bits(rng.next_u64());
             if bits.is_finite() {
                 values.push(bits);
             }
-            // Short decimals (as the inputs are, and their quotients).
             let short = (rng.next_u64() % 2_000_000) as f64 / POW10[rng.pick(7)];
             values.push(short);
             values.push(short / 25.4);
         }
-        for digits in [
-            Some(6),
-            None,
-            Some(1),
-            Some(2),
-            Some(3),
-            Some(5),
-            Some(7),
-            Some(10),
-            Some(15),
-        ] {
-            let mut fast = Digits::new(digits);
-            let mut reference = Reference::new(digits);
-            let mut bytes = Vec::new();
-            for &x in &values {
-                let want = reference.format(x).to_vec();
-                assert_eq!(fast.format(x), &want[..], "{x:e} at {digits:?} digits");
+        values
+    }
+
+    /// The settings of the digits, in the golden file's column order.
+    const SETTINGS: [Option<u8>; 9] = [
+        Some(6),
+        None,
+        Some(1),
+        Some(2),
+        Some(3),
+        Some(5),
+        Some(7),
+        Some(10),
+        Some(15),
+    ];
+
+    /// A setting as a column of the golden file names it (`all`: `None`).
+    fn setting_name(digits: Option<u8>) -> String {
+        digits.map_or_else(|| "all".to_string(), |d| d.to_string())
+    }
+
+    /// The golden texts (`tests/golden/digits.tsv`): a line a value, its
+    /// bits in hex, then its text at each of [`SETTINGS`]; the values are
+    /// [`awkward`]'s and the first [`GOLDEN_RANDOM`] of [`random`]'s. The
+    /// line `digest` holds [`digest`] of all of [`random`]'s values at each
+    /// setting.
+    const GOLDEN: &str = include_str!("../tests/golden/digits.tsv");
+    const GOLDEN_RANDOM: usize = 1000;
+    const GOLDEN_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/digits.tsv");
+
+    /// FNV-1a (64 bits) of the texts of `values` at `digits`, each ended
+    /// by a newline.
+    fn digest(values: &[f64], digits: Option<u8>) -> u64 {
+        let mut d = Digits::new(digits);
+        let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+        for &x in values {
+            for &b in d.format(x).iter().chain(b"\n") {
+                hash = (hash ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        }
+        hash
+    }
+
+    /// The golden file as the formatter writes it now.
+    fn golden_text() -> String {
+        let random = random();
+        let mut values = awkward();
+        values.extend_from_slice(&random[..GOLDEN_RANDOM]);
+        let names: Vec<String> = SETTINGS.iter().map(|&d| setting_name(d)).collect();
+        let mut out = String::from(
+            "# The texts of crash-batch's number formatter (src/num.rs, Digits::format)\n\
+             # at each number of significant digits (all: the shortest round trip);\n\
+             # a value by its bits in hex. Written once by the ignored test\n\
+             # num::tests::write_the_golden_texts; the last line, FNV-1a digests of\n\
+             # the texts of the tests' whole random draw.\n",
+        );
+        out.push_str(&format!("bits\t{}\n", names.join("\t")));
+        let mut formatters: Vec<Digits> = SETTINGS.iter().map(|&d| Digits::new(d)).collect();
+        for &x in &values {
+            out.push_str(&format!("{:016x}", x.to_bits()));
+            for f in &mut formatters {
+                out.push('\t');
+                out.push_str(std::str::from_utf8(f.format(x)).unwrap());
+            }
+            out.push('\n');
+        }
+        let digests: Vec<String> = SETTINGS
+            .iter()
+            .map(|&d| format!("{:016x}", digest(&random, d)))
+            .collect();
+        out.push_str(&format!("digest\t{}\n", digests.join("\t")));
+        out
+    }
+
+    /// Rewrites the golden file: only when the text is to change on purpose.
+    #[test]
+    #[ignore = "writes tests/golden/digits.tsv"]
+    fn write_the_golden_texts() {
+        std::fs::write(GOLDEN_PATH, golden_text()).unwrap();
+    }
+
+    /// `format` and `write` give the golden file's text of every value at
+    /// every setting, and the digests of the random draw are the file's.
+    #[test]
+    fn the_texts_are_the_golden_ones() {
+        let mut lines = GOLDEN.lines().filter(|l| !l.starts_with('#'));
+        let names: Vec<String> = SETTINGS.iter().map(|&d| setting_name(d)).collect();
+        assert_eq!(lines.next(), Some(format!("bits\t{}", names.join("\t")).as_str()));
+        let mut formatters: Vec<Digits> = SETTINGS.iter().map(|&d| Digits::new(d)).collect();
+        let mut bytes = Vec::new();
+        let mut rows = 0;
+        let mut digests = None;
+        for line in lines {
+            let fields: Vec<&str> = line.split('\t').collect();
+            assert_eq!(fields.len(), 1 + SETTINGS.len(), "{line}");
+            if fields[0] == "digest" {
+                digests = Some(fields[1..].to_vec());
+                continue;
+            }
+            let x = f64::from_bits(u64::from_str_radix(fields[0], 16).unwrap());
+            for ((f, want), name) in formatters.iter_mut().zip(&fields[1..]).zip(&names) {
+                assert_eq!(
+                    std::str::from_utf8(f.format(x)).unwrap(),
+                    *want,
+                    "{x:e} at {name} digits"
+                );
                 bytes.clear();
                 bytes.extend_from_slice(b"ab");
-                fast.write(x, b',', &mut bytes);
-                assert_eq!(&bytes[2..bytes.len() - 1], &want[..], "{x:e} at {digits:?} digits");
+                f.write(x, b',', &mut bytes);
+                assert_eq!(&bytes[2..bytes.len() - 1], want.as_bytes(), "{x:e} at {name} digits");
                 assert_eq!(&bytes[..2], b"ab");
                 assert_eq!(bytes.last(), Some(&b','));
+            }
+            rows += 1;
+        }
+        assert_eq!(rows, awkward().len() + GOLDEN_RANDOM, "rows of the golden file");
+        let digests = digests.expect("the digest line");
+        let random = random();
+        for ((&d, want), name) in SETTINGS.iter().zip(digests).zip(&names) {
+            assert_eq!(
+                format!("{:016x}", digest(&random, d)),
+                want,
+                "the random draw at {name} digits"
+            );
+        }
+    }
+
+    /// The significant digits of a text (its mantissa's, without sign,
+    /// point, leading or trailing zeros).
+    fn significant(text: &str) -> String {
+        let mantissa = text.split(['e', 'E']).next().unwrap();
+        let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+        digits.trim_start_matches('0').trim_end_matches('0').to_string()
+    }
+
+    /// The shortest text: reads back to `x`'s bits, with as many digits
+    /// as the standard library's shortest `{:e}` (the last may differ
+    /// where two texts of that length read back to `x`).
+    fn check_shortest(x: f64, text: &str) {
+        assert_eq!(text.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{x:e}: {text}");
+        let std = format!("{x:e}");
+        assert_eq!(
+            significant(text).len(),
+            significant(&std).len(),
+            "{x:e}: {text} vs {std}"
+        );
+    }
+
+    /// The text at `n` significant digits: `{:.(n-1)e}`'s text outside
+    /// 10⁻⁷ ≤ |x| < 10¹⁶; inside, positional with no trailing zero in the
+    /// fraction, at most `n` significant digits, `x` rounded to the nearest
+    /// of them (up to the error of a product of doubles): the correctly
+    /// rounded digits or one unit in the last place from them.
+    fn check_rounded(x: f64, n: u8, text: &str) {
+        let want = format!("{:.*e}", usize::from(n - 1), x);
+        if let Some((_, exponent)) = text.split_once('e') {
+            assert_eq!(text, want, "{x:e} at {n} digits");
+            let e: i32 = exponent.parse().unwrap();
+            assert!(!(-7..=15).contains(&e), "{x:e} at {n} digits: {text}");
+            return;
+        }
+        if x == 0.0 {
+            assert_eq!(text, "0");
+            return;
+        }
+        let body = text.strip_prefix('-').unwrap_or(text);
+        assert_eq!(body.len() < text.len(), x < 0.0, "{x:e} at {n} digits: {text}");
+        assert!(body.bytes().all(|b| b.is_ascii_digit() || b == b'.'), "{text}");
+        let (int, fraction) = body.split_once('.').unwrap_or((body, ""));
+        assert!(!fraction.contains('.'), "{text}");
+        if body.contains('.') {
+            assert!(
+                !fraction.is_empty() && !fraction.ends_with('0'),
+                "{x:e} at {n} digits: {text}"
+            );
+        }
+        // The decimal exponent of the first significant digit.
+        let e = if int == "0" {
+            -1 - fraction.bytes().take_while(|&b| b == b'0').count() as i32
+        } else {
+            assert!(!int.starts_with('0'), "{text}");
+            int.len() as i32 - 1
+        };
+        assert!((-7..=15).contains(&e), "{x:e} at {n} digits: {text}");
+        assert!(significant(text).len() <= usize::from(n), "{x:e} at {n} digits: {text}");
+        // Half a unit in the last place, and the error of |x| · 10^k in
+        // doubles (a few ε of the n-digit integer) and of reading back.
+        let got: f64 = text.parse().unwrap();
+        let ulp = 10f64.powi(e - i32::from(n) + 1);
+        let slack = 4.0 * f64::EPSILON * (10f64.powi(i32::from(n)) * ulp + x.abs());
+        assert!((got - x).abs() <= 0.5 * ulp + slack, "{x:e} at {n} digits: {text}");
+        // Texts of n digits are a whole ulp apart: equal or next to each other.
+        let correct: f64 = want.parse().unwrap();
+        assert!(
+            (got - correct).abs() <= 1.5 * ulp,
+            "{x:e} at {n} digits: {text} vs {want}"
+        );
+    }
+
+    /// The form and the value of the text of the awkward values and of a
+    /// part of the random draw, at every setting, from their definitions
+    /// alone.
+    #[test]
+    fn the_texts_round_as_defined() {
+        let mut values = awkward();
+        values.extend(random().into_iter().step_by(4));
+        for digits in SETTINGS {
+            let mut d = Digits::new(digits);
+            for &x in &values {
+                let text = std::str::from_utf8(d.format(x)).unwrap();
+                match digits {
+                    None => check_shortest(x, text),
+                    Some(n) => check_rounded(x, n, text),
+                }
             }
         }
     }
