@@ -981,7 +981,8 @@ fn pipeline<S: Sink>(
     })
 }
 
-#[cfg(feature = "parquet")]
+/// The run into a Parquet file (an error in a build without the feature).
+#[cfg_attr(not(feature = "parquet"), allow(unused_variables))]
 fn parquet_pipeline(
     engine: &Engine,
     source: Source,
@@ -991,25 +992,19 @@ fn parquet_pipeline(
     pool: Option<&rayon::ThreadPool>,
     progress: &indicatif::ProgressBar,
 ) -> Result<Stats, Failure> {
-    let Some(file) = file else {
-        return Err(Failure::Write(io::Error::other("Parquet output needs a file")));
-    };
-    let inputs = engine.ctx.schema.names.len();
-    let writer = crate::parquet::ParquetWriter::new(file, names, inputs, engine.results).map_err(Failure::Write)?;
-    let layout = writer.layout();
-    let new_sink = move || crate::parquet::ColumnSink::new(layout.clone());
-    pipeline(engine, source, Box::new(writer), &new_sink, options, pool, progress)
-}
-
-#[cfg(not(feature = "parquet"))]
-fn parquet_pipeline(
-    _engine: &Engine,
-    _source: Source,
-    _file: Option<File>,
-    _names: &[&str],
-    _options: &BatchOptions,
-    _pool: Option<&rayon::ThreadPool>,
-    _progress: &indicatif::ProgressBar,
-) -> Result<Stats, Failure> {
-    Err(Failure::Write(io::Error::other("built without parquet")))
+    #[cfg(not(feature = "parquet"))]
+    {
+        Err(Failure::Write(io::Error::other("built without parquet")))
+    }
+    #[cfg(feature = "parquet")]
+    {
+        let Some(file) = file else {
+            return Err(Failure::Write(io::Error::other("Parquet output needs a file")));
+        };
+        let inputs = engine.ctx.schema.names.len();
+        let writer = crate::parquet::ParquetWriter::new(file, names, inputs, engine.results).map_err(Failure::Write)?;
+        let layout = writer.layout();
+        let new_sink = move || crate::parquet::ColumnSink::new(layout.clone());
+        pipeline(engine, source, Box::new(writer), &new_sink, options, pool, progress)
+    }
 }
