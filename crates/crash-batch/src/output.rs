@@ -586,37 +586,44 @@ mod tests {
 
     #[test]
     fn result_names_follow_the_json_keys() {
+        let has_all = |names: &[String], wanted: &[&str]| {
+            for want in wanted {
+                assert!(names.iter().any(|n| n == want), "{want} not in {names:?}");
+            }
+        };
         let us: Vec<String> = result_columns(UnitSystem::Us).into_iter().map(|c| c.name).collect();
-        for want in [
-            "input_line",
-            "v1_delta_v_damage_mph",
-            "v2_impact_speed_mph",
-            "v1_crush_energy_ft_lb",
-            "v1_crush_centroid_x_in",
-            "v2_spin_rho_star",
-            "v1_pdof_clock",
-            "v1_pdof_result_deg",
-            "v2_separation_speed_result_mph",
-            "v1_separation_yaw_rate_result_deg_s",
-            "v1_peak_force_lb",
-            "closing_speed_mph",
-            "restitution_damage",
-            "separation_speed_at_centroid_site_mph",
-            "equivalent_energy_ft_lb",
-            "warnings",
-            "error",
-        ] {
-            assert!(us.contains(&want.to_string()), "{want} not in {us:?}");
-        }
+        has_all(
+            &us,
+            &[
+                "input_line",
+                "v1_delta_v_damage_mph",
+                "v2_impact_speed_mph",
+                "v1_crush_energy_ft_lb",
+                "v1_crush_centroid_x_in",
+                "v2_spin_rho_star",
+                "v1_pdof_clock",
+                "v1_pdof_result_deg",
+                "v2_separation_speed_result_mph",
+                "v1_separation_yaw_rate_result_deg_s",
+                "v1_peak_force_lb",
+                "closing_speed_mph",
+                "restitution_damage",
+                "separation_speed_at_centroid_site_mph",
+                "equivalent_energy_ft_lb",
+                "warnings",
+                "error",
+            ],
+        );
         let metric: Vec<String> = result_columns(UnitSystem::Metric).into_iter().map(|c| c.name).collect();
-        for want in [
-            "v1_delta_v_damage_kmh",
-            "v1_crush_energy_j",
-            "v2_crush_force_n",
-            "v1_mean_crush_m",
-        ] {
-            assert!(metric.contains(&want.to_string()), "{want}");
-        }
+        has_all(
+            &metric,
+            &[
+                "v1_delta_v_damage_kmh",
+                "v1_crush_energy_j",
+                "v2_crush_force_n",
+                "v1_mean_crush_m",
+            ],
+        );
         let unique: HashSet<&String> = us.iter().collect();
         assert_eq!(unique.len(), us.len());
         assert!(is_result_name("closing_speed_kmh"));
