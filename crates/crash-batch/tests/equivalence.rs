@@ -50,6 +50,19 @@ fn derived_courses(row: &HashMap<String, String>) -> [f64; 2] {
     [0.0, nu2]
 }
 
+/// The six crush columns of a vehicle: 2, 4 or 6 points drawn from
+/// `range`, written with `decimals` decimals, the rest blank.
+fn crush_columns(text: &mut String, rng: &mut Rng, range: (f64, f64), decimals: usize) {
+    let points = [2, 4, 6][rng.pick(3)];
+    for j in 0..6 {
+        if j < points {
+            let _ = write!(text, ",{:.*}", decimals, rng.range(range.0, range.1));
+        } else {
+            text.push(',');
+        }
+    }
+}
+
 /// Run `input` through the batch and through the oracle, row by row.
 /// Returns (rows computed, rows refused) and checks they agree.
 fn compare(name: &str, input: &str, units: &str) -> (usize, usize) {
@@ -262,14 +275,7 @@ v2_edr_speed_mph,v2_edr_time_before_impact_s,v2_edr_deceleration,v2_edr_delta_v_
             let offset = rng.range(-0.1, 0.1) * (size - l);
             let scrape = if rng.pick(5) == 0 { rng.range(1.0, 12.0) } else { 0.0 };
             let _ = write!(text, ",{face},{l},{offset:.1}");
-            let points = [2, 4, 6][rng.pick(3)];
-            for j in 0..6 {
-                if j < points {
-                    let _ = write!(text, ",{:.1}", rng.range(2.0, 16.0));
-                } else {
-                    text.push(',');
-                }
-            }
+            crush_columns(&mut text, &mut rng, (2.0, 16.0), 1);
             let g = if rng.pick(2) == 0 {
                 format!("{:.0}", rng.range(100.0, 1500.0))
             } else {
@@ -355,14 +361,7 @@ v2_face,v2_damage_width_mm,v2_offset_mm,v2_c1_mm,v2_c2_mm,v2_c3_mm,v2_c4_mm,v2_c
         let _ = write!(text, ",{:.0},{stiffness1}", rng.range(-10.0, 10.0));
         let (face2, pdof2) = if i % 2 == 0 { ("rear", 180.0) } else { ("front", 0.0) };
         let _ = write!(text, ",{m2},1.0,1.7,1.3,4.5,{w2:.3},0.85,{face2},{:.0},0", w2 * 800.0);
-        let points = [2, 4, 6][rng.pick(3)];
-        for j in 0..6 {
-            if j < points {
-                let _ = write!(text, ",{:.0}", rng.range(50.0, 500.0));
-            } else {
-                text.push(',');
-            }
-        }
+        crush_columns(&mut text, &mut rng, (50.0, 500.0), 0);
         let _ = writeln!(
             text,
             ",{:.0},{:.1},{:.0},",
