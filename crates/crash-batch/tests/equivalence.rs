@@ -8,19 +8,13 @@ mod common;
 use std::collections::HashMap;
 use std::fmt::Write;
 
-use common::{case_text, close, is_recorder_column, key_of, oracle, read_input, read_output, temp_dir};
+use common::{case_text, close, every_digit, is_recorder_column, key_of, oracle, read_input, read_output, temp_dir};
+use crash_batch::run_batch;
 use crash_batch::sample::{damage_only_rows, Rng};
-use crash_batch::{run_batch, BatchOptions, Progress};
 use serde_json::Value;
 
-fn options() -> BatchOptions {
-    BatchOptions {
-        digits: None,
-        progress: Progress::Never,
-        chunk_rows: 37, // several chunks, and tasks that do not divide them
-        ..BatchOptions::default()
-    }
-}
+/// Several chunks, and tasks that do not divide them.
+const CHUNK_ROWS: usize = 37;
 
 /// (ν1, ν2) in degrees for a row without approach courses: vehicle 1 at 0,
 /// vehicle 2 such that the two estimated forces are opposed (docs/batch.md):
@@ -70,7 +64,7 @@ fn compare(name: &str, input: &str, units: &str) -> (usize, usize) {
     let path = dir.join("in.csv");
     std::fs::write(&path, input).unwrap();
     let out = dir.join("out.csv");
-    let summary = run_batch(&path, &out, &options()).unwrap();
+    let summary = run_batch(&path, &out, &every_digit(CHUNK_ROWS)).unwrap();
     let (_, rows) = read_input(input);
     let (header, results) = read_output(&out);
     assert_eq!(results.len(), rows.len(), "every row is in the output");

@@ -3,9 +3,9 @@
 
 mod common;
 
-use common::{read_output, temp_dir};
+use common::{every_digit, read_output, temp_dir};
+use crash_batch::run_batch;
 use crash_batch::sample::damage_only_rows;
-use crash_batch::{run_batch, BatchOptions, Progress};
 use parquet::file::reader::{FileReader, SerializedFileReader};
 use parquet::record::Field;
 
@@ -16,12 +16,7 @@ fn parquet_holds_the_csv_rows() {
     let mut text = damage_only_rows(50, 6);
     text.push_str("broken row\n");
     std::fs::write(&input, text).unwrap();
-    let options = BatchOptions {
-        digits: None,
-        progress: Progress::Never,
-        chunk_rows: 16,
-        ..BatchOptions::default()
-    };
+    let options = every_digit(16);
     let csv = dir.join("out.csv");
     run_batch(&input, &csv, &options).unwrap();
     let (_, want) = read_output(&csv);

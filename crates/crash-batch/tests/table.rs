@@ -7,7 +7,7 @@ mod common;
 
 use std::collections::HashMap;
 
-use common::{read_output, temp_dir};
+use common::{every_digit, read_output, temp_dir};
 use crash_batch::sample::{damage_only_rows, full_rows};
 use crash_batch::{run_batch, run_table, BatchOptions, Column, Error, Progress, TableOptions, TableResults, Values};
 use proptest::prelude::*;
@@ -95,13 +95,7 @@ fn file_results(text: &str, name: &str) -> (Vec<String>, Vec<HashMap<String, Str
     let input = dir.join("in.csv");
     let output = dir.join("out.csv");
     std::fs::write(&input, text).unwrap();
-    let options = BatchOptions {
-        digits: None,
-        progress: Progress::Never,
-        chunk_rows: 64,
-        ..BatchOptions::default()
-    };
-    run_batch(&input, &output, &options).unwrap();
+    run_batch(&input, &output, &every_digit(64)).unwrap();
     let out = read_output(&output);
     let _ = std::fs::remove_dir_all(&dir);
     out

@@ -22,6 +22,17 @@ pub fn temp_dir(name: &str) -> PathBuf {
     dir
 }
 
+/// The options of a quiet run that writes every digit (the shortest text
+/// that reads back to the same double), `chunk_rows` rows a chunk.
+pub fn every_digit(chunk_rows: usize) -> crash_batch::BatchOptions {
+    crash_batch::BatchOptions {
+        digits: None,
+        progress: crash_batch::Progress::Never,
+        chunk_rows,
+        ..crash_batch::BatchOptions::default()
+    }
+}
+
 /// A CSV output as (header, rows of name → value).
 pub fn read_output(path: &Path) -> (Vec<String>, Vec<HashMap<String, String>>) {
     let mut r = csv::ReaderBuilder::new().flexible(false).from_path(path).unwrap();
