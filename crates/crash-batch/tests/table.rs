@@ -91,11 +91,16 @@ fn run(t: &Owned, coded: bool, options: &TableOptions) -> Result<TableResults, E
 
 /// The CSV output of `crash batch` on `text`, every digit.
 fn file_results(text: &str, name: &str) -> (Vec<String>, Vec<HashMap<String, String>>) {
+    file_results_with(text, name, &every_digit(64))
+}
+
+/// The CSV output of `crash batch` on `text` with `options`.
+fn file_results_with(text: &str, name: &str, options: &BatchOptions) -> (Vec<String>, Vec<HashMap<String, String>>) {
     let dir = temp_dir(name);
     let input = dir.join("in.csv");
     let output = dir.join("out.csv");
     std::fs::write(&input, text).unwrap();
-    run_batch(&input, &output, &every_digit(64)).unwrap();
+    run_batch(&input, &output, options).unwrap();
     let out = read_output(&output);
     let _ = std::fs::remove_dir_all(&dir);
     out
@@ -233,36 +238,20 @@ fn numbers_keep_the_words_of_the_file() {
 fn threads_and_digits() {
     let text = with_broken_rows(300, 2);
     let t = owned(&text);
-    let one = run(
-        &t,
-        true,
-        &TableOptions {
-            threads: Some(1),
+    let threads = |n| {
+        let options = TableOptions {
+            threads: Some(n),
             ..TableOptions::default()
-        },
-    )
-    .unwrap();
-    let two = run(
-        &t,
-        true,
-        &TableOptions {
-            threads: Some(2),
-            ..TableOptions::default()
-        },
-    )
-    .unwrap();
-    assert_equal(&one, &two);
+        };
+        run(&t, true, &options).unwrap()
+    };
+    assert_equal(&threads(1), &threads(2));
     // Six digits: the doubles of crash batch's own CSV.
-    let dir = temp_dir("table-digits");
-    let (input, output) = (dir.join("in.csv"), dir.join("out.csv"));
-    std::fs::write(&input, &text).unwrap();
     let options = BatchOptions {
         progress: Progress::Never,
         ..BatchOptions::default()
     };
-    run_batch(&input, &output, &options).unwrap();
-    let six = read_output(&output);
-    let _ = std::fs::remove_dir_all(&dir);
+    let six = file_results_with(&text, "table-digits", &options);
     let table = run(
         &t,
         true,
