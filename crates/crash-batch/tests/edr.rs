@@ -82,32 +82,39 @@ fn recorder_columns_are_read_and_refused_with_the_case_files_words() {
     }
     assert_eq!(rows[0]["error"], "");
     assert_eq!(rows[5]["error"], "");
-    let lateral = case_rule(
-        "records_lateral = false\ndelta_v_longitudinal = -25\ndelta_v_lateral = 5",
-        "vehicle[1].edr.delta_v_lateral",
-    );
-    assert!(lateral.contains("records only longitudinal"));
-    assert!(
-        rows[1]["error"].contains(&format!("v1_edr_delta_v_lateral_kmh = \"5\": {lateral}")),
-        "{}",
-        rows[1]["error"]
-    );
-    let window = case_rule("delta_v_longitudinal = -25\nwindow = -0.1", "vehicle[1].edr.window");
-    assert!(
-        rows[2]["error"].contains(&format!("v1_edr_window_ms = \"-100\": {window}")),
-        "{}",
-        rows[2]["error"]
-    );
-    let after = case_rule(
-        "speed = 60\ntime_before_impact = -0.5",
-        "vehicle[1].edr.time_before_impact",
-    );
-    assert!(after.contains("after impact"));
-    assert!(
-        rows[3]["error"].contains(&format!("v1_edr_time_before_impact_s = \"-0.5\": {after}")),
-        "{}",
-        rows[3]["error"]
-    );
+    // A refused row's error names its column and value, then gives the
+    // case file's rule for the same value (which has the words listed).
+    for (k, edr, path, column, words) in [
+        (
+            1,
+            "records_lateral = false\ndelta_v_longitudinal = -25\ndelta_v_lateral = 5",
+            "vehicle[1].edr.delta_v_lateral",
+            "v1_edr_delta_v_lateral_kmh = \"5\"",
+            "records only longitudinal",
+        ),
+        (
+            2,
+            "delta_v_longitudinal = -25\nwindow = -0.1",
+            "vehicle[1].edr.window",
+            "v1_edr_window_ms = \"-100\"",
+            "",
+        ),
+        (
+            3,
+            "speed = 60\ntime_before_impact = -0.5",
+            "vehicle[1].edr.time_before_impact",
+            "v1_edr_time_before_impact_s = \"-0.5\"",
+            "after impact",
+        ),
+    ] {
+        let rule = case_rule(edr, path);
+        assert!(rule.contains(words), "{path}: {rule}");
+        assert!(
+            rows[k]["error"].contains(&format!("{column}: {rule}")),
+            "{}",
+            rows[k]["error"]
+        );
+    }
     assert!(
         rows[4]["error"].contains("v1_edr_complete = \"maybe\"") && rows[4]["error"].contains("true"),
         "{}",
