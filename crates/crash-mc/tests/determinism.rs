@@ -156,15 +156,11 @@ fn a_different_seed_gives_different_samples() {
 #[test]
 fn the_codes_path_equals_the_full_reconstruction() {
     use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
-    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
     let mut cases = vec![common::intersection_ten_inputs()];
-    for entry in std::fs::read_dir(root).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "toml") {
-            let case = crash_case::load_case(path.to_str().unwrap()).unwrap();
-            if !case.uncertain.is_empty() {
-                cases.push(case);
-            }
+    for (name, text) in common::examples() {
+        let case = crash_case::parse_case(&text, crash_case::Format::Toml).unwrap_or_else(|e| panic!("{name}: {e}"));
+        if !case.uncertain.is_empty() {
+            cases.push(case);
         }
     }
     assert!(cases.len() >= 2, "an example with uncertain inputs");

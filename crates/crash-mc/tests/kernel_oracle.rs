@@ -7,6 +7,8 @@
 //! those without it. The table it prints shows which cases the kernel
 //! supports and how many samples it handed back to the full path.
 
+mod common;
+
 use crash_core::case::{Case, Mode, Oblique};
 use crash_core::reconstruct::fast::{Kernel, Skip, Unsupported};
 use crash_core::reconstruct::{reconstruct, reconstruct_codes_into, Reconstruction};
@@ -17,30 +19,6 @@ use crash_mc::McOptions;
 use rand_core::SeedableRng;
 use rand_distr::{Distribution as _, StandardUniform};
 use rand_xoshiro::Xoshiro256PlusPlus;
-
-const EXAMPLES: [(&str, &str); 12] = [
-    ("barrier", include_str!("../../../examples/barrier.toml")),
-    ("corner-impact", include_str!("../../../examples/corner-impact.toml")),
-    ("intersection", include_str!("../../../examples/intersection.toml")),
-    ("no-crush-data", include_str!("../../../examples/no-crush-data.toml")),
-    (
-        "oblique-front-to-side",
-        include_str!("../../../examples/oblique-front-to-side.toml"),
-    ),
-    ("rear-axial", include_str!("../../../examples/rear-axial.toml")),
-    (
-        "scene-intersection",
-        include_str!("../../../examples/scene-intersection.toml"),
-    ),
-    ("scene-runout", include_str!("../../../examples/scene-runout.toml")),
-    ("sideswipe", include_str!("../../../examples/sideswipe.toml")),
-    ("stopped", include_str!("../../../examples/stopped.toml")),
-    ("together", include_str!("../../../examples/together.toml")),
-    (
-        "uncertain-intersection",
-        include_str!("../../../examples/uncertain-intersection.toml"),
-    ),
-];
 
 fn parse(text: &str) -> Case {
     crash_case::parse_case(text, crash_case::Format::Toml).expect("the example parses")
@@ -180,7 +158,7 @@ fn variants(name: &str, text: &str) -> Vec<(String, Case)> {
 fn the_kernel_equals_the_full_reconstruction_on_random_cases() {
     let mut table = Vec::new();
     let mut supported = Vec::new();
-    for (k, (name, text)) in EXAMPLES.iter().enumerate() {
+    for (k, (name, text)) in common::examples().iter().enumerate() {
         for (j, (label, case)) in variants(name, text).into_iter().enumerate() {
             let all = targets(&case);
             // Everything varies; then all but the courses and μ_v, so that
@@ -232,7 +210,8 @@ fn the_kernel_equals_the_full_reconstruction_on_random_cases() {
 #[test]
 fn the_special_impacts_fall_back_for_their_reason() {
     let reason = |text: &str| Kernel::new(&parse(text), &[]).err();
-    let example = |name: &str| EXAMPLES.iter().find(|(n, _)| *n == name).unwrap().1;
+    let examples = common::examples();
+    let example = |name: &str| &examples.iter().find(|(n, _)| n == name).unwrap().1;
     assert_eq!(reason(example("stopped")), Some(Unsupported::Stopped));
     assert_eq!(reason(example("together")), Some(Unsupported::Together));
     assert_eq!(reason(example("corner-impact")), Some(Unsupported::Corner));
@@ -261,7 +240,7 @@ fn run_plain(plan: &Plan, case: &Case, options: &McOptions) -> String {
 fn monte_carlo_with_the_kernel_equals_it_without() {
     let samples = 2 * CHUNK + 123;
     let mut used = 0;
-    for (k, (name, text)) in EXAMPLES.iter().enumerate() {
+    for (k, (name, text)) in common::examples().iter().enumerate() {
         for (label, mut case) in variants(name, text) {
             let all = targets(&case);
             // A few inputs each, normal around the nominal.

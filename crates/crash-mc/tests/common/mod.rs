@@ -10,6 +10,22 @@ use crash_mc::agreement::{path_of, typical};
 
 pub const INTERSECTION: &str = include_str!("../../../../examples/intersection.toml");
 
+/// Every example case of the repository's `examples/` directory: (file
+/// name without `.toml`, text), by name.
+pub fn examples() -> Vec<(String, String)> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
+    let mut out: Vec<(String, String)> = std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|entry| {
+            let path = entry.unwrap().path();
+            let name = path.file_name()?.to_str()?.strip_suffix(".toml")?.to_string();
+            Some((name, std::fs::read_to_string(&path).unwrap()))
+        })
+        .collect();
+    out.sort();
+    out
+}
+
 /// examples/intersection.toml, both run-outs spinning, both vehicles damaged.
 pub fn intersection() -> Case {
     crash_case::parse_case(INTERSECTION, crash_case::Format::Toml).expect("the example parses")
