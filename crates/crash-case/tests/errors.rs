@@ -390,35 +390,33 @@ fn segments_must_match_the_crush_points() {
     assert!((d.segment_widths()[1] - 20.0 * 0.0254).abs() < 1e-12);
 }
 
+/// The bytes of the template's second vehicle: from its heading to the
+/// heading of the options.
+fn second_vehicle() -> std::ops::Range<usize> {
+    let heading = |name: &str| {
+        crash_case::TEMPLATE
+            .find(&format!(
+                "# ---------------------------------------------------------------- {name}"
+            ))
+            .unwrap()
+    };
+    heading("vehicle 2")..heading("options")
+}
+
 #[test]
 fn vehicle_count() {
-    let one = {
-        let cut = crash_case::TEMPLATE
-            .find("# ---------------------------------------------------------------- vehicle 2")
-            .unwrap();
-        let options = crash_case::TEMPLATE
-            .find("# ---------------------------------------------------------------- options")
-            .unwrap();
-        format!("{}{}", &crash_case::TEMPLATE[..cut], &crash_case::TEMPLATE[options..])
-    };
+    let (template, second) = (crash_case::TEMPLATE, second_vehicle());
+    let one = format!("{}{}", &template[..second.start], &template[second.end..]);
     assert_eq!(
         error_at(&one, "vehicle").to_string(),
         "vehicle: 1 vehicle given; exactly two are required"
     );
-    let three = {
-        let start = crash_case::TEMPLATE
-            .find("# ---------------------------------------------------------------- vehicle 2")
-            .unwrap();
-        let end = crash_case::TEMPLATE
-            .find("# ---------------------------------------------------------------- options")
-            .unwrap();
-        let second = &crash_case::TEMPLATE[start..end];
-        format!(
-            "{}{second}{}",
-            &crash_case::TEMPLATE[..end],
-            &crash_case::TEMPLATE[end..]
-        )
-    };
+    let three = format!(
+        "{}{}{}",
+        &template[..second.end],
+        &template[second.clone()],
+        &template[second.end..]
+    );
     assert_eq!(field_errors(&three).len(), 1);
     assert_eq!(
         error_at(&three, "vehicle").to_string(),
