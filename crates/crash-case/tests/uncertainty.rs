@@ -543,135 +543,115 @@ fn rule_at(old: &str, new: &str, path: &str) -> String {
     error_at(&with(old, new), path).to_string()
 }
 
+/// Vehicle 1's friction line in BASE, and the friction's path.
+const FRICTION: &str = "friction = 0.7";
+const FRICTION_PATH: &str = "vehicle[1].trajectory.friction";
+
+/// Each `(new, member, expected)`: BASE's friction line written `new`
+/// gives exactly `expected` (where `{p}` stands for the friction's path)
+/// at the friction's path followed by `member`.
+fn expect_friction_errors(cases: &[(&str, &str, &str)]) {
+    for (new, member, expected) in cases {
+        let got = rule_at(FRICTION, new, &format!("{FRICTION_PATH}{member}"));
+        assert_eq!(got, expected.replace("{p}", FRICTION_PATH), "{new}");
+    }
+}
+
+/// As [`expect_friction_errors`], an error that holds the words given.
+fn expect_friction_errors_holding(cases: &[(&str, &str, &str)]) {
+    for (new, member, words) in cases {
+        let got = rule_at(FRICTION, new, &format!("{FRICTION_PATH}{member}"));
+        assert!(got.contains(words), "{new}: {got}");
+    }
+}
+
 #[test]
 fn bad_ranges_and_spreads() {
-    let f = "friction = 0.7";
-    let p = "vehicle[1].trajectory.friction";
-    assert_eq!(
-        rule_at(f, "friction = { min = 0.8, max = 0.7 }", p),
-        format!("{p} = {{ max = 0.7, min = 0.8 }}: min 0.8 must be below max 0.7")
-    );
-    assert_eq!(
-        rule_at(f, "friction = { min = 0.7, max = 0.7 }", p),
-        format!("{p} = {{ max = 0.7, min = 0.7 }}: min = max = 0.7: a range of zero width; write the number plainly")
-    );
-    assert_eq!(
-        rule_at(f, "friction = { value = 0.7, sd = -0.05 }", &format!("{p}.sd")),
-        format!("{p}.sd = -0.05: must be > 0")
-    );
-    assert_eq!(
-        rule_at(f, "friction = { value = 0.7, sd = 0 }", &format!("{p}.sd")),
-        format!("{p}.sd = 0: must be > 0")
-    );
-    assert_eq!(
-        rule_at(
-            f,
-            "friction = { value = 0.7, plus_minus = 0 }",
-            &format!("{p}.plus_minus")
+    expect_friction_errors(&[
+        ("friction = { min = 0.8, max = 0.7 }", "", "{p} = { max = 0.7, min = 0.8 }: min 0.8 must be below max 0.7"),
+        ("friction = { min = 0.7, max = 0.7 }", "", "{p} = { max = 0.7, min = 0.7 }: min = max = 0.7: a range of zero width; write the number plainly"),
+        ("friction = { value = 0.7, sd = -0.05 }", ".sd", "{p}.sd = -0.05: must be > 0"),
+        ("friction = { value = 0.7, sd = 0 }", ".sd", "{p}.sd = 0: must be > 0"),
+        ("friction = { value = 0.7, plus_minus = 0 }", ".plus_minus", "{p}.plus_minus = 0: must be > 0"),
+        ("friction = { min = 0.6, mode = 0.9, max = 0.8 }", ".mode", "{p}.mode = 0.9: must lie within min 0.6 and max 0.8"),
+        ("friction = { value = 0.5, min = 0.6, max = 0.8 }", ".value", "{p}.value = 0.5: must lie within min 0.6 and max 0.8"),
+        ("friction = { value = 0.5, sd = 0.1, min = 0.6 }", ".value", "{p}.value = 0.5: must lie within min 0.6 and max 2"),
+        ("friction = { value = 0.7, sd = 0.05, plus_minus = 0.1 }", "", "{p} = { plus_minus = 0.1, sd = 0.05, value = 0.7 }: give sd (a normal) or plus_minus (a uniform, value ± plus_minus), not both"),
+        ("friction = { value = 0.7, mode = 0.7 }", ".mode", "{p}.mode = 0.7: a mode needs min and max: a triangular is { min, mode, max }"),
+    ]);
+    expect_friction_errors_holding(&[
+        ("friction = { sd = 0.05 }", ".value", "missing; required"),
+        ("friction = { value = 0.7 }", "", "a value alone has no spread"),
+        ("friction = { min = 0.6 }", ".max", "missing; required"),
+        ("friction = {}", "", "an empty uncertainty"),
+        (
+            "friction = { value = 0.7, plus_minus = 0.1, min = 0.5 }",
+            ".min",
+            "plus_minus gives the range itself",
         ),
-        format!("{p}.plus_minus = 0: must be > 0")
-    );
-    assert_eq!(
-        rule_at(
-            f,
-            "friction = { min = 0.6, mode = 0.9, max = 0.8 }",
-            &format!("{p}.mode")
+        (
+            "friction = { value = 0.7, sd = 0.1, mode = 0.7 }",
+            ".mode",
+            "not to a normal with sd",
         ),
-        format!("{p}.mode = 0.9: must lie within min 0.6 and max 0.8")
-    );
-    assert_eq!(
-        rule_at(
-            f,
-            "friction = { value = 0.5, min = 0.6, max = 0.8 }",
-            &format!("{p}.value")
-        ),
-        format!("{p}.value = 0.5: must lie within min 0.6 and max 0.8")
-    );
-    assert_eq!(
-        rule_at(
-            f,
-            "friction = { value = 0.5, sd = 0.1, min = 0.6 }",
-            &format!("{p}.value")
-        ),
-        format!("{p}.value = 0.5: must lie within min 0.6 and max 2")
-    );
-    assert_eq!(
-        rule_at(f, "friction = { value = 0.7, sd = 0.05, plus_minus = 0.1 }", p),
-        format!(
-            "{p} = {{ plus_minus = 0.1, sd = 0.05, value = 0.7 }}: give sd (a normal) or plus_minus \
-             (a uniform, value ± plus_minus), not both"
-        )
-    );
-    assert_eq!(
-        rule_at(f, "friction = { value = 0.7, mode = 0.7 }", &format!("{p}.mode")),
-        format!("{p}.mode = 0.7: a mode needs min and max: a triangular is {{ min, mode, max }}")
-    );
-    assert!(rule_at(f, "friction = { sd = 0.05 }", &format!("{p}.value")).contains("missing; required"));
-    assert!(rule_at(f, "friction = { value = 0.7 }", p).contains("a value alone has no spread"));
-    assert!(rule_at(f, "friction = { min = 0.6 }", &format!("{p}.max")).contains("missing; required"));
-    assert!(rule_at(f, "friction = {}", p).contains("an empty uncertainty"));
-    assert!(rule_at(
-        f,
-        "friction = { value = 0.7, plus_minus = 0.1, min = 0.5 }",
-        &format!("{p}.min")
-    )
-    .contains("plus_minus gives the range itself"));
-    assert!(rule_at(
-        f,
-        "friction = { value = 0.7, sd = 0.1, mode = 0.7 }",
-        &format!("{p}.mode")
-    )
-    .contains("not to a normal with sd"));
+    ]);
 }
 
 #[test]
 fn unknown_members_with_a_suggestion() {
-    let f = "friction = 0.7";
-    let p = "vehicle[1].trajectory.friction";
-    assert_eq!(
-        rule_at(f, "friction = { value = 0.7, sigma = 0.05 }", &format!("{p}.sigma")),
-        format!("{p}.sigma: unknown key in an uncertainty; did you mean \"sd\"?")
-    );
-    assert_eq!(
-        rule_at(f, "friction = { mean = 0.7, sd = 0.05 }", &format!("{p}.mean")),
-        format!("{p}.mean: unknown key in an uncertainty; did you mean \"value\"?")
-    );
-    assert_eq!(
-        rule_at(
-            f,
-            "friction = { value = 0.7, plus_minis = 0.05 }",
-            &format!("{p}.plus_minis")
+    expect_friction_errors(&[
+        (
+            "friction = { value = 0.7, sigma = 0.05 }",
+            ".sigma",
+            "{p}.sigma: unknown key in an uncertainty; did you mean \"sd\"?",
         ),
-        format!("{p}.plus_minis: unknown key in an uncertainty; did you mean \"plus_minus\"?")
-    );
-    assert_eq!(
-        rule_at(f, "friction = { value = 0.7, colour = 1 }", &format!("{p}.colour")),
-        format!("{p}.colour: unknown key in an uncertainty; expected: value, sd, min, max, mode, plus_minus")
-    );
+        (
+            "friction = { mean = 0.7, sd = 0.05 }",
+            ".mean",
+            "{p}.mean: unknown key in an uncertainty; did you mean \"value\"?",
+        ),
+        (
+            "friction = { value = 0.7, plus_minis = 0.05 }",
+            ".plus_minis",
+            "{p}.plus_minis: unknown key in an uncertainty; did you mean \"plus_minus\"?",
+        ),
+        (
+            "friction = { value = 0.7, colour = 1 }",
+            ".colour",
+            "{p}.colour: unknown key in an uncertainty; expected: value, sd, min, max, mode, plus_minus",
+        ),
+    ]);
 }
 
 #[test]
 fn distributions_stay_within_the_fields_bounds() {
-    let f = "friction = 0.7";
-    let p = "vehicle[1].trajectory.friction";
-    assert_eq!(
-        rule_at(f, "friction = { min = -0.1, max = 0.8 }", &format!("{p}.min")),
-        format!("{p}.min = -0.1: must be > 0 and ≤ 2: a distribution must stay within the field's bounds")
-    );
-    // The exclusive bound itself is outside too.
-    assert!(rule_at(f, "friction = { min = 0, max = 0.8 }", &format!("{p}.min")).contains("must be > 0"));
-    assert!(rule_at(
-        f,
-        "friction = { value = 0.7, sd = 0.1, max = 2.5 }",
-        &format!("{p}.max")
-    )
-    .contains("must be > 0 and ≤ 2"));
-    assert!(rule_at(
-        f,
-        "friction = { min = 0.6, mode = 2.1, max = 0.8 }",
-        &format!("{p}.mode")
-    )
-    .contains("must be > 0 and ≤ 2"));
+    expect_friction_errors(&[
+        (
+            "friction = { min = -0.1, max = 0.8 }",
+            ".min",
+            "{p}.min = -0.1: must be > 0 and ≤ 2: a distribution must stay within the field's bounds",
+        ),
+        // The nominal value keeps the rule of a plain value.
+        (
+            "friction = { value = 2.5, sd = 0.1 }",
+            ".value",
+            "{p}.value = 2.5: must be > 0 and ≤ 2",
+        ),
+    ]);
+    expect_friction_errors_holding(&[
+        // The exclusive bound itself is outside too.
+        ("friction = { min = 0, max = 0.8 }", ".min", "must be > 0"),
+        (
+            "friction = { value = 0.7, sd = 0.1, max = 2.5 }",
+            ".max",
+            "must be > 0 and ≤ 2",
+        ),
+        (
+            "friction = { min = 0.6, mode = 2.1, max = 0.8 }",
+            ".mode",
+            "must be > 0 and ≤ 2",
+        ),
+    ]);
     assert_eq!(
         rule_at(
             "braking = 0.2",
@@ -680,11 +660,6 @@ fn distributions_stay_within_the_fields_bounds() {
         ),
         "vehicle[1].trajectory.braking.plus_minus = 0.2: value ± plus_minus spans 0.7 to 1.1, beyond the \
          field's bounds: must be ≥ 0 and ≤ 1"
-    );
-    // The nominal value keeps the rule of a plain value.
-    assert_eq!(
-        rule_at(f, "friction = { value = 2.5, sd = 0.1 }", &format!("{p}.value")),
-        format!("{p}.value = 2.5: must be > 0 and ≤ 2")
     );
     assert_eq!(
         rule_at(
