@@ -83,26 +83,11 @@ fn fast(t: &[u8]) -> Option<f64> {
     // The integer digits, then (after a point) the fraction's.
     let mut mantissa: u64 = 0;
     let mut i = 0;
-    while let Some(&b) = digits.get(i) {
-        let d = b.wrapping_sub(b'0');
-        if d >= 10 {
-            break;
-        }
-        mantissa = mantissa * 10 + u64::from(d);
-        i += 1;
-    }
+    take_digits(digits, &mut i, &mut mantissa);
     let mut fraction = 0;
     if digits.get(i) == Some(&b'.') {
         i += 1;
-        while let Some(&b) = digits.get(i) {
-            let d = b.wrapping_sub(b'0');
-            if d >= 10 {
-                break;
-            }
-            mantissa = mantissa * 10 + u64::from(d);
-            i += 1;
-            fraction += 1;
-        }
+        fraction = take_digits(digits, &mut i, &mut mantissa);
         // The point is not a digit.
         if i == 1 {
             return None;
@@ -119,6 +104,23 @@ fn fast(t: &[u8]) -> Option<f64> {
     }
     let x = mantissa as f64 / POW10[fraction];
     Some(if negative { -x } else { x })
+}
+
+/// The decimal digits of `t` from `i` on, appended to `mantissa`, `i`
+/// moved past them: how many.
+#[inline(always)]
+fn take_digits(t: &[u8], i: &mut usize, mantissa: &mut u64) -> usize {
+    let mut n = 0;
+    while let Some(&b) = t.get(*i) {
+        let d = b.wrapping_sub(b'0');
+        if d >= 10 {
+            break;
+        }
+        *mantissa = *mantissa * 10 + u64::from(d);
+        *i += 1;
+        n += 1;
+    }
+    n
 }
 
 /// Writes doubles with a fixed number of significant digits, or (with
