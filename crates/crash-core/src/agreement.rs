@@ -515,12 +515,19 @@ impl AgreementOptions {
     }
 }
 
-/// The verdict on one pair with both halves (SI).
+/// The verdict on one pair with both halves (SI here; in case units, with
+/// [`Verdict::map`], it is the numbers of `crash-outputs`' `PairNote`).
+///
+/// Written (serde) as its numbers and flag alone: who writes a verdict
+/// names its pair in the way of its output (the `PairNote`'s quantity and
+/// unit).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Verdict {
     /// Which pair.
+    #[serde(skip)]
     pub kind: PairKind,
     /// The vehicle (0, 1) of a per-vehicle pair; `None` for the whole impact.
+    #[serde(skip)]
     pub vehicle: Option<usize>,
     /// The half from site data (eqs. 1–2).
     pub site: f64,
@@ -541,6 +548,22 @@ pub struct Verdict {
 }
 
 impl Verdict {
+    /// The same verdict with every number (the halves, the difference, the
+    /// σs and the limit) through `f`, e.g. SI to case units; the pair and
+    /// the verdict kept.
+    pub fn map(&self, f: impl Fn(f64) -> f64) -> Verdict {
+        Verdict {
+            site: f(self.site),
+            damage: f(self.damage),
+            difference: f(self.difference),
+            model_sigma: f(self.model_sigma),
+            input_sigma: self.input_sigma.map(&f),
+            sigma: f(self.sigma),
+            limit: f(self.limit),
+            ..*self
+        }
+    }
+
     /// |difference| / σ (∞ when σ is 0 and the halves differ).
     pub fn z(&self) -> f64 {
         if self.sigma > 0.0 {

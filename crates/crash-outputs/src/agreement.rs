@@ -73,31 +73,29 @@ pub struct CombinedRow {
     pub high95: f64,
 }
 
-/// One judged pair, case units.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+/// One judged pair, case units: its name, its unit and the verdict in
+/// that unit (written flat: `site`, `damage`, `difference`, `model_sigma`,
+/// `input_sigma`, `sigma`, `limit`, `disagrees`), and what would move it.
+/// The verdict's fields and [`Verdict::z`] read through it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PairNote {
     /// As `Reconstruction::pairs()` names it.
     pub quantity: String,
     /// The case unit of both halves.
     pub unit: String,
-    /// The half from site data.
-    pub site: f64,
-    /// The half from damage data.
-    pub damage: f64,
-    /// damage − site.
-    pub difference: f64,
-    /// σ of the two branches' model errors.
-    pub model_sigma: f64,
-    /// σ propagated from the stated uncertain inputs, when there are any.
-    pub input_sigma: Option<f64>,
-    /// σ, the root-sum-square of the two.
-    pub sigma: f64,
-    /// The tolerance k σ.
-    pub limit: f64,
-    /// True when |difference| exceeds the tolerance.
-    pub disagrees: bool,
+    /// The verdict in the case unit ([`Verdict::map`]).
+    #[serde(flatten)]
+    pub verdict: Verdict,
     /// The inputs that would move damage − site most, largest first.
     pub drivers: Vec<Driver>,
+}
+
+impl std::ops::Deref for PairNote {
+    type Target = Verdict;
+
+    fn deref(&self) -> &Verdict {
+        &self.verdict
+    }
 }
 
 /// One input's pull on a pair's difference.
@@ -117,30 +115,11 @@ impl PairNote {
     /// A judged pair from its verdict, without drivers.
     pub fn from_verdict(units: UnitSystem, v: &Verdict) -> PairNote {
         let dim = v.kind.dimension();
-        let c = |x: f64| units.from_si(x, dim, LengthKind::Vehicle);
         PairNote {
             quantity: crate::pair_quantity(v.kind, v.vehicle),
             unit: units.symbol(dim, LengthKind::Vehicle).to_string(),
-            site: c(v.site),
-            damage: c(v.damage),
-            difference: c(v.difference),
-            model_sigma: c(v.model_sigma),
-            input_sigma: v.input_sigma.map(c),
-            sigma: c(v.sigma),
-            limit: c(v.limit),
-            disagrees: v.disagrees,
+            verdict: v.map(|x| units.from_si(x, dim, LengthKind::Vehicle)),
             drivers: Vec::new(),
-        }
-    }
-
-    /// |difference| / σ.
-    pub fn z(&self) -> f64 {
-        if self.sigma > 0.0 {
-            self.difference.abs() / self.sigma
-        } else if self.difference == 0.0 {
-            0.0
-        } else {
-            f64::INFINITY
         }
     }
 }
