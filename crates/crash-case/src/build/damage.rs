@@ -655,6 +655,16 @@ mod tests {
         c.vehicles[vehicle - 1].damage.as_ref().unwrap().stiffness
     }
 
+    /// Vehicle 2's stiffness read from `v2` (vehicle 1's a plain A, B).
+    fn v2_stiffness(v2: &str, face2: Option<&str>) -> Stiffness {
+        stiffness_of(&ok("{ A = 90, B = 40 }", v2, face2), 2)
+    }
+
+    /// Vehicle 2's stiffness read from `v2` is `want` (to 1e-12).
+    fn v2_gives(v2: &str, face2: Option<&str>, want: Stiffness) {
+        same(v2_stiffness(v2, face2), want, 1e-12);
+    }
+
     /// The one error at `path`.
     fn error_at(v1: &str, v2: &str, face2: Option<&str>, path: &str) -> FieldError {
         match parse_case(&case_text(v1, v2, face2), Format::Toml) {
@@ -701,67 +711,41 @@ mod tests {
             max_relative = 1e-3
         );
         // A given test width; a rear face takes the rear line.
-        let c = ok("{ A = 90, B = 40 }", "{ class = 4, test_width = 60 }", Some("rear"));
         let rear = class_stiffness(4, ClassFace::Rear, 3800.0 * POUND_MASS, 60.0 * INCH).unwrap();
-        same(stiffness_of(&c, 2), rear, 1e-12);
+        v2_gives("{ class = 4, test_width = 60 }", Some("rear"), rear);
     }
 
     #[test]
     fn class_line_rotated_to_an_intercept() {
-        let c = ok(
-            "{ A = 90, B = 40 }",
-            "{ class = 4, intercept = \"7.5 mph\" }",
-            Some("rear"),
-        );
         let want = rotated_class_stiffness(4, ClassFace::Rear, 7.5 * MPH, 3800.0 * POUND_MASS, 74.0 * INCH).unwrap();
-        same(stiffness_of(&c, 2), want, 1e-12);
+        v2_gives("{ class = 4, intercept = \"7.5 mph\" }", Some("rear"), want);
         // In the case's units: a bare number is mph.
-        let c2 = ok("{ A = 90, B = 40 }", "{ class = 4, intercept = 7.5 }", Some("rear"));
-        same(stiffness_of(&c2, 2), want, 1e-12);
+        v2_gives("{ class = 4, intercept = 7.5 }", Some("rear"), want);
     }
 
     #[test]
     fn the_papers_adjusted_rear_values() {
         // A' 309, B' 30.1, G' 1586 for class 8; "5/6" and 5 and 6 alike.
-        let c = ok(
-            "{ A = 90, B = 40 }",
-            "{ class = 8, rear_adjusted = true }",
-            Some("rear"),
-        );
-        let s = stiffness_of(&c, 2);
+        let s = v2_stiffness("{ class = 8, rear_adjusted = true }", Some("rear"));
         assert_relative_eq!(s.A * INCH / POUND_FORCE, 309.0, max_relative = 2e-3);
         assert_relative_eq!(s.B * INCH * INCH / POUND_FORCE, 30.1, max_relative = 1e-12);
         assert_relative_eq!(s.G / POUND_FORCE, 1586.0, max_relative = 1e-12);
         for class in ["\"5/6\"", "5", "\"6\""] {
-            let c = ok(
-                "{ A = 90, B = 40 }",
-                &format!("{{ class = {class}, rear_adjusted = true }}"),
-                Some("rear"),
-            );
-            same(stiffness_of(&c, 2), rear_adjusted(5).unwrap().stiffness(), 1e-12);
+            let v2 = format!("{{ class = {class}, rear_adjusted = true }}");
+            v2_gives(&v2, Some("rear"), rear_adjusted(5).unwrap().stiffness());
         }
         // rear_adjusted = false is the Table 1 line.
-        let c = ok(
-            "{ A = 90, B = 40 }",
-            "{ class = 4, rear_adjusted = false }",
-            Some("rear"),
-        );
         let rear = class_stiffness(4, ClassFace::Rear, 3800.0 * POUND_MASS, 74.0 * INCH).unwrap();
-        same(stiffness_of(&c, 2), rear, 1e-12);
+        v2_gives("{ class = 4, rear_adjusted = false }", Some("rear"), rear);
     }
 
     #[test]
     fn the_mean_of_a_vehicles_nhtsa_tests() {
-        let c = ok("{ A = 90, B = 40 }", "{ vehicle = \"honda civic 2003\" }", None);
         let d = Dataset::nhtsa(5.0 * MPH).unwrap();
         let want = d.resolve("honda civic 2003").unwrap().summary.unwrap().case_stiffness();
-        same(stiffness_of(&c, 2), want, 1e-12);
+        v2_gives("{ vehicle = \"honda civic 2003\" }", None, want);
         // Another assumed intercept changes the coefficients.
-        let c8 = ok(
-            "{ A = 90, B = 40 }",
-            "{ vehicle = \"HONDA CIVIC 2003\", intercept = \"8 mph\" }",
-            None,
-        );
+        let s8 = v2_stiffness("{ vehicle = \"HONDA CIVIC 2003\", intercept = \"8 mph\" }", None);
         let d8 = Dataset::nhtsa(8.0 * MPH).unwrap();
         let want8 = d8
             .resolve("honda civic 2003")
@@ -769,8 +753,8 @@ mod tests {
             .summary
             .unwrap()
             .case_stiffness();
-        same(stiffness_of(&c8, 2), want8, 1e-12);
-        assert!((stiffness_of(&c8, 2).G - want.G).abs() > 0.1 * want.G);
+        same(s8, want8, 1e-12);
+        assert!((s8.G - want.G).abs() > 0.1 * want.G);
     }
 
     #[test]
