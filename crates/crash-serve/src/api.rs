@@ -716,6 +716,27 @@ mod tests {
             .filter(|p| p["disagrees"] == true)
             .collect();
         assert_eq!(bad.len(), 1);
+        // A pair is its name and unit, the verdict's numbers flat (not its
+        // SI identity `kind`, `vehicle`) and the drivers.
+        let mut keys: Vec<&str> = bad[0].as_object().unwrap().keys().map(String::as_str).collect();
+        keys.sort_unstable();
+        let mut want = [
+            "quantity",
+            "unit",
+            "site",
+            "damage",
+            "difference",
+            "model_sigma",
+            "input_sigma",
+            "sigma",
+            "limit",
+            "disagrees",
+            "drivers",
+        ];
+        want.sort_unstable();
+        assert_eq!(keys, want);
+        assert_eq!(bad[0]["unit"], "lb");
+        assert_eq!(bad[0]["input_sigma"], Value::Null);
         assert_eq!(bad[0]["quantity"], "impact force, vehicle 1");
         assert_eq!(bad[0]["drivers"].as_array().map(Vec::len), Some(3));
         assert!(a["next_step"].as_str().unwrap().contains("crash refine CASE"));
