@@ -142,11 +142,7 @@ fn stats(errors_mph: &[f64], errors_pct: &[f64]) -> Stats {
     let n = errors_mph.len();
     let mut abs: Vec<f64> = errors_mph.iter().map(|e| e.abs()).collect();
     abs.sort_by(f64::total_cmp);
-    let median = if n % 2 == 1 {
-        abs[n / 2]
-    } else {
-        0.5 * (abs[n / 2 - 1] + abs[n / 2])
-    };
+    let median = median_of_sorted(&abs);
     // Nearest rank: the smallest value with at least 90 % of the errors at or below it.
     let p90 = abs[(9 * n).div_ceil(10) - 1];
     let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
@@ -164,6 +160,12 @@ fn stats(errors_mph: &[f64], errors_pct: &[f64]) -> Stats {
 
 fn median(mut x: Vec<f64>) -> f64 {
     x.sort_by(f64::total_cmp);
+    median_of_sorted(&x)
+}
+
+/// The median of values sorted ascending (the mean of the middle two for an
+/// even count); not empty.
+fn median_of_sorted(x: &[f64]) -> f64 {
     let n = x.len();
     if n % 2 == 1 {
         x[n / 2]
