@@ -304,18 +304,51 @@ pub fn damage_centroid(vehicle: &Vehicle, d: &crate::case::Damage) -> (f64, f64)
 
 /// The crush centroid in body axes (x forward, y right, from the mass centre).
 ///
-/// Formula: front (x_f − c, D + u); right (x_m + D − u, W/2 − c);
-/// rear (x_r + c, D − u); left (x_m + D + u, −W/2 + c); x_f, x_r the front
-/// and rear faces, x_m their midpoint, D the damage offset, u clockwise.
+/// Formula: [`face_to_body`] at the face centroid (u, c) of
+/// [`centroid_on_face`].
 /// Units: m; returns (x, y) in m.
 /// Reference: EQUATIONS.md conventions (clockwise point order, offsets).
 pub fn centroid_in_body(vehicle: &Vehicle, face: Face, offset: f64, widths: &[f64], crush: &[f64]) -> (f64, f64) {
     face_to_body(vehicle, face, offset, centroid_on_face(widths, crush))
 }
 
-/// A point (u, c) of a face's frame in body axes: [`centroid_in_body`]
-/// once the face centroid is known.
-fn face_to_body(vehicle: &Vehicle, face: Face, offset: f64, (u, c): (f64, f64)) -> (f64, f64) {
+/// A point of a damaged face in body axes (x forward, y right, from the
+/// mass centre): u along the face, clockwise from the damage centre, and c
+/// inward from the undamaged surface. [`centroid_in_body`] is this at the
+/// face centroid; the reports draw the crushed contour with it.
+///
+/// Formula: front (x_f − c, D + u); right (x_m + D − u, W/2 − c);
+/// rear (x_r + c, D − u); left (x_m + D + u, −W/2 + c); x_f, x_r the front
+/// and rear faces, x_m their midpoint, D the damage offset.
+/// Units: m; returns (x, y) in m.
+/// Reference: EQUATIONS.md conventions (clockwise point order, offsets).
+///
+/// # Examples
+///
+/// A 4.5 m long, 1.8 m wide car whose front face is 2.1 m ahead of its mass
+/// centre (rear face −2.4 m, midpoint −0.15 m): 0.3 m along and 0.1 m into
+/// the front is (2.0, 0.3); into the right side, (−0.45, 0.8).
+///
+/// ```
+/// use crash_core::case::{Body, Face, Vehicle};
+/// use crash_core::crush::face_to_body;
+///
+/// let body = Body {
+///     mass: 1500.0,
+///     front_axle: 1.2,
+///     rear_axle: 1.5,
+///     yaw_radius: 1.3,
+///     length: 4.5,
+///     width: 1.8,
+///     front_overhang: 0.9,
+/// };
+/// let car = Vehicle::new("car", body, 0.0);
+/// let (x, y) = face_to_body(&car, Face::Front, 0.0, (0.3, 0.1));
+/// assert!((x - 2.0).abs() < 1e-12 && (y - 0.3).abs() < 1e-12);
+/// let (x, y) = face_to_body(&car, Face::Right, 0.0, (0.3, 0.1));
+/// assert!((x + 0.45).abs() < 1e-12 && (y - 0.8).abs() < 1e-12);
+/// ```
+pub fn face_to_body(vehicle: &Vehicle, face: Face, offset: f64, (u, c): (f64, f64)) -> (f64, f64) {
     let x_front = vehicle.front_face_x();
     let x_rear = vehicle.rear_face_x();
     let x_mid = 0.5 * (x_front + x_rear);

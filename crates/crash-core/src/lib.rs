@@ -125,7 +125,8 @@
 //!   [`damage::restitution_from_recovery`].
 //! - **3.5** crush force F_c' = L (A cos ξ_c + B C̄): [`crush::crush_force`].
 //! - **The crush centroid** (CRASH3 computed it; the paper leaves it to the
-//!   program): [`crush::centroid_on_face`], [`crush::centroid_in_body`],
+//!   program): [`crush::centroid_on_face`], [`crush::centroid_in_body`]
+//!   (through [`crush::face_to_body`], a point of a face in body axes),
 //!   [`crush::damage_centroid`] (a corner damage, the paper's Figure 2c),
 //!   [`crush::crushed_area`].
 //!
