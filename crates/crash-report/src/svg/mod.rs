@@ -590,19 +590,10 @@ pub(crate) fn to_scene(p: P, heading: f64, at: P) -> P {
 }
 
 /// A point on a damaged face, u along the face (clockwise from the damage
-/// centre) and c inward from the undamaged surface, in body axes
-/// (the mapping of `crash_core::crush::centroid_in_body`).
+/// centre) and c inward from the undamaged surface, in body axes: the
+/// core's mapping, `crash_core::crush::face_to_body`.
 pub(crate) fn face_point(v: &Vehicle, face: crash_core::case::Face, offset: f64, u: f64, c: f64) -> P {
-    use crash_core::case::Face;
-    let (xf, xr) = (v.front_face_x(), v.rear_face_x());
-    let xm = 0.5 * (xf + xr);
-    let hw = 0.5 * v.width;
-    match face {
-        Face::Front => (xf - c, offset + u),
-        Face::Right => (xm + offset - u, hw - c),
-        Face::Rear => (xr + c, offset - u),
-        Face::Left => (xm + offset + u, -hw + c),
-    }
+    crash_core::crush::face_to_body(v, face, offset, (u, c))
 }
 
 /// The crushed contour of one profile in body axes: the undamaged ends,
