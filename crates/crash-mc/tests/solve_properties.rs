@@ -224,10 +224,14 @@ proptest! {
         for j in 0..n {
             prop_assert!(s.x[j] >= lo[j] && s.x[j] <= hi[j], "x{j} {} outside [{}, {}]", s.x[j], lo[j], hi[j]);
             // In the residuals' own measure: column j of A is 10^scale_j, so
-            // an unknown that moves r little is found to less (the stopping
-            // rule is on Φ, not on x).
+            // an unknown that moves r little is found to less. The stopping
+            // rule is on Φ, not on x: it stops when a step lowers Φ by less
+            // than 1e-10 (1 + Φ), and the Φ check below allows an excess of
+            // 1e-9 (1 + Φ*), which leaves |Δx| in that measure up to about
+            // √1e-9 ≈ 3e-5 (seed 2fd82ec4…: 1.8e-5 off with Φ 5e-10 above
+            // its minimum). Hence 1e-4, not 1e-5.
             let measure = 10f64.powf(scale[j]);
-            prop_assert!((s.x[j] - x_star[j]).abs() * measure < 1e-5 * (1.0 + measure * x_star[j].abs()), "x{j} {} vs {} ({:?})", s.x[j], x_star[j], where_[j]);
+            prop_assert!((s.x[j] - x_star[j]).abs() * measure < 1e-4 * (1.0 + measure * x_star[j].abs()), "x{j} {} vs {} ({:?})", s.x[j], x_star[j], where_[j]);
             let on_bound = !matches!(where_[j], Sits::Inside);
             prop_assert_eq!(s.pinned(j, &lo, &hi), on_bound, "x{} pinned? {:?}", j, where_[j]);
         }
