@@ -6,7 +6,7 @@
 //! The pure parts (the figures of 49 CFR Part 563 and the conversions,
 //! each tested against hand calculations), what a case holds of a
 //! recorder ([`Recorder`], read from `[vehicle.edr]` by `crash-case`), the
-//! warnings its known limits call for ([`warn_inputs`]), and the triples
+//! warnings its known limits call for (`warn_inputs`, raised by the reconstruction), and the triples
 //! recorder / site (2.1, 2.3) / damage (5.1, 4.6) judged against the
 //! recorder's accuracy ([`checks`], docs/edr.md).
 //!
