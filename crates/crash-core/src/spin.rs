@@ -3,7 +3,15 @@
 //! locked polynomials, trial search and skid switch.
 
 use crate::case::{LeverArm, Trajectory};
+use crate::trig::Lane;
 use crate::units::{DEGREE, G, INCH};
+
+/// `x` in every lane (the constants of the equations below, written once
+/// for a scalar and for SIMD lanes).
+#[inline(always)]
+fn c<L: Lane>(x: f64) -> L {
+    L::splat(x)
+}
 
 /// Speed at the start of a uniformly decelerated slide.
 ///
@@ -28,19 +36,20 @@ pub fn slide_speed(end_speed: f64, braking: f64, friction: f64, distance: f64) -
     (end_speed * end_speed + 2.0 * braking * friction * G * distance).sqrt()
 }
 
-/// The five empirical coefficients of CRASH's spin-out fit.
+/// The five empirical coefficients of CRASH's spin-out fit (of one
+/// run-out, `f64`, or of several in SIMD lanes, [`Lane`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Alphas {
+pub struct Alphas<L = f64> {
     /// α1: rotation ψ_s = ψ̇_s T / α1 (1.2).
-    pub a1: f64,
+    pub a1: L,
     /// α2: angular impulse while endwise (1.4).
-    pub a2: f64,
+    pub a2: L,
     /// α3: braking impulse while endwise (1.5).
-    pub a3: f64,
+    pub a3: L,
     /// α4: impulse while broadside (1.5).
-    pub a4: f64,
+    pub a4: L,
     /// α5: travel s_s = (U_s + U_f) T / α5 (1.3).
-    pub a5: f64,
+    pub a5: L,
 }
 
 /// CRASH's polynomials in ρ*, the radius to the instant centre in kilo-inches.
@@ -66,13 +75,19 @@ pub struct Alphas {
 /// }
 /// ```
 pub fn alphas(rho_star: f64) -> Alphas {
+    alphas_lanes(rho_star)
+}
+
+/// [`alphas`] in lanes: each lane's the scalar's bit for bit.
+#[inline(always)]
+pub fn alphas_lanes<L: Lane>(rho_star: L) -> Alphas<L> {
     let r = rho_star;
     Alphas {
-        a1: 2.6 - 7.5 * r + 15.0 * r * r,
-        a2: 0.9 - 4.0 * r + 8.0 * r * r,
-        a3: 0.23 + 5.0 * r - 10.0 * r * r,
-        a4: 0.67 + 1.6 * r - 5.0 * r * r + 6.0 * r * r * r,
-        a5: 1.2 + 17.0 * r - 99.0 * r * r + 181.0 * r * r * r,
+        a1: c::<L>(2.6) - c::<L>(7.5) * r + c::<L>(15.0) * r * r,
+        a2: c::<L>(0.9) - c::<L>(4.0) * r + c::<L>(8.0) * r * r,
+        a3: c::<L>(0.23) + c::<L>(5.0) * r - c::<L>(10.0) * r * r,
+        a4: c::<L>(0.67) + c::<L>(1.6) * r - c::<L>(5.0) * r * r + c::<L>(6.0) * r * r * r,
+        a5: c::<L>(1.2) + c::<L>(17.0) * r - c::<L>(99.0) * r * r + c::<L>(181.0) * r * r * r,
     }
 }
 
@@ -110,17 +125,43 @@ pub fn spin_time(
     friction: f64,
     braking: f64,
 ) -> Option<f64> {
-    let mug = friction * G;
+    let (T, root) = spin_time_lanes(
+        al,
+        yaw_radius,
+        lever,
+        spin_angle,
+        spin_distance,
+        post_spin_speed,
+        friction,
+        braking,
+    );
+    root.then_some(T)
+}
+
+/// [`spin_time`] in lanes: (T, the mask of the lanes where T is a root),
+/// T = √(C + B²) − B computed in every lane (NaN or ≤ 0 where the mask is
+/// false).
+#[allow(clippy::too_many_arguments, non_snake_case)]
+#[inline(always)]
+fn spin_time_lanes<L: Lane>(
+    al: Alphas<L>,
+    yaw_radius: L,
+    lever: L,
+    spin_angle: L,
+    spin_distance: L,
+    post_spin_speed: L,
+    friction: L,
+    braking: L,
+) -> (L, L::Mask) {
+    let mug = friction * c(G);
     let B = post_spin_speed / (al.a4 * mug);
-    let C = (yaw_radius * yaw_radius * al.a1 * spin_angle * (1.0 - al.a3 * braking / al.a4) / (al.a2 * lever)
+    let C = (yaw_radius * yaw_radius * al.a1 * spin_angle * (c::<L>(1.0) - al.a3 * braking / al.a4) / (al.a2 * lever)
         + al.a5 * spin_distance / al.a4)
         / mug;
     let disc = C + B * B;
-    if disc.is_nan() || disc < 0.0 {
-        return None;
-    }
+    let no_disc = L::or(disc.is_nan(), disc.lt(c(0.0)));
     let T = disc.sqrt() - B;
-    (T > 0.0).then_some(T)
+    (T, L::and(L::not(no_disc), c::<L>(0.0).lt(T)))
 }
 
 /// The start of both spin iterations (the revised secant walk and
@@ -130,15 +171,21 @@ pub fn spin_time(
 /// Units: as [`rho_star`]; `u_f` the post-spin speed (m/s), `psi` |ψ_s| (rad).
 /// Reference: Fonda, CRASH Revisited, eq. 1.9 and the text after it.
 fn start_rho(t: &Trajectory, u_f: f64, psi: f64) -> f64 {
-    const START: Alphas = Alphas {
-        a1: 2.0,
-        a2: 0.0,
-        a3: 0.0,
-        a4: 0.0,
-        a5: 2.0,
+    start_rho_lanes(t.spin_distance, u_f, psi)
+}
+
+/// [`start_rho`] in lanes.
+#[inline(always)]
+fn start_rho_lanes<L: Lane>(spin_distance: L, u_f: L, psi: L) -> L {
+    let start = Alphas {
+        a1: c(2.0),
+        a2: c(0.0),
+        a3: c(0.0),
+        a4: c(0.0),
+        a5: c(2.0),
     };
     const START_TIME: f64 = 2.0;
-    rho_star(START, t.spin_distance, START_TIME, u_f, psi)
+    rho_star_lanes(start, spin_distance, c(START_TIME), u_f, psi)
 }
 
 /// Radius to the instant centre at separation, in kilo-inches.
@@ -147,7 +194,13 @@ fn start_rho(t: &Trajectory, u_f: f64, psi: f64) -> f64 {
 /// Units: s_s in m, T in s, U_f in m/s, ψ_s in rad; returns thousands of inches.
 /// Reference: Fonda, CRASH Revisited, eq. 1.9.
 pub fn rho_star(al: Alphas, spin_distance: f64, spin_time: f64, post_spin_speed: f64, spin_angle: f64) -> f64 {
-    0.001 * (al.a5 * spin_distance - spin_time * post_spin_speed) / (al.a1 * spin_angle) / INCH
+    rho_star_lanes(al, spin_distance, spin_time, post_spin_speed, spin_angle)
+}
+
+/// [`rho_star`] in lanes.
+#[inline(always)]
+fn rho_star_lanes<L: Lane>(al: Alphas<L>, spin_distance: L, spin_time: L, post_spin_speed: L, spin_angle: L) -> L {
+    c::<L>(0.001) * (al.a5 * spin_distance - spin_time * post_spin_speed) / (al.a1 * spin_angle) / c(INCH)
 }
 
 /// How the separation speed was found.
@@ -238,15 +291,55 @@ const RHO_TOLERANCE: f64 = 1e-12;
 const BRACKET_FLOOR: f64 = 1e-15;
 
 /// One evaluation of 1.6: (T, U_s, |ψ̇_s|).
-type State = (f64, f64, f64);
+type State<L = f64> = (L, L, L);
 
 /// One evaluation of 1.6 at given coefficients: (T, U_s, |ψ̇_s|).
 fn evaluate(al: Alphas, t: &Trajectory, k: f64, lever: f64, u_f: f64) -> Option<State> {
-    let psi = t.spin_angle.abs();
-    let time = spin_time(al, k, lever, psi, t.spin_distance, u_f, t.friction, t.braking)?;
-    let u_s = al.a5 * t.spin_distance / time - u_f; // 1.6a
-    let yaw = al.a1 * psi / time; // 1.6b
-    Some((time, u_s, yaw))
+    let run = Spin {
+        psi: t.spin_angle.abs(),
+        spin_distance: t.spin_distance,
+        friction: t.friction,
+        braking: t.braking,
+        yaw_radius: k,
+        lever,
+        u_f,
+        rho_cap: 0.0, // not read
+    };
+    let (state, root) = evaluate_lanes(al, &run);
+    root.then_some(state)
+}
+
+/// What the revised iteration reads of one run-out (or of several, in
+/// lanes): |ψ_s|, s_s, μ, θ, k, λ, U_f and the cap on ρ*.
+#[derive(Clone, Copy)]
+struct Spin<L> {
+    psi: L,
+    spin_distance: L,
+    friction: L,
+    braking: L,
+    yaw_radius: L,
+    lever: L,
+    u_f: L,
+    rho_cap: L,
+}
+
+/// [`evaluate`] in lanes: the state, and the mask of the lanes where 1.6c
+/// has its root (elsewhere the state is not a solution).
+#[inline(always)]
+fn evaluate_lanes<L: Lane>(al: Alphas<L>, r: &Spin<L>) -> (State<L>, L::Mask) {
+    let (time, root) = spin_time_lanes(
+        al,
+        r.yaw_radius,
+        r.lever,
+        r.psi,
+        r.spin_distance,
+        r.u_f,
+        r.friction,
+        r.braking,
+    );
+    let u_s = al.a5 * r.spin_distance / time - r.u_f; // 1.6a
+    let yaw = al.a1 * r.psi / time; // 1.6b
+    ((time, u_s, yaw), root)
 }
 
 /// Speed and time of the final translation, from rest back to the end of
@@ -396,64 +489,399 @@ fn solve_revised_unchecked(t: &Trajectory, yaw_radius: f64, lever: f64, rho_cap:
     if t.spin_angle == 0.0 {
         return Ok(pure_slide(t, u_f, u_f_time));
     }
-    let psi = t.spin_angle.abs();
-    // g(ρ*): the radius that the solution at coefficients α(ρ*) implies (1.9).
-    let implied = |rho: f64| -> Result<(Alphas, State, f64), RunoutError> {
-        let al = alphas(rho);
-        let state = evaluate(al, t, yaw_radius, lever, u_f).ok_or(RunoutError::NoRealRoot)?;
-        Ok((al, state, rho_star(al, t.spin_distance, state.0, u_f, psi)))
+    check_cap(rho_cap);
+    let run = Spin {
+        psi: t.spin_angle.abs(),
+        spin_distance: t.spin_distance,
+        friction: t.friction,
+        braking: t.braking,
+        yaw_radius,
+        lever,
+        u_f,
+        rho_cap,
     };
-    // The fixed point ρ* = clamp(g(ρ*), 0, cap) is the root of the residual
-    // H(ρ) = clamp(g(ρ)) − ρ. H(0) ≥ 0 and H(cap) ≤ 0 by construction, so
-    // [0, cap] brackets it; each round narrows the bracket by the sign of H.
-    // The step is the secant's when it falls strictly inside the bracket,
-    // else the paper's plain step clamp(g(ρ)), else bisection. It stops on
-    // the residual |H| ≤ tolerance, never on a small step: a step clamped to
-    // a bound is small without being a solution (the defect of issue 9).
-    // The bounds 0 and cap themselves are candidates until evaluated (the
-    // fixed point is often the cap itself).
-    let (mut lo, mut hi) = (0.0, rho_cap);
-    let (mut lo_seen, mut hi_seen) = (false, false);
-    let mut rho = start_rho(t, u_f, psi).clamp(0.0, rho_cap);
-    let mut previous: Option<(f64, f64)> = None; // (ρ, H) of the last round
-    let mut rounds = 0;
+    revised_rounds(&run, true).runout(t, yaw_radius, lever, (u_f, u_f_time))
+}
+
+/// The cap must bound [0, cap] (as `f64::clamp(0, cap)` asserts, which the
+/// scalar iteration called before it was written for lanes).
+fn check_cap(rho_cap: f64) {
+    assert!(
+        0.0 <= rho_cap,
+        "min > max, or either was NaN. min = 0.0, max = {rho_cap:?}"
+    );
+}
+
+/// Where the revised iteration stopped, in each lane: the last round's
+/// coefficients, ρ*, state and residual H, the rounds taken, and whether
+/// 1.6c had no root at some round (then no solution).
+#[derive(Clone, Copy)]
+struct Rounds<L: Lane> {
+    al: Alphas<L>,
+    rho: L,
+    state: State<L>,
+    /// H = clamp(g(ρ*)) − ρ* at the last round: converged where
+    /// |H| ≤ [`RHO_TOLERANCE`].
+    h: L,
+    /// Rounds taken (a whole number).
+    rounds: L,
+    no_root: L::Mask,
+}
+
+/// The revised solution's rounds on the lanes of `active` (the others are
+/// not solved: their values are not read).
+///
+/// The fixed point ρ* = clamp(g(ρ*), 0, cap) is the root of the residual
+/// H(ρ) = clamp(g(ρ)) − ρ. H(0) ≥ 0 and H(cap) ≤ 0 by construction, so
+/// [0, cap] brackets it; each round narrows the bracket by the sign of H.
+/// The step is the secant's when it falls strictly inside the bracket,
+/// else the paper's plain step clamp(g(ρ)), else bisection. It stops on
+/// the residual |H| ≤ tolerance, never on a small step: a step clamped to
+/// a bound is small without being a solution (the defect of issue 9).
+/// The bounds 0 and cap themselves are candidates until evaluated (the
+/// fixed point is often the cap itself).
+///
+/// In lanes, every lane keeps its own bracket, previous point and step;
+/// the rounds go on while any lane is unfinished, and a lane that has
+/// finished (or met no root) keeps what it had then, so that each lane's
+/// result is the scalar's (`f64`: one lane, the loop ends with it).
+#[inline(always)]
+fn revised_rounds<L: Lane>(r: &Spin<L>, active: L::Mask) -> Rounds<L> {
+    let zero = c::<L>(0.0);
+    let none = L::mask(false);
+    let cap = r.rho_cap;
+    // f64::clamp(x, 0, cap), as selects.
+    let clamp = |x: L| {
+        let x = L::select(x.lt(zero), zero, x);
+        L::select(cap.lt(x), cap, x)
+    };
+    let (mut lo, mut hi) = (zero, cap);
+    // Each bound a candidate itself until it has been evaluated.
+    let (mut lo_open, mut hi_open) = (L::mask(true), L::mask(true));
+    let mut rho = clamp(start_rho_lanes(r.spin_distance, r.u_f, r.psi));
+    // (ρ, H) of the last round, where `previous` holds.
+    let (mut rho0, mut h0, mut previous) = (zero, zero, none);
+    let mut active = active;
+    let mut out = Rounds {
+        al: alphas_lanes(zero),
+        rho: zero,
+        state: (zero, zero, zero),
+        h: zero,
+        rounds: zero,
+        no_root: none,
+    };
+    let mut round: u32 = 0;
     loop {
-        let (al, state, g) = implied(rho)?;
-        rounds += 1;
-        let plain = g.clamp(0.0, rho_cap);
+        // g(ρ*): the radius that the solution at coefficients α(ρ*) implies (1.9).
+        let al = alphas_lanes(rho);
+        let (state, root) = evaluate_lanes(al, r);
+        let g = rho_star_lanes(al, r.spin_distance, state.0, r.u_f, r.psi);
+        round += 1;
+        let plain = clamp(g);
         let h = plain - rho;
-        let converged = h.abs() <= RHO_TOLERANCE;
-        if converged || rounds >= MAX_ROUNDS || hi - lo <= BRACKET_FLOOR {
-            return Ok(finish(
-                RunoutMethod::Spin,
-                t,
-                yaw_radius,
-                lever,
-                al,
-                rho,
-                state,
-                (u_f, u_f_time),
-                rounds,
-                converged,
-            ));
-        }
-        if h > 0.0 {
-            (lo, lo_seen) = (rho, true);
-        } else {
-            (hi, hi_seen) = (rho, true);
-        }
-        let inside = |x: f64| (x > lo || (!lo_seen && x >= lo)) && (x < hi || (!hi_seen && x <= hi));
-        let secant = previous
-            .filter(|&(_, h0)| (h - h0).abs() > 0.0)
-            .map(|(rho0, h0)| rho - h * (rho - rho0) / (h - h0));
-        let next = match secant {
-            Some(x) if inside(x) => x,
-            _ if inside(plain) => plain,
-            _ => 0.5 * (lo + hi),
+        let converged = h.abs().le(c(RHO_TOLERANCE));
+        let limit = L::mask(round >= MAX_ROUNDS);
+        let last = L::or_else(converged, || L::or(limit, (hi - lo).le(c(BRACKET_FLOOR))));
+        let failed = L::and(active, L::not(root));
+        let solved = L::and(active, root);
+        let done = L::and(solved, last);
+        let now = || Rounds {
+            al,
+            rho,
+            state,
+            h,
+            rounds: c(f64::from(round)),
+            no_root: failed,
         };
-        previous = Some((rho, h));
-        rho = next;
+        if L::LANES == 1 {
+            // One lane: it stops here or goes on; nothing to keep.
+            if !L::any(solved) || L::any(done) {
+                return now();
+            }
+        } else {
+            // A lane that finishes keeps this round's values.
+            out.no_root = L::or(out.no_root, failed);
+            if L::any(done) {
+                let new = now();
+                let kept = [
+                    out.al.a1,
+                    out.al.a2,
+                    out.al.a3,
+                    out.al.a4,
+                    out.al.a5,
+                    out.rho,
+                    out.state.0,
+                    out.state.1,
+                    out.state.2,
+                    out.h,
+                    out.rounds,
+                ];
+                let [a1, a2, a3, a4, a5, rho_k, time, u_s, yaw, h_k, rounds] = L::when(done, kept, || {
+                    [
+                        new.al.a1,
+                        new.al.a2,
+                        new.al.a3,
+                        new.al.a4,
+                        new.al.a5,
+                        new.rho,
+                        new.state.0,
+                        new.state.1,
+                        new.state.2,
+                        new.h,
+                        new.rounds,
+                    ]
+                });
+                out = Rounds {
+                    al: Alphas { a1, a2, a3, a4, a5 },
+                    rho: rho_k,
+                    state: (time, u_s, yaw),
+                    h: h_k,
+                    rounds,
+                    no_root: out.no_root,
+                };
+            }
+            active = L::and(solved, L::not(last));
+            if !L::any(active) {
+                return out;
+            }
+        }
+        let up = zero.lt(h);
+        lo = L::select(up, rho, lo);
+        hi = L::select(up, hi, rho);
+        lo_open = L::and(lo_open, L::not(up));
+        hi_open = L::and(hi_open, up);
+        let inside = |x: L| {
+            L::and_then(L::or_else(lo.lt(x), || L::and(lo_open, lo.le(x))), || {
+                L::or_else(x.lt(hi), || L::and(hi_open, x.le(hi)))
+            })
+        };
+        let secant = L::pick(previous, || rho - h * (rho - rho0) / (h - h0), || zero);
+        let take_secant = L::and_then(previous, || L::and_then(zero.lt((h - h0).abs()), || inside(secant)));
+        let next = L::pick(
+            take_secant,
+            || secant,
+            || L::pick(inside(plain), || plain, || c::<L>(0.5) * (lo + hi)),
+        );
+        (rho0, h0, previous) = (rho, h, L::mask(true));
+        // A finished lane stays where it finished.
+        rho = L::select(active, next, rho);
     }
+}
+
+impl Rounds<f64> {
+    /// The run-out of one lane's rounds (before the check U_s ≥ 0).
+    fn runout(&self, t: &Trajectory, yaw_radius: f64, lever: f64, post: (f64, f64)) -> Result<Runout, RunoutError> {
+        if self.no_root {
+            return Err(RunoutError::NoRealRoot);
+        }
+        Ok(finish(
+            RunoutMethod::Spin,
+            t,
+            yaw_radius,
+            lever,
+            self.al,
+            self.rho,
+            self.state,
+            post,
+            self.rounds as u32,
+            self.h.abs() <= RHO_TOLERANCE,
+        ))
+    }
+}
+
+/// A SIMD type of `N` lanes: to and from arrays.
+trait Lanes<const N: usize>: Lane {
+    fn from_array(a: [f64; N]) -> Self;
+    fn to_array(self) -> [f64; N];
+    fn mask_from(a: [bool; N]) -> Self::Mask;
+    fn mask_to(m: Self::Mask) -> [bool; N];
+}
+
+macro_rules! lanes {
+    ($f:ty, $n:expr) => {
+        impl Lanes<$n> for $f {
+            #[inline(always)]
+            fn from_array(a: [f64; $n]) -> Self {
+                <$f>::from_array(a)
+            }
+            #[inline(always)]
+            fn to_array(self) -> [f64; $n] {
+                <$f>::to_array(self)
+            }
+            #[inline(always)]
+            fn mask_from(a: [bool; $n]) -> Self {
+                <$f>::from_array(a.map(|b| f64::from_bits(if b { u64::MAX } else { 0 })))
+            }
+            #[inline(always)]
+            fn mask_to(m: Self) -> [bool; $n] {
+                m.to_bits().to_array().map(|b| b != 0)
+            }
+        }
+    };
+}
+
+lanes!(wide::f64x4, 4);
+lanes!(wide::f64x2, 2);
+
+impl<L: Lane> Rounds<L> {
+    /// The lanes apart.
+    #[inline(always)]
+    fn split<const N: usize>(&self) -> [Rounds<f64>; N]
+    where
+        L: Lanes<N>,
+    {
+        let a = |x: L| x.to_array();
+        let (a1, a2, a3, a4, a5) = (
+            a(self.al.a1),
+            a(self.al.a2),
+            a(self.al.a3),
+            a(self.al.a4),
+            a(self.al.a5),
+        );
+        let (rho, time, u_s, yaw) = (a(self.rho), a(self.state.0), a(self.state.1), a(self.state.2));
+        let (h, rounds, no_root) = (a(self.h), a(self.rounds), L::mask_to(self.no_root));
+        std::array::from_fn(|l| Rounds {
+            al: Alphas {
+                a1: a1[l],
+                a2: a2[l],
+                a3: a3[l],
+                a4: a4[l],
+                a5: a5[l],
+            },
+            rho: rho[l],
+            state: (time[l], u_s[l], yaw[l]),
+            h: h[l],
+            rounds: rounds[l],
+            no_root: no_root[l],
+        })
+    }
+}
+
+/// One run-out of [`solve_revised_x4`]: the arguments of [`solve_revised`].
+#[derive(Clone, Copy, Debug)]
+pub struct RevisedRunout<'a> {
+    /// The run-out.
+    pub trajectory: &'a Trajectory,
+    /// k, m.
+    pub yaw_radius: f64,
+    /// λ, m ([`lever_arm`]).
+    pub lever: f64,
+    /// The cap on ρ* (kilo-inches).
+    pub rho_cap: f64,
+}
+
+/// Four revised spin solutions at once, in `wide::f64x4` lanes: each
+/// result is [`solve_revised`]'s for that run-out, bit for bit (the same
+/// value, rounds, convergence and error).
+///
+/// The final translation (1.1) and a pure slide (ψ_s = 0) are computed per
+/// run-out; the rounds of 1.6–1.9 of the spinning ones run together, each
+/// lane with its own bracket and step, until the last has finished (the
+/// one piece of code of [`solve_revised`], generic over [`Lane`]).
+/// Units and reference: as [`solve_revised`].
+///
+/// # Examples
+///
+/// ```
+/// use crash_core::case::Trajectory;
+/// use crash_core::spin::{solve_revised, solve_revised_x4, RevisedRunout, PAPER_RHO_CAP};
+/// use crash_core::units::DEGREE;
+///
+/// let run_out = |degrees: f64, s_s: f64| Trajectory {
+///     spin_angle: degrees * DEGREE,
+///     spin_distance: s_s,
+///     final_distance: 2.0,
+///     friction: 0.7,
+///     braking: 0.3,
+///     final_drag: None,
+/// };
+/// let t = [run_out(40.0, 30.0), run_out(0.0, 10.0), run_out(720.0, 0.1), run_out(200.0, 12.0)];
+/// let lane = |t| RevisedRunout { trajectory: t, yaw_radius: 1.2, lever: 1.3, rho_cap: PAPER_RHO_CAP };
+/// let four = solve_revised_x4([lane(&t[0]), lane(&t[1]), lane(&t[2]), lane(&t[3])]);
+/// for (r, t) in four.iter().zip(&t) {
+///     assert_eq!(*r, solve_revised(t, 1.2, 1.3, PAPER_RHO_CAP));
+/// }
+/// assert!(four[2].is_err()); // 720° in 0.1 m: a negative speed
+/// ```
+pub fn solve_revised_x4(runs: [RevisedRunout<'_>; 4]) -> [Result<Runout, RunoutError>; 4] {
+    solve_revised_lanes::<wide::f64x4, 4>(runs)
+}
+
+/// [`solve_revised_x4`] for two run-outs, in `wide::f64x2` lanes (one SSE2
+/// register): the same code, bit for bit [`solve_revised`]'s.
+///
+/// On the baseline x86-64 target an `f64x4` is two SSE2 registers, so
+/// four lanes cost as many instructions as two pairs, and every lane of a
+/// call runs as many rounds as the slowest: two lanes whose run-outs
+/// take alike numbers of rounds (the same vehicle in two samples) waste
+/// fewer.
+pub fn solve_revised_x2(runs: [RevisedRunout<'_>; 2]) -> [Result<Runout, RunoutError>; 2] {
+    solve_revised_lanes::<wide::f64x2, 2>(runs)
+}
+
+#[inline(always)]
+fn solve_revised_lanes<L: Lanes<N>, const N: usize>(runs: [RevisedRunout<'_>; N]) -> [Result<Runout, RunoutError>; N] {
+    let mut results: [Option<Result<Runout, RunoutError>>; N] = [None; N];
+    let mut post = [(0.0, 0.0); N];
+    let mut spinning = [false; N];
+    for l in 0..N {
+        let t = runs[l].trajectory;
+        match post_spin(t) {
+            Err(e) => results[l] = Some(Err(e)),
+            Ok((u_f, u_f_time)) if t.spin_angle == 0.0 => results[l] = Some(positive(pure_slide(t, u_f, u_f_time))),
+            Ok(p) => {
+                check_cap(runs[l].rho_cap);
+                post[l] = p;
+                spinning[l] = true;
+            }
+        }
+    }
+    if let Some(first) = spinning.iter().position(|&s| s) {
+        // The lanes not solved take the first solved lane's run-out (their
+        // values are not read).
+        let mut fields = [[0.0; N]; 8];
+        for l in 0..N {
+            let s = if spinning[l] { l } else { first };
+            let (run, t) = (&runs[s], runs[s].trajectory);
+            let lane = [
+                t.spin_angle.abs(),
+                t.spin_distance,
+                t.friction,
+                t.braking,
+                run.yaw_radius,
+                run.lever,
+                post[s].0,
+                run.rho_cap,
+            ];
+            for (field, x) in fields.iter_mut().zip(lane) {
+                field[l] = x;
+            }
+        }
+        let [psi, spin_distance, friction, braking, yaw_radius, lever, u_f, rho_cap] = fields.map(L::from_array);
+        let run = Spin {
+            psi,
+            spin_distance,
+            friction,
+            braking,
+            yaw_radius,
+            lever,
+            u_f,
+            rho_cap,
+        };
+        let active = L::mask_from(spinning);
+        let lanes = revised_rounds(&run, active).split();
+        for l in 0..N {
+            if spinning[l] {
+                let run = &runs[l];
+                results[l] = Some(
+                    lanes[l]
+                        .runout(run.trajectory, run.yaw_radius, run.lever, post[l])
+                        .and_then(positive),
+                );
+            }
+        }
+    }
+    results.map(|r| r.expect("every run-out is solved"))
 }
 
 /// The paper's cap on ρ* in the revised solution, and the largest accepted:

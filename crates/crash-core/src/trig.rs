@@ -65,8 +65,12 @@ pub trait Lane:
 {
     /// The result of a comparison: one truth value a lane.
     type Mask: Copy;
+    /// The number of lanes (1 for `f64`).
+    const LANES: usize;
     /// Every lane `x`.
     fn splat(x: f64) -> Self;
+    /// Every lane of the mask `b`.
+    fn mask(b: bool) -> Self::Mask;
     /// |x| (the sign bit cleared).
     fn abs(self) -> Self;
     /// √x, correctly rounded.
@@ -87,6 +91,12 @@ pub trait Lane:
     fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask;
     /// Not the mask.
     fn not(a: Self::Mask) -> Self::Mask;
+    /// [`and`](Lane::and), `b` evaluated only where it can matter (a
+    /// scalar: `a && b()`; lanes: both).
+    fn and_then(a: Self::Mask, b: impl FnOnce() -> Self::Mask) -> Self::Mask;
+    /// [`or`](Lane::or), `b` evaluated only where it can matter (a
+    /// scalar: `a || b()`; lanes: both).
+    fn or_else(a: Self::Mask, b: impl FnOnce() -> Self::Mask) -> Self::Mask;
     /// Any lane of the mask true.
     fn any(mask: Self::Mask) -> bool;
     /// Every lane of the mask true.
@@ -121,9 +131,14 @@ pub trait Lane:
 
 impl Lane for f64 {
     type Mask = bool;
+    const LANES: usize = 1;
     #[inline(always)]
     fn splat(x: f64) -> f64 {
         x
+    }
+    #[inline(always)]
+    fn mask(b: bool) -> bool {
+        b
     }
     #[inline(always)]
     fn abs(self) -> f64 {
@@ -165,6 +180,14 @@ impl Lane for f64 {
     #[inline(always)]
     fn not(a: bool) -> bool {
         !a
+    }
+    #[inline(always)]
+    fn and_then(a: bool, b: impl FnOnce() -> bool) -> bool {
+        a && b()
+    }
+    #[inline(always)]
+    fn or_else(a: bool, b: impl FnOnce() -> bool) -> bool {
+        a || b()
     }
     #[inline(always)]
     fn any(mask: bool) -> bool {
@@ -233,130 +256,158 @@ impl Lane for f64 {
     }
 }
 
-impl Lane for wide::f64x4 {
-    type Mask = wide::f64x4;
-    #[inline(always)]
-    fn splat(x: f64) -> Self {
-        wide::f64x4::splat(x)
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        wide::f64x4::abs(self)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        wide::f64x4::sqrt(self)
-    }
-    #[inline(always)]
-    fn lt(self, other: Self) -> Self {
-        self.simd_lt(other)
-    }
-    #[inline(always)]
-    fn le(self, other: Self) -> Self {
-        self.simd_le(other)
-    }
-    #[inline(always)]
-    fn eq(self, other: Self) -> Self {
-        self.simd_eq(other)
-    }
-    #[inline(always)]
-    fn sign_negative(self) -> Self {
-        self.is_sign_negative()
-    }
-    #[inline(always)]
-    fn is_nan(self) -> Self {
-        wide::f64x4::is_nan(self)
-    }
-    #[inline(always)]
-    fn and(a: Self, b: Self) -> Self {
-        a & b
-    }
-    #[inline(always)]
-    fn or(a: Self, b: Self) -> Self {
-        a | b
-    }
-    #[inline(always)]
-    fn not(a: Self) -> Self {
-        !a
-    }
-    #[inline(always)]
-    fn any(mask: Self) -> bool {
-        mask.any()
-    }
-    #[inline(always)]
-    fn all(mask: Self) -> bool {
-        mask.all()
-    }
-    #[inline(always)]
-    fn select(mask: Self, if_true: Self, if_false: Self) -> Self {
-        mask.select(if_true, if_false)
-    }
-    #[inline(always)]
-    fn pick(mask: Self, if_true: impl FnOnce() -> Self, if_false: impl FnOnce() -> Self) -> Self {
-        let [v] = Self::pick_n(mask, || [if_true()], || [if_false()]);
-        v
-    }
-    #[inline(always)]
-    fn pick_n<const N: usize>(
-        mask: Self,
-        if_true: impl FnOnce() -> [Self; N],
-        if_false: impl FnOnce() -> [Self; N],
-    ) -> [Self; N] {
-        if mask.all() {
-            return if_true();
-        }
-        if !mask.any() {
-            return if_false();
-        }
-        let (t, f) = (if_true(), if_false());
-        std::array::from_fn(|i| mask.select(t[i], f[i]))
-    }
-    #[inline(always)]
-    fn when<const N: usize>(mask: Self, base: [Self; N], f: impl FnOnce() -> [Self; N]) -> [Self; N] {
-        if !mask.any() {
-            return base;
-        }
-        let new = f();
-        std::array::from_fn(|i| mask.select(new[i], base[i]))
-    }
-    #[inline]
-    fn patch(self, mask: Self, args: Self, f: impl Fn(f64) -> f64) -> Self {
-        if !mask.any() {
-            return self;
-        }
-        let (m, a, mut out) = (mask.to_bits().to_array(), args.to_array(), self.to_array());
-        for l in 0..4 {
-            if m[l] != 0 {
-                out[l] = f(a[l]);
+/// The `wide` SIMD types as lanes: `f64x4` (four lanes; two SSE2
+/// registers on the baseline x86-64 target, one AVX register where the
+/// build enables AVX) and `f64x2` (two lanes, one SSE2 register).
+macro_rules! wide_lane {
+    ($f:ty, $u:ty, $n:expr) => {
+        impl Lane for $f {
+            type Mask = $f;
+            const LANES: usize = $n;
+            #[inline(always)]
+            fn splat(x: f64) -> Self {
+                <$f>::splat(x)
+            }
+            #[inline(always)]
+            fn mask(b: bool) -> Self {
+                <$f>::splat(f64::from_bits(if b { u64::MAX } else { 0 }))
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                <$f>::abs(self)
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                <$f>::sqrt(self)
+            }
+            #[inline(always)]
+            fn lt(self, other: Self) -> Self {
+                self.simd_lt(other)
+            }
+            #[inline(always)]
+            fn le(self, other: Self) -> Self {
+                self.simd_le(other)
+            }
+            #[inline(always)]
+            fn eq(self, other: Self) -> Self {
+                self.simd_eq(other)
+            }
+            #[inline(always)]
+            fn sign_negative(self) -> Self {
+                self.is_sign_negative()
+            }
+            #[inline(always)]
+            fn is_nan(self) -> Self {
+                <$f>::is_nan(self)
+            }
+            #[inline(always)]
+            fn and(a: Self, b: Self) -> Self {
+                a & b
+            }
+            #[inline(always)]
+            fn or(a: Self, b: Self) -> Self {
+                a | b
+            }
+            #[inline(always)]
+            fn not(a: Self) -> Self {
+                !a
+            }
+            #[inline(always)]
+            fn and_then(a: Self, b: impl FnOnce() -> Self) -> Self {
+                a & b()
+            }
+            #[inline(always)]
+            fn or_else(a: Self, b: impl FnOnce() -> Self) -> Self {
+                a | b()
+            }
+            #[inline(always)]
+            fn any(mask: Self) -> bool {
+                mask.any()
+            }
+            #[inline(always)]
+            fn all(mask: Self) -> bool {
+                mask.all()
+            }
+            #[inline(always)]
+            fn select(mask: Self, if_true: Self, if_false: Self) -> Self {
+                mask.select(if_true, if_false)
+            }
+            #[inline(always)]
+            fn pick(mask: Self, if_true: impl FnOnce() -> Self, if_false: impl FnOnce() -> Self) -> Self {
+                let [v] = Self::pick_n(mask, || [if_true()], || [if_false()]);
+                v
+            }
+            #[inline(always)]
+            fn pick_n<const N: usize>(
+                mask: Self,
+                if_true: impl FnOnce() -> [Self; N],
+                if_false: impl FnOnce() -> [Self; N],
+            ) -> [Self; N] {
+                if mask.all() {
+                    return if_true();
+                }
+                if !mask.any() {
+                    return if_false();
+                }
+                let (t, f) = (if_true(), if_false());
+                std::array::from_fn(|i| mask.select(t[i], f[i]))
+            }
+            #[inline(always)]
+            fn when<const N: usize>(mask: Self, base: [Self; N], f: impl FnOnce() -> [Self; N]) -> [Self; N] {
+                if !mask.any() {
+                    return base;
+                }
+                let new = f();
+                std::array::from_fn(|i| mask.select(new[i], base[i]))
+            }
+            #[inline]
+            fn patch(self, mask: Self, args: Self, f: impl Fn(f64) -> f64) -> Self {
+                if !mask.any() {
+                    return self;
+                }
+                let (m, a, mut out) = (mask.to_bits().to_array(), args.to_array(), self.to_array());
+                for l in 0..$n {
+                    if m[l] != 0 {
+                        out[l] = f(a[l]);
+                    }
+                }
+                <$f>::from_array(out)
+            }
+            #[inline]
+            fn patch2(self, mask: Self, a: Self, b: Self, f: impl Fn(f64, f64) -> f64) -> Self {
+                if !mask.any() {
+                    return self;
+                }
+                let (m, a, b, mut out) = (
+                    mask.to_bits().to_array(),
+                    a.to_array(),
+                    b.to_array(),
+                    self.to_array(),
+                );
+                for l in 0..$n {
+                    if m[l] != 0 {
+                        out[l] = f(a[l], b[l]);
+                    }
+                }
+                <$f>::from_array(out)
+            }
+            #[inline(always)]
+            fn quadrant(shifted: Self) -> [Self; 3] {
+                let q = shifted.to_bits();
+                let (one, two) = (<$u>::splat(1), <$u>::splat(2));
+                [
+                    (q & one).simd_eq(one),
+                    (q & two).simd_eq(two),
+                    ((q + one) & two).simd_eq(two),
+                ]
+                .map(<$f>::from_bits)
             }
         }
-        wide::f64x4::from_array(out)
-    }
-    #[inline]
-    fn patch2(self, mask: Self, a: Self, b: Self, f: impl Fn(f64, f64) -> f64) -> Self {
-        if !mask.any() {
-            return self;
-        }
-        let (m, a, b, mut out) = (mask.to_bits().to_array(), a.to_array(), b.to_array(), self.to_array());
-        for l in 0..4 {
-            if m[l] != 0 {
-                out[l] = f(a[l], b[l]);
-            }
-        }
-        wide::f64x4::from_array(out)
-    }
-    #[inline(always)]
-    fn quadrant(shifted: Self) -> [Self; 3] {
-        let q = shifted.to_bits();
-        let (one, two) = (wide::u64x4::splat(1), wide::u64x4::splat(2));
-        [
-            (q & one).simd_eq(one),
-            (q & two).simd_eq(two),
-            ((q + one) & two).simd_eq(two),
-        ]
-        .map(wide::f64x4::from_bits)
-    }
+    };
 }
+
+wide_lane!(wide::f64x4, wide::u64x4, 4);
+wide_lane!(wide::f64x2, wide::u64x2, 2);
 
 /// The largest |x| that [`sin`], [`cos`] and [`sin_cos`] reduce exactly
 /// themselves (rad); beyond it they call the platform's library.

@@ -2,8 +2,12 @@
 //! inputs (both run-outs spinning, both vehicles damaged): samples per
 //! second on one thread and on all threads, and the per-sample path alone
 //! (draw, write in place, reconstruct, accumulate) without the pilot run,
-//! the reconstruction alone, full and by the fast path's kernel, and the
-//! statistics alone (a block of samples gathered and accumulated).
+//! the reconstruction alone, full and by the fast path's kernel, the
+//! statistics alone (a block of samples gathered and accumulated), and the
+//! revised spin solution alone: two samples' four run-outs by four scalar
+//! solves, by one call in four SIMD lanes (`spin::solve_revised_x4`), and
+//! by two calls in two lanes, each vehicle's pair together
+//! (`spin::solve_revised_x2`, as `fast::runouts_x2`).
 //!
 //! ```text
 //! cargo bench -p crash-mc --bench throughput
@@ -141,5 +145,85 @@ fn statistics(bencher: divan::Bencher, new_block: fn(&[crash_mc::outputs::Output
             block.advance();
         }
         stats.push_block(&plan.layout, &mut block);
+    });
+}
+
+/// The run-outs of `n` samples of the intersection (both vehicles each:
+/// trajectory, k, λ, cap), as the run draws them.
+fn sampled_runouts(n: usize) -> Vec<(crash_core::case::Trajectory, f64, f64, f64)> {
+    let case = common::intersection_ten_inputs();
+    let plan = Plan::new(&case, &options(None)).expect("valid inputs");
+    let mut work = case.clone();
+    let mut rng = crash_mc::mc::chunk_rng(1, 0);
+    let mut out = Vec::with_capacity(2 * n);
+    for _ in 0..n {
+        plan.inputs.sample_into(&mut rng, &mut work);
+        for v in &work.vehicles {
+            let lever = crash_core::spin::lever_arm(work.options.lever_arm, v.front_axle, v.rear_axle);
+            let t = v.trajectory.clone().expect("both vehicles have a run-out");
+            out.push((t, v.yaw_radius, lever, work.options.rho_cap));
+        }
+    }
+    out
+}
+
+/// Four sampled run-outs by four scalar revised solves (per run-out).
+#[divan::bench(sample_size = 2000)]
+fn spin_four_scalar(bencher: divan::Bencher) {
+    let runs = sampled_runouts(512);
+    let mut i = 0;
+    bencher.counter(ItemsCount::new(4u64)).bench_local(|| {
+        let four = &runs[i..i + 4];
+        i = (i + 4) % runs.len();
+        let r: [_; 4] = std::array::from_fn(|l| {
+            let (t, k, lever, cap) = divan::black_box(&four[l]);
+            crash_core::spin::solve_revised(t, *k, *lever, *cap)
+        });
+        r
+    });
+}
+
+/// The same four run-outs in one call in lanes (per run-out).
+#[divan::bench(sample_size = 2000)]
+fn spin_four_lanes(bencher: divan::Bencher) {
+    let runs = sampled_runouts(512);
+    let mut i = 0;
+    bencher.counter(ItemsCount::new(4u64)).bench_local(|| {
+        let four = divan::black_box(&runs[i..i + 4]);
+        i = (i + 4) % runs.len();
+        crash_core::spin::solve_revised_x4(std::array::from_fn(|l| {
+            let (t, k, lever, cap) = &four[l];
+            crash_core::spin::RevisedRunout {
+                trajectory: t,
+                yaw_radius: *k,
+                lever: *lever,
+                rho_cap: *cap,
+            }
+        }))
+    });
+}
+
+/// The same four run-outs by two calls in two lanes, each vehicle of both
+/// samples together (`fast::runouts_x2`'s grouping; per run-out).
+#[divan::bench(sample_size = 2000)]
+fn spin_vehicle_pairs_lanes(bencher: divan::Bencher) {
+    let runs = sampled_runouts(512);
+    let mut i = 0;
+    bencher.counter(ItemsCount::new(4u64)).bench_local(|| {
+        let four = divan::black_box(&runs[i..i + 4]);
+        i = (i + 4) % runs.len();
+        let lane = |l: usize| {
+            let (t, k, lever, cap) = &four[l];
+            crash_core::spin::RevisedRunout {
+                trajectory: t,
+                yaw_radius: *k,
+                lever: *lever,
+                rho_cap: *cap,
+            }
+        };
+        (
+            crash_core::spin::solve_revised_x2([lane(0), lane(2)]),
+            crash_core::spin::solve_revised_x2([lane(1), lane(3)]),
+        )
     });
 }

@@ -179,9 +179,31 @@ impl Kernel {
     /// a step has no value: `rec` is then incomplete and the sample must be
     /// reconstructed in full.
     pub fn reconstruct_into(&self, case: &Case, rec: &mut Reconstruction) -> Option<Extras> {
+        self.reconstruct_from(case, |i| runout(case, i), rec)
+    }
+
+    /// [`Kernel::reconstruct_into`] with the run-outs' solutions given:
+    /// `runouts[i]` must be what vehicle i's run-out solve gives (its
+    /// `Ok`; `None` for an error or no run-out), as [`runouts_x2`] gives
+    /// them for two samples at once. The same values, bit for bit.
+    pub fn reconstruct_with_runouts_into(
+        &self,
+        case: &Case,
+        runouts: [Option<spin::Runout>; 2],
+        rec: &mut Reconstruction,
+    ) -> Option<Extras> {
+        self.reconstruct_from(case, |i| runouts[i], rec)
+    }
+
+    fn reconstruct_from(
+        &self,
+        case: &Case,
+        runout: impl Fn(usize) -> Option<spin::Runout>,
+        rec: &mut Reconstruction,
+    ) -> Option<Extras> {
         rec.mode = case.mode;
         rec.warnings.clear();
-        if !separation(case, &mut rec.separation) {
+        if !separation(case, runout, &mut rec.separation) {
             return None;
         }
         let shared = self.site(case, rec)?;
@@ -305,18 +327,53 @@ fn axial(case: &Case) -> bool {
     between.min(PI - between) < case.options.axial_limit
 }
 
-/// Both separation states (`separation.rs`): `false` when a vehicle has
-/// no separation speed (neither given nor from its run-out).
-fn separation(case: &Case, out: &mut [Separation; 2]) -> bool {
-    for (v, o) in case.vehicles.iter().zip(out.iter_mut()) {
-        let runout = v.trajectory.as_ref().and_then(|t| {
-            let lever = spin::lever_arm(case.options.lever_arm, v.front_axle, v.rear_axle);
-            match case.mode {
-                Mode::Revised => spin::solve_revised(t, v.yaw_radius, lever, case.options.rho_cap),
-                Mode::Crash3 => spin::solve_crash3(t, v.yaw_radius, lever),
-            }
-            .ok()
-        });
+/// Vehicle `i`'s run-out solved (`separation.rs`): `None` without a
+/// run-out or without a solution.
+fn runout(case: &Case, i: usize) -> Option<spin::Runout> {
+    let v = &case.vehicles[i];
+    let t = v.trajectory.as_ref()?;
+    let lever = spin::lever_arm(case.options.lever_arm, v.front_axle, v.rear_axle);
+    match case.mode {
+        Mode::Revised => spin::solve_revised(t, v.yaw_radius, lever, case.options.rho_cap),
+        Mode::Crash3 => spin::solve_crash3(t, v.yaw_radius, lever),
+    }
+    .ok()
+}
+
+/// The run-outs of both vehicles of two cases (two samples of a case of
+/// a kernel's shape) in SIMD lanes, each vehicle's two in one call of
+/// [`spin::solve_revised_x2`]: for each
+/// case, what [`Kernel::reconstruct_into`] would solve, bit for bit, to
+/// pass to [`Kernel::reconstruct_with_runouts_into`]. `None` when a
+/// vehicle has no run-out or a case is in CRASH3 mode (solve them one by
+/// one then).
+pub fn runouts_x2(cases: [&Case; 2]) -> Option<[[Option<spin::Runout>; 2]; 2]> {
+    fn lane(case: &Case, i: usize) -> Option<spin::RevisedRunout<'_>> {
+        let v = &case.vehicles[i];
+        let t = v.trajectory.as_ref().filter(|_| case.mode == Mode::Revised)?;
+        Some(spin::RevisedRunout {
+            trajectory: t,
+            yaw_radius: v.yaw_radius,
+            lever: spin::lever_arm(case.options.lever_arm, v.front_axle, v.rear_axle),
+            rho_cap: case.options.rho_cap,
+        })
+    }
+    let [a, b] = cases;
+    // Each vehicle in both samples together: its run-outs take alike
+    // numbers of rounds (in examples/uncertain-intersection.toml one
+    // vehicle 1 or 2, the other 6 or 7), and a call runs its slowest
+    // lane's.
+    let [a0, b0] = spin::solve_revised_x2([lane(a, 0)?, lane(b, 0)?]);
+    let [a1, b1] = spin::solve_revised_x2([lane(a, 1)?, lane(b, 1)?]);
+    Some([[a0.ok(), a1.ok()], [b0.ok(), b1.ok()]])
+}
+
+/// Both separation states (`separation.rs`) from the run-outs' solutions
+/// (`runout(i)`, asked in vehicle order as needed): `false` when a
+/// vehicle has no separation speed (neither given nor from its run-out).
+fn separation(case: &Case, runout: impl Fn(usize) -> Option<spin::Runout>, out: &mut [Separation; 2]) -> bool {
+    for (i, (v, o)) in case.vehicles.iter().zip(out.iter_mut()).enumerate() {
+        let runout = runout(i);
         let speed = v.separation_speed.or(runout.map(|r| r.separation_speed));
         if speed.is_none() {
             return false;
