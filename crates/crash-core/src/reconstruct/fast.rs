@@ -179,7 +179,7 @@ impl Kernel {
     /// a step has no value: `rec` is then incomplete and the sample must be
     /// reconstructed in full.
     pub fn reconstruct_into(&self, case: &Case, rec: &mut Reconstruction) -> Option<Extras> {
-        self.reconstruct_from(case, |i| runout(case, i), rec)
+        self.reconstruct_from(case, None, rec)
     }
 
     /// [`Kernel::reconstruct_into`] with the run-outs' solutions given:
@@ -192,17 +192,24 @@ impl Kernel {
         runouts: [Option<spin::Runout>; 2],
         rec: &mut Reconstruction,
     ) -> Option<Extras> {
-        self.reconstruct_from(case, |i| runouts[i], rec)
+        self.reconstruct_from(case, Some(runouts), rec)
     }
 
+    /// The run-outs given, or solved here (`None`). One function for both
+    /// entries, so that the branches below have one caller each (and are
+    /// inlined into it, as before the entries were two).
     fn reconstruct_from(
         &self,
         case: &Case,
-        runout: impl Fn(usize) -> Option<spin::Runout>,
+        given: Option<[Option<spin::Runout>; 2]>,
         rec: &mut Reconstruction,
     ) -> Option<Extras> {
         rec.mode = case.mode;
         rec.warnings.clear();
+        let runout = |i: usize| match given {
+            Some(runouts) => runouts[i],
+            None => runout(case, i),
+        };
         if !separation(case, runout, &mut rec.separation) {
             return None;
         }
