@@ -19,14 +19,15 @@
 //! the same for 10⁸ samples as for 10⁶.
 
 use crate::inputs::{InputSummary, Inputs};
-use crate::model_error::ModelErrors;
+use crate::model_error::{Draws, ModelErrors};
 use crate::outputs::{select, Output, Selection};
 use crate::stats::{Block, Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
-use crash_core::reconstruct::fast::{Kernel, Skip};
+use crash_core::reconstruct::fast::{runouts_x2, Kernel, Skip};
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
+use crash_core::spin::Runout;
 use rand_core::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rayon::prelude::*;
@@ -172,6 +173,14 @@ impl Plan {
 
     /// [`Plan::run_chunk`] with the chunk's generator given (`chunk_rng`'s,
     /// or the previous chunk's jumped once: the same state) and its length.
+    ///
+    /// With the kernel, two samples at a time: both drawn in the order of
+    /// one at a time (the first's inputs and model errors, then the
+    /// second's, into a second copy of the case), their four run-outs
+    /// solved in one call in SIMD lanes (`fast::runouts_x2`, each the
+    /// scalar solve's bits), then each sample reconstructed and recorded
+    /// in turn as alone. An odd last sample, a case without the kernel or
+    /// with a vehicle without a run-out, go one at a time.
     pub fn run_chunk_with(&self, mut rng: Xoshiro256PlusPlus, len: u64, case: &mut Case, stats: &mut Stats) {
         // No sample's pairs are judged: its warnings are read only as codes
         // of samples with no value, and the check's message would cost more
@@ -180,34 +189,68 @@ impl Plan {
         let mut rec = Reconstruction::blank(case.mode);
         let mut block = Block::for_outputs(&self.outputs);
         let errors = self.model_errors.as_ref();
-        for _ in 0..len {
-            self.inputs.sample_into(&mut rng, case);
-            let fast = self.kernel.as_ref().and_then(|k| k.reconstruct_into(case, &mut rec));
-            if fast.is_none() {
-                reconstruct_codes_into(case, &mut rec);
-            }
-            let draws = errors.map(|_| ModelErrors::draw(&mut rng));
-            if let (Some(m), Some(z)) = (errors, &draws) {
-                m.apply_with_trig(z, &mut rec, fast.map(|e| e.damage_direction_trig));
-            }
-            if !block.gather(&self.outputs, &rec) {
-                if fast.is_some() {
-                    // The kernel raises no warnings, and a missing output's
-                    // are counted: this sample in full.
-                    reconstruct_codes_into(case, &mut rec);
-                    if let (Some(m), Some(z)) = (errors, &draws) {
-                        m.apply(z, &mut rec);
-                    }
-                    block.gather(&self.outputs, &rec);
-                }
-                stats.mark_missing(&mut block, &self.outputs, &rec);
-            }
-            block.advance();
-            if block.is_full() {
-                stats.push_block(&self.layout, &mut block);
+        let pairs = if self.kernel.is_some() { len / 2 } else { 0 };
+        let mut second = (pairs > 0).then(|| case.clone());
+        if let Some(other) = second.as_mut() {
+            for _ in 0..pairs {
+                self.inputs.sample_into(&mut rng, case);
+                let draws = errors.map(|_| ModelErrors::draw(&mut rng));
+                self.inputs.sample_into(&mut rng, other);
+                let other_draws = errors.map(|_| ModelErrors::draw(&mut rng));
+                let runouts = runouts_x2([case, other]);
+                self.record(case, runouts.map(|r| r[0]), draws, &mut rec, &mut block, stats);
+                self.record(other, runouts.map(|r| r[1]), other_draws, &mut rec, &mut block, stats);
             }
         }
+        for _ in 2 * pairs..len {
+            self.inputs.sample_into(&mut rng, case);
+            let draws = errors.map(|_| ModelErrors::draw(&mut rng));
+            self.record(case, None, draws, &mut rec, &mut block, stats);
+        }
         stats.push_block(&self.layout, &mut block);
+    }
+
+    /// One drawn sample of a chunk: reconstruct into `rec` (by the kernel
+    /// where it can, with the run-outs' solutions when given), move by the
+    /// model error `draws`, add to `block` (and the block to `stats` when
+    /// full).
+    #[inline]
+    fn record(
+        &self,
+        case: &Case,
+        runouts: Option<[Option<Runout>; 2]>,
+        draws: Option<Draws>,
+        rec: &mut Reconstruction,
+        block: &mut Block,
+        stats: &mut Stats,
+    ) {
+        let errors = self.model_errors.as_ref();
+        let fast = self.kernel.as_ref().and_then(|k| match runouts {
+            Some(r) => k.reconstruct_with_runouts_into(case, r, rec),
+            None => k.reconstruct_into(case, rec),
+        });
+        if fast.is_none() {
+            reconstruct_codes_into(case, rec);
+        }
+        if let (Some(m), Some(z)) = (errors, &draws) {
+            m.apply_with_trig(z, rec, fast.map(|e| e.damage_direction_trig));
+        }
+        if !block.gather(&self.outputs, rec) {
+            if fast.is_some() {
+                // The kernel raises no warnings, and a missing output's
+                // are counted: this sample in full.
+                reconstruct_codes_into(case, rec);
+                if let (Some(m), Some(z)) = (errors, &draws) {
+                    m.apply(z, rec);
+                }
+                block.gather(&self.outputs, rec);
+            }
+            stats.mark_missing(block, &self.outputs, rec);
+        }
+        block.advance();
+        if block.is_full() {
+            stats.push_block(&self.layout, block);
+        }
     }
 
     /// The result of the total statistics.
