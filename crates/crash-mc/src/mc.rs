@@ -14,7 +14,8 @@
 //! range and moment shift before the run; it is not counted in the
 //! statistics.
 //!
-//! Memory: one case per worker thread, cloned once; the total's and one
+//! Memory: one case per worker thread, cloned once (and a second copy per
+//! chunk, for the samples drawn two at a time); the total's and one
 //! batch's statistics ([`crate::stats::BINS`] counts per output each):
 //! the same for 10⁸ samples as for 10⁶.
 
