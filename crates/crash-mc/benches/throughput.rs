@@ -167,6 +167,17 @@ fn sampled_runouts(n: usize) -> Vec<(crash_core::case::Trajectory, f64, f64, f64
     out
 }
 
+/// One sampled run-out as the lane solvers take it.
+fn revised(run: &(crash_core::case::Trajectory, f64, f64, f64)) -> crash_core::spin::RevisedRunout<'_> {
+    let (trajectory, yaw_radius, lever, rho_cap) = run;
+    crash_core::spin::RevisedRunout {
+        trajectory,
+        yaw_radius: *yaw_radius,
+        lever: *lever,
+        rho_cap: *rho_cap,
+    }
+}
+
 /// Four sampled run-outs by four scalar revised solves (per run-out).
 #[divan::bench(sample_size = 2000)]
 fn spin_four_scalar(bencher: divan::Bencher) {
@@ -191,15 +202,7 @@ fn spin_four_lanes(bencher: divan::Bencher) {
     bencher.counter(ItemsCount::new(4u64)).bench_local(|| {
         let four = divan::black_box(&runs[i..i + 4]);
         i = (i + 4) % runs.len();
-        crash_core::spin::solve_revised_x4(std::array::from_fn(|l| {
-            let (t, k, lever, cap) = &four[l];
-            crash_core::spin::RevisedRunout {
-                trajectory: t,
-                yaw_radius: *k,
-                lever: *lever,
-                rho_cap: *cap,
-            }
-        }))
+        crash_core::spin::solve_revised_x4(std::array::from_fn(|l| revised(&four[l])))
     });
 }
 
@@ -212,15 +215,7 @@ fn spin_vehicle_pairs_lanes(bencher: divan::Bencher) {
     bencher.counter(ItemsCount::new(4u64)).bench_local(|| {
         let four = divan::black_box(&runs[i..i + 4]);
         i = (i + 4) % runs.len();
-        let lane = |l: usize| {
-            let (t, k, lever, cap) = &four[l];
-            crash_core::spin::RevisedRunout {
-                trajectory: t,
-                yaw_radius: *k,
-                lever: *lever,
-                rho_cap: *cap,
-            }
-        };
+        let lane = |l: usize| revised(&four[l]);
         (
             crash_core::spin::solve_revised_x2([lane(0), lane(2)]),
             crash_core::spin::solve_revised_x2([lane(1), lane(3)]),
