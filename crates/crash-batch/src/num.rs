@@ -536,12 +536,16 @@ mod tests {
 
     /// The values of the random draw: every scale the columns see, any
     /// bits at all, and short decimals (as the inputs are) and their
-    /// quotients.
+    /// quotients. Drawn with +, ×, ÷ and the standard library's parsing
+    /// only, never the platform's libm (`powf` differs in its last bits
+    /// between glibc and the Windows C runtime, and the digests would).
     fn random() -> Vec<f64> {
         let mut rng = crate::sample::Rng::new(11);
+        // 10^−10 … 10^17, each correctly rounded by Rust's own parser.
+        let scales: Vec<f64> = (-10..18).map(|k| format!("1e{k}").parse().unwrap()).collect();
         let mut values = Vec::new();
         for _ in 0..300_000 {
-            values.push(rng.range(-1.0, 1.0) * 10f64.powf(rng.range(-10.0, 18.0)));
+            values.push(rng.range(-10.0, 10.0) * scales[rng.pick(scales.len())]);
             let bits = f64::from_bits(rng.next_u64());
             if bits.is_finite() {
                 values.push(bits);
