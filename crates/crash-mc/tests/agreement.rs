@@ -28,15 +28,26 @@ fn the_stated_spread_is_the_one_refine_propagates() {
     let mut compared = 0;
     for change in refined.pairs.iter() {
         let note = a.notes.pairs.iter().find(|p| p.quantity == change.quantity).unwrap();
-        assert_relative_eq!(note.input_sigma.unwrap(), change.input_spread, max_relative = 1e-6);
+        assert_relative_eq!(
+            note.verdict.input_sigma.unwrap(),
+            change.input_spread,
+            max_relative = 1e-6
+        );
         compared += 1;
     }
     assert!(compared >= 3, "{compared} pairs compared");
     for p in &a.notes.pairs {
         // σ = √(σ_model² + σ_inputs²), the tolerance k σ.
-        let inputs = p.input_sigma.expect("every pair has a spread from the stated inputs");
-        assert_relative_eq!(p.sigma, p.model_sigma.hypot(inputs), max_relative = 1e-12);
-        assert_relative_eq!(p.limit, 2.0 * p.sigma, max_relative = 1e-12);
+        let inputs = p
+            .verdict
+            .input_sigma
+            .expect("every pair has a spread from the stated inputs");
+        assert_relative_eq!(
+            p.verdict.sigma,
+            p.verdict.model_sigma.hypot(inputs),
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(p.verdict.limit, 2.0 * p.verdict.sigma, max_relative = 1e-12);
         assert!(p.drivers.len() <= 3);
         assert!(p.drivers.windows(2).all(|w| w[0].effect.abs() >= w[1].effect.abs()));
         for d in &p.drivers {
@@ -69,7 +80,7 @@ fn a_case_without_uncertainty_gets_typical_drivers() {
     assert_eq!(bad.len(), 1);
     assert_eq!(bad[0].quantity, "impact force, vehicle 1");
     assert_eq!(bad[0].drivers.len(), 3);
-    assert!(bad[0].input_sigma.is_none(), "typical spreads do not widen σ");
+    assert!(bad[0].verdict.input_sigma.is_none(), "typical spreads do not widen σ");
     // Without drivers asked for, nothing is differentiated.
     let quick = assess(&case, &rec, false);
     assert!(quick.notes.pairs.iter().all(|p| p.drivers.is_empty()));

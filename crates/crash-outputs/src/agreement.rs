@@ -76,7 +76,8 @@ pub struct CombinedRow {
 /// One judged pair, case units: its name, its unit and the verdict in
 /// that unit (written flat: `site`, `damage`, `difference`, `model_sigma`,
 /// `input_sigma`, `sigma`, `limit`, `disagrees`), and what would move it.
-/// The verdict's fields and [`Verdict::z`] read through it.
+/// Readers name the verdict (`note.verdict.limit`): no `Deref`, so that a
+/// field's owner shows where it is read.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PairNote {
     /// As `Reconstruction::pairs()` names it.
@@ -88,14 +89,6 @@ pub struct PairNote {
     pub verdict: Verdict,
     /// The inputs that would move damage − site most, largest first.
     pub drivers: Vec<Driver>,
-}
-
-impl std::ops::Deref for PairNote {
-    type Target = Verdict;
-
-    fn deref(&self) -> &Verdict {
-        &self.verdict
-    }
 }
 
 /// One input's pull on a pair's difference.
@@ -145,6 +138,6 @@ impl AgreementNotes {
 
     /// The pairs that disagree.
     pub fn disagreeing(&self) -> impl Iterator<Item = &PairNote> {
-        self.pairs.iter().filter(|p| p.disagrees)
+        self.pairs.iter().filter(|p| p.verdict.disagrees)
     }
 }

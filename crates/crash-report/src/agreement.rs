@@ -128,8 +128,8 @@ pub fn text_section(s: &mut String, notes: &AgreementNotes, style: Style) {
             s,
             "  {} (difference {}, ±{} allowed):",
             p.quantity,
-            with_unit(signed(p.difference), &p.unit),
-            with_unit(num(p.limit), &p.unit)
+            with_unit(signed(p.verdict.difference), &p.unit),
+            with_unit(num(p.verdict.limit), &p.unit)
         );
         if p.drivers.is_empty() {
             let _ = writeln!(s, "    (no input of the case moves it)");

@@ -763,7 +763,7 @@ impl Report<'_> {
             let quantity = crash_outputs::pair_quantity(p.kind, p.vehicle);
             let conv = |x: Option<f64>| x.map(|x| o.dim(x, p.dimension));
             let (d, unit) = (decimals(p.dimension, o.0), o.display(p.dimension));
-            let judged = notes.pairs.iter().find(|n| n.quantity == quantity);
+            let judged = notes.pairs.iter().find(|n| n.quantity == quantity).map(|n| &n.verdict);
             let ratio = judged.map(|n| {
                 if n.limit > 0.0 {
                     n.difference.abs() / n.limit

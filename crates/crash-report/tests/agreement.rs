@@ -20,7 +20,11 @@ fn template_notes() -> (
     let rec = reconstruct(&case);
     let mut notes = AgreementNotes::of(&case, &rec);
     notes.case_path = Some("my case.toml".into());
-    let bad = notes.pairs.iter_mut().find(|p| p.disagrees).expect("a pair disagrees");
+    let bad = notes
+        .pairs
+        .iter_mut()
+        .find(|p| p.verdict.disagrees)
+        .expect("a pair disagrees");
     assert_eq!(bad.quantity, "impact force, vehicle 1");
     bad.drivers.push(Driver {
         input: "vehicle[1].damage.stiffness.B".into(),
@@ -44,11 +48,11 @@ fn the_verdicts_are_the_cores() {
     for p in &notes.pairs {
         assert_eq!(
             w.message.contains(&format!("{}:", p.quantity)),
-            p.disagrees,
+            p.verdict.disagrees,
             "{}",
             p.quantity
         );
-        assert!((p.limit - 2.0 * p.sigma).abs() <= 1e-9 * p.limit.abs());
+        assert!((p.verdict.limit - 2.0 * p.verdict.sigma).abs() <= 1e-9 * p.verdict.limit.abs());
     }
     assert!(case.uncertain.is_empty());
 }
