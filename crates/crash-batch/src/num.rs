@@ -54,73 +54,58 @@ const POW10_INT: [u64; 17] = [
 /// `str::parse::<f64>` would give it; `None` when it is not a number.
 #[inline]
 pub(crate) fn parse(field: &[u8]) -> Option<f64> {
-    // Trimmed only when a blank is at an end (the usual field has none).
-    let t = match (field.first(), field.last()) {
-        (Some(a), Some(b)) if !a.is_ascii_whitespace() && !b.is_ascii_whitespace() => field,
-        _ => field.trim_ascii(),
-    };
-    fast(t).or_else(|| slow(t))
+    // A blank at an end (rare: the batch trims its fields) is not a digit,
+    // so the fast path refuses it and the standard parser gets it trimmed.
+    fast(field).or_else(|| slow(field))
 }
 
 /// Anything [`fast`] does not take: the standard library's parser.
 #[cold]
 #[inline(never)]
 fn slow(t: &[u8]) -> Option<f64> {
-    std::str::from_utf8(t).ok()?.parse::<f64>().ok()
+    std::str::from_utf8(t.trim_ascii()).ok()?.parse::<f64>().ok()
 }
 
-/// `[+-]digits[.digits]` with at most 15 digits: m / 10^k, exact.
+/// `[+-]digits[.digits]` with 1 to 15 digits: m / 10^k, exact (m below
+/// 2^53 is exact as a double, 10^k for k ≤ 15 too, and one division of two
+/// exact doubles is correctly rounded). `None` for anything else, which
+/// [`slow`] then reads.
 #[inline]
 fn fast(t: &[u8]) -> Option<f64> {
-    if t.len() > 17 {
-        return None;
-    }
-    let (negative, digits) = match t.first()? {
-        b'-' => (true, &t[1..]),
-        b'+' => (false, &t[1..]),
+    let (negative, s) = match t.split_first()? {
+        (b'-', rest) => (true, rest),
+        (b'+', rest) => (false, rest),
         _ => (false, t),
     };
-    // The integer digits, then (after a point) the fraction's.
+    // At most 15 digits and a point.
+    if s.len() > 16 {
+        return None;
+    }
     let mut mantissa: u64 = 0;
-    let mut i = 0;
-    take_digits(digits, &mut i, &mut mantissa);
-    let mut fraction = 0;
-    if digits.get(i) == Some(&b'.') {
-        i += 1;
-        fraction = take_digits(digits, &mut i, &mut mantissa);
-        // The point is not a digit.
-        if i == 1 {
+    // Where the point is (none: the length).
+    let mut point = s.len();
+    for (i, &b) in s.iter().enumerate() {
+        let d = b.wrapping_sub(b'0');
+        if d < 10 {
+            mantissa = mantissa * 10 + u64::from(d);
+        } else if b == b'.' && point == s.len() {
+            point = i;
+        } else {
             return None;
         }
     }
-    // Up to 15 digits (the point aside): the mantissa is below 2^53, exact as a double.
-    let count = if fraction > 0 || i > 0 && digits[i - 1] == b'.' {
-        i - 1
+    let (digits, fraction) = if point < s.len() {
+        (s.len() - 1, s.len() - point - 1)
     } else {
-        i
+        (s.len(), 0)
     };
-    if i != digits.len() || count == 0 || count > 15 {
+    if digits == 0 || digits > 15 {
         return None;
     }
-    let x = mantissa as f64 / POW10[fraction];
+    // (x / 1 would be x: no division for an integer.)
+    let x = mantissa as f64;
+    let x = if fraction > 0 { x / POW10[fraction] } else { x };
     Some(if negative { -x } else { x })
-}
-
-/// The decimal digits of `t` from `i` on, appended to `mantissa`, `i`
-/// moved past them: how many.
-#[inline(always)]
-fn take_digits(t: &[u8], i: &mut usize, mantissa: &mut u64) -> usize {
-    let mut n = 0;
-    while let Some(&b) = t.get(*i) {
-        let d = b.wrapping_sub(b'0');
-        if d >= 10 {
-            break;
-        }
-        *mantissa = *mantissa * 10 + u64::from(d);
-        *i += 1;
-        n += 1;
-    }
-    n
 }
 
 /// Writes doubles with a fixed number of significant digits, or (with

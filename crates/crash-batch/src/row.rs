@@ -136,6 +136,16 @@ pub(crate) struct Context<'s> {
     pub(crate) nhtsa: &'s NhtsaCache,
 }
 
+/// `trim_ascii`, the usual field (no blank at either end: every ASCII
+/// blank is at most b' ') told in two compares.
+#[inline(always)]
+fn trim(field: &[u8]) -> &[u8] {
+    match (field.first(), field.last()) {
+        (Some(&first), Some(&last)) if first > b' ' && last > b' ' => field,
+        _ => field.trim_ascii(),
+    }
+}
+
 /// Decode one field: trimmed text, or `None` when it is not UTF-8.
 fn text(field: &[u8]) -> Option<&str> {
     std::str::from_utf8(field).ok().map(str::trim)
@@ -151,19 +161,27 @@ fn not_utf8(schema: &Schema, i: usize, field: &[u8], line: u64) -> RowError {
     }
 }
 
+impl Values<'_> {
+    /// Every field blank.
+    pub(crate) fn blank() -> Self {
+        Values {
+            v: [[Val::Blank; SLOTS]; 2],
+            mode: Val::Blank,
+        }
+    }
+}
+
 /// Read the fields of a row into their quantities (SI), with the errors of
-/// single fields (not a number, NaN, a column given twice).
+/// single fields (not a number, NaN, a column given twice). `out` must be
+/// [`Values::blank`]: filled in place (returned, its 3 kB were copied).
 #[inline]
 pub(crate) fn read_values<'a>(
     schema: &Schema,
     field_of: impl Fn(usize) -> Field<'a>,
     line: u64,
     errors: &mut Vec<RowError>,
-) -> Values<'a> {
-    let mut out = Values {
-        v: [[Val::Blank; SLOTS]; 2],
-        mode: Val::Blank,
-    };
+    out: &mut Values<'a>,
+) {
     for (i, role) in schema.roles.iter().enumerate() {
         let (vehicle, slot, class, factor) = match *role {
             Role::Through | Role::Case(CaseColumn::Title) => continue,
@@ -177,7 +195,7 @@ pub(crate) fn read_values<'a>(
         };
         let given = field_of(i);
         let field = match given {
-            Field::Bytes(b) => b.trim_ascii(),
+            Field::Bytes(b) => trim(b),
             Field::Number(x) if x.is_nan() => continue,
             Field::Number(_) => b"",
         };
@@ -256,7 +274,6 @@ pub(crate) fn read_values<'a>(
             },
         }
     }
-    out
 }
 
 /// The row being checked: its fields, the vehicle read now, its errors.
@@ -514,4 +531,18 @@ pub(crate) fn build(
     };
     let lookup = |query: &str, intercept: f64| ctx.nhtsa.stiffness(query, intercept);
     crash_case::row::case(&mut check, ctx.schema.system, ctx.mode, &lookup, case, spare)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn trim_is_trim_ascii() {
+        let alphabet = b" \t\n\x0b\x0c\r!a0\x80\xff";
+        let mut rng = crate::sample::Rng::new(11);
+        for _ in 0..50_000 {
+            let len = rng.pick(6);
+            let field: Vec<u8> = (0..len).map(|_| alphabet[rng.pick(alphabet.len())]).collect();
+            assert_eq!(super::trim(&field), field.trim_ascii(), "{field:?}");
+        }
+    }
 }

@@ -375,7 +375,8 @@ impl<'s> Engine<'s> {
         if !s.errors.is_empty() {
             return false;
         }
-        let values = row::read_values(self.ctx.schema, field_of, line, &mut s.errors);
+        let mut values = row::Values::blank();
+        row::read_values(self.ctx.schema, field_of, line, &mut s.errors, &mut values);
         let shown = |col: usize| field_of(col).shown();
         let ok = row::build(
             &self.ctx,

@@ -329,7 +329,18 @@ pub fn damage_values<F: Fields>(f: &mut F) -> (Read<f64, F>, Read<Option<f64>, F
 /// An angle wrapped to (−π, π].
 pub fn wrap_angle(x: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
-    let w = x.rem_euclid(TAU);
+    // Within a turn, `x % TAU` is x itself (fmod is exact), so
+    // `rem_euclid` is x, or x + TAU when x < 0: the same bits without the
+    // call to fmod (the usual PDOF is within a turn).
+    let w = if x.abs() < TAU {
+        if x < 0.0 {
+            x + TAU
+        } else {
+            x
+        }
+    } else {
+        x.rem_euclid(TAU)
+    };
     if w > PI {
         w - TAU
     } else {
@@ -715,4 +726,57 @@ pub fn recorder<F: Fields>(f: &mut F, records_lateral: bool, complete: bool) -> 
         window: window.unwrap_or(DELTA_V_WINDOW),
         complete,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::{PI, TAU};
+
+    /// The definition: `rem_euclid` to [0, 2π), then down by a turn above π.
+    fn wrapped_by_definition(x: f64) -> f64 {
+        let w = x.rem_euclid(TAU);
+        if w > PI {
+            w - TAU
+        } else {
+            w
+        }
+    }
+
+    #[test]
+    fn wrap_angle_is_its_definition_bit_for_bit() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            PI,
+            -PI,
+            TAU,
+            -TAU,
+            f64::from_bits(TAU.to_bits() - 1),
+            -f64::from_bits(TAU.to_bits() - 1),
+            f64::from_bits(PI.to_bits() + 1),
+            -f64::from_bits(PI.to_bits() + 1),
+            1e-300,
+            -1e-300,
+            -1e-20,
+            5e-324,
+            -5e-324,
+            1e300,
+            -7.0 * TAU,
+        ];
+        // A deterministic spread of magnitudes and signs (xorshift).
+        let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let unit = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let scale = [0.01, 1.0, PI, TAU, 10.0, 1e4][(state % 6) as usize];
+            values.push((unit * 2.0 - 1.0) * scale);
+        }
+        for x in values {
+            assert_eq!(wrap_angle(x).to_bits(), wrapped_by_definition(x).to_bits(), "{x:e}");
+        }
+        assert!(wrap_angle(f64::NAN).is_nan());
+    }
 }
