@@ -102,8 +102,9 @@ fn fast(t: &[u8]) -> Option<f64> {
     if digits == 0 || digits > 15 {
         return None;
     }
-    // (x / 1 would be x: no division for an integer.)
-    let x = mantissa as f64;
+    // (x / 1 would be x: no division for an integer.) Below 10^15, so
+    // through i64: one instruction, where u64 to f64 takes several.
+    let x = mantissa as i64 as f64;
     let x = if fraction > 0 { x / POW10[fraction] } else { x };
     Some(if negative { -x } else { x })
 }
@@ -120,6 +121,11 @@ pub(crate) struct Digits {
 
 /// Bytes of [`Digits`]'s buffer: a sign, 16 digits, a point and 16 zeros fit.
 const OUT: usize = 64;
+
+/// The longest text of a number and the byte after it, rounded up: 25 at
+/// most (a sign, "0.", 6 zeros and 16 digits of the longest positional
+/// form; 22 with an exponent; ryu's at most 24 does not come here).
+const TEXT: usize = 32;
 
 impl Digits {
     /// `digits`: 1–15 significant digits, or `None` for all (round trip).
@@ -150,9 +156,10 @@ impl Digits {
         };
         let n = self.text(x, digits);
         self.out[n] = end;
-        // The whole buffer (a fixed length: two vector moves), then cut.
+        // A fixed length (a few vector moves, no call to memcpy), then cut:
+        // the text and its end fit in [`TEXT`] bytes.
         let at = bytes.len();
-        bytes.extend_from_slice(&self.out);
+        bytes.extend_from_slice(&self.out[..TEXT]);
         bytes.truncate(at + n + 1);
     }
 
@@ -575,6 +582,8 @@ mod tests {
         let mut d = Digits::new(digits);
         let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
         for &x in values {
+            // `write` copies TEXT bytes: the text and its end must fit.
+            assert!(digits.is_none() || d.format(x).len() < TEXT, "{x:e}");
             for &b in d.format(x).iter().chain(b"\n") {
                 hash = (hash ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
             }
