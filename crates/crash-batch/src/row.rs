@@ -148,7 +148,15 @@ fn trim(field: &[u8]) -> &[u8] {
 
 /// Decode one field: trimmed text, or `None` when it is not UTF-8.
 fn text(field: &[u8]) -> Option<&str> {
-    std::str::from_utf8(field).ok().map(str::trim)
+    let t = std::str::from_utf8(field).ok()?;
+    // An ASCII character above b' ' at each end is no white space: the
+    // usual field, which `str::trim` would give back unchanged.
+    let kept = |b: Option<&u8>| b.is_some_and(|&b| b > b' ' && b.is_ascii());
+    if kept(field.first()) && kept(field.last()) {
+        Some(t)
+    } else {
+        Some(t.trim())
+    }
 }
 
 fn not_utf8(schema: &Schema, i: usize, field: &[u8], line: u64) -> RowError {
@@ -535,6 +543,31 @@ pub(crate) fn build(
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn text_is_trimmed_utf8() {
+        let alphabet: [&[u8]; 10] = [
+            b" ",
+            b"\t",
+            b"\x0b",
+            b"\x1f",
+            b"a",
+            b"!",
+            b"\x7f",
+            "\u{a0}".as_bytes(),
+            "é".as_bytes(),
+            b"\xff",
+        ];
+        let mut rng = crate::sample::Rng::new(13);
+        for _ in 0..50_000 {
+            let len = rng.pick(5);
+            let field: Vec<u8> = (0..len)
+                .flat_map(|_| alphabet[rng.pick(alphabet.len())].iter().copied())
+                .collect();
+            let want = std::str::from_utf8(&field).ok().map(str::trim);
+            assert_eq!(super::text(&field), want, "{field:?}");
+        }
+    }
+
     #[test]
     fn trim_is_trim_ascii() {
         let alphabet = b" \t\n\x0b\x0c\r!a0\x80\xff";
