@@ -294,11 +294,10 @@ pub(crate) fn split_plain<'a>(record: &'a [u8], delimiter: u8, fields: &mut Vec<
     let pattern = u64::from_ne_bytes([delimiter; 8]);
     let mut start = 0;
     let mut base = 0;
-    let mut words = record.chunks_exact(8);
-    for word in &mut words {
-        let mut w = [0u8; 8];
-        w.copy_from_slice(word);
-        let x = u64::from_le_bytes(w) ^ pattern;
+    // Whole words as arrays: no length to check for each.
+    let (words, rest) = record.as_chunks::<8>();
+    for &word in words {
+        let x = u64::from_le_bytes(word) ^ pattern;
         // High bit set where the byte of x is zero.
         let mut zero = !(((x & LOW) + LOW) | x | LOW);
         while zero != 0 {
@@ -309,7 +308,7 @@ pub(crate) fn split_plain<'a>(record: &'a [u8], delimiter: u8, fields: &mut Vec<
         }
         base += 8;
     }
-    for (k, &b) in words.remainder().iter().enumerate() {
+    for (k, &b) in rest.iter().enumerate() {
         if b == delimiter {
             let i = base + k;
             fields.push(&record[start..i]);

@@ -294,6 +294,8 @@ struct Check<'r, 'a> {
     before: usize,
     /// The vehicle read now (0 or 1).
     v: usize,
+    /// Its fields (`values.v[v]`, indexed once at [`Flat::select`]).
+    cur: &'r [Val<'a>; SLOTS],
     /// A column's field of this row as written (for messages).
     shown: &'r dyn Fn(usize) -> String,
 }
@@ -304,14 +306,14 @@ impl<'a> Check<'_, 'a> {
     fn val(&self, key: Key) -> Val<'a> {
         match key {
             Key::Mode => self.values.mode,
-            _ => self.values.v[self.v][slot_of(key) as usize],
+            _ => self.cur[slot_of(key) as usize],
         }
     }
 
     /// The column slot of a key; the stiffness as a whole is its class,
     /// its NHTSA vehicle or its A, whichever form the row gives.
     fn slot(&self, key: Key) -> Slot {
-        let given = |slot: Slot| self.values.v[self.v][slot as usize].present();
+        let given = |slot: Slot| self.cur[slot as usize].present();
         match key {
             Key::Stiffness if given(Slot::Class) => Slot::Class,
             Key::Stiffness if given(Slot::NhtsaVehicle) || given(Slot::NhtsaIntercept) => Slot::NhtsaVehicle,
@@ -326,7 +328,7 @@ impl<'a> Check<'_, 'a> {
     fn error(&mut self, key: Key, rule: impl Into<String>, kind: ErrorKind) {
         let at = match key {
             Key::Mode => self.values.mode,
-            _ => self.values.v[self.v][self.slot(key) as usize],
+            _ => self.cur[self.slot(key) as usize],
         };
         let (column, value) = match at {
             Val::Num { col, .. } => (self.schema.names[col as usize].clone(), (self.shown)(col as usize)),
@@ -488,6 +490,7 @@ impl Flat for Check<'_, '_> {
     #[inline]
     fn select(&mut self, v: usize) {
         self.v = v;
+        self.cur = &self.values.v[v];
     }
 
     #[inline(always)]
@@ -535,6 +538,7 @@ pub(crate) fn build(
         before: errors.len(),
         errors,
         v: 0,
+        cur: &values.v[0],
         shown,
     };
     let lookup = |query: &str, intercept: f64| ctx.nhtsa.stiffness(query, intercept);
