@@ -136,9 +136,27 @@ pub(crate) struct Context<'s> {
     pub(crate) nhtsa: &'s NhtsaCache,
 }
 
+/// `trim_ascii`, the usual field (no blank at either end: every ASCII
+/// blank is at most b' ') told in two compares.
+#[inline(always)]
+fn trim(field: &[u8]) -> &[u8] {
+    match (field.first(), field.last()) {
+        (Some(&first), Some(&last)) if first > b' ' && last > b' ' => field,
+        _ => field.trim_ascii(),
+    }
+}
+
 /// Decode one field: trimmed text, or `None` when it is not UTF-8.
 fn text(field: &[u8]) -> Option<&str> {
-    std::str::from_utf8(field).ok().map(str::trim)
+    let t = std::str::from_utf8(field).ok()?;
+    // An ASCII character above b' ' at each end is no white space: the
+    // usual field, which `str::trim` would give back unchanged.
+    let kept = |b: Option<&u8>| b.is_some_and(|&b| b > b' ' && b.is_ascii());
+    if kept(field.first()) && kept(field.last()) {
+        Some(t)
+    } else {
+        Some(t.trim())
+    }
 }
 
 fn not_utf8(schema: &Schema, i: usize, field: &[u8], line: u64) -> RowError {
@@ -151,19 +169,27 @@ fn not_utf8(schema: &Schema, i: usize, field: &[u8], line: u64) -> RowError {
     }
 }
 
+impl Values<'_> {
+    /// Every field blank.
+    pub(crate) fn blank() -> Self {
+        Values {
+            v: [[Val::Blank; SLOTS]; 2],
+            mode: Val::Blank,
+        }
+    }
+}
+
 /// Read the fields of a row into their quantities (SI), with the errors of
-/// single fields (not a number, NaN, a column given twice).
+/// single fields (not a number, NaN, a column given twice). `out` must be
+/// [`Values::blank`]: filled in place (returned, its 3 kB were copied).
 #[inline]
 pub(crate) fn read_values<'a>(
     schema: &Schema,
     field_of: impl Fn(usize) -> Field<'a>,
     line: u64,
     errors: &mut Vec<RowError>,
-) -> Values<'a> {
-    let mut out = Values {
-        v: [[Val::Blank; SLOTS]; 2],
-        mode: Val::Blank,
-    };
+    out: &mut Values<'a>,
+) {
     for (i, role) in schema.roles.iter().enumerate() {
         let (vehicle, slot, class, factor) = match *role {
             Role::Through | Role::Case(CaseColumn::Title) => continue,
@@ -177,7 +203,7 @@ pub(crate) fn read_values<'a>(
         };
         let given = field_of(i);
         let field = match given {
-            Field::Bytes(b) => b.trim_ascii(),
+            Field::Bytes(b) => trim(b),
             Field::Number(x) if x.is_nan() => continue,
             Field::Number(_) => b"",
         };
@@ -256,7 +282,6 @@ pub(crate) fn read_values<'a>(
             },
         }
     }
-    out
 }
 
 /// The row being checked: its fields, the vehicle read now, its errors.
@@ -269,6 +294,8 @@ struct Check<'r, 'a> {
     before: usize,
     /// The vehicle read now (0 or 1).
     v: usize,
+    /// Its fields (`values.v[v]`, indexed once at [`Flat::select`]).
+    cur: &'r [Val<'a>; SLOTS],
     /// A column's field of this row as written (for messages).
     shown: &'r dyn Fn(usize) -> String,
 }
@@ -279,14 +306,14 @@ impl<'a> Check<'_, 'a> {
     fn val(&self, key: Key) -> Val<'a> {
         match key {
             Key::Mode => self.values.mode,
-            _ => self.values.v[self.v][slot_of(key) as usize],
+            _ => self.cur[slot_of(key) as usize],
         }
     }
 
     /// The column slot of a key; the stiffness as a whole is its class,
     /// its NHTSA vehicle or its A, whichever form the row gives.
     fn slot(&self, key: Key) -> Slot {
-        let given = |slot: Slot| self.values.v[self.v][slot as usize].present();
+        let given = |slot: Slot| self.cur[slot as usize].present();
         match key {
             Key::Stiffness if given(Slot::Class) => Slot::Class,
             Key::Stiffness if given(Slot::NhtsaVehicle) || given(Slot::NhtsaIntercept) => Slot::NhtsaVehicle,
@@ -301,7 +328,7 @@ impl<'a> Check<'_, 'a> {
     fn error(&mut self, key: Key, rule: impl Into<String>, kind: ErrorKind) {
         let at = match key {
             Key::Mode => self.values.mode,
-            _ => self.values.v[self.v][self.slot(key) as usize],
+            _ => self.cur[self.slot(key) as usize],
         };
         let (column, value) = match at {
             Val::Num { col, .. } => (self.schema.names[col as usize].clone(), (self.shown)(col as usize)),
@@ -463,6 +490,7 @@ impl Flat for Check<'_, '_> {
     #[inline]
     fn select(&mut self, v: usize) {
         self.v = v;
+        self.cur = &self.values.v[v];
     }
 
     #[inline(always)]
@@ -510,8 +538,48 @@ pub(crate) fn build(
         before: errors.len(),
         errors,
         v: 0,
+        cur: &values.v[0],
         shown,
     };
     let lookup = |query: &str, intercept: f64| ctx.nhtsa.stiffness(query, intercept);
     crash_case::row::case(&mut check, ctx.schema.system, ctx.mode, &lookup, case, spare)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn text_is_trimmed_utf8() {
+        let alphabet: [&[u8]; 10] = [
+            b" ",
+            b"\t",
+            b"\x0b",
+            b"\x1f",
+            b"a",
+            b"!",
+            b"\x7f",
+            "\u{a0}".as_bytes(),
+            "é".as_bytes(),
+            b"\xff",
+        ];
+        let mut rng = crate::sample::Rng::new(13);
+        for _ in 0..50_000 {
+            let len = rng.pick(5);
+            let field: Vec<u8> = (0..len)
+                .flat_map(|_| alphabet[rng.pick(alphabet.len())].iter().copied())
+                .collect();
+            let want = std::str::from_utf8(&field).ok().map(str::trim);
+            assert_eq!(super::text(&field), want, "{field:?}");
+        }
+    }
+
+    #[test]
+    fn trim_is_trim_ascii() {
+        let alphabet = b" \t\n\x0b\x0c\r!a0\x80\xff";
+        let mut rng = crate::sample::Rng::new(11);
+        for _ in 0..50_000 {
+            let len = rng.pick(6);
+            let field: Vec<u8> = (0..len).map(|_| alphabet[rng.pick(alphabet.len())]).collect();
+            assert_eq!(super::trim(&field), field.trim_ascii(), "{field:?}");
+        }
+    }
 }
