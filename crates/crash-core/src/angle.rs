@@ -8,7 +8,18 @@ pub fn wrap(angle: f64) -> f64 {
     if angle > -PI && angle <= PI {
         return angle; // the usual case, without the division of rem_euclid
     }
-    let a = angle.rem_euclid(TAU); // [0, 2π)
+    // Within one turn `rem_euclid` is `angle % TAU = angle`, plus TAU when
+    // negative: the same operations without the library's fmod (≈ 35
+    // instructions; the kernel wraps about two angles a sample here).
+    let a = if angle.abs() < TAU {
+        if angle < 0.0 {
+            angle + TAU
+        } else {
+            angle
+        }
+    } else {
+        angle.rem_euclid(TAU) // [0, 2π)
+    };
     if a > PI {
         a - TAU
     } else {
@@ -100,6 +111,55 @@ mod tests {
         assert_relative_eq!(wrap(-PI), PI, epsilon = 1e-12);
         assert_relative_eq!(wrap(410f64.to_radians()), 50f64.to_radians(), epsilon = 1e-12);
         assert_relative_eq!(wrap(-190f64.to_radians()), 170f64.to_radians(), epsilon = 1e-12);
+    }
+
+    /// `wrap` as it was, by the library's `rem_euclid` alone.
+    fn wrap_by_rem_euclid(angle: f64) -> f64 {
+        if angle > -PI && angle <= PI {
+            return angle;
+        }
+        let a = angle.rem_euclid(TAU);
+        if a > PI {
+            a - TAU
+        } else {
+            a
+        }
+    }
+
+    #[test]
+    fn wrap_within_one_turn_is_rem_euclids_bit_for_bit() {
+        use rand_core::{Rng, SeedableRng};
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(10);
+        let next = |k: &mut rand_xoshiro::Xoshiro256PlusPlus| f64::from_bits(k.next_u64());
+        let mut edges = vec![
+            PI,
+            -PI,
+            TAU,
+            -TAU,
+            3.0 * PI,
+            -3.0 * PI,
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+        ];
+        for x in [PI, TAU, 3.0 * PI, 2.0 * TAU] {
+            for k in -4i64..=4 {
+                let near = f64::from_bits((x.to_bits() as i64 + k) as u64);
+                edges.extend([near, -near]);
+            }
+        }
+        for x in edges {
+            assert_eq!(wrap(x).to_bits(), wrap_by_rem_euclid(x).to_bits(), "{x:e}");
+        }
+        for _ in 0..200_000 {
+            let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+            let x = (u - 0.5) * 6.0 * TAU;
+            assert_eq!(wrap(x).to_bits(), wrap_by_rem_euclid(x).to_bits(), "{x:e}");
+            let y = next(&mut rng);
+            assert_eq!(wrap(y).to_bits(), wrap_by_rem_euclid(y).to_bits(), "{y:e}");
+        }
     }
 
     #[test]

@@ -213,7 +213,20 @@ pub fn crush_force(stiffness: Stiffness, widths: &[f64], crush: &[f64], crush_an
 /// Reference: Fonda, CRASH Revisited, eq. 3.5.
 pub fn crush_force_from_cos(stiffness: Stiffness, widths: &[f64], crush: &[f64], cos_crush_angle: f64) -> f64 {
     let width: f64 = widths.iter().sum();
-    width * (stiffness.A * cos_crush_angle + stiffness.B * mean_crush_measured(widths, crush))
+    crush_force_from_sums(stiffness, width, mean_crush_measured(widths, crush), cos_crush_angle)
+}
+
+/// [`crush_force_from_cos`] with the profile's sums given: its width
+/// `Σ w_j` and [`mean_crush_measured`] (the fast path computes them once
+/// per case when the profile never varies); the same arithmetic, so the
+/// same bits.
+///
+/// Formula: F_c' = L (A cos ξ_c + B C̄).
+/// Units: A in N/m, B in N/m², L and C̄ in m; returns N.
+/// Reference: Fonda, CRASH Revisited, eq. 3.5.
+#[inline]
+pub fn crush_force_from_sums(stiffness: Stiffness, width: f64, mean_measured: f64, cos_crush_angle: f64) -> f64 {
+    width * (stiffness.A * cos_crush_angle + stiffness.B * mean_measured)
 }
 
 /// CRASH3's energy factor for oblique force, capped.

@@ -112,8 +112,19 @@ pub fn equivalent_energy(factored_crush_energies: f64, scraping: f64, rebound: f
 /// Units: x, y in m, φ in rad; returns m.
 /// Reference: Fonda, CRASH Revisited, eq. 4.5a.
 pub fn lever_arm(centroid: (f64, f64), force_direction: f64) -> f64 {
+    lever_arm_from_trig(centroid, trig::sin_cos(force_direction))
+}
+
+/// [`lever_arm`] with (sin φ, cos φ) given (the fast path computes them
+/// once for the lever arm and for 2.7 or 5.1 when the angles are the same
+/// value); the same arithmetic, so the same bits.
+///
+/// Formula: h = y c − x s, (s, c) = (sin, cos) φ.
+/// Units: x, y in m; returns m.
+/// Reference: Fonda, CRASH Revisited, eq. 4.5a.
+#[inline]
+pub fn lever_arm_from_trig(centroid: (f64, f64), (s, c): (f64, f64)) -> f64 {
     let (x, y) = centroid;
-    let (s, c) = trig::sin_cos(force_direction);
     y * c - x * s
 }
 

@@ -233,7 +233,19 @@ pub fn centroid_separation_term_from_cos(u_s: f64, cos_to_force_line: f64, h: f6
 /// Units: m/s, rad, m, rad/s; returns m/s.
 /// Reference: Fonda, CRASH Revisited, eq. 2.7 (one term of the denominator).
 pub fn centroid_approach_term(u_o: f64, xi_delta: f64, h: f64, approach_yaw_rate: f64) -> f64 {
-    u_o * trig::cos(xi_delta) - h * approach_yaw_rate
+    centroid_approach_term_from_cos(u_o, trig::cos(xi_delta), h, approach_yaw_rate)
+}
+
+/// [`centroid_approach_term`] with cos ξ_Δ given (the fast path shares it
+/// with the lever arm's cos(β + ξ_Δ) when β + ξ_Δ is ξ_Δ, β = 0); the same
+/// arithmetic, so the same bits.
+///
+/// Formula: U_o c − h ψ̇_o, c = cos ξ_Δ.
+/// Units: m/s, m, rad/s; returns m/s.
+/// Reference: Fonda, CRASH Revisited, eq. 2.7 (one term of the denominator).
+#[inline]
+pub fn centroid_approach_term_from_cos(u_o: f64, cos_delta_v_direction: f64, h: f64, approach_yaw_rate: f64) -> f64 {
+    u_o * cos_delta_v_direction - h * approach_yaw_rate
 }
 
 /// Coefficient of restitution from the trajectory data.

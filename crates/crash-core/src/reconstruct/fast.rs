@@ -111,6 +111,44 @@ pub struct Kernel {
     courses: Option<(f64, (f64, f64))>,
     /// Coulomb's angle arctan μ_v (2.4), when μ_v does not vary.
     coulomb: Option<f64>,
+    /// Each vehicle's stages of inputs that do not vary.
+    fixed: [Fixed; 2],
+}
+
+/// What one vehicle's damage gives from inputs a sampler does not vary
+/// (computed once per case): in examples/uncertain-intersection.toml both
+/// crush profiles and centroids.
+#[derive(Clone, Copy, Debug)]
+struct Fixed {
+    /// ξ_n, [`Damage::surface_normal`] (a face is never sampled).
+    normal: f64,
+    /// [`crush::damage_centroid`], when neither the profile, the offset
+    /// nor the front axle (the face's position) varies.
+    centroid: Option<(f64, f64)>,
+    /// The profile's sums, when the profile does not vary.
+    profile: Option<ProfileSums>,
+}
+
+/// A crush profile's sums, as `vehicle_crush` computes them.
+#[derive(Clone, Copy, Debug)]
+struct ProfileSums {
+    /// Σ w_j (m).
+    width: f64,
+    /// [`crush::crushed_area`] (m²).
+    area: f64,
+    /// [`crush::mean_crush_measured`] (m), for 3.5.
+    mean_measured: f64,
+}
+
+impl ProfileSums {
+    fn of(d: &Damage) -> ProfileSums {
+        let (widths, depths) = (d.profile.segment_widths(), d.profile.depths());
+        ProfileSums {
+            width: widths.iter().sum(),
+            area: crush::crushed_area(widths, depths),
+            mean_measured: crush::mean_crush_measured(widths, depths),
+        }
+    }
 }
 
 impl Kernel {
@@ -160,10 +198,26 @@ impl Kernel {
         };
         let coulomb = (!varies(|t| matches!(t, Target::VehicleFriction)))
             .then(|| momentum::coulomb_limit(case.options.vehicle_friction));
+        let fixed = [0, 1].map(|i| {
+            let v = &case.vehicles[i];
+            let d = v.damage.as_ref().expect("checked above: both damaged");
+            let profile_varies = varying
+                .iter()
+                .any(|t| matches!(*t, Target::DamageWidth(j) | Target::Crush(j, _) if j == i));
+            let placed_varies = varying
+                .iter()
+                .any(|t| matches!(*t, Target::DamageOffset(j) | Target::FrontAxle(j) if j == i));
+            Fixed {
+                normal: d.surface_normal(),
+                centroid: (!profile_varies && !placed_varies).then(|| crush::damage_centroid(v, d)),
+                profile: (!profile_varies).then(|| ProfileSums::of(d)),
+            }
+        });
         Ok(Kernel {
             skip: Skip::default(),
             courses,
             coulomb,
+            fixed,
         })
     }
 
@@ -214,7 +268,7 @@ impl Kernel {
             return None;
         }
         let shared = self.site(case, rec)?;
-        damage(case, &shared, self.skip, rec)
+        damage(case, &shared, &self.fixed, self.skip, rec)
     }
 
     /// The site branch's happy path (`site.rs`): 2.1–2.7.
@@ -253,19 +307,32 @@ impl Kernel {
             .unwrap_or_else(|| momentum::coulomb_limit(case.options.vehicle_friction));
         let mut vehicles = [SiteVehicle::default(); 2];
         let mut centroids = [(0.0, 0.0); 2];
+        let mut levers = [0.0; 2];
+        let mut cos_xi = [0.0; 2];
         for i in 0..2 {
             let v = &case.vehicles[i];
             let dmg = v.damage.as_ref()?;
+            let fixed = &self.fixed[i];
             let (dv, xi) = changes[i];
             let pdof = momentum::pdof(v.approach_sideslip, xi);
-            centroids[i] = crush::damage_centroid(v, dmg);
+            centroids[i] = fixed.centroid.unwrap_or_else(|| crush::damage_centroid(v, dmg));
+            // The lever arm's force direction β + ξ_Δ is ξ_Δ itself when
+            // β = 0: then its cosine is 2.7's cos ξ_Δ, bit for bit.
+            let phi = v.approach_sideslip + xi;
+            let phi_trig = trig::sin_cos(phi);
+            cos_xi[i] = if phi.to_bits() == xi.to_bits() {
+                phi_trig.1
+            } else {
+                trig::cos(xi)
+            };
+            levers[i] = damage::lever_arm_from_trig(centroids[i], phi_trig);
             vehicles[i] = SiteVehicle {
                 impact_speed: Some(speeds[i]),
                 delta_v: Some(dv),
                 delta_v_direction: Some(xi),
                 pdof: Some(pdof),
-                force_angle_from_normal: Some(momentum::force_angle_from_normal(dmg.surface_normal(), pdof)),
-                lever_arm: Some(damage::lever_arm(centroids[i], v.approach_sideslip + xi)),
+                force_angle_from_normal: Some(momentum::force_angle_from_normal(fixed.normal, pdof)),
+                lever_arm: Some(levers[i]),
                 peak_force: Some(momentum::peak_force(dv, dmg.stiffness_width(), 1.0, v.mass)),
             };
         }
@@ -287,13 +354,13 @@ impl Kernel {
             // None: taken as 0 in 2.6 (the full path warns).
             let yaw = rec.separation[i].yaw_rate.unwrap_or(0.0);
             let (u_s, nu_s) = [(u_s1, nu_s1), (u_s2, nu_s2)][i];
-            let (h, xi) = (vehicles[i].lever_arm.unwrap_or(0.0), changes[i].1);
+            let (h, xi) = (levers[i], changes[i].1);
             sep_c += if i == 0 {
                 momentum::centroid_separation_term_from_cos(u_s, cos_11, h, yaw)
             } else {
                 momentum::centroid_separation_term(u_s, nu_s, v.approach_course, xi, h, yaw)
             };
-            approach += momentum::centroid_approach_term(speeds[i], xi, h, v.approach_yaw_rate);
+            approach += momentum::centroid_approach_term_from_cos(speeds[i], cos_xi[i], h, v.approach_yaw_rate);
         }
         let restitution = momentum::restitution_from_trajectories(sep_c, approach)?;
         rec.site = SiteResult {
@@ -405,7 +472,7 @@ struct Crush {
 }
 
 /// The damage branch's happy path (`damage_branch.rs`): 3.2–5.1.
-fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) -> Option<Extras> {
+fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mut Reconstruction) -> Option<Extras> {
     let crash3 = case.mode == Mode::Crash3;
     let factor_mode = crash3 || case.options.oblique == Oblique::Factor;
     let limit = shared.limit;
@@ -449,8 +516,10 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
         mean: 0.0,
         force: 0.0,
     }; 2];
+    let mut damage_direction_trig = [(0.0, 1.0); 2];
     for i in 0..2 {
-        (vehicles[i], crushes[i]) = vehicle_crush(case, shared, i, damages[i], adopted[i], factor_mode)?;
+        (vehicles[i], crushes[i], damage_direction_trig[i]) =
+            vehicle_crush(case, shared, &fixed[i], i, damages[i], adopted[i], factor_mode)?;
     }
     // ε, R_s, the rebound factor and E* (`equivalent_energy`).
     let total_crush: f64 = crushes.iter().map(|c| c.mean).sum();
@@ -489,13 +558,10 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
     let inverse_mass_sum = dv1 * (1.0 / gamma[0] + 1.0 / (r * gamma[1]));
     // Yaw rates (4.6c) and approach speeds (5.1) (`approach_speeds`).
     let mut approach = [0.0; 2];
-    let mut damage_direction_trig = [(0.0, 1.0); 2];
     for i in 0..2 {
         let v = &case.vehicles[i];
         let o = &mut vehicles[i];
-        let (Some(u_s), Some(xi)) = (separation[i].speed, o.delta_v_direction) else {
-            return None;
-        };
+        let u_s = separation[i].speed?;
         o.delta_v = Some(dvs[i]);
         o.yaw_rate = Some(damage::yaw_rate_from_damage(
             dvs[i],
@@ -504,8 +570,7 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
             v.approach_yaw_rate,
         ));
         // No axial rounding: the courses are outside the axial limit here.
-        // The model error's function (`angle::sin_cos`).
-        damage_direction_trig[i] = crate::angle::sin_cos(xi);
+        // ξ_Δ's (sin, cos) from `vehicle_crush`.
         let (u_o, residual) = damage::approach_speed_from_trig(u_s, shared.own[i], dvs[i], damage_direction_trig[i]);
         o.impact_speed = Some(u_o);
         o.crosswise_residual = Some(residual);
@@ -524,18 +589,21 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
 }
 
 /// One vehicle's crush, lever arm and γ (`vehicle_crush`, `crush_of`) at
-/// its adopted force direction; `None` where the oblique conversion fails.
+/// its adopted force direction, and (sin, cos) of its ξ_Δ by
+/// `angle::sin_cos` (5.1's, and the model error's); `None` where the
+/// oblique conversion fails.
 fn vehicle_crush(
     case: &Case,
     shared: &Shared,
+    fixed: &Fixed,
     i: usize,
     d: &Damage,
     (pdof, source): (f64, PdofSource),
     factor_mode: bool,
-) -> Option<(DamageVehicle, Crush)> {
+) -> Option<(DamageVehicle, Crush, (f64, f64))> {
     let crash3 = case.mode == Mode::Crash3;
     let v = &case.vehicles[i];
-    let normal = d.surface_normal();
+    let normal = fixed.normal;
     let xi_r = momentum::force_angle_from_normal(normal, pdof);
     let stiffness = if crash3 {
         super::damage_branch::crash3_stiffness(d.stiffness)
@@ -543,7 +611,7 @@ fn vehicle_crush(
         d.stiffness
     };
     let (widths, depths) = (d.profile.segment_widths(), d.profile.depths());
-    let part_width: f64 = widths.iter().sum();
+    let sums = fixed.profile.unwrap_or_else(|| ProfileSums::of(d));
     let (e, f, cos, force_cos) = if factor_mode {
         (
             crush::crush_energy(stiffness, &d.profile),
@@ -562,9 +630,9 @@ fn vehicle_crush(
     let (mut energy, mut factored, mut depth_area, mut width, mut force) = (0.0, 0.0, 0.0, 0.0, 0.0);
     energy += e;
     factored += e * f;
-    depth_area += crush::crushed_area(widths, depths) / cos;
-    width += part_width;
-    force += crush::crush_force_from_cos(stiffness, widths, depths, force_cos);
+    depth_area += sums.area / cos;
+    width += sums.width;
+    force += crush::crush_force_from_sums(stiffness, sums.width, sums.mean_measured, force_cos);
     let c = Crush {
         energy,
         factor: if energy > 0.0 { factored / energy } else { 1.0 },
@@ -572,11 +640,21 @@ fn vehicle_crush(
         force,
     };
     let centroid = shared.centroids[i];
-    let h = damage::lever_arm(centroid, pdof - PI);
+    // The lever arm's angle φ = PDOF − 180° is ξ_Δ itself when β = 0 and
+    // φ needs no wrapping: then its sine and cosine are 5.1's, bit for bit.
+    let phi = pdof - PI;
+    let xi = wrap(phi - v.approach_sideslip);
+    let xi_trig = crate::angle::sin_cos(xi);
+    let phi_trig = if phi.to_bits() == xi.to_bits() {
+        xi_trig
+    } else {
+        trig::sin_cos(phi)
+    };
+    let h = damage::lever_arm_from_trig(centroid, phi_trig);
     let vehicle = DamageVehicle {
         pdof: Some(pdof),
         pdof_source: Some(source),
-        delta_v_direction: Some(wrap(pdof - PI - v.approach_sideslip)),
+        delta_v_direction: Some(xi),
         force_angle_estimated: d.pdof.map(|p| momentum::force_angle_from_normal(normal, p)),
         crush_angle: Some(xi_r),
         crush_energy: Some(c.energy),
@@ -593,7 +671,7 @@ fn vehicle_crush(
         crosswise_residual: None,
         crush_force: Some(c.force),
     };
-    Some((vehicle, c))
+    Some((vehicle, c, xi_trig))
 }
 
 /// 2.2 from the trigonometry of the courses: (U_Δo, ξ_Δo), the direction
