@@ -29,24 +29,18 @@ struct Crush {
 }
 
 /// The force direction adopted by the damage branch (body PDOF, source),
-/// `limit` Coulomb's angle of the case's vehicle friction (2.4). The
-/// samplers' kernel calls it too (`fast.rs`), with messages off.
+/// `limit` Coulomb's angle of the case's vehicle friction (2.4), with the
+/// branch's warnings about it: [`chosen_pdofs`] and what it noticed.
 pub(super) fn adopted_pdofs(case: &Case, site: &SiteResult, limit: f64, notes: &mut Notes) -> [(f64, PdofSource); 2] {
-    let mut adopted = [(0.0, PdofSource::Normal); 2];
+    let normals = [0, 1].map(|i| case.vehicles[i].damage.as_ref().map_or(0.0, Damage::surface_normal));
+    let adopted = chosen_pdofs(case, site, limit, normals);
     // The estimates (or face normals) before any limiting, for the message.
     let mut estimates = [0.0; 2];
-    // The momentum PDOFs are credible when both satisfy Coulomb's law: they
-    // are one force, so they are adopted or set aside together.
-    let credible = !site.momentum_rejected
-        && site
-            .vehicles
-            .iter()
-            .all(|o| o.force_angle_from_normal.is_some_and(|xi_r| xi_r.abs() <= limit));
     for i in 0..2 {
         let Some(d) = case.vehicles[i].damage.as_ref() else {
             continue; // a fixed object: no force direction of its own
         };
-        let normal = d.surface_normal();
+        let normal = normals[i];
         if let Some(p) = d.pdof {
             let xi_r = momentum::force_angle_from_normal(normal, p);
             if xi_r.abs() > 0.5 * PI {
@@ -62,50 +56,28 @@ pub(super) fn adopted_pdofs(case: &Case, site: &SiteResult, limit: f64, notes: &
                 );
             }
         }
-        let estimate = d
-            .pdof
-            .map(|p| (p, PdofSource::Estimated))
-            .unwrap_or((normal, PdofSource::Normal));
-        estimates[i] = estimate.0;
-        adopted[i] = match case.mode {
-            Mode::Crash3 => (estimate.0, PdofSource::Crash3Adjusted),
-            Mode::Revised => match site.vehicles[i].pdof {
-                Some(p) if credible => (p, PdofSource::Momentum),
-                _ => {
-                    let xi_r = momentum::force_angle_from_normal(normal, estimate.0);
-                    if xi_r.abs() > limit {
-                        let limited = wrap(normal - limit.copysign(xi_r));
-                        notes.warn(
-                                Code::PdofLimited,
-                                |show| format!(
-                                    "vehicle {}: the estimated PDOF {} is {} from the normal, beyond Coulomb's limit {}; {} is used",
-                                    i + 1,
-                                    show.angle(estimate.0),
-                                    show.angle(xi_r),
-                                    show.angle(limit),
-                                    show.angle(limited)
-                                ),
-                            );
-                        (limited, PdofSource::EstimatedLimited)
-                    } else {
-                        estimate
-                    }
-                }
-            },
-        };
+        estimates[i] = d.pdof.unwrap_or(normal);
+        if adopted[i].1 == PdofSource::EstimatedLimited {
+            // Revised mode only (CRASH3 turns no limited PDOF): the limited
+            // value is `chosen_pdofs`'s as it stands.
+            let (estimate, limited) = (estimates[i], adopted[i].0);
+            let xi_r = momentum::force_angle_from_normal(normal, estimate);
+            notes.warn(Code::PdofLimited, |show| {
+                format!(
+                    "vehicle {}: the estimated PDOF {} is {} from the normal, beyond Coulomb's limit {}; {} is used",
+                    i + 1,
+                    show.angle(estimate),
+                    show.angle(xi_r),
+                    show.angle(limit),
+                    show.angle(limited)
+                )
+            });
+        }
     }
     if case.vehicles.iter().any(|v| v.fixed) {
         return adopted; // one force direction only: nothing to make colinear
     }
-    // The two forces should be opposed in space: ψ_o + PDOF − 180° for each.
     let space = |i: usize, p: f64| heading(&case.vehicles[i]) + p - PI;
-    let mis = wrap(space(0, adopted[0].0) - space(1, adopted[1].0) - PI);
-    if case.mode == Mode::Crash3 && mis.abs() > 1e-12 {
-        // CRASH3 turns each PDOF by up to 7.5° to make them colinear.
-        let turn = (0.5 * mis).clamp(-7.5 * DEGREE, 7.5 * DEGREE);
-        adopted[0].0 = wrap(adopted[0].0 - turn);
-        adopted[1].0 = wrap(adopted[1].0 + turn);
-    }
     let left = wrap(space(0, adopted[0].0) - space(1, adopted[1].0) - PI);
     if left.abs()
         > case
@@ -136,6 +108,57 @@ pub(super) fn adopted_pdofs(case: &Case, site: &SiteResult, limit: f64, notes: &
                 show.angle(left.abs())
             )
         });
+    }
+    adopted
+}
+
+/// The damage branch's choice of force directions (body PDOF, source),
+/// without its warnings: what [`adopted_pdofs`] returns. `normals[i]` is
+/// vehicle i's [`Damage::surface_normal`] (unread without a damage). The
+/// samplers' kernel calls it (`fast.rs`) with the normals it keeps.
+pub(super) fn chosen_pdofs(case: &Case, site: &SiteResult, limit: f64, normals: [f64; 2]) -> [(f64, PdofSource); 2] {
+    let mut adopted = [(0.0, PdofSource::Normal); 2];
+    // The momentum PDOFs are credible when both satisfy Coulomb's law: they
+    // are one force, so they are adopted or set aside together.
+    let credible = !site.momentum_rejected
+        && site
+            .vehicles
+            .iter()
+            .all(|o| o.force_angle_from_normal.is_some_and(|xi_r| xi_r.abs() <= limit));
+    for i in 0..2 {
+        let Some(d) = case.vehicles[i].damage.as_ref() else {
+            continue; // a fixed object: no force direction of its own
+        };
+        let normal = normals[i];
+        let estimate = d
+            .pdof
+            .map(|p| (p, PdofSource::Estimated))
+            .unwrap_or((normal, PdofSource::Normal));
+        adopted[i] = match case.mode {
+            Mode::Crash3 => (estimate.0, PdofSource::Crash3Adjusted),
+            Mode::Revised => match site.vehicles[i].pdof {
+                Some(p) if credible => (p, PdofSource::Momentum),
+                _ => {
+                    let xi_r = momentum::force_angle_from_normal(normal, estimate.0);
+                    if xi_r.abs() > limit {
+                        (wrap(normal - limit.copysign(xi_r)), PdofSource::EstimatedLimited)
+                    } else {
+                        estimate
+                    }
+                }
+            },
+        };
+    }
+    if case.mode == Mode::Crash3 && !case.vehicles.iter().any(|v| v.fixed) {
+        // The two forces should be opposed in space: ψ_o + PDOF − 180° for
+        // each. CRASH3 turns each PDOF by up to 7.5° to make them colinear.
+        let space = |i: usize, p: f64| heading(&case.vehicles[i]) + p - PI;
+        let mis = wrap(space(0, adopted[0].0) - space(1, adopted[1].0) - PI);
+        if mis.abs() > 1e-12 {
+            let turn = (0.5 * mis).clamp(-7.5 * DEGREE, 7.5 * DEGREE);
+            adopted[0].0 = wrap(adopted[0].0 - turn);
+            adopted[1].0 = wrap(adopted[1].0 + turn);
+        }
     }
     adopted
 }

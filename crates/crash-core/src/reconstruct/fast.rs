@@ -274,7 +274,23 @@ impl Kernel {
     /// The site branch's happy path (`site.rs`): 2.1–2.7.
     fn site(&self, case: &Case, rec: &mut Reconstruction) -> Option<Shared> {
         let [v1, v2] = &case.vehicles;
-        let sep = &rec.separation;
+        // The result is written where it stays (`rec.site`), not built and
+        // then moved in (a copy of ≈ 300 bytes a sample). Destructured
+        // without `..`, so that a field added to `SiteResult` must be set.
+        let Reconstruction {
+            separation: sep,
+            site:
+                SiteResult {
+                    vehicles,
+                    closing_speed,
+                    closing_direction,
+                    restitution: site_restitution,
+                    separation_speed_at_centroid,
+                    common_velocity_check,
+                    momentum_rejected,
+                },
+            ..
+        } = rec;
         let (Some(u_s1), Some(u_s2), Some(nu_s1), Some(nu_s2)) =
             (sep[0].speed, sep[1].speed, sep[0].course, sep[1].course)
         else {
@@ -305,7 +321,6 @@ impl Kernel {
         let limit = self
             .coulomb
             .unwrap_or_else(|| momentum::coulomb_limit(case.options.vehicle_friction));
-        let mut vehicles = [SiteVehicle::default(); 2];
         let mut centroids = [(0.0, 0.0); 2];
         let mut levers = [0.0; 2];
         let mut cos_xi = [0.0; 2];
@@ -352,7 +367,7 @@ impl Kernel {
         for i in 0..2 {
             let v = &case.vehicles[i];
             // None: taken as 0 in 2.6 (the full path warns).
-            let yaw = rec.separation[i].yaw_rate.unwrap_or(0.0);
+            let yaw = sep[i].yaw_rate.unwrap_or(0.0);
             let (u_s, nu_s) = [(u_s1, nu_s1), (u_s2, nu_s2)][i];
             let (h, xi) = (levers[i], changes[i].1);
             sep_c += if i == 0 {
@@ -363,15 +378,12 @@ impl Kernel {
             approach += momentum::centroid_approach_term_from_cos(speeds[i], cos_xi[i], h, v.approach_yaw_rate);
         }
         let restitution = momentum::restitution_from_trajectories(sep_c, approach)?;
-        rec.site = SiteResult {
-            vehicles,
-            closing_speed: Some(closing),
-            closing_direction: closing_dir,
-            restitution: Some(restitution),
-            separation_speed_at_centroid: Some(sep_c),
-            common_velocity_check: sep_cm.filter(|_| !self.skip.common_velocity_check),
-            momentum_rejected: false,
-        };
+        *closing_speed = Some(closing);
+        *closing_direction = closing_dir;
+        *site_restitution = Some(restitution);
+        *separation_speed_at_centroid = Some(sep_c);
+        *common_velocity_check = sep_cm.filter(|_| !self.skip.common_velocity_check);
+        *momentum_rejected = false;
         Some(Shared {
             own,
             closing_trig,
@@ -502,14 +514,9 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
         return None;
     };
     let damages = [d1, d2];
-    // The branch's own choice of force directions; its warnings are not
-    // kept (a warning never changes a value).
-    let mut silent = super::Notes {
-        show: crate::warning::Show(case.units),
-        list: Vec::new(),
-        messages: false,
-    };
-    let adopted = super::damage_branch::adopted_pdofs(case, site, limit, &mut silent);
+    // The branch's own choice of force directions, without the checks
+    // that only warn (a warning never changes a value).
+    let adopted = super::damage_branch::chosen_pdofs(case, site, limit, [fixed[0].normal, fixed[1].normal]);
     let mut crushes = [Crush {
         energy: 0.0,
         factor: 1.0,
