@@ -138,13 +138,23 @@ pub fn oblique_crush_energy_from_trig(
         return Err(1);
     }
     let mut energy = 0.0;
-    for (j, (&w, pair)) in widths.iter().zip(crush.windows(2)).enumerate() {
-        let w_new = w * c + (pair[0] - pair[1]) * s;
+    let Some(&first) = crush.first() else {
+        return Ok(energy);
+    };
+    // Each point's C_j / cos ξ_c and its square once, for both segments it
+    // bounds: the same operations on the same operands as segment by
+    // segment, so the same bits.
+    let (mut prev, mut c0) = (first, first / c);
+    let mut sq0 = c0 * c0;
+    for (j, (&w, &next)) in widths.iter().zip(&crush[1..]).enumerate() {
+        let w_new = w * c + (prev - next) * s;
         if w_new <= 0.0 {
             return Err(j + 1);
         }
-        let (c0, c1) = (pair[0] / c, pair[1] / c);
-        energy += w_new * (G + 0.5 * A * (c0 + c1) + B / 6.0 * (c0 * c0 + c0 * c1 + c1 * c1));
+        let c1 = next / c;
+        let sq1 = c1 * c1;
+        energy += w_new * (G + 0.5 * A * (c0 + c1) + B / 6.0 * (sq0 + c0 * c1 + sq1));
+        (prev, c0, sq0) = (next, c1, sq1);
     }
     Ok(energy)
 }

@@ -278,6 +278,30 @@ fn the_given_forms_equal_the_angle_forms_bit_for_bit() {
             B: r(1e5, 2e6),
             G: r(1e3, 1e4),
         };
+        // The oblique energy with each point's C/cos and square taken once
+        // equals segment-by-segment 3.2b–d (as it was written), the
+        // failing segment included.
+        let angle = r(-1.6, 1.6);
+        let (s, c) = trig::sin_cos(angle);
+        let segment_by_segment = || -> Result<f64, usize> {
+            if c <= 1e-9 {
+                return Err(1);
+            }
+            let mut energy = 0.0;
+            for (j, (&w, pair)) in widths.iter().zip(depths.windows(2)).enumerate() {
+                let w_new = w * c + (pair[0] - pair[1]) * s;
+                if w_new <= 0.0 {
+                    return Err(j + 1);
+                }
+                let (c0, c1) = (pair[0] / c, pair[1] / c);
+                energy += w_new * (k.G + 0.5 * k.A * (c0 + c1) + k.B / 6.0 * (c0 * c0 + c0 * c1 + c1 * c1));
+            }
+            Ok(energy)
+        };
+        assert_eq!(
+            crush::oblique_crush_energy_from_trig(k, &widths, &depths, (s, c)).map(f64::to_bits),
+            segment_by_segment().map(f64::to_bits)
+        );
         let cos = trig::cos(r(-1.5, 1.5));
         let width: f64 = widths.iter().sum();
         assert_eq!(

@@ -525,8 +525,18 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
     }; 2];
     let mut damage_direction_trig = [(0.0, 1.0); 2];
     for i in 0..2 {
-        (vehicles[i], crushes[i], damage_direction_trig[i]) =
-            vehicle_crush(case, shared, &fixed[i], i, damages[i], adopted[i], factor_mode)?;
+        // Written in place: the copy of a `DamageVehicle` out of the call
+        // cost ≈ 50 instructions a vehicle.
+        (crushes[i], damage_direction_trig[i]) = vehicle_crush(
+            case,
+            shared,
+            &fixed[i],
+            i,
+            damages[i],
+            adopted[i],
+            factor_mode,
+            &mut vehicles[i],
+        )?;
     }
     // ε, R_s, the rebound factor and E* (`equivalent_energy`).
     let total_crush: f64 = crushes.iter().map(|c| c.mean).sum();
@@ -597,8 +607,9 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
 
 /// One vehicle's crush, lever arm and γ (`vehicle_crush`, `crush_of`) at
 /// its adopted force direction, and (sin, cos) of its ξ_Δ by
-/// `angle::sin_cos` (5.1's, and the model error's); `None` where the
-/// oblique conversion fails.
+/// `angle::sin_cos` (5.1's, and the model error's), the vehicle's result
+/// written into `out`; `None` where the oblique conversion fails.
+#[allow(clippy::too_many_arguments)]
 fn vehicle_crush(
     case: &Case,
     shared: &Shared,
@@ -607,7 +618,8 @@ fn vehicle_crush(
     d: &Damage,
     (pdof, source): (f64, PdofSource),
     factor_mode: bool,
-) -> Option<(DamageVehicle, Crush, (f64, f64))> {
+    out: &mut DamageVehicle,
+) -> Option<(Crush, (f64, f64))> {
     let crash3 = case.mode == Mode::Crash3;
     let v = &case.vehicles[i];
     let normal = fixed.normal;
@@ -658,27 +670,48 @@ fn vehicle_crush(
         trig::sin_cos(phi)
     };
     let h = damage::lever_arm_from_trig(centroid, phi_trig);
-    let vehicle = DamageVehicle {
-        pdof: Some(pdof),
-        pdof_source: Some(source),
-        delta_v_direction: Some(xi),
-        force_angle_estimated: d.pdof.map(|p| momentum::force_angle_from_normal(normal, p)),
-        crush_angle: Some(xi_r),
-        crush_energy: Some(c.energy),
-        oblique_factor: Some(c.factor),
-        energy_equivalent_speed: Some((2.0 * c.energy / v.mass).sqrt()),
-        mean_crush: Some(c.mean),
-        reconstructed_crush: None,
-        crush_centroid: Some(centroid),
-        lever_arm: Some(h),
-        effective_mass_factor: Some(damage::effective_mass_factor(h, v.yaw_radius)),
-        delta_v: None,
-        yaw_rate: None,
-        impact_speed: None,
-        crosswise_residual: None,
-        crush_force: Some(c.force),
-    };
-    Some((vehicle, c, xi_trig))
+    // Field by field (destructured without `..`, so that a field added to
+    // `DamageVehicle` must be set here): a whole `DamageVehicle` built and
+    // assigned is a copy of it.
+    let DamageVehicle {
+        pdof: o_pdof,
+        pdof_source,
+        delta_v_direction,
+        force_angle_estimated,
+        crush_angle,
+        crush_energy,
+        oblique_factor,
+        energy_equivalent_speed,
+        mean_crush,
+        reconstructed_crush,
+        crush_centroid,
+        lever_arm,
+        effective_mass_factor,
+        delta_v,
+        yaw_rate,
+        impact_speed,
+        crosswise_residual,
+        crush_force,
+    } = out;
+    *o_pdof = Some(pdof);
+    *pdof_source = Some(source);
+    *delta_v_direction = Some(xi);
+    *force_angle_estimated = d.pdof.map(|p| momentum::force_angle_from_normal(normal, p));
+    *crush_angle = Some(xi_r);
+    *crush_energy = Some(c.energy);
+    *oblique_factor = Some(c.factor);
+    *energy_equivalent_speed = Some((2.0 * c.energy / v.mass).sqrt());
+    *mean_crush = Some(c.mean);
+    *reconstructed_crush = None;
+    *crush_centroid = Some(centroid);
+    *lever_arm = Some(h);
+    *effective_mass_factor = Some(damage::effective_mass_factor(h, v.yaw_radius));
+    *delta_v = None;
+    *yaw_rate = None;
+    *impact_speed = None;
+    *crosswise_residual = None;
+    *crush_force = Some(c.force);
+    Some((c, xi_trig))
 }
 
 /// 2.2 from the trigonometry of the courses: (U_Δo, ξ_Δo), the direction
