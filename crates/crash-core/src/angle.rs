@@ -4,10 +4,19 @@ use crate::trig;
 use std::f64::consts::{PI, TAU};
 
 /// Wrap an angle into (−π, π].
+#[inline]
 pub fn wrap(angle: f64) -> f64 {
     if angle > -PI && angle <= PI {
         return angle; // the usual case, without the division of rem_euclid
     }
+    wrap_outside(angle)
+}
+
+/// [`wrap`] of an angle outside (−π, π]. Not inlined: the rest of `wrap`
+/// stays small enough to be inlined where it is called (crash-mc's model
+/// error was not, with this body inlined: ≈ 50 instructions a sample more).
+#[inline(never)]
+fn wrap_outside(angle: f64) -> f64 {
     // Within one turn `rem_euclid` is `angle % TAU = angle`, plus TAU when
     // negative: the same operations without the library's fmod (≈ 35
     // instructions; the kernel wraps about two angles a sample here).
