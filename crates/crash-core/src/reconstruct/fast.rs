@@ -22,9 +22,15 @@
 //!   then reconstructs that sample again in full);
 //! - **repeated trigonometry**: sin(ν_s,i − ν_o,i) and its cosine once for
 //!   2.1, 2.3 and 5.1; the crush angle's sine and cosine once for 3.2–3.5;
-//!   the sine and cosine of the fixed courses' difference (2.1, 2.2) and
-//!   Coulomb's angle (2.4) once per case when those inputs are fixed; the
-//!   crush centroid once a sample instead of three times.
+//!   the lever arm's (sin, cos) φ shared with 2.7's cos ξ_Δ and with 5.1's
+//!   (sin, cos) ξ_Δ wherever φ is that same value (β = 0);
+//! - **stages of fixed inputs once per case**: the sine and cosine of the
+//!   fixed courses' difference (2.1, 2.2), Coulomb's angle (2.4), each
+//!   damage's surface normal, and, when the sampler does not vary them, the
+//!   crush centroids and the profiles' sums (3.3, 3.5);
+//! - **checks that only warn**: the force directions are the damage
+//!   branch's own choice (`damage_branch::chosen_pdofs`) without
+//!   the checks `adopted_pdofs` adds for its warnings.
 //!
 //! Where a step would not give its value (no separation speed, an axial
 //! impact, no speed change, CRASH3's rejection of the momentum solution,
