@@ -22,9 +22,15 @@
 //!   then reconstructs that sample again in full);
 //! - **repeated trigonometry**: sin(ν_s,i − ν_o,i) and its cosine once for
 //!   2.1, 2.3 and 5.1; the crush angle's sine and cosine once for 3.2–3.5;
-//!   the sine and cosine of the fixed courses' difference (2.1, 2.2) and
-//!   Coulomb's angle (2.4) once per case when those inputs are fixed; the
-//!   crush centroid once a sample instead of three times.
+//!   the lever arm's (sin, cos) φ shared with 2.7's cos ξ_Δ and with 5.1's
+//!   (sin, cos) ξ_Δ wherever φ is that same value (β = 0);
+//! - **stages of fixed inputs once per case**: the sine and cosine of the
+//!   fixed courses' difference (2.1, 2.2), Coulomb's angle (2.4), each
+//!   damage's surface normal, and, when the sampler does not vary them, the
+//!   crush centroids and the profiles' sums (3.3, 3.5);
+//! - **checks that only warn**: the force directions are the damage
+//!   branch's own choice (`damage_branch::chosen_pdofs`) without
+//!   the checks `adopted_pdofs` adds for its warnings.
 //!
 //! Where a step would not give its value (no separation speed, an axial
 //! impact, no speed change, CRASH3's rejection of the momentum solution,
@@ -111,6 +117,44 @@ pub struct Kernel {
     courses: Option<(f64, (f64, f64))>,
     /// Coulomb's angle arctan μ_v (2.4), when μ_v does not vary.
     coulomb: Option<f64>,
+    /// Each vehicle's stages of inputs that do not vary.
+    fixed: [Fixed; 2],
+}
+
+/// What one vehicle's damage gives from inputs a sampler does not vary
+/// (computed once per case): in examples/uncertain-intersection.toml both
+/// crush profiles and centroids.
+#[derive(Clone, Copy, Debug)]
+struct Fixed {
+    /// ξ_n, [`Damage::surface_normal`] (a face is never sampled).
+    normal: f64,
+    /// [`crush::damage_centroid`], when neither the profile, the offset
+    /// nor the front axle (the face's position) varies.
+    centroid: Option<(f64, f64)>,
+    /// The profile's sums, when the profile does not vary.
+    profile: Option<ProfileSums>,
+}
+
+/// A crush profile's sums, as `vehicle_crush` computes them.
+#[derive(Clone, Copy, Debug)]
+struct ProfileSums {
+    /// Σ w_j (m).
+    width: f64,
+    /// [`crush::crushed_area`] (m²).
+    area: f64,
+    /// [`crush::mean_crush_measured`] (m), for 3.5.
+    mean_measured: f64,
+}
+
+impl ProfileSums {
+    fn of(d: &Damage) -> ProfileSums {
+        let (widths, depths) = (d.profile.segment_widths(), d.profile.depths());
+        ProfileSums {
+            width: widths.iter().sum(),
+            area: crush::crushed_area(widths, depths),
+            mean_measured: crush::mean_crush_measured(widths, depths),
+        }
+    }
 }
 
 impl Kernel {
@@ -160,10 +204,26 @@ impl Kernel {
         };
         let coulomb = (!varies(|t| matches!(t, Target::VehicleFriction)))
             .then(|| momentum::coulomb_limit(case.options.vehicle_friction));
+        let fixed = [0, 1].map(|i| {
+            let v = &case.vehicles[i];
+            let d = v.damage.as_ref().expect("checked above: both damaged");
+            let profile_varies = varying
+                .iter()
+                .any(|t| matches!(*t, Target::DamageWidth(j) | Target::Crush(j, _) if j == i));
+            let placed_varies = varying
+                .iter()
+                .any(|t| matches!(*t, Target::DamageOffset(j) | Target::FrontAxle(j) if j == i));
+            Fixed {
+                normal: d.surface_normal(),
+                centroid: (!profile_varies && !placed_varies).then(|| crush::damage_centroid(v, d)),
+                profile: (!profile_varies).then(|| ProfileSums::of(d)),
+            }
+        });
         Ok(Kernel {
             skip: Skip::default(),
             courses,
             coulomb,
+            fixed,
         })
     }
 
@@ -214,13 +274,29 @@ impl Kernel {
             return None;
         }
         let shared = self.site(case, rec)?;
-        damage(case, &shared, self.skip, rec)
+        damage(case, &shared, &self.fixed, self.skip, rec)
     }
 
     /// The site branch's happy path (`site.rs`): 2.1–2.7.
     fn site(&self, case: &Case, rec: &mut Reconstruction) -> Option<Shared> {
         let [v1, v2] = &case.vehicles;
-        let sep = &rec.separation;
+        // The result is written where it stays (`rec.site`), not built and
+        // then moved in (a copy of ≈ 300 bytes a sample). Destructured
+        // without `..`, so that a field added to `SiteResult` must be set.
+        let Reconstruction {
+            separation: sep,
+            site:
+                SiteResult {
+                    vehicles,
+                    closing_speed,
+                    closing_direction,
+                    restitution: site_restitution,
+                    separation_speed_at_centroid,
+                    common_velocity_check,
+                    momentum_rejected,
+                },
+            ..
+        } = rec;
         let (Some(u_s1), Some(u_s2), Some(nu_s1), Some(nu_s2)) =
             (sep[0].speed, sep[1].speed, sep[0].course, sep[1].course)
         else {
@@ -251,21 +327,33 @@ impl Kernel {
         let limit = self
             .coulomb
             .unwrap_or_else(|| momentum::coulomb_limit(case.options.vehicle_friction));
-        let mut vehicles = [SiteVehicle::default(); 2];
         let mut centroids = [(0.0, 0.0); 2];
+        let mut levers = [0.0; 2];
+        let mut cos_xi = [0.0; 2];
         for i in 0..2 {
             let v = &case.vehicles[i];
             let dmg = v.damage.as_ref()?;
+            let fixed = &self.fixed[i];
             let (dv, xi) = changes[i];
             let pdof = momentum::pdof(v.approach_sideslip, xi);
-            centroids[i] = crush::damage_centroid(v, dmg);
+            centroids[i] = fixed.centroid.unwrap_or_else(|| crush::damage_centroid(v, dmg));
+            // The lever arm's force direction β + ξ_Δ is ξ_Δ itself when
+            // β = 0: then its cosine is 2.7's cos ξ_Δ, bit for bit.
+            let phi = v.approach_sideslip + xi;
+            let phi_trig = trig::sin_cos(phi);
+            cos_xi[i] = if phi.to_bits() == xi.to_bits() {
+                phi_trig.1
+            } else {
+                trig::cos(xi)
+            };
+            levers[i] = damage::lever_arm_from_trig(centroids[i], phi_trig);
             vehicles[i] = SiteVehicle {
                 impact_speed: Some(speeds[i]),
                 delta_v: Some(dv),
                 delta_v_direction: Some(xi),
                 pdof: Some(pdof),
-                force_angle_from_normal: Some(momentum::force_angle_from_normal(dmg.surface_normal(), pdof)),
-                lever_arm: Some(damage::lever_arm(centroids[i], v.approach_sideslip + xi)),
+                force_angle_from_normal: Some(momentum::force_angle_from_normal(fixed.normal, pdof)),
+                lever_arm: Some(levers[i]),
                 peak_force: Some(momentum::peak_force(dv, dmg.stiffness_width(), 1.0, v.mass)),
             };
         }
@@ -285,26 +373,23 @@ impl Kernel {
         for i in 0..2 {
             let v = &case.vehicles[i];
             // None: taken as 0 in 2.6 (the full path warns).
-            let yaw = rec.separation[i].yaw_rate.unwrap_or(0.0);
+            let yaw = sep[i].yaw_rate.unwrap_or(0.0);
             let (u_s, nu_s) = [(u_s1, nu_s1), (u_s2, nu_s2)][i];
-            let (h, xi) = (vehicles[i].lever_arm.unwrap_or(0.0), changes[i].1);
+            let (h, xi) = (levers[i], changes[i].1);
             sep_c += if i == 0 {
                 momentum::centroid_separation_term_from_cos(u_s, cos_11, h, yaw)
             } else {
                 momentum::centroid_separation_term(u_s, nu_s, v.approach_course, xi, h, yaw)
             };
-            approach += momentum::centroid_approach_term(speeds[i], xi, h, v.approach_yaw_rate);
+            approach += momentum::centroid_approach_term_from_cos(speeds[i], cos_xi[i], h, v.approach_yaw_rate);
         }
         let restitution = momentum::restitution_from_trajectories(sep_c, approach)?;
-        rec.site = SiteResult {
-            vehicles,
-            closing_speed: Some(closing),
-            closing_direction: closing_dir,
-            restitution: Some(restitution),
-            separation_speed_at_centroid: Some(sep_c),
-            common_velocity_check: sep_cm.filter(|_| !self.skip.common_velocity_check),
-            momentum_rejected: false,
-        };
+        *closing_speed = Some(closing);
+        *closing_direction = closing_dir;
+        *site_restitution = Some(restitution);
+        *separation_speed_at_centroid = Some(sep_c);
+        *common_velocity_check = sep_cm.filter(|_| !self.skip.common_velocity_check);
+        *momentum_rejected = false;
         Some(Shared {
             own,
             closing_trig,
@@ -405,7 +490,7 @@ struct Crush {
 }
 
 /// The damage branch's happy path (`damage_branch.rs`): 3.2–5.1.
-fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) -> Option<Extras> {
+fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mut Reconstruction) -> Option<Extras> {
     let crash3 = case.mode == Mode::Crash3;
     let factor_mode = crash3 || case.options.oblique == Oblique::Factor;
     let limit = shared.limit;
@@ -435,22 +520,29 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
         return None;
     };
     let damages = [d1, d2];
-    // The branch's own choice of force directions; its warnings are not
-    // kept (a warning never changes a value).
-    let mut silent = super::Notes {
-        show: crate::warning::Show(case.units),
-        list: Vec::new(),
-        messages: false,
-    };
-    let adopted = super::damage_branch::adopted_pdofs(case, site, limit, &mut silent);
+    // The branch's own choice of force directions, without the checks
+    // that only warn (a warning never changes a value).
+    let adopted = super::damage_branch::chosen_pdofs(case, site, limit, [fixed[0].normal, fixed[1].normal]);
     let mut crushes = [Crush {
         energy: 0.0,
         factor: 1.0,
         mean: 0.0,
         force: 0.0,
     }; 2];
+    let mut damage_direction_trig = [(0.0, 1.0); 2];
     for i in 0..2 {
-        (vehicles[i], crushes[i]) = vehicle_crush(case, shared, i, damages[i], adopted[i], factor_mode)?;
+        // Written in place: the copy of a `DamageVehicle` out of the call
+        // cost ≈ 50 instructions a vehicle.
+        (crushes[i], damage_direction_trig[i]) = vehicle_crush(
+            case,
+            shared,
+            &fixed[i],
+            i,
+            damages[i],
+            adopted[i],
+            factor_mode,
+            &mut vehicles[i],
+        )?;
     }
     // ε, R_s, the rebound factor and E* (`equivalent_energy`).
     let total_crush: f64 = crushes.iter().map(|c| c.mean).sum();
@@ -489,13 +581,10 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
     let inverse_mass_sum = dv1 * (1.0 / gamma[0] + 1.0 / (r * gamma[1]));
     // Yaw rates (4.6c) and approach speeds (5.1) (`approach_speeds`).
     let mut approach = [0.0; 2];
-    let mut damage_direction_trig = [(0.0, 1.0); 2];
     for i in 0..2 {
         let v = &case.vehicles[i];
         let o = &mut vehicles[i];
-        let (Some(u_s), Some(xi)) = (separation[i].speed, o.delta_v_direction) else {
-            return None;
-        };
+        let u_s = separation[i].speed?;
         o.delta_v = Some(dvs[i]);
         o.yaw_rate = Some(damage::yaw_rate_from_damage(
             dvs[i],
@@ -504,8 +593,7 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
             v.approach_yaw_rate,
         ));
         // No axial rounding: the courses are outside the axial limit here.
-        // The model error's function (`angle::sin_cos`).
-        damage_direction_trig[i] = crate::angle::sin_cos(xi);
+        // ξ_Δ's (sin, cos) from `vehicle_crush`.
         let (u_o, residual) = damage::approach_speed_from_trig(u_s, shared.own[i], dvs[i], damage_direction_trig[i]);
         o.impact_speed = Some(u_o);
         o.crosswise_residual = Some(residual);
@@ -524,18 +612,23 @@ fn damage(case: &Case, shared: &Shared, skip: Skip, rec: &mut Reconstruction) ->
 }
 
 /// One vehicle's crush, lever arm and γ (`vehicle_crush`, `crush_of`) at
-/// its adopted force direction; `None` where the oblique conversion fails.
+/// its adopted force direction, and (sin, cos) of its ξ_Δ by
+/// `angle::sin_cos` (5.1's, and the model error's), the vehicle's result
+/// written into `out`; `None` where the oblique conversion fails.
+#[allow(clippy::too_many_arguments)]
 fn vehicle_crush(
     case: &Case,
     shared: &Shared,
+    fixed: &Fixed,
     i: usize,
     d: &Damage,
     (pdof, source): (f64, PdofSource),
     factor_mode: bool,
-) -> Option<(DamageVehicle, Crush)> {
+    out: &mut DamageVehicle,
+) -> Option<(Crush, (f64, f64))> {
     let crash3 = case.mode == Mode::Crash3;
     let v = &case.vehicles[i];
-    let normal = d.surface_normal();
+    let normal = fixed.normal;
     let xi_r = momentum::force_angle_from_normal(normal, pdof);
     let stiffness = if crash3 {
         super::damage_branch::crash3_stiffness(d.stiffness)
@@ -543,7 +636,7 @@ fn vehicle_crush(
         d.stiffness
     };
     let (widths, depths) = (d.profile.segment_widths(), d.profile.depths());
-    let part_width: f64 = widths.iter().sum();
+    let sums = fixed.profile.unwrap_or_else(|| ProfileSums::of(d));
     let (e, f, cos, force_cos) = if factor_mode {
         (
             crush::crush_energy(stiffness, &d.profile),
@@ -562,9 +655,9 @@ fn vehicle_crush(
     let (mut energy, mut factored, mut depth_area, mut width, mut force) = (0.0, 0.0, 0.0, 0.0, 0.0);
     energy += e;
     factored += e * f;
-    depth_area += crush::crushed_area(widths, depths) / cos;
-    width += part_width;
-    force += crush::crush_force_from_cos(stiffness, widths, depths, force_cos);
+    depth_area += sums.area / cos;
+    width += sums.width;
+    force += crush::crush_force_from_sums(stiffness, sums.width, sums.mean_measured, force_cos);
     let c = Crush {
         energy,
         factor: if energy > 0.0 { factored / energy } else { 1.0 },
@@ -572,28 +665,59 @@ fn vehicle_crush(
         force,
     };
     let centroid = shared.centroids[i];
-    let h = damage::lever_arm(centroid, pdof - PI);
-    let vehicle = DamageVehicle {
-        pdof: Some(pdof),
-        pdof_source: Some(source),
-        delta_v_direction: Some(wrap(pdof - PI - v.approach_sideslip)),
-        force_angle_estimated: d.pdof.map(|p| momentum::force_angle_from_normal(normal, p)),
-        crush_angle: Some(xi_r),
-        crush_energy: Some(c.energy),
-        oblique_factor: Some(c.factor),
-        energy_equivalent_speed: Some((2.0 * c.energy / v.mass).sqrt()),
-        mean_crush: Some(c.mean),
-        reconstructed_crush: None,
-        crush_centroid: Some(centroid),
-        lever_arm: Some(h),
-        effective_mass_factor: Some(damage::effective_mass_factor(h, v.yaw_radius)),
-        delta_v: None,
-        yaw_rate: None,
-        impact_speed: None,
-        crosswise_residual: None,
-        crush_force: Some(c.force),
+    // The lever arm's angle φ = PDOF − 180° is ξ_Δ itself when β = 0 and
+    // φ needs no wrapping: then its sine and cosine are 5.1's, bit for bit.
+    let phi = pdof - PI;
+    let xi = wrap(phi - v.approach_sideslip);
+    let xi_trig = crate::angle::sin_cos(xi);
+    let phi_trig = if phi.to_bits() == xi.to_bits() {
+        xi_trig
+    } else {
+        trig::sin_cos(phi)
     };
-    Some((vehicle, c))
+    let h = damage::lever_arm_from_trig(centroid, phi_trig);
+    // Field by field (destructured without `..`, so that a field added to
+    // `DamageVehicle` must be set here): a whole `DamageVehicle` built and
+    // assigned is a copy of it.
+    let DamageVehicle {
+        pdof: o_pdof,
+        pdof_source,
+        delta_v_direction,
+        force_angle_estimated,
+        crush_angle,
+        crush_energy,
+        oblique_factor,
+        energy_equivalent_speed,
+        mean_crush,
+        reconstructed_crush,
+        crush_centroid,
+        lever_arm,
+        effective_mass_factor,
+        delta_v,
+        yaw_rate,
+        impact_speed,
+        crosswise_residual,
+        crush_force,
+    } = out;
+    *o_pdof = Some(pdof);
+    *pdof_source = Some(source);
+    *delta_v_direction = Some(xi);
+    *force_angle_estimated = d.pdof.map(|p| momentum::force_angle_from_normal(normal, p));
+    *crush_angle = Some(xi_r);
+    *crush_energy = Some(c.energy);
+    *oblique_factor = Some(c.factor);
+    *energy_equivalent_speed = Some((2.0 * c.energy / v.mass).sqrt());
+    *mean_crush = Some(c.mean);
+    *reconstructed_crush = None;
+    *crush_centroid = Some(centroid);
+    *lever_arm = Some(h);
+    *effective_mass_factor = Some(damage::effective_mass_factor(h, v.yaw_radius));
+    *delta_v = None;
+    *yaw_rate = None;
+    *impact_speed = None;
+    *crosswise_residual = None;
+    *crush_force = Some(c.force);
+    Some((c, xi_trig))
 }
 
 /// 2.2 from the trigonometry of the courses: (U_Δo, ξ_Δo), the direction
