@@ -596,12 +596,61 @@ struct CsvWriter<'p> {
     file: Option<File>,
     /// Written buffers go back here, to be filled again.
     pool: &'p Mutex<Vec<Vec<u8>>>,
+    /// The output's data flushed to the disk while the run goes on.
+    flusher: Flusher,
+}
+
+/// Flushes a file's written data to the disk in the background, every
+/// [`Flusher::EVERY`] bytes, so that the durable end of a run (`sync_all`
+/// before the output is renamed into place) has little left to wait for:
+/// done once at the end, it kept both cores idle for about a tenth of a
+/// million-row run.
+#[derive(Default)]
+struct Flusher {
+    /// Bytes written since the last flush was started.
+    pending: u64,
+    /// The flush in flight.
+    running: Option<std::thread::JoinHandle<io::Result<()>>>,
+}
+
+impl Flusher {
+    /// Start a flush after this many bytes (32 MiB: a few a run, each
+    /// short; the page cache holds far more).
+    const EVERY: u64 = 32 << 20;
+
+    /// `written` more bytes of `file`: start a flush of what is written so
+    /// far when enough is pending and none is running. An error of an
+    /// earlier flush is returned here.
+    fn written(&mut self, file: &File, written: usize) -> io::Result<()> {
+        self.pending += written as u64;
+        if self.pending < Self::EVERY || self.running.as_ref().is_some_and(|h| !h.is_finished()) {
+            return Ok(());
+        }
+        self.wait()?;
+        let file = file.try_clone()?;
+        self.running = Some(std::thread::spawn(move || file.sync_data()));
+        self.pending = 0;
+        Ok(())
+    }
+
+    /// Wait for the flush in flight, with its error.
+    fn wait(&mut self) -> io::Result<()> {
+        match self.running.take() {
+            Some(h) => h
+                .join()
+                .unwrap_or_else(|_| Err(io::Error::other("the flush thread panicked"))),
+            None => Ok(()),
+        }
+    }
 }
 
 impl Writer<CsvSink> for CsvWriter<'_> {
     fn write(&mut self, parts: Vec<CsvSink>) -> io::Result<()> {
         for p in parts {
             self.out.write_all(&p.bytes)?;
+            if let Some(f) = &self.file {
+                self.flusher.written(f, p.bytes.len())?;
+            }
             let mut bytes = p.bytes;
             bytes.clear();
             if let Ok(mut pool) = self.pool.lock() {
@@ -612,6 +661,7 @@ impl Writer<CsvSink> for CsvWriter<'_> {
     }
     fn finish(mut self: Box<Self>) -> io::Result<()> {
         self.out.flush()?;
+        self.flusher.wait()?;
         if let Some(f) = &self.file {
             f.sync_all()?;
         }
@@ -836,6 +886,7 @@ pub fn run_batch(input: impl AsRef<Path>, output: impl AsRef<Path>, options: &Ba
                 out,
                 file,
                 pool: &buffers,
+                flusher: Flusher::default(),
             });
             let bytes_per_row = 8 * names.len();
             let digits = options.digits;
@@ -1007,5 +1058,30 @@ fn parquet_pipeline(
         let layout = writer.layout();
         let new_sink = move || crate::parquet::ColumnSink::new(layout.clone());
         pipeline(engine, source, Box::new(writer), &new_sink, options, pool, progress)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Flusher;
+    use std::io::Write;
+
+    /// A flush starts once `EVERY` bytes are pending, not before, and
+    /// waiting for it gives its result.
+    #[test]
+    fn the_flusher_starts_after_enough_bytes_and_waits_for_its_flush() {
+        let path = std::env::temp_dir().join(format!("crash-batch-flusher-{}", std::process::id()));
+        let mut file = std::fs::File::create(&path).unwrap();
+        file.write_all(b"some bytes\n").unwrap();
+        let mut flusher = Flusher::default();
+        flusher.written(&file, (Flusher::EVERY - 1) as usize).unwrap();
+        assert!(flusher.running.is_none(), "one byte short: no flush yet");
+        flusher.written(&file, 1).unwrap();
+        assert!(flusher.running.is_some(), "enough pending: a flush runs");
+        assert_eq!(flusher.pending, 0);
+        flusher.wait().unwrap();
+        assert!(flusher.running.is_none());
+        drop(file);
+        let _ = std::fs::remove_file(&path);
     }
 }
