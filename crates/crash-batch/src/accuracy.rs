@@ -527,13 +527,13 @@ mod tests {
             let mut case = crate::row::blank_case(crash_core::units::UnitSystem::Metric);
             case.options.rebound_factor = reading;
             let v = &mut case.vehicles[0];
-            v.mass = t.mass;
-            v.front_axle = 1.0;
-            v.rear_axle = 1.6;
-            v.yaw_radius = 1.2;
-            v.length = 4.6;
-            v.width = t.width;
-            v.front_overhang = 0.9;
+            v.body.mass = t.mass;
+            v.body.front_axle = 1.0;
+            v.body.rear_axle = 1.6;
+            v.body.yaw_radius = 1.2;
+            v.body.length = 4.6;
+            v.body.width = t.width;
+            v.body.front_overhang = 0.9;
             v.damage = Some(Damage {
                 face: Face::Front,
                 profile: CrushProfile::new(t.segment_widths.clone(), t.crush.clone()).unwrap(),

@@ -522,13 +522,13 @@ pub fn case<F: Flat>(
         // Field by field, in place: a whole new vehicle would be copied in.
         let b = given.body;
         v.name = name;
-        v.mass = b.mass;
-        v.front_axle = b.front_axle;
-        v.rear_axle = b.rear_axle;
-        v.yaw_radius = b.yaw_radius;
-        v.length = b.length;
-        v.width = b.width;
-        v.front_overhang = b.front_overhang;
+        v.body.mass = b.mass;
+        v.body.front_axle = b.front_axle;
+        v.body.rear_axle = b.rear_axle;
+        v.body.yaw_radius = b.yaw_radius;
+        v.body.length = b.length;
+        v.body.width = b.width;
+        v.body.front_overhang = b.front_overhang;
         v.approach_course = course;
         v.approach_sideslip = given.sideslip;
         v.approach_yaw_rate = 0.0;

@@ -182,7 +182,7 @@ fn outline_is_required_with_damage_only() {
     let text = format!("{}{}", &no_damage[..cut], &no_damage[end..]);
     let c = ok(&text);
     assert!(c.vehicles[0].damage.is_none());
-    assert!(c.vehicles[0].length.abs() < 1e-300);
+    assert!(c.vehicles[0].body.length.abs() < 1e-300);
 }
 
 #[test]

@@ -20,13 +20,13 @@ fn numbers(case: &Case) -> Vec<f64> {
     out.extend(o.restitution);
     for v in &case.vehicles {
         out.extend([
-            v.mass,
-            v.front_axle,
-            v.rear_axle,
-            v.yaw_radius,
-            v.length,
-            v.width,
-            v.front_overhang,
+            v.body.mass,
+            v.body.front_axle,
+            v.body.rear_axle,
+            v.body.yaw_radius,
+            v.body.length,
+            v.body.width,
+            v.body.front_overhang,
             v.approach_course,
             v.approach_sideslip,
             v.approach_yaw_rate,

@@ -642,12 +642,12 @@ fn a_barrier_needs_only_a_name() {
     assert!(w.fixed && !w.stopped);
     assert_eq!(w.name, "Wall");
     for x in [
-        w.mass,
-        w.front_axle,
-        w.rear_axle,
-        w.yaw_radius,
-        w.length,
-        w.width,
+        w.body.mass,
+        w.body.front_axle,
+        w.body.rear_axle,
+        w.body.yaw_radius,
+        w.body.length,
+        w.body.width,
         w.approach_course,
     ] {
         assert_relative_eq!(x, 0.0);
@@ -656,7 +656,7 @@ fn a_barrier_needs_only_a_name() {
     // Its face direction and size may be given.
     let c = ok(&format!("{BARRIER}approach_course = 180\nwidth = 10\n"));
     assert_relative_eq!(c.vehicles[1].approach_course, 180.0 * DEGREE, max_relative = 1e-15);
-    assert_relative_eq!(c.vehicles[1].width, 10.0);
+    assert_relative_eq!(c.vehicles[1].body.width, 10.0);
     // barrier = false is an ordinary vehicle, with its required keys.
     let errors = field_errors(&BARRIER.replace("barrier = true", "barrier = false"));
     assert!(errors.iter().any(|e| e.path == "vehicle[2].front_axle"));

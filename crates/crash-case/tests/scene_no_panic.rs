@@ -163,7 +163,7 @@ fn check(text: &str) {
     match parse_case(text, Format::Toml) {
         Ok(case) => {
             for v in &case.vehicles {
-                let mut numbers = vec![v.approach_course, v.approach_sideslip, v.mass, v.yaw_radius];
+                let mut numbers = vec![v.approach_course, v.approach_sideslip, v.body.mass, v.body.yaw_radius];
                 numbers.extend(v.separation_course);
                 if let Some(t) = &v.trajectory {
                     numbers.extend([t.spin_angle, t.spin_distance, t.final_distance, t.friction, t.braking]);

@@ -14,11 +14,11 @@ fn template_parses_to_the_intersection_case() {
     let c = ok(TEMPLATE);
     let [v1, v2] = &c.vehicles;
     assert_eq!((v1.name.as_str(), v2.name.as_str()), ("Sedan", "SUV"));
-    assert_relative_eq!(v1.mass, 3000.0 * POUND_MASS, max_relative = 1e-12);
-    assert_relative_eq!(v2.mass, 3800.0 * POUND_MASS, max_relative = 1e-12);
+    assert_relative_eq!(v1.body.mass, 3000.0 * POUND_MASS, max_relative = 1e-12);
+    assert_relative_eq!(v2.body.mass, 3800.0 * POUND_MASS, max_relative = 1e-12);
     assert_relative_eq!(v1.approach_course, 0.0);
     assert_relative_eq!(v2.approach_course, -90.0 * DEGREE, max_relative = 1e-12);
-    assert_relative_eq!(v2.yaw_radius, 56.0 * INCH, max_relative = 1e-12);
+    assert_relative_eq!(v2.body.yaw_radius, 56.0 * INCH, max_relative = 1e-12);
     // Both vehicles spin during the run-out and carry damage.
     for v in [v1, v2] {
         let t = v.trajectory.as_ref().expect("trajectory");
@@ -44,9 +44,9 @@ fn template_dimensions_are_plausible() {
     // front A 150–600 lb/in, B 30–300 lb/in².
     let c = ok(TEMPLATE);
     for v in &c.vehicles {
-        let ratio = v.yaw_radius / (v.front_axle * v.rear_axle).sqrt();
+        let ratio = v.body.yaw_radius / (v.body.front_axle * v.body.rear_axle).sqrt();
         assert!((0.9..=1.3).contains(&ratio), "{ratio}");
-        let lb = v.mass / POUND_MASS;
+        let lb = v.body.mass / POUND_MASS;
         assert!((1500.0..=7000.0).contains(&lb));
         let d = v.damage.as_ref().unwrap();
         assert!(d.crush().iter().all(|c| *c <= 30.0 * INCH));

@@ -163,7 +163,7 @@ fn weight_with_units_is_a_mass() {
             normal(1496.854821, 22.6796185, 0.0, f64::INFINITY),
             1e-9,
         );
-        assert_relative_eq!(c.vehicles[0].mass, 1496.854821, max_relative = 1e-9);
+        assert_relative_eq!(c.vehicles[0].body.mass, 1496.854821, max_relative = 1e-9);
     }
 }
 

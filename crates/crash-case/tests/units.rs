@@ -28,10 +28,10 @@ fn us_case_values_in_si() {
     let c = ok(US_CASE);
     assert_eq!(c.mode, Mode::Crash3);
     let [v1, v2] = &c.vehicles;
-    assert_relative_eq!(v1.mass, 1360.77711, max_relative = 1e-12);
+    assert_relative_eq!(v1.body.mass, 1360.77711, max_relative = 1e-12);
     // k = √(I/M) = √(2108.2969 / 1360.77711) = 1.244 72 m.
     assert_relative_eq!(
-        v1.yaw_radius,
+        v1.body.yaw_radius,
         (2_108.296_909_655_327_6_f64 / 1360.77711).sqrt(),
         max_relative = 1e-12
     );
@@ -109,8 +109,8 @@ fn metric_bare_numbers_use_metric_units() {
     let c = ok(&template_with("units = \"us\"        #", "units = \"metric\"    #")
         .replace("weight = \"3800 lb\"", "weight = 1723.651006"));
     // weight = 3000 now means 3000 kg, front_axle = 42 means 42 m.
-    assert_relative_eq!(c.vehicles[0].mass, 3000.0);
-    assert_relative_eq!(c.vehicles[0].front_axle, 42.0);
+    assert_relative_eq!(c.vehicles[0].body.mass, 3000.0);
+    assert_relative_eq!(c.vehicles[0].body.front_axle, 42.0);
 }
 
 #[test]

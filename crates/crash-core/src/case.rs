@@ -602,20 +602,9 @@ impl DamagePart {
 pub struct Vehicle {
     /// A name for the report ("car", "Ford Taurus"); not used by the physics.
     pub name: String,
-    /// M (kg).
-    pub mass: f64,
-    /// a, mass centre to front axle (m).
-    pub front_axle: f64,
-    /// b, mass centre to rear axle (m).
-    pub rear_axle: f64,
-    /// k, yaw radius of gyration (m).
-    pub yaw_radius: f64,
-    /// Overall length (m).
-    pub length: f64,
-    /// Overall width (m).
-    pub width: f64,
-    /// Front axle to front face (m).
-    pub front_overhang: f64,
+    /// Mass and dimensions (written flat in the JSON: `mass`, `front_axle`, …).
+    #[serde(flatten)]
+    pub body: Body,
     /// ν_o, course at impact (rad).
     pub approach_course: f64,
     /// β_o, sideslip at impact (rad).
@@ -644,12 +633,12 @@ pub struct Vehicle {
 impl Vehicle {
     /// Mass centre to front face (m): a + front overhang.
     pub fn front_face_x(&self) -> f64 {
-        self.front_axle + self.front_overhang
+        self.body.front_axle + self.body.front_overhang
     }
 
     /// Mass centre to rear face (m, negative): −(length − a − overhang).
     pub fn rear_face_x(&self) -> f64 {
-        self.front_face_x() - self.length
+        self.front_face_x() - self.body.length
     }
 }
 
@@ -796,13 +785,7 @@ impl Vehicle {
     pub fn new(name: impl Into<String>, body: Body, approach_course: f64) -> Vehicle {
         Vehicle {
             name: name.into(),
-            mass: body.mass,
-            front_axle: body.front_axle,
-            rear_axle: body.rear_axle,
-            yaw_radius: body.yaw_radius,
-            length: body.length,
-            width: body.width,
-            front_overhang: body.front_overhang,
+            body,
             approach_course,
             approach_sideslip: 0.0,
             approach_yaw_rate: 0.0,

@@ -375,7 +375,7 @@ pub fn face_to_body(vehicle: &Vehicle, face: Face, offset: f64, (u, c): (f64, f6
     let x_front = vehicle.front_face_x();
     let x_rear = vehicle.rear_face_x();
     let x_mid = 0.5 * (x_front + x_rear);
-    let half_width = 0.5 * vehicle.width;
+    let half_width = 0.5 * vehicle.body.width;
     match face {
         Face::Front => (x_front - c, offset + u),
         Face::Right => (x_mid + offset - u, half_width - c),

@@ -546,7 +546,7 @@ fn surplus(case: &Case, rec: &Reconstruction, k: usize, r: &Recorder) -> Option<
         (rec.separation[1].speed?, rec.separation[1].course?),
     ];
     let courses = [v1.approach_course, v2.approach_course];
-    let masses = [v1.mass, v2.mass];
+    let masses = [v1.body.mass, v2.body.mass];
     let (other_speed, residual) = crate::momentum::impact_speed_with_known(sep, courses, masses, k, known_speed);
     let m = 1 - k;
     let options = &case.options.agreement;

@@ -209,7 +209,7 @@
 //! which checks them all.
 //!
 //! ```
-//! use crash_core::case::{Case, CrushProfile, Damage, Face, Mode, Options, Stiffness, Vehicle};
+//! use crash_core::case::{Body, Case, CrushProfile, Damage, Face, Mode, Options, Stiffness, Vehicle};
 //! use crash_core::reconstruct::reconstruct;
 //! use crash_core::stiffness::us;
 //! use crash_core::units::{DEGREE, INCH, MPH, POUND_MASS};
@@ -218,13 +218,15 @@
 //! fn vehicle(name: &str, weight_lb: f64, course_deg: f64) -> Vehicle {
 //!     Vehicle {
 //!         name: name.into(),
-//!         mass: weight_lb * POUND_MASS,
-//!         front_axle: 42.0 * INCH,
-//!         rear_axle: 60.0 * INCH,
-//!         yaw_radius: 48.0 * INCH,
-//!         length: 180.0 * INCH,
-//!         width: 70.0 * INCH,
-//!         front_overhang: 38.0 * INCH,
+//!         body: Body {
+//!             mass: weight_lb * POUND_MASS,
+//!             front_axle: 42.0 * INCH,
+//!             rear_axle: 60.0 * INCH,
+//!             yaw_radius: 48.0 * INCH,
+//!             length: 180.0 * INCH,
+//!             width: 70.0 * INCH,
+//!             front_overhang: 38.0 * INCH,
+//!         },
 //!         approach_course: course_deg * DEGREE,
 //!         approach_sideslip: 0.0,
 //!         approach_yaw_rate: 0.0,
@@ -264,7 +266,7 @@
 //! // along −110° (from 70° on its right side; −P on vehicle 2, from −20°
 //! // on its front), |P| = M1 M2 / (M1 + M2) × 36 mph, so that
 //! // ΔV1 = 36 × 4200/7200 = 21 mph and ΔV2 = 36 × 3000/7200 = 15 mph.
-//! let (m1, m2) = (v1.mass, v2.mass);
+//! let (m1, m2) = (v1.body.mass, v2.body.mass);
 //! let p = m1 * m2 / (m1 + m2) * 36.0 * MPH;
 //! let (px, py) = (p * (-110.0 * DEGREE).cos(), p * (-110.0 * DEGREE).sin());
 //! let after1 = (u1 + px / m1, py / m1);

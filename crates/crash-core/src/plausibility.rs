@@ -39,22 +39,22 @@ pub(crate) fn inputs(case: &Case, notes: &mut Notes) {
             continue; // a fixed object has no mass or geometry to check
         }
         let n = i + 1;
-        if !(MASS_RANGE.0..=MASS_RANGE.1).contains(&v.mass) {
+        if !(MASS_RANGE.0..=MASS_RANGE.1).contains(&v.body.mass) {
             warn(notes, || {
                 format!(
                     "vehicle {n}: a mass of {:.0} kg ({:.0} lb) is outside 1,000–80,000 lb",
-                    v.mass,
-                    v.mass / POUND_MASS
+                    v.body.mass,
+                    v.body.mass / POUND_MASS
                 )
             });
         }
-        let geometric = (v.front_axle * v.rear_axle).sqrt();
-        let ratio = v.yaw_radius / geometric;
+        let geometric = (v.body.front_axle * v.body.rear_axle).sqrt();
+        let ratio = v.body.yaw_radius / geometric;
         if !(YAW_RADIUS_RANGE.0..=YAW_RADIUS_RANGE.1).contains(&ratio) {
             warn(notes, || {
                 format!(
                     "vehicle {n}: the yaw radius {} is {ratio:.2} × √(ab); vehicles have about 0.9–1.3",
-                    show.length(v.yaw_radius)
+                    show.length(v.body.yaw_radius)
                 )
             });
         }
@@ -85,11 +85,11 @@ pub(crate) fn inputs(case: &Case, notes: &mut Notes) {
                 });
             }
             let face = if matches!(d.face, Face::Front | Face::Rear) {
-                v.width
+                v.body.width
             } else {
-                v.length
+                v.body.length
             };
-            if d.scrape > v.length.max(face) {
+            if d.scrape > v.body.length.max(face) {
                 warn(notes, || {
                     format!(
                         "vehicle {n}: a scrape of {} is longer than the vehicle",

@@ -195,10 +195,10 @@ impl Target {
             v.and_then(|v| v.recorder.as_ref())
         }
         match *self {
-            Mass(_) => v.map(|v| v.mass),
-            FrontAxle(_) => v.map(|v| v.front_axle),
-            RearAxle(_) => v.map(|v| v.rear_axle),
-            YawRadius(_) => v.map(|v| v.yaw_radius),
+            Mass(_) => v.map(|v| v.body.mass),
+            FrontAxle(_) => v.map(|v| v.body.front_axle),
+            RearAxle(_) => v.map(|v| v.body.rear_axle),
+            YawRadius(_) => v.map(|v| v.body.yaw_radius),
             ApproachCourse(_) => v.map(|v| v.approach_course),
             ApproachSideslip(_) => v.map(|v| v.approach_sideslip),
             ApproachYawRate(_) => v.map(|v| v.approach_yaw_rate),
@@ -237,10 +237,10 @@ impl Target {
             case.vehicles[i].damage.as_mut()
         }
         let slot: Option<&mut f64> = match *self {
-            Mass(i) => Some(&mut case.vehicles[i].mass),
-            FrontAxle(i) => Some(&mut case.vehicles[i].front_axle),
-            RearAxle(i) => Some(&mut case.vehicles[i].rear_axle),
-            YawRadius(i) => Some(&mut case.vehicles[i].yaw_radius),
+            Mass(i) => Some(&mut case.vehicles[i].body.mass),
+            FrontAxle(i) => Some(&mut case.vehicles[i].body.front_axle),
+            RearAxle(i) => Some(&mut case.vehicles[i].body.rear_axle),
+            YawRadius(i) => Some(&mut case.vehicles[i].body.yaw_radius),
             ApproachCourse(i) => Some(&mut case.vehicles[i].approach_course),
             ApproachSideslip(i) => Some(&mut case.vehicles[i].approach_sideslip),
             ApproachYawRate(i) => Some(&mut case.vehicles[i].approach_yaw_rate),

@@ -165,9 +165,9 @@ fn a_fixed_object_is_not_checked_as_a_vehicle() {
     v1.separation_course = Some(180.0 * DEGREE);
     let mut pier = vehicle(0.0, 0.0);
     pier.fixed = true;
-    pier.front_axle = 0.0;
-    pier.rear_axle = 0.0;
-    pier.yaw_radius = 0.0;
+    pier.body.front_axle = 0.0;
+    pier.body.rear_axle = 0.0;
+    pier.body.yaw_radius = 0.0;
     let r = reconstruct(&case(v1, pier));
     assert_eq!(codes(&r), vec!["fixed_object"], "{:?}", r.warnings);
 }

@@ -93,7 +93,7 @@ fn momentum_is_conserved_in_both_branches() {
     // ΔV1·M1 = ΔV2·M2 (4.6b and 2.3).
     let c = intersection(Mode::Revised);
     let r = reconstruct(&c);
-    let (m1, m2) = (c.vehicles[0].mass, c.vehicles[1].mass);
+    let (m1, m2) = (c.vehicles[0].body.mass, c.vehicles[1].body.mass);
     let (v, d) = (&r.site.vehicles, &r.damage.vehicles);
     assert_relative_eq!(
         v[0].delta_v.unwrap() * m1,
@@ -215,7 +215,7 @@ fn rear_impact_speeds_from_damage_by_hand() {
     let c = rear_impact(0.0, 180.0);
     let r = reconstruct(&c);
     let v = &r.damage.vehicles;
-    let (m1, m2) = (c.vehicles[0].mass, c.vehicles[1].mass);
+    let (m1, m2) = (c.vehicles[0].body.mass, c.vehicles[1].body.mass);
     // Vehicle 1 front: C = 9,10,11,11,10,9 in, w = 12 in, A 302, B 47, G 970 (B/6 = 7.8333):
     //   (9,10): 970 + 151·19 + 7.8333·271 = 5961.83;  (10,11): 970 + 151·21 + 7.8333·331 = 6733.83
     //   (11,11): 970 + 151·22 + 7.8333·363 = 7135.50; then 6733.83 and 5961.83 again.
@@ -259,7 +259,7 @@ proptest! {
         let nu2 = nu1 + if side { gap } else { -gap };
         let mut v1 = vehicle("1", w1, nu1);
         let mut v2 = vehicle("2", w2, nu2);
-        let (m1, m2) = (v1.mass, v2.mass);
+        let (m1, m2) = (v1.body.mass, v2.body.mass);
         let (u1, u2) = (u1 * MPH, u2 * MPH);
         let phi = impulse_dir * DEGREE;
         // An impulse of up to the reduced mass times the larger speed.
@@ -300,7 +300,7 @@ proptest! {
         let v = &r.damage.vehicles;
         if let (Some(e1), Some(dv1), Some(dv2)) = (v[0].crush_energy, v[0].delta_v, v[1].delta_v) {
             prop_assert!(e1 >= 0.0);
-            let (m1, m2) = (rc.vehicles[0].mass, rc.vehicles[1].mass);
+            let (m1, m2) = (rc.vehicles[0].body.mass, rc.vehicles[1].body.mass);
             prop_assert!((dv1 * m1 - dv2 * m2).abs() < 1e-9 * dv1 * m1);
             prop_assert!(r.damage.scraping_factor.unwrap() >= 1.0);
         } else {

@@ -302,7 +302,7 @@ fn corner_damage_is_the_sum_of_its_parts() {
 fn implausible_inputs_and_results_are_flagged() {
     // Review findings: a yaw radius of 1 cm and a G far from A²/2B passed silently.
     let mut v1 = vehicle(3000.0, 0.0);
-    v1.yaw_radius = 0.01;
+    v1.body.yaw_radius = 0.01;
     let mut d = damage(Face::Front, &[8.0, 8.0], steel());
     d.stiffness.G *= 100.0;
     v1.damage = Some(d);

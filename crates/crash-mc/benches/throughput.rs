@@ -159,9 +159,9 @@ fn sampled_runouts(n: usize) -> Vec<(crash_core::case::Trajectory, f64, f64, f64
     for _ in 0..n {
         plan.inputs.sample_into(&mut rng, &mut work);
         for v in &work.vehicles {
-            let lever = crash_core::spin::lever_arm(work.options.lever_arm, v.front_axle, v.rear_axle);
+            let lever = crash_core::spin::lever_arm(work.options.lever_arm, v.body.front_axle, v.body.rear_axle);
             let t = v.trajectory.clone().expect("both vehicles have a run-out");
-            out.push((t, v.yaw_radius, lever, work.options.rho_cap));
+            out.push((t, v.body.yaw_radius, lever, work.options.rho_cap));
         }
     }
     out

@@ -135,7 +135,7 @@ impl Write {
     fn set(self, case: &mut Case, value: f64) {
         let v = &mut case.vehicles;
         let slot = match self {
-            Write::Mass(i) => Some(&mut v[i].mass),
+            Write::Mass(i) => Some(&mut v[i].body.mass),
             Write::SeparationCourse(i) => v[i].separation_course.as_mut(),
             Write::SpinAngle(i) => v[i].trajectory.as_mut().map(|t| &mut t.spin_angle),
             Write::SpinDistance(i) => v[i].trajectory.as_mut().map(|t| &mut t.spin_distance),

@@ -64,7 +64,7 @@ fn derivatives_match_independent_finite_differences() {
     let h = 0.01;
     let at = |dm: f64| {
         let mut c = case.clone();
-        c.vehicles[0].mass += dm;
+        c.vehicles[0].body.mass += dm;
         reconstruct(&c).damage.vehicles[0].delta_v.unwrap()
     };
     let d = (at(h) - at(-h)) / (2.0 * h) * POUND_MASS / MPH;

@@ -427,11 +427,13 @@ impl Report<'_> {
             both("length × width", &|v| {
                 format!(
                     "{} × {}",
-                    self.val(v.length, Dimension::Length),
-                    self.val(v.width, Dimension::Length)
+                    self.val(v.body.length, Dimension::Length),
+                    self.val(v.body.width, Dimension::Length)
                 )
             }),
-            both("front overhang", &|v| self.val(v.front_overhang, Dimension::Length)),
+            both("front overhang", &|v| {
+                self.val(v.body.front_overhang, Dimension::Length)
+            }),
         ];
         let rows = [
             vehicle(case, o),

@@ -56,12 +56,12 @@ pub(crate) fn vehicle(case: &Case, o: Out) -> Vec<Row> {
             if x.fixed {
                 FIXED_OBJECT.into()
             } else {
-                val(o, x.mass, Mass)
+                val(o, x.body.mass, Mass)
             }
         }),
-        row(input::FRONT_AXLE, "", case, |x| geometry(x, x.front_axle)),
-        row(input::REAR_AXLE, "", case, |x| geometry(x, x.rear_axle)),
-        row(input::YAW_RADIUS, "", case, |x| geometry(x, x.yaw_radius)),
+        row(input::FRONT_AXLE, "", case, |x| geometry(x, x.body.front_axle)),
+        row(input::REAR_AXLE, "", case, |x| geometry(x, x.body.rear_axle)),
+        row(input::YAW_RADIUS, "", case, |x| geometry(x, x.body.yaw_radius)),
     ]
 }
 

@@ -84,7 +84,13 @@ fn check_rounding(page: &mut cdp::Page, tables: &str) {
 #[test]
 fn a_user_works_a_case_through_the_page() {
     let Some(bin) = chromium() else { return };
-    let server = Server::bind("127.0.0.1:0".parse().unwrap(), ServeOptions::default()).expect("bind");
+    // Room for a run long enough to be cancelled (below): 200 000 samples,
+    // the default limit, can end before the cancel arrives.
+    let options = ServeOptions {
+        max_samples: 20_000_000,
+        ..ServeOptions::default()
+    };
+    let server = Server::bind("127.0.0.1:0".parse().unwrap(), options).expect("bind");
     let addr = server.local_addr();
     std::thread::spawn(move || server.run());
     let shots = screenshots();
@@ -220,11 +226,12 @@ fn a_user_works_a_case_through_the_page() {
         .contains("2000 samples"));
     check_rounding(&mut page, "#mc-outputs td");
 
-    // A long one, followed and cancelled.
-    page.type_into("document.querySelector('#samples')", "200000");
+    // A long one (seconds even at millions of samples a second), followed
+    // and cancelled.
+    page.type_into("document.querySelector('#samples')", "20000000");
     page.click("document.querySelector('#mc')");
     page.wait(
-        "!document.querySelector('#cancel').disabled && / of 200000 samples/.test(document.querySelector('#extra').innerText)",
+        "!document.querySelector('#cancel').disabled && / of 20000000 samples/.test(document.querySelector('#extra').innerText)",
         "the Monte Carlo progress",
     );
     page.screenshot(&shots.join("mc-running.png"));

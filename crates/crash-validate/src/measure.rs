@@ -26,7 +26,7 @@
 use crate::generate::{TrueVehicle, Truth};
 use crate::population::{face_line, normal, stiffness_of};
 use crash_core::agreement::AgreementOptions;
-use crash_core::case::{Case, CrushProfile, Damage, Mode, Options, Stiffness, StiffnessSource, Vehicle};
+use crash_core::case::{Body, Case, CrushProfile, Damage, Mode, Options, Stiffness, StiffnessSource, Vehicle};
 use crash_core::uncertain::{Distribution, Target, Uncertain};
 use crash_core::units::{Dimension, LengthKind, UnitSystem, DEGREE};
 use rand_core::Rng;
@@ -106,10 +106,10 @@ pub fn measure<R: Rng + ?Sized>(truth: &Truth, e: &Errors, rng: &mut R) -> Measu
 }
 
 fn vehicle(t: &TrueVehicle, name: &str, mass: f64, damage: Damage) -> Vehicle {
+    let body = Body { mass, ..t.body };
     Vehicle {
-        mass,
         damage: Some(damage),
-        ..Vehicle::new(name, t.body, t.approach_course)
+        ..Vehicle::new(name, body, t.approach_course)
     }
 }
 

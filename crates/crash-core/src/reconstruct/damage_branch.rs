@@ -467,11 +467,11 @@ fn vehicle_crush(
     let centroid = o.crush_centroid.expect("set for every damaged vehicle");
     let h = damage::lever_arm(centroid, pdof - PI);
     o.lever_arm = Some(h);
-    o.effective_mass_factor = Some(damage::effective_mass_factor(h, v.yaw_radius));
+    o.effective_mass_factor = Some(damage::effective_mass_factor(h, v.body.yaw_radius));
     let c = c?;
     o.crush_energy = Some(c.energy);
     o.oblique_factor = Some(c.factor);
-    o.energy_equivalent_speed = Some((2.0 * c.energy / v.mass).sqrt());
+    o.energy_equivalent_speed = Some((2.0 * c.energy / v.body.mass).sqrt());
     o.mean_crush = Some(c.mean);
     o.crush_force = Some(c.force);
     Some(c)
@@ -559,7 +559,7 @@ fn delta_vs(case: &Case, eps: f64, e_star: f64, rec: &mut DamageResult) -> [f64;
     let (dvs, inverse_mass_sum) = match fixed {
         Some(j) => {
             let i = 1 - j;
-            let m = case.vehicles[i].mass;
+            let m = case.vehicles[i].body.mass;
             let dv = damage::delta_v_from_energy(e_star, m, f64::INFINITY, [gamma[i], 1.0]);
             let mut dvs = [0.0; 2];
             dvs[i] = dv;
@@ -567,8 +567,8 @@ fn delta_vs(case: &Case, eps: f64, e_star: f64, rec: &mut DamageResult) -> [f64;
         }
         None => {
             let [v1, v2] = &case.vehicles;
-            let r = v2.mass / v1.mass;
-            let dv1 = damage::delta_v_from_energy(e_star, v1.mass, r, gamma);
+            let r = v2.body.mass / v1.body.mass;
+            let dv1 = damage::delta_v_from_energy(e_star, v1.body.mass, r, gamma);
             ([dv1, dv1 / r], dv1 * (1.0 / gamma[0] + 1.0 / (r * gamma[1])))
         }
     };
@@ -597,7 +597,12 @@ fn approach_speeds(
         // Stuck together, the two cannot turn at their own rates (4.6c is for
         // each vehicle free after the impact): left out.
         o.yaw_rate = (!case.together).then(|| {
-            damage::yaw_rate_from_damage(dvs[i], o.lever_arm.unwrap_or(0.0), v.yaw_radius, v.approach_yaw_rate)
+            damage::yaw_rate_from_damage(
+                dvs[i],
+                o.lever_arm.unwrap_or(0.0),
+                v.body.yaw_radius,
+                v.approach_yaw_rate,
+            )
         });
         let (Some(u_s), Some(nu_s), Some(xi)) = (separation[i].speed, separation[i].course, o.delta_v_direction) else {
             continue;

@@ -303,7 +303,7 @@ impl Kernel {
             return None;
         };
         let (c1, c2) = (v1.approach_course, v2.approach_course);
-        let r = v2.mass / v1.mass;
+        let r = v2.body.mass / v1.body.mass;
         let (d, closing_trig) = match self.courses {
             Some(fixed) => fixed,
             None => {
@@ -354,7 +354,7 @@ impl Kernel {
                 pdof: Some(pdof),
                 force_angle_from_normal: Some(momentum::force_angle_from_normal(fixed.normal, pdof)),
                 lever_arm: Some(levers[i]),
-                peak_force: Some(momentum::peak_force(dv, dmg.stiffness_width(), 1.0, v.mass)),
+                peak_force: Some(momentum::peak_force(dv, dmg.stiffness_width(), 1.0, v.body.mass)),
             };
         }
         let (closing, closing_dir) = closing_velocity(u_o1, u_o2, closing_trig, self.skip);
@@ -424,10 +424,10 @@ fn axial(case: &Case) -> bool {
 fn runout(case: &Case, i: usize) -> Option<spin::Runout> {
     let v = &case.vehicles[i];
     let t = v.trajectory.as_ref()?;
-    let lever = spin::lever_arm(case.options.lever_arm, v.front_axle, v.rear_axle);
+    let lever = spin::lever_arm(case.options.lever_arm, v.body.front_axle, v.body.rear_axle);
     match case.mode {
-        Mode::Revised => spin::solve_revised(t, v.yaw_radius, lever, case.options.rho_cap),
-        Mode::Crash3 => spin::solve_crash3(t, v.yaw_radius, lever),
+        Mode::Revised => spin::solve_revised(t, v.body.yaw_radius, lever, case.options.rho_cap),
+        Mode::Crash3 => spin::solve_crash3(t, v.body.yaw_radius, lever),
     }
     .ok()
 }
@@ -445,8 +445,8 @@ pub fn runouts_x2(cases: [&Case; 2]) -> Option<[[Option<spin::Runout>; 2]; 2]> {
         let t = v.trajectory.as_ref().filter(|_| case.mode == Mode::Revised)?;
         Some(spin::RevisedRunout {
             trajectory: t,
-            yaw_radius: v.yaw_radius,
-            lever: spin::lever_arm(case.options.lever_arm, v.front_axle, v.rear_axle),
+            yaw_radius: v.body.yaw_radius,
+            lever: spin::lever_arm(case.options.lever_arm, v.body.front_axle, v.body.rear_axle),
             rho_cap: case.options.rho_cap,
         })
     }
@@ -575,8 +575,8 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
     // ΔV (4.6a,b) and the centroid speeds (4.6d, 4.3a) (`delta_vs`).
     let [v1, v2] = &case.vehicles;
     let gamma = [0, 1].map(|i| vehicles[i].effective_mass_factor.unwrap_or(1.0));
-    let r = v2.mass / v1.mass;
-    let dv1 = damage::delta_v_from_energy(e_star, v1.mass, r, gamma);
+    let r = v2.body.mass / v1.body.mass;
+    let dv1 = damage::delta_v_from_energy(e_star, v1.body.mass, r, gamma);
     let dvs = [dv1, dv1 / r];
     let inverse_mass_sum = dv1 * (1.0 / gamma[0] + 1.0 / (r * gamma[1]));
     // Yaw rates (4.6c) and approach speeds (5.1) (`approach_speeds`).
@@ -589,7 +589,7 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
         o.yaw_rate = Some(damage::yaw_rate_from_damage(
             dvs[i],
             o.lever_arm.unwrap_or(0.0),
-            v.yaw_radius,
+            v.body.yaw_radius,
             v.approach_yaw_rate,
         ));
         // No axial rounding: the courses are outside the axial limit here.
@@ -706,12 +706,12 @@ fn vehicle_crush(
     *crush_angle = Some(xi_r);
     *crush_energy = Some(c.energy);
     *oblique_factor = Some(c.factor);
-    *energy_equivalent_speed = Some((2.0 * c.energy / v.mass).sqrt());
+    *energy_equivalent_speed = Some((2.0 * c.energy / v.body.mass).sqrt());
     *mean_crush = Some(c.mean);
     *reconstructed_crush = None;
     *crush_centroid = Some(centroid);
     *lever_arm = Some(h);
-    *effective_mass_factor = Some(damage::effective_mass_factor(h, v.yaw_radius));
+    *effective_mass_factor = Some(damage::effective_mass_factor(h, v.body.yaw_radius));
     *delta_v = None;
     *yaw_rate = None;
     *impact_speed = None;

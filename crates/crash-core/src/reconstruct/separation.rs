@@ -28,8 +28,8 @@ fn vehicle(case: &Case, i: usize, out: &mut Separation, notes: &mut Notes) {
     if case.together {
         return; // one combined run-out: see `together`
     }
-    let lever = spin::lever_arm(case.options.lever_arm, v.front_axle, v.rear_axle);
-    runout(case, i, v.yaw_radius, lever, out, notes);
+    let lever = spin::lever_arm(case.options.lever_arm, v.body.front_axle, v.body.rear_axle);
+    runout(case, i, v.body.yaw_radius, lever, out, notes);
 }
 
 /// Solve vehicle i's trajectory with the given yaw radius and lever arm.
@@ -115,7 +115,7 @@ fn runout(case: &Case, i: usize, yaw_radius: f64, lever: f64, out: &mut Separati
 /// combination of the two vehicles, an approximation stated in a warning.
 fn together(case: &Case, out: &mut [Separation; 2], notes: &mut Notes) {
     let [v1, v2] = &case.vehicles;
-    let m = v1.mass + v2.mass;
+    let m = v1.body.mass + v2.body.mass;
     let placed = |i: usize| {
         let v = &case.vehicles[i];
         super::located_centroid(case, i).map(|(x, y)| {
@@ -132,10 +132,12 @@ fn together(case: &Case, out: &mut [Separation; 2], notes: &mut Notes) {
         _ => None,
     };
     let d = offset.map(|(x, y)| x.hypot(y)).unwrap_or(0.0);
-    let (d1, d2) = (d * v2.mass / m, d * v1.mass / m);
-    let k2 = (v1.mass * (v1.yaw_radius.powi(2) + d1 * d1) + v2.mass * (v2.yaw_radius.powi(2) + d2 * d2)) / m;
-    let lever = (v1.mass * spin::lever_arm(case.options.lever_arm, v1.front_axle, v1.rear_axle)
-        + v2.mass * spin::lever_arm(case.options.lever_arm, v2.front_axle, v2.rear_axle))
+    let (d1, d2) = (d * v2.body.mass / m, d * v1.body.mass / m);
+    let k2 = (v1.body.mass * (v1.body.yaw_radius.powi(2) + d1 * d1)
+        + v2.body.mass * (v2.body.yaw_radius.powi(2) + d2 * d2))
+        / m;
+    let lever = (v1.body.mass * spin::lever_arm(case.options.lever_arm, v1.body.front_axle, v1.body.rear_axle)
+        + v2.body.mass * spin::lever_arm(case.options.lever_arm, v2.body.front_axle, v2.body.rear_axle))
         / m;
     notes.warn(
         Code::CombinedRunout,

@@ -45,7 +45,7 @@ fn known_solution(
     };
     let a = 1 - k;
     let courses = [v1.approach_course, v2.approach_course];
-    let (along, across) = momentum::impact_speed_with_known(separation, courses, [v1.mass, v2.mass], k, u_k);
+    let (along, across) = momentum::impact_speed_with_known(separation, courses, [v1.body.mass, v2.body.mass], k, u_k);
     if known.is_none() && across.abs() > STOPPED_RESIDUAL.max(0.1 * along.abs()) {
         notes.warn(
             Code::StoppedResidual,
@@ -165,7 +165,8 @@ fn solved_separation(
     separation[o] = (u_o, nu_o);
     separation[j] = (f64::NAN, nu_j);
     let courses = [v1.approach_course, v2.approach_course];
-    let Some((_, u_sj)) = momentum::speeds_with_known_and_course(separation, courses, [v1.mass, v2.mass], k, u_k, j)
+    let Some((_, u_sj)) =
+        momentum::speeds_with_known_and_course(separation, courses, [v1.body.mass, v2.body.mass], k, u_k, j)
     else {
         notes.warn(Code::NoSiteData, |_| format!(
             "vehicle {}'s separation speed is missing and its separation course is parallel to vehicle {}'s approach course: momentum with vehicle {}'s recorded impact speed cannot give it",
@@ -191,7 +192,7 @@ fn impact_speeds(
     notes: &mut Notes,
 ) -> Option<(f64, f64)> {
     let [v1, v2] = &case.vehicles;
-    let r = v2.mass / v1.mass;
+    let r = v2.body.mass / v1.body.mass;
     let (u_o1, u_o2) = if v1.stopped || v2.stopped || known.is_some() {
         known_solution(case, separation, known, notes)?
     } else {
@@ -243,7 +244,7 @@ fn speed_changes(
 ) -> Option<[f64; 2]> {
     let out = &mut rec.vehicles;
     let [v1, v2] = &case.vehicles;
-    let r = v2.mass / v1.mass;
+    let r = v2.body.mass / v1.body.mass;
     let [(u_s1, nu_s1), (u_s2, nu_s2)] = separation;
     let speeds = [(u_s1, nu_s1, u_o1), (u_s2, nu_s2, u_o2)];
     let change_1 = momentum::speed_change(u_s1, nu_s1, u_o1, v1.approach_course);
@@ -371,7 +372,7 @@ fn force_angles(case: &Case, out: &mut [SiteVehicle; 2], notes: &mut Notes) {
         }
         o.peak_force = o
             .delta_v
-            .map(|dv| momentum::peak_force(dv, d.stiffness_width(), 1.0, v.mass));
+            .map(|dv| momentum::peak_force(dv, d.stiffness_width(), 1.0, v.body.mass));
         // The site lever arm, with the momentum force direction.
         o.lever_arm = super::located_centroid(case, i).map(|c| damage::lever_arm(c, v.approach_sideslip + xi));
     }

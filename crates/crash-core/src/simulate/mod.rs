@@ -135,11 +135,11 @@ impl Body {
     /// Revisited, k of eq. 1.4.
     pub fn from_vehicle(v: &Vehicle) -> Body {
         Body {
-            mass: v.mass,
-            yaw_inertia: v.mass * v.yaw_radius * v.yaw_radius,
-            front_axle: v.front_axle,
-            rear_axle: v.rear_axle,
-            track: (v.width - TRACK_ALLOWANCE).max(0.5 * v.width),
+            mass: v.body.mass,
+            yaw_inertia: v.body.mass * v.body.yaw_radius * v.body.yaw_radius,
+            front_axle: v.body.front_axle,
+            rear_axle: v.body.rear_axle,
+            track: (v.body.width - TRACK_ALLOWANCE).max(0.5 * v.body.width),
         }
     }
 

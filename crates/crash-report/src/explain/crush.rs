@@ -313,7 +313,10 @@ const ENERGY: &[Def<CrushedFill>] = &[
         quantity: Quantity::Vehicle("energy_equivalent_speed"),
         fill: |c| {
             let (x, ees) = (c.on.x, c.on.dmg().energy_equivalent_speed?);
-            let (e, mass) = (x.energy_to_vehicle(&n(x.energy(c.total))), x.mass_expr(c.on.v().mass));
+            let (e, mass) = (
+                x.energy_to_vehicle(&n(x.energy(c.total))),
+                x.mass_expr(c.on.v().body.mass),
+            );
             Some(x.vehicle_speed(&format!("√(2 × {e} / ({mass}))"), ees))
         },
     },
@@ -397,7 +400,7 @@ const ENERGY: &[Def<CrushedFill>] = &[
         fill: |c| {
             let (x, r) = (c.on.x, c.on.dmg());
             let (h, _, gamma) = (r.lever_arm?, r.crush_centroid?, r.effective_mass_factor?);
-            let kk = g(x.len(c.on.v().yaw_radius));
+            let kk = g(x.len(c.on.v().body.yaw_radius));
             Some(Fill::new(
                 format!("{kk}² / ({}² + {kk}²)", p(n(x.len(h)))),
                 show(Some(gamma), 3, ""),

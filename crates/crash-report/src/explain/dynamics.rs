@@ -90,7 +90,7 @@ impl<'a> Both<'a> {
             e: p(n(eps)),
             mean_text: means.iter().map(|m| n(x.len(*m))).collect(),
             means,
-            rr: n(v2.mass / v1.mass),
+            rr: n(v2.body.mass / v1.body.mass),
         }
     }
     fn crash3(&self) -> bool {
@@ -314,7 +314,7 @@ const SPEED_CHANGE: &[Def<OfFill>] = &[
             let (b, x) = (o.b, o.b.x);
             b.fixed?;
             let (dv, es) = (x.rec.damage.vehicles[o.i].delta_v?, energy_text(b)?);
-            let mass = x.mass_expr(x.case.vehicles[o.i].mass);
+            let mass = x.mass_expr(x.case.vehicles[o.i].body.mass);
             Some(x.vehicle_speed(&format!("√(2 × {es} × {} / ({mass}))", b.gamma(o.i)), dv))
         },
     },
@@ -324,7 +324,7 @@ const SPEED_CHANGE: &[Def<OfFill>] = &[
         fill: |o| {
             let (b, x) = (o.b, o.b.x);
             let ([dv1, _], es) = (both_delta_v(o, 0)?, energy_text(b)?);
-            let mass = x.mass_expr(x.case.vehicles[0].mass);
+            let mass = x.mass_expr(x.case.vehicles[0].body.mass);
             Some(x.vehicle_speed(&format!("√(2 × {es} / ({mass} × {}))", b.inverse_sum()), dv1))
         },
     },
@@ -375,7 +375,7 @@ const YAW_RATE: &[Def<OfFill>] = &[Def {
             "−{} × {} / {}² + {}",
             x.to_vehicle_rate(&n(x.speed(dv))),
             p(n(x.len(h))),
-            g(x.len(v.yaw_radius)),
+            g(x.len(v.body.yaw_radius)),
             x.cy(v.approach_yaw_rate)
         );
         let units = x.by_units("h and k in in, U'_Δ in in/s", "h and k in m, U'_Δ in m/s");

@@ -73,7 +73,7 @@ impl<'a> Site<'a> {
             x.rec.site.vehicles[0].impact_speed?,
             x.rec.site.vehicles[1].impact_speed?,
         ];
-        let ratio = v2.mass / v1.mass;
+        let ratio = v2.body.mass / v1.body.mass;
         Some(Site {
             x,
             ratio,
@@ -135,7 +135,7 @@ const RATIO: &[Def<SiteFill>] = &[Def {
     quantity: Quantity::Words("R, mass ratio"),
     fill: |s| {
         let [v1, v2] = &s.x.case.vehicles;
-        let sub = format!("{} / {}", g(s.x.mass(v2.mass)), g(s.x.mass(v1.mass)));
+        let sub = format!("{} / {}", g(s.x.mass(v2.body.mass)), g(s.x.mass(v1.body.mass)));
         Some(Fill::new(sub, n(s.ratio), ""))
     },
 }];
@@ -392,7 +392,7 @@ fn peak_force(o: &Of) -> Option<Fill> {
             g(x.len(c.width()))
         ),
     };
-    let (dv, m) = (n(x.speed(dv)), g(x.mass(o.v().mass)));
+    let (dv, m) = (n(x.speed(dv)), g(x.mass(o.v().body.mass)));
     let sub = if x.us {
         format!("17.6 × {dv} × √({bl} × {m} / 386.09)")
     } else {

@@ -134,8 +134,9 @@ impl<'a> Run<'a> {
     /// C of the spin quadratic (s²), in SI.
     fn c(&self) -> f64 {
         let (v, t, al) = (self.on.v(), self.t, &self.al);
-        let lever = lever_arm(self.x().case.options.lever_arm, v.front_axle, v.rear_axle);
-        (v.yaw_radius * v.yaw_radius * al.a1 * t.spin_angle.abs() * (1.0 - al.a3 * t.braking / al.a4) / (al.a2 * lever)
+        let lever = lever_arm(self.x().case.options.lever_arm, v.body.front_axle, v.body.rear_axle);
+        (v.body.yaw_radius * v.body.yaw_radius * al.a1 * t.spin_angle.abs() * (1.0 - al.a3 * t.braking / al.a4)
+            / (al.a2 * lever)
             + al.a5 * t.spin_distance / al.a4)
             / (t.friction * G)
     }
@@ -298,7 +299,7 @@ fn alphas_step(r: &Run) -> Fill {
 fn spin_c(r: &Run) -> Fill {
     let (x, v) = (r.x(), r.on.v());
     let [a1, a2, a3, a4, a5] = &r.a;
-    let axles = (g(x.len(v.front_axle)), g(x.len(v.rear_axle)));
+    let axles = (g(x.len(v.body.front_axle)), g(x.len(v.body.rear_axle)));
     let (lambda_formula, lambda) = match x.case.options.lever_arm {
         LeverArm::Mean => (
             const { f::get("LEVER_ARM_MEAN") },
@@ -309,7 +310,7 @@ fn spin_c(r: &Run) -> Fill {
             format!("√({} × {})", axles.0, axles.1),
         ),
     };
-    let kk = x.vehicle_to_ground(&g(x.len(v.yaw_radius)));
+    let kk = x.vehicle_to_ground(&g(x.len(v.body.yaw_radius)));
     let sub = format!(
         "{{{kk}² × {a1} × {} × (1 − {a3} × {} / {a4}) / ({a2} × {}) + {a5} × {} / {a4}}} / ({} × {})",
         x.ga(r.t.spin_angle.abs()),

@@ -118,7 +118,7 @@ impl<'a> Profile<'a> {
             let phi = p - std::f64::consts::PI;
             let (dx, dy) = (phi.cos(), phi.sin());
             let c = up(c);
-            let reach = o.dim(v.length, Dimension::Length) * 0.3;
+            let reach = o.dim(v.body.length, Dimension::Length) * 0.3;
             // The foot of the perpendicular from the mass centre.
             let along = c.0 * dx + c.1 * dy;
             ForceLine {
@@ -167,10 +167,10 @@ impl<'a> Profile<'a> {
         let (v, i) = (self.v, self.i);
         let pts: Vec<P> = outline(v).into_iter().map(|p| self.px(p)).collect();
         svg.polygon(&pts, Some(Pen::solid(colour(i), 1.8)), fill_colour(i), 0.8);
-        for x in [v.front_axle, -v.rear_axle] {
+        for x in [v.body.front_axle, -v.body.rear_axle] {
             for side_sign in [-1.0, 1.0] {
-                let (wl, ww) = (0.12 * v.length, 0.1 * v.width);
-                let y = side_sign * (0.5 * v.width - 0.8 * ww);
+                let (wl, ww) = (0.12 * v.body.length, 0.1 * v.body.width);
+                let y = side_sign * (0.5 * v.body.width - 0.8 * ww);
                 let a = self.px((x + wl / 2.0, y - ww / 2.0));
                 let b = self.px((x - wl / 2.0, y + ww / 2.0));
                 svg.rect(

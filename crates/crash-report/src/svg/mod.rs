@@ -560,8 +560,8 @@ pub(crate) fn legend(svg: &mut Svg, left: f64, top: f64, width: f64, items: &[(K
 /// overhang behind the front face, the front corners rounded off.
 pub(crate) fn outline(v: &Vehicle) -> Vec<P> {
     let (xf, xr) = (v.front_face_x(), v.rear_face_x());
-    let hw = 0.5 * v.width;
-    let c = 0.12 * v.width; // corner round-off
+    let hw = 0.5 * v.body.width;
+    let c = 0.12 * v.body.width; // corner round-off
     vec![
         (xf, -hw + c),
         (xf, hw - c),
@@ -578,8 +578,8 @@ pub(crate) fn outline(v: &Vehicle) -> Vec<P> {
 
 /// The windscreen line of an outline: shows which end is the front.
 pub(crate) fn windscreen(v: &Vehicle) -> [P; 2] {
-    let x = v.front_axle - 0.1 * v.length;
-    let hw = 0.42 * v.width;
+    let x = v.body.front_axle - 0.1 * v.body.length;
+    let hw = 0.42 * v.body.width;
     [(x, -hw), (x, hw)]
 }
 
@@ -698,10 +698,10 @@ mod tests {
         let o = outline(&case);
         let front = o.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max);
         let rear = o.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
-        assert!((front - (case.front_axle + case.front_overhang)).abs() < 1e-12);
-        assert!((front - rear - case.length).abs() < 1e-12);
+        assert!((front - (case.body.front_axle + case.body.front_overhang)).abs() < 1e-12);
+        assert!((front - rear - case.body.length).abs() < 1e-12);
         let half = o.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-        assert!((2.0 * half - case.width).abs() < 1e-12);
+        assert!((2.0 * half - case.body.width).abs() < 1e-12);
     }
 
     /// A vehicle with round numbers (m).

@@ -140,7 +140,11 @@ impl<'a> Diagram<'a> {
             return None;
         }
         // Vehicle 1's mass normalises; against a fixed object the mover's own velocities.
-        let ratio = if fixed.is_some() { 0.0 } else { vs[1].mass / vs[0].mass };
+        let ratio = if fixed.is_some() {
+            0.0
+        } else {
+            vs[1].body.mass / vs[0].body.mass
+        };
         let lead = movers[0];
         let w = |i: usize| if i == 0 || fixed.is_some() { 1.0 } else { ratio };
         let u_o = |i: usize| scale(dir(vs[i].approach_course), sp(approach[i].unwrap_or(0.0)) * w(i));

@@ -165,7 +165,7 @@ fn together(case: &Case, out: &mut [Option<Placed>; 2]) {
     if a.rest.is_some() {
         return; // surveyed
     }
-    let (m1, m2) = (case.vehicles[0].mass, case.vehicles[1].mass);
+    let (m1, m2) = (case.vehicles[0].body.mass, case.vehicles[1].body.mass);
     let (p1, p2) = (pt(&a.impact), pt(&b.impact));
     let cm = ((m1 * p1.0 + m2 * p2.0) / (m1 + m2), (m1 * p1.1 + m2 * p2.1) / (m1 + m2));
     let d = dir(nu);
@@ -599,7 +599,7 @@ impl<'a> Drawn<'a> {
         }
         for (i, p) in self.placed() {
             let v = &self.case.vehicles[i];
-            let tag = self.body_px((-0.3 * v.length, -0.18 * v.width), &p.impact);
+            let tag = self.body_px((-0.3 * v.body.length, -0.18 * v.body.width), &p.impact);
             let text = format!("{} {}", i + 1, v.name);
             let at = placer.place(tag, 0.0, (0.0, 0.0), &text, 12.0);
             svg.label(at, &text, 12.0, "middle", colour(i));
