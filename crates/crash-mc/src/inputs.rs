@@ -5,7 +5,8 @@
 //! - uniform: `rand_distr::Uniform` on [min, max];
 //! - triangular: `rand_distr::Triangular` (inverse CDF);
 //! - normal truncated to [min, max]: by rejection from `rand_distr`'s
-//!   standard normal (ziggurat), redrawing outside the bounds, when the
+//!   standard normal (ziggurat; [`crate::ziggurat`], its values), redrawing
+//!   outside the bounds, when the
 //!   bounds keep at least [`REJECTION_MIN_MASS`] of the normal's mass (at
 //!   most four draws on average); otherwise by the inverse CDF on
 //!   [Φ(α), Φ(β)], worked on the lower tail for accuracy.
@@ -17,7 +18,7 @@ use crate::Error;
 use crash_core::case::Case;
 use crash_core::uncertain::{Distribution, Target, Uncertain};
 use rand_core::Rng;
-use rand_distr::{Distribution as _, StandardNormal, StandardUniform, Triangular, Uniform};
+use rand_distr::{Distribution as _, StandardUniform, Triangular, Uniform};
 use serde::Serialize;
 
 /// Below this share of the normal's mass inside the bounds, the truncated
@@ -71,13 +72,13 @@ impl InverseNormal {
 
 impl Sampler {
     #[inline]
-    fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
+    fn sample<R: Rng + Clone>(&self, rng: &mut R) -> f64 {
         match *self {
             Sampler::Constant(x) => x,
             Sampler::Uniform(ref u) => u.sample(rng),
             Sampler::Triangular(ref t) => t.sample(rng),
             Sampler::NormalRejection { mean, sd, min, max } => loop {
-                let z: f64 = StandardNormal.sample(rng);
+                let z = crate::ziggurat::standard_normal(rng);
                 let x = mean + sd * z;
                 if x >= min && x <= max {
                     break x;
@@ -213,7 +214,7 @@ impl Input {
 
     /// Draw one value (SI).
     #[inline]
-    pub fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
+    pub fn sample<R: Rng + Clone>(&self, rng: &mut R) -> f64 {
         self.sampler.sample(rng)
     }
 

@@ -27,8 +27,9 @@
 //! speeds) are the model's and are not moved.
 
 use crash_core::agreement::{AgreementOptions, ModelError, PairKind, KINDS};
-use crash_core::reconstruct::Reconstruction;
+use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation, SiteVehicle};
 use rand_core::Rng;
+#[cfg(test)]
 use rand_distr::{Distribution as _, StandardNormal};
 
 /// The priors of one run, by branch and [`PairKind::index`].
@@ -93,23 +94,20 @@ impl ModelErrors {
     /// Draw one sample's z values (2 × [`KINDS`] standard normals): the
     /// site branch's in kind order, then the damage branch's.
     ///
-    /// Two plain loops over the arrays, not one over their chain: the same
+    /// Each array filled in order, not one loop over their chain: the same
     /// draws in the same order, without the chain's `Option` per step
-    /// (≈ 25 instructions a normal). They draw from a copy of the
+    /// (≈ 25 instructions a normal). Each is `StandardNormal`'s draw with
+    /// its common case inlined ([`crate::ziggurat`]). They draw from a copy of the
     /// generator, written back at the end, so that its state can stay in
     /// registers instead of being stored after every normal.
     #[inline]
     pub fn draw<R: Rng + Clone>(rng: &mut R) -> Draws {
-        let mut d = Draws::default();
         let mut local = rng.clone();
-        for z in &mut d.site {
-            *z = StandardNormal.sample(&mut local);
-        }
-        for z in &mut d.damage {
-            *z = StandardNormal.sample(&mut local);
-        }
+        // `from_fn` calls in index order: site kinds 0..KINDS, then damage.
+        let site = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
+        let damage = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
         *rng = local;
-        d
+        Draws { site, damage }
     }
 
     /// Move every paired output of `rec` by its branch's model error.
@@ -121,72 +119,46 @@ impl ModelErrors {
     /// before the move when the caller has them (the fast path computed
     /// them for 5.1: `crash_core::reconstruct::fast::Extras`); the same
     /// values, so the same bits.
+    ///
+    /// One body for each value of `plain` (a constant in it, not a test a
+    /// move), the two vehicles written out rather than looped over (the
+    /// loop kept some thirty priors and draws in stack slots): the same
+    /// moves, each of its own value, in the same order.
     pub fn apply_with_trig(
         &self,
         draws: &Draws,
         rec: &mut Reconstruction,
         damage_direction_trig: Option<[(f64, f64); 2]>,
     ) {
+        if self.plain {
+            self.apply_in::<true>(draws, rec, damage_direction_trig);
+        } else {
+            self.apply_in::<false>(draws, rec, damage_direction_trig);
+        }
+    }
+
+    #[inline(always)]
+    fn apply_in<const PLAIN: bool>(
+        &self,
+        draws: &Draws,
+        rec: &mut Reconstruction,
+        damage_direction_trig: Option<[(f64, f64); 2]>,
+    ) {
         use PairKind::*;
-        // Move one value by its branch's prior for `kind`: v + σ(v)·z.
-        let plain = self.plain;
-        let shift = |e: ModelError, z: f64, x: &mut Option<f64>| {
-            if let Some(v) = x.as_mut() {
-                *v += sigma(e, *v, plain) * z;
-            }
-        };
-        let site = |k: PairKind, x: &mut Option<f64>| shift(self.site[k.index()], draws.site[k.index()], x);
-        let damage = |k: PairKind, x: &mut Option<f64>| shift(self.damage[k.index()], draws.damage[k.index()], x);
-        let (site_angle, damage_angle) = (
-            (self.site[ForceAngle.index()], draws.site[ForceAngle.index()], plain),
-            (self.damage[ForceAngle.index()], draws.damage[ForceAngle.index()], plain),
-        );
         let Reconstruction {
-            separation,
+            separation: [sep0, sep1],
             site: s,
             damage: d,
             ..
         } = rec;
-        for (i, (sep, (v, w))) in separation
-            .iter_mut()
-            .zip(s.vehicles.iter_mut().zip(d.vehicles.iter_mut()))
-            .enumerate()
-        {
-            site(SeparationYawRate, &mut sep.yaw_rate);
-            damage(SeparationYawRate, &mut w.yaw_rate);
-            site(ImpactForce, &mut v.peak_force);
-            damage(ImpactForce, &mut w.crush_force);
-            site(ImpactSpeed, &mut v.impact_speed);
-            site(DeltaV, &mut v.delta_v);
-            angle(
-                site_angle,
-                &mut v.force_angle_from_normal,
-                [&mut v.pdof, &mut v.delta_v_direction],
-            );
-            // The damage branch's ΔV and force direction carry its model
-            // error; 5.1 passes it on to the impact speed.
-            let before = w.delta_v.zip(w.delta_v_direction);
-            damage(DeltaV, &mut w.delta_v);
-            angle(
-                damage_angle,
-                &mut w.force_angle_estimated,
-                [&mut w.pdof, &mut w.delta_v_direction],
-            );
-            if let (Some(old), Some(new)) = (before, w.delta_v.zip(w.delta_v_direction)) {
-                // U'_o = U_s cos(ν_s − ν_o) − U'_Δ cos ξ_Δ: only the last term moved.
-                let (old_sin, old_cos) = match damage_direction_trig {
-                    Some(trig) => trig[i],
-                    None => crash_core::angle::sin_cos(old.1),
-                };
-                let (new_sin, new_cos) = crash_core::angle::sin_cos(new.1);
-                if let Some(u) = w.impact_speed.as_mut() {
-                    *u += old.0 * old_cos - new.0 * new_cos;
-                }
-                if let Some(r) = w.crosswise_residual.as_mut() {
-                    *r += old.0 * old_sin - new.0 * new_sin;
-                }
-            }
-        }
+        let [v0, v1] = &mut s.vehicles;
+        let [w0, w1] = &mut d.vehicles;
+        let trig = |i: usize| damage_direction_trig.map(|t| t[i]);
+        self.vehicle::<PLAIN>(draws, sep0, v0, w0, trig(0));
+        self.vehicle::<PLAIN>(draws, sep1, v1, w1, trig(1));
+        let site = |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.site[k.index()], draws.site[k.index()], x);
+        let damage =
+            |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.damage[k.index()], draws.damage[k.index()], x);
         site(CentroidSeparationSpeed, &mut s.separation_speed_at_centroid);
         damage(CentroidSeparationSpeed, &mut d.separation_speed_at_centroid);
         site(Restitution, &mut s.restitution);
@@ -194,13 +166,77 @@ impl ModelErrors {
         site(ClosingSpeed, &mut s.closing_speed);
         damage(ClosingSpeed, &mut d.closing_speed);
     }
+
+    /// One vehicle's moves: its separation, site and damage values;
+    /// `old_trig`, (sin, cos) of its damage ξ_Δ before the move if known.
+    #[inline(always)]
+    fn vehicle<const PLAIN: bool>(
+        &self,
+        draws: &Draws,
+        sep: &mut Separation,
+        v: &mut SiteVehicle,
+        w: &mut DamageVehicle,
+        old_trig: Option<(f64, f64)>,
+    ) {
+        use PairKind::*;
+        let site = |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.site[k.index()], draws.site[k.index()], x);
+        let damage =
+            |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.damage[k.index()], draws.damage[k.index()], x);
+        let (site_angle, damage_angle) = (
+            (self.site[ForceAngle.index()], draws.site[ForceAngle.index()]),
+            (self.damage[ForceAngle.index()], draws.damage[ForceAngle.index()]),
+        );
+        site(SeparationYawRate, &mut sep.yaw_rate);
+        damage(SeparationYawRate, &mut w.yaw_rate);
+        site(ImpactForce, &mut v.peak_force);
+        damage(ImpactForce, &mut w.crush_force);
+        site(ImpactSpeed, &mut v.impact_speed);
+        site(DeltaV, &mut v.delta_v);
+        angle::<PLAIN>(
+            site_angle,
+            &mut v.force_angle_from_normal,
+            [&mut v.pdof, &mut v.delta_v_direction],
+        );
+        // The damage branch's ΔV and force direction carry its model
+        // error; 5.1 passes it on to the impact speed.
+        let before = w.delta_v.zip(w.delta_v_direction);
+        damage(DeltaV, &mut w.delta_v);
+        angle::<PLAIN>(
+            damage_angle,
+            &mut w.force_angle_estimated,
+            [&mut w.pdof, &mut w.delta_v_direction],
+        );
+        if let (Some(old), Some(new)) = (before, w.delta_v.zip(w.delta_v_direction)) {
+            // U'_o = U_s cos(ν_s − ν_o) − U'_Δ cos ξ_Δ: only the last term moved.
+            let (old_sin, old_cos) = match old_trig {
+                Some(trig) => trig,
+                None => crash_core::angle::sin_cos(old.1),
+            };
+            let (new_sin, new_cos) = crash_core::angle::sin_cos(new.1);
+            if let Some(u) = w.impact_speed.as_mut() {
+                *u += old.0 * old_cos - new.0 * new_cos;
+            }
+            if let Some(r) = w.crosswise_residual.as_mut() {
+                *r += old.0 * old_sin - new.0 * new_sin;
+            }
+        }
+    }
+}
+
+/// Move one value by its branch's prior: v + σ(v)·z.
+#[inline(always)]
+fn shift<const PLAIN: bool>(e: ModelError, z: f64, x: &mut Option<f64>) {
+    if let Some(v) = x.as_mut() {
+        *v += sigma(e, *v, PLAIN) * z;
+    }
 }
 
 /// A force-angle error δ = σ·z: the force angle moves by δ, the PDOF and
 /// the ΔV direction of the same branch by −δ (each wrapped to (−π, π]).
-fn angle((e, z, plain): (ModelError, f64, bool), force_angle: &mut Option<f64>, turned: [&mut Option<f64>; 2]) {
+#[inline(always)]
+fn angle<const PLAIN: bool>((e, z): (ModelError, f64), force_angle: &mut Option<f64>, turned: [&mut Option<f64>; 2]) {
     // The angle's prior is absolute: σ does not depend on the value.
-    let delta = sigma(e, force_angle.unwrap_or(0.0), plain) * z;
+    let delta = sigma(e, force_angle.unwrap_or(0.0), PLAIN) * z;
     if let Some(a) = force_angle.as_mut() {
         *a = crash_core::angle::wrap(*a + delta);
     }
