@@ -90,6 +90,17 @@ struct Slot {
 /// Counts per output: below the range, the `BINS` bins, at or above the range.
 const ROW: usize = BINS + 2;
 
+/// A slot index masked by this (k & SLOT_MASK = k, as every slot is
+/// below ROW ≤ 1024) is one the compiler knows to be below 1024, so that
+/// a group's histogram rows, [`SPAN`] counts from its first, need no
+/// bounds check a count.
+const SLOT_MASK: usize = 1023;
+
+/// The counts [`add_lanes`] may index from a group's first row: its
+/// [`LANES`] rows and, past the last, [`SLOT_MASK`] + 1 − [`ROW`] of
+/// padding ([`Stats::hist`] ends with that much, never counted in).
+const SPAN: usize = (LANES - 1) * ROW + SLOT_MASK + 1;
+
 /// The histogram ranges and the moment shifts, fixed by the pilot run (SI).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Layout {
@@ -301,7 +312,8 @@ pub struct Stats {
     samples: u64,
     accs: Vec<Acc>,
     /// [`ROW`] counts per output, output after output: below the range,
-    /// the bins, above.
+    /// the bins, above; then [`SPAN`] − [`LANES`] · [`ROW`] zeros, so that
+    /// the last group's rows are [`SPAN`] long too.
     hist: Vec<u64>,
     /// The warning codes seen in samples with a missing value, in order of
     /// first appearance.
@@ -314,7 +326,7 @@ impl Stats {
         Stats {
             samples: 0,
             accs: (0..outputs).map(|_| Acc::new()).collect(),
-            hist: vec![0; outputs * ROW],
+            hist: vec![0; outputs * ROW + (SPAN - LANES * ROW)],
             codes: Vec::with_capacity(16),
         }
     }
@@ -387,7 +399,10 @@ impl Stats {
             if ks.len() == LANES && block.missing[ks.clone()].iter().all(|&m| m == 0) {
                 let accs: &mut [Acc; LANES] = (&mut accs[ks.clone()]).try_into().expect("LANES outputs");
                 let slots: &[Slot; LANES] = layout.slots[ks.clone()].try_into().expect("LANES outputs");
-                add_lanes(accs, slots, &mut hist[ks.start * ROW..ks.end * ROW], values);
+                let rows = (&mut hist[ks.start * ROW..ks.start * ROW + SPAN])
+                    .try_into()
+                    .expect("SPAN counts");
+                add_lanes(accs, slots, rows, values);
                 continue;
             }
             // A partial group, or an output with a sample missing: output by output.
@@ -591,20 +606,17 @@ fn add_one(a: &mut Acc, slot: &Slot, row: &mut [u64], x: f64) {
 
 /// Add a group's values, every one present, to its [`LANES`] outputs'
 /// moments and histograms (`rows`: their [`ROW`] counts one after the
-/// other): [`add_one`]'s arithmetic lane by lane in sample order, with the
-/// accumulators in registers across the block. A group with a value that
-/// is not finite goes through [`add_one`], output by output.
+/// other, and padding): [`add_one`]'s arithmetic lane by lane in sample
+/// order, with the accumulators in registers across the block.
+///
+/// A value that is NaN or ±∞ makes its lane's d = x − s, and so its sum,
+/// NaN or ±∞, and a sum once not finite stays so; finite sums at the end
+/// therefore mean that every value was finite, and the block is kept,
+/// without a pass of its own over the values to check them first. Else
+/// (or if a sum overflowed) the block's counts are taken back, by the
+/// same slots, and the group goes through [`add_one`], output by output.
 #[inline]
-fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64], values: &[Lanes]) {
-    let rows: &mut [u64; LANES * ROW] = rows.try_into().expect("LANES histogram rows");
-    if !all_finite(values) {
-        for (l, ((a, slot), row)) in accs.iter_mut().zip(slots).zip(rows.chunks_exact_mut(ROW)).enumerate() {
-            for x in values {
-                add_one(a, slot, row, x[l]);
-            }
-        }
-        return;
-    }
+fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64; SPAN], values: &[Lanes]) {
     let lanes = |f: fn(&Slot) -> f64| f64x4::from_array(std::array::from_fn(|l| f(&slots[l])));
     let (shift, lo, inv_width) = (lanes(|s| s.shift), lanes(|s| s.lo), lanes(|s| s.inv_width));
     let mut sum = f64x4::from_array(std::array::from_fn(|l| accs[l].sum));
@@ -612,6 +624,14 @@ fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64], v
     let mut min = f64x4::from_array(std::array::from_fn(|l| accs[l].min));
     let mut max = f64x4::from_array(std::array::from_fn(|l| accs[l].max));
     let (zero, top) = (f64x4::splat(0.0), f64x4::splat((BINS + 1) as f64));
+    // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated; the
+    // count of lane l's slot k at l · ROW + k.
+    let counts = |x: f64x4| {
+        let t = (x - lo) * inv_width + f64x4::ONE;
+        let t = lt_select(gt_select(t, zero), top);
+        let k = truncated(t);
+        std::array::from_fn::<usize, LANES, _>(|l| l * ROW + (k[l] as usize & SLOT_MASK))
+    };
     // Each lane's operations are add_one's in the same order (IEEE
     // arithmetic rounds the same in a lane as in a scalar).
     for &x in values {
@@ -622,18 +642,29 @@ fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64], v
         // The same comparisons as add_one's, so the same extremes (x is finite).
         min = lt_select(x, min);
         max = gt_select(x, max);
-        // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated.
-        let t = (x - lo) * inv_width + f64x4::ONE;
-        let t = lt_select(gt_select(t, zero), top);
-        for (l, k) in truncated(t).into_iter().enumerate() {
-            rows[l * ROW + k as usize] += 1;
+        for c in counts(x) {
+            rows[c] += 1;
         }
     }
     let (sum, sum2, min, max) = (sum.to_array(), sum2.to_array(), min.to_array(), max.to_array());
-    for l in 0..LANES {
-        let a = &mut accs[l];
-        a.n += values.len() as u64;
-        (a.sum, a.sum2, a.min, a.max) = (sum[l], sum2[l], min[l], max[l]);
+    if sum.iter().all(|s| s.is_finite()) {
+        for l in 0..LANES {
+            let a = &mut accs[l];
+            a.n += values.len() as u64;
+            (a.sum, a.sum2, a.min, a.max) = (sum[l], sum2[l], min[l], max[l]);
+        }
+        return;
+    }
+    for &x in values {
+        for c in counts(f64x4::from_array(x)) {
+            rows[c] -= 1;
+        }
+    }
+    for (l, (a, slot)) in accs.iter_mut().zip(slots).enumerate() {
+        let row = &mut rows[l * ROW..(l + 1) * ROW];
+        for x in values {
+            add_one(a, slot, row, x[l]);
+        }
     }
 }
 
@@ -682,18 +713,6 @@ fn truncated(t: f64x4) -> [i64; LANES] {
     let up: i64x4 = cast((s - magic).simd_gt(t));
     let rounded: i64x4 = cast(s);
     ((rounded + up) & i64x4::splat(0xffff)).to_array()
-}
-
-/// Every value finite.
-#[inline]
-fn all_finite(values: &[Lanes]) -> bool {
-    let mut all = true;
-    for x in values {
-        for v in x {
-            all &= v.abs() < f64::INFINITY;
-        }
-    }
-    all
 }
 
 /// The histogram slot of a finite `x`: 0 below the range, 1..=BINS the
@@ -890,6 +909,40 @@ mod tests {
             assert_eq!((a.min.to_bits(), a.max.to_bits()), (p.min.to_bits(), p.max.to_bits()));
         }
         assert_eq!(lanes, plain);
+    }
+
+    #[test]
+    fn a_sum_that_overflows_takes_the_block_back() {
+        // Every value finite, but lane 0's sum overflows to +∞ (and lane
+        // 1's sum of squares): the block goes value by value, its lane
+        // counts taken back, and ends as add_one's, bit for bit.
+        let mut pilot = Pilot::new(LANES);
+        for o in 0..LANES {
+            (pilot.n[o], pilot.sum[o], pilot.min[o], pilot.max[o]) = (1, 0.0, -1.0, 1.0);
+        }
+        let layout = pilot.layout();
+        let mut b = Block::new(LANES);
+        let mut plain = Stats::new(LANES);
+        for j in 0..BLOCK {
+            let x = [1.5e308, 1e200 * (j as f64 - 30.0), 0.01 * j as f64, -0.5];
+            b.values[j] = x;
+            for (o, &v) in x.iter().enumerate() {
+                let row = &mut plain.hist[o * ROW..(o + 1) * ROW];
+                add_one(&mut plain.accs[o], &layout.slots[o], row, v);
+            }
+        }
+        b.len = BLOCK;
+        plain.samples = BLOCK as u64;
+        let mut lanes = Stats::new(LANES);
+        lanes.push_block(&layout, &mut b);
+        assert_eq!(plain.accs[0].sum.to_bits(), f64::INFINITY.to_bits());
+        assert_eq!(plain.accs[1].sum2.to_bits(), f64::INFINITY.to_bits());
+        for (a, p) in lanes.accs.iter().zip(&plain.accs) {
+            assert_eq!(format!("{a:?}"), format!("{p:?}"));
+        }
+        assert_eq!(lanes, plain);
+        // The padding past the last row is never counted in.
+        assert!(lanes.hist[LANES * ROW..].iter().all(|&c| c == 0));
     }
 
     #[test]
