@@ -265,16 +265,13 @@ impl Block {
             const GROUPS: usize = DEFAULT_LEN.div_ceil(LANES);
             let values: &mut [Lanes; GROUPS * BLOCK] = (&mut self.values[..]).try_into().expect("the default outputs");
             assert!(j < BLOCK, "a full block is pushed before the next sample");
+            // Branch-free: the count of present values, and the value or NaN.
+            let mut present = 0;
             crate::outputs::read_default(rec, |k, x| {
-                values[(k / LANES) * BLOCK + j][k % LANES] = match x {
-                    Some(x) => x,
-                    None => {
-                        all = false;
-                        f64::NAN
-                    }
-                };
+                present += usize::from(x.is_some());
+                values[(k / LANES) * BLOCK + j][k % LANES] = x.unwrap_or(f64::NAN);
             });
-            return all;
+            return present == DEFAULT_LEN;
         }
         // Another selection: the result's fields copied once, each output
         // read from them (or through its getter).
