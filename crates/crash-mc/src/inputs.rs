@@ -5,7 +5,8 @@
 //! - uniform: `rand_distr::Uniform` on [min, max];
 //! - triangular: `rand_distr::Triangular` (inverse CDF);
 //! - normal truncated to [min, max]: by rejection from `rand_distr`'s
-//!   standard normal (ziggurat), redrawing outside the bounds, when the
+//!   standard normal (ziggurat; [`crate::ziggurat`], its values), redrawing
+//!   outside the bounds, when the
 //!   bounds keep at least [`REJECTION_MIN_MASS`] of the normal's mass (at
 //!   most four draws on average); otherwise by the inverse CDF on
 //!   [Φ(α), Φ(β)], worked on the lower tail for accuracy.
@@ -17,15 +18,18 @@ use crate::Error;
 use crash_core::case::Case;
 use crash_core::uncertain::{Distribution, Target, Uncertain};
 use rand_core::Rng;
-use rand_distr::{Distribution as _, StandardNormal, StandardUniform, Triangular, Uniform};
+use rand_distr::{Distribution as _, StandardUniform, Triangular, Uniform};
 use serde::Serialize;
 
 /// Below this share of the normal's mass inside the bounds, the truncated
 /// normal is sampled by the inverse CDF instead of by rejection.
 pub const REJECTION_MIN_MASS: f64 = 0.25;
 
-/// How one input is drawn.
+/// How one input is drawn. `repr(u8)`: a tag of its own, which a `match`
+/// jumps on directly (without it the tag is packed into a niche of the
+/// fields and decoded first: ≈ 6 instructions a draw).
 #[derive(Clone, Debug)]
+#[repr(u8)]
 enum Sampler {
     Constant(f64),
     Uniform(Uniform<f64>),
@@ -71,13 +75,13 @@ impl InverseNormal {
 
 impl Sampler {
     #[inline]
-    fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
+    fn sample<R: Rng + Clone>(&self, rng: &mut R) -> f64 {
         match *self {
             Sampler::Constant(x) => x,
             Sampler::Uniform(ref u) => u.sample(rng),
             Sampler::Triangular(ref t) => t.sample(rng),
             Sampler::NormalRejection { mean, sd, min, max } => loop {
-                let z: f64 = StandardNormal.sample(rng);
+                let z = crate::ziggurat::standard_normal(rng);
                 let x = mean + sd * z;
                 if x >= min && x <= max {
                     break x;
@@ -94,7 +98,9 @@ impl Sampler {
 /// same `Option` checks as [`Target::set`]; every other target (the crush
 /// profile's width and depths, whose setters keep its cached centroid in
 /// agreement, the options, the recorder) through [`Target::set`].
+/// `repr(u8)`, as [`Sampler`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
 enum Write {
     Mass(usize),
     SeparationCourse(usize),
@@ -213,7 +219,7 @@ impl Input {
 
     /// Draw one value (SI).
     #[inline]
-    pub fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
+    pub fn sample<R: Rng + Clone>(&self, rng: &mut R) -> f64 {
         self.sampler.sample(rng)
     }
 
