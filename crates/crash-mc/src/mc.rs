@@ -87,7 +87,9 @@ pub struct Plan {
     pub inputs: Inputs,
     pub outputs: Vec<Output>,
     pub layout: Layout,
-    /// The branches' priors when they are sampled, else `None`.
+    /// The branches' priors when they are sampled, else `None`; without
+    /// the crosswise residual's move when no tracked output reads it
+    /// ([`ModelErrors::without_residual`]).
     pub model_errors: Option<ModelErrors>,
     /// The fast path compiled for the case, when it supports its shape
     /// (`crash_core::reconstruct::fast`); else every sample is
@@ -103,7 +105,19 @@ impl Plan {
         let seed = options.seed;
         let inputs = Inputs::new(case)?;
         let outputs = select(case.units, &options.outputs)?;
-        let model_errors = options.model_error.then(|| ModelErrors::new(&priors_with_stated(case)));
+        let model_errors = options.model_error.then(|| {
+            let errors = ModelErrors::new(&priors_with_stated(case));
+            // No tracked output reads the crosswise residual: leave it.
+            let residual = reads(case, &outputs, |r| {
+                r.damage.vehicles[0].crosswise_residual = Some(0.0);
+                r.damage.vehicles[1].crosswise_residual = Some(0.0);
+            });
+            if residual {
+                errors
+            } else {
+                errors.without_residual()
+            }
+        });
         let targets: Vec<_> = inputs.list.iter().map(|i| i.uncertain.target).collect();
         let kernel = Kernel::new(case, &targets)
             .ok()
@@ -310,18 +324,21 @@ fn sample(
 /// What the kernel may leave out: the outputs that no tracked output
 /// reads (found by probing the getters with a result holding only them).
 fn skip(case: &Case, outputs: &[Output]) -> Skip {
-    let reads = |set: fn(&mut Reconstruction)| {
-        let mut probe = Reconstruction::blank(case.mode);
-        set(&mut probe);
-        outputs.iter().any(|o| o.get(&probe).is_some())
-    };
     Skip {
-        closing_directions: !reads(|r| {
+        closing_directions: !reads(case, outputs, |r| {
             r.site.closing_direction = Some(0.0);
             r.damage.closing_direction = Some(0.0);
         }),
-        common_velocity_check: !reads(|r| r.site.common_velocity_check = Some(0.0)),
+        common_velocity_check: !reads(case, outputs, |r| r.site.common_velocity_check = Some(0.0)),
     }
+}
+
+/// Whether a tracked output reads what `set` writes (probed on a result
+/// holding only that).
+fn reads(case: &Case, outputs: &[Output], set: fn(&mut Reconstruction)) -> bool {
+    let mut probe = Reconstruction::blank(case.mode);
+    set(&mut probe);
+    outputs.iter().any(|o| o.get(&probe).is_some())
 }
 
 /// The result of a Monte Carlo run, in case units.

@@ -40,6 +40,9 @@ pub struct ModelErrors {
     /// Every prior's two parts are non-negative numbers (not NaN, no −0):
     /// σ is then a plain compare-and-select ([`sigma`]).
     plain: bool,
+    /// Move the damage branch's crosswise residual of 5.1 too (else it
+    /// is left as reconstructed: [`ModelErrors::without_residual`]).
+    residual: bool,
 }
 
 /// σ of `e` at `value`, [`ModelError::sigma`] bit for bit, cheaper when
@@ -88,7 +91,24 @@ impl ModelErrors {
         let site = PairKind::ALL.map(|k| options.tolerance(k).site);
         let damage = PairKind::ALL.map(|k| options.tolerance(k).damage);
         let plain = site.iter().chain(&damage).all(is_plain);
-        ModelErrors { site, damage, plain }
+        ModelErrors {
+            site,
+            damage,
+            plain,
+            residual: true,
+        }
+    }
+
+    /// The same moves, but the damage branch's crosswise residual (5.1)
+    /// left as the reconstruction gave it: for a run that tracks no
+    /// output reading it, where its move costs a sine a vehicle (the
+    /// cosine alone, `trig::cos`, has `sin_cos`'s bits). Every other value
+    /// moves as with [`ModelErrors::new`]'s, bit for bit.
+    pub fn without_residual(self) -> ModelErrors {
+        ModelErrors {
+            residual: false,
+            ..self
+        }
     }
 
     /// Draw one sample's z values (2 × [`KINDS`] standard normals): the
@@ -212,6 +232,12 @@ impl ModelErrors {
                 Some(trig) => trig,
                 None => crash_core::angle::sin_cos(old.1),
             };
+            if !self.residual {
+                if let Some(u) = w.impact_speed.as_mut() {
+                    *u += old.0 * old_cos - new.0 * crash_core::trig::cos(new.1);
+                }
+                return;
+            }
             let (new_sin, new_cos) = crash_core::angle::sin_cos(new.1);
             if let Some(u) = w.impact_speed.as_mut() {
                 *u += old.0 * old_cos - new.0 * new_cos;
@@ -401,6 +427,53 @@ mod tests {
                 v.impact_speed.unwrap()
             );
             assert!((v.crosswise_residual.unwrap() - want_residual).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn without_the_residual_every_other_value_moves_the_same() {
+        // Random states and draws, with and without the residual's move:
+        // the same results but the crosswise residual, which stays.
+        use rand_core::SeedableRng;
+        let (all, some) = (
+            ModelErrors::new(&options()),
+            ModelErrors::new(&options()).without_residual(),
+        );
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
+        let mut uniform = |lo: f64, hi: f64| {
+            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
+        };
+        for _ in 0..5000 {
+            let mut rec = Reconstruction::blank(Mode::Revised);
+            for i in 0..2 {
+                let v = &mut rec.damage.vehicles[i];
+                (v.delta_v, v.delta_v_direction) = (Some(uniform(0.0, 30.0)), Some(uniform(-3.2, 3.2)));
+                (v.impact_speed, v.crosswise_residual) = (Some(uniform(0.0, 40.0)), Some(uniform(-5.0, 5.0)));
+                v.force_angle_estimated = Some(uniform(-1.0, 1.0));
+                v.pdof = Some(uniform(-3.2, 3.2));
+                rec.site.vehicles[i].impact_speed = Some(uniform(0.0, 40.0));
+            }
+            let mut draws = Draws::default();
+            for z in draws.site.iter_mut().chain(&mut draws.damage) {
+                *z = uniform(-3.0, 3.0);
+            }
+            let trig = (uniform(0.0, 1.0) < 0.5)
+                .then(|| [0, 1].map(|i| crash_core::angle::sin_cos(rec.damage.vehicles[i].delta_v_direction.unwrap())));
+            let (mut a, mut b) = (rec.clone(), rec.clone());
+            all.apply_with_trig(&draws, &mut a, trig);
+            some.apply_with_trig(&draws, &mut b, trig);
+            for i in 0..2 {
+                assert_ne!(
+                    a.damage.vehicles[i].crosswise_residual,
+                    rec.damage.vehicles[i].crosswise_residual
+                );
+                assert_eq!(
+                    b.damage.vehicles[i].crosswise_residual,
+                    rec.damage.vehicles[i].crosswise_residual
+                );
+                b.damage.vehicles[i].crosswise_residual = a.damage.vehicles[i].crosswise_residual;
+            }
+            assert_eq!(format!("{a:?}"), format!("{b:?}"));
         }
     }
 
