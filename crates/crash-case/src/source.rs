@@ -326,26 +326,10 @@ pub fn damage_values<F: Fields>(f: &mut F) -> (Read<f64, F>, Read<Option<f64>, F
     (offset, pdof, scrape)
 }
 
-/// An angle wrapped to (−π, π].
+/// An angle wrapped to (−π, π] by whole turns
+/// ([`crash_core::angle::wrap_euclid`]).
 pub fn wrap_angle(x: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    // Within a turn, `x % TAU` is x itself (fmod is exact), so
-    // `rem_euclid` is x, or x + TAU when x < 0: the same bits without the
-    // call to fmod (the usual PDOF is within a turn).
-    let w = if x.abs() < TAU {
-        if x < 0.0 {
-            x + TAU
-        } else {
-            x
-        }
-    } else {
-        x.rem_euclid(TAU)
-    };
-    if w > PI {
-        w - TAU
-    } else {
-        w
-    }
+    crash_core::angle::wrap_euclid(x)
 }
 
 /// Campbell's A, B (required, > 0) and G (≥ 0, default the

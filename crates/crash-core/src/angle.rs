@@ -9,14 +9,18 @@ pub fn wrap(angle: f64) -> f64 {
     if angle > -PI && angle <= PI {
         return angle; // the usual case, without the division of rem_euclid
     }
-    wrap_outside(angle)
+    wrap_euclid(angle)
 }
 
-/// [`wrap`] of an angle outside (−π, π]. Not inlined: the rest of `wrap`
-/// stays small enough to be inlined where it is called (crash-mc's model
-/// error was not, with this body inlined: ≈ 50 instructions a sample more).
+/// An angle into (−π, π] by whole turns: `angle.rem_euclid(2π)`, less 2π
+/// above π. [`wrap`] of an angle outside (−π, π]; inside, a negative angle
+/// comes back as (angle + 2π) − 2π, which can differ from it in the last
+/// bits (the case builder reads a PDOF so). Not inlined: the rest of
+/// `wrap` stays small enough to be inlined where it is called (crash-mc's
+/// model error was not, with this body inlined: ≈ 50 instructions a sample
+/// more).
 #[inline(never)]
-fn wrap_outside(angle: f64) -> f64 {
+pub fn wrap_euclid(angle: f64) -> f64 {
     // Within one turn `rem_euclid` is `angle % TAU = angle`, plus TAU when
     // negative: the same operations without the library's fmod (≈ 35
     // instructions; the kernel wraps about two angles a sample here).

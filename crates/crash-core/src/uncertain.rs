@@ -143,6 +143,43 @@ pub enum Target {
 }
 
 impl Target {
+    /// Every numeric input of vehicle `i` (0-based) a case file can make
+    /// uncertain, the recorder's excepted, in the order of the vehicle's table:
+    /// one crush depth a measured point of its damage. Whether `case` has a
+    /// value for each is [`Target::get`]'s to say.
+    pub fn vehicle_inputs(case: &Case, i: usize) -> Vec<Target> {
+        use Target::*;
+        let points = case.vehicles[i].damage.as_ref().map_or(0, |d| d.crush().len());
+        let mut list = vec![
+            Mass(i),
+            FrontAxle(i),
+            RearAxle(i),
+            YawRadius(i),
+            ApproachCourse(i),
+            ApproachSideslip(i),
+            ApproachYawRate(i),
+            SeparationCourse(i),
+            SeparationSpeed(i),
+            SeparationYawRate(i),
+            SpinAngle(i),
+            SpinDistance(i),
+            FinalDistance(i),
+            Friction(i),
+            Braking(i),
+            DamageWidth(i),
+        ];
+        list.extend((0..points).map(|k| Crush(i, k)));
+        list.extend([
+            DamageOffset(i),
+            Pdof(i),
+            StiffnessA(i),
+            StiffnessB(i),
+            StiffnessG(i),
+            Scrape(i),
+        ]);
+        list
+    }
+
     fn vehicle<'a>(&self, case: &'a Case) -> Option<&'a Vehicle> {
         self.index().map(|i| &case.vehicles[i])
     }

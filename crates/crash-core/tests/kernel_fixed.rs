@@ -114,35 +114,9 @@ fn intersection() -> Case {
 
 /// Every input the case has (the recorder's excepted).
 fn targets(case: &Case) -> Vec<Target> {
-    use Target::*;
-    let mut list = vec![VehicleFriction, Restitution];
+    let mut list = vec![Target::VehicleFriction, Target::Restitution];
     for i in 0..2 {
-        let points = case.vehicles[i].damage.as_ref().map_or(0, |d| d.crush().len());
-        list.extend([
-            Mass(i),
-            FrontAxle(i),
-            RearAxle(i),
-            YawRadius(i),
-            ApproachCourse(i),
-            ApproachSideslip(i),
-            ApproachYawRate(i),
-            SeparationCourse(i),
-            SeparationSpeed(i),
-            SeparationYawRate(i),
-            SpinAngle(i),
-            SpinDistance(i),
-            FinalDistance(i),
-            Friction(i),
-            Braking(i),
-            DamageWidth(i),
-            DamageOffset(i),
-            Pdof(i),
-            StiffnessA(i),
-            StiffnessB(i),
-            StiffnessG(i),
-            Scrape(i),
-        ]);
-        list.extend((0..points).map(|k| Crush(i, k)));
+        list.extend(Target::vehicle_inputs(case, i));
     }
     list.retain(|t| t.get(case).is_some());
     list
