@@ -80,7 +80,9 @@ fn main() {
         std::fs::write(&input, text).expect("the input is written");
         // On the disk before the clock starts: its writeback would
         // otherwise fall inside the measured run.
-        std::fs::File::open(&input).and_then(|f| f.sync_all()).expect("the input is synced");
+        std::fs::File::open(&input)
+            .and_then(|f| f.sync_all())
+            .expect("the input is synced");
     }
     let generated = t.elapsed();
     let options = BatchOptions {

@@ -351,81 +351,106 @@ pub(crate) fn encode_results<S: Sink>(
     errors: &[RowError],
     scratch: &mut String,
 ) {
+    // A failed row: its line and errors, every other column blank (no
+    // per-column test of the reconstruction in the loop below).
+    let Some(r) = rec else {
+        return encode_failed(sink, columns, line, errors, scratch);
+    };
     // The recorder's triples (empty, without allocating, when no vehicle
     // has a recorder): the same `crash_core::edr::checks` as the JSON's.
-    let check = rec.map(|r| crash_core::edr::checks(case, r));
-    let row = |v: usize, q: RecorderQuantity| {
-        check
-            .as_ref()
-            .and_then(|c: &RecorderCheck| c.rows.iter().find(|r| r.vehicle == v && r.quantity == q))
-    };
-    let surplus = |v: usize| check.as_ref().and_then(|c| c.surplus.iter().find(|s| s.known == v));
-    // Whether vehicle v has any recorder result (else its recorder columns are all blank).
-    let recorded = |v: usize| {
-        check
-            .as_ref()
-            .is_some_and(|c| c.rows.iter().any(|r| r.vehicle == v) || c.surplus.iter().any(|s| s.known == v))
-    };
+    let check: RecorderCheck = crash_core::edr::checks(case, r);
+    let row = |v: usize, q: RecorderQuantity| check.rows.iter().find(|r| r.vehicle == v && r.quantity == q);
+    let surplus = |v: usize| check.surplus.iter().find(|s| s.known == v);
+    // Whether vehicle v has any recorder result (else its recorder columns
+    // are all blank): once a row, not once a column.
+    let recorded =
+        [0, 1].map(|v| check.rows.iter().any(|r| r.vehicle == v) || check.surplus.iter().any(|s| s.known == v));
     let mut i = 0;
     while let Some(c) = columns.get(i) {
         i += 1;
         match c.source {
+            Source::Vehicle(v, f) => sink.number(value((f.get)(r, v), c.factor)),
+            Source::Case(f) => sink.number(value((f.get)(r), c.factor)),
             // The first of a vehicle's recorder columns, when it has no
             // recorder result: all its recorder columns blank at once.
             Source::RecorderNumber(v, ..)
             | Source::RecorderFlag(v, ..)
             | Source::SurplusNumber(v, _)
             | Source::SurplusFlag(v, _)
-                if c.run > 0 && !recorded(v) =>
+                if c.run > 0 && !recorded[v] =>
             {
                 sink.blanks(&columns[i - 1..i - 1 + c.run]);
                 i += c.run - 1;
             }
             Source::Line => sink.line(line),
-            Source::Vehicle(v, f) => {
-                let x = rec.and_then(|r| (f.get)(r, v)).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()).map(denoise));
-            }
-            Source::Case(f) => {
-                let x = rec.and_then(|r| (f.get)(r)).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()).map(denoise));
-            }
-            Source::PdofFrom(v) => sink.text(rec.and_then(|r| r.damage.vehicles[v].pdof_source).map(pdof_source)),
-            Source::SpinMethod(v) => sink.text(rec.and_then(|r| r.separation[v].runout).map(|r| method(r.method))),
-            Source::RecorderNumber(v, q, get) => {
-                let x = row(v, q).and_then(get).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()).map(denoise));
-            }
+            Source::PdofFrom(v) => sink.text(r.damage.vehicles[v].pdof_source.map(pdof_source)),
+            Source::SpinMethod(v) => sink.text(r.separation[v].runout.map(|r| method(r.method))),
+            Source::RecorderNumber(v, q, get) => sink.number(value(row(v, q).and_then(get), c.factor)),
             Source::RecorderFlag(v, q, get) => sink.text(row(v, q).and_then(get).map(flag)),
-            Source::SurplusNumber(v, get) => {
-                let x = surplus(v).and_then(get).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()).map(denoise));
-            }
+            Source::SurplusNumber(v, get) => sink.number(value(surplus(v).and_then(get), c.factor)),
             Source::SurplusFlag(v, get) => sink.text(surplus(v).and_then(get).map(flag)),
-            Source::MomentumRejected => sink.text(rec.map(|r| if r.site.momentum_rejected { "true" } else { "false" })),
+            Source::MomentumRejected => sink.text(Some(flag(r.site.momentum_rejected))),
             Source::Warnings => {
                 scratch.clear();
-                if let Some(r) = rec {
-                    for w in reported_warnings(r) {
-                        if !scratch.is_empty() {
-                            scratch.push(';');
-                        }
-                        scratch.push_str(w.code.as_str());
+                for w in reported_warnings(r) {
+                    if !scratch.is_empty() {
+                        scratch.push(';');
                     }
+                    scratch.push_str(w.code.as_str());
                 }
                 sink.text((!scratch.is_empty()).then_some(scratch.as_str()));
             }
-            Source::Error => {
-                scratch.clear();
-                for (i, e) in errors.iter().enumerate() {
-                    use std::fmt::Write;
-                    if i > 0 {
-                        scratch.push_str(" | ");
-                    }
-                    let _ = write!(scratch, "{e}");
-                }
-                sink.text((!scratch.is_empty()).then_some(scratch.as_str()));
+            Source::Error => error_text(sink, errors, scratch),
+        }
+    }
+    sink.end_row();
+}
+
+/// A result in its column's unit (`x / factor`, the JSON's division), or
+/// blank when it is absent or not finite; rounding noise as 0.
+#[inline]
+fn value(x: Option<f64>, factor: f64) -> Option<f64> {
+    match x {
+        Some(x) => {
+            let y = x / factor;
+            if y.is_finite() {
+                Some(denoise(y))
+            } else {
+                None
             }
+        }
+        None => None,
+    }
+}
+
+/// The row's errors, ` | `-separated, or blank.
+fn error_text<S: Sink>(sink: &mut S, errors: &[RowError], scratch: &mut String) {
+    scratch.clear();
+    for (i, e) in errors.iter().enumerate() {
+        use std::fmt::Write;
+        if i > 0 {
+            scratch.push_str(" | ");
+        }
+        let _ = write!(scratch, "{e}");
+    }
+    sink.text((!scratch.is_empty()).then_some(scratch.as_str()));
+}
+
+/// A row with no reconstruction: its line, its errors, all else blank.
+#[cold]
+fn encode_failed<S: Sink>(
+    sink: &mut S,
+    columns: &[ResultColumn],
+    line: u64,
+    errors: &[RowError],
+    scratch: &mut String,
+) {
+    for c in columns {
+        match c.source {
+            Source::Line => sink.line(line),
+            Source::Error => error_text(sink, errors, scratch),
+            _ if c.source.is_number() => sink.number(None),
+            _ => sink.text(None),
         }
     }
     sink.end_row();
