@@ -365,9 +365,10 @@ pub(crate) fn encode_results<S: Sink>(
     // are all blank): once a row, not once a column.
     let recorded =
         [0, 1].map(|v| check.rows.iter().any(|r| r.vehicle == v) || check.surplus.iter().any(|s| s.known == v));
-    let mut i = 0;
-    while let Some(c) = columns.get(i) {
-        i += 1;
+    // A slice iterator (one pointer compared a column), advanced past a
+    // blank run of recorder columns at once.
+    let mut rest = columns.iter();
+    while let Some(c) = rest.next() {
         match c.source {
             Source::Vehicle(v, f) => sink.number(value((f.get)(r, v), c.factor)),
             Source::Case(f) => sink.number(value((f.get)(r), c.factor)),
@@ -379,8 +380,10 @@ pub(crate) fn encode_results<S: Sink>(
             | Source::SurplusFlag(v, _)
                 if c.run > 0 && !recorded[v] =>
             {
-                sink.blanks(&columns[i - 1..i - 1 + c.run]);
-                i += c.run - 1;
+                let (run, after) = rest.as_slice().split_at(c.run - 1);
+                sink.blanks(std::slice::from_ref(c));
+                sink.blanks(run);
+                rest = after.iter();
             }
             Source::Line => sink.line(line),
             Source::PdofFrom(v) => sink.text(r.damage.vehicles[v].pdof_source.map(pdof_source)),
