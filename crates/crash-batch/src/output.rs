@@ -327,6 +327,11 @@ pub(crate) trait Sink: Send {
     fn number(&mut self, x: Option<f64>);
     /// A text, or blank (`None`).
     fn text(&mut self, s: Option<&str>);
+    /// A text known to need no CSV quotes (a fixed word of the program:
+    /// `true`, `momentum`, `spin`, warning codes joined by `;`), or blank.
+    fn word(&mut self, s: Option<&str>) {
+        self.text(s);
+    }
     /// Blank fields for these columns (numbers or texts as they hold).
     fn blanks(&mut self, columns: &[ResultColumn]) {
         for c in columns {
@@ -386,13 +391,13 @@ pub(crate) fn encode_results<S: Sink>(
                 rest = after.iter();
             }
             Source::Line => sink.line(line),
-            Source::PdofFrom(v) => sink.text(r.damage.vehicles[v].pdof_source.map(pdof_source)),
-            Source::SpinMethod(v) => sink.text(r.separation[v].runout.map(|r| method(r.method))),
+            Source::PdofFrom(v) => sink.word(r.damage.vehicles[v].pdof_source.map(pdof_source)),
+            Source::SpinMethod(v) => sink.word(r.separation[v].runout.map(|r| method(r.method))),
             Source::RecorderNumber(v, q, get) => sink.number(value(row(v, q).and_then(get), c.factor)),
-            Source::RecorderFlag(v, q, get) => sink.text(row(v, q).and_then(get).map(flag)),
+            Source::RecorderFlag(v, q, get) => sink.word(row(v, q).and_then(get).map(flag)),
             Source::SurplusNumber(v, get) => sink.number(value(surplus(v).and_then(get), c.factor)),
-            Source::SurplusFlag(v, get) => sink.text(surplus(v).and_then(get).map(flag)),
-            Source::MomentumRejected => sink.text(Some(flag(r.site.momentum_rejected))),
+            Source::SurplusFlag(v, get) => sink.word(surplus(v).and_then(get).map(flag)),
+            Source::MomentumRejected => sink.word(Some(flag(r.site.momentum_rejected))),
             Source::Warnings => {
                 scratch.clear();
                 for w in reported_warnings(r) {
@@ -401,7 +406,7 @@ pub(crate) fn encode_results<S: Sink>(
                     }
                     scratch.push_str(w.code.as_str());
                 }
-                sink.text((!scratch.is_empty()).then_some(scratch.as_str()));
+                sink.word((!scratch.is_empty()).then_some(scratch.as_str()));
             }
             Source::Error => error_text(sink, errors, scratch),
         }
@@ -595,6 +600,15 @@ impl Sink for CsvSink {
         }
         self.bytes.push(b',');
     }
+    /// Copied without the search for characters to quote.
+    #[inline]
+    fn word(&mut self, s: Option<&str>) {
+        if let Some(s) = s {
+            debug_assert!(!needs_quotes(s.as_bytes()), "{s}");
+            self.bytes.extend_from_slice(s.as_bytes());
+        }
+        self.bytes.push(b',');
+    }
     #[inline]
     fn blanks(&mut self, columns: &[ResultColumn]) {
         self.bytes.resize(self.bytes.len() + columns.len(), b',');
@@ -678,6 +692,28 @@ mod tests {
         assert_eq!(denoise(-0.25).to_bits(), (-0.25f64).to_bits());
         let mut d = Digits::new(Some(6));
         assert_eq!(d.format(denoise(-2.27654e-15)), b"0");
+    }
+
+    /// The texts written by [`Sink::word`] (no quote search) need none.
+    #[test]
+    fn words_need_no_quotes() {
+        use PdofSource::*;
+        let mut words: Vec<&str> = [Momentum, Estimated, EstimatedLimited, Normal, Crash3Adjusted]
+            .into_iter()
+            .map(pdof_source)
+            .collect();
+        words.extend([RunoutMethod::Slide, RunoutMethod::Spin, RunoutMethod::Skid].map(method));
+        words.extend([flag(true), flag(false), ";"]);
+        words.extend(Code::ALL.iter().map(|c| c.as_str()));
+        for w in words {
+            assert!(!w.is_empty() && !needs_quotes(w.as_bytes()), "{w:?}");
+        }
+        let mut s = CsvSink::new(64, None);
+        s.word(Some("momentum"));
+        s.word(None);
+        s.text(Some("a,b"));
+        s.end_row();
+        assert_eq!(String::from_utf8(s.bytes).unwrap(), "momentum,,\"a,b\"\n");
     }
 
     #[test]
