@@ -19,7 +19,7 @@ use crash_core::reconstruct::{PdofSource, Reconstruction};
 use crash_core::spin::RunoutMethod;
 use crash_core::units::{LengthKind, UnitSystem};
 use crash_core::warning::Code;
-use crash_outputs::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
+use crash_outputs::quantities::{CaseGet, VehicleGet, CASE, VEHICLE};
 use crash_outputs::recorder::{
     RowFlag, RowNumber, SurplusFlag, SurplusNumber, ROW_FLAGS, ROW_NUMBERS, SURPLUS_FLAGS, SURPLUS_NUMBERS,
 };
@@ -32,8 +32,10 @@ use crate::num::Digits;
 pub(crate) enum Source {
     /// The input line number.
     Line,
-    Vehicle(usize, &'static Field<VehicleGet>),
-    Case(&'static Field<CaseGet>),
+    /// A number of a vehicle, its getter (held here, not behind the field).
+    Vehicle(usize, VehicleGet),
+    /// A number of the case, its getter.
+    Case(CaseGet),
     /// `pdof_source` of a vehicle (text).
     PdofFrom(usize),
     /// The run-out method of a vehicle (text).
@@ -143,7 +145,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
         for f in VEHICLE {
             out.push(ResultColumn {
                 name: name(&prefix, f.group, f.key, system.symbol(f.dim, k)),
-                source: Source::Vehicle(v, f),
+                source: Source::Vehicle(v, f.get),
                 factor: system.factor(f.dim, k),
                 run: 0,
             });
@@ -152,7 +154,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
         let f = &crash_outputs::recorder::SEPARATION_FROM_MOMENTUM;
         out.push(ResultColumn {
             name: name(&prefix, f.group, f.key, system.symbol(f.dim, k)),
-            source: Source::Vehicle(v, f),
+            source: Source::Vehicle(v, f.get),
             factor: system.factor(f.dim, k),
             run: 0,
         });
@@ -172,7 +174,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
     for f in CASE {
         out.push(ResultColumn {
             name: name("", f.group, f.key, system.symbol(f.dim, k)),
-            source: Source::Case(f),
+            source: Source::Case(f.get),
             factor: system.factor(f.dim, k),
             run: 0,
         });
@@ -375,8 +377,8 @@ pub(crate) fn encode_results<S: Sink>(
     let mut rest = columns.iter();
     while let Some(c) = rest.next() {
         match c.source {
-            Source::Vehicle(v, f) => sink.number(value((f.get)(r, v), c.factor)),
-            Source::Case(f) => sink.number(value((f.get)(r), c.factor)),
+            Source::Vehicle(v, get) => sink.number(value(get(r, v), c.factor)),
+            Source::Case(get) => sink.number(value(get(r), c.factor)),
             // The first of a vehicle's recorder columns, when it has no
             // recorder result: all its recorder columns blank at once.
             Source::RecorderNumber(v, ..)
