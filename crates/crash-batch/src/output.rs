@@ -19,7 +19,7 @@ use crash_core::reconstruct::{PdofSource, Reconstruction};
 use crash_core::spin::RunoutMethod;
 use crash_core::units::{LengthKind, UnitSystem};
 use crash_core::warning::Code;
-use crash_outputs::quantities::{CaseGet, Field, VehicleGet, CASE, VEHICLE};
+use crash_outputs::quantities::{CaseGet, VehicleGet, CASE, VEHICLE};
 use crash_outputs::recorder::{
     RowFlag, RowNumber, SurplusFlag, SurplusNumber, ROW_FLAGS, ROW_NUMBERS, SURPLUS_FLAGS, SURPLUS_NUMBERS,
 };
@@ -32,8 +32,10 @@ use crate::num::Digits;
 pub(crate) enum Source {
     /// The input line number.
     Line,
-    Vehicle(usize, &'static Field<VehicleGet>),
-    Case(&'static Field<CaseGet>),
+    /// A number of a vehicle, its getter (held here, not behind the field).
+    Vehicle(usize, VehicleGet),
+    /// A number of the case, its getter.
+    Case(CaseGet),
     /// `pdof_source` of a vehicle (text).
     PdofFrom(usize),
     /// The run-out method of a vehicle (text).
@@ -143,7 +145,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
         for f in VEHICLE {
             out.push(ResultColumn {
                 name: name(&prefix, f.group, f.key, system.symbol(f.dim, k)),
-                source: Source::Vehicle(v, f),
+                source: Source::Vehicle(v, f.get),
                 factor: system.factor(f.dim, k),
                 run: 0,
             });
@@ -152,7 +154,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
         let f = &crash_outputs::recorder::SEPARATION_FROM_MOMENTUM;
         out.push(ResultColumn {
             name: name(&prefix, f.group, f.key, system.symbol(f.dim, k)),
-            source: Source::Vehicle(v, f),
+            source: Source::Vehicle(v, f.get),
             factor: system.factor(f.dim, k),
             run: 0,
         });
@@ -172,7 +174,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
     for f in CASE {
         out.push(ResultColumn {
             name: name("", f.group, f.key, system.symbol(f.dim, k)),
-            source: Source::Case(f),
+            source: Source::Case(f.get),
             factor: system.factor(f.dim, k),
             run: 0,
         });
@@ -327,6 +329,11 @@ pub(crate) trait Sink: Send {
     fn number(&mut self, x: Option<f64>);
     /// A text, or blank (`None`).
     fn text(&mut self, s: Option<&str>);
+    /// A text known to need no CSV quotes (a fixed word of the program:
+    /// `true`, `momentum`, `spin`, warning codes joined by `;`), or blank.
+    fn word(&mut self, s: Option<&str>) {
+        self.text(s);
+    }
     /// Blank fields for these columns (numbers or texts as they hold).
     fn blanks(&mut self, columns: &[ResultColumn]) {
         for c in columns {
@@ -351,81 +358,109 @@ pub(crate) fn encode_results<S: Sink>(
     errors: &[RowError],
     scratch: &mut String,
 ) {
+    // A failed row: its line and errors, every other column blank (no
+    // per-column test of the reconstruction in the loop below).
+    let Some(r) = rec else {
+        return encode_failed(sink, columns, line, errors, scratch);
+    };
     // The recorder's triples (empty, without allocating, when no vehicle
     // has a recorder): the same `crash_core::edr::checks` as the JSON's.
-    let check = rec.map(|r| crash_core::edr::checks(case, r));
-    let row = |v: usize, q: RecorderQuantity| {
-        check
-            .as_ref()
-            .and_then(|c: &RecorderCheck| c.rows.iter().find(|r| r.vehicle == v && r.quantity == q))
-    };
-    let surplus = |v: usize| check.as_ref().and_then(|c| c.surplus.iter().find(|s| s.known == v));
-    // Whether vehicle v has any recorder result (else its recorder columns are all blank).
-    let recorded = |v: usize| {
-        check
-            .as_ref()
-            .is_some_and(|c| c.rows.iter().any(|r| r.vehicle == v) || c.surplus.iter().any(|s| s.known == v))
-    };
-    let mut i = 0;
-    while let Some(c) = columns.get(i) {
-        i += 1;
+    let check: RecorderCheck = crash_core::edr::checks(case, r);
+    let row = |v: usize, q: RecorderQuantity| check.rows.iter().find(|r| r.vehicle == v && r.quantity == q);
+    let surplus = |v: usize| check.surplus.iter().find(|s| s.known == v);
+    // Whether vehicle v has any recorder result (else its recorder columns
+    // are all blank): once a row, not once a column.
+    let recorded =
+        [0, 1].map(|v| check.rows.iter().any(|r| r.vehicle == v) || check.surplus.iter().any(|s| s.known == v));
+    // A slice iterator (one pointer compared a column), advanced past a
+    // blank run of recorder columns at once.
+    let mut rest = columns.iter();
+    while let Some(c) = rest.next() {
         match c.source {
+            Source::Vehicle(v, get) => sink.number(value(get(r, v), c.factor)),
+            Source::Case(get) => sink.number(value(get(r), c.factor)),
             // The first of a vehicle's recorder columns, when it has no
             // recorder result: all its recorder columns blank at once.
             Source::RecorderNumber(v, ..)
             | Source::RecorderFlag(v, ..)
             | Source::SurplusNumber(v, _)
             | Source::SurplusFlag(v, _)
-                if c.run > 0 && !recorded(v) =>
+                if c.run > 0 && !recorded[v] =>
             {
-                sink.blanks(&columns[i - 1..i - 1 + c.run]);
-                i += c.run - 1;
+                let (run, after) = rest.as_slice().split_at(c.run - 1);
+                sink.blanks(std::slice::from_ref(c));
+                sink.blanks(run);
+                rest = after.iter();
             }
             Source::Line => sink.line(line),
-            Source::Vehicle(v, f) => {
-                let x = rec.and_then(|r| (f.get)(r, v)).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()).map(denoise));
-            }
-            Source::Case(f) => {
-                let x = rec.and_then(|r| (f.get)(r)).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()).map(denoise));
-            }
-            Source::PdofFrom(v) => sink.text(rec.and_then(|r| r.damage.vehicles[v].pdof_source).map(pdof_source)),
-            Source::SpinMethod(v) => sink.text(rec.and_then(|r| r.separation[v].runout).map(|r| method(r.method))),
-            Source::RecorderNumber(v, q, get) => {
-                let x = row(v, q).and_then(get).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()).map(denoise));
-            }
-            Source::RecorderFlag(v, q, get) => sink.text(row(v, q).and_then(get).map(flag)),
-            Source::SurplusNumber(v, get) => {
-                let x = surplus(v).and_then(get).map(|x| x / c.factor);
-                sink.number(x.filter(|x| x.is_finite()).map(denoise));
-            }
-            Source::SurplusFlag(v, get) => sink.text(surplus(v).and_then(get).map(flag)),
-            Source::MomentumRejected => sink.text(rec.map(|r| if r.site.momentum_rejected { "true" } else { "false" })),
+            Source::PdofFrom(v) => sink.word(r.damage.vehicles[v].pdof_source.map(pdof_source)),
+            Source::SpinMethod(v) => sink.word(r.separation[v].runout.map(|r| method(r.method))),
+            Source::RecorderNumber(v, q, get) => sink.number(value(row(v, q).and_then(get), c.factor)),
+            Source::RecorderFlag(v, q, get) => sink.word(row(v, q).and_then(get).map(flag)),
+            Source::SurplusNumber(v, get) => sink.number(value(surplus(v).and_then(get), c.factor)),
+            Source::SurplusFlag(v, get) => sink.word(surplus(v).and_then(get).map(flag)),
+            Source::MomentumRejected => sink.word(Some(flag(r.site.momentum_rejected))),
             Source::Warnings => {
                 scratch.clear();
-                if let Some(r) = rec {
-                    for w in reported_warnings(r) {
-                        if !scratch.is_empty() {
-                            scratch.push(';');
-                        }
-                        scratch.push_str(w.code.as_str());
+                for w in reported_warnings(r) {
+                    if !scratch.is_empty() {
+                        scratch.push(';');
                     }
+                    scratch.push_str(w.code.as_str());
                 }
-                sink.text((!scratch.is_empty()).then_some(scratch.as_str()));
+                sink.word((!scratch.is_empty()).then_some(scratch.as_str()));
             }
-            Source::Error => {
-                scratch.clear();
-                for (i, e) in errors.iter().enumerate() {
-                    use std::fmt::Write;
-                    if i > 0 {
-                        scratch.push_str(" | ");
-                    }
-                    let _ = write!(scratch, "{e}");
-                }
-                sink.text((!scratch.is_empty()).then_some(scratch.as_str()));
+            Source::Error => error_text(sink, errors, scratch),
+        }
+    }
+    sink.end_row();
+}
+
+/// A result in its column's unit (`x / factor`, the JSON's division), or
+/// blank when it is absent or not finite; rounding noise as 0.
+#[inline]
+fn value(x: Option<f64>, factor: f64) -> Option<f64> {
+    match x {
+        Some(x) => {
+            let y = x / factor;
+            if y.is_finite() {
+                Some(denoise(y))
+            } else {
+                None
             }
+        }
+        None => None,
+    }
+}
+
+/// The row's errors, ` | `-separated, or blank.
+fn error_text<S: Sink>(sink: &mut S, errors: &[RowError], scratch: &mut String) {
+    scratch.clear();
+    for (i, e) in errors.iter().enumerate() {
+        use std::fmt::Write;
+        if i > 0 {
+            scratch.push_str(" | ");
+        }
+        let _ = write!(scratch, "{e}");
+    }
+    sink.text((!scratch.is_empty()).then_some(scratch.as_str()));
+}
+
+/// A row with no reconstruction: its line, its errors, all else blank.
+#[cold]
+fn encode_failed<S: Sink>(
+    sink: &mut S,
+    columns: &[ResultColumn],
+    line: u64,
+    errors: &[RowError],
+    scratch: &mut String,
+) {
+    for c in columns {
+        match c.source {
+            Source::Line => sink.line(line),
+            Source::Error => error_text(sink, errors, scratch),
+            _ if c.source.is_number() => sink.number(None),
+            _ => sink.text(None),
         }
     }
     sink.end_row();
@@ -567,6 +602,15 @@ impl Sink for CsvSink {
         }
         self.bytes.push(b',');
     }
+    /// Copied without the search for characters to quote.
+    #[inline]
+    fn word(&mut self, s: Option<&str>) {
+        if let Some(s) = s {
+            debug_assert!(!needs_quotes(s.as_bytes()), "{s}");
+            self.bytes.extend_from_slice(s.as_bytes());
+        }
+        self.bytes.push(b',');
+    }
     #[inline]
     fn blanks(&mut self, columns: &[ResultColumn]) {
         self.bytes.resize(self.bytes.len() + columns.len(), b',');
@@ -650,6 +694,28 @@ mod tests {
         assert_eq!(denoise(-0.25).to_bits(), (-0.25f64).to_bits());
         let mut d = Digits::new(Some(6));
         assert_eq!(d.format(denoise(-2.27654e-15)), b"0");
+    }
+
+    /// The texts written by [`Sink::word`] (no quote search) need none.
+    #[test]
+    fn words_need_no_quotes() {
+        use PdofSource::*;
+        let mut words: Vec<&str> = [Momentum, Estimated, EstimatedLimited, Normal, Crash3Adjusted]
+            .into_iter()
+            .map(pdof_source)
+            .collect();
+        words.extend([RunoutMethod::Slide, RunoutMethod::Spin, RunoutMethod::Skid].map(method));
+        words.extend([flag(true), flag(false), ";"]);
+        words.extend(Code::ALL.iter().map(|c| c.as_str()));
+        for w in words {
+            assert!(!w.is_empty() && !needs_quotes(w.as_bytes()), "{w:?}");
+        }
+        let mut s = CsvSink::new(64, None);
+        s.word(Some("momentum"));
+        s.word(None);
+        s.text(Some("a,b"));
+        s.end_row();
+        assert_eq!(String::from_utf8(s.bytes).unwrap(), "momentum,,\"a,b\"\n");
     }
 
     #[test]
