@@ -126,17 +126,33 @@ mod tests {
         assert_relative_eq!(wrap(-190f64.to_radians()), 170f64.to_radians(), epsilon = 1e-12);
     }
 
-    /// `wrap` as it was, by the library's `rem_euclid` alone.
-    fn wrap_by_rem_euclid(angle: f64) -> f64 {
-        if angle > -PI && angle <= PI {
-            return angle;
-        }
+    /// [`wrap_euclid`]'s definition: the library's `rem_euclid` to
+    /// [0, 2π), then down by a turn above π.
+    fn by_definition(angle: f64) -> f64 {
         let a = angle.rem_euclid(TAU);
         if a > PI {
             a - TAU
         } else {
             a
         }
+    }
+
+    /// `wrap` as it was, by the library's `rem_euclid` alone.
+    fn wrap_by_rem_euclid(angle: f64) -> f64 {
+        if angle > -PI && angle <= PI {
+            return angle;
+        }
+        by_definition(angle)
+    }
+
+    /// Both wraps against their definitions, bit for bit.
+    fn check(x: f64) {
+        assert_eq!(wrap(x).to_bits(), wrap_by_rem_euclid(x).to_bits(), "wrap {x:e}");
+        assert_eq!(
+            wrap_euclid(x).to_bits(),
+            by_definition(x).to_bits(),
+            "wrap_euclid {x:e}"
+        );
     }
 
     #[test]
@@ -156,6 +172,13 @@ mod tests {
             f64::NAN,
             f64::INFINITY,
             -f64::INFINITY,
+            1e-300,
+            -1e-300,
+            -1e-20,
+            5e-324,
+            -5e-324,
+            1e300,
+            -7.0 * TAU,
         ];
         for x in [PI, TAU, 3.0 * PI, 2.0 * TAU] {
             for k in -4i64..=4 {
@@ -164,14 +187,12 @@ mod tests {
             }
         }
         for x in edges {
-            assert_eq!(wrap(x).to_bits(), wrap_by_rem_euclid(x).to_bits(), "{x:e}");
+            check(x);
         }
         for _ in 0..200_000 {
             let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-            let x = (u - 0.5) * 6.0 * TAU;
-            assert_eq!(wrap(x).to_bits(), wrap_by_rem_euclid(x).to_bits(), "{x:e}");
-            let y = next(&mut rng);
-            assert_eq!(wrap(y).to_bits(), wrap_by_rem_euclid(y).to_bits(), "{y:e}");
+            check((u - 0.5) * 6.0 * TAU);
+            check(next(&mut rng));
         }
     }
 
