@@ -84,13 +84,13 @@ impl Distribution {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(tag = "field", content = "at", rename_all = "snake_case")]
 pub enum Target {
-    /// [`Vehicle::mass`] of a vehicle.
+    /// [`Body::mass`](crate::case::Body::mass) of a vehicle.
     Mass(usize),
-    /// [`Vehicle::front_axle`], a.
+    /// [`Body::front_axle`](crate::case::Body::front_axle), a.
     FrontAxle(usize),
-    /// [`Vehicle::rear_axle`], b.
+    /// [`Body::rear_axle`](crate::case::Body::rear_axle), b.
     RearAxle(usize),
-    /// [`Vehicle::yaw_radius`], k.
+    /// [`Body::yaw_radius`](crate::case::Body::yaw_radius), k.
     YawRadius(usize),
     /// [`Vehicle::approach_course`], ν_o.
     ApproachCourse(usize),
