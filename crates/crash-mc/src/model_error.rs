@@ -176,15 +176,31 @@ impl ModelErrors {
         let trig = |i: usize| damage_direction_trig.map(|t| t[i]);
         self.vehicle::<PLAIN>(draws, sep0, v0, w0, trig(0));
         self.vehicle::<PLAIN>(draws, sep1, v1, w1, trig(1));
-        let site = |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.site[k.index()], draws.site[k.index()], x);
-        let damage =
-            |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.damage[k.index()], draws.damage[k.index()], x);
+        let (site, damage) = self.movers::<PLAIN>(draws);
         site(CentroidSeparationSpeed, &mut s.separation_speed_at_centroid);
         damage(CentroidSeparationSpeed, &mut d.separation_speed_at_centroid);
         site(Restitution, &mut s.restitution);
         damage(Restitution, &mut d.restitution);
         site(ClosingSpeed, &mut s.closing_speed);
         damage(ClosingSpeed, &mut d.closing_speed);
+    }
+
+    /// The two branches' moves of one sample: `site(k, x)` moves x by the
+    /// site branch's prior for `k` and its draw, `damage(k, x)` by the
+    /// damage branch's.
+    #[inline(always)]
+    #[allow(clippy::type_complexity)] // two closures; a type alias cannot name them
+    fn movers<'a, const PLAIN: bool>(
+        &'a self,
+        draws: &'a Draws,
+    ) -> (
+        impl Fn(PairKind, &mut Option<f64>) + 'a,
+        impl Fn(PairKind, &mut Option<f64>) + 'a,
+    ) {
+        (
+            move |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.site[k.index()], draws.site[k.index()], x),
+            move |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.damage[k.index()], draws.damage[k.index()], x),
+        )
     }
 
     /// One vehicle's moves: its separation, site and damage values;
@@ -199,9 +215,7 @@ impl ModelErrors {
         old_trig: Option<(f64, f64)>,
     ) {
         use PairKind::*;
-        let site = |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.site[k.index()], draws.site[k.index()], x);
-        let damage =
-            |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.damage[k.index()], draws.damage[k.index()], x);
+        let (site, damage) = self.movers::<PLAIN>(draws);
         let (site_angle, damage_angle) = (
             (self.site[ForceAngle.index()], draws.site[ForceAngle.index()]),
             (self.damage[ForceAngle.index()], draws.damage[ForceAngle.index()]),
