@@ -380,12 +380,15 @@ fn the_static_site_computes_in_the_browser_as_the_commands_do() {
         page.eval("CRASH_LAST.mcMs").as_f64().unwrap_or(f64::NAN)
     );
 
-    // A long run: its progress, then cancelled.
-    page.type_into("document.querySelector('#samples')", "200000");
+    // A long run: its progress, then cancelled. Ten million samples (the
+    // browser's limit, crash-wasm's BROWSER_MAX_SAMPLES) take about a
+    // minute, so the run is still going when the cancel lands.
+    assert_eq!(page.eval("document.querySelector('#samples').max"), json!("10000000"));
+    page.type_into("document.querySelector('#samples')", "10000000");
     page.click("document.querySelector('#mc')");
     wait(
         &mut page,
-        "!document.querySelector('#cancel').disabled && / of 200000 samples/.test(document.querySelector('#extra').innerText)",
+        "!document.querySelector('#cancel').disabled && / of 10000000 samples/.test(document.querySelector('#extra').innerText)",
         "the Monte Carlo progress",
     );
     page.click("document.querySelector('#cancel')");

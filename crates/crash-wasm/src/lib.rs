@@ -44,9 +44,22 @@ impl From<Reply> for Answer {
     }
 }
 
-/// The limits of `crash serve` (the page's sample limit is the server's).
+/// The most Monte Carlo samples one run in the page may ask: the page's
+/// `#samples` field says the same (`page.html`).
+///
+/// `crash serve` caps a request at 200 000 samples because its CPU is shared
+/// by everyone who reaches it; in the browser the run takes the user's own
+/// CPU, in a worker, with its progress shown and a cancel button, and its
+/// memory does not grow with the sample count. Ten million samples, the
+/// court-ready range the issue of speed names, take about a minute there.
+pub const BROWSER_MAX_SAMPLES: u64 = 10_000_000;
+
+/// The limits of `crash serve`, but the browser's own sample limit.
 fn options() -> ServeOptions {
-    ServeOptions::default()
+    ServeOptions {
+        max_samples: BROWSER_MAX_SAMPLES,
+        ..ServeOptions::default()
+    }
 }
 
 /// Answer `method url` with `body` as `crash serve` does (`POST
