@@ -414,12 +414,35 @@ pub(crate) enum Role {
     Through,
 }
 
+/// A column whose fields a row reads (a vehicle's value, or the mode),
+/// resolved once per file: the row's loop goes over these alone.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Step {
+    /// The column.
+    pub(crate) col: u32,
+    /// Its vehicle (0 or 1), or [`MODE`] for the row's mode.
+    pub(crate) vehicle: u8,
+    /// Its slot (of a vehicle's column).
+    pub(crate) slot: Slot,
+    pub(crate) class: Class,
+    /// SI value of one unit of the column (1 for unitless and text).
+    pub(crate) factor: f64,
+}
+
+/// [`Step::vehicle`] of the row's mode column.
+pub(crate) const MODE: u8 = 2;
+
 /// The header, resolved.
 #[derive(Debug)]
 pub(crate) struct Schema {
     /// Column names as written (trimmed, without a byte-order mark).
     pub(crate) names: Vec<String>,
     pub(crate) roles: Vec<Role>,
+    /// The columns read, in header order (from `roles`).
+    pub(crate) steps: Vec<Step>,
+    /// Whether some quantity has more than one column (`v1_weight_lb` and
+    /// `v1_mass_kg`): only then can a row give it twice.
+    pub(crate) twice: bool,
     /// Columns of each (vehicle, slot): `slots[vehicle * SLOTS + slot]`.
     slots: Vec<Vec<usize>>,
     /// The unit system of the results: metric when every column with a
@@ -624,9 +647,36 @@ pub(crate) fn schema(
         && systems.iter().all(|s| s.is_none_or(|s| s == UnitSystem::Metric))
         && systems.iter().any(Option::is_some);
     let system = forced.unwrap_or(if metric { UnitSystem::Metric } else { UnitSystem::Us });
+    let steps = roles
+        .iter()
+        .enumerate()
+        .filter_map(|(i, role)| {
+            let (vehicle, slot, class, factor) = match *role {
+                Role::Through | Role::Case(CaseColumn::Title) => return None,
+                Role::Case(CaseColumn::Mode) => (MODE, Slot::Name, Class::Text, 1.0),
+                Role::Value {
+                    vehicle,
+                    slot,
+                    class,
+                    factor,
+                } => (vehicle as u8, slot, class, factor),
+            };
+            Some(Step {
+                col: i as u32,
+                vehicle,
+                slot,
+                class,
+                factor,
+            })
+        })
+        .collect();
+    // (The mode has one name: a second column of it is refused above.)
+    let twice = slots.iter().any(|columns| columns.len() > 1);
     Ok(Schema {
         names,
         roles,
+        steps,
+        twice,
         slots,
         system,
         by_name,

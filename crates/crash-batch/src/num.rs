@@ -233,8 +233,15 @@ impl Digits {
         if j == 1 {
             d[0] = b'0' + m as u8;
         }
-        // Trailing zeros of the digits (fewer than n: the first is not 0).
-        let zeros = d[..n].iter().rev().take_while(|&&b| b == b'0').count();
+        // Trailing zeros of the digits (fewer than n: the first is not 0):
+        // up to 8 digits, the zero bytes at the top of a word holding them.
+        let zeros = if n <= 8 {
+            let word =
+                u64::from_le_bytes([d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]]) ^ u64::from_le_bytes([b'0'; 8]);
+            ((word << (8 * (8 - n))).leading_zeros() / 8) as usize
+        } else {
+            d[..n].iter().rev().take_while(|&&b| b == b'0').count()
+        };
         let out = &mut self.out;
         let mut p = 0;
         if x < 0.0 {

@@ -21,7 +21,7 @@ use crash_stiffness::dataset::Dataset;
 
 pub(crate) use crash_case::row::{blank_case, Spare};
 
-use crate::columns::{CaseColumn, Class, Role, Schema, Slot, CRUSH, SLOTS};
+use crate::columns::{Class, Schema, Slot, CRUSH, MODE, SLOTS};
 use crate::error::{shorten, ErrorKind, RowError};
 
 /// Distinct NHTSA queries remembered per intercept (memory stays bounded).
@@ -190,17 +190,9 @@ pub(crate) fn read_values<'a>(
     errors: &mut Vec<RowError>,
     out: &mut Values<'a>,
 ) {
-    for (i, role) in schema.roles.iter().enumerate() {
-        let (vehicle, slot, class, factor) = match *role {
-            Role::Through | Role::Case(CaseColumn::Title) => continue,
-            Role::Case(CaseColumn::Mode) => (usize::MAX, Slot::Name, Class::Text, 1.0),
-            Role::Value {
-                vehicle,
-                slot,
-                class,
-                factor,
-            } => (vehicle, slot, class, factor),
-        };
+    // The columns read, resolved once per file (`Schema::steps`).
+    for step in &schema.steps {
+        let (i, class, factor) = (step.col as usize, step.class, step.factor);
         let given = field_of(i);
         let field = match given {
             Field::Bytes(b) => trim(b),
@@ -210,7 +202,7 @@ pub(crate) fn read_values<'a>(
         if field.is_empty() && matches!(given, Field::Bytes(_)) {
             continue;
         }
-        let col = i as u32;
+        let col = step.col;
         let fail = |rule: String, kind| RowError {
             line,
             column: schema.names[i].clone(),
@@ -218,20 +210,24 @@ pub(crate) fn read_values<'a>(
             rule,
             kind,
         };
-        let cell = if vehicle == usize::MAX {
+        let mode = step.vehicle == MODE;
+        let cell = if mode {
             &mut out.mode
         } else {
-            &mut out.v[vehicle][slot as usize]
+            &mut out.v[step.vehicle as usize][step.slot as usize]
         };
-        if let Val::Num { col: other, .. } | Val::Text { col: other, .. } = *cell {
-            errors.push(fail(
-                format!(
-                    "given twice: {} gives it too; leave one of the two blank",
-                    schema.names[other as usize]
-                ),
-                ErrorKind::Conflict,
-            ));
-            continue;
+        // Only a quantity with two columns can be given twice.
+        if schema.twice {
+            if let Val::Num { col: other, .. } | Val::Text { col: other, .. } = *cell {
+                errors.push(fail(
+                    format!(
+                        "given twice: {} gives it too; leave one of the two blank",
+                        schema.names[other as usize]
+                    ),
+                    ErrorKind::Conflict,
+                ));
+                continue;
+            }
         }
         let x = match given {
             // A text column is given as text (the in-memory table turns
@@ -247,7 +243,7 @@ pub(crate) fn read_values<'a>(
                     Some(t) => *cell = Val::Text { text: t, col },
                     None => {
                         // An unreadable mode leaves the row's default.
-                        if vehicle != usize::MAX {
+                        if !mode {
                             *cell = Val::Broken;
                         }
                         errors.push(not_utf8(schema, i, field, line));

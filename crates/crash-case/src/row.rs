@@ -406,7 +406,7 @@ fn damage<F: Flat>(
 ///
 /// Formula: the force on vehicle i points along ψ_i + PDOF_i + 180° in
 /// space; opposed forces: ψ_u = ψ_k + PDOF_k − PDOF_u + 180°, ν = ψ + β.
-fn courses<F: Flat>(f: &mut F, vehicles: &[Read<VehicleIn, F>; 2]) -> Read<[f64; 2], F> {
+fn courses<F: Flat>(f: &mut F, vehicles: [&Read<VehicleIn, F>; 2]) -> Read<[f64; 2], F> {
     let given = [0, 1].map(|v| {
         f.select(v);
         f.number(Key::ApproachCourse, Interval::ANY)
@@ -495,13 +495,14 @@ pub fn case<F: Flat>(
     f.select(0);
     let first = vehicle(f, lookup);
     f.select(1);
-    let vehicles = [first, vehicle(f, lookup)];
-    let courses = courses(f, &vehicles);
+    let second = vehicle(f, lookup);
+    // By reference: a vehicle moved (into an array, out of it) is a copy of it.
+    let vehicles = [&first, &second];
+    let courses = courses(f, vehicles);
     if f.reported() {
         return false;
     }
-    // By reference: a vehicle moved out of the array is a copy of it.
-    let (Ok(mode), Ok(courses), [Ok(v1), Ok(v2)]) = (mode, courses, &vehicles) else {
+    let (Ok(mode), Ok(courses), [Ok(v1), Ok(v2)]) = (mode, courses, vehicles) else {
         return false;
     };
     case.units = units;
