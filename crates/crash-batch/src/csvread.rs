@@ -49,9 +49,12 @@ pub(crate) struct Records {
 /// The input, read ahead of the records found.
 pub(crate) struct CsvSource {
     input: Box<dyn Read + Send>,
-    /// Bytes read, not yet given out (from `pos`).
+    /// Bytes read, not yet given out: `pending[pos..filled]`. The bytes
+    /// after `filled` are the space of the next read, zeroed once when the
+    /// buffer grows (not before every read).
     pending: Vec<u8>,
     pos: usize,
+    filled: usize,
     eof: bool,
     /// Line of the next record.
     line: u64,
@@ -108,8 +111,9 @@ impl CsvSource {
     pub(crate) fn new(input: Box<dyn Read + Send>) -> CsvSource {
         CsvSource {
             input,
-            pending: Vec::with_capacity(READ),
+            pending: Vec::new(),
             pos: 0,
+            filled: 0,
             eof: false,
             line: 1,
             consumed: 0,
@@ -128,28 +132,29 @@ impl CsvSource {
             return Ok(false);
         }
         if self.pos > 0 {
-            self.pending.drain(..self.pos);
+            self.pending.copy_within(self.pos..self.filled, 0);
+            self.filled -= self.pos;
             self.pos = 0;
         }
-        let have = self.pending.len();
-        self.pending.resize(have + READ, 0);
+        let have = self.filled;
+        if self.pending.len() < have + READ {
+            self.pending.resize(have + READ, 0);
+        }
         let n = loop {
-            match self.input.read(&mut self.pending[have..]) {
+            match self.input.read(&mut self.pending[have..have + READ]) {
                 Ok(n) => break n,
                 Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
-                Err(e) => {
-                    self.pending.truncate(have);
-                    return Err(e);
-                }
+                Err(e) => return Err(e),
             }
         };
-        self.pending.truncate(have + n);
+        self.filled = have + n;
         if n == 0 {
             self.eof = true;
         }
-        if self.first && self.pending.len() >= 3 {
+        if self.first && self.filled >= 3 {
             if self.pending.starts_with(b"\xef\xbb\xbf") {
-                self.pending.drain(..3);
+                self.pending.copy_within(3..self.filled, 0);
+                self.filled -= 3;
                 self.consumed += 3;
             }
             self.first = false;
@@ -161,7 +166,7 @@ impl CsvSource {
     /// call), skipping blank lines; `None` at the end.
     fn next(&mut self) -> io::Result<Option<(Record, usize)>> {
         loop {
-            let s = &self.pending[self.pos..];
+            let s = &self.pending[self.pos..self.filled];
             match find(s, self.eof) {
                 Some((len, after, kind, breaks)) => {
                     if after == 0 {
@@ -182,7 +187,7 @@ impl CsvSource {
                     return Ok(Some((Record { line, start, end, kind }, after)));
                 }
                 None => {
-                    if !self.fill()? && self.pending.len() == self.pos {
+                    if !self.fill()? && self.filled == self.pos {
                         return Ok(None);
                     }
                 }
@@ -228,10 +233,10 @@ impl CsvSource {
 
     /// Peek at the first bytes (for the delimiter), without consuming them.
     pub(crate) fn peek(&mut self) -> io::Result<&[u8]> {
-        while self.pending.len() - self.pos < 64 * 1024 && !self.eof {
+        while self.filled - self.pos < 64 * 1024 && !self.eof {
             self.fill()?;
         }
-        Ok(&self.pending[self.pos..])
+        Ok(&self.pending[self.pos..self.filled])
     }
 }
 
@@ -323,7 +328,11 @@ mod tests {
     use super::*;
 
     fn all(text: &str) -> Vec<(u64, Kind, Vec<String>)> {
-        let mut src = CsvSource::new(Box::new(std::io::Cursor::new(text.as_bytes().to_vec())));
+        all_from(Box::new(std::io::Cursor::new(text.as_bytes().to_vec())))
+    }
+
+    fn all_from(input: Box<dyn Read + Send>) -> Vec<(u64, Kind, Vec<String>)> {
+        let mut src = CsvSource::new(input);
         let mut recs = Records::default();
         let mut out = Vec::new();
         while src.chunk(2, &mut recs).unwrap() {
@@ -377,6 +386,58 @@ mod tests {
         assert_eq!(got[1].1, Kind::Unterminated);
         assert_eq!(got[1].0, 2);
         assert_eq!(got[2].2, ["2", "3"]);
+    }
+
+    /// A reader that gives a few bytes at a time, of varying counts.
+    struct Trickle {
+        text: Vec<u8>,
+        at: usize,
+        reads: usize,
+    }
+
+    impl Read for Trickle {
+        fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+            self.reads += 1;
+            let want = [4093, 1, 7, 65_536, 3][self.reads % 5];
+            let n = want.min(buf.len()).min(self.text.len() - self.at);
+            buf[..n].copy_from_slice(&self.text[self.at..self.at + n]);
+            self.at += n;
+            Ok(n)
+        }
+    }
+
+    #[test]
+    fn records_across_reads_are_those_of_one_read() {
+        // More than one read buffer (READ) of records of every kind, a
+        // byte-order mark first: read a few bytes at a time, the records
+        // are those of the text read at once.
+        let mut text = String::from("\u{feff}id,a,b\n");
+        let mut rng = crate::sample::Rng::new(17);
+        let mut k = 0;
+        while text.len() < READ + READ / 2 {
+            k += 1;
+            match rng.pick(6) {
+                0 => text.push_str(&format!("{k},\"x,{k}\",\"two\nlines\"\n")),
+                1 => text.push_str("\r\n\n"),
+                2 => text.push_str(&format!("{k},{},{}\r\n", "z".repeat(rng.pick(300)), k * 7)),
+                _ => text.push_str(&format!("{k},{},{}\n", k * 3, "é".repeat(rng.pick(20)))),
+            }
+        }
+        text.push_str("last,1,2");
+        let whole = all(&text);
+        let trickle = Trickle {
+            text: text.into_bytes(),
+            at: 0,
+            reads: 0,
+        };
+        let got = all_from(Box::new(trickle));
+        assert_eq!(got.len(), whole.len());
+        assert_eq!(got, whole);
+        assert_eq!(got[0].2, ["id", "a", "b"]);
+        assert_eq!(
+            got.last().map(|g| g.2.clone()),
+            Some(vec!["last".to_string(), "1".into(), "2".into()])
+        );
     }
 
     #[test]

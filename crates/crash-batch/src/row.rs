@@ -67,9 +67,10 @@ pub(crate) enum Val<'a> {
         si: f64,
         col: u32,
     },
-    /// A text field, trimmed.
+    /// A text field, trimmed: valid UTF-8 (checked by [`text`]), kept as
+    /// bytes (the words are matched on them; `str` is made when asked for).
     Text {
-        text: &'a str,
+        text: &'a [u8],
         col: u32,
     },
     /// Given but unreadable (reported): the rules that need it are skipped.
@@ -146,17 +147,23 @@ fn trim(field: &[u8]) -> &[u8] {
     }
 }
 
-/// Decode one field: trimmed text, or `None` when it is not UTF-8.
-fn text(field: &[u8]) -> Option<&str> {
-    let t = std::str::from_utf8(field).ok()?;
+/// Check one field as text: its bytes trimmed as `str::trim` does, or
+/// `None` when it is not UTF-8.
+fn text(field: &[u8]) -> Option<&[u8]> {
     // An ASCII character above b' ' at each end is no white space: the
-    // usual field, which `str::trim` would give back unchanged.
+    // usual field, ASCII (no UTF-8 decoding to check), which `str::trim`
+    // would give back unchanged.
     let kept = |b: Option<&u8>| b.is_some_and(|&b| b > b' ' && b.is_ascii());
-    if kept(field.first()) && kept(field.last()) {
-        Some(t)
-    } else {
-        Some(t.trim())
+    if kept(field.first()) && kept(field.last()) && field.is_ascii() {
+        return Some(field);
     }
+    let t = std::str::from_utf8(field).ok()?;
+    Some(t.trim().as_bytes())
+}
+
+/// A text field's bytes as `str` (checked when read: [`text`]).
+fn as_str(text: &[u8]) -> &str {
+    std::str::from_utf8(text).unwrap_or_default()
 }
 
 fn not_utf8(schema: &Schema, i: usize, field: &[u8], line: u64) -> RowError {
@@ -328,7 +335,7 @@ impl<'a> Check<'_, 'a> {
         };
         let (column, value) = match at {
             Val::Num { col, .. } => (self.schema.names[col as usize].clone(), (self.shown)(col as usize)),
-            Val::Text { text, col } => (self.schema.names[col as usize].clone(), shorten(text)),
+            Val::Text { text, col } => (self.schema.names[col as usize].clone(), shorten(as_str(text))),
             Val::Blank | Val::Broken => (self.schema.name_of(self.v, self.slot(key)), String::new()),
         };
         self.errors.push(RowError {
@@ -441,7 +448,7 @@ impl Fields for Check<'_, '_> {
         match self.val(key) {
             Val::Blank | Val::Num { .. } => Ok(None),
             Val::Broken => Err(()),
-            Val::Text { text, .. } => match T::WORDS.iter().find(|(w, _)| text.eq_ignore_ascii_case(w)) {
+            Val::Text { text, .. } => match T::WORDS.iter().find(|(w, _)| text.eq_ignore_ascii_case(w.as_bytes())) {
                 Some((_, value)) => Ok(Some(*value)),
                 None => {
                     let rule = format!("expected {}", self.alternatives(&T::words()));
@@ -500,7 +507,7 @@ impl Flat for Check<'_, '_> {
 
     fn text(&self, key: Key) -> Option<&str> {
         match self.val(key) {
-            Val::Text { text, .. } => Some(text),
+            Val::Text { text, .. } => Some(as_str(text)),
             _ => None,
         }
     }
@@ -563,8 +570,15 @@ mod tests {
             let field: Vec<u8> = (0..len)
                 .flat_map(|_| alphabet[rng.pick(alphabet.len())].iter().copied())
                 .collect();
-            let want = std::str::from_utf8(&field).ok().map(str::trim);
+            let want = std::str::from_utf8(&field).ok().map(|t| t.trim().as_bytes());
             assert_eq!(super::text(&field), want, "{field:?}");
+            // What is kept is text: its `str` is the trimmed one.
+            if let Some(kept) = super::text(&field) {
+                assert_eq!(
+                    Some(super::as_str(kept)),
+                    std::str::from_utf8(&field).ok().map(str::trim)
+                );
+            }
         }
     }
 
