@@ -10,6 +10,7 @@
 
 use std::collections::HashMap;
 
+use crash_case::source::Key;
 use crash_core::units::{UnitSystem, DEGREE, FOOT, INCH, KMH, MPH, POUND_FORCE, POUND_MASS};
 
 /// What a column holds and which units it may carry.
@@ -98,61 +99,19 @@ impl Class {
     }
 }
 
-/// A per-vehicle input quantity.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[repr(u8)]
-pub(crate) enum Slot {
-    Name,
-    Mass,
-    FrontAxle,
-    RearAxle,
-    YawRadius,
-    Length,
-    Width,
-    FrontOverhang,
-    ApproachCourse,
-    ApproachSideslip,
-    SeparationCourse,
-    SeparationSpeed,
-    SeparationYawRate,
-    SpinAngle,
-    SpinDistance,
-    FinalDistance,
-    Friction,
-    Braking,
-    Face,
-    DamageWidth,
-    Offset,
-    Pdof,
-    Scrape,
-    C1,
-    C2,
-    C3,
-    C4,
-    C5,
-    C6,
-    A,
-    B,
-    G,
-    Class,
-    NhtsaVehicle,
-    NhtsaIntercept,
-    EdrSpeed,
-    EdrTime,
-    EdrDeceleration,
-    EdrImpactSpeed,
-    EdrLongitudinal,
-    EdrLateral,
-    EdrWindow,
-    EdrRecordsLateral,
-    EdrComplete,
+/// A per-vehicle input quantity: crash-case's key of the field, whose
+/// [`Key::column`] is its index among a vehicle's [`SLOTS`].
+pub(crate) type Slot = Key;
+
+/// Number of [`Slot`]s: the keys that are columns.
+pub(crate) const SLOTS: usize = crash_case::source::COLUMNS;
+
+/// The index of a column's key among a vehicle's slots (past them for a
+/// key that is no column: indexing with it fails).
+#[inline(always)]
+pub(crate) fn slot_index(slot: Slot) -> usize {
+    slot.column().unwrap_or(SLOTS)
 }
-
-/// Number of [`Slot`]s.
-pub(crate) const SLOTS: usize = Slot::EdrComplete as usize + 1;
-
-/// The crush slots C1 … C6, in order.
-pub(crate) const CRUSH: [Slot; 6] = [Slot::C1, Slot::C2, Slot::C3, Slot::C4, Slot::C5, Slot::C6];
 
 /// One per-vehicle column kind: its base names (alternatives), slot, class
 /// and a description for the docs.
@@ -174,212 +133,217 @@ const fn q(names: &'static [&'static str], slot: Slot, class: Class, describe: &
 
 /// Every per-vehicle quantity, in the order of the docs.
 pub(crate) const QUANTITIES: &[Quantity] = &[
-    q(&["name"], Slot::Name, Class::Text, "free text (default \"Vehicle 1\")"),
+    q(&["name"], Key::Name, Class::Text, "free text (default \"Vehicle 1\")"),
     q(
         &["weight", "mass"],
-        Slot::Mass,
+        Key::Mass,
         Class::Mass,
         "weight or mass (one of the two), > 0",
     ),
     q(
         &["front_axle"],
-        Slot::FrontAxle,
+        Key::FrontAxle,
         Class::Length,
         "a, mass centre to front axle, > 0",
     ),
     q(
         &["rear_axle"],
-        Slot::RearAxle,
+        Key::RearAxle,
         Class::Length,
         "b, mass centre to rear axle, > 0",
     ),
     q(
         &["yaw_radius"],
-        Slot::YawRadius,
+        Key::YawRadius,
         Class::Length,
         "k, yaw radius of gyration, > 0",
     ),
     q(
         &["length"],
-        Slot::Length,
+        Key::Length,
         Class::Length,
         "overall length, > front_overhang + a + b (needed with damage)",
     ),
     q(
         &["width"],
-        Slot::Width,
+        Key::Width,
         Class::Length,
         "overall width, > 0 (needed with damage)",
     ),
     q(
         &["front_overhang"],
-        Slot::FrontOverhang,
+        Key::FrontOverhang,
         Class::Length,
         "front axle to front face, ≥ 0 (needed with damage)",
     ),
     q(
         &["approach_course"],
-        Slot::ApproachCourse,
+        Key::ApproachCourse,
         Class::Angle,
         "ν_o, course at impact (site data; see below for damage-only rows)",
     ),
     q(
         &["approach_sideslip"],
-        Slot::ApproachSideslip,
+        Key::ApproachSideslip,
         Class::Angle,
         "β_o, sideslip at impact (default 0)",
     ),
     q(
         &["separation_course"],
-        Slot::SeparationCourse,
+        Key::SeparationCourse,
         Class::Angle,
         "ν_s, course at separation",
     ),
     q(
         &["separation_speed"],
-        Slot::SeparationSpeed,
+        Key::SeparationSpeed,
         Class::Speed,
         "U_s, given directly, ≥ 0 (overrides the run-out)",
     ),
     q(
         &["separation_yaw_rate"],
-        Slot::SeparationYawRate,
+        Key::SeparationYawRate,
         Class::YawRate,
         "ψ̇_s, given directly (overrides the run-out)",
     ),
     q(
         &["spin_angle"],
-        Slot::SpinAngle,
+        Key::SpinAngle,
         Class::Angle,
         "ψ_s, run-out rotation, signed (default 0)",
     ),
     q(
         &["spin_distance"],
-        Slot::SpinDistance,
+        Key::SpinDistance,
         Class::Ground,
         "s_s, travel while spinning, ≥ 0 (required with a run-out)",
     ),
     q(
         &["final_distance"],
-        Slot::FinalDistance,
+        Key::FinalDistance,
         Class::Ground,
         "s_f, translation after rotation, ≥ 0 (default 0)",
     ),
     q(
         &["friction"],
-        Slot::Friction,
+        Key::Friction,
         Class::Number,
         "μ, tyre–road friction, > 0 and ≤ 2 (required with a run-out)",
     ),
     q(
         &["braking"],
-        Slot::Braking,
+        Key::Braking,
         Class::Number,
         "θ, braking fraction 0–1 (default 1)",
     ),
-    q(&["face"], Slot::Face, Class::Text, "front, rear, left or right"),
+    q(&["face"], Key::Face, Class::Text, "front, rear, left or right"),
     q(
         &["damage_width"],
-        Slot::DamageWidth,
+        Key::DamageWidth,
         Class::Length,
         "L, damage width, > 0",
     ),
     q(
         &["offset"],
-        Slot::Offset,
+        Key::Offset,
         Class::Length,
         "D, damage centre from the centre of the face (default 0)",
     ),
     q(
         &["pdof"],
-        Slot::Pdof,
+        Key::Pdof,
         Class::Angle,
         "estimated PDOF, 0 = from dead ahead, 90 = from the right (default: the face normal)",
     ),
     q(
         &["scrape"],
-        Slot::Scrape,
+        Key::Scrape,
         Class::Length,
         "s_v, intervehicle sliding on this vehicle, ≥ 0 (default 0)",
     ),
-    q(&["c1"], Slot::C1, Class::Length, "crush depth C1, ≥ 0"),
-    q(&["c2"], Slot::C2, Class::Length, "crush depth C2"),
-    q(&["c3"], Slot::C3, Class::Length, "crush depth C3"),
-    q(&["c4"], Slot::C4, Class::Length, "crush depth C4"),
-    q(&["c5"], Slot::C5, Class::Length, "crush depth C5"),
-    q(&["c6"], Slot::C6, Class::Length, "crush depth C6"),
-    q(&["a"], Slot::A, Class::StiffnessA, "stiffness A, > 0"),
-    q(&["b"], Slot::B, Class::StiffnessB, "stiffness B, > 0"),
-    q(&["g"], Slot::G, Class::StiffnessG, "stiffness G, ≥ 0 (default A²/2B)"),
+    q(&["c1"], Key::Crush(0), Class::Length, "crush depth C1, ≥ 0"),
+    q(&["c2"], Key::Crush(1), Class::Length, "crush depth C2"),
+    q(&["c3"], Key::Crush(2), Class::Length, "crush depth C3"),
+    q(&["c4"], Key::Crush(3), Class::Length, "crush depth C4"),
+    q(&["c5"], Key::Crush(4), Class::Length, "crush depth C5"),
+    q(&["c6"], Key::Crush(5), Class::Length, "crush depth C6"),
+    q(&["a"], Key::StiffnessA, Class::StiffnessA, "stiffness A, > 0"),
+    q(&["b"], Key::StiffnessB, Class::StiffnessB, "stiffness B, > 0"),
+    q(
+        &["g"],
+        Key::StiffnessG,
+        Class::StiffnessG,
+        "stiffness G, ≥ 0 (default A²/2B)",
+    ),
     q(
         &["class"],
-        Slot::Class,
+        Key::Class,
         Class::Text,
         "CRASH3 size class 1–5 (Table 1 line of the face, this vehicle's mass and width)",
     ),
     q(
         &["nhtsa_vehicle"],
-        Slot::NhtsaVehicle,
+        Key::TestsVehicle,
         Class::Text,
         "make model year of the bundled NHTSA tests, e.g. \"honda civic 2003\" (front face only)",
     ),
     q(
         &["nhtsa_intercept"],
-        Slot::NhtsaIntercept,
+        Key::TestsIntercept,
         Class::Speed,
         "assumed intercept V_o for nhtsa_vehicle, ≥ 0 and < 30 mph (default 5 mph)",
     ),
     q(
         &["edr_speed"],
-        Slot::EdrSpeed,
+        Key::EdrSpeed,
         Class::Speed,
         "event data recorder: pre-crash speed, ≥ 0 (with edr_time_before_impact)",
     ),
     q(
         &["edr_time_before_impact"],
-        Slot::EdrTime,
+        Key::EdrTime,
         Class::Time,
         "how long before impact edr_speed was recorded, ≥ 0",
     ),
     q(
         &["edr_deceleration"],
-        Slot::EdrDeceleration,
+        Key::EdrDeceleration,
         Class::Number,
         "braking between edr_speed and impact, in g, 0–2 (default 0)",
     ),
     q(
         &["edr_impact_speed"],
-        Slot::EdrImpactSpeed,
+        Key::EdrImpactSpeed,
         Class::Speed,
         "the recorder's speed at impact, ≥ 0 (instead of edr_speed)",
     ),
     q(
         &["edr_delta_v_longitudinal"],
-        Slot::EdrLongitudinal,
+        Key::EdrLongitudinal,
         Class::Speed,
         "maximum longitudinal delta-V, forward + (a frontal impact is −)",
     ),
     q(
         &["edr_delta_v_lateral"],
-        Slot::EdrLateral,
+        Key::EdrLateral,
         Class::Speed,
         "maximum lateral delta-V, to the right + (an impact on the right is −)",
     ),
     q(
         &["edr_window"],
-        Slot::EdrWindow,
+        Key::EdrWindow,
         Class::Time,
         "delta-V recording window, > 0 (default 250 ms)",
     ),
     q(
         &["edr_records_lateral"],
-        Slot::EdrRecordsLateral,
+        Key::EdrRecordsLateral,
         Class::Text,
         "true or false (yes, no): the recorder records a lateral delta-V (default true)",
     ),
     q(
         &["edr_complete"],
-        Slot::EdrComplete,
+        Key::EdrComplete,
         Class::Text,
         "true or false (yes, no): the event was recorded complete (default true)",
     ),
@@ -420,17 +384,15 @@ pub(crate) enum Role {
 pub(crate) struct Step {
     /// The column.
     pub(crate) col: u32,
-    /// Its vehicle (0 or 1), or [`MODE`] for the row's mode.
-    pub(crate) vehicle: u8,
-    /// Its slot (of a vehicle's column).
-    pub(crate) slot: Slot,
-    pub(crate) class: Class,
-    /// SI value of one unit of the column (1 for unitless and text).
-    pub(crate) factor: f64,
+    /// Its vehicle (0 or 1) and slot ([`slot_index`]), or [`MODE`].
+    pub(crate) cell: (usize, usize),
+    /// Its class, and the SI value of one unit of the column (1 for
+    /// unitless and text).
+    pub(crate) unit: (Class, f64),
 }
 
-/// [`Step::vehicle`] of the row's mode column.
-pub(crate) const MODE: u8 = 2;
+/// [`Step::cell`] of the row's mode: past both vehicles'.
+pub(crate) const MODE: (usize, usize) = (2, 0);
 
 /// The header, resolved.
 #[derive(Debug)]
@@ -455,7 +417,7 @@ pub(crate) struct Schema {
 impl Schema {
     /// The columns that give (vehicle, slot), in header order.
     pub(crate) fn columns(&self, vehicle: usize, slot: Slot) -> &[usize] {
-        &self.slots[vehicle * SLOTS + slot as usize]
+        &self.slots[vehicle * SLOTS + slot_index(slot)]
     }
 
     /// The name a message uses for a quantity: its column if the header has
@@ -476,7 +438,7 @@ pub(crate) fn canonical_name(vehicle: usize, slot: Slot, system: UnitSystem) -> 
         .find(|q| q.slot == slot)
         .expect("every slot has a quantity");
     let base = match (slot, system) {
-        (Slot::Mass, UnitSystem::Metric) => "mass",
+        (Key::Mass, UnitSystem::Metric) => "mass",
         _ => quantity.names[0],
     };
     let units = quantity.class.units();
@@ -612,7 +574,7 @@ pub(crate) fn schema(
                 if let Some(u) = unit {
                     systems.push(u.system);
                 }
-                slots[vehicle * SLOTS + quantity.slot as usize].push(i);
+                slots[vehicle * SLOTS + slot_index(quantity.slot)].push(i);
                 roles.push(Role::Value {
                     vehicle,
                     slot: quantity.slot,
@@ -629,11 +591,11 @@ pub(crate) fn schema(
     // The quantities every case needs: without a column for them no row
     // can be computed.
     for vehicle in 0..2 {
-        for slot in [Slot::Mass, Slot::FrontAxle, Slot::RearAxle, Slot::YawRadius] {
-            if slots[vehicle * SLOTS + slot as usize].is_empty() {
+        for slot in [Key::Mass, Key::FrontAxle, Key::RearAxle, Key::YawRadius] {
+            if slots[vehicle * SLOTS + slot_index(slot)].is_empty() {
                 let system = forced.unwrap_or(UnitSystem::Us);
                 let mut want = canonical_name(vehicle, slot, system);
-                if slot == Slot::Mass {
+                if slot == Key::Mass {
                     want = format!("{want} (or v{}_mass_kg)", vehicle + 1);
                 }
                 problems.push(format!("no column {want}: every case needs it"));
@@ -651,22 +613,20 @@ pub(crate) fn schema(
         .iter()
         .enumerate()
         .filter_map(|(i, role)| {
-            let (vehicle, slot, class, factor) = match *role {
+            let (cell, unit) = match *role {
                 Role::Through | Role::Case(CaseColumn::Title) => return None,
-                Role::Case(CaseColumn::Mode) => (MODE, Slot::Name, Class::Text, 1.0),
+                Role::Case(CaseColumn::Mode) => (MODE, (Class::Text, 1.0)),
                 Role::Value {
                     vehicle,
                     slot,
                     class,
                     factor,
-                } => (vehicle as u8, slot, class, factor),
+                } => ((vehicle, slot_index(slot)), (class, factor)),
             };
             Some(Step {
                 col: i as u32,
-                vehicle,
-                slot,
-                class,
-                factor,
+                cell,
+                unit,
             })
         })
         .collect();
@@ -724,6 +684,19 @@ pub(crate) fn reference_table() -> String {
 mod tests {
     use super::*;
 
+    /// Every column quantity has a slot of its own, and every slot is one's.
+    #[test]
+    fn the_quantities_fill_the_slots() {
+        let mut seen = [0; SLOTS];
+        for q in QUANTITIES {
+            seen[slot_index(q.slot)] += 1;
+        }
+        assert_eq!(seen, [1; SLOTS]);
+        for key in [Key::Stiffness, Key::Edr, Key::Mode, Key::Crush(6)] {
+            assert_eq!(key.column(), None, "{key:?}");
+        }
+    }
+
     fn names(list: &[&str]) -> Vec<String> {
         list.iter().map(|s| s.to_string()).collect()
     }
@@ -744,13 +717,13 @@ mod tests {
         let mut list = BASE.to_vec();
         list.extend(["id", "V1_C1_in", "v2_a_kn_m", "v2_b_n_m2", "v1_nhtsa_vehicle", "mode"]);
         let s = schema(names(&list), None, |_| false).unwrap();
-        assert_eq!(s.columns(0, Slot::C1), &[9]);
+        assert_eq!(s.columns(0, Key::Crush(0)), &[9]);
         assert!(matches!(s.roles[8], Role::Through));
         match s.roles[10] {
             Role::Value {
                 vehicle, slot, factor, ..
             } => {
-                assert_eq!((vehicle, slot), (1, Slot::A));
+                assert_eq!((vehicle, slot), (1, Key::StiffnessA));
                 assert!((factor - 1e3).abs() < 1e-12);
             }
             other => panic!("{other:?}"),
@@ -813,14 +786,14 @@ mod tests {
 
     #[test]
     fn canonical_names() {
-        assert_eq!(canonical_name(0, Slot::Mass, UnitSystem::Us), "v1_weight_lb");
-        assert_eq!(canonical_name(1, Slot::Mass, UnitSystem::Metric), "v2_mass_kg");
-        assert_eq!(canonical_name(1, Slot::C3, UnitSystem::Metric), "v2_c3_cm");
+        assert_eq!(canonical_name(0, Key::Mass, UnitSystem::Us), "v1_weight_lb");
+        assert_eq!(canonical_name(1, Key::Mass, UnitSystem::Metric), "v2_mass_kg");
+        assert_eq!(canonical_name(1, Key::Crush(2), UnitSystem::Metric), "v2_c3_cm");
         assert_eq!(
-            canonical_name(0, Slot::SpinDistance, UnitSystem::Metric),
+            canonical_name(0, Key::SpinDistance, UnitSystem::Metric),
             "v1_spin_distance_m"
         );
-        assert_eq!(canonical_name(0, Slot::Pdof, UnitSystem::Metric), "v1_pdof_deg");
-        assert_eq!(canonical_name(0, Slot::Face, UnitSystem::Us), "v1_face");
+        assert_eq!(canonical_name(0, Key::Pdof, UnitSystem::Metric), "v1_pdof_deg");
+        assert_eq!(canonical_name(0, Key::Face, UnitSystem::Us), "v1_face");
     }
 }

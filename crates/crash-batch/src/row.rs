@@ -21,7 +21,7 @@ use crash_stiffness::dataset::Dataset;
 
 pub(crate) use crash_case::row::{blank_case, Spare};
 
-use crate::columns::{Class, Schema, Slot, CRUSH, MODE, SLOTS};
+use crate::columns::{slot_index, Class, Schema, Slot, MODE, SLOTS};
 use crate::error::{shorten, ErrorKind, RowError};
 
 /// Distinct NHTSA queries remembered per intercept (memory stays bounded).
@@ -86,8 +86,9 @@ impl Val<'_> {
 
 /// The fields of a row by quantity.
 pub(crate) struct Values<'a> {
-    v: [[Val<'a>; SLOTS]; 2],
-    mode: Val<'a>,
+    /// Both vehicles' fields by slot, then the mode (the first of a third
+    /// row: one index for every field read).
+    v: [[Val<'a>; SLOTS]; 3],
 }
 
 /// The NHTSA vehicles already looked up, per assumed intercept.
@@ -180,8 +181,7 @@ impl Values<'_> {
     /// Every field blank.
     pub(crate) fn blank() -> Self {
         Values {
-            v: [[Val::Blank; SLOTS]; 2],
-            mode: Val::Blank,
+            v: [[Val::Blank; SLOTS]; 3],
         }
     }
 }
@@ -199,7 +199,7 @@ pub(crate) fn read_values<'a>(
 ) {
     // The columns read, resolved once per file (`Schema::steps`).
     for step in &schema.steps {
-        let (i, class, factor) = (step.col as usize, step.class, step.factor);
+        let (i, (class, factor)) = (step.col as usize, step.unit);
         let given = field_of(i);
         let field = match given {
             Field::Bytes(b) => trim(b),
@@ -217,12 +217,9 @@ pub(crate) fn read_values<'a>(
             rule,
             kind,
         };
-        let mode = step.vehicle == MODE;
-        let cell = if mode {
-            &mut out.mode
-        } else {
-            &mut out.v[step.vehicle as usize][step.slot as usize]
-        };
+        let (vehicle, slot) = step.cell;
+        let mode = vehicle == MODE.0;
+        let cell = &mut out.v[vehicle][slot];
         // Only a quantity with two columns can be given twice.
         if schema.twice {
             if let Val::Num { col: other, .. } | Val::Text { col: other, .. } = *cell {
@@ -308,19 +305,19 @@ impl<'a> Check<'_, 'a> {
     #[inline(always)]
     fn val(&self, key: Key) -> Val<'a> {
         match key {
-            Key::Mode => self.values.mode,
-            _ => self.cur[slot_of(key) as usize],
+            Key::Mode => self.values.v[MODE.0][MODE.1],
+            _ => self.cur[slot_index(slot_of(key))],
         }
     }
 
     /// The column slot of a key; the stiffness as a whole is its class,
     /// its NHTSA vehicle or its A, whichever form the row gives.
     fn slot(&self, key: Key) -> Slot {
-        let given = |slot: Slot| self.cur[slot as usize].present();
+        let given = |slot: Slot| self.cur[slot_index(slot)].present();
         match key {
-            Key::Stiffness if given(Slot::Class) => Slot::Class,
-            Key::Stiffness if given(Slot::NhtsaVehicle) || given(Slot::NhtsaIntercept) => Slot::NhtsaVehicle,
-            Key::Stiffness => Slot::A,
+            Key::Stiffness if given(Key::Class) => Key::Class,
+            Key::Stiffness if given(Key::TestsVehicle) || given(Key::TestsIntercept) => Key::TestsVehicle,
+            Key::Stiffness => Key::StiffnessA,
             _ => slot_of(key),
         }
     }
@@ -330,8 +327,8 @@ impl<'a> Check<'_, 'a> {
     #[inline(never)]
     fn error(&mut self, key: Key, rule: impl Into<String>, kind: ErrorKind) {
         let at = match key {
-            Key::Mode => self.values.mode,
-            _ => self.cur[self.slot(key) as usize],
+            Key::Mode => self.values.v[MODE.0][MODE.1],
+            _ => self.cur[slot_index(self.slot(key))],
         };
         let (column, value) = match at {
             Val::Num { col, .. } => (self.schema.names[col as usize].clone(), (self.shown)(col as usize)),
@@ -362,48 +359,11 @@ impl Check<'_, '_> {
 #[inline(always)]
 fn slot_of(key: Key) -> Slot {
     match key {
-        Key::Name => Slot::Name,
-        Key::Mass => Slot::Mass,
-        Key::FrontAxle => Slot::FrontAxle,
-        Key::RearAxle => Slot::RearAxle,
-        Key::YawRadius => Slot::YawRadius,
-        Key::Length => Slot::Length,
-        Key::Width => Slot::Width,
-        Key::FrontOverhang => Slot::FrontOverhang,
-        Key::ApproachCourse => Slot::ApproachCourse,
-        Key::ApproachSideslip => Slot::ApproachSideslip,
-        Key::SeparationCourse => Slot::SeparationCourse,
-        Key::SpinAngle => Slot::SpinAngle,
-        Key::SpinDistance => Slot::SpinDistance,
-        Key::FinalDistance => Slot::FinalDistance,
-        Key::DamageWidth => Slot::DamageWidth,
-        Key::Offset => Slot::Offset,
-        Key::SeparationSpeed => Slot::SeparationSpeed,
-        Key::SeparationYawRate => Slot::SeparationYawRate,
-        Key::Pdof => Slot::Pdof,
-        Key::Scrape => Slot::Scrape,
-        Key::Crush(k) => CRUSH[k],
-        Key::StiffnessA => Slot::A,
-        Key::StiffnessB => Slot::B,
-        Key::StiffnessG => Slot::G,
-        Key::TestsIntercept => Slot::NhtsaIntercept,
-        Key::Friction => Slot::Friction,
-        Key::Braking => Slot::Braking,
-        Key::Face => Slot::Face,
-        Key::Class => Slot::Class,
-        Key::TestsVehicle | Key::Stiffness => Slot::NhtsaVehicle,
-        Key::EdrSpeed => Slot::EdrSpeed,
-        Key::EdrTime => Slot::EdrTime,
-        Key::EdrDeceleration => Slot::EdrDeceleration,
-        Key::EdrImpactSpeed => Slot::EdrImpactSpeed,
-        Key::EdrLongitudinal => Slot::EdrLongitudinal,
-        Key::EdrLateral => Slot::EdrLateral,
-        Key::EdrWindow => Slot::EdrWindow,
-        Key::EdrRecordsLateral => Slot::EdrRecordsLateral,
-        Key::EdrComplete => Slot::EdrComplete,
+        Key::Stiffness => Key::TestsVehicle,
         // The recorder as a whole: reported at its speed, the first value it lacks.
-        Key::Edr => Slot::EdrSpeed,
+        Key::Edr => Key::EdrSpeed,
         Key::Mode => unreachable!("the mode is the row's (Check::val)"),
+        _ => key,
     }
 }
 

@@ -110,7 +110,61 @@ pub enum Key {
     Edr,
 }
 
+/// How many keys a vehicle gives in columns of its own in a flat input
+/// (a batch row): the range of [`Key::column`].
+pub const COLUMNS: usize = 44;
+
 impl Key {
+    /// The index, 0 to [`COLUMNS`] − 1, of a key that a flat input (a batch
+    /// row) gives in a column of the vehicle's own (C1 … C6 for the crush);
+    /// `None` for the keys that are not a column: the stiffness and the
+    /// recorder as a whole, the case's mode, a crush point past C6.
+    #[inline]
+    pub const fn column(self) -> Option<usize> {
+        Some(match self {
+            Key::Name => 0,
+            Key::Mass => 1,
+            Key::FrontAxle => 2,
+            Key::RearAxle => 3,
+            Key::YawRadius => 4,
+            Key::Length => 5,
+            Key::Width => 6,
+            Key::FrontOverhang => 7,
+            Key::ApproachCourse => 8,
+            Key::ApproachSideslip => 9,
+            Key::SeparationCourse => 10,
+            Key::SeparationSpeed => 11,
+            Key::SeparationYawRate => 12,
+            Key::SpinAngle => 13,
+            Key::SpinDistance => 14,
+            Key::FinalDistance => 15,
+            Key::Friction => 16,
+            Key::Braking => 17,
+            Key::Face => 18,
+            Key::DamageWidth => 19,
+            Key::Offset => 20,
+            Key::Pdof => 21,
+            Key::Scrape => 22,
+            Key::Crush(k) if k < 6 => 23 + k,
+            Key::StiffnessA => 29,
+            Key::StiffnessB => 30,
+            Key::StiffnessG => 31,
+            Key::Class => 32,
+            Key::TestsVehicle => 33,
+            Key::TestsIntercept => 34,
+            Key::EdrSpeed => 35,
+            Key::EdrTime => 36,
+            Key::EdrDeceleration => 37,
+            Key::EdrImpactSpeed => 38,
+            Key::EdrLongitudinal => 39,
+            Key::EdrLateral => 40,
+            Key::EdrWindow => 41,
+            Key::EdrRecordsLateral => 42,
+            Key::EdrComplete => 43,
+            Key::Crush(_) | Key::Stiffness | Key::Edr | Key::Mode => return None,
+        })
+    }
+
     /// The dimension of the key's value, and for a length whether it lies
     /// on the ground or on the vehicle.
     pub fn dimension(self) -> (Dimension, LengthKind) {
