@@ -21,7 +21,7 @@ use crash_stiffness::dataset::Dataset;
 
 pub(crate) use crash_case::row::{blank_case, Spare};
 
-use crate::columns::{CaseColumn, Class, Role, Schema, Slot, CRUSH, SLOTS};
+use crate::columns::{slot_index, Class, Schema, Slot, MODE, SLOTS};
 use crate::error::{shorten, ErrorKind, RowError};
 
 /// Distinct NHTSA queries remembered per intercept (memory stays bounded).
@@ -67,9 +67,10 @@ pub(crate) enum Val<'a> {
         si: f64,
         col: u32,
     },
-    /// A text field, trimmed.
+    /// A text field, trimmed: valid UTF-8 (checked by [`text`]), kept as
+    /// bytes (the words are matched on them; `str` is made when asked for).
     Text {
-        text: &'a str,
+        text: &'a [u8],
         col: u32,
     },
     /// Given but unreadable (reported): the rules that need it are skipped.
@@ -85,8 +86,9 @@ impl Val<'_> {
 
 /// The fields of a row by quantity.
 pub(crate) struct Values<'a> {
-    v: [[Val<'a>; SLOTS]; 2],
-    mode: Val<'a>,
+    /// Both vehicles' fields by slot, then the mode (the first of a third
+    /// row: one index for every field read).
+    v: [[Val<'a>; SLOTS]; 3],
 }
 
 /// The NHTSA vehicles already looked up, per assumed intercept.
@@ -146,17 +148,23 @@ fn trim(field: &[u8]) -> &[u8] {
     }
 }
 
-/// Decode one field: trimmed text, or `None` when it is not UTF-8.
-fn text(field: &[u8]) -> Option<&str> {
-    let t = std::str::from_utf8(field).ok()?;
+/// Check one field as text: its bytes trimmed as `str::trim` does, or
+/// `None` when it is not UTF-8.
+fn text(field: &[u8]) -> Option<&[u8]> {
     // An ASCII character above b' ' at each end is no white space: the
-    // usual field, which `str::trim` would give back unchanged.
+    // usual field, ASCII (no UTF-8 decoding to check), which `str::trim`
+    // would give back unchanged.
     let kept = |b: Option<&u8>| b.is_some_and(|&b| b > b' ' && b.is_ascii());
-    if kept(field.first()) && kept(field.last()) {
-        Some(t)
-    } else {
-        Some(t.trim())
+    if kept(field.first()) && kept(field.last()) && field.is_ascii() {
+        return Some(field);
     }
+    let t = std::str::from_utf8(field).ok()?;
+    Some(t.trim().as_bytes())
+}
+
+/// A text field's bytes as `str` (checked when read: [`text`]).
+fn as_str(text: &[u8]) -> &str {
+    std::str::from_utf8(text).unwrap_or_default()
 }
 
 fn not_utf8(schema: &Schema, i: usize, field: &[u8], line: u64) -> RowError {
@@ -173,8 +181,7 @@ impl Values<'_> {
     /// Every field blank.
     pub(crate) fn blank() -> Self {
         Values {
-            v: [[Val::Blank; SLOTS]; 2],
-            mode: Val::Blank,
+            v: [[Val::Blank; SLOTS]; 3],
         }
     }
 }
@@ -190,17 +197,9 @@ pub(crate) fn read_values<'a>(
     errors: &mut Vec<RowError>,
     out: &mut Values<'a>,
 ) {
-    for (i, role) in schema.roles.iter().enumerate() {
-        let (vehicle, slot, class, factor) = match *role {
-            Role::Through | Role::Case(CaseColumn::Title) => continue,
-            Role::Case(CaseColumn::Mode) => (usize::MAX, Slot::Name, Class::Text, 1.0),
-            Role::Value {
-                vehicle,
-                slot,
-                class,
-                factor,
-            } => (vehicle, slot, class, factor),
-        };
+    // The columns read, resolved once per file (`Schema::steps`).
+    for step in &schema.steps {
+        let (i, (class, factor)) = (step.col as usize, step.unit);
         let given = field_of(i);
         let field = match given {
             Field::Bytes(b) => trim(b),
@@ -210,7 +209,7 @@ pub(crate) fn read_values<'a>(
         if field.is_empty() && matches!(given, Field::Bytes(_)) {
             continue;
         }
-        let col = i as u32;
+        let col = step.col;
         let fail = |rule: String, kind| RowError {
             line,
             column: schema.names[i].clone(),
@@ -218,20 +217,21 @@ pub(crate) fn read_values<'a>(
             rule,
             kind,
         };
-        let cell = if vehicle == usize::MAX {
-            &mut out.mode
-        } else {
-            &mut out.v[vehicle][slot as usize]
-        };
-        if let Val::Num { col: other, .. } | Val::Text { col: other, .. } = *cell {
-            errors.push(fail(
-                format!(
-                    "given twice: {} gives it too; leave one of the two blank",
-                    schema.names[other as usize]
-                ),
-                ErrorKind::Conflict,
-            ));
-            continue;
+        let (vehicle, slot) = step.cell;
+        let mode = vehicle == MODE.0;
+        let cell = &mut out.v[vehicle][slot];
+        // Only a quantity with two columns can be given twice.
+        if schema.twice {
+            if let Val::Num { col: other, .. } | Val::Text { col: other, .. } = *cell {
+                errors.push(fail(
+                    format!(
+                        "given twice: {} gives it too; leave one of the two blank",
+                        schema.names[other as usize]
+                    ),
+                    ErrorKind::Conflict,
+                ));
+                continue;
+            }
         }
         let x = match given {
             // A text column is given as text (the in-memory table turns
@@ -247,7 +247,7 @@ pub(crate) fn read_values<'a>(
                     Some(t) => *cell = Val::Text { text: t, col },
                     None => {
                         // An unreadable mode leaves the row's default.
-                        if vehicle != usize::MAX {
+                        if !mode {
                             *cell = Val::Broken;
                         }
                         errors.push(not_utf8(schema, i, field, line));
@@ -305,19 +305,19 @@ impl<'a> Check<'_, 'a> {
     #[inline(always)]
     fn val(&self, key: Key) -> Val<'a> {
         match key {
-            Key::Mode => self.values.mode,
-            _ => self.cur[slot_of(key) as usize],
+            Key::Mode => self.values.v[MODE.0][MODE.1],
+            _ => self.cur[slot_index(slot_of(key))],
         }
     }
 
     /// The column slot of a key; the stiffness as a whole is its class,
     /// its NHTSA vehicle or its A, whichever form the row gives.
     fn slot(&self, key: Key) -> Slot {
-        let given = |slot: Slot| self.cur[slot as usize].present();
+        let given = |slot: Slot| self.cur[slot_index(slot)].present();
         match key {
-            Key::Stiffness if given(Slot::Class) => Slot::Class,
-            Key::Stiffness if given(Slot::NhtsaVehicle) || given(Slot::NhtsaIntercept) => Slot::NhtsaVehicle,
-            Key::Stiffness => Slot::A,
+            Key::Stiffness if given(Key::Class) => Key::Class,
+            Key::Stiffness if given(Key::TestsVehicle) || given(Key::TestsIntercept) => Key::TestsVehicle,
+            Key::Stiffness => Key::StiffnessA,
             _ => slot_of(key),
         }
     }
@@ -327,12 +327,12 @@ impl<'a> Check<'_, 'a> {
     #[inline(never)]
     fn error(&mut self, key: Key, rule: impl Into<String>, kind: ErrorKind) {
         let at = match key {
-            Key::Mode => self.values.mode,
-            _ => self.cur[self.slot(key) as usize],
+            Key::Mode => self.values.v[MODE.0][MODE.1],
+            _ => self.cur[slot_index(self.slot(key))],
         };
         let (column, value) = match at {
             Val::Num { col, .. } => (self.schema.names[col as usize].clone(), (self.shown)(col as usize)),
-            Val::Text { text, col } => (self.schema.names[col as usize].clone(), shorten(text)),
+            Val::Text { text, col } => (self.schema.names[col as usize].clone(), shorten(as_str(text))),
             Val::Blank | Val::Broken => (self.schema.name_of(self.v, self.slot(key)), String::new()),
         };
         self.errors.push(RowError {
@@ -359,48 +359,11 @@ impl Check<'_, '_> {
 #[inline(always)]
 fn slot_of(key: Key) -> Slot {
     match key {
-        Key::Name => Slot::Name,
-        Key::Mass => Slot::Mass,
-        Key::FrontAxle => Slot::FrontAxle,
-        Key::RearAxle => Slot::RearAxle,
-        Key::YawRadius => Slot::YawRadius,
-        Key::Length => Slot::Length,
-        Key::Width => Slot::Width,
-        Key::FrontOverhang => Slot::FrontOverhang,
-        Key::ApproachCourse => Slot::ApproachCourse,
-        Key::ApproachSideslip => Slot::ApproachSideslip,
-        Key::SeparationCourse => Slot::SeparationCourse,
-        Key::SpinAngle => Slot::SpinAngle,
-        Key::SpinDistance => Slot::SpinDistance,
-        Key::FinalDistance => Slot::FinalDistance,
-        Key::DamageWidth => Slot::DamageWidth,
-        Key::Offset => Slot::Offset,
-        Key::SeparationSpeed => Slot::SeparationSpeed,
-        Key::SeparationYawRate => Slot::SeparationYawRate,
-        Key::Pdof => Slot::Pdof,
-        Key::Scrape => Slot::Scrape,
-        Key::Crush(k) => CRUSH[k],
-        Key::StiffnessA => Slot::A,
-        Key::StiffnessB => Slot::B,
-        Key::StiffnessG => Slot::G,
-        Key::TestsIntercept => Slot::NhtsaIntercept,
-        Key::Friction => Slot::Friction,
-        Key::Braking => Slot::Braking,
-        Key::Face => Slot::Face,
-        Key::Class => Slot::Class,
-        Key::TestsVehicle | Key::Stiffness => Slot::NhtsaVehicle,
-        Key::EdrSpeed => Slot::EdrSpeed,
-        Key::EdrTime => Slot::EdrTime,
-        Key::EdrDeceleration => Slot::EdrDeceleration,
-        Key::EdrImpactSpeed => Slot::EdrImpactSpeed,
-        Key::EdrLongitudinal => Slot::EdrLongitudinal,
-        Key::EdrLateral => Slot::EdrLateral,
-        Key::EdrWindow => Slot::EdrWindow,
-        Key::EdrRecordsLateral => Slot::EdrRecordsLateral,
-        Key::EdrComplete => Slot::EdrComplete,
+        Key::Stiffness => Key::TestsVehicle,
         // The recorder as a whole: reported at its speed, the first value it lacks.
-        Key::Edr => Slot::EdrSpeed,
+        Key::Edr => Key::EdrSpeed,
         Key::Mode => unreachable!("the mode is the row's (Check::val)"),
+        _ => key,
     }
 }
 
@@ -445,7 +408,7 @@ impl Fields for Check<'_, '_> {
         match self.val(key) {
             Val::Blank | Val::Num { .. } => Ok(None),
             Val::Broken => Err(()),
-            Val::Text { text, .. } => match T::WORDS.iter().find(|(w, _)| text.eq_ignore_ascii_case(w)) {
+            Val::Text { text, .. } => match T::WORDS.iter().find(|(w, _)| text.eq_ignore_ascii_case(w.as_bytes())) {
                 Some((_, value)) => Ok(Some(*value)),
                 None => {
                     let rule = format!("expected {}", self.alternatives(&T::words()));
@@ -504,7 +467,7 @@ impl Flat for Check<'_, '_> {
 
     fn text(&self, key: Key) -> Option<&str> {
         match self.val(key) {
-            Val::Text { text, .. } => Some(text),
+            Val::Text { text, .. } => Some(as_str(text)),
             _ => None,
         }
     }
@@ -567,8 +530,15 @@ mod tests {
             let field: Vec<u8> = (0..len)
                 .flat_map(|_| alphabet[rng.pick(alphabet.len())].iter().copied())
                 .collect();
-            let want = std::str::from_utf8(&field).ok().map(str::trim);
+            let want = std::str::from_utf8(&field).ok().map(|t| t.trim().as_bytes());
             assert_eq!(super::text(&field), want, "{field:?}");
+            // What is kept is text: its `str` is the trimmed one.
+            if let Some(kept) = super::text(&field) {
+                assert_eq!(
+                    Some(super::as_str(kept)),
+                    std::str::from_utf8(&field).ok().map(str::trim)
+                );
+            }
         }
     }
 
