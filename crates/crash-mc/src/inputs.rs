@@ -41,6 +41,19 @@ enum Sampler {
         min: f64,
         max: f64,
     },
+    /// [`Sampler::NormalRejection`] with max = +∞: a draw (never NaN, as
+    /// mean, sd and z are finite) is always ≤ max, so only min is tested.
+    NormalAbove {
+        mean: f64,
+        sd: f64,
+        min: f64,
+    },
+    /// [`Sampler::NormalRejection`] with min = −∞ and max = +∞: no draw is
+    /// rejected, so none is tested.
+    Normal {
+        mean: f64,
+        sd: f64,
+    },
     /// Normal by inverse CDF.
     NormalInverse(InverseNormal),
 }
@@ -87,6 +100,13 @@ impl Sampler {
                     break x;
                 }
             },
+            Sampler::NormalAbove { mean, sd, min } => loop {
+                let x = mean + sd * crate::ziggurat::standard_normal(rng);
+                if x >= min {
+                    break x;
+                }
+            },
+            Sampler::Normal { mean, sd } => mean + sd * crate::ziggurat::standard_normal(rng),
             Sampler::NormalInverse(ref n) => n.sample(rng),
         }
     }
@@ -98,40 +118,64 @@ impl Sampler {
 /// same `Option` checks as [`Target::set`]; every other target (the crush
 /// profile's width and depths, whose setters keep its cached centroid in
 /// agreement, the options, the recorder) through [`Target::set`].
-/// `repr(u8)`, as [`Sampler`].
+/// `repr(u8)`, as [`Sampler`]. A damage width, whose write first restores
+/// the nominal profile ([`Input::set`]), has a variant of its own, so that
+/// the other inputs need no test for it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u8)]
 enum Write {
-    Mass(usize),
-    SeparationCourse(usize),
-    SpinAngle(usize),
-    SpinDistance(usize),
-    FinalDistance(usize),
-    Friction(usize),
-    Braking(usize),
-    DamageOffset(usize),
-    Pdof(usize),
-    StiffnessA(usize),
-    StiffnessB(usize),
-    StiffnessG(usize),
+    Mass(Side),
+    SeparationCourse(Side),
+    SpinAngle(Side),
+    SpinDistance(Side),
+    FinalDistance(Side),
+    Friction(Side),
+    Braking(Side),
+    DamageOffset(Side),
+    Pdof(Side),
+    StiffnessA(Side),
+    StiffnessB(Side),
+    StiffnessG(Side),
+    DamageWidth(usize),
     Target(Target),
+}
+
+/// Which of the case's two vehicles a compiled write goes to: an index
+/// the compiler knows to be below 2 (no bounds check a write).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+enum Side {
+    First,
+    Second,
+}
+
+impl Side {
+    fn of(i: usize) -> Option<Side> {
+        match i {
+            0 => Some(Side::First),
+            1 => Some(Side::Second),
+            _ => None,
+        }
+    }
 }
 
 impl Write {
     fn of(target: Target) -> Write {
+        let compiled = |i: usize, write: fn(Side) -> Write| Side::of(i).map_or(Write::Target(target), write);
         match target {
-            Target::Mass(i) => Write::Mass(i),
-            Target::SeparationCourse(i) => Write::SeparationCourse(i),
-            Target::SpinAngle(i) => Write::SpinAngle(i),
-            Target::SpinDistance(i) => Write::SpinDistance(i),
-            Target::FinalDistance(i) => Write::FinalDistance(i),
-            Target::Friction(i) => Write::Friction(i),
-            Target::Braking(i) => Write::Braking(i),
-            Target::DamageOffset(i) => Write::DamageOffset(i),
-            Target::Pdof(i) => Write::Pdof(i),
-            Target::StiffnessA(i) => Write::StiffnessA(i),
-            Target::StiffnessB(i) => Write::StiffnessB(i),
-            Target::StiffnessG(i) => Write::StiffnessG(i),
+            Target::Mass(i) => compiled(i, Write::Mass),
+            Target::SeparationCourse(i) => compiled(i, Write::SeparationCourse),
+            Target::SpinAngle(i) => compiled(i, Write::SpinAngle),
+            Target::SpinDistance(i) => compiled(i, Write::SpinDistance),
+            Target::FinalDistance(i) => compiled(i, Write::FinalDistance),
+            Target::Friction(i) => compiled(i, Write::Friction),
+            Target::Braking(i) => compiled(i, Write::Braking),
+            Target::DamageOffset(i) => compiled(i, Write::DamageOffset),
+            Target::Pdof(i) => compiled(i, Write::Pdof),
+            Target::StiffnessA(i) => compiled(i, Write::StiffnessA),
+            Target::StiffnessB(i) => compiled(i, Write::StiffnessB),
+            Target::StiffnessG(i) => compiled(i, Write::StiffnessG),
+            Target::DamageWidth(i) => Write::DamageWidth(i),
             t => Write::Target(t),
         }
     }
@@ -141,18 +185,22 @@ impl Write {
     fn set(self, case: &mut Case, value: f64) {
         let v = &mut case.vehicles;
         let slot = match self {
-            Write::Mass(i) => Some(&mut v[i].body.mass),
-            Write::SeparationCourse(i) => v[i].separation_course.as_mut(),
-            Write::SpinAngle(i) => v[i].trajectory.as_mut().map(|t| &mut t.spin_angle),
-            Write::SpinDistance(i) => v[i].trajectory.as_mut().map(|t| &mut t.spin_distance),
-            Write::FinalDistance(i) => v[i].trajectory.as_mut().map(|t| &mut t.final_distance),
-            Write::Friction(i) => v[i].trajectory.as_mut().map(|t| &mut t.friction),
-            Write::Braking(i) => v[i].trajectory.as_mut().map(|t| &mut t.braking),
-            Write::DamageOffset(i) => v[i].damage.as_mut().map(|d| &mut d.offset),
-            Write::Pdof(i) => v[i].damage.as_mut().and_then(|d| d.pdof.as_mut()),
-            Write::StiffnessA(i) => v[i].damage.as_mut().map(|d| &mut d.stiffness.A),
-            Write::StiffnessB(i) => v[i].damage.as_mut().map(|d| &mut d.stiffness.B),
-            Write::StiffnessG(i) => v[i].damage.as_mut().map(|d| &mut d.stiffness.G),
+            Write::Mass(i) => Some(&mut v[i as usize].body.mass),
+            Write::SeparationCourse(i) => v[i as usize].separation_course.as_mut(),
+            Write::SpinAngle(i) => v[i as usize].trajectory.as_mut().map(|t| &mut t.spin_angle),
+            Write::SpinDistance(i) => v[i as usize].trajectory.as_mut().map(|t| &mut t.spin_distance),
+            Write::FinalDistance(i) => v[i as usize].trajectory.as_mut().map(|t| &mut t.final_distance),
+            Write::Friction(i) => v[i as usize].trajectory.as_mut().map(|t| &mut t.friction),
+            Write::Braking(i) => v[i as usize].trajectory.as_mut().map(|t| &mut t.braking),
+            Write::DamageOffset(i) => v[i as usize].damage.as_mut().map(|d| &mut d.offset),
+            Write::Pdof(i) => v[i as usize].damage.as_mut().and_then(|d| d.pdof.as_mut()),
+            Write::StiffnessA(i) => v[i as usize].damage.as_mut().map(|d| &mut d.stiffness.A),
+            Write::StiffnessB(i) => v[i as usize].damage.as_mut().map(|d| &mut d.stiffness.B),
+            Write::StiffnessG(i) => v[i as usize].damage.as_mut().map(|d| &mut d.stiffness.G),
+            Write::DamageWidth(i) => {
+                Target::DamageWidth(i).set(case, value);
+                return;
+            }
             Write::Target(t) => {
                 t.set(case, value);
                 return;
@@ -204,14 +252,11 @@ impl Input {
     /// Write `value` (SI) into the case, in place, without allocating.
     #[inline]
     pub fn set(&self, case: &mut Case, value: f64) {
-        // `segments` is only ever given for a damage width: test it first
-        // (one load; the pair of it and the target cost ≈ 3 a write).
-        if let Some(seg) = &self.segments {
-            if let Target::DamageWidth(i) = self.uncertain.target {
-                if let Some(d) = case.vehicles[i].damage.as_mut() {
-                    // The nominal profile (the width below scales it).
-                    let _ = d.profile.set_span(self.uncertain.nominal, seg);
-                }
+        // The same match as `Write::set`'s (one jump for both).
+        if let (Write::DamageWidth(i), Some(seg)) = (self.write, &self.segments) {
+            if let Some(d) = case.vehicles[i].damage.as_mut() {
+                // The nominal profile (the width below scales it).
+                let _ = d.profile.set_span(self.uncertain.nominal, seg);
             }
         }
         self.write.set(case, value);
@@ -294,7 +339,12 @@ fn check(u: &Uncertain) -> Result<Sampler, Error> {
             let (a, b) = ((min - mean) / sd, (max - mean) / sd);
             let mass = normal::cdf(b) - normal::cdf(a);
             if mass >= REJECTION_MIN_MASS {
-                return Ok(Sampler::NormalRejection { mean, sd, min, max });
+                // The same draws, with the tests an infinite bound always passes left out.
+                return Ok(match (min == f64::NEG_INFINITY, max == f64::INFINITY) {
+                    (true, true) => Sampler::Normal { mean, sd },
+                    (false, true) => Sampler::NormalAbove { mean, sd, min },
+                    _ => Sampler::NormalRejection { mean, sd, min, max },
+                });
             }
             // Work on the side of the lower tail, where Φ is accurate.
             let flip = a > 0.0;
@@ -463,6 +513,46 @@ mod tests {
 
     fn case(text: &str) -> Case {
         crash_case::parse_case(text, crash_case::Format::Toml).expect("the example parses")
+    }
+
+    #[test]
+    fn a_normal_without_a_finite_bound_draws_as_with_the_bounds_tested() {
+        // An infinite bound's test always passes: the variants that leave
+        // it out give the same values and leave the generator in the same
+        // state as the sampler that tests both, over many draws (a bound
+        // that rejects some included).
+        use rand_core::SeedableRng;
+        let (mean, sd) = (0.75, 0.5);
+        for (min, max, want) in [
+            (f64::NEG_INFINITY, f64::INFINITY, "Normal"),
+            (0.0, f64::INFINITY, "NormalAbove"),
+            (-1.0, f64::INFINITY, "NormalAbove"),
+            (f64::NEG_INFINITY, 2.0, "NormalRejection"),
+        ] {
+            let u = Uncertain {
+                distribution: Distribution::Normal { mean, sd, min, max },
+                ..case(include_str!("../../../examples/uncertain-intersection.toml")).uncertain[0].clone()
+            };
+            let sampler = check(&u).expect("a sampleable normal");
+            assert!(format!("{sampler:?}").starts_with(&format!("{want} ")), "{sampler:?}");
+            let tested = Sampler::NormalRejection { mean, sd, min, max };
+            let mut a = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(17);
+            let mut b = a.clone();
+            let mut rejected = 0;
+            for _ in 0..20_000 {
+                let before = b.clone();
+                let x = sampler.sample(&mut a);
+                assert_eq!(x.to_bits(), tested.sample(&mut b).to_bits());
+                assert_eq!(a, b);
+                let mut once = before;
+                let first = mean + sd * crate::ziggurat::standard_normal(&mut once);
+                rejected += usize::from(first < min);
+            }
+            if min == 0.0 {
+                // About 7 % of the first draws fall below the bound.
+                assert!(rejected > 500, "{rejected}");
+            }
+        }
     }
 
     #[test]

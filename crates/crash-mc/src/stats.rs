@@ -879,27 +879,37 @@ mod tests {
         assert_eq!(truncated(t), [0, 0, (BINS + 1) as i64, 0]);
     }
 
-    #[test]
-    fn signed_zeros_keep_the_extremes_of_one_value_at_a_time() {
-        // min and max of +0 and −0 in either order: the first seen stays
-        // (x < min and x > max are false between them), as in add_one.
+    /// One group of [`LANES`] outputs (each with the pilot's range [−1, 1]
+    /// and shift 0) holding `samples` (sample j's values at `samples[j]`):
+    /// the layout, the block, and the statistics of the same values added
+    /// one at a time by `add_one`.
+    fn one_group(samples: &[Lanes]) -> (Layout, Block, Stats) {
         let mut pilot = Pilot::new(LANES);
         for o in 0..LANES {
             (pilot.n[o], pilot.sum[o], pilot.min[o], pilot.max[o]) = (1, 0.0, -1.0, 1.0);
         }
         let layout = pilot.layout();
-        let columns = [[0.0, -0.0, 0.0], [-0.0, 0.0, -0.0], [0.0, 0.0, -0.0], [-0.0, -0.0, 0.0]];
         let mut b = Block::new(LANES);
         let mut plain = Stats::new(LANES);
-        for (j, lanes) in b.values.iter_mut().take(3).enumerate() {
-            for (o, column) in columns.iter().enumerate() {
-                lanes[o] = column[j];
+        for (j, x) in samples.iter().enumerate() {
+            b.values[j] = *x;
+            for (o, &v) in x.iter().enumerate() {
                 let row = &mut plain.hist[o * ROW..(o + 1) * ROW];
-                add_one(&mut plain.accs[o], &layout.slots[o], row, column[j]);
+                add_one(&mut plain.accs[o], &layout.slots[o], row, v);
             }
         }
-        b.len = 3;
-        plain.samples = 3;
+        b.len = samples.len();
+        plain.samples = samples.len() as u64;
+        (layout, b, plain)
+    }
+
+    #[test]
+    fn signed_zeros_keep_the_extremes_of_one_value_at_a_time() {
+        // min and max of +0 and −0 in either order: the first seen stays
+        // (x < min and x > max are false between them), as in add_one.
+        // Output 0 sees 0, −0, 0; output 1 −0, 0, −0; 2: 0, 0, −0; 3: −0, −0, 0.
+        let samples = [[0.0, -0.0, 0.0, -0.0], [-0.0, 0.0, 0.0, -0.0], [0.0, -0.0, -0.0, 0.0]];
+        let (layout, mut b, plain) = one_group(&samples);
         let mut lanes = Stats::new(LANES);
         lanes.push_block(&layout, &mut b);
         for (a, p) in lanes.accs.iter().zip(&plain.accs) {
@@ -913,23 +923,10 @@ mod tests {
         // Every value finite, but lane 0's sum overflows to +∞ (and lane
         // 1's sum of squares): the block goes value by value, its lane
         // counts taken back, and ends as add_one's, bit for bit.
-        let mut pilot = Pilot::new(LANES);
-        for o in 0..LANES {
-            (pilot.n[o], pilot.sum[o], pilot.min[o], pilot.max[o]) = (1, 0.0, -1.0, 1.0);
-        }
-        let layout = pilot.layout();
-        let mut b = Block::new(LANES);
-        let mut plain = Stats::new(LANES);
-        for j in 0..BLOCK {
-            let x = [1.5e308, 1e200 * (j as f64 - 30.0), 0.01 * j as f64, -0.5];
-            b.values[j] = x;
-            for (o, &v) in x.iter().enumerate() {
-                let row = &mut plain.hist[o * ROW..(o + 1) * ROW];
-                add_one(&mut plain.accs[o], &layout.slots[o], row, v);
-            }
-        }
-        b.len = BLOCK;
-        plain.samples = BLOCK as u64;
+        let samples: Vec<Lanes> = (0..BLOCK)
+            .map(|j| [1.5e308, 1e200 * (j as f64 - 30.0), 0.01 * j as f64, -0.5])
+            .collect();
+        let (layout, mut b, plain) = one_group(&samples);
         let mut lanes = Stats::new(LANES);
         lanes.push_block(&layout, &mut b);
         assert_eq!(plain.accs[0].sum.to_bits(), f64::INFINITY.to_bits());
