@@ -27,10 +27,11 @@
 //! speeds) are the model's and are not moved.
 
 use crash_core::agreement::{AgreementOptions, ModelError, PairKind, KINDS};
-use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation, SiteVehicle};
+use crash_core::reconstruct::{DamageVehicle, Reconstruction, SiteVehicle};
 use rand_core::Rng;
 #[cfg(test)]
 use rand_distr::{Distribution as _, StandardNormal};
+use wide::f64x2;
 
 /// The priors of one run, by branch and [`PairKind::index`].
 #[derive(Clone, Debug)]
@@ -43,6 +44,10 @@ pub struct ModelErrors {
     /// Move the damage branch's crosswise residual of 5.1 too (else it
     /// is left as reconstructed: [`ModelErrors::without_residual`]).
     residual: bool,
+    /// Each prior's (relative, absolute) in both lanes of an `f64x2`, by
+    /// branch (site, damage) and kind: the two vehicles' values of a kind
+    /// move together ([`shift_pair`]).
+    lanes: [[(f64x2, f64x2); KINDS]; 2],
 }
 
 /// σ of `e` at `value`, [`ModelError::sigma`] bit for bit, cheaper when
@@ -91,11 +96,13 @@ impl ModelErrors {
         let site = PairKind::ALL.map(|k| options.tolerance(k).site);
         let damage = PairKind::ALL.map(|k| options.tolerance(k).damage);
         let plain = site.iter().chain(&damage).all(is_plain);
+        let lanes = [site, damage].map(|b| b.map(|e| (f64x2::splat(e.relative), f64x2::splat(e.absolute))));
         ModelErrors {
             site,
             damage,
             plain,
             residual: true,
+            lanes,
         }
     }
 
@@ -173,9 +180,29 @@ impl ModelErrors {
         } = rec;
         let [v0, v1] = &mut s.vehicles;
         let [w0, w1] = &mut d.vehicles;
+        // The values both vehicles have, a kind's pair together (each
+        // lane the scalar move's arithmetic on its own value).
+        let pair = |b: usize, k: PairKind, xs: [&mut Option<f64>; 2]| {
+            let z = &[&draws.site, &draws.damage][b][k.index()];
+            let e = &[&self.site, &self.damage][b][k.index()];
+            shift_pair::<PLAIN>(e, self.lanes[b][k.index()], z, xs);
+        };
+        let (site_branch, damage_branch) = (0, 1);
+        pair(site_branch, SeparationYawRate, [&mut sep0.yaw_rate, &mut sep1.yaw_rate]);
+        pair(damage_branch, SeparationYawRate, [&mut w0.yaw_rate, &mut w1.yaw_rate]);
+        pair(site_branch, ImpactForce, [&mut v0.peak_force, &mut v1.peak_force]);
+        pair(damage_branch, ImpactForce, [&mut w0.crush_force, &mut w1.crush_force]);
+        pair(site_branch, ImpactSpeed, [&mut v0.impact_speed, &mut v1.impact_speed]);
+        pair(site_branch, DeltaV, [&mut v0.delta_v, &mut v1.delta_v]);
+        // 5.1 reads the damage ΔV and direction before their moves.
+        let before = [
+            w0.delta_v.zip(w0.delta_v_direction),
+            w1.delta_v.zip(w1.delta_v_direction),
+        ];
+        pair(damage_branch, DeltaV, [&mut w0.delta_v, &mut w1.delta_v]);
         let trig = |i: usize| damage_direction_trig.map(|t| t[i]);
-        self.vehicle::<PLAIN>(draws, sep0, v0, w0, trig(0));
-        self.vehicle::<PLAIN>(draws, sep1, v1, w1, trig(1));
+        self.vehicle::<PLAIN>(draws, v0, w0, before[0], trig(0));
+        self.vehicle::<PLAIN>(draws, v1, w1, before[1], trig(1));
         let (site, damage) = self.movers::<PLAIN>(draws);
         site(CentroidSeparationSpeed, &mut s.separation_speed_at_centroid);
         damage(CentroidSeparationSpeed, &mut d.separation_speed_at_centroid);
@@ -203,29 +230,24 @@ impl ModelErrors {
         )
     }
 
-    /// One vehicle's moves: its separation, site and damage values;
-    /// `old_trig`, (sin, cos) of its damage ξ_Δ before the move if known.
+    /// One vehicle's moves after its pairs' ([`ModelErrors::apply_in`]):
+    /// the force angles, and 5.1's impact speed and residual from the
+    /// damage ΔV and direction `before` the moves; `old_trig`, (sin, cos)
+    /// of that direction if known.
     #[inline(always)]
     fn vehicle<const PLAIN: bool>(
         &self,
         draws: &Draws,
-        sep: &mut Separation,
         v: &mut SiteVehicle,
         w: &mut DamageVehicle,
+        before: Option<(f64, f64)>,
         old_trig: Option<(f64, f64)>,
     ) {
         use PairKind::*;
-        let (site, damage) = self.movers::<PLAIN>(draws);
         let (site_angle, damage_angle) = (
             (self.site[ForceAngle.index()], draws.site[ForceAngle.index()]),
             (self.damage[ForceAngle.index()], draws.damage[ForceAngle.index()]),
         );
-        site(SeparationYawRate, &mut sep.yaw_rate);
-        damage(SeparationYawRate, &mut w.yaw_rate);
-        site(ImpactForce, &mut v.peak_force);
-        damage(ImpactForce, &mut w.crush_force);
-        site(ImpactSpeed, &mut v.impact_speed);
-        site(DeltaV, &mut v.delta_v);
         angle::<PLAIN>(
             site_angle,
             &mut v.force_angle_from_normal,
@@ -233,8 +255,6 @@ impl ModelErrors {
         );
         // The damage branch's ΔV and force direction carry its model
         // error; 5.1 passes it on to the impact speed.
-        let before = w.delta_v.zip(w.delta_v_direction);
-        damage(DeltaV, &mut w.delta_v);
         angle::<PLAIN>(
             damage_angle,
             &mut w.force_angle_estimated,
@@ -260,6 +280,60 @@ impl ModelErrors {
                 *r += old.0 * old_sin - new.0 * new_sin;
             }
         }
+    }
+}
+
+/// Move two values (the two vehicles') by one prior and draw, each
+/// [`shift`]'s arithmetic in its lane (`lanes`: the prior's relative and
+/// absolute parts in both); one at a time when σ is not the select or
+/// either has no value (out of line: the values of a sample the kernel
+/// reconstructed are all there).
+#[inline(always)]
+fn shift_pair<const PLAIN: bool>(
+    e: &ModelError,
+    (relative, absolute): (f64x2, f64x2),
+    z: &f64,
+    [a, b]: [&mut Option<f64>; 2],
+) {
+    if !PLAIN {
+        shift::<PLAIN>(*e, *z, a);
+        shift::<PLAIN>(*e, *z, b);
+        return;
+    }
+    match (a.as_mut(), b.as_mut()) {
+        (Some(x), Some(y)) => {
+            let v = f64x2::from([*x, *y]);
+            // σ: `if p > absolute { p } else { absolute }`, SSE2's maxpd
+            // (as crate::stats's gt_select).
+            let p = relative * v.abs();
+            let sigma = select_greater(p, absolute);
+            let [x1, y1] = (v + sigma * f64x2::splat(*z)).to_array();
+            (*x, *y) = (x1, y1);
+        }
+        _ => shift_each(e, z, [a, b]),
+    }
+}
+
+/// [`shift`] of each value (plain σ): [`shift_pair`] when one has no value.
+#[cold]
+#[inline(never)]
+fn shift_each(e: &ModelError, z: &f64, [a, b]: [&mut Option<f64>; 2]) {
+    shift::<true>(*e, *z, a);
+    shift::<true>(*e, *z, b);
+}
+
+/// `if a > b { a } else { b }` in each lane: SSE2's `maxpd` is exactly
+/// that (the second operand when they are equal or one is NaN); elsewhere
+/// the comparison and select.
+#[inline(always)]
+fn select_greater(a: f64x2, b: f64x2) -> f64x2 {
+    #[cfg(target_feature = "sse2")]
+    {
+        a.fast_max(b)
+    }
+    #[cfg(not(target_feature = "sse2"))]
+    {
+        a.simd_gt(b).select(a, b)
     }
 }
 
@@ -361,6 +435,61 @@ mod tests {
         }
         // The default options' priors are plain, so a run takes the select.
         assert!(ModelErrors::new(&options()).plain);
+    }
+
+    #[test]
+    fn a_pair_moves_as_each_value_alone() {
+        // The two vehicles' values of a kind moved in lanes: each the
+        // scalar move's bits, over every default prior, random values and
+        // draws, edge values (±0, ±∞, NaN, subnormals) and missing ones.
+        use rand_core::SeedableRng;
+        let errors = ModelErrors::new(&options());
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(13);
+        let mut uniform = |lo: f64, hi: f64| {
+            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
+        };
+        let edges = [
+            0.0,
+            -0.0,
+            5e-324,
+            -5e-324,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let bits = |x: Option<f64>| x.map(|v| if v.is_nan() { u64::MAX } else { v.to_bits() });
+        let mut paired = 0;
+        for (branch, priors) in [&errors.site, &errors.damage].into_iter().enumerate() {
+            for (k, e) in priors.iter().enumerate() {
+                for n in 0..3000 {
+                    let mut value = || match n % 10 {
+                        0 => edges[(uniform(0.0, 9.0) as usize).min(8)],
+                        _ => uniform(-50.0, 50.0),
+                    };
+                    let (x, y) = (value(), value());
+                    let z = uniform(-4.0, 4.0);
+                    let (x, y) = match n % 7 {
+                        0 => (None, Some(y)),
+                        1 => (Some(x), None),
+                        _ => (Some(x), Some(y)),
+                    };
+                    let (mut a, mut b) = (x, y);
+                    shift_pair::<true>(e, errors.lanes[branch][k], &z, [&mut a, &mut b]);
+                    let (mut want_a, mut want_b) = (x, y);
+                    shift::<true>(*e, z, &mut want_a);
+                    shift::<true>(*e, z, &mut want_b);
+                    assert_eq!(
+                        (bits(a), bits(b)),
+                        (bits(want_a), bits(want_b)),
+                        "{e:?} {x:?} {y:?} {z}"
+                    );
+                    paired += usize::from(x.is_some() && y.is_some());
+                }
+            }
+        }
+        assert!(paired > 10_000);
     }
 
     #[test]
