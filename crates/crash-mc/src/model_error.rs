@@ -27,7 +27,7 @@
 //! speeds) are the model's and are not moved.
 
 use crash_core::agreement::{AgreementOptions, ModelError, PairKind, KINDS};
-use crash_core::reconstruct::{DamageVehicle, Reconstruction, SiteVehicle};
+use crash_core::reconstruct::{DamageVehicle, Reconstruction};
 use rand_core::Rng;
 #[cfg(test)]
 use rand_distr::{Distribution as _, StandardNormal};
@@ -200,9 +200,37 @@ impl ModelErrors {
             w1.delta_v.zip(w1.delta_v_direction),
         ];
         pair(damage_branch, DeltaV, [&mut w0.delta_v, &mut w1.delta_v]);
+        // A force-angle error turns the PDOF and the ΔV direction back.
+        let k = ForceAngle.index();
+        angle_pair::<PLAIN>(
+            &self.site[k],
+            self.lanes[site_branch][k],
+            &draws.site[k],
+            [
+                (
+                    &mut v0.force_angle_from_normal,
+                    [&mut v0.pdof, &mut v0.delta_v_direction],
+                ),
+                (
+                    &mut v1.force_angle_from_normal,
+                    [&mut v1.pdof, &mut v1.delta_v_direction],
+                ),
+            ],
+        );
+        // The damage branch's ΔV and force direction carry its model
+        // error; 5.1 passes it on to the impact speed.
+        angle_pair::<PLAIN>(
+            &self.damage[k],
+            self.lanes[damage_branch][k],
+            &draws.damage[k],
+            [
+                (&mut w0.force_angle_estimated, [&mut w0.pdof, &mut w0.delta_v_direction]),
+                (&mut w1.force_angle_estimated, [&mut w1.pdof, &mut w1.delta_v_direction]),
+            ],
+        );
         let trig = |i: usize| damage_direction_trig.map(|t| t[i]);
-        self.vehicle::<PLAIN>(draws, v0, w0, before[0], trig(0));
-        self.vehicle::<PLAIN>(draws, v1, w1, before[1], trig(1));
+        self.pass_on(w0, before[0], trig(0));
+        self.pass_on(w1, before[1], trig(1));
         let (site, damage) = self.movers::<PLAIN>(draws);
         site(CentroidSeparationSpeed, &mut s.separation_speed_at_centroid);
         damage(CentroidSeparationSpeed, &mut d.separation_speed_at_centroid);
@@ -230,36 +258,11 @@ impl ModelErrors {
         )
     }
 
-    /// One vehicle's moves after its pairs' ([`ModelErrors::apply_in`]):
-    /// the force angles, and 5.1's impact speed and residual from the
-    /// damage ΔV and direction `before` the moves; `old_trig`, (sin, cos)
-    /// of that direction if known.
+    /// 5.1's damage impact speed and residual of one vehicle after the
+    /// moves ([`ModelErrors::apply_in`]), from its damage ΔV and direction
+    /// `before` them; `old_trig`, (sin, cos) of that direction if known.
     #[inline(always)]
-    fn vehicle<const PLAIN: bool>(
-        &self,
-        draws: &Draws,
-        v: &mut SiteVehicle,
-        w: &mut DamageVehicle,
-        before: Option<(f64, f64)>,
-        old_trig: Option<(f64, f64)>,
-    ) {
-        use PairKind::*;
-        let (site_angle, damage_angle) = (
-            (self.site[ForceAngle.index()], draws.site[ForceAngle.index()]),
-            (self.damage[ForceAngle.index()], draws.damage[ForceAngle.index()]),
-        );
-        angle::<PLAIN>(
-            site_angle,
-            &mut v.force_angle_from_normal,
-            [&mut v.pdof, &mut v.delta_v_direction],
-        );
-        // The damage branch's ΔV and force direction carry its model
-        // error; 5.1 passes it on to the impact speed.
-        angle::<PLAIN>(
-            damage_angle,
-            &mut w.force_angle_estimated,
-            [&mut w.pdof, &mut w.delta_v_direction],
-        );
+    fn pass_on(&self, w: &mut DamageVehicle, before: Option<(f64, f64)>, old_trig: Option<(f64, f64)>) {
         if let (Some(old), Some(new)) = (before, w.delta_v.zip(w.delta_v_direction)) {
             // U'_o = U_s cos(ν_s − ν_o) − U'_Δ cos ξ_Δ: only the last term moved.
             let (old_sin, old_cos) = match old_trig {
@@ -334,6 +337,68 @@ fn select_greater(a: f64x2, b: f64x2) -> f64x2 {
     #[cfg(not(target_feature = "sse2"))]
     {
         a.simd_gt(b).select(a, b)
+    }
+}
+
+/// Both vehicles' force-angle errors of one branch (`vehicles`: each one's
+/// force angle and the two angles it turns): [`angle`] of each vehicle,
+/// the two vehicles' angles in lanes (each lane [`angle`]'s arithmetic:
+/// δ = σ·z, each angle moved by it and wrapped); one vehicle at a time
+/// when σ is not the select or any of the six has no value.
+#[inline(always)]
+#[allow(clippy::type_complexity)] // each vehicle's three angles, as `angle` takes them
+fn angle_pair<const PLAIN: bool>(
+    e: &ModelError,
+    (relative, absolute): (f64x2, f64x2),
+    z: &f64,
+    vehicles: [(&mut Option<f64>, [&mut Option<f64>; 2]); 2],
+) {
+    let [(f0, [p0, d0]), (f1, [p1, d1])] = vehicles;
+    if !PLAIN {
+        angle::<PLAIN>((*e, *z), f0, [p0, d0]);
+        angle::<PLAIN>((*e, *z), f1, [p1, d1]);
+        return;
+    }
+    match (
+        f0.as_mut(),
+        f1.as_mut(),
+        p0.as_mut(),
+        p1.as_mut(),
+        d0.as_mut(),
+        d1.as_mut(),
+    ) {
+        (Some(a0), Some(a1), Some(q0), Some(q1), Some(r0), Some(r1)) => {
+            let a = f64x2::from([*a0, *a1]);
+            let delta = select_greater(relative * a.abs(), absolute) * f64x2::splat(*z);
+            [*a0, *a1] = wrap_pair(a + delta);
+            [*q0, *q1] = wrap_pair(f64x2::from([*q0, *q1]) - delta);
+            [*r0, *r1] = wrap_pair(f64x2::from([*r0, *r1]) - delta);
+        }
+        _ => angle_each(e, z, [(f0, [p0, d0]), (f1, [p1, d1])]),
+    }
+}
+
+/// [`angle`] of each vehicle (plain σ): [`angle_pair`] when one of the
+/// angles has no value.
+#[cold]
+#[inline(never)]
+#[allow(clippy::type_complexity)]
+fn angle_each(e: &ModelError, z: &f64, vehicles: [(&mut Option<f64>, [&mut Option<f64>; 2]); 2]) {
+    for (force, turned) in vehicles {
+        angle::<true>((*e, *z), force, turned);
+    }
+}
+
+/// [`crash_core::angle::wrap`] of each lane: both as they are when both
+/// are within (−π, π] (wrap's own test, its usual case), else wrap of each.
+#[inline(always)]
+fn wrap_pair(x: f64x2) -> [f64; 2] {
+    use std::f64::consts::PI;
+    let inside = x.simd_gt(f64x2::splat(-PI)) & x.simd_le(f64x2::splat(PI));
+    if inside.all() {
+        x.to_array()
+    } else {
+        x.to_array().map(crash_core::angle::wrap)
     }
 }
 
@@ -490,6 +555,53 @@ mod tests {
             }
         }
         assert!(paired > 10_000);
+    }
+
+    #[test]
+    fn a_pair_of_force_angle_errors_turns_as_each_vehicle_alone() {
+        // Both vehicles' three angles moved in lanes: [`angle`]'s bits for
+        // each, over both branches' default priors and a relative one,
+        // random angles near and beyond ±π (so that some wrap, in one lane
+        // or both), edge values and missing ones.
+        use rand_core::SeedableRng;
+        let mut o = options();
+        o.tolerance_mut(PairKind::ForceAngle).site = ModelError::new(0.3, 2.0 * DEGREE);
+        let priors = [ModelErrors::new(&options()), ModelErrors::new(&o)];
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(21);
+        let mut uniform = |lo: f64, hi: f64| {
+            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
+        };
+        let bits = |x: Option<f64>| x.map(|v| if v.is_nan() { u64::MAX } else { v.to_bits() });
+        let k = PairKind::ForceAngle.index();
+        let (mut paired, mut wrapped) = (0, 0);
+        for errors in &priors {
+            for (branch, e) in [&errors.site[k], &errors.damage[k]].into_iter().enumerate() {
+                for n in 0..4000 {
+                    let mut angles = [0; 6].map(|_| match n % 13 {
+                        0 => Some([-0.0, f64::NAN, 7.0, -std::f64::consts::PI][n % 4]),
+                        1 => None,
+                        _ => Some(uniform(-3.3, 3.3)),
+                    });
+                    if n % 5 == 0 {
+                        angles = angles.map(|a| a.map(|x| x.clamp(-3.1, 3.1)));
+                    }
+                    let z = uniform(-20.0, 20.0);
+                    let mut lanes = angles;
+                    let [f0, p0, d0, f1, p1, d1] = &mut lanes;
+                    angle_pair::<true>(e, errors.lanes[branch][k], &z, [(f0, [p0, d0]), (f1, [p1, d1])]);
+                    let mut want = angles;
+                    let [f0, p0, d0, f1, p1, d1] = &mut want;
+                    angle::<true>((*e, z), f0, [p0, d0]);
+                    angle::<true>((*e, z), f1, [p1, d1]);
+                    assert_eq!(lanes.map(bits), want.map(bits), "{e:?} {angles:?} {z}");
+                    paired += usize::from(angles.iter().all(Option::is_some));
+                    // A force angle that left (−π, π] and was wrapped back.
+                    let moved = angles[0].map(|a| a + sigma(*e, a, true) * z);
+                    wrapped += usize::from(moved.is_some_and(|m| m.abs() > std::f64::consts::PI));
+                }
+            }
+        }
+        assert!(paired > 10_000 && wrapped > 1_000, "{paired} {wrapped}");
     }
 
     #[test]
