@@ -48,6 +48,10 @@ pub struct ModelErrors {
     /// branch (site, damage) and kind: the two vehicles' values of a kind
     /// move together ([`shift_pair`]).
     lanes: [[(f64x2, f64x2); KINDS]; 2],
+    /// Each kind's (relative, absolute) of the site prior in lane 0 and
+    /// the damage prior in lane 1: a case value's two branches move
+    /// together.
+    across: [(f64x2, f64x2); KINDS],
 }
 
 /// σ of `e` at `value`, [`ModelError::sigma`] bit for bit, cheaper when
@@ -97,12 +101,20 @@ impl ModelErrors {
         let damage = PairKind::ALL.map(|k| options.tolerance(k).damage);
         let plain = site.iter().chain(&damage).all(is_plain);
         let lanes = [site, damage].map(|b| b.map(|e| (f64x2::splat(e.relative), f64x2::splat(e.absolute))));
+        let across = std::array::from_fn(|k| {
+            let (s, d) = (site[k], damage[k]);
+            (
+                f64x2::from([s.relative, d.relative]),
+                f64x2::from([s.absolute, d.absolute]),
+            )
+        });
         ModelErrors {
             site,
             damage,
             plain,
             residual: true,
             lanes,
+            across,
         }
     }
 
@@ -185,7 +197,7 @@ impl ModelErrors {
         let pair = |b: usize, k: PairKind, xs: [&mut Option<f64>; 2]| {
             let z = &[&draws.site, &draws.damage][b][k.index()];
             let e = &[&self.site, &self.damage][b][k.index()];
-            shift_pair::<PLAIN>(e, self.lanes[b][k.index()], z, xs);
+            shift_pair::<PLAIN>([e, e], self.lanes[b][k.index()], [z, z], xs);
         };
         let (site_branch, damage_branch) = (0, 1);
         pair(site_branch, SeparationYawRate, [&mut sep0.yaw_rate, &mut sep1.yaw_rate]);
@@ -231,31 +243,19 @@ impl ModelErrors {
         let trig = |i: usize| damage_direction_trig.map(|t| t[i]);
         self.pass_on(w0, before[0], trig(0));
         self.pass_on(w1, before[1], trig(1));
-        let (site, damage) = self.movers::<PLAIN>(draws);
-        site(CentroidSeparationSpeed, &mut s.separation_speed_at_centroid);
-        damage(CentroidSeparationSpeed, &mut d.separation_speed_at_centroid);
-        site(Restitution, &mut s.restitution);
-        damage(Restitution, &mut d.restitution);
-        site(ClosingSpeed, &mut s.closing_speed);
-        damage(ClosingSpeed, &mut d.closing_speed);
-    }
-
-    /// The two branches' moves of one sample: `site(k, x)` moves x by the
-    /// site branch's prior for `k` and its draw, `damage(k, x)` by the
-    /// damage branch's.
-    #[inline(always)]
-    #[allow(clippy::type_complexity)] // two closures; a type alias cannot name them
-    fn movers<'a, const PLAIN: bool>(
-        &'a self,
-        draws: &'a Draws,
-    ) -> (
-        impl Fn(PairKind, &mut Option<f64>) + 'a,
-        impl Fn(PairKind, &mut Option<f64>) + 'a,
-    ) {
-        (
-            move |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.site[k.index()], draws.site[k.index()], x),
-            move |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.damage[k.index()], draws.damage[k.index()], x),
-        )
+        // The case values: the site branch's and the damage branch's
+        // together.
+        let across = |k: PairKind, xs: [&mut Option<f64>; 2]| {
+            let k = k.index();
+            let (e, z) = ([&self.site[k], &self.damage[k]], [&draws.site[k], &draws.damage[k]]);
+            shift_pair::<PLAIN>(e, self.across[k], z, xs);
+        };
+        across(
+            CentroidSeparationSpeed,
+            [&mut s.separation_speed_at_centroid, &mut d.separation_speed_at_centroid],
+        );
+        across(Restitution, [&mut s.restitution, &mut d.restitution]);
+        across(ClosingSpeed, [&mut s.closing_speed, &mut d.closing_speed]);
     }
 
     /// 5.1's damage impact speed and residual of one vehicle after the
@@ -286,21 +286,22 @@ impl ModelErrors {
     }
 }
 
-/// Move two values (the two vehicles') by one prior and draw, each
-/// [`shift`]'s arithmetic in its lane (`lanes`: the prior's relative and
-/// absolute parts in both); one at a time when σ is not the select or
-/// either has no value (out of line: the values of a sample the kernel
+/// Move two values (the two vehicles' of one branch, or the two
+/// branches' of one case value) each by its prior `e` and draw `z`, each
+/// [`shift`]'s arithmetic in its lane (`lanes`: the priors' relative and
+/// absolute parts, lane by lane); one at a time when σ is not the select
+/// or either has no value (out of line: the values of a sample the kernel
 /// reconstructed are all there).
 #[inline(always)]
 fn shift_pair<const PLAIN: bool>(
-    e: &ModelError,
+    e: [&ModelError; 2],
     (relative, absolute): (f64x2, f64x2),
-    z: &f64,
+    z: [&f64; 2],
     [a, b]: [&mut Option<f64>; 2],
 ) {
     if !PLAIN {
-        shift::<PLAIN>(*e, *z, a);
-        shift::<PLAIN>(*e, *z, b);
+        shift::<PLAIN>(*e[0], *z[0], a);
+        shift::<PLAIN>(*e[1], *z[1], b);
         return;
     }
     match (a.as_mut(), b.as_mut()) {
@@ -310,7 +311,7 @@ fn shift_pair<const PLAIN: bool>(
             // (as crate::stats's gt_select).
             let p = relative * v.abs();
             let sigma = select_greater(p, absolute);
-            let [x1, y1] = (v + sigma * f64x2::splat(*z)).to_array();
+            let [x1, y1] = (v + sigma * f64x2::from([*z[0], *z[1]])).to_array();
             (*x, *y) = (x1, y1);
         }
         _ => shift_each(e, z, [a, b]),
@@ -320,9 +321,9 @@ fn shift_pair<const PLAIN: bool>(
 /// [`shift`] of each value (plain σ): [`shift_pair`] when one has no value.
 #[cold]
 #[inline(never)]
-fn shift_each(e: &ModelError, z: &f64, [a, b]: [&mut Option<f64>; 2]) {
-    shift::<true>(*e, *z, a);
-    shift::<true>(*e, *z, b);
+fn shift_each(e: [&ModelError; 2], z: [&f64; 2], [a, b]: [&mut Option<f64>; 2]) {
+    shift::<true>(*e[0], *z[0], a);
+    shift::<true>(*e[1], *z[1], b);
 }
 
 /// `if a > b { a } else { b }` in each lane: SSE2's `maxpd` is exactly
@@ -504,8 +505,8 @@ mod tests {
 
     #[test]
     fn a_pair_moves_as_each_value_alone() {
-        // The two vehicles' values of a kind moved in lanes: each the
-        // scalar move's bits, over every default prior, random values and
+        // The two vehicles' values of a kind, or a case value's two
+        // branches', moved in lanes: each the scalar move's bits, over every default prior, random values and
         // draws, edge values (±0, ±∞, NaN, subnormals) and missing ones.
         use rand_core::SeedableRng;
         let errors = ModelErrors::new(&options());
@@ -526,30 +527,33 @@ mod tests {
         ];
         let bits = |x: Option<f64>| x.map(|v| if v.is_nan() { u64::MAX } else { v.to_bits() });
         let mut paired = 0;
-        for (branch, priors) in [&errors.site, &errors.damage].into_iter().enumerate() {
-            for (k, e) in priors.iter().enumerate() {
+        // Lanes of one branch (both vehicles), and across the branches (2).
+        for branch in 0..3 {
+            for k in 0..KINDS {
+                let (e, lanes) = match branch {
+                    2 => ([&errors.site[k], &errors.damage[k]], errors.across[k]),
+                    b => ([&[&errors.site, &errors.damage][b][k]; 2], errors.lanes[b][k]),
+                };
                 for n in 0..3000 {
                     let mut value = || match n % 10 {
                         0 => edges[(uniform(0.0, 9.0) as usize).min(8)],
                         _ => uniform(-50.0, 50.0),
                     };
                     let (x, y) = (value(), value());
-                    let z = uniform(-4.0, 4.0);
+                    let z = [uniform(-4.0, 4.0), uniform(-4.0, 4.0)];
+                    let z = if branch == 2 { z } else { [z[0]; 2] };
                     let (x, y) = match n % 7 {
                         0 => (None, Some(y)),
                         1 => (Some(x), None),
                         _ => (Some(x), Some(y)),
                     };
                     let (mut a, mut b) = (x, y);
-                    shift_pair::<true>(e, errors.lanes[branch][k], &z, [&mut a, &mut b]);
+                    shift_pair::<true>(e, lanes, [&z[0], &z[1]], [&mut a, &mut b]);
                     let (mut want_a, mut want_b) = (x, y);
-                    shift::<true>(*e, z, &mut want_a);
-                    shift::<true>(*e, z, &mut want_b);
-                    assert_eq!(
-                        (bits(a), bits(b)),
-                        (bits(want_a), bits(want_b)),
-                        "{e:?} {x:?} {y:?} {z}"
-                    );
+                    shift::<true>(*e[0], z[0], &mut want_a);
+                    shift::<true>(*e[1], z[1], &mut want_b);
+                    let (got, want) = ((bits(a), bits(b)), (bits(want_a), bits(want_b)));
+                    assert_eq!(got, want, "{e:?} {x:?} {y:?} {z:?}");
                     paired += usize::from(x.is_some() && y.is_some());
                 }
             }
