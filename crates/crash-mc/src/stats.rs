@@ -265,13 +265,17 @@ impl Block {
             const GROUPS: usize = DEFAULT_LEN.div_ceil(LANES);
             let values: &mut [Lanes; GROUPS * BLOCK] = (&mut self.values[..]).try_into().expect("the default outputs");
             assert!(j < BLOCK, "a full block is pushed before the next sample");
-            // Branch-free: the count of present values, and the value or NaN.
-            let mut present = 0;
+            // A missing value (rare: the kernel's samples have them all)
+            // out of line, so that a present one is a test, a load and a
+            // store.
+            let mut complete = true;
             crate::outputs::read_default(rec, |k, x| {
-                present += usize::from(x.is_some());
-                values[(k / LANES) * BLOCK + j][k % LANES] = x.unwrap_or(f64::NAN);
+                values[(k / LANES) * BLOCK + j][k % LANES] = match x {
+                    Some(x) => x,
+                    None => missing(&mut complete),
+                };
             });
-            return present == DEFAULT_LEN;
+            return complete;
         }
         // Another selection: the result's fields copied once, each output
         // read from them (or through its getter).
@@ -301,6 +305,15 @@ impl Block {
     fn value(&self, k: usize, j: usize) -> f64 {
         self.values[(k / LANES) * BLOCK + j][k % LANES]
     }
+}
+
+/// [`Block::gather`]'s value for a missing output, NaN, noting that the
+/// sample is not complete.
+#[cold]
+#[inline(never)]
+fn missing(complete: &mut bool) -> f64 {
+    *complete = false;
+    f64::NAN
 }
 
 /// The statistics of some samples (a chunk, or all of them).
