@@ -206,21 +206,44 @@ impl Plan {
         let errors = self.model_errors.as_ref();
         let pairs = if self.kernel.is_some() { len / 2 } else { 0 };
         let mut second = (pairs > 0).then(|| case.clone());
+        // Each sample's model-error draws, drawn in place when sampled.
+        let (mut draws, mut other_draws) = (Draws::default(), Draws::default());
+        let sampled = errors.is_some();
         if let Some(other) = second.as_mut() {
             for _ in 0..pairs {
                 self.inputs.sample_into(&mut rng, case);
-                let draws = errors.map(|_| ModelErrors::draw(&mut rng));
+                if sampled {
+                    ModelErrors::draw_into(&mut rng, &mut draws);
+                }
                 self.inputs.sample_into(&mut rng, other);
-                let other_draws = errors.map(|_| ModelErrors::draw(&mut rng));
+                if sampled {
+                    ModelErrors::draw_into(&mut rng, &mut other_draws);
+                }
                 let runouts = runouts_x2([case, other]);
-                self.record(case, runouts.map(|r| r[0]), draws, &mut rec, &mut block, stats);
-                self.record(other, runouts.map(|r| r[1]), other_draws, &mut rec, &mut block, stats);
+                self.record(
+                    case,
+                    runouts.map(|r| r[0]),
+                    sampled.then_some(&draws),
+                    &mut rec,
+                    &mut block,
+                    stats,
+                );
+                self.record(
+                    other,
+                    runouts.map(|r| r[1]),
+                    sampled.then_some(&other_draws),
+                    &mut rec,
+                    &mut block,
+                    stats,
+                );
             }
         }
         for _ in 2 * pairs..len {
             self.inputs.sample_into(&mut rng, case);
-            let draws = errors.map(|_| ModelErrors::draw(&mut rng));
-            self.record(case, None, draws, &mut rec, &mut block, stats);
+            if sampled {
+                ModelErrors::draw_into(&mut rng, &mut draws);
+            }
+            self.record(case, None, sampled.then_some(&draws), &mut rec, &mut block, stats);
         }
         stats.push_block(&self.layout, &mut block);
     }
@@ -234,7 +257,7 @@ impl Plan {
         &self,
         case: &Case,
         runouts: Option<[Option<Runout>; 2]>,
-        draws: Option<Draws>,
+        draws: Option<&Draws>,
         rec: &mut Reconstruction,
         block: &mut Block,
         stats: &mut Stats,
@@ -247,7 +270,7 @@ impl Plan {
         if fast.is_none() {
             reconstruct_codes_into(case, rec);
         }
-        if let (Some(m), Some(z)) = (errors, &draws) {
+        if let (Some(m), Some(z)) = (errors, draws) {
             m.apply_with_trig(z, rec, fast.map(|e| e.damage_direction_trig));
         }
         if !block.gather(&self.outputs, rec) {
@@ -255,7 +278,7 @@ impl Plan {
                 // The kernel raises no warnings, and a missing output's
                 // are counted: this sample in full.
                 reconstruct_codes_into(case, rec);
-                if let (Some(m), Some(z)) = (errors, &draws) {
+                if let (Some(m), Some(z)) = (errors, draws) {
                     m.apply(z, rec);
                 }
                 block.gather(&self.outputs, rec);

@@ -141,12 +141,21 @@ impl ModelErrors {
     /// registers instead of being stored after every normal.
     #[inline]
     pub fn draw<R: Rng + Clone>(rng: &mut R) -> Draws {
+        let mut draws = Draws::default();
+        Self::draw_into(rng, &mut draws);
+        draws
+    }
+
+    /// [`ModelErrors::draw`] into `draws`, in place: the run's way, which
+    /// keeps each sample's draws where it reads them (a returned `Draws`
+    /// was copied into its `Option`, ≈ 17 instructions a sample).
+    #[inline]
+    pub fn draw_into<R: Rng + Clone>(rng: &mut R, draws: &mut Draws) {
         let mut local = rng.clone();
         // `from_fn` calls in index order: site kinds 0..KINDS, then damage.
-        let site = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
-        let damage = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
+        draws.site = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
+        draws.damage = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
         *rng = local;
-        Draws { site, damage }
     }
 
     /// Move every paired output of `rec` by its branch's model error.
