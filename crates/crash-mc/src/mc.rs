@@ -209,40 +209,25 @@ impl Plan {
         // Each sample's model-error draws, drawn in place when sampled.
         let (mut draws, mut other_draws) = (Draws::default(), Draws::default());
         let sampled = errors.is_some();
+        // One sample's inputs into `case`, then its model-error draws.
+        let draw = |rng: &mut Xoshiro256PlusPlus, case: &mut Case, draws: &mut Draws| {
+            self.inputs.sample_into(rng, case);
+            if sampled {
+                ModelErrors::draw_into(rng, draws);
+            }
+        };
         if let Some(other) = second.as_mut() {
             for _ in 0..pairs {
-                self.inputs.sample_into(&mut rng, case);
-                if sampled {
-                    ModelErrors::draw_into(&mut rng, &mut draws);
-                }
-                self.inputs.sample_into(&mut rng, other);
-                if sampled {
-                    ModelErrors::draw_into(&mut rng, &mut other_draws);
-                }
+                draw(&mut rng, case, &mut draws);
+                draw(&mut rng, other, &mut other_draws);
                 let runouts = runouts_x2([case, other]);
-                self.record(
-                    case,
-                    runouts.map(|r| r[0]),
-                    sampled.then_some(&draws),
-                    &mut rec,
-                    &mut block,
-                    stats,
-                );
-                self.record(
-                    other,
-                    runouts.map(|r| r[1]),
-                    sampled.then_some(&other_draws),
-                    &mut rec,
-                    &mut block,
-                    stats,
-                );
+                let (z, other_z) = (sampled.then_some(&draws), sampled.then_some(&other_draws));
+                self.record(case, runouts.map(|r| r[0]), z, &mut rec, &mut block, stats);
+                self.record(other, runouts.map(|r| r[1]), other_z, &mut rec, &mut block, stats);
             }
         }
         for _ in 2 * pairs..len {
-            self.inputs.sample_into(&mut rng, case);
-            if sampled {
-                ModelErrors::draw_into(&mut rng, &mut draws);
-            }
+            draw(&mut rng, case, &mut draws);
             self.record(case, None, sampled.then_some(&draws), &mut rec, &mut block, stats);
         }
         stats.push_block(&self.layout, &mut block);

@@ -316,10 +316,9 @@ fn shift_pair<const PLAIN: bool>(
     match (a.as_mut(), b.as_mut()) {
         (Some(x), Some(y)) => {
             let v = f64x2::from([*x, *y]);
-            // σ: `if p > absolute { p } else { absolute }`, SSE2's maxpd
-            // (as crate::stats's gt_select).
+            // σ: `if p > absolute { p } else { absolute }` in each lane.
             let p = relative * v.abs();
-            let sigma = select_greater(p, absolute);
+            let sigma = crate::stats::gt_select(p, absolute);
             let [x1, y1] = (v + sigma * f64x2::from([*z[0], *z[1]])).to_array();
             (*x, *y) = (x1, y1);
         }
@@ -333,21 +332,6 @@ fn shift_pair<const PLAIN: bool>(
 fn shift_each(e: [&ModelError; 2], z: [&f64; 2], [a, b]: [&mut Option<f64>; 2]) {
     shift::<true>(*e[0], *z[0], a);
     shift::<true>(*e[1], *z[1], b);
-}
-
-/// `if a > b { a } else { b }` in each lane: SSE2's `maxpd` is exactly
-/// that (the second operand when they are equal or one is NaN); elsewhere
-/// the comparison and select.
-#[inline(always)]
-fn select_greater(a: f64x2, b: f64x2) -> f64x2 {
-    #[cfg(target_feature = "sse2")]
-    {
-        a.fast_max(b)
-    }
-    #[cfg(not(target_feature = "sse2"))]
-    {
-        a.simd_gt(b).select(a, b)
-    }
 }
 
 /// Both vehicles' force-angle errors of one branch (`vehicles`: each one's
@@ -379,7 +363,7 @@ fn angle_pair<const PLAIN: bool>(
     ) {
         (Some(a0), Some(a1), Some(q0), Some(q1), Some(r0), Some(r1)) => {
             let a = f64x2::from([*a0, *a1]);
-            let delta = select_greater(relative * a.abs(), absolute) * f64x2::splat(*z);
+            let delta = crate::stats::gt_select(relative * a.abs(), absolute) * f64x2::splat(*z);
             [*a0, *a1] = wrap_pair(a + delta);
             [*q0, *q1] = wrap_pair(f64x2::from([*q0, *q1]) - delta);
             [*r0, *r1] = wrap_pair(f64x2::from([*r0, *r1]) - delta);
@@ -445,6 +429,13 @@ mod tests {
 
     fn options() -> AgreementOptions {
         AgreementOptions::default()
+    }
+
+    /// Uniform draws on [lo, hi) from a generator seeded with `seed`.
+    fn uniform(seed: u64) -> impl FnMut(f64, f64) -> f64 {
+        use rand_core::SeedableRng;
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+        move |lo, hi| lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
     }
 
     #[test]
@@ -515,14 +506,11 @@ mod tests {
     #[test]
     fn a_pair_moves_as_each_value_alone() {
         // The two vehicles' values of a kind, or a case value's two
-        // branches', moved in lanes: each the scalar move's bits, over every default prior, random values and
-        // draws, edge values (±0, ±∞, NaN, subnormals) and missing ones.
-        use rand_core::SeedableRng;
+        // branches', moved in lanes: each the scalar move's bits, over
+        // every default prior, random values and draws, edge values (±0,
+        // ±∞, NaN, subnormals) and missing ones.
         let errors = ModelErrors::new(&options());
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(13);
-        let mut uniform = |lo: f64, hi: f64| {
-            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
-        };
+        let mut uniform = uniform(13);
         let edges = [
             0.0,
             -0.0,
@@ -576,14 +564,10 @@ mod tests {
         // each, over both branches' default priors and a relative one,
         // random angles near and beyond ±π (so that some wrap, in one lane
         // or both), edge values and missing ones.
-        use rand_core::SeedableRng;
         let mut o = options();
         o.tolerance_mut(PairKind::ForceAngle).site = ModelError::new(0.3, 2.0 * DEGREE);
         let priors = [ModelErrors::new(&options()), ModelErrors::new(&o)];
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(21);
-        let mut uniform = |lo: f64, hi: f64| {
-            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
-        };
+        let mut uniform = uniform(21);
         let bits = |x: Option<f64>| x.map(|v| if v.is_nan() { u64::MAX } else { v.to_bits() });
         let k = PairKind::ForceAngle.index();
         let (mut paired, mut wrapped) = (0, 0);
@@ -663,12 +647,8 @@ mod tests {
         // Over random states and draws: the moved impact speed and residual
         // equal 5.1 recomputed from scratch with the moved ΔV and direction.
         use crash_core::damage::approach_speed_from_damage;
-        use rand_core::SeedableRng;
         let errors = ModelErrors::new(&options());
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(7);
-        let mut uniform = |lo: f64, hi: f64| {
-            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
-        };
+        let mut uniform = uniform(7);
         for _ in 0..2000 {
             let (u_s, nu_s, nu_o) = (uniform(0.0, 40.0), uniform(-3.2, 3.2), uniform(-3.2, 3.2));
             let (dv, xi) = (uniform(0.0, 30.0), uniform(-3.2, 3.2));
@@ -702,15 +682,11 @@ mod tests {
     fn without_the_residual_every_other_value_moves_the_same() {
         // Random states and draws, with and without the residual's move:
         // the same results but the crosswise residual, which stays.
-        use rand_core::SeedableRng;
         let (all, some) = (
             ModelErrors::new(&options()),
             ModelErrors::new(&options()).without_residual(),
         );
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
-        let mut uniform = |lo: f64, hi: f64| {
-            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
-        };
+        let mut uniform = uniform(5);
         for _ in 0..5000 {
             let mut rec = Reconstruction::blank(Mode::Revised);
             for i in 0..2 {

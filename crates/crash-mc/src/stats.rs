@@ -417,8 +417,15 @@ impl Stats {
             }
             // A partial group, or an output with a sample missing: output by output.
             for k in ks {
-                let (slot, a, row) = (&layout.slots[k], &mut accs[k], &mut hist[k * ROW..(k + 1) * ROW]);
                 let missing = block.missing[k];
+                if missing == 0 {
+                    let counts = (&mut hist[k * ROW..k * ROW + SLOT_MASK + 1])
+                        .try_into()
+                        .expect("SLOT_MASK + 1 counts");
+                    add_column(&mut accs[k], &layout.slots[k], counts, values, k % LANES);
+                    continue;
+                }
+                let (slot, a, row) = (&layout.slots[k], &mut accs[k], &mut hist[k * ROW..(k + 1) * ROW]);
                 for j in 0..n {
                     if missing & (1 << j) != 0 {
                         add_count(&mut a.missing, block.masks[j], 1);
@@ -678,32 +685,94 @@ fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64; SP
     }
 }
 
-/// `if a < b { a } else { b }` in each lane: SSE2's `minpd` is exactly
-/// that (the second operand when they are equal, ±0 included, or one is
-/// NaN), so on x86-64 one instruction; elsewhere the comparison and select.
-#[inline(always)]
-fn lt_select(a: f64x4, b: f64x4) -> f64x4 {
-    #[cfg(target_feature = "sse2")]
-    {
-        a.fast_min(b)
+/// Add one output's values of a block (lane `l` of a group's `values`),
+/// every one present, to its moments and histogram (`counts`: its row and
+/// what follows, which a masked slot may index): [`add_one`]'s arithmetic
+/// in sample order with the accumulators in registers, and, as in
+/// [`add_lanes`], no test a value for being finite: a finite sum at the end
+/// proves them all finite; else the counts are taken back and the values
+/// go through [`add_one`].
+#[inline]
+fn add_column(a: &mut Acc, slot: &Slot, counts: &mut [u64; SLOT_MASK + 1], values: &[Lanes], l: usize) {
+    let (mut sum, mut sum2, mut min, mut max) = (a.sum, a.sum2, a.min, a.max);
+    for x in values.iter().map(|v| v[l]) {
+        let d = x - slot.shift;
+        sum += d;
+        sum2 += d * d;
+        if x < min {
+            min = x;
+        }
+        if x > max {
+            max = x;
+        }
+        counts[bin(slot, x) & SLOT_MASK] += 1;
     }
-    #[cfg(not(target_feature = "sse2"))]
-    {
-        a.simd_lt(b).select(a, b)
+    if sum.is_finite() {
+        a.n += values.len() as u64;
+        (a.sum, a.sum2, a.min, a.max) = (sum, sum2, min, max);
+        return;
+    }
+    for x in values.iter().map(|v| v[l]) {
+        counts[bin(slot, x) & SLOT_MASK] -= 1;
+    }
+    let row = &mut counts[..ROW];
+    for x in values.iter().map(|v| v[l]) {
+        add_one(a, slot, row, x);
     }
 }
 
-/// `if a > b { a } else { b }` in each lane (SSE2's `maxpd`, as [`lt_select`]).
+/// The two selects of the extremes, in lanes of `f64x4` (the statistics)
+/// and `f64x2` (the model error's σ): [`lt_select`], [`gt_select`].
+pub(crate) trait Extremes: Copy {
+    /// `if a < b { a } else { b }` in each lane.
+    fn lt(a: Self, b: Self) -> Self;
+    /// `if a > b { a } else { b }` in each lane.
+    fn gt(a: Self, b: Self) -> Self;
+}
+
+/// SSE2's `minpd` and `maxpd` are exactly the selects (the second operand
+/// when they are equal, ±0 included, or one is NaN), so on x86-64 one
+/// instruction each; elsewhere the comparison and select.
+macro_rules! extremes {
+    ($($t:ty),*) => {$(
+        impl Extremes for $t {
+            #[inline(always)]
+            fn lt(a: Self, b: Self) -> Self {
+                #[cfg(target_feature = "sse2")]
+                {
+                    a.fast_min(b)
+                }
+                #[cfg(not(target_feature = "sse2"))]
+                {
+                    a.simd_lt(b).select(a, b)
+                }
+            }
+            #[inline(always)]
+            fn gt(a: Self, b: Self) -> Self {
+                #[cfg(target_feature = "sse2")]
+                {
+                    a.fast_max(b)
+                }
+                #[cfg(not(target_feature = "sse2"))]
+                {
+                    a.simd_gt(b).select(a, b)
+                }
+            }
+        }
+    )*};
+}
+extremes!(f64x4, wide::f64x2);
+
+/// `if a < b { a } else { b }` in each lane ([`Extremes`]).
 #[inline(always)]
-fn gt_select(a: f64x4, b: f64x4) -> f64x4 {
-    #[cfg(target_feature = "sse2")]
-    {
-        a.fast_max(b)
-    }
-    #[cfg(not(target_feature = "sse2"))]
-    {
-        a.simd_gt(b).select(a, b)
-    }
+pub(crate) fn lt_select<T: Extremes>(a: T, b: T) -> T {
+    T::lt(a, b)
+}
+
+/// `if a > b { a } else { b }` in each lane ([`Extremes`]).
+#[inline(always)]
+pub(crate) fn gt_select<T: Extremes>(a: T, b: T) -> T {
+    T::gt(a, b)
 }
 
 /// 2^52: t + 2^52, for 0 ≤ t < 2^51, is t rounded to the nearest integer
@@ -950,6 +1019,42 @@ mod tests {
         assert_eq!(lanes, plain);
         // The padding past the last row is never counted in.
         assert!(lanes.hist[LANES * ROW..].iter().all(|&c| c == 0));
+    }
+
+    #[test]
+    fn an_output_outside_the_groups_gives_the_bits_of_one_value_at_a_time() {
+        // The 5th output of 5 (a group of one) with no sample missing:
+        // its column in registers, and, with a NaN, an ∞ or a sum that
+        // overflows among the values, the counts taken back and add_one's.
+        let k = LANES + 1;
+        let mut pilot = Pilot::new(k);
+        for o in 0..k {
+            (pilot.n[o], pilot.sum[o], pilot.min[o], pilot.max[o]) = (1, 0.0, -1.0, 1.0);
+        }
+        let layout = pilot.layout();
+        for special in [None, Some(f64::NAN), Some(f64::INFINITY), Some(1.5e308)] {
+            let (mut lanes, mut plain) = (Stats::new(k), Stats::new(k));
+            let mut b = Block::new(k);
+            for j in 0..BLOCK {
+                let x = match special {
+                    Some(v) if j % 9 == 4 => v,
+                    _ => 0.37 * j as f64 - 11.0 + [0.0, -0.0][j % 2],
+                };
+                b.values[BLOCK + j][0] = x;
+                let row = &mut plain.hist[LANES * ROW..(LANES + 1) * ROW];
+                add_one(&mut plain.accs[LANES], &layout.slots[LANES], row, x);
+                // The first group: all zeros, as the block holds them.
+                for o in 0..LANES {
+                    let row = &mut plain.hist[o * ROW..(o + 1) * ROW];
+                    add_one(&mut plain.accs[o], &layout.slots[o], row, 0.0);
+                }
+            }
+            b.len = BLOCK;
+            plain.samples = BLOCK as u64;
+            lanes.push_block(&layout, &mut b);
+            assert_eq!(format!("{:?}", lanes.accs[LANES]), format!("{:?}", plain.accs[LANES]));
+            assert_eq!(lanes, plain, "{special:?}");
+        }
     }
 
     #[test]
