@@ -284,10 +284,7 @@ impl Block {
             for (x, out) in values[j].iter_mut().zip(group) {
                 *x = match out.read_from(&fields, rec) {
                     Some(x) => x,
-                    None => {
-                        all = false;
-                        f64::NAN
-                    }
+                    None => missing(&mut all),
                 };
             }
         }
