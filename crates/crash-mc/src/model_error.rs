@@ -27,10 +27,11 @@
 //! speeds) are the model's and are not moved.
 
 use crash_core::agreement::{AgreementOptions, ModelError, PairKind, KINDS};
-use crash_core::reconstruct::{DamageVehicle, Reconstruction, Separation, SiteVehicle};
+use crash_core::reconstruct::{DamageVehicle, Reconstruction};
 use rand_core::Rng;
 #[cfg(test)]
 use rand_distr::{Distribution as _, StandardNormal};
+use wide::f64x2;
 
 /// The priors of one run, by branch and [`PairKind::index`].
 #[derive(Clone, Debug)]
@@ -43,6 +44,14 @@ pub struct ModelErrors {
     /// Move the damage branch's crosswise residual of 5.1 too (else it
     /// is left as reconstructed: [`ModelErrors::without_residual`]).
     residual: bool,
+    /// Each prior's (relative, absolute) in both lanes of an `f64x2`, by
+    /// branch (site, damage) and kind: the two vehicles' values of a kind
+    /// move together ([`shift_pair`]).
+    lanes: [[(f64x2, f64x2); KINDS]; 2],
+    /// Each kind's (relative, absolute) of the site prior in lane 0 and
+    /// the damage prior in lane 1: a case value's two branches move
+    /// together.
+    across: [(f64x2, f64x2); KINDS],
 }
 
 /// σ of `e` at `value`, [`ModelError::sigma`] bit for bit, cheaper when
@@ -91,11 +100,21 @@ impl ModelErrors {
         let site = PairKind::ALL.map(|k| options.tolerance(k).site);
         let damage = PairKind::ALL.map(|k| options.tolerance(k).damage);
         let plain = site.iter().chain(&damage).all(is_plain);
+        let lanes = [site, damage].map(|b| b.map(|e| (f64x2::splat(e.relative), f64x2::splat(e.absolute))));
+        let across = std::array::from_fn(|k| {
+            let (s, d) = (site[k], damage[k]);
+            (
+                f64x2::from([s.relative, d.relative]),
+                f64x2::from([s.absolute, d.absolute]),
+            )
+        });
         ModelErrors {
             site,
             damage,
             plain,
             residual: true,
+            lanes,
+            across,
         }
     }
 
@@ -122,12 +141,21 @@ impl ModelErrors {
     /// registers instead of being stored after every normal.
     #[inline]
     pub fn draw<R: Rng + Clone>(rng: &mut R) -> Draws {
+        let mut draws = Draws::default();
+        Self::draw_into(rng, &mut draws);
+        draws
+    }
+
+    /// [`ModelErrors::draw`] into `draws`, in place: the run's way, which
+    /// keeps each sample's draws where it reads them (a returned `Draws`
+    /// was copied into its `Option`, ≈ 17 instructions a sample).
+    #[inline]
+    pub fn draw_into<R: Rng + Clone>(rng: &mut R, draws: &mut Draws) {
         let mut local = rng.clone();
         // `from_fn` calls in index order: site kinds 0..KINDS, then damage.
-        let site = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
-        let damage = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
+        draws.site = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
+        draws.damage = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
         *rng = local;
-        Draws { site, damage }
     }
 
     /// Move every paired output of `rec` by its branch's model error.
@@ -173,73 +201,77 @@ impl ModelErrors {
         } = rec;
         let [v0, v1] = &mut s.vehicles;
         let [w0, w1] = &mut d.vehicles;
-        let trig = |i: usize| damage_direction_trig.map(|t| t[i]);
-        self.vehicle::<PLAIN>(draws, sep0, v0, w0, trig(0));
-        self.vehicle::<PLAIN>(draws, sep1, v1, w1, trig(1));
-        let (site, damage) = self.movers::<PLAIN>(draws);
-        site(CentroidSeparationSpeed, &mut s.separation_speed_at_centroid);
-        damage(CentroidSeparationSpeed, &mut d.separation_speed_at_centroid);
-        site(Restitution, &mut s.restitution);
-        damage(Restitution, &mut d.restitution);
-        site(ClosingSpeed, &mut s.closing_speed);
-        damage(ClosingSpeed, &mut d.closing_speed);
-    }
-
-    /// The two branches' moves of one sample: `site(k, x)` moves x by the
-    /// site branch's prior for `k` and its draw, `damage(k, x)` by the
-    /// damage branch's.
-    #[inline(always)]
-    #[allow(clippy::type_complexity)] // two closures; a type alias cannot name them
-    fn movers<'a, const PLAIN: bool>(
-        &'a self,
-        draws: &'a Draws,
-    ) -> (
-        impl Fn(PairKind, &mut Option<f64>) + 'a,
-        impl Fn(PairKind, &mut Option<f64>) + 'a,
-    ) {
-        (
-            move |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.site[k.index()], draws.site[k.index()], x),
-            move |k: PairKind, x: &mut Option<f64>| shift::<PLAIN>(self.damage[k.index()], draws.damage[k.index()], x),
-        )
-    }
-
-    /// One vehicle's moves: its separation, site and damage values;
-    /// `old_trig`, (sin, cos) of its damage ξ_Δ before the move if known.
-    #[inline(always)]
-    fn vehicle<const PLAIN: bool>(
-        &self,
-        draws: &Draws,
-        sep: &mut Separation,
-        v: &mut SiteVehicle,
-        w: &mut DamageVehicle,
-        old_trig: Option<(f64, f64)>,
-    ) {
-        use PairKind::*;
-        let (site, damage) = self.movers::<PLAIN>(draws);
-        let (site_angle, damage_angle) = (
-            (self.site[ForceAngle.index()], draws.site[ForceAngle.index()]),
-            (self.damage[ForceAngle.index()], draws.damage[ForceAngle.index()]),
-        );
-        site(SeparationYawRate, &mut sep.yaw_rate);
-        damage(SeparationYawRate, &mut w.yaw_rate);
-        site(ImpactForce, &mut v.peak_force);
-        damage(ImpactForce, &mut w.crush_force);
-        site(ImpactSpeed, &mut v.impact_speed);
-        site(DeltaV, &mut v.delta_v);
-        angle::<PLAIN>(
-            site_angle,
-            &mut v.force_angle_from_normal,
-            [&mut v.pdof, &mut v.delta_v_direction],
+        // The values both vehicles have, a kind's pair together (each
+        // lane the scalar move's arithmetic on its own value).
+        let pair = |b: usize, k: PairKind, xs: [&mut Option<f64>; 2]| {
+            let z = &[&draws.site, &draws.damage][b][k.index()];
+            let e = &[&self.site, &self.damage][b][k.index()];
+            shift_pair::<PLAIN>([e, e], self.lanes[b][k.index()], [z, z], xs);
+        };
+        let (site_branch, damage_branch) = (0, 1);
+        pair(site_branch, SeparationYawRate, [&mut sep0.yaw_rate, &mut sep1.yaw_rate]);
+        pair(damage_branch, SeparationYawRate, [&mut w0.yaw_rate, &mut w1.yaw_rate]);
+        pair(site_branch, ImpactForce, [&mut v0.peak_force, &mut v1.peak_force]);
+        pair(damage_branch, ImpactForce, [&mut w0.crush_force, &mut w1.crush_force]);
+        pair(site_branch, ImpactSpeed, [&mut v0.impact_speed, &mut v1.impact_speed]);
+        pair(site_branch, DeltaV, [&mut v0.delta_v, &mut v1.delta_v]);
+        // 5.1 reads the damage ΔV and direction before their moves.
+        let before = [
+            w0.delta_v.zip(w0.delta_v_direction),
+            w1.delta_v.zip(w1.delta_v_direction),
+        ];
+        pair(damage_branch, DeltaV, [&mut w0.delta_v, &mut w1.delta_v]);
+        // A force-angle error turns the PDOF and the ΔV direction back.
+        let k = ForceAngle.index();
+        angle_pair::<PLAIN>(
+            &self.site[k],
+            self.lanes[site_branch][k],
+            &draws.site[k],
+            [
+                (
+                    &mut v0.force_angle_from_normal,
+                    [&mut v0.pdof, &mut v0.delta_v_direction],
+                ),
+                (
+                    &mut v1.force_angle_from_normal,
+                    [&mut v1.pdof, &mut v1.delta_v_direction],
+                ),
+            ],
         );
         // The damage branch's ΔV and force direction carry its model
         // error; 5.1 passes it on to the impact speed.
-        let before = w.delta_v.zip(w.delta_v_direction);
-        damage(DeltaV, &mut w.delta_v);
-        angle::<PLAIN>(
-            damage_angle,
-            &mut w.force_angle_estimated,
-            [&mut w.pdof, &mut w.delta_v_direction],
+        angle_pair::<PLAIN>(
+            &self.damage[k],
+            self.lanes[damage_branch][k],
+            &draws.damage[k],
+            [
+                (&mut w0.force_angle_estimated, [&mut w0.pdof, &mut w0.delta_v_direction]),
+                (&mut w1.force_angle_estimated, [&mut w1.pdof, &mut w1.delta_v_direction]),
+            ],
         );
+        let trig = |i: usize| damage_direction_trig.map(|t| t[i]);
+        self.pass_on(w0, before[0], trig(0));
+        self.pass_on(w1, before[1], trig(1));
+        // The case values: the site branch's and the damage branch's
+        // together.
+        let across = |k: PairKind, xs: [&mut Option<f64>; 2]| {
+            let k = k.index();
+            let (e, z) = ([&self.site[k], &self.damage[k]], [&draws.site[k], &draws.damage[k]]);
+            shift_pair::<PLAIN>(e, self.across[k], z, xs);
+        };
+        across(
+            CentroidSeparationSpeed,
+            [&mut s.separation_speed_at_centroid, &mut d.separation_speed_at_centroid],
+        );
+        across(Restitution, [&mut s.restitution, &mut d.restitution]);
+        across(ClosingSpeed, [&mut s.closing_speed, &mut d.closing_speed]);
+    }
+
+    /// 5.1's damage impact speed and residual of one vehicle after the
+    /// moves ([`ModelErrors::apply_in`]), from its damage ΔV and direction
+    /// `before` them; `old_trig`, (sin, cos) of that direction if known.
+    #[inline(always)]
+    fn pass_on(&self, w: &mut DamageVehicle, before: Option<(f64, f64)>, old_trig: Option<(f64, f64)>) {
         if let (Some(old), Some(new)) = (before, w.delta_v.zip(w.delta_v_direction)) {
             // U'_o = U_s cos(ν_s − ν_o) − U'_Δ cos ξ_Δ: only the last term moved.
             let (old_sin, old_cos) = match old_trig {
@@ -260,6 +292,107 @@ impl ModelErrors {
                 *r += old.0 * old_sin - new.0 * new_sin;
             }
         }
+    }
+}
+
+/// Move two values (the two vehicles' of one branch, or the two
+/// branches' of one case value) each by its prior `e` and draw `z`, each
+/// [`shift`]'s arithmetic in its lane (`lanes`: the priors' relative and
+/// absolute parts, lane by lane); one at a time when σ is not the select
+/// or either has no value (out of line: the values of a sample the kernel
+/// reconstructed are all there).
+#[inline(always)]
+fn shift_pair<const PLAIN: bool>(
+    e: [&ModelError; 2],
+    (relative, absolute): (f64x2, f64x2),
+    z: [&f64; 2],
+    [a, b]: [&mut Option<f64>; 2],
+) {
+    if !PLAIN {
+        shift::<PLAIN>(*e[0], *z[0], a);
+        shift::<PLAIN>(*e[1], *z[1], b);
+        return;
+    }
+    match (a.as_mut(), b.as_mut()) {
+        (Some(x), Some(y)) => {
+            let v = f64x2::from([*x, *y]);
+            // σ: `if p > absolute { p } else { absolute }` in each lane.
+            let p = relative * v.abs();
+            let sigma = crate::stats::gt_select(p, absolute);
+            let [x1, y1] = (v + sigma * f64x2::from([*z[0], *z[1]])).to_array();
+            (*x, *y) = (x1, y1);
+        }
+        _ => shift_each(e, z, [a, b]),
+    }
+}
+
+/// [`shift`] of each value (plain σ): [`shift_pair`] when one has no value.
+#[cold]
+#[inline(never)]
+fn shift_each(e: [&ModelError; 2], z: [&f64; 2], [a, b]: [&mut Option<f64>; 2]) {
+    shift::<true>(*e[0], *z[0], a);
+    shift::<true>(*e[1], *z[1], b);
+}
+
+/// Both vehicles' force-angle errors of one branch (`vehicles`: each one's
+/// force angle and the two angles it turns): [`angle`] of each vehicle,
+/// the two vehicles' angles in lanes (each lane [`angle`]'s arithmetic:
+/// δ = σ·z, each angle moved by it and wrapped); one vehicle at a time
+/// when σ is not the select or any of the six has no value.
+#[inline(always)]
+#[allow(clippy::type_complexity)] // each vehicle's three angles, as `angle` takes them
+fn angle_pair<const PLAIN: bool>(
+    e: &ModelError,
+    (relative, absolute): (f64x2, f64x2),
+    z: &f64,
+    vehicles: [(&mut Option<f64>, [&mut Option<f64>; 2]); 2],
+) {
+    let [(f0, [p0, d0]), (f1, [p1, d1])] = vehicles;
+    if !PLAIN {
+        angle::<PLAIN>((*e, *z), f0, [p0, d0]);
+        angle::<PLAIN>((*e, *z), f1, [p1, d1]);
+        return;
+    }
+    match (
+        f0.as_mut(),
+        f1.as_mut(),
+        p0.as_mut(),
+        p1.as_mut(),
+        d0.as_mut(),
+        d1.as_mut(),
+    ) {
+        (Some(a0), Some(a1), Some(q0), Some(q1), Some(r0), Some(r1)) => {
+            let a = f64x2::from([*a0, *a1]);
+            let delta = crate::stats::gt_select(relative * a.abs(), absolute) * f64x2::splat(*z);
+            [*a0, *a1] = wrap_pair(a + delta);
+            [*q0, *q1] = wrap_pair(f64x2::from([*q0, *q1]) - delta);
+            [*r0, *r1] = wrap_pair(f64x2::from([*r0, *r1]) - delta);
+        }
+        _ => angle_each(e, z, [(f0, [p0, d0]), (f1, [p1, d1])]),
+    }
+}
+
+/// [`angle`] of each vehicle (plain σ): [`angle_pair`] when one of the
+/// angles has no value.
+#[cold]
+#[inline(never)]
+#[allow(clippy::type_complexity)]
+fn angle_each(e: &ModelError, z: &f64, vehicles: [(&mut Option<f64>, [&mut Option<f64>; 2]); 2]) {
+    for (force, turned) in vehicles {
+        angle::<true>((*e, *z), force, turned);
+    }
+}
+
+/// [`crash_core::angle::wrap`] of each lane: both as they are when both
+/// are within (−π, π] (wrap's own test, its usual case), else wrap of each.
+#[inline(always)]
+fn wrap_pair(x: f64x2) -> [f64; 2] {
+    use std::f64::consts::PI;
+    let inside = x.simd_gt(f64x2::splat(-PI)) & x.simd_le(f64x2::splat(PI));
+    if inside.all() {
+        x.to_array()
+    } else {
+        x.to_array().map(crash_core::angle::wrap)
     }
 }
 
@@ -296,6 +429,13 @@ mod tests {
 
     fn options() -> AgreementOptions {
         AgreementOptions::default()
+    }
+
+    /// Uniform draws on [lo, hi) from a generator seeded with `seed`.
+    fn uniform(seed: u64) -> impl FnMut(f64, f64) -> f64 {
+        use rand_core::SeedableRng;
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+        move |lo, hi| lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
     }
 
     #[test]
@@ -364,6 +504,104 @@ mod tests {
     }
 
     #[test]
+    fn a_pair_moves_as_each_value_alone() {
+        // The two vehicles' values of a kind, or a case value's two
+        // branches', moved in lanes: each the scalar move's bits, over
+        // every default prior, random values and draws, edge values (±0,
+        // ±∞, NaN, subnormals) and missing ones.
+        let errors = ModelErrors::new(&options());
+        let mut uniform = uniform(13);
+        let edges = [
+            0.0,
+            -0.0,
+            5e-324,
+            -5e-324,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let bits = |x: Option<f64>| x.map(|v| if v.is_nan() { u64::MAX } else { v.to_bits() });
+        let mut paired = 0;
+        // Lanes of one branch (both vehicles), and across the branches (2).
+        for branch in 0..3 {
+            for k in 0..KINDS {
+                let (e, lanes) = match branch {
+                    2 => ([&errors.site[k], &errors.damage[k]], errors.across[k]),
+                    b => ([&[&errors.site, &errors.damage][b][k]; 2], errors.lanes[b][k]),
+                };
+                for n in 0..3000 {
+                    let mut value = || match n % 10 {
+                        0 => edges[(uniform(0.0, 9.0) as usize).min(8)],
+                        _ => uniform(-50.0, 50.0),
+                    };
+                    let (x, y) = (value(), value());
+                    let z = [uniform(-4.0, 4.0), uniform(-4.0, 4.0)];
+                    let z = if branch == 2 { z } else { [z[0]; 2] };
+                    let (x, y) = match n % 7 {
+                        0 => (None, Some(y)),
+                        1 => (Some(x), None),
+                        _ => (Some(x), Some(y)),
+                    };
+                    let (mut a, mut b) = (x, y);
+                    shift_pair::<true>(e, lanes, [&z[0], &z[1]], [&mut a, &mut b]);
+                    let (mut want_a, mut want_b) = (x, y);
+                    shift::<true>(*e[0], z[0], &mut want_a);
+                    shift::<true>(*e[1], z[1], &mut want_b);
+                    let (got, want) = ((bits(a), bits(b)), (bits(want_a), bits(want_b)));
+                    assert_eq!(got, want, "{e:?} {x:?} {y:?} {z:?}");
+                    paired += usize::from(x.is_some() && y.is_some());
+                }
+            }
+        }
+        assert!(paired > 10_000);
+    }
+
+    #[test]
+    fn a_pair_of_force_angle_errors_turns_as_each_vehicle_alone() {
+        // Both vehicles' three angles moved in lanes: [`angle`]'s bits for
+        // each, over both branches' default priors and a relative one,
+        // random angles near and beyond ±π (so that some wrap, in one lane
+        // or both), edge values and missing ones.
+        let mut o = options();
+        o.tolerance_mut(PairKind::ForceAngle).site = ModelError::new(0.3, 2.0 * DEGREE);
+        let priors = [ModelErrors::new(&options()), ModelErrors::new(&o)];
+        let mut uniform = uniform(21);
+        let bits = |x: Option<f64>| x.map(|v| if v.is_nan() { u64::MAX } else { v.to_bits() });
+        let k = PairKind::ForceAngle.index();
+        let (mut paired, mut wrapped) = (0, 0);
+        for errors in &priors {
+            for (branch, e) in [&errors.site[k], &errors.damage[k]].into_iter().enumerate() {
+                for n in 0..4000 {
+                    let mut angles = [0; 6].map(|_| match n % 13 {
+                        0 => Some([-0.0, f64::NAN, 7.0, -std::f64::consts::PI][n % 4]),
+                        1 => None,
+                        _ => Some(uniform(-3.3, 3.3)),
+                    });
+                    if n % 5 == 0 {
+                        angles = angles.map(|a| a.map(|x| x.clamp(-3.1, 3.1)));
+                    }
+                    let z = uniform(-20.0, 20.0);
+                    let mut lanes = angles;
+                    let [f0, p0, d0, f1, p1, d1] = &mut lanes;
+                    angle_pair::<true>(e, errors.lanes[branch][k], &z, [(f0, [p0, d0]), (f1, [p1, d1])]);
+                    let mut want = angles;
+                    let [f0, p0, d0, f1, p1, d1] = &mut want;
+                    angle::<true>((*e, z), f0, [p0, d0]);
+                    angle::<true>((*e, z), f1, [p1, d1]);
+                    assert_eq!(lanes.map(bits), want.map(bits), "{e:?} {angles:?} {z}");
+                    paired += usize::from(angles.iter().all(Option::is_some));
+                    // A force angle that left (−π, π] and was wrapped back.
+                    let moved = angles[0].map(|a| a + sigma(*e, a, true) * z);
+                    wrapped += usize::from(moved.is_some_and(|m| m.abs() > std::f64::consts::PI));
+                }
+            }
+        }
+        assert!(paired > 10_000 && wrapped > 1_000, "{paired} {wrapped}");
+    }
+
+    #[test]
     fn the_draws_are_the_generators_normals_in_order() {
         // The stream fixes a seed's report: site kinds 0..KINDS, then damage.
         use rand_core::SeedableRng;
@@ -409,12 +647,8 @@ mod tests {
         // Over random states and draws: the moved impact speed and residual
         // equal 5.1 recomputed from scratch with the moved ΔV and direction.
         use crash_core::damage::approach_speed_from_damage;
-        use rand_core::SeedableRng;
         let errors = ModelErrors::new(&options());
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(7);
-        let mut uniform = |lo: f64, hi: f64| {
-            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
-        };
+        let mut uniform = uniform(7);
         for _ in 0..2000 {
             let (u_s, nu_s, nu_o) = (uniform(0.0, 40.0), uniform(-3.2, 3.2), uniform(-3.2, 3.2));
             let (dv, xi) = (uniform(0.0, 30.0), uniform(-3.2, 3.2));
@@ -448,15 +682,11 @@ mod tests {
     fn without_the_residual_every_other_value_moves_the_same() {
         // Random states and draws, with and without the residual's move:
         // the same results but the crosswise residual, which stays.
-        use rand_core::SeedableRng;
         let (all, some) = (
             ModelErrors::new(&options()),
             ModelErrors::new(&options()).without_residual(),
         );
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
-        let mut uniform = |lo: f64, hi: f64| {
-            lo + (hi - lo) * rand_distr::Distribution::<f64>::sample(&rand_distr::StandardUniform, &mut rng)
-        };
+        let mut uniform = uniform(5);
         for _ in 0..5000 {
             let mut rec = Reconstruction::blank(Mode::Revised);
             for i in 0..2 {

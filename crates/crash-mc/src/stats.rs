@@ -265,13 +265,17 @@ impl Block {
             const GROUPS: usize = DEFAULT_LEN.div_ceil(LANES);
             let values: &mut [Lanes; GROUPS * BLOCK] = (&mut self.values[..]).try_into().expect("the default outputs");
             assert!(j < BLOCK, "a full block is pushed before the next sample");
-            // Branch-free: the count of present values, and the value or NaN.
-            let mut present = 0;
+            // A missing value (rare: the kernel's samples have them all)
+            // out of line, so that a present one is a test, a load and a
+            // store.
+            let mut complete = true;
             crate::outputs::read_default(rec, |k, x| {
-                present += usize::from(x.is_some());
-                values[(k / LANES) * BLOCK + j][k % LANES] = x.unwrap_or(f64::NAN);
+                values[(k / LANES) * BLOCK + j][k % LANES] = match x {
+                    Some(x) => x,
+                    None => missing(&mut complete),
+                };
             });
-            return present == DEFAULT_LEN;
+            return complete;
         }
         // Another selection: the result's fields copied once, each output
         // read from them (or through its getter).
@@ -280,10 +284,7 @@ impl Block {
             for (x, out) in values[j].iter_mut().zip(group) {
                 *x = match out.read_from(&fields, rec) {
                     Some(x) => x,
-                    None => {
-                        all = false;
-                        f64::NAN
-                    }
+                    None => missing(&mut all),
                 };
             }
         }
@@ -301,6 +302,15 @@ impl Block {
     fn value(&self, k: usize, j: usize) -> f64 {
         self.values[(k / LANES) * BLOCK + j][k % LANES]
     }
+}
+
+/// [`Block::gather`]'s value for a missing output, NaN, noting that the
+/// sample is not complete.
+#[cold]
+#[inline(never)]
+fn missing(complete: &mut bool) -> f64 {
+    *complete = false;
+    f64::NAN
 }
 
 /// The statistics of some samples (a chunk, or all of them).
@@ -404,8 +414,15 @@ impl Stats {
             }
             // A partial group, or an output with a sample missing: output by output.
             for k in ks {
-                let (slot, a, row) = (&layout.slots[k], &mut accs[k], &mut hist[k * ROW..(k + 1) * ROW]);
                 let missing = block.missing[k];
+                if missing == 0 {
+                    let counts = (&mut hist[k * ROW..k * ROW + SLOT_MASK + 1])
+                        .try_into()
+                        .expect("SLOT_MASK + 1 counts");
+                    add_column(&mut accs[k], &layout.slots[k], counts, values, k % LANES);
+                    continue;
+                }
+                let (slot, a, row) = (&layout.slots[k], &mut accs[k], &mut hist[k * ROW..(k + 1) * ROW]);
                 for j in 0..n {
                     if missing & (1 << j) != 0 {
                         add_count(&mut a.missing, block.masks[j], 1);
@@ -665,32 +682,94 @@ fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64; SP
     }
 }
 
-/// `if a < b { a } else { b }` in each lane: SSE2's `minpd` is exactly
-/// that (the second operand when they are equal, ±0 included, or one is
-/// NaN), so on x86-64 one instruction; elsewhere the comparison and select.
-#[inline(always)]
-fn lt_select(a: f64x4, b: f64x4) -> f64x4 {
-    #[cfg(target_feature = "sse2")]
-    {
-        a.fast_min(b)
+/// Add one output's values of a block (lane `l` of a group's `values`),
+/// every one present, to its moments and histogram (`counts`: its row and
+/// what follows, which a masked slot may index): [`add_one`]'s arithmetic
+/// in sample order with the accumulators in registers, and, as in
+/// [`add_lanes`], no test a value for being finite: a finite sum at the end
+/// proves them all finite; else the counts are taken back and the values
+/// go through [`add_one`].
+#[inline]
+fn add_column(a: &mut Acc, slot: &Slot, counts: &mut [u64; SLOT_MASK + 1], values: &[Lanes], l: usize) {
+    let (mut sum, mut sum2, mut min, mut max) = (a.sum, a.sum2, a.min, a.max);
+    for x in values.iter().map(|v| v[l]) {
+        let d = x - slot.shift;
+        sum += d;
+        sum2 += d * d;
+        if x < min {
+            min = x;
+        }
+        if x > max {
+            max = x;
+        }
+        counts[bin(slot, x) & SLOT_MASK] += 1;
     }
-    #[cfg(not(target_feature = "sse2"))]
-    {
-        a.simd_lt(b).select(a, b)
+    if sum.is_finite() {
+        a.n += values.len() as u64;
+        (a.sum, a.sum2, a.min, a.max) = (sum, sum2, min, max);
+        return;
+    }
+    for x in values.iter().map(|v| v[l]) {
+        counts[bin(slot, x) & SLOT_MASK] -= 1;
+    }
+    let row = &mut counts[..ROW];
+    for x in values.iter().map(|v| v[l]) {
+        add_one(a, slot, row, x);
     }
 }
 
-/// `if a > b { a } else { b }` in each lane (SSE2's `maxpd`, as [`lt_select`]).
+/// The two selects of the extremes, in lanes of `f64x4` (the statistics)
+/// and `f64x2` (the model error's σ): [`lt_select`], [`gt_select`].
+pub(crate) trait Extremes: Copy {
+    /// `if a < b { a } else { b }` in each lane.
+    fn lt(a: Self, b: Self) -> Self;
+    /// `if a > b { a } else { b }` in each lane.
+    fn gt(a: Self, b: Self) -> Self;
+}
+
+/// SSE2's `minpd` and `maxpd` are exactly the selects (the second operand
+/// when they are equal, ±0 included, or one is NaN), so on x86-64 one
+/// instruction each; elsewhere the comparison and select.
+macro_rules! extremes {
+    ($($t:ty),*) => {$(
+        impl Extremes for $t {
+            #[inline(always)]
+            fn lt(a: Self, b: Self) -> Self {
+                #[cfg(target_feature = "sse2")]
+                {
+                    a.fast_min(b)
+                }
+                #[cfg(not(target_feature = "sse2"))]
+                {
+                    a.simd_lt(b).select(a, b)
+                }
+            }
+            #[inline(always)]
+            fn gt(a: Self, b: Self) -> Self {
+                #[cfg(target_feature = "sse2")]
+                {
+                    a.fast_max(b)
+                }
+                #[cfg(not(target_feature = "sse2"))]
+                {
+                    a.simd_gt(b).select(a, b)
+                }
+            }
+        }
+    )*};
+}
+extremes!(f64x4, wide::f64x2);
+
+/// `if a < b { a } else { b }` in each lane ([`Extremes`]).
 #[inline(always)]
-fn gt_select(a: f64x4, b: f64x4) -> f64x4 {
-    #[cfg(target_feature = "sse2")]
-    {
-        a.fast_max(b)
-    }
-    #[cfg(not(target_feature = "sse2"))]
-    {
-        a.simd_gt(b).select(a, b)
-    }
+pub(crate) fn lt_select<T: Extremes>(a: T, b: T) -> T {
+    T::lt(a, b)
+}
+
+/// `if a > b { a } else { b }` in each lane ([`Extremes`]).
+#[inline(always)]
+pub(crate) fn gt_select<T: Extremes>(a: T, b: T) -> T {
+    T::gt(a, b)
 }
 
 /// 2^52: t + 2^52, for 0 ≤ t < 2^51, is t rounded to the nearest integer
@@ -879,27 +958,37 @@ mod tests {
         assert_eq!(truncated(t), [0, 0, (BINS + 1) as i64, 0]);
     }
 
-    #[test]
-    fn signed_zeros_keep_the_extremes_of_one_value_at_a_time() {
-        // min and max of +0 and −0 in either order: the first seen stays
-        // (x < min and x > max are false between them), as in add_one.
+    /// One group of [`LANES`] outputs (each with the pilot's range [−1, 1]
+    /// and shift 0) holding `samples` (sample j's values at `samples[j]`):
+    /// the layout, the block, and the statistics of the same values added
+    /// one at a time by `add_one`.
+    fn one_group(samples: &[Lanes]) -> (Layout, Block, Stats) {
         let mut pilot = Pilot::new(LANES);
         for o in 0..LANES {
             (pilot.n[o], pilot.sum[o], pilot.min[o], pilot.max[o]) = (1, 0.0, -1.0, 1.0);
         }
         let layout = pilot.layout();
-        let columns = [[0.0, -0.0, 0.0], [-0.0, 0.0, -0.0], [0.0, 0.0, -0.0], [-0.0, -0.0, 0.0]];
         let mut b = Block::new(LANES);
         let mut plain = Stats::new(LANES);
-        for (j, lanes) in b.values.iter_mut().take(3).enumerate() {
-            for (o, column) in columns.iter().enumerate() {
-                lanes[o] = column[j];
+        for (j, x) in samples.iter().enumerate() {
+            b.values[j] = *x;
+            for (o, &v) in x.iter().enumerate() {
                 let row = &mut plain.hist[o * ROW..(o + 1) * ROW];
-                add_one(&mut plain.accs[o], &layout.slots[o], row, column[j]);
+                add_one(&mut plain.accs[o], &layout.slots[o], row, v);
             }
         }
-        b.len = 3;
-        plain.samples = 3;
+        b.len = samples.len();
+        plain.samples = samples.len() as u64;
+        (layout, b, plain)
+    }
+
+    #[test]
+    fn signed_zeros_keep_the_extremes_of_one_value_at_a_time() {
+        // min and max of +0 and −0 in either order: the first seen stays
+        // (x < min and x > max are false between them), as in add_one.
+        // Output 0 sees 0, −0, 0; output 1 −0, 0, −0; 2: 0, 0, −0; 3: −0, −0, 0.
+        let samples = [[0.0, -0.0, 0.0, -0.0], [-0.0, 0.0, 0.0, -0.0], [0.0, -0.0, -0.0, 0.0]];
+        let (layout, mut b, plain) = one_group(&samples);
         let mut lanes = Stats::new(LANES);
         lanes.push_block(&layout, &mut b);
         for (a, p) in lanes.accs.iter().zip(&plain.accs) {
@@ -913,23 +1002,10 @@ mod tests {
         // Every value finite, but lane 0's sum overflows to +∞ (and lane
         // 1's sum of squares): the block goes value by value, its lane
         // counts taken back, and ends as add_one's, bit for bit.
-        let mut pilot = Pilot::new(LANES);
-        for o in 0..LANES {
-            (pilot.n[o], pilot.sum[o], pilot.min[o], pilot.max[o]) = (1, 0.0, -1.0, 1.0);
-        }
-        let layout = pilot.layout();
-        let mut b = Block::new(LANES);
-        let mut plain = Stats::new(LANES);
-        for j in 0..BLOCK {
-            let x = [1.5e308, 1e200 * (j as f64 - 30.0), 0.01 * j as f64, -0.5];
-            b.values[j] = x;
-            for (o, &v) in x.iter().enumerate() {
-                let row = &mut plain.hist[o * ROW..(o + 1) * ROW];
-                add_one(&mut plain.accs[o], &layout.slots[o], row, v);
-            }
-        }
-        b.len = BLOCK;
-        plain.samples = BLOCK as u64;
+        let samples: Vec<Lanes> = (0..BLOCK)
+            .map(|j| [1.5e308, 1e200 * (j as f64 - 30.0), 0.01 * j as f64, -0.5])
+            .collect();
+        let (layout, mut b, plain) = one_group(&samples);
         let mut lanes = Stats::new(LANES);
         lanes.push_block(&layout, &mut b);
         assert_eq!(plain.accs[0].sum.to_bits(), f64::INFINITY.to_bits());
@@ -940,6 +1016,42 @@ mod tests {
         assert_eq!(lanes, plain);
         // The padding past the last row is never counted in.
         assert!(lanes.hist[LANES * ROW..].iter().all(|&c| c == 0));
+    }
+
+    #[test]
+    fn an_output_outside_the_groups_gives_the_bits_of_one_value_at_a_time() {
+        // The 5th output of 5 (a group of one) with no sample missing:
+        // its column in registers, and, with a NaN, an ∞ or a sum that
+        // overflows among the values, the counts taken back and add_one's.
+        let k = LANES + 1;
+        let mut pilot = Pilot::new(k);
+        for o in 0..k {
+            (pilot.n[o], pilot.sum[o], pilot.min[o], pilot.max[o]) = (1, 0.0, -1.0, 1.0);
+        }
+        let layout = pilot.layout();
+        for special in [None, Some(f64::NAN), Some(f64::INFINITY), Some(1.5e308)] {
+            let (mut lanes, mut plain) = (Stats::new(k), Stats::new(k));
+            let mut b = Block::new(k);
+            for j in 0..BLOCK {
+                let x = match special {
+                    Some(v) if j % 9 == 4 => v,
+                    _ => 0.37 * j as f64 - 11.0 + [0.0, -0.0][j % 2],
+                };
+                b.values[BLOCK + j][0] = x;
+                let row = &mut plain.hist[LANES * ROW..(LANES + 1) * ROW];
+                add_one(&mut plain.accs[LANES], &layout.slots[LANES], row, x);
+                // The first group: all zeros, as the block holds them.
+                for o in 0..LANES {
+                    let row = &mut plain.hist[o * ROW..(o + 1) * ROW];
+                    add_one(&mut plain.accs[o], &layout.slots[o], row, 0.0);
+                }
+            }
+            b.len = BLOCK;
+            plain.samples = BLOCK as u64;
+            lanes.push_block(&layout, &mut b);
+            assert_eq!(format!("{:?}", lanes.accs[LANES]), format!("{:?}", plain.accs[LANES]));
+            assert_eq!(lanes, plain, "{special:?}");
+        }
     }
 
     #[test]
