@@ -72,6 +72,18 @@ pub fn pol(x: f64, y: f64) -> (f64, f64) {
     (norm(x, y), trig::atan2(y, x))
 }
 
+/// [`pol`] of two vectors, the arctangents in one two-lane call
+/// ([`trig::pair_atan2`]): each (x[k], y[k])'s [`pol`], bit for bit.
+///
+/// Formula: Pol[x, y] = (√(x² + y²), atan2(y, x)), twice.
+/// Units: any; the angles are in rad, in (−π, π].
+/// Reference: Fonda, CRASH Revisited, Figure 1b.
+#[inline]
+pub fn pair_pol(x: [f64; 2], y: [f64; 2]) -> [(f64, f64); 2] {
+    let angles = trig::pair_atan2(y, x);
+    [(norm(x[0], y[0]), angles[0]), (norm(x[1], y[1]), angles[1])]
+}
+
 /// The length of (x, y), [`pol`]'s first half.
 ///
 /// Formula: r = √(x² + y²) (not `hypot`: the values here are far from

@@ -148,8 +148,28 @@ pub fn speed_change(u_s: f64, nu_s: f64, u_o: f64, nu_o: f64) -> (f64, f64) {
 /// Units: speeds in any one unit; returns (that unit, rad).
 /// Reference: Fonda, CRASH Revisited, eq. 2.3.
 #[inline]
-pub fn speed_change_from_trig(u_s: f64, (s, c): (f64, f64), u_o: f64) -> (f64, f64) {
-    pol(u_s * c - u_o, u_s * s)
+pub fn speed_change_from_trig(u_s: f64, trig: (f64, f64), u_o: f64) -> (f64, f64) {
+    let (x, y) = speed_change_components(u_s, trig, u_o);
+    pol(x, y)
+}
+
+/// Both vehicles' [`speed_change_from_trig`], the two arctangents in one
+/// two-lane call ([`crate::angle::pair_pol`]): the same bits.
+///
+/// Formula: U_Δi, ξ_Δi = Pol[U_si cos(ν_si − ν_oi) − U_oi, U_si sin(ν_si − ν_oi)].
+/// Units: speeds in any one unit; returns (speed, ξ_Δ in rad) a vehicle.
+/// Reference: Fonda, CRASH Revisited, eq. 2.3.
+#[inline]
+pub fn speed_changes_from_trig(u_s: [f64; 2], trig: [(f64, f64); 2], u_o: [f64; 2]) -> [(f64, f64); 2] {
+    let (x1, y1) = speed_change_components(u_s[0], trig[0], u_o[0]);
+    let (x2, y2) = speed_change_components(u_s[1], trig[1], u_o[1]);
+    crate::angle::pair_pol([x1, x2], [y1, y2])
+}
+
+/// 2.3's vector before its polar form: (U_s cos(ν_s − ν_o) − U_o, U_s sin(ν_s − ν_o)).
+#[inline(always)]
+fn speed_change_components(u_s: f64, (s, c): (f64, f64), u_o: f64) -> (f64, f64) {
+    (u_s * c - u_o, u_s * s)
 }
 
 /// Principal direction of force in body axes (the direction it comes from).
@@ -405,5 +425,26 @@ mod tests {
         let b = slope * slope * m / l; // 3.1d with w_T = L
         let f = peak_force(20.0 * MPH, b, l, m) / POUND_FORCE;
         assert_relative_eq!(f, 0.802_30 * 1.2 * 3000.0 * 20.0, max_relative = 1e-4);
+    }
+
+    #[test]
+    fn both_speed_changes_are_each_ones_bits() {
+        // Speeds and angles of every sign and quadrant, a zero change among them.
+        let mut k = 0u32;
+        for u_s in [0.0, 3.7, 12.5, 40.0] {
+            for u_o in [0.0, 3.7, 9.1, 31.0] {
+                for deg in [-170.0, -95.0, -49.0, -1e-9, 0.0, 21.0, 44.0, 90.0, 179.0] {
+                    k += 1;
+                    let trig = [crate::trig::sin_cos(deg * DEGREE), crate::trig::sin_cos(f64::from(k) * 0.37)];
+                    let (u_s2, u_o2) = (u_o * 0.9, u_s + 1.0);
+                    let both = speed_changes_from_trig([u_s, u_s2], trig, [u_o, u_o2]);
+                    let each = [speed_change_from_trig(u_s, trig[0], u_o), speed_change_from_trig(u_s2, trig[1], u_o2)];
+                    for i in 0..2 {
+                        assert_eq!(both[i].0.to_bits(), each[i].0.to_bits(), "{u_s} {u_o} {deg}");
+                        assert_eq!(both[i].1.to_bits(), each[i].1.to_bits(), "{u_s} {u_o} {deg}");
+                    }
+                }
+            }
+        }
     }
 }

@@ -722,6 +722,54 @@ pub fn atan(x: f64) -> f64 {
     atan2_lanes(x, 1.0)
 }
 
+/// Two angles' (sin, cos) in one two-lane call ([`sin_cos_lanes`] of a
+/// `wide::f64x2`): [`sin_cos`] of each, bit for bit.
+///
+/// For two values computed alike, e.g. the two vehicles' (the kernel of
+/// `reconstruct::fast`): on the baseline x86-64 target the call costs more
+/// instructions than one scalar call but fewer than two, and the two share
+/// one dependency chain. Both angles must be within ±0.78 for the short
+/// path without reduction (a scalar takes it for each angle alone).
+///
+/// Formula: as [`sin_cos`]. Units: rad.
+/// Reference: fdlibm (Sun Microsystems 1993), module doc.
+#[inline]
+pub fn pair_sin_cos(x: [f64; 2]) -> [(f64, f64); 2] {
+    let (s, c) = sin_cos_lanes(wide::f64x2::from(x));
+    let (s, c) = (s.to_array(), c.to_array());
+    [(s[0], c[0]), (s[1], c[1])]
+}
+
+/// Two angles' cosines in one two-lane call: [`cos`] of each, bit for bit
+/// (see [`pair_sin_cos`] for when it pays).
+///
+/// Formula: as [`cos`]. Units: rad.
+/// Reference: fdlibm (Sun Microsystems 1993), module doc.
+#[inline]
+pub fn pair_cos(x: [f64; 2]) -> [f64; 2] {
+    cos_lanes(wide::f64x2::from(x)).to_array()
+}
+
+/// Two angles' sines in one two-lane call: [`sin`] of each, bit for bit
+/// (see [`pair_sin_cos`] for when it pays).
+///
+/// Formula: as [`sin`]. Units: rad.
+/// Reference: fdlibm (Sun Microsystems 1993), module doc.
+#[inline]
+pub fn pair_sin(x: [f64; 2]) -> [f64; 2] {
+    sin_lanes(wide::f64x2::from(x)).to_array()
+}
+
+/// Two arctangents in one two-lane call: [`atan2`]`(y[k], x[k])` of each
+/// k, bit for bit.
+///
+/// Formula: as [`atan2`]. Units: returns rad.
+/// Reference: Cephes `atan.c` (Moshier).
+#[inline]
+pub fn pair_atan2(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+    atan2_lanes(wide::f64x2::from(y), wide::f64x2::from(x)).to_array()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -279,6 +279,55 @@ fn small_and_large_lanes_together_match_the_scalar() {
     lanes_match_scalar([0.78, -0.78, 0.780_000_000_000_001, -0.0]).unwrap();
 }
 
+/// The two-lane helpers (`pair_sin_cos`, `pair_sin`, `pair_cos`,
+/// `pair_atan2`, `angle::pair_pol`) against the scalar, bit for bit.
+fn pairs_match_scalar(x: [f64; 2], y: [f64; 2]) -> Result<(), TestCaseError> {
+    let sc = trig::pair_sin_cos(x);
+    let (s, c) = (trig::pair_sin(x), trig::pair_cos(x));
+    let a = trig::pair_atan2(y, x);
+    let p = crash_core::angle::pair_pol(x, y);
+    for k in 0..2 {
+        let want = (bits(sin(x[k])), bits(cos(x[k])));
+        prop_assert_eq!((bits(sc[k].0), bits(sc[k].1)), want, "sin_cos lane {} of {:?}", k, x);
+        prop_assert_eq!((bits(s[k]), bits(c[k])), want, "sin, cos lane {} of {:?}", k, x);
+        prop_assert_eq!(bits(a[k]), bits(atan2(y[k], x[k])), "atan2 lane {} of {:?} / {:?}", k, y, x);
+        let (r, t) = crash_core::angle::pol(x[k], y[k]);
+        prop_assert_eq!((bits(p[k].0), bits(p[k].1)), (bits(r), bits(t)), "pol lane {}", k);
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+    #[test]
+    fn pairs_are_the_scalar_bit_for_bit(
+        x in proptest::array::uniform2(angle()),
+        y in proptest::array::uniform2(coordinate()),
+    ) {
+        pairs_match_scalar(x, y)?;
+    }
+}
+
+#[test]
+fn small_and_large_pairs_match_the_scalar() {
+    // A pair takes the short path without reduction only when both angles
+    // are within ±0.78; one small and one large must still give the
+    // scalar's bits in each lane (the kernel pairs such angles).
+    let mut rng = Mix(11);
+    for _ in 0..50_000 {
+        let (small, large) = (0.78 * rng.unit(), 7.0 * rng.unit());
+        let y = [100.0 * rng.unit(), 100.0 * rng.unit()];
+        pairs_match_scalar([small, large], y).unwrap();
+        pairs_match_scalar([large, small], y).unwrap();
+        pairs_match_scalar([small, 0.78 * rng.unit()], y).unwrap();
+    }
+    pairs_match_scalar([0.78, 0.780_000_000_000_001], [1.0, -1.0]).unwrap();
+    for (i, &a) in SPECIALS.iter().enumerate() {
+        pairs_match_scalar([a, SPECIALS[(i + 5) % SPECIALS.len()]], [SPECIALS[(i + 2) % SPECIALS.len()], a]).unwrap();
+    }
+}
+
 #[test]
 fn lanes_of_the_specials_match_the_scalar() {
     for (i, &a) in SPECIALS.iter().enumerate() {

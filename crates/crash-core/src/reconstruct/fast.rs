@@ -315,14 +315,14 @@ impl Kernel {
             }
         };
         // (sin, cos)(ν_s,i − ν_o,i): 2.1, 2.3 and 5.1 share them.
-        let own = [trig::sin_cos(nu_s1 - c1), trig::sin_cos(nu_s2 - c2)];
-        let sines = [[own[0].0, trig::sin(nu_s1 - c2)], [trig::sin(nu_s2 - c1), own[1].0]];
+        let [own_1, cross_21] = trig::pair_sin_cos([nu_s1 - c1, nu_s2 - c1]);
+        let [own_2, cross_12] = trig::pair_sin_cos([nu_s2 - c2, nu_s1 - c2]);
+        let (own, sines) = ([own_1, own_2], [[own_1.0, cross_12.0], [cross_21.0, own_2.0]]);
         let (u_o1, u_o2) = momentum::impact_speeds_from_sines([u_s1, u_s2], sines, d, r);
-        let change_1 = momentum::speed_change_from_trig(u_s1, own[0], u_o1);
-        if change_1.0 < super::site::NO_SPEED_CHANGE {
+        let changes = momentum::speed_changes_from_trig([u_s1, u_s2], own, [u_o1, u_o2]);
+        if changes[0].0 < super::site::NO_SPEED_CHANGE {
             return None;
         }
-        let changes = [change_1, momentum::speed_change_from_trig(u_s2, own[1], u_o2)];
         let speeds = [u_o1, u_o2];
         let limit = self
             .coulomb
@@ -330,6 +330,8 @@ impl Kernel {
         let mut centroids = [(0.0, 0.0); 2];
         let mut levers = [0.0; 2];
         let mut cos_xi = [0.0; 2];
+        let phis = [v1.approach_sideslip + changes[0].1, v2.approach_sideslip + changes[1].1];
+        let phi_trigs = trig::pair_sin_cos(phis);
         for i in 0..2 {
             let v = &case.vehicles[i];
             let dmg = v.damage.as_ref()?;
@@ -339,8 +341,7 @@ impl Kernel {
             centroids[i] = fixed.centroid.unwrap_or_else(|| crush::damage_centroid(v, dmg));
             // The lever arm's force direction β + ξ_Δ is ξ_Δ itself when
             // β = 0: then its cosine is 2.7's cos ξ_Δ, bit for bit.
-            let phi = v.approach_sideslip + xi;
-            let phi_trig = trig::sin_cos(phi);
+            let (phi, phi_trig) = (phis[i], phi_trigs[i]);
             cos_xi[i] = if phi.to_bits() == xi.to_bits() {
                 phi_trig.1
             } else {
@@ -361,7 +362,8 @@ impl Kernel {
         // CRASH3's common-velocity check (`crash3_rejects`); cos(ν_s1 − e1)
         // is also vehicle 1's in 2.6.
         let e1 = c1 + changes[0].1;
-        let cos_11 = trig::cos(nu_s1 - e1);
+        let to_force_lines = [nu_s1 - e1, nu_s2 - (c2 + changes[1].1)];
+        let [cos_11, cos_22] = trig::pair_cos(to_force_lines);
         let check = case.mode == Mode::Crash3 || !self.skip.common_velocity_check;
         let sep_cm = check.then(|| u_s1 * cos_11 - u_s2 * trig::cos(nu_s2 - e1));
         if case.mode == Mode::Crash3 && sep_cm.is_some_and(|x| x.abs() > case.options.common_velocity_limit) {
@@ -374,13 +376,10 @@ impl Kernel {
             let v = &case.vehicles[i];
             // None: taken as 0 in 2.6 (the full path warns).
             let yaw = sep[i].yaw_rate.unwrap_or(0.0);
-            let (u_s, nu_s) = [(u_s1, nu_s1), (u_s2, nu_s2)][i];
-            let (h, xi) = (levers[i], changes[i].1);
-            sep_c += if i == 0 {
-                momentum::centroid_separation_term_from_cos(u_s, cos_11, h, yaw)
-            } else {
-                momentum::centroid_separation_term(u_s, nu_s, v.approach_course, xi, h, yaw)
-            };
+            // cos(ν_s − (ν_o + ξ_Δ)) as `centroid_separation_term` computes it.
+            let (u_s, cos_to_force_line) = [(u_s1, cos_11), (u_s2, cos_22)][i];
+            let h = levers[i];
+            sep_c += momentum::centroid_separation_term_from_cos(u_s, cos_to_force_line, h, yaw);
             approach += momentum::centroid_approach_term_from_cos(speeds[i], cos_xi[i], h, v.approach_yaw_rate);
         }
         let restitution = momentum::restitution_from_trajectories(sep_c, approach)?;
@@ -529,17 +528,24 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
         mean: 0.0,
         force: 0.0,
     }; 2];
-    let mut damage_direction_trig = [(0.0, 1.0); 2];
+    // Written out, not `[0, 1].map`: that was a call of `array::try_map`.
+    let [v1, v2] = &case.vehicles;
+    let angles = [
+        Angles::of(v1, fixed[0].normal, adopted[0]),
+        Angles::of(v2, fixed[1].normal, adopted[1]),
+    ];
+    let trig = angles_trig(&angles, factor_mode);
+    let damage_direction_trig = [trig[0].xi, trig[1].xi];
     for i in 0..2 {
         // Written in place: the copy of a `DamageVehicle` out of the call
         // cost ≈ 50 instructions a vehicle.
-        (crushes[i], damage_direction_trig[i]) = vehicle_crush(
+        crushes[i] = vehicle_crush(
             case,
             shared,
             &fixed[i],
             i,
             damages[i],
-            adopted[i],
+            (&angles[i], &trig[i]),
             factor_mode,
             &mut vehicles[i],
         )?;
@@ -573,7 +579,6 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
     let factored: f64 = crushes.iter().map(|c| c.energy * c.factor).sum();
     let e_star = damage::equivalent_energy(factored, r_s, rebound);
     // ΔV (4.6a,b) and the centroid speeds (4.6d, 4.3a) (`delta_vs`).
-    let [v1, v2] = &case.vehicles;
     let gamma = [0, 1].map(|i| vehicles[i].effective_mass_factor.unwrap_or(1.0));
     let r = v2.body.mass / v1.body.mass;
     let dv1 = damage::delta_v_from_energy(e_star, v1.body.mass, r, gamma);
@@ -611,10 +616,75 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
     Some(Extras { damage_direction_trig })
 }
 
+/// One vehicle's angles in the damage branch at its adopted force
+/// direction (`vehicle_crush`).
+struct Angles {
+    pdof: f64,
+    source: PdofSource,
+    /// ξ_r, the force from the surface normal (3.2–3.5).
+    xi_r: f64,
+    /// The lever arm's angle φ = PDOF − 180°.
+    phi: f64,
+    /// ξ_Δ = φ − β, wrapped (5.1).
+    xi: f64,
+}
+
+impl Angles {
+    fn of(v: &crate::case::Vehicle, normal: f64, (pdof, source): (f64, PdofSource)) -> Angles {
+        let phi = pdof - PI;
+        Angles {
+            pdof,
+            source,
+            xi_r: momentum::force_angle_from_normal(normal, pdof),
+            phi,
+            xi: wrap(phi - v.approach_sideslip),
+        }
+    }
+}
+
+/// The (sin, cos) of one vehicle's [`Angles`].
+struct AnglesTrig {
+    /// ξ_r's, for the oblique conversion (unused in factor mode).
+    xi_r: (f64, f64),
+    /// ξ_Δ's by `angle::sin_cos` (5.1's, and the model error's).
+    xi: (f64, f64),
+    /// φ's: ξ_Δ's when φ is ξ_Δ (β = 0 and no wrapping), bit for bit.
+    phi: (f64, f64),
+}
+
+/// Both vehicles' [`AnglesTrig`].
+fn angles_trig(a: &[Angles; 2], factor_mode: bool) -> [AnglesTrig; 2] {
+    let xi_r = if factor_mode {
+        [(0.0, 1.0); 2]
+    } else {
+        trig::pair_sin_cos([a[0].xi_r, a[1].xi_r])
+    };
+    // `angle::sin_cos` is `trig::sin_cos`.
+    let xi = trig::pair_sin_cos([a[0].xi, a[1].xi]);
+    let phi = |i: usize| {
+        if a[i].phi.to_bits() == a[i].xi.to_bits() {
+            xi[i]
+        } else {
+            trig::sin_cos(a[i].phi)
+        }
+    };
+    [
+        AnglesTrig {
+            xi_r: xi_r[0],
+            xi: xi[0],
+            phi: phi(0),
+        },
+        AnglesTrig {
+            xi_r: xi_r[1],
+            xi: xi[1],
+            phi: phi(1),
+        },
+    ]
+}
+
 /// One vehicle's crush, lever arm and γ (`vehicle_crush`, `crush_of`) at
-/// its adopted force direction, and (sin, cos) of its ξ_Δ by
-/// `angle::sin_cos` (5.1's, and the model error's), the vehicle's result
-/// written into `out`; `None` where the oblique conversion fails.
+/// its adopted force direction, the vehicle's result written into `out`;
+/// `None` where the oblique conversion fails.
 #[allow(clippy::too_many_arguments)]
 fn vehicle_crush(
     case: &Case,
@@ -622,14 +692,16 @@ fn vehicle_crush(
     fixed: &Fixed,
     i: usize,
     d: &Damage,
-    (pdof, source): (f64, PdofSource),
+    (angles, angles_trig): (&Angles, &AnglesTrig),
     factor_mode: bool,
     out: &mut DamageVehicle,
-) -> Option<(Crush, (f64, f64))> {
+) -> Option<Crush> {
     let crash3 = case.mode == Mode::Crash3;
     let v = &case.vehicles[i];
     let normal = fixed.normal;
-    let xi_r = momentum::force_angle_from_normal(normal, pdof);
+    let Angles {
+        pdof, source, xi_r, xi, ..
+    } = *angles;
     let stiffness = if crash3 {
         super::damage_branch::crash3_stiffness(d.stiffness)
     } else {
@@ -645,7 +717,7 @@ fn vehicle_crush(
             1.0, // cos 0: the force as measured
         )
     } else {
-        let trig = trig::sin_cos(xi_r);
+        let trig = angles_trig.xi_r;
         match crush::oblique_crush_energy_from_trig(stiffness, widths, depths, trig) {
             Ok(e) => (e, 1.0, trig.1, trig.1),
             Err(_) => return None,
@@ -665,17 +737,7 @@ fn vehicle_crush(
         force,
     };
     let centroid = shared.centroids[i];
-    // The lever arm's angle φ = PDOF − 180° is ξ_Δ itself when β = 0 and
-    // φ needs no wrapping: then its sine and cosine are 5.1's, bit for bit.
-    let phi = pdof - PI;
-    let xi = wrap(phi - v.approach_sideslip);
-    let xi_trig = crate::angle::sin_cos(xi);
-    let phi_trig = if phi.to_bits() == xi.to_bits() {
-        xi_trig
-    } else {
-        trig::sin_cos(phi)
-    };
-    let h = damage::lever_arm_from_trig(centroid, phi_trig);
+    let h = damage::lever_arm_from_trig(centroid, angles_trig.phi);
     // Field by field (destructured without `..`, so that a field added to
     // `DamageVehicle` must be set here): a whole `DamageVehicle` built and
     // assigned is a copy of it.
@@ -717,7 +779,7 @@ fn vehicle_crush(
     *impact_speed = None;
     *crosswise_residual = None;
     *crush_force = Some(c.force);
-    Some((c, xi_trig))
+    Some(c)
 }
 
 /// 2.2 from the trigonometry of the courses: (U_Δo, ξ_Δo), the direction
