@@ -2,7 +2,7 @@
 //! crush (3.3), crush force (3.5) and the crush centroid.
 
 use crate::case::{CrushProfile, Face, Stiffness, Vehicle};
-use crate::trig;
+use crate::trig::{self, Lane};
 
 /// Crush energy over n trapezoidal segments of any widths.
 ///
@@ -147,16 +147,93 @@ pub fn oblique_crush_energy_from_trig(
     let (mut prev, mut c0) = (first, first / c);
     let mut sq0 = c0 * c0;
     for (j, (&w, &next)) in widths.iter().zip(&crush[1..]).enumerate() {
-        let w_new = w * c + (prev - next) * s;
-        if w_new <= 0.0 {
+        let segment = oblique_segment([A, B, G], (s, c), w, (prev, next), (c0, sq0));
+        if segment.width <= 0.0 {
             return Err(j + 1);
         }
-        let c1 = next / c;
-        let sq1 = c1 * c1;
-        energy += w_new * (G + 0.5 * A * (c0 + c1) + B / 6.0 * (sq0 + c0 * c1 + sq1));
-        (prev, c0, sq0) = (next, c1, sq1);
+        energy += segment.energy;
+        (prev, c0, sq0) = (next, segment.depth, segment.depth_squared);
     }
     Ok(energy)
+}
+
+/// One segment of [`oblique_crush_energy_from_trig`] converted (3.2c,d)
+/// and its energy (3.2b), written once for a scalar and for lanes.
+struct ObliqueSegment<L> {
+    /// w_j' = w_j cos ξ_c + (C_{j−1} − C_j) sin ξ_c.
+    width: L,
+    /// C_j' = C_j / cos ξ_c, the segment's far end.
+    depth: L,
+    /// C_j'².
+    depth_squared: L,
+    /// w_j' (G + A (C_{j−1}' + C_j')/2 + B (C_{j−1}'² + C_{j−1}' C_j' + C_j'²)/6).
+    energy: L,
+}
+
+/// [`ObliqueSegment`] of the segment of width `w` from depth `prev` to
+/// `next` (as measured), its near end converted (`c0`, `sq0` = C_{j−1}',
+/// C_{j−1}'²), with `k` = [A, B, G] and (s, c) = (sin, cos) ξ_c.
+#[inline(always)]
+fn oblique_segment<L: Lane>(
+    k: [L; 3],
+    (s, c): (L, L),
+    w: L,
+    (prev, next): (L, L),
+    (c0, sq0): (L, L),
+) -> ObliqueSegment<L> {
+    let [a, b, g] = k;
+    let width = w * c + (prev - next) * s;
+    let c1 = next / c;
+    let sq1 = c1 * c1;
+    let energy = width * (g + L::splat(0.5) * a * (c0 + c1) + b / L::splat(6.0) * (sq0 + c0 * c1 + sq1));
+    ObliqueSegment {
+        width,
+        depth: c1,
+        depth_squared: sq1,
+        energy,
+    }
+}
+
+/// Two profiles' [`oblique_crush_energy_from_trig`] in the two lanes of a
+/// `wide::f64x2` (the two vehicles of the samplers' kernel), each lane the
+/// scalar's bits. `None` unless both profiles have as many points and
+/// segments as each other and both conversions succeed: then the scalar,
+/// profile by profile, gives each result (and each error).
+///
+/// Formula: as [`oblique_crush_energy`], twice.
+/// Units: as [`oblique_crush_energy`].
+/// Reference: Fonda, CRASH Revisited, eqs. 3.2b–d.
+pub fn pair_oblique_crush_energy_from_trig(
+    stiffness: [Stiffness; 2],
+    widths: [&[f64]; 2],
+    crush: [&[f64]; 2],
+    trig: [(f64, f64); 2],
+) -> Option<[f64; 2]> {
+    use wide::f64x2;
+    let n = crush[0].len();
+    if n == 0 || crush[1].len() != n || widths[0].len() != widths[1].len() {
+        return None;
+    }
+    if trig[0].1 <= 1e-9 || trig[1].1 <= 1e-9 {
+        return None;
+    }
+    let pair = |a: f64, b: f64| f64x2::from([a, b]);
+    let [s1, s2] = stiffness;
+    let k = [pair(s1.A, s2.A), pair(s1.B, s2.B), pair(s1.G, s2.G)];
+    let (s, c) = (pair(trig[0].0, trig[1].0), pair(trig[0].1, trig[1].1));
+    let (mut prev, mut energy) = (pair(crush[0][0], crush[1][0]), f64x2::splat(0.0));
+    let mut c0 = prev / c;
+    let mut sq0 = c0 * c0;
+    let mut failed = f64x2::splat(0.0);
+    // The scalar's segments: widths zipped with the points after the first.
+    for j in 0..widths[0].len().min(n - 1) {
+        let next = pair(crush[0][j + 1], crush[1][j + 1]);
+        let segment = oblique_segment(k, (s, c), pair(widths[0][j], widths[1][j]), (prev, next), (c0, sq0));
+        failed |= segment.width.simd_le(f64x2::splat(0.0));
+        energy += segment.energy;
+        (prev, c0, sq0) = (next, segment.depth, segment.depth_squared);
+    }
+    (!failed.any()).then(|| energy.to_array())
 }
 
 /// Mean crush as measured: C̄ = Σ w_j (C_{j−1} + C_j) / (2 L).
@@ -599,5 +676,43 @@ mod tests {
         let (u, c) = centroid_on_face(&inches(&[60.0]), &inches(&[0.0, 12.0]));
         assert_relative_eq!(u / INCH, 10.0, max_relative = 1e-12);
         assert_relative_eq!(c / INCH, 4.0, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn paired_oblique_energies_are_each_ones_bits() {
+        // Profiles in SI units, angles on both sides of the normal, small
+        // and large; a conversion that fails in one lane gives `None`.
+        let (w6, w5) = ([0.3, 0.3, 0.3, 0.3, 0.3], [0.25, 0.25, 0.25, 0.25]);
+        let c6a = [0.1, 0.25, 0.38, 0.4, 0.28, 0.13];
+        let c6b = [0.23, 0.28, 0.3, 0.3, 0.28, 0.0];
+        let k = [stiff(25_000.0, 330_000.0, 950.0), stiff(62_000.0, 234_000.0, 8_200.0)];
+        let mut checked = 0;
+        for (i, deg) in [-80.0, -44.9, -25.0, -3.0, 0.0, 7.0, 25.0, 44.9, 60.0, 89.0]
+            .iter()
+            .enumerate()
+        {
+            let t = [
+                trig::sin_cos(deg * crate::units::DEGREE),
+                trig::sin_cos((i as f64 * 17.0 - 70.0) * crate::units::DEGREE),
+            ];
+            let each = [
+                oblique_crush_energy_from_trig(k[0], &w6, &c6a, t[0]),
+                oblique_crush_energy_from_trig(k[1], &w6, &c6b, t[1]),
+            ];
+            let both = pair_oblique_crush_energy_from_trig(k, [&w6, &w6], [&c6a, &c6b], t);
+            match (each, both) {
+                ([Ok(a), Ok(b)], Some([x, y])) => {
+                    assert_eq!((a.to_bits(), b.to_bits()), (x.to_bits(), y.to_bits()), "{deg}");
+                    checked += 1;
+                }
+                ([Ok(_), Ok(_)], None) => panic!("both convert at {deg}, the pair did not"),
+                (_, both) => assert_eq!(both, None, "{deg}"),
+            }
+        }
+        assert!(checked >= 5, "{checked}");
+        // Profiles of different lengths: left to the scalar.
+        let c5 = [0.1, 0.2, 0.2, 0.2, 0.1];
+        let t = [trig::sin_cos(0.2), trig::sin_cos(0.3)];
+        assert_eq!(pair_oblique_crush_energy_from_trig(k, [&w6, &w5], [&c6a, &c5], t), None);
     }
 }

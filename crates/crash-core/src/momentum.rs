@@ -435,10 +435,16 @@ mod tests {
             for u_o in [0.0, 3.7, 9.1, 31.0] {
                 for deg in [-170.0, -95.0, -49.0, -1e-9, 0.0, 21.0, 44.0, 90.0, 179.0] {
                     k += 1;
-                    let trig = [crate::trig::sin_cos(deg * DEGREE), crate::trig::sin_cos(f64::from(k) * 0.37)];
+                    let trig = [
+                        crate::trig::sin_cos(deg * DEGREE),
+                        crate::trig::sin_cos(f64::from(k) * 0.37),
+                    ];
                     let (u_s2, u_o2) = (u_o * 0.9, u_s + 1.0);
                     let both = speed_changes_from_trig([u_s, u_s2], trig, [u_o, u_o2]);
-                    let each = [speed_change_from_trig(u_s, trig[0], u_o), speed_change_from_trig(u_s2, trig[1], u_o2)];
+                    let each = [
+                        speed_change_from_trig(u_s, trig[0], u_o),
+                        speed_change_from_trig(u_s2, trig[1], u_o2),
+                    ];
                     for i in 0..2 {
                         assert_eq!(both[i].0.to_bits(), each[i].0.to_bits(), "{u_s} {u_o} {deg}");
                         assert_eq!(both[i].1.to_bits(), each[i].1.to_bits(), "{u_s} {u_o} {deg}");

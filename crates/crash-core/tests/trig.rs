@@ -290,7 +290,14 @@ fn pairs_match_scalar(x: [f64; 2], y: [f64; 2]) -> Result<(), TestCaseError> {
         let want = (bits(sin(x[k])), bits(cos(x[k])));
         prop_assert_eq!((bits(sc[k].0), bits(sc[k].1)), want, "sin_cos lane {} of {:?}", k, x);
         prop_assert_eq!((bits(s[k]), bits(c[k])), want, "sin, cos lane {} of {:?}", k, x);
-        prop_assert_eq!(bits(a[k]), bits(atan2(y[k], x[k])), "atan2 lane {} of {:?} / {:?}", k, y, x);
+        prop_assert_eq!(
+            bits(a[k]),
+            bits(atan2(y[k], x[k])),
+            "atan2 lane {} of {:?} / {:?}",
+            k,
+            y,
+            x
+        );
         let (r, t) = crash_core::angle::pol(x[k], y[k]);
         prop_assert_eq!((bits(p[k].0), bits(p[k].1)), (bits(r), bits(t)), "pol lane {}", k);
     }
@@ -324,7 +331,11 @@ fn small_and_large_pairs_match_the_scalar() {
     }
     pairs_match_scalar([0.78, 0.780_000_000_000_001], [1.0, -1.0]).unwrap();
     for (i, &a) in SPECIALS.iter().enumerate() {
-        pairs_match_scalar([a, SPECIALS[(i + 5) % SPECIALS.len()]], [SPECIALS[(i + 2) % SPECIALS.len()], a]).unwrap();
+        pairs_match_scalar(
+            [a, SPECIALS[(i + 5) % SPECIALS.len()]],
+            [SPECIALS[(i + 2) % SPECIALS.len()], a],
+        )
+        .unwrap();
     }
 }
 

@@ -28,6 +28,12 @@
 //!   fixed courses' difference (2.1, 2.2), Coulomb's angle (2.4), each
 //!   damage's surface normal, and, when the sampler does not vary them, the
 //!   crush centroids and the profiles' sums (3.3, 3.5);
+//! - **the two vehicles in SIMD lanes**: wherever both vehicles take the
+//!   same trigonometric function of their own angle (or one vehicle two
+//!   alike), the two angles go through one `wide::f64x2` call
+//!   (`trig::pair_sin_cos` and its kin, which give the scalar's bits in
+//!   each lane), and both oblique crush conversions run in the two lanes
+//!   of one loop (`crush::pair_oblique_crush_energy_from_trig`);
 //! - **checks that only warn**: the force directions are the damage
 //!   branch's own choice (`damage_branch::chosen_pdofs`) without
 //!   the checks `adopted_pdofs` adds for its warnings.
@@ -314,7 +320,12 @@ impl Kernel {
                 (d, trig::sin_cos(c2 - c1))
             }
         };
-        // (sin, cos)(ν_s,i − ν_o,i): 2.1, 2.3 and 5.1 share them.
+        // (sin, cos)(ν_s,i − ν_o,i): 2.1, 2.3 and 5.1 share them. Paired by
+        // approach course, not by vehicle: in the uncertain intersection
+        // example ν_s,i − ν_o,i is within ±0.78 (no reduction) for one
+        // vehicle and not for the other, and so is the cross difference, so
+        // each pair is two differences alike (a pair takes the short path
+        // only when both angles do; measured: by vehicle, +60 a sample).
         let [own_1, cross_21] = trig::pair_sin_cos([nu_s1 - c1, nu_s2 - c1]);
         let [own_2, cross_12] = trig::pair_sin_cos([nu_s2 - c2, nu_s1 - c2]);
         let (own, sines) = ([own_1, own_2], [[own_1.0, cross_12.0], [cross_21.0, own_2.0]]);
@@ -330,6 +341,7 @@ impl Kernel {
         let mut centroids = [(0.0, 0.0); 2];
         let mut levers = [0.0; 2];
         let mut cos_xi = [0.0; 2];
+        // The lever arms' force directions φ = β + ξ_Δ, both in one call.
         let phis = [v1.approach_sideslip + changes[0].1, v2.approach_sideslip + changes[1].1];
         let phi_trigs = trig::pair_sin_cos(phis);
         for i in 0..2 {
@@ -362,6 +374,7 @@ impl Kernel {
         // CRASH3's common-velocity check (`crash3_rejects`); cos(ν_s1 − e1)
         // is also vehicle 1's in 2.6.
         let e1 = c1 + changes[0].1;
+        // With vehicle 2's cos(ν_s2 − (ν_o2 + ξ_Δ2)) of 2.6 in one call.
         let to_force_lines = [nu_s1 - e1, nu_s2 - (c2 + changes[1].1)];
         let [cos_11, cos_22] = trig::pair_cos(to_force_lines);
         let check = case.mode == Mode::Crash3 || !self.skip.common_velocity_check;
@@ -528,13 +541,7 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
         mean: 0.0,
         force: 0.0,
     }; 2];
-    // Written out, not `[0, 1].map`: that was a call of `array::try_map`.
-    let [v1, v2] = &case.vehicles;
-    let angles = [
-        Angles::of(v1, fixed[0].normal, adopted[0]),
-        Angles::of(v2, fixed[1].normal, adopted[1]),
-    ];
-    let trig = angles_trig(&angles, factor_mode);
+    let Directions { angles, trig, energies } = Directions::of(case, damages, fixed, adopted, factor_mode);
     let damage_direction_trig = [trig[0].xi, trig[1].xi];
     for i in 0..2 {
         // Written in place: the copy of a `DamageVehicle` out of the call
@@ -546,6 +553,7 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
             i,
             damages[i],
             (&angles[i], &trig[i]),
+            energies.map(|e| e[i]),
             factor_mode,
             &mut vehicles[i],
         )?;
@@ -579,6 +587,7 @@ fn damage(case: &Case, shared: &Shared, fixed: &[Fixed; 2], skip: Skip, rec: &mu
     let factored: f64 = crushes.iter().map(|c| c.energy * c.factor).sum();
     let e_star = damage::equivalent_energy(factored, r_s, rebound);
     // ΔV (4.6a,b) and the centroid speeds (4.6d, 4.3a) (`delta_vs`).
+    let [v1, v2] = &case.vehicles;
     let gamma = [0, 1].map(|i| vehicles[i].effective_mass_factor.unwrap_or(1.0));
     let r = v2.body.mass / v1.body.mass;
     let dv1 = damage::delta_v_from_energy(e_star, v1.body.mass, r, gamma);
@@ -652,7 +661,48 @@ struct AnglesTrig {
     phi: (f64, f64),
 }
 
-/// Both vehicles' [`AnglesTrig`].
+/// Both vehicles' angles in the damage branch, their trigonometry and, in
+/// the oblique conversion's mode, its energies when both were computed in
+/// lanes (`None`: vehicle by vehicle).
+struct Directions {
+    angles: [Angles; 2],
+    trig: [AnglesTrig; 2],
+    energies: Option<[f64; 2]>,
+}
+
+impl Directions {
+    #[inline(always)]
+    fn of(
+        case: &Case,
+        [d1, d2]: [&Damage; 2],
+        fixed: &[Fixed; 2],
+        adopted: [(f64, PdofSource); 2],
+        factor_mode: bool,
+    ) -> Directions {
+        let [v1, v2] = &case.vehicles;
+        // Written out, not `[0, 1].map`: that was a call of `array::try_map`.
+        let angles = [
+            Angles::of(v1, fixed[0].normal, adopted[0]),
+            Angles::of(v2, fixed[1].normal, adopted[1]),
+        ];
+        let trig = angles_trig(&angles, factor_mode);
+        // Both oblique conversions (3.2b–d) in lanes where the profiles match.
+        let energies = if factor_mode {
+            None
+        } else {
+            crush::pair_oblique_crush_energy_from_trig(
+                [d1.stiffness, d2.stiffness],
+                [d1.profile.segment_widths(), d2.profile.segment_widths()],
+                [d1.profile.depths(), d2.profile.depths()],
+                [trig[0].xi_r, trig[1].xi_r],
+            )
+        };
+        Directions { angles, trig, energies }
+    }
+}
+
+/// Both vehicles' [`AnglesTrig`], each function of the two vehicles'
+/// angles in one two-lane call.
 fn angles_trig(a: &[Angles; 2], factor_mode: bool) -> [AnglesTrig; 2] {
     let xi_r = if factor_mode {
         [(0.0, 1.0); 2]
@@ -684,7 +734,8 @@ fn angles_trig(a: &[Angles; 2], factor_mode: bool) -> [AnglesTrig; 2] {
 
 /// One vehicle's crush, lever arm and γ (`vehicle_crush`, `crush_of`) at
 /// its adopted force direction, the vehicle's result written into `out`;
-/// `None` where the oblique conversion fails.
+/// `None` where the oblique conversion fails. `energy`: the conversion's
+/// energy when it was computed for both vehicles at once.
 #[allow(clippy::too_many_arguments)]
 fn vehicle_crush(
     case: &Case,
@@ -693,6 +744,7 @@ fn vehicle_crush(
     i: usize,
     d: &Damage,
     (angles, angles_trig): (&Angles, &AnglesTrig),
+    energy: Option<f64>,
     factor_mode: bool,
     out: &mut DamageVehicle,
 ) -> Option<Crush> {
@@ -718,7 +770,11 @@ fn vehicle_crush(
         )
     } else {
         let trig = angles_trig.xi_r;
-        match crush::oblique_crush_energy_from_trig(stiffness, widths, depths, trig) {
+        // Both vehicles' energies in lanes (`energy`), or this one's alone.
+        match energy.map_or_else(
+            || crush::oblique_crush_energy_from_trig(stiffness, widths, depths, trig),
+            Ok,
+        ) {
             Ok(e) => (e, 1.0, trig.1, trig.1),
             Err(_) => return None,
         }
