@@ -147,21 +147,28 @@ pub fn oblique_crush_energy_from_trig(
     let (mut prev, mut c0) = (first, first / c);
     let mut sq0 = c0 * c0;
     for (j, (&w, &next)) in widths.iter().zip(&crush[1..]).enumerate() {
-        let segment = oblique_segment([A, B, G], (s, c), w, (prev, next), (c0, sq0));
-        if segment.width <= 0.0 {
+        let width = oblique_width(w, (prev, next), (s, c));
+        if width <= 0.0 {
             return Err(j + 1);
         }
+        let segment = oblique_segment([A, B, G], c, width, next, (c0, sq0));
         energy += segment.energy;
         (prev, c0, sq0) = (next, segment.depth, segment.depth_squared);
     }
     Ok(energy)
 }
 
-/// One segment of [`oblique_crush_energy_from_trig`] converted (3.2c,d)
+/// A segment's converted width w_j' = w_j cos ξ_c + (C_{j−1} − C_j) sin ξ_c
+/// (3.2c) of width `w` from depth `prev` to `next` as measured, (s, c) =
+/// (sin, cos) ξ_c: written once for a scalar and for lanes.
+#[inline(always)]
+fn oblique_width<L: Lane>(w: L, (prev, next): (L, L), (s, c): (L, L)) -> L {
+    w * c + (prev - next) * s
+}
+
+/// The rest of one segment of [`oblique_crush_energy_from_trig`] (3.2d)
 /// and its energy (3.2b), written once for a scalar and for lanes.
 struct ObliqueSegment<L> {
-    /// w_j' = w_j cos ξ_c + (C_{j−1} − C_j) sin ξ_c.
-    width: L,
     /// C_j' = C_j / cos ξ_c, the segment's far end.
     depth: L,
     /// C_j'².
@@ -170,24 +177,16 @@ struct ObliqueSegment<L> {
     energy: L,
 }
 
-/// [`ObliqueSegment`] of the segment of width `w` from depth `prev` to
-/// `next` (as measured), its near end converted (`c0`, `sq0` = C_{j−1}',
-/// C_{j−1}'²), with `k` = [A, B, G] and (s, c) = (sin, cos) ξ_c.
+/// [`ObliqueSegment`] of the segment of converted width `width` (from
+/// [`oblique_width`]) to depth `next` as measured, its near end converted
+/// (`c0`, `sq0` = C_{j−1}', C_{j−1}'²), with `k` = [A, B, G] and c = cos ξ_c.
 #[inline(always)]
-fn oblique_segment<L: Lane>(
-    k: [L; 3],
-    (s, c): (L, L),
-    w: L,
-    (prev, next): (L, L),
-    (c0, sq0): (L, L),
-) -> ObliqueSegment<L> {
+fn oblique_segment<L: Lane>(k: [L; 3], c: L, width: L, next: L, (c0, sq0): (L, L)) -> ObliqueSegment<L> {
     let [a, b, g] = k;
-    let width = w * c + (prev - next) * s;
     let c1 = next / c;
     let sq1 = c1 * c1;
     let energy = width * (g + L::splat(0.5) * a * (c0 + c1) + b / L::splat(6.0) * (sq0 + c0 * c1 + sq1));
     ObliqueSegment {
-        width,
         depth: c1,
         depth_squared: sq1,
         energy,
@@ -228,8 +227,9 @@ pub fn pair_oblique_crush_energy_from_trig(
     // The scalar's segments: widths zipped with the points after the first.
     for j in 0..widths[0].len().min(n - 1) {
         let next = pair(crush[0][j + 1], crush[1][j + 1]);
-        let segment = oblique_segment(k, (s, c), pair(widths[0][j], widths[1][j]), (prev, next), (c0, sq0));
-        failed |= segment.width.simd_le(f64x2::splat(0.0));
+        let width = oblique_width(pair(widths[0][j], widths[1][j]), (prev, next), (s, c));
+        failed |= width.simd_le(f64x2::splat(0.0));
+        let segment = oblique_segment(k, c, width, next, (c0, sq0));
         energy += segment.energy;
         (prev, c0, sq0) = (next, segment.depth, segment.depth_squared);
     }
