@@ -3,7 +3,7 @@
 
 use super::{Notes, Separation, SiteResult, SiteVehicle};
 use crate::angle::wrap;
-use crate::case::{Case, Mode};
+use crate::case::{Case, Mode, Vehicle};
 use crate::trig;
 use crate::units::DEGREE;
 use crate::warning::Code;
@@ -26,12 +26,11 @@ pub(super) const NO_SPEED_CHANGE: f64 = 0.1 * crate::units::MPH;
 /// Reference: conservation of linear momentum, as 2.1 (which it replaces
 /// when one speed is known; it holds for axial impacts too).
 fn known_solution(
-    case: &Case,
+    [v1, v2]: &[Vehicle; 2],
     separation: Velocities,
     known: Option<(usize, f64, usize)>,
     notes: &mut Notes,
 ) -> Option<(f64, f64)> {
-    let [v1, v2] = &case.vehicles;
     if v1.stopped && v2.stopped {
         notes.warn(Code::BothStopped, |_| {
             "both vehicles are marked stopped: there was no impact to reconstruct".into()
@@ -194,7 +193,7 @@ fn impact_speeds(
     let [v1, v2] = &case.vehicles;
     let r = v2.body.mass / v1.body.mass;
     let (u_o1, u_o2) = if v1.stopped || v2.stopped || known.is_some() {
-        known_solution(case, separation, known, notes)?
+        known_solution(&case.vehicles, separation, known, notes)?
     } else {
         let between = wrap(v1.approach_course - v2.approach_course).abs();
         let apart = between.min(PI - between); // angle between the course lines
