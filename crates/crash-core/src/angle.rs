@@ -73,7 +73,7 @@ pub fn pol(x: f64, y: f64) -> (f64, f64) {
 }
 
 /// [`pol`] of two vectors, the arctangents in one two-lane call
-/// ([`trig::pair_atan2`]): each (x[k], y[k])'s [`pol`], bit for bit.
+/// ([`trig::pair_atan2`]): each `(x[k], y[k])`'s [`pol`], bit for bit.
 ///
 /// Formula: Pol[x, y] = (√(x² + y²), atan2(y, x)), twice.
 /// Units: any; the angles are in rad, in (−π, π].
