@@ -715,6 +715,17 @@ impl Drop for TempOutput {
     }
 }
 
+/// The output opened for writing when it exists and is neither a regular
+/// file nor a directory (a device such as `/dev/null`, a FIFO): it cannot
+/// be replaced by a renamed file, and it has nothing to make durable.
+/// `None` for anything else (the temporary file and the rename then).
+fn special_output(path: &Path) -> io::Result<Option<File>> {
+    match fs::metadata(path) {
+        Ok(m) if !m.is_file() && !m.is_dir() => OpenOptions::new().write(true).open(path).map(Some),
+        _ => Ok(None),
+    }
+}
+
 fn open_input(path: &Path) -> Result<(Box<dyn Read + Send>, Option<u64>), Error> {
     if path.as_os_str() == "-" {
         return Ok((Box::new(io::stdin()), None));
@@ -867,7 +878,14 @@ pub fn run_batch(input: impl AsRef<Path>, output: impl AsRef<Path>, options: &Ba
     let (pool, threads) = thread_pool(options.threads)?;
     let progress = progress_bar(options.progress, total_bytes);
 
-    let (temp, file) = if to_stdout {
+    // A device or a pipe (`-o /dev/null`, a FIFO) is written as it is: a
+    // file renamed over it would replace the device itself.
+    let special = if to_stdout {
+        None
+    } else {
+        special_output(output).map_err(write_error)?
+    };
+    let (temp, file) = if to_stdout || special.is_some() {
         (None, None)
     } else {
         let (t, f) = TempOutput::create(output).map_err(write_error)?;
@@ -875,9 +893,10 @@ pub fn run_batch(input: impl AsRef<Path>, output: impl AsRef<Path>, options: &Ba
     };
     let stats = match out_format {
         OutputFormat::Csv => {
-            let out: Box<dyn Write + Send> = match &file {
-                Some(f) => Box::new(f.try_clone().map_err(write_error)?),
-                None => Box::new(io::stdout()),
+            let out: Box<dyn Write + Send> = match (&file, special) {
+                (Some(f), _) => Box::new(f.try_clone().map_err(write_error)?),
+                (None, Some(device)) => Box::new(device),
+                (None, None) => Box::new(io::stdout()),
             };
             let mut out = out;
             out.write_all(&CsvSink::header(&names)).map_err(write_error)?;

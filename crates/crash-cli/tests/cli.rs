@@ -741,6 +741,37 @@ mod terminal_messages {
         assert!(svg.exists() && html.exists());
     }
 
+    /// `-o` naming a pipe or a device (`-o /dev/null`, a FIFO) writes into
+    /// it: the output is not a temporary file renamed over it, which would
+    /// replace the device itself (as root, /dev/null became a plain file).
+    #[cfg(unix)]
+    #[test]
+    fn an_output_that_is_a_pipe_is_written_into_not_replaced() {
+        use std::os::unix::fs::FileTypeExt;
+        let dir = scratch("fifo");
+        for (args, starts) in [
+            (&["report", "examples/intersection.toml"][..], "<!DOCTYPE html>"),
+            (&["batch", "examples/batch-damage-only.csv"][..], "case_id,"),
+        ] {
+            let fifo = dir.join("out");
+            let _ = std::fs::remove_file(&fifo);
+            let made = std::process::Command::new("mkfifo").arg(&fifo).status().unwrap();
+            assert!(made.success(), "mkfifo {}", fifo.display());
+            let reader = {
+                let fifo = fifo.clone();
+                std::thread::spawn(move || std::fs::read(fifo).unwrap())
+            };
+            let mut all: Vec<&str> = args.to_vec();
+            all.extend(["-o", fifo.to_str().unwrap()]);
+            text(&all);
+            // Before the join: a replaced FIFO leaves its reader waiting.
+            let kind = std::fs::symlink_metadata(&fifo).unwrap().file_type();
+            assert!(kind.is_fifo(), "{args:?}: the FIFO was replaced by {kind:?}");
+            let got = String::from_utf8(reader.join().unwrap()).unwrap();
+            assert!(got.starts_with(starts), "{args:?}: {:?}", &got[..got.len().min(80)]);
+        }
+    }
+
     #[test]
     fn the_pdof_clock_reads_as_a_clock() {
         let (out, _) = text(&["demo"]);

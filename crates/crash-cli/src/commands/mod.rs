@@ -126,7 +126,8 @@ pub(crate) fn write_file(path: &str, text: &str) -> Result<(), Failure> {
 /// Write `bytes` to `path` whole or not at all: into a temporary file
 /// beside it, then renamed over it. A file that cannot be replaced (on
 /// Windows: open in another program, such as a report open in a browser or
-/// Word) is left as it was, and the message says so (issue 16).
+/// Word) is left as it was, and the message says so (issue 16). A device
+/// or a pipe (`/dev/null`, a FIFO) is written directly.
 pub(crate) fn write_bytes(path: &str, bytes: &[u8]) -> Result<(), Failure> {
     use std::io::Write;
     let target = std::path::Path::new(path);
@@ -135,6 +136,15 @@ pub(crate) fn write_bytes(path: &str, bytes: &[u8]) -> Result<(), Failure> {
         _ => std::path::Path::new("."),
     };
     let failed = |e: &dyn std::fmt::Display| Failure::Other(format!("cannot write {path}: {e}"));
+    // A device or a pipe (`-o /dev/null`, a FIFO) is written as it is: a
+    // file renamed over it would replace the device itself.
+    if std::fs::metadata(target).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+        let mut device = std::fs::OpenOptions::new()
+            .write(true)
+            .open(target)
+            .map_err(|e| failed(&e))?;
+        return device.write_all(bytes).map_err(|e| failed(&e));
+    }
     let mut builder = tempfile::Builder::new();
     builder.prefix(".crash-").suffix(".tmp");
     #[cfg(unix)]
