@@ -983,6 +983,43 @@ mod tests {
     }
 
     #[test]
+    fn lane_extremes_are_the_plain_selects_on_every_pair_of_specials() {
+        // `Extremes` must be `if a < b { a } else { b }` (and `>`) bit for
+        // bit, NaN and ±0 included: the plain select written here, against
+        // every pair of these values, in each lane of both widths.
+        let values = [
+            f64::NAN,
+            -f64::NAN,
+            0.0,
+            -0.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1.5,
+            -1.5,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+        ];
+        let plain_lt: fn(f64, f64) -> f64 = |a, b| if a < b { a } else { b };
+        let plain_gt: fn(f64, f64) -> f64 = |a, b| if a > b { a } else { b };
+        for &a in &values {
+            for &b in &values {
+                let (x2, y2) = (wide::f64x2::from([a, -b]), wide::f64x2::from([b, a]));
+                let (x4, y4) = (f64x4::from([a, b, -a, 1.5]), f64x4::from([b, a, b, -b]));
+                let xs = [&x2.to_array()[..], &x4.to_array()[..]].concat();
+                let ys = [&y2.to_array()[..], &y4.to_array()[..]].concat();
+                let mins = [&lt_select(x2, y2).to_array()[..], &lt_select(x4, y4).to_array()[..]].concat();
+                let maxs = [&gt_select(x2, y2).to_array()[..], &gt_select(x4, y4).to_array()[..]].concat();
+                for (what, plain, got) in [("min", plain_lt, mins), ("max", plain_gt, maxs)] {
+                    for k in 0..xs.len() {
+                        let want = plain(xs[k], ys[k]);
+                        assert_eq!(got[k].to_bits(), want.to_bits(), "{what} of {} and {}", xs[k], ys[k]);
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn signed_zeros_keep_the_extremes_of_one_value_at_a_time() {
         // min and max of +0 and −0 in either order: the first seen stays
         // (x < min and x > max are false between them), as in add_one.
