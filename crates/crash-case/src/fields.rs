@@ -18,6 +18,52 @@ pub(crate) type Checked<T> = Result<T, Reported>;
 /// (`crash_core::rules`).
 pub(crate) type Range = crash_core::rules::Interval;
 
+/// What a quantity field holds: its dimension, the length kind of its case
+/// unit, and the rule it keeps. A field reads as its key and one of these
+/// (`ctx.quantity_or(&t, "grade", GRADE, 0.0)`); the ranges themselves are
+/// those of `crash_core::rules` (or `Range`'s own), named, not copied.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Quantity {
+    pub(crate) dim: Dimension,
+    pub(crate) kind: LengthKind,
+    pub(crate) range: Range,
+}
+
+impl Quantity {
+    /// A quantity of `dim` in the unit of `kind`, in `range`.
+    pub(crate) const fn new(dim: Dimension, kind: LengthKind, range: Range) -> Quantity {
+        Quantity { dim, kind, range }
+    }
+
+    /// A quantity of the vehicle (or one that is not a length: the length
+    /// kind then chooses nothing), in `range`.
+    pub(crate) const fn of(dim: Dimension, range: Range) -> Quantity {
+        Quantity::new(dim, LengthKind::Vehicle, range)
+    }
+
+    /// A pure number in `range`.
+    pub(crate) const fn ratio(range: Range) -> Quantity {
+        Quantity::of(Dimension::Ratio, range)
+    }
+
+    /// A length on the ground (the scene, the path), in `range`.
+    pub(crate) const fn ground(range: Range) -> Quantity {
+        Quantity::new(Dimension::Length, LengthKind::Ground, range)
+    }
+
+    /// An angle, any value (courses, headings, sideslips: full turns kept).
+    pub(crate) const ANGLE: Quantity = Quantity::of(Dimension::Angle, Range::ANY);
+
+    /// A tyre–road or vehicle–vehicle friction μ ([`crash_core::rules::FRICTION`]).
+    pub(crate) const FRICTION: Quantity = Quantity::ratio(crash_core::rules::FRICTION);
+
+    /// A fraction such as the braking θ ([`crash_core::rules::FRACTION`]).
+    pub(crate) const FRACTION: Quantity = Quantity::ratio(crash_core::rules::FRACTION);
+
+    /// A size of the vehicle or its damage: a length > 0.
+    pub(crate) const SIZE: Quantity = Quantity::of(Dimension::Length, Range::POSITIVE);
+}
+
 /// A number as a message writes it: `2`, `0.5`, `1e-6`.
 pub(crate) fn plain(x: f64) -> String {
     crash_core::format::shortest(x)
@@ -184,19 +230,13 @@ impl Ctx {
         self.error(path, "", format!("missing; required ({what})"))
     }
 
-    /// The SI value of a quantity node, checked against `range`.
+    /// The SI value of a quantity node, checked against its range.
     ///
     /// A table in its place is the quantity with its uncertainty
     /// (`{ value = 0.7, sd = 0.05 }`, docs/uncertainty.md): its nominal value
     /// is returned, checked like a plain one, and the distribution recorded.
-    pub(crate) fn node_quantity(
-        &mut self,
-        path: String,
-        node: &Node,
-        dim: Dimension,
-        kind: LengthKind,
-        range: Range,
-    ) -> Checked<f64> {
+    pub(crate) fn node_quantity(&mut self, path: String, node: &Node, q: Quantity) -> Checked<f64> {
+        let Quantity { dim, kind, range } = q;
         if let Node::Table(entries) = node {
             if crate::uncertainty::looks_like_one(entries) || crate::uncertainty::target_of(&path).is_some() {
                 return crate::uncertainty::read(self, path, node, entries, dim, kind, range);
@@ -245,48 +285,23 @@ impl Ctx {
     }
 
     /// An optional quantity: `None` when the key is absent.
-    pub(crate) fn opt_quantity(
-        &mut self,
-        s: &Section,
-        key: &str,
-        dim: Dimension,
-        kind: LengthKind,
-        range: Range,
-    ) -> Checked<Option<f64>> {
+    pub(crate) fn opt_quantity(&mut self, s: &Section, key: &str, q: Quantity) -> Checked<Option<f64>> {
         match s.get(key) {
             None => Ok(None),
-            Some(node) => self.node_quantity(s.path_of(key), node, dim, kind, range).map(Some),
+            Some(node) => self.node_quantity(s.path_of(key), node, q).map(Some),
         }
     }
 
     /// A quantity with a default (SI) for when the key is absent.
-    pub(crate) fn quantity_or(
-        &mut self,
-        s: &Section,
-        key: &str,
-        dim: Dimension,
-        kind: LengthKind,
-        range: Range,
-        default: f64,
-    ) -> Checked<f64> {
-        self.opt_quantity(s, key, dim, kind, range)
-            .map(|v| v.unwrap_or(default))
+    pub(crate) fn quantity_or(&mut self, s: &Section, key: &str, q: Quantity, default: f64) -> Checked<f64> {
+        self.opt_quantity(s, key, q).map(|v| v.unwrap_or(default))
     }
 
     /// A required quantity; `what` says what it is in the missing message.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn req_quantity(
-        &mut self,
-        s: &Section,
-        key: &str,
-        dim: Dimension,
-        kind: LengthKind,
-        range: Range,
-        what: &str,
-    ) -> Checked<f64> {
-        match self.opt_quantity(s, key, dim, kind, range)? {
+    pub(crate) fn req_quantity(&mut self, s: &Section, key: &str, q: Quantity, what: &str) -> Checked<f64> {
+        match self.opt_quantity(s, key, q)? {
             Some(v) => Ok(v),
-            None => Err(self.missing(s.path_of(key), &self.with_unit(what, dim, kind))),
+            None => Err(self.missing(s.path_of(key), &self.with_unit(what, q.dim, q.kind))),
         }
     }
 
@@ -485,7 +500,8 @@ impl crate::source::Fields for TreeFields<'_, '_> {
 
     fn number(&mut self, key: crate::source::Key, range: Range) -> Checked<Option<f64>> {
         let (dim, kind) = key.dimension();
-        self.ctx.opt_quantity(self.section, self.name(key), dim, kind, range)
+        self.ctx
+            .opt_quantity(self.section, self.name(key), Quantity::new(dim, kind, range))
     }
 
     fn missing(&mut self, key: crate::source::Key, what: &str) -> Reported {

@@ -7,7 +7,7 @@ use crash_core::units::LengthKind::Vehicle as Body;
 use crash_stiffness::classes::{default_test_width, rear_adjusted, rotated_class_stiffness, ClassFace};
 
 use super::vehicle::{TRAJECTORY_KEYS, VEHICLE_KEYS};
-use crate::fields::{Checked, Ctx, Range, Section, TreeFields};
+use crate::fields::{Checked, Ctx, Quantity, Range, Section, TreeFields};
 use crate::source;
 use crate::tree::Node;
 
@@ -66,6 +66,10 @@ const NHTSA: &[&str] = &["vehicle"];
 
 /// Relative agreement required between `width` and the sum of `segments`.
 const WIDTH_AGREEMENT: f64 = 1e-6;
+
+/// The intercept of a barrier speed–crush line (the speed below which no
+/// crush remains): a speed ≥ 0.
+const INTERCEPT: Quantity = Quantity::of(Speed, Range::NON_NEGATIVE);
 
 /// What the damage needs to know of its vehicle (SI).
 pub(crate) struct Outline {
@@ -210,7 +214,7 @@ fn corner(ctx: &mut Ctx, path: &str, node: &Node, main: Face, body: &Outline) ->
         }
         _ => 0.0,
     };
-    let offset = ctx.quantity_or(&c, "offset", Length, Body, Range::ANY, default);
+    let offset = ctx.quantity_or(&c, "offset", Quantity::of(Length, Range::ANY), default);
     Ok(DamagePart {
         face: face?,
         profile: profile(ctx, &c, width?, segment_widths?, crush?)?,
@@ -237,11 +241,12 @@ fn profile(ctx: &mut Ctx, d: &Section, width: f64, segments: Vec<f64>, crush: Ve
 
 /// Every element of an array key as a vehicle length in `range`.
 fn lengths(ctx: &mut Ctx, d: &Section, key: &str, items: &[Node], range: Range) -> Checked<Vec<f64>> {
+    let q = Quantity::of(Length, range);
     let path = d.path_of(key);
     let values: Vec<Checked<f64>> = items
         .iter()
         .enumerate()
-        .map(|(i, node)| ctx.node_quantity(format!("{path}[{}]", i + 1), node, Length, Body, range))
+        .map(|(i, node)| ctx.node_quantity(format!("{path}[{}]", i + 1), node, q))
         .collect();
     values.into_iter().collect()
 }
@@ -307,7 +312,7 @@ fn damage_width(
     crush: &Checked<Vec<f64>>,
     segments: Checked<Option<Vec<f64>>>,
 ) -> (Checked<f64>, Checked<Vec<f64>>) {
-    let width = ctx.opt_quantity(d, "width", Length, Body, Range::POSITIVE);
+    let width = ctx.opt_quantity(d, "width", Quantity::SIZE);
     let no_crush = crush.as_ref().is_ok_and(|c| c.is_empty());
     match (width, segments) {
         (Err(e), _) | (_, Err(e)) => (Err(e), Err(e)),
@@ -412,22 +417,10 @@ fn stiffness_form(ctx: &mut Ctx, path: &str, node: &Node, face: Checked<Face>, b
         }
         (true, false) => source::campbell(&mut TreeFields { ctx, section: &s })?,
         (false, true) => {
-            let intercept = ctx.req_quantity(
-                &s,
-                "intercept",
-                Speed,
-                Body,
-                Range::NON_NEGATIVE,
-                "barrier speed with no residual crush",
-            );
-            let slope = ctx.req_quantity(
-                &s,
-                "slope",
-                SpeedPerLength,
-                Body,
-                Range::POSITIVE,
-                "slope dV/dC of the barrier speed-crush line",
-            );
+            let intercept_what = "barrier speed with no residual crush";
+            let intercept = ctx.req_quantity(&s, "intercept", INTERCEPT, intercept_what);
+            let slope_what = "slope dV/dC of the barrier speed-crush line";
+            let slope = ctx.req_quantity(&s, "slope", Quantity::of(SpeedPerLength, Range::POSITIVE), slope_what);
             let test_width = test_width(ctx, &s, face, body);
             from_barrier_line(intercept?, slope?, body.mass?, test_width?)
         }
@@ -437,7 +430,7 @@ fn stiffness_form(ctx: &mut Ctx, path: &str, node: &Node, face: Checked<Face>, b
 
 /// The involved test width of a barrier line: `test_width`, or the face.
 fn test_width(ctx: &mut Ctx, s: &Section, face: Checked<Face>, body: &Outline) -> Checked<f64> {
-    match ctx.opt_quantity(s, "test_width", Length, Body, Range::POSITIVE) {
+    match ctx.opt_quantity(s, "test_width", Quantity::SIZE) {
         Ok(Some(w)) => Ok(w),
         // The test is taken as having loaded the whole face.
         Ok(None) => {
@@ -550,7 +543,7 @@ fn class_stiffness(ctx: &mut Ctx, s: &Section, face: Checked<Face>, body: &Outli
             "\"5/6\" names the paper's adjusted rear values (rear_adjusted = true); Table 1 has classes 5 and 6 apart: 1 to 5",
         ));
     }
-    let intercept = ctx.opt_quantity(s, "intercept", Speed, Body, Range::NON_NEGATIVE);
+    let intercept = ctx.opt_quantity(s, "intercept", INTERCEPT);
     let width = test_width(ctx, s, face, body);
     let (intercept, f, width, mass) = (intercept?, face?, width?, body.mass?);
     let class_face = ClassFace::of(f);

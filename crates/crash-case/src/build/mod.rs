@@ -9,9 +9,9 @@ mod vehicle;
 
 use crash_core::agreement::{AgreementOptions, PairKind};
 use crash_core::case::{Case, Mode, Options};
-use crash_core::units::{Dimension, LengthKind, UnitSystem};
+use crash_core::units::{Dimension, UnitSystem};
 
-use crate::fields::{Checked, Ctx, Range, Section};
+use crate::fields::{Checked, Ctx, Quantity, Range, Section};
 use crate::tree::Node;
 use crate::FieldError;
 
@@ -183,13 +183,11 @@ fn vehicles(ctx: &mut Ctx, top: &Section) -> Checked<[crash_core::case::Vehicle;
 /// `[options]`, defaults from [`Options::default`].
 fn options(ctx: &mut Ctx, node: &Node, d: Options) -> Checked<Options> {
     use Dimension::*;
-    const K: LengthKind = LengthKind::Vehicle;
     let o = ctx.section("options", node, OPTION_KEYS, &[])?;
     // Each option quantity: its key, dimension, range and default.
     let q = |ctx: &mut Ctx, key: &str, dim: Dimension, range: Range, default: f64| {
-        ctx.quantity_or(&o, key, dim, K, range, default)
+        ctx.quantity_or(&o, key, Quantity::of(dim, range), default)
     };
-    let friction_range = Range::new((0.0, false), (2.0, true));
     // Above the paper's 0.30 the α5 cubic grows fast and the closed loop
     // can have several fixed points (the differential tests found the
     // solver and the plain iteration choosing different ones): refused.
@@ -198,9 +196,10 @@ fn options(ctx: &mut Ctx, node: &Node, d: Options) -> Checked<Options> {
     let pos = Range::POSITIVE;
     let rebound_limit = q(ctx, "rebound_limit", Speed, pos, d.rebound_limit);
     let common_velocity_limit = q(ctx, "common_velocity_limit", Speed, pos, d.common_velocity_limit);
-    let vehicle_friction = q(ctx, "vehicle_friction", Ratio, friction_range, d.vehicle_friction);
+    let vehicle_friction = ctx.quantity_or(&o, "vehicle_friction", Quantity::FRICTION, d.vehicle_friction);
     let rho_cap = q(ctx, "rho_cap", Ratio, rho_range, d.rho_cap);
-    let restitution = ctx.opt_quantity(&o, "restitution", Ratio, K, Range::new((0.0, true), (1.0, false)));
+    let restitution_range = Range::new((0.0, true), (1.0, false));
+    let restitution = ctx.opt_quantity(&o, "restitution", Quantity::ratio(restitution_range));
     let oblique = ctx.opt_enum(&o, "oblique").map(|w| w.unwrap_or(d.oblique));
     let at_least_1 = Range::at_least(1.0);
     let oblique_factor_cap = q(ctx, "oblique_factor_cap", Ratio, at_least_1, d.oblique_factor_cap);
@@ -238,9 +237,8 @@ fn options(ctx: &mut Ctx, node: &Node, d: Options) -> Checked<Options> {
 /// the two branches' relative (a number or "15 %") and absolute parts (a
 /// quantity in the pair's unit); what it leaves out keeps its default.
 fn agreement(ctx: &mut Ctx, o: &Section, default: AgreementOptions) -> Checked<AgreementOptions> {
-    const K: LengthKind = LengthKind::Vehicle;
     let mut out = default;
-    let sigmas = ctx.quantity_or(o, "agreement_sigmas", Dimension::Ratio, K, Range::POSITIVE, out.sigmas);
+    let sigmas = ctx.quantity_or(o, "agreement_sigmas", Quantity::ratio(Range::POSITIVE), out.sigmas);
     let mut failure = sigmas.err();
     if let Some(node) = o.get("model_error") {
         let path = o.path_of("model_error");
@@ -263,11 +261,11 @@ fn agreement(ctx: &mut Ctx, o: &Section, default: AgreementOptions) -> Checked<A
                         (&mut t.site, "site_relative", "site_absolute"),
                         (&mut t.damage, "damage_relative", "damage_absolute"),
                     ] {
-                        match ctx.opt_quantity(&s, relative, Dimension::Ratio, K, Range::NON_NEGATIVE) {
+                        match ctx.opt_quantity(&s, relative, Quantity::ratio(Range::NON_NEGATIVE)) {
                             Ok(x) => branch.relative = x.unwrap_or(branch.relative),
                             Err(e) => failure = Some(e),
                         }
-                        match ctx.opt_quantity(&s, absolute, kind.dimension(), K, Range::NON_NEGATIVE) {
+                        match ctx.opt_quantity(&s, absolute, Quantity::of(kind.dimension(), Range::NON_NEGATIVE)) {
                             Ok(x) => branch.absolute = x.unwrap_or(branch.absolute),
                             Err(e) => failure = Some(e),
                         }

@@ -10,7 +10,7 @@ use crash_core::units::LengthKind::{Ground, Vehicle as Body};
 
 use super::trajectory::TRAJECTORY_KEYS;
 use super::vehicle::VEHICLE_KEYS;
-use crate::fields::{plain, Checked, Ctx, Range, Section};
+use crate::fields::{plain, Checked, Ctx, Quantity, Range, Section};
 use crate::tree::Node;
 
 /// Keys of `[vehicle.scene]`.
@@ -245,17 +245,10 @@ fn pose(ctx: &mut Ctx, path: String, node: &Node, heading_required: bool) -> Che
     let x = coordinate(ctx, &t, "x");
     let y = coordinate(ctx, &t, "y");
     let heading = if heading_required {
-        ctx.req_quantity(
-            &t,
-            "heading",
-            Angle,
-            Body,
-            Range::ANY,
-            "heading, clockwise from the scene's X axis, full turns kept",
-        )
-        .map(Some)
+        let what = "heading, clockwise from the scene's X axis, full turns kept";
+        ctx.req_quantity(&t, "heading", Quantity::ANGLE, what).map(Some)
     } else {
-        ctx.opt_quantity(&t, "heading", Angle, Body, Range::ANY)
+        ctx.opt_quantity(&t, "heading", Quantity::ANGLE)
     };
     Ok((Point::new(x?, y?), heading?))
 }
@@ -268,36 +261,30 @@ fn survey_uncertainty(ctx: &mut Ctx, path: String, node: &Node) -> Checked<scene
     let elsewhere: &[(&[&str], &str)] = &[(POSE_KEYS, "impact, separation, end_of_rotation or rest")];
     let t = ctx.section(&path, node, SURVEY_KEYS, elsewhere)?;
     let typical = scene::Survey::TYPICAL;
+    let q = Quantity::ground(Range::NON_NEGATIVE);
     let position = ctx
-        .quantity_or(&t, "position", Length, Ground, Range::NON_NEGATIVE, typical.position)
-        .and_then(|v| at_most(ctx, &t, "position", v, scene::Survey::MAX_POSITION, Length, Ground));
+        .quantity_or(&t, "position", q, typical.position)
+        .and_then(|v| at_most(ctx, &t, "position", v, scene::Survey::MAX_POSITION, q));
+    let q = Quantity::of(Angle, Range::NON_NEGATIVE);
     let heading = ctx
-        .quantity_or(&t, "heading", Angle, Body, Range::NON_NEGATIVE, typical.heading)
-        .and_then(|v| at_most(ctx, &t, "heading", v, scene::Survey::MAX_HEADING, Angle, Body));
+        .quantity_or(&t, "heading", q, typical.heading)
+        .and_then(|v| at_most(ctx, &t, "heading", v, scene::Survey::MAX_HEADING, q));
     Ok(scene::Survey {
         position: position?,
         heading: heading?,
     })
 }
 
-/// `v` of `t.key` if at most `max` (SI), else an error naming the bound
-/// in the case's unit.
-fn at_most(
-    ctx: &mut Ctx,
-    t: &Section,
-    key: &str,
-    v: f64,
-    max: f64,
-    dim: crash_core::units::Dimension,
-    kind: crash_core::units::LengthKind,
-) -> Checked<f64> {
+/// `v` of `t.key`, a `q`, if at most `max` (SI), else an error naming the
+/// bound in the case's unit.
+fn at_most(ctx: &mut Ctx, t: &Section, key: &str, v: f64, max: f64, q: Quantity) -> Checked<f64> {
     if v <= max {
         return Ok(v);
     }
     let value = t.get(key).map(Node::render).unwrap_or_default();
     let rule = format!(
         "a survey's uncertainty (1 sd) must be at most {}: beyond it the survey does not locate the vehicle",
-        ctx.show(max, dim, kind)
+        ctx.show(max, q.dim, q.kind)
     );
     Err(ctx.error(t.path_of(key), value, rule))
 }
@@ -316,9 +303,13 @@ fn point_table(ctx: &mut Ctx, path: String, node: &Node) -> Checked<Point> {
 
 fn coordinate(ctx: &mut Ctx, t: &Section, key: &str) -> Checked<f64> {
     let what = "scene coordinate of the mass centre";
-    let v = ctx.req_quantity(t, key, Length, Ground, Range::ANY, what)?;
+    let v = ctx.req_quantity(t, key, COORDINATE, what)?;
     within_scene(ctx, t.path_of(key), t.get(key), v)
 }
+
+/// A scene coordinate: a length on the ground, any value as read (then
+/// within [`MAX_COORDINATE`]).
+const COORDINATE: Quantity = Quantity::ground(Range::ANY);
 
 /// Scene coordinates beyond ±1000 km (in any unit) are typing errors, and
 /// their differences could overflow.
@@ -341,7 +332,7 @@ fn path_point(ctx: &mut Ctx, path: String, node: &Node) -> Checked<Point> {
             for (i, item) in items.iter().enumerate() {
                 let at = format!("{path}[{}]", i + 1);
                 xy[i] = ctx
-                    .node_quantity(at.clone(), item, Length, Ground, Range::ANY)
+                    .node_quantity(at.clone(), item, COORDINATE)
                     .and_then(|v| within_scene(ctx, at, Some(item), v));
             }
             let [x, y] = xy;
@@ -537,22 +528,14 @@ fn twice(ctx: &mut Ctx, v: &Section, key: &str, from: &str, derived: Option<Stri
 
 /// The courses of vehicle `v`, with `scene` when it has one.
 pub(crate) fn courses(ctx: &mut Ctx, v: &Section, scene: Option<Checked<&SceneRead>>, stopped: bool) -> Courses {
-    let read_course = |ctx: &mut Ctx| {
-        ctx.req_quantity(
-            v,
-            "approach_course",
-            Angle,
-            Body,
-            Range::ANY,
-            "direction of travel at impact",
-        )
-    };
+    let read_course =
+        |ctx: &mut Ctx| ctx.req_quantity(v, "approach_course", Quantity::ANGLE, "direction of travel at impact");
     let scene = match scene {
         None => {
             return Courses {
                 approach_course: read_course(ctx),
-                approach_sideslip: ctx.quantity_or(v, "approach_sideslip", Angle, Body, Range::ANY, 0.0),
-                separation_course: ctx.opt_quantity(v, "separation_course", Angle, Body, Range::ANY),
+                approach_sideslip: ctx.quantity_or(v, "approach_sideslip", Quantity::ANGLE, 0.0),
+                separation_course: ctx.opt_quantity(v, "separation_course", Quantity::ANGLE),
             }
         }
         Some(Err(reported)) => {
@@ -570,7 +553,7 @@ pub(crate) fn courses(ctx: &mut Ctx, v: &Section, scene: Option<Checked<&SceneRe
                     };
                     twice(ctx, v, key, &from, None);
                 } else {
-                    let _ = ctx.opt_quantity(v, key, Angle, Body, Range::ANY);
+                    let _ = ctx.opt_quantity(v, key, Quantity::ANGLE);
                 }
             }
             return Courses {
@@ -609,7 +592,7 @@ pub(crate) fn courses(ctx: &mut Ctx, v: &Section, scene: Option<Checked<&SceneRe
     };
     let approach_sideslip = match approach_course {
         Err(e) => {
-            let _ = ctx.opt_quantity(v, "approach_sideslip", Angle, Body, Range::ANY);
+            let _ = ctx.opt_quantity(v, "approach_sideslip", Quantity::ANGLE);
             Err(e)
         }
         Ok(nu) => {

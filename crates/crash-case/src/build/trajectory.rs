@@ -12,7 +12,7 @@ use crash_core::units::LengthKind::{Ground, Vehicle as Body};
 use super::scene::{SceneRead, SCENE_KEYS};
 use super::vehicle::VEHICLE_KEYS;
 use crate::build::damage::DAMAGE_KEYS;
-use crate::fields::{plain, Checked, Ctx, Range, Reported, Section, TreeFields};
+use crate::fields::{plain, Checked, Ctx, Quantity, Range, Reported, Section, TreeFields};
 use crate::source;
 use crate::tree::Node;
 
@@ -45,10 +45,7 @@ pub(crate) const WHEEL_KEYS: &[&str] = &["front_left", "front_right", "rear_left
 pub(crate) const ROLLING_RESISTANCE: f64 = 0.015;
 
 /// A grade is refused beyond ±1 (45°): a typing error for a road.
-const GRADE: Range = Range::new((-1.0, true), (1.0, true));
-
-/// Friction coefficients: 0 < μ ≤ 2.
-use crash_core::rules::{FRACTION, FRICTION};
+const GRADE: Quantity = Quantity::ratio(Range::new((-1.0, true), (1.0, true)));
 
 /// Where ψ_s, s_s and s_f come from.
 pub(crate) enum Geometry<'a> {
@@ -81,7 +78,7 @@ pub(crate) fn trajectory(
     let t = ctx.section(path, node, TRAJECTORY_KEYS, elsewhere)?;
     let (spin_angle, spin_distance, final_distance) = run_out(ctx, &t, geometry);
 
-    let grade = ctx.quantity_or(&t, "grade", Ratio, Body, GRADE, 0.0);
+    let grade = ctx.quantity_or(&t, "grade", GRADE, 0.0);
     let surfaces = surfaces(ctx, &t, grade);
     let braking = braking(ctx, &t, axles);
 
@@ -194,16 +191,14 @@ fn surfaces(ctx: &mut Ctx, t: &Section, grade: Checked<f64>) -> Checked<Vec<Surf
 /// One entry of `surfaces`.
 fn one_surface(ctx: &mut Ctx, path: &str, node: &Node, last: bool, grade: f64) -> Checked<Surface> {
     let s = ctx.section(path, node, SURFACE_KEYS, &[])?;
-    let length = ctx.opt_quantity(&s, "distance", Length, Ground, Range::POSITIVE);
+    let length = ctx.opt_quantity(&s, "distance", Quantity::ground(Range::POSITIVE));
     let friction = ctx.req_quantity(
         &s,
         "friction",
-        Ratio,
-        Body,
-        FRICTION,
+        Quantity::FRICTION,
         "tyre-road friction μ on this surface",
     );
-    let own_grade = ctx.quantity_or(&s, "grade", Ratio, Body, GRADE, grade);
+    let own_grade = ctx.quantity_or(&s, "grade", GRADE, grade);
     let length = match length? {
         None if !last => Err(ctx.missing(
             s.path_of("distance"),
@@ -225,13 +220,8 @@ fn one_surface(ctx: &mut Ctx, path: &str, node: &Node, last: bool, grade: f64) -
 /// `braking` or `wheels` (with `rolling_resistance`).
 fn braking(ctx: &mut Ctx, t: &Section, axles: Checked<(f64, f64)>) -> Checked<Braking> {
     let theta = source::braking(&mut TreeFields { ctx, section: t });
-    let rolling = ctx.opt_quantity(
-        t,
-        "rolling_resistance",
-        Ratio,
-        Body,
-        Range::new((0.0, true), (0.1, true)),
-    );
+    let rolling_range = Range::new((0.0, true), (0.1, true));
+    let rolling = ctx.opt_quantity(t, "rolling_resistance", Quantity::ratio(rolling_range));
     let wheels = match t.get("wheels") {
         None => Ok(None),
         Some(node) => wheels(ctx, &t.path_of("wheels"), node).map(Some),
@@ -298,7 +288,7 @@ fn wheel(ctx: &mut Ctx, path: String, node: &Node) -> Checked<WheelState> {
     }
     match node {
         Node::Int(_) | Node::Float(_) | Node::Str(_) => {
-            let f = ctx.node_quantity(path, node, Ratio, Body, FRACTION)?;
+            let f = ctx.node_quantity(path, node, Quantity::FRACTION)?;
             Ok(WheelState::Braked(f))
         }
         other => Err(ctx.error(path, other.render(), format!("{RULE}; found {}", other.kind()))),

@@ -2,11 +2,11 @@
 //! with its `[vehicle.scene]` and `[vehicle.trajectory]`.
 
 use crash_core::case::{self, Vehicle};
-use crash_core::units::Dimension::{self, Angle, Inertia, Length, Mass, YawRate};
+use crash_core::units::Dimension::{self, Inertia, Length, Mass, YawRate};
 use crash_core::units::LengthKind::Vehicle as Body;
 
 use super::damage::{self, DAMAGE_KEYS, STIFFNESS_KEYS};
-use crate::fields::{Checked, Ctx, Range, Section, TreeFields};
+use crate::fields::{Checked, Ctx, Quantity, Range, Section, TreeFields};
 use crate::source;
 use crate::tree::Node;
 
@@ -89,7 +89,7 @@ pub(crate) fn vehicle(ctx: &mut Ctx, n: usize, node: &Node) -> Checked<Vehicle> 
         *slot = Some(read.scene.clone());
     }
     let courses = scene::courses(ctx, &v, scene.as_ref().map(|s| s.as_ref().map_err(|e| *e)), is_stopped);
-    let approach_yaw_rate = ctx.quantity_or(&v, "approach_yaw_rate", YawRate, Body, Range::ANY, 0.0);
+    let approach_yaw_rate = ctx.quantity_or(&v, "approach_yaw_rate", Quantity::of(YawRate, Range::ANY), 0.0);
     let (separation_speed, separation_yaw_rate) = source::separation(&mut TreeFields { ctx, section: &v });
 
     let trajectory = match v.get("trajectory") {
@@ -166,8 +166,8 @@ fn at_most_one_of(
     v: &Section,
     [(first, first_dim), (second, second_dim)]: [(&str, Dimension); 2],
 ) -> Checked<Option<(usize, f64)>> {
-    let x = ctx.opt_quantity(v, first, first_dim, Body, Range::POSITIVE);
-    let y = ctx.opt_quantity(v, second, second_dim, Body, Range::POSITIVE);
+    let x = ctx.opt_quantity(v, first, Quantity::of(first_dim, Range::POSITIVE));
+    let y = ctx.opt_quantity(v, second, Quantity::of(second_dim, Range::POSITIVE));
     match (x?, y?) {
         (Some(x), None) => Ok(Some((0, x))),
         (None, Some(y)) => Ok(Some((1, y))),
@@ -218,22 +218,19 @@ fn barrier_vehicle(ctx: &mut Ctx, n: usize, v: &Section) -> Checked<Vehicle> {
     let name = ctx
         .opt_string(v, "name")
         .map(|s| s.map_or_else(|| format!("Barrier {n}"), str::to_string));
-    let size = |ctx: &mut Ctx, key: &str, range: Range| {
-        ctx.opt_quantity(v, key, Length, Body, range)
-            .map(Option::unwrap_or_default)
-    };
+    let size = |ctx: &mut Ctx, key: &str, q: Quantity| ctx.opt_quantity(v, key, q).map(Option::unwrap_or_default);
     let mass = at_most_one_of(ctx, v, MASS_KEYS).map(|m| m.map_or(0.0, |(_, m)| m));
-    let front_axle = size(ctx, "front_axle", Range::POSITIVE);
-    let rear_axle = size(ctx, "rear_axle", Range::POSITIVE);
+    let front_axle = size(ctx, "front_axle", Quantity::SIZE);
+    let rear_axle = size(ctx, "rear_axle", Quantity::SIZE);
     let yaw_radius = match at_most_one_of(ctx, v, YAW_KEYS) {
         Ok(Some(yaw)) => radius_of_gyration(ctx, v, yaw, mass),
         Ok(None) => Ok(0.0),
         Err(e) => Err(e),
     };
-    let length = size(ctx, "length", Range::POSITIVE);
-    let width = size(ctx, "width", Range::POSITIVE);
-    let front_overhang = size(ctx, "front_overhang", Range::NON_NEGATIVE);
-    let approach_course = ctx.quantity_or(v, "approach_course", Angle, Body, Range::ANY, 0.0);
+    let length = size(ctx, "length", Quantity::SIZE);
+    let width = size(ctx, "width", Quantity::SIZE);
+    let front_overhang = size(ctx, "front_overhang", Quantity::of(Length, Range::NON_NEGATIVE));
+    let approach_course = ctx.quantity_or(v, "approach_course", Quantity::ANGLE, 0.0);
     refused?;
     let body = case::Body {
         mass: mass?,
