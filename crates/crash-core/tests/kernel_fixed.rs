@@ -21,18 +21,36 @@ fn inches(v: &[f64]) -> Vec<f64> {
 }
 
 /// A car of the intersection example (examples/uncertain-intersection.toml
-/// at its nominal values).
-#[allow(clippy::too_many_arguments)]
-fn vehicle(
-    weight: f64,
-    axles: (f64, f64),
-    yaw_radius: f64,
-    size: (f64, f64, f64),
-    course: f64,
-    separation: f64,
-    spin: (f64, f64, f64, f64, f64),
-    damage: Damage,
-) -> Vehicle {
+/// at its nominal values) in the example's units (lb, in, deg, ft):
+/// weight; front and rear axle; yaw radius; length, width and front
+/// overhang; approach and separation course; spin angle, spin and final
+/// distance, friction μ and braking θ.
+type Car = (
+    f64,
+    (f64, f64),
+    f64,
+    (f64, f64, f64),
+    f64,
+    f64,
+    (f64, f64, f64, f64, f64),
+);
+
+/// A car's damage: face; width; crush depths; offset; PDOF; stiffness A,
+/// B, G (lb/in, lb/in², lb).
+type Crush = (Face, f64, [f64; 6], f64, Option<f64>, (f64, f64, f64));
+
+/// The sedan, struck on its right side, and the SUV, striking with its
+/// front, each with its damage.
+#[rustfmt::skip]
+const CARS: [(Car, Crush); 2] = [
+    ((3000.0, (42.0, 62.0), 50.0, (188.0, 70.0, 38.0), 0.0, -49.0, (61.0, 33.0, 4.0, 0.75, 0.3)),
+     (Face::Right, 70.0, [4.0, 10.0, 15.0, 16.0, 11.0, 5.0], 20.0, Some(65.0), (143.0, 50.0, 203.0))),
+    ((4200.0, (50.0, 64.0), 56.0, (192.0, 76.0, 36.0), -90.0, -69.0, (138.0, 27.0, 6.0, 0.75, 0.25)),
+     (Face::Front, 60.0, [9.0, 11.0, 12.0, 12.0, 11.0, 9.0], 0.0, Some(-25.0), (356.0, 34.0, 1874.0))),
+];
+
+fn vehicle((car, crush): (Car, Crush)) -> Vehicle {
+    let (weight, axles, yaw_radius, size, course, separation, spin) = car;
     let body = Body {
         mass: weight * POUND_MASS,
         front_axle: axles.0 * INCH,
@@ -52,15 +70,15 @@ fn vehicle(
         braking: spin.4,
         final_drag: None,
     });
-    v.damage = Some(damage);
+    v.damage = Some(damage(crush));
     v
 }
 
-fn damage(face: Face, width: f64, crush: &[f64], offset: f64, pdof: Option<f64>, k: (f64, f64, f64)) -> Damage {
+fn damage((face, width, crush, offset, pdof, k): Crush) -> Damage {
     let n = crush.len() - 1;
     Damage {
         face,
-        profile: CrushProfile::new(vec![width * INCH / n as f64; n], inches(crush)).unwrap(),
+        profile: CrushProfile::new(vec![width * INCH / n as f64; n], inches(&crush)).unwrap(),
         offset: offset * INCH,
         pdof: pdof.map(|p| p * DEGREE),
         stiffness: Stiffness {
@@ -75,41 +93,7 @@ fn damage(face: Face, width: f64, crush: &[f64], offset: f64, pdof: Option<f64>,
 }
 
 fn intersection() -> Case {
-    let sedan = vehicle(
-        3000.0,
-        (42.0, 62.0),
-        50.0,
-        (188.0, 70.0, 38.0),
-        0.0,
-        -49.0,
-        (61.0, 33.0, 4.0, 0.75, 0.3),
-        damage(
-            Face::Right,
-            70.0,
-            &[4.0, 10.0, 15.0, 16.0, 11.0, 5.0],
-            20.0,
-            Some(65.0),
-            (143.0, 50.0, 203.0),
-        ),
-    );
-    let suv = vehicle(
-        4200.0,
-        (50.0, 64.0),
-        56.0,
-        (192.0, 76.0, 36.0),
-        -90.0,
-        -69.0,
-        (138.0, 27.0, 6.0, 0.75, 0.25),
-        damage(
-            Face::Front,
-            60.0,
-            &[9.0, 11.0, 12.0, 12.0, 11.0, 9.0],
-            0.0,
-            Some(-25.0),
-            (356.0, 34.0, 1874.0),
-        ),
-    );
-    Case::new([sedan, suv], Mode::Revised)
+    Case::new(CARS.map(vehicle), Mode::Revised)
 }
 
 /// Every input the case has (the recorder's excepted).
