@@ -161,6 +161,37 @@ fn missing_required_keys() {
     );
 }
 
+/// Each field keeps its own dimension, unit and rule as the readers name
+/// them once (`fields::Quantity`): the range refused, and the unit named in
+/// the missing message.
+#[test]
+fn each_quantity_keeps_its_rule_and_unit() {
+    let wheels = "wheels = { front_left = \"locked\", front_right = \"locked\", rear_left = \"rolling\", rear_right = \"rolling\" }";
+    let surfaces = |list: &str| template_with("friction = 0.7 ", &format!("surfaces = {list}\n#"));
+    let line = "{ intercept = \"7.7 mph\", slope = \"1.2 mph/in\" }";
+    let barrier_line = |to: &str| template_with(line, to);
+    // (the edited case, the path, the whole message)
+    let cases = [
+        (template_with("braking = 0.2 ", "braking = 0.2\ngrade = 1.5 "), "vehicle[1].trajectory.grade", "vehicle[1].trajectory.grade = 1.5: must be ≥ -1 and ≤ 1"),
+        (surfaces("[{ distance = 10, friction = 0.7, grade = -2 }, { friction = 0.5 }]"), "vehicle[1].trajectory.surfaces[1].grade", "vehicle[1].trajectory.surfaces[1].grade = -2: must be ≥ -1 and ≤ 1"),
+        (surfaces("[{ distance = 10, friction = 0.7 }, { friction = 2.5 }]"), "vehicle[1].trajectory.surfaces[2].friction", "vehicle[1].trajectory.surfaces[2].friction = 2.5: must be > 0 and ≤ 2"),
+        (surfaces("[{ distance = 10, friction = 0.7 }, { grade = 0.1 }]"), "vehicle[1].trajectory.surfaces[2].friction", "vehicle[1].trajectory.surfaces[2].friction: missing; required (tyre-road friction μ on this surface)"),
+        (surfaces("[{ friction = 0.7 }, { friction = 0.5 }]"), "vehicle[1].trajectory.surfaces[1].distance", "vehicle[1].trajectory.surfaces[1].distance: missing; required (length of this surface along the path; only the last may run on to rest, ft)"),
+        (surfaces("[{ distance = 0, friction = 0.7 }, { friction = 0.5 }]"), "vehicle[1].trajectory.surfaces[1].distance", "vehicle[1].trajectory.surfaces[1].distance = 0: must be > 0"),
+        (template_with("braking = 0.2 ", &format!("{wheels}\nrolling_resistance = 0.2 ")), "vehicle[1].trajectory.rolling_resistance", "vehicle[1].trajectory.rolling_resistance = 0.2: must be ≥ 0 and ≤ 0.1"),
+        (barrier_line("{ intercept = \"7.7 mph\" }"), "vehicle[2].damage.stiffness.slope", "vehicle[2].damage.stiffness.slope: missing; required (slope dV/dC of the barrier speed-crush line, mph/in)"),
+        (barrier_line("{ slope = \"1.2 mph/in\" }"), "vehicle[2].damage.stiffness.intercept", "vehicle[2].damage.stiffness.intercept: missing; required (barrier speed with no residual crush, mph)"),
+        (barrier_line("{ intercept = -1, slope = \"1.2 mph/in\" }"), "vehicle[2].damage.stiffness.intercept", "vehicle[2].damage.stiffness.intercept = -1: must be ≥ 0"),
+        (barrier_line("{ intercept = 5, slope = 0 }"), "vehicle[2].damage.stiffness.slope", "vehicle[2].damage.stiffness.slope = 0: must be > 0"),
+        (barrier_line("{ intercept = 5, slope = 1, test_width = 0 }"), "vehicle[2].damage.stiffness.test_width", "vehicle[2].damage.stiffness.test_width = 0: must be > 0"),
+        (template_with("approach_yaw_rate = 0 ", "approach_yaw_rate = true "), "vehicle[1].approach_yaw_rate", "vehicle[1].approach_yaw_rate = true: expected a yaw rate, as a number (deg/s) or a string like \"90 deg/s\"; found a boolean"),
+        (template_with("offset = -2", "offset = \"3 mph\""), "vehicle[2].damage.offset", "vehicle[2].damage.offset = \"3 mph\": mph is a speed; expected a length (in, ft, m, cm, mm)"),
+    ];
+    for (text, path, expected) in cases {
+        assert_eq!(error_at(&text, path).to_string(), expected, "{path}");
+    }
+}
+
 #[test]
 fn outline_is_required_with_damage_only() {
     assert_eq!(
