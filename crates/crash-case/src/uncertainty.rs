@@ -705,7 +705,7 @@ mod tests {
 
     #[test]
     fn a_normal_without_bounds_is_cut_at_the_fields() {
-        let friction = Range::new((0.0, false), (2.0, true));
+        let friction = crash_core::rules::FRICTION;
         let (nominal, d) = form(members(Some(0.75), Some(0.05), None, None), friction, show).unwrap();
         assert_relative_eq!(nominal, 0.75);
         assert_eq!(
@@ -726,7 +726,7 @@ mod tests {
 
     #[test]
     fn faults_name_the_member() {
-        let friction = Range::new((0.0, false), (2.0, true));
+        let friction = crash_core::rules::FRICTION;
         let f = form(members(Some(0.75), Some(0.05), Some(-0.1), None), friction, show).unwrap_err();
         assert_eq!(f.member, Some("min"));
         assert_eq!(

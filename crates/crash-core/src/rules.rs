@@ -138,6 +138,32 @@ pub const FRICTION: Interval = Interval::new((0.0, false), (2.0, true));
 /// A fraction such as the braking θ: [0, 1].
 pub const FRACTION: Interval = Interval::new((0.0, true), (1.0, true));
 
+/// A road's grade (rise over run): [−1, 1], i.e. within ±45°; beyond it
+/// is a typing error for a road.
+pub const GRADE: Interval = Interval::new((-1.0, true), (1.0, true));
+
+/// A free wheel's rolling resistance as a fraction of its load: [0, 0.1]
+/// (DOMAIN.md: 0.01–0.02 free rolling; 0.1 is already a dragging wheel).
+pub const ROLLING_RESISTANCE: Interval = Interval::new((0.0, true), (0.1, true));
+
+/// A coefficient of restitution given as an option: [0, 1) (1 would be a
+/// perfectly elastic impact, which crush cannot give).
+pub const RESTITUTION: Interval = Interval::new((0.0, true), (1.0, false));
+
+/// The cap on ρ* of the revised spin solution (1.9): (0, 0.30]. Above the
+/// paper's 0.30 the α5 cubic grows fast and the closed loop can have
+/// several fixed points (the differential tests found the solver and the
+/// plain iteration choosing different ones).
+pub const RHO_CAP: Interval = Interval::new((0.0, false), (crate::spin::PAPER_RHO_CAP, true));
+
+/// How far from the axis an impact may be and still be taken as axial
+/// (rad): [0, 45°].
+pub const AXIAL_LIMIT: Interval = Interval::new((0.0, true), (45.0 * crate::units::DEGREE, true));
+
+/// The cap on the oblique factor 1 + tan²α (3.2e): at least 1, its value at
+/// α = 0.
+pub const OBLIQUE_FACTOR_CAP: Interval = Interval::at_least(1.0);
+
 /// Angles beyond this many turns are refused (a vehicle that spun 410° is
 /// fine; 1e20 degrees is a typing error).
 pub const MAX_TURNS: f64 = 20.0;
@@ -158,5 +184,12 @@ mod tests {
         assert_eq!(FRACTION.describe(), "must be ≥ 0 and ≤ 1");
         assert_eq!(Interval::POSITIVE.describe(), "must be > 0");
         assert_eq!(Interval::at_least(1e-6).describe(), "must be ≥ 1e-6");
+        assert_eq!(GRADE.describe(), "must be ≥ -1 and ≤ 1");
+        assert_eq!(ROLLING_RESISTANCE.describe(), "must be ≥ 0 and ≤ 0.1");
+        assert_eq!(RESTITUTION.describe(), "must be ≥ 0 and < 1");
+        assert!(RESTITUTION.contains(0.0) && !RESTITUTION.contains(1.0));
+        assert_eq!(RHO_CAP.describe(), "must be > 0 and ≤ 0.3");
+        assert!(AXIAL_LIMIT.contains(std::f64::consts::FRAC_PI_4) && !AXIAL_LIMIT.contains(0.786));
+        assert_eq!(OBLIQUE_FACTOR_CAP.describe(), "must be ≥ 1");
     }
 }

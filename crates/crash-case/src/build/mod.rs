@@ -182,34 +182,34 @@ fn vehicles(ctx: &mut Ctx, top: &Section) -> Checked<[crash_core::case::Vehicle;
 
 /// `[options]`, defaults from [`Options::default`].
 fn options(ctx: &mut Ctx, node: &Node, d: Options) -> Checked<Options> {
+    use crash_core::rules::{AXIAL_LIMIT, OBLIQUE_FACTOR_CAP, RESTITUTION, RHO_CAP};
     use Dimension::*;
     let o = ctx.section("options", node, OPTION_KEYS, &[])?;
     // Each option quantity: its key, dimension, range and default.
     let q = |ctx: &mut Ctx, key: &str, dim: Dimension, range: Range, default: f64| {
         ctx.quantity_or(&o, key, Quantity::of(dim, range), default)
     };
-    // Above the paper's 0.30 the α5 cubic grows fast and the closed loop
-    // can have several fixed points (the differential tests found the
-    // solver and the plain iteration choosing different ones): refused.
-    let rho_range = Range::new((0.0, false), (crash_core::spin::PAPER_RHO_CAP, true));
-    let axial_range = Range::new((0.0, true), (45.0 * crash_core::units::DEGREE, true));
     let pos = Range::POSITIVE;
     let rebound_limit = q(ctx, "rebound_limit", Speed, pos, d.rebound_limit);
     let common_velocity_limit = q(ctx, "common_velocity_limit", Speed, pos, d.common_velocity_limit);
     let vehicle_friction = ctx.quantity_or(&o, "vehicle_friction", Quantity::FRICTION, d.vehicle_friction);
-    let rho_cap = q(ctx, "rho_cap", Ratio, rho_range, d.rho_cap);
-    let restitution_range = Range::new((0.0, true), (1.0, false));
-    let restitution = ctx.opt_quantity(&o, "restitution", Quantity::ratio(restitution_range));
+    let rho_cap = q(ctx, "rho_cap", Ratio, RHO_CAP, d.rho_cap);
+    let restitution = ctx.opt_quantity(&o, "restitution", Quantity::ratio(RESTITUTION));
     let oblique = ctx.opt_enum(&o, "oblique").map(|w| w.unwrap_or(d.oblique));
-    let at_least_1 = Range::at_least(1.0);
-    let oblique_factor_cap = q(ctx, "oblique_factor_cap", Ratio, at_least_1, d.oblique_factor_cap);
+    let oblique_factor_cap = q(
+        ctx,
+        "oblique_factor_cap",
+        Ratio,
+        OBLIQUE_FACTOR_CAP,
+        d.oblique_factor_cap,
+    );
     let rebound_factor = ctx
         .opt_enum(&o, "rebound_factor")
         .map(|w| w.unwrap_or(d.rebound_factor));
     let lever_arm = ctx.opt_enum(&o, "lever_arm").map(|w| w.unwrap_or(d.lever_arm));
     let pdof_tolerance = q(ctx, "pdof_tolerance", Angle, pos, d.pdof_tolerance);
     let colinearity_tolerance = q(ctx, "colinearity_tolerance", Angle, pos, d.colinearity_tolerance);
-    let axial_limit = q(ctx, "axial_limit", Angle, axial_range, d.axial_limit);
+    let axial_limit = q(ctx, "axial_limit", Angle, AXIAL_LIMIT, d.axial_limit);
     let axial_simplification = ctx
         .opt_bool(&o, "axial_simplification")
         .map(|b| b.unwrap_or(d.axial_simplification));

@@ -44,8 +44,8 @@ pub(crate) const WHEEL_KEYS: &[&str] = &["front_left", "front_right", "rear_left
 /// `rolling_resistance` is not given (DOMAIN.md: θ 0.01–0.02 free rolling).
 pub(crate) const ROLLING_RESISTANCE: f64 = 0.015;
 
-/// A grade is refused beyond ±1 (45°): a typing error for a road.
-const GRADE: Quantity = Quantity::ratio(Range::new((-1.0, true), (1.0, true)));
+/// A grade: a ratio within [`rules::GRADE`](crash_core::rules::GRADE).
+const GRADE: Quantity = Quantity::ratio(crash_core::rules::GRADE);
 
 /// Where ψ_s, s_s and s_f come from.
 pub(crate) enum Geometry<'a> {
@@ -220,8 +220,11 @@ fn one_surface(ctx: &mut Ctx, path: &str, node: &Node, last: bool, grade: f64) -
 /// `braking` or `wheels` (with `rolling_resistance`).
 fn braking(ctx: &mut Ctx, t: &Section, axles: Checked<(f64, f64)>) -> Checked<Braking> {
     let theta = source::braking(&mut TreeFields { ctx, section: t });
-    let rolling_range = Range::new((0.0, true), (0.1, true));
-    let rolling = ctx.opt_quantity(t, "rolling_resistance", Quantity::ratio(rolling_range));
+    let rolling = ctx.opt_quantity(
+        t,
+        "rolling_resistance",
+        Quantity::ratio(crash_core::rules::ROLLING_RESISTANCE),
+    );
     let wheels = match t.get("wheels") {
         None => Ok(None),
         Some(node) => wheels(ctx, &t.path_of("wheels"), node).map(Some),
