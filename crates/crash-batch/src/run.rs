@@ -1,18 +1,18 @@
 //! The batch run: read in chunks, compute each chunk in parallel, write in
 //! order, into a temporary file renamed over the output only when complete.
 
+use std::collections::VecDeque;
 use std::fmt;
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
-use std::sync::mpsc::{sync_channel, Receiver, SyncSender};
-use std::sync::Mutex;
+use std::sync::mpsc::{channel, sync_channel, Receiver, SyncSender};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crash_core::case::Mode;
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use crash_core::units::UnitSystem;
-use rayon::prelude::*;
 
 use crate::columns::{self, Schema};
 use crate::error::{shorten, Error, ErrorKind, RowError};
@@ -550,36 +550,38 @@ impl<'s> Engine<'s> {
         s.json_fields = fields;
     }
 
-    /// One chunk in parallel, in order: one sink and its counts per task.
-    fn chunk<S: Sink>(&self, chunk: &Chunk, new_sink: &(dyn Fn() -> S + Sync)) -> Vec<(S, Stats)> {
-        let tasks = chunk.len.div_ceil(TASK_ROWS);
-        let units = self.ctx.schema.system;
+    /// Task `t` of a chunk (its rows `t * TASK_ROWS ..`): one sink and its
+    /// counts. The per-thread storage is taken from `scratches` and put back.
+    fn task<S: Sink>(
+        &self,
+        chunk: &Chunk,
+        t: usize,
+        new_sink: &(dyn Fn() -> S + Sync),
+        scratches: &Mutex<Vec<Scratch>>,
+    ) -> (S, Stats) {
         let columns = self.ctx.schema.names.len();
-        (0..tasks)
-            .into_par_iter()
-            .map_init(
-                || Scratch::new(units, columns),
-                |s, t| {
-                    let mut sink = new_sink();
-                    let mut stats = Stats::default();
-                    let range = t * TASK_ROWS..((t + 1) * TASK_ROWS).min(chunk.len);
-                    match &chunk.rows {
-                        Rows::Csv(records) => {
-                            let mut fields = Vec::with_capacity(columns + 1);
-                            for r in &records.records[range] {
-                                self.csv_row(&records.data, r, &mut fields, s, &mut sink, &mut stats);
-                            }
-                        }
-                        Rows::Json(lines) => {
-                            for (line, text) in &lines[range] {
-                                self.json_row(*line, text, s, &mut sink, &mut stats);
-                            }
-                        }
-                    }
-                    (sink, stats)
-                },
-            )
-            .collect()
+        let reused = scratches.lock().ok().and_then(|mut p| p.pop());
+        let mut s = reused.unwrap_or_else(|| Scratch::new(self.ctx.schema.system, columns));
+        let mut sink = new_sink();
+        let mut stats = Stats::default();
+        let range = t * TASK_ROWS..((t + 1) * TASK_ROWS).min(chunk.len);
+        match &chunk.rows {
+            Rows::Csv(records) => {
+                let mut fields = Vec::with_capacity(columns + 1);
+                for r in &records.records[range] {
+                    self.csv_row(&records.data, r, &mut fields, &mut s, &mut sink, &mut stats);
+                }
+            }
+            Rows::Json(lines) => {
+                for (line, text) in &lines[range] {
+                    self.json_row(*line, text, &mut s, &mut sink, &mut stats);
+                }
+            }
+        }
+        if let Ok(mut p) = scratches.lock() {
+            p.push(s);
+        }
+        (sink, stats)
     }
 }
 
@@ -661,11 +663,11 @@ impl Writer<CsvSink> for CsvWriter<'_> {
     }
     fn finish(mut self: Box<Self>) -> io::Result<()> {
         self.out.flush()?;
+        // The rest synced while the flush in flight goes on (both wait for
+        // the same writeback: the longer of the two, not their sum).
+        let synced = self.file.as_ref().map_or(Ok(()), File::sync_all);
         self.flusher.wait()?;
-        if let Some(f) = &self.file {
-            f.sync_all()?;
-        }
-        Ok(())
+        synced
     }
 }
 
@@ -875,7 +877,13 @@ pub fn run_batch(input: impl AsRef<Path>, output: impl AsRef<Path>, options: &Ba
         .chain(results.iter().map(|c| c.name.as_str()))
         .collect();
 
-    let (pool, threads) = thread_pool(options.threads)?;
+    // This thread spawns the rows' tasks and waits for them, so it must not
+    // be one of their pool's threads: called from within a rayon pool, the
+    // batch has a pool of its own.
+    let threads = options
+        .threads
+        .or_else(|| rayon::current_thread_index().map(|_| rayon::current_num_threads()));
+    let (pool, threads) = thread_pool(threads)?;
     let progress = progress_bar(options.progress, total_bytes);
 
     // A device or a pipe (`-o /dev/null`, a FIFO) is written as it is: a
@@ -972,8 +980,83 @@ pub(crate) enum Failure {
     Injected(usize),
 }
 
-/// Reader thread → compute (this thread, on the pool) → writer thread,
-/// through bounded channels: at most a few chunks in memory.
+/// Chunks computed or waiting to be written at a time. Two, so that the
+/// next chunk's tasks keep every thread busy while the last tasks of a
+/// chunk finish: with one chunk at a time, each chunk ended with threads
+/// idle, waiting for its slowest task.
+const IN_FLIGHT: usize = 2;
+
+/// One task's result: where it belongs (chunk and task, of how many), the
+/// input bytes read up to the end of its chunk, its rows written and counted.
+struct Done<S> {
+    chunk: usize,
+    task: usize,
+    tasks: usize,
+    bytes: u64,
+    sink: S,
+    stats: Stats,
+}
+
+/// Tasks' results, finished in any order, given back a whole chunk at a
+/// time in input order.
+struct InOrder<S> {
+    /// Chunk `first + i` is `chunks[i]`.
+    chunks: VecDeque<Pending<S>>,
+    first: usize,
+}
+
+/// A chunk's tasks' results so far.
+struct Pending<S> {
+    results: Vec<Option<(S, Stats)>>,
+    /// Tasks still to come.
+    missing: usize,
+    /// Input bytes read up to the chunk's end.
+    bytes: u64,
+}
+
+impl<S> InOrder<S> {
+    fn new() -> Self {
+        InOrder {
+            chunks: VecDeque::new(),
+            first: 0,
+        }
+    }
+
+    fn put(&mut self, done: Done<S>) {
+        let i = done.chunk - self.first;
+        while self.chunks.len() <= i {
+            self.chunks.push_back(Pending {
+                results: Vec::new(),
+                missing: 0,
+                bytes: 0,
+            });
+        }
+        let chunk = &mut self.chunks[i];
+        if chunk.results.is_empty() {
+            chunk.results.resize_with(done.tasks, || None);
+            chunk.missing = done.tasks;
+            chunk.bytes = done.bytes;
+        }
+        chunk.results[done.task] = Some((done.sink, done.stats));
+        chunk.missing -= 1;
+    }
+
+    /// The first chunk not yet given, once all its tasks are in: its
+    /// results in order and its input bytes.
+    fn next(&mut self) -> Option<(Vec<(S, Stats)>, u64)> {
+        let first = self.chunks.front()?;
+        if first.results.is_empty() || first.missing > 0 {
+            return None;
+        }
+        let chunk = self.chunks.pop_front()?;
+        self.first += 1;
+        Some((chunk.results.into_iter().flatten().collect(), chunk.bytes))
+    }
+}
+
+/// Reader thread → tasks on the pool (spawned by this thread, at most
+/// [`IN_FLIGHT`] chunks at a time) → writer thread, which puts the tasks'
+/// results back in input order: a few chunks in memory at most.
 fn pipeline<S: Sink>(
     engine: &Engine,
     mut source: Source,
@@ -984,10 +1067,12 @@ fn pipeline<S: Sink>(
     progress: &indicatif::ProgressBar,
 ) -> Result<Stats, Failure> {
     let chunk_rows = options.chunk_rows;
+    let scratches = Mutex::new(Vec::new());
     std::thread::scope(|scope| {
         let (chunk_tx, chunk_rx): (SyncSender<io::Result<Chunk>>, Receiver<_>) = sync_channel(1);
         let (recycle_tx, recycle_rx) = sync_channel::<Rows>(4);
-        let (parts_tx, parts_rx) = sync_channel::<Vec<S>>(1);
+        let (done_tx, done_rx) = channel::<Done<S>>();
+        let (written_tx, written_rx) = channel::<()>();
         scope.spawn(move || loop {
             let recycled = recycle_rx.try_recv().ok();
             match source.next_chunk(chunk_rows, recycled) {
@@ -1003,53 +1088,95 @@ fn pipeline<S: Sink>(
                 }
             }
         });
-        let write = scope.spawn(move || -> io::Result<()> {
-            for parts in parts_rx {
-                writer.write(parts)?;
-            }
-            writer.finish()
+        let write = scope.spawn(move || -> (Stats, io::Result<()>) {
+            let mut stats = Stats::default();
+            let mut order = InOrder::new();
+            let write_all = || -> io::Result<()> {
+                for done in done_rx {
+                    order.put(done);
+                    while let Some((results, bytes)) = order.next() {
+                        let mut parts = Vec::with_capacity(results.len());
+                        for (sink, s) in results {
+                            parts.push(sink);
+                            stats.merge(s);
+                        }
+                        progress.set_position(bytes);
+                        progress.set_message(format!("{} rows", stats.rows));
+                        writer.write(parts)?;
+                        let _ = written_tx.send(());
+                    }
+                }
+                writer.finish()
+            };
+            let result = write_all();
+            (stats, result)
         });
-        let mut stats = Stats::default();
         let mut failure = None;
-        for (chunks, chunk) in chunk_rx.iter().enumerate() {
-            let chunk = match chunk {
-                Ok(c) => c,
-                Err(e) => {
-                    failure = Some(Failure::Read(e));
+        let scratches = &scratches;
+        in_place_scope(pool, |tasks_scope| {
+            let mut in_flight = VecDeque::with_capacity(IN_FLIGHT);
+            for (k, chunk) in chunk_rx.iter().enumerate() {
+                let chunk = match chunk {
+                    Ok(c) => c,
+                    Err(e) => {
+                        failure = Some(Failure::Read(e));
+                        break;
+                    }
+                };
+                if options.fail_after_chunks == Some(k) {
+                    failure = Some(Failure::Injected(k));
                     break;
                 }
-            };
-            if options.fail_after_chunks == Some(chunks) {
-                failure = Some(Failure::Injected(chunks));
-                break;
+                if in_flight.len() == IN_FLIGHT {
+                    if written_rx.recv().is_err() {
+                        break; // the writer failed: its error is below
+                    }
+                    // Written, and its tasks have let it go: its storage is read into again.
+                    if let Some(Ok(old)) = in_flight.pop_front().map(Arc::<Chunk>::try_unwrap) {
+                        let _ = recycle_tx.try_send(old.rows);
+                    }
+                }
+                let chunk = Arc::new(chunk);
+                let tasks = chunk.len.div_ceil(TASK_ROWS);
+                for task in 0..tasks {
+                    let (chunk, done_tx) = (Arc::clone(&chunk), done_tx.clone());
+                    tasks_scope.spawn(move |_| {
+                        let (sink, stats) = engine.task(&chunk, task, new_sink, scratches);
+                        let bytes = chunk.bytes;
+                        drop(chunk); // before the writer can hear that the chunk is done
+                        let _ = done_tx.send(Done {
+                            chunk: k,
+                            task,
+                            tasks,
+                            bytes,
+                            sink,
+                            stats,
+                        });
+                    });
+                }
+                in_flight.push_back(chunk);
             }
-            let done = match pool {
-                Some(p) => p.install(|| engine.chunk(&chunk, new_sink)),
-                None => engine.chunk(&chunk, new_sink),
-            };
-            let mut parts = Vec::with_capacity(done.len());
-            for (sink, s) in done {
-                parts.push(sink);
-                stats.merge(s);
-            }
-            progress.set_position(chunk.bytes);
-            progress.set_message(format!("{} rows", stats.rows));
-            let _ = recycle_tx.try_send(chunk.rows);
-            if parts_tx.send(parts).is_err() {
-                break; // the writer failed: its error is below
-            }
-        }
-        drop(parts_tx);
+        });
+        drop(done_tx);
         drop(chunk_rx);
-        let written = write
+        let (stats, written) = write
             .join()
-            .unwrap_or_else(|_| Err(io::Error::other("the writer thread panicked")));
+            .unwrap_or_else(|_| (Stats::default(), Err(io::Error::other("the writer thread panicked"))));
         if let Some(f) = failure {
             return Err(f);
         }
         written.map_err(Failure::Write)?;
         Ok(stats)
     })
+}
+
+/// `op` on this thread, with a scope whose spawned tasks run on `pool`
+/// (`None`: rayon's global pool); returns once they all have.
+fn in_place_scope<'scope, R>(pool: Option<&rayon::ThreadPool>, op: impl FnOnce(&rayon::Scope<'scope>) -> R) -> R {
+    match pool {
+        Some(p) => p.in_place_scope(op),
+        None => rayon::in_place_scope(op),
+    }
 }
 
 /// The run into a Parquet file (an error in a build without the feature).
@@ -1082,8 +1209,47 @@ fn parquet_pipeline(
 
 #[cfg(test)]
 mod tests {
-    use super::Flusher;
+    use super::{Done, Flusher, InOrder, Stats};
     use std::io::Write;
+
+    /// Tasks finishing in any order come out a whole chunk at a time, in
+    /// input order, each chunk only once all its tasks are in.
+    #[test]
+    fn results_come_out_in_input_order_whatever_order_they_finish_in() {
+        let mut rng = crate::sample::Rng::new(11);
+        for _ in 0..200 {
+            // Chunks of 1 to 5 tasks; a task's sink is its (chunk, task).
+            let tasks: Vec<usize> = (0..1 + rng.pick(6)).map(|_| 1 + rng.pick(5)).collect();
+            let mut all: Vec<(usize, usize)> = (0..tasks.len())
+                .flat_map(|c| (0..tasks[c]).map(move |t| (c, t)))
+                .collect();
+            for i in (1..all.len()).rev() {
+                all.swap(i, rng.pick(i + 1));
+            }
+            let mut order = InOrder::new();
+            let mut out = Vec::new();
+            for (chunk, task) in all {
+                order.put(Done {
+                    chunk,
+                    task,
+                    tasks: tasks[chunk],
+                    bytes: chunk as u64 * 100,
+                    sink: (chunk, task),
+                    stats: Stats::default(),
+                });
+                while let Some((results, bytes)) = order.next() {
+                    let chunk = results[0].0 .0;
+                    assert_eq!(bytes, chunk as u64 * 100);
+                    assert_eq!(results.len(), tasks[chunk], "the whole chunk at once");
+                    out.extend(results.into_iter().map(|(sink, _)| sink));
+                }
+            }
+            let want: Vec<(usize, usize)> = (0..tasks.len())
+                .flat_map(|c| (0..tasks[c]).map(move |t| (c, t)))
+                .collect();
+            assert_eq!(out, want);
+        }
+    }
 
     /// A flush starts once `EVERY` bytes are pending, not before, and
     /// waiting for it gives its result.
