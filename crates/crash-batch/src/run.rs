@@ -1112,9 +1112,10 @@ fn pipeline<S: Sink>(
             (stats, result)
         });
         let mut failure = None;
-        let scratches = &scratches;
+        let (scratches, recycle_tx) = (&scratches, &recycle_tx);
         in_place_scope(pool, |tasks_scope| {
-            let mut in_flight = VecDeque::with_capacity(IN_FLIGHT);
+            // Chunks spawned and not yet written.
+            let mut unwritten = 0;
             for (k, chunk) in chunk_rx.iter().enumerate() {
                 let chunk = match chunk {
                     Ok(c) => c,
@@ -1127,14 +1128,11 @@ fn pipeline<S: Sink>(
                     failure = Some(Failure::Injected(k));
                     break;
                 }
-                if in_flight.len() == IN_FLIGHT {
+                if unwritten == IN_FLIGHT {
                     if written_rx.recv().is_err() {
                         break; // the writer failed: its error is below
                     }
-                    // Written, and its tasks have let it go: its storage is read into again.
-                    if let Some(Ok(old)) = in_flight.pop_front().map(Arc::<Chunk>::try_unwrap) {
-                        let _ = recycle_tx.try_send(old.rows);
-                    }
+                    unwritten -= 1;
                 }
                 let chunk = Arc::new(chunk);
                 let tasks = chunk.len.div_ceil(TASK_ROWS);
@@ -1143,7 +1141,10 @@ fn pipeline<S: Sink>(
                     tasks_scope.spawn(move |_| {
                         let (sink, stats) = engine.task(&chunk, task, new_sink, scratches);
                         let bytes = chunk.bytes;
-                        drop(chunk); // before the writer can hear that the chunk is done
+                        // The chunk's last task gives its storage back to be read into.
+                        if let Some(chunk) = Arc::into_inner(chunk) {
+                            let _ = recycle_tx.try_send(chunk.rows);
+                        }
                         let _ = done_tx.send(Done {
                             chunk: k,
                             task,
@@ -1154,7 +1155,7 @@ fn pipeline<S: Sink>(
                         });
                     });
                 }
-                in_flight.push_back(chunk);
+                unwritten += 1;
             }
         });
         drop(done_tx);
