@@ -7,7 +7,7 @@ use std::fs::{self, File, OpenOptions};
 use std::io::{self, IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{channel, sync_channel, Receiver, SyncSender};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 use crash_core::case::Mode;
@@ -557,10 +557,12 @@ impl<'s> Engine<'s> {
         chunk: &Chunk,
         t: usize,
         new_sink: &(dyn Fn() -> S + Sync),
-        scratches: &Mutex<Vec<Scratch>>,
+        scratches: &[Mutex<Option<Scratch>>],
     ) -> (S, Stats) {
         let columns = self.ctx.schema.names.len();
-        let reused = scratches.lock().ok().and_then(|mut p| p.pop());
+        // This thread's own (warm in its caches), or a new one.
+        let slot = rayon::current_thread_index().and_then(|i| scratches.get(i));
+        let reused = slot.and_then(|m| m.lock().ok()?.take());
         let mut s = reused.unwrap_or_else(|| Scratch::new(self.ctx.schema.system, columns));
         let mut sink = new_sink();
         let mut stats = Stats::default();
@@ -578,8 +580,8 @@ impl<'s> Engine<'s> {
                 }
             }
         }
-        if let Ok(mut p) = scratches.lock() {
-            p.push(s);
+        if let Some(mut held) = slot.and_then(|m| m.lock().ok()) {
+            *held = Some(s);
         }
         (sink, stats)
     }
@@ -986,77 +988,63 @@ pub(crate) enum Failure {
 /// idle, waiting for its slowest task.
 const IN_FLIGHT: usize = 2;
 
-/// One task's result: where it belongs (chunk and task, of how many), the
-/// input bytes read up to the end of its chunk, its rows written and counted.
-struct Done<S> {
-    chunk: usize,
-    task: usize,
-    tasks: usize,
-    bytes: u64,
-    sink: S,
-    stats: Stats,
+/// A chunk's rows and its tasks' results so far (and how many are still
+/// to come): the task that finishes last hands them to the writer.
+struct Work<S> {
+    chunk: Chunk,
+    done: Mutex<TaskResults<S>>,
 }
 
-/// Tasks' results, finished in any order, given back a whole chunk at a
-/// time in input order.
-struct InOrder<S> {
-    /// Chunk `first + i` is `chunks[i]`.
-    chunks: VecDeque<Pending<S>>,
-    first: usize,
-}
-
-/// A chunk's tasks' results so far.
-struct Pending<S> {
+/// The results of a chunk's tasks so far, in task order.
+struct TaskResults<S> {
     results: Vec<Option<(S, Stats)>>,
-    /// Tasks still to come.
+    /// Tasks still to finish.
     missing: usize,
-    /// Input bytes read up to the chunk's end.
+}
+
+/// A chunk computed: its place, the input bytes read up to its end, its
+/// tasks' results in order.
+struct Computed<S> {
+    chunk: usize,
     bytes: u64,
+    results: Vec<(S, Stats)>,
+}
+
+/// Chunks computed in any order, given back in input order.
+struct InOrder<S> {
+    /// Chunk `first + i` is `waiting[i]`, once computed.
+    waiting: VecDeque<Option<Computed<S>>>,
+    first: usize,
 }
 
 impl<S> InOrder<S> {
     fn new() -> Self {
         InOrder {
-            chunks: VecDeque::new(),
+            waiting: VecDeque::new(),
             first: 0,
         }
     }
 
-    fn put(&mut self, done: Done<S>) {
-        let i = done.chunk - self.first;
-        while self.chunks.len() <= i {
-            self.chunks.push_back(Pending {
-                results: Vec::new(),
-                missing: 0,
-                bytes: 0,
-            });
+    fn put(&mut self, computed: Computed<S>) {
+        let i = computed.chunk - self.first;
+        while self.waiting.len() <= i {
+            self.waiting.push_back(None);
         }
-        let chunk = &mut self.chunks[i];
-        if chunk.results.is_empty() {
-            chunk.results.resize_with(done.tasks, || None);
-            chunk.missing = done.tasks;
-            chunk.bytes = done.bytes;
-        }
-        chunk.results[done.task] = Some((done.sink, done.stats));
-        chunk.missing -= 1;
+        self.waiting[i] = Some(computed);
     }
 
-    /// The first chunk not yet given, once all its tasks are in: its
-    /// results in order and its input bytes.
-    fn next(&mut self) -> Option<(Vec<(S, Stats)>, u64)> {
-        let first = self.chunks.front()?;
-        if first.results.is_empty() || first.missing > 0 {
-            return None;
-        }
-        let chunk = self.chunks.pop_front()?;
+    /// The first chunk not yet given, once it is computed.
+    fn next(&mut self) -> Option<Computed<S>> {
+        self.waiting.front()?.as_ref()?;
         self.first += 1;
-        Some((chunk.results.into_iter().flatten().collect(), chunk.bytes))
+        self.waiting.pop_front().flatten()
     }
 }
 
 /// Reader thread → tasks on the pool (spawned by this thread, at most
-/// [`IN_FLIGHT`] chunks at a time) → writer thread, which puts the tasks'
-/// results back in input order: a few chunks in memory at most.
+/// [`IN_FLIGHT`] chunks at a time; a chunk's last task to finish hands its
+/// results over) → writer thread, which writes the chunks in input order:
+/// a few chunks in memory at most.
 fn pipeline<S: Sink>(
     engine: &Engine,
     mut source: Source,
@@ -1067,11 +1055,12 @@ fn pipeline<S: Sink>(
     progress: &indicatif::ProgressBar,
 ) -> Result<Stats, Failure> {
     let chunk_rows = options.chunk_rows;
-    let scratches = Mutex::new(Vec::new());
+    let threads = pool.map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+    let scratches: Vec<Mutex<Option<Scratch>>> = (0..threads).map(|_| Mutex::new(None)).collect();
     std::thread::scope(|scope| {
         let (chunk_tx, chunk_rx): (SyncSender<io::Result<Chunk>>, Receiver<_>) = sync_channel(1);
         let (recycle_tx, recycle_rx) = sync_channel::<Rows>(4);
-        let (done_tx, done_rx) = channel::<Done<S>>();
+        let (done_tx, done_rx) = channel::<Computed<S>>();
         let (written_tx, written_rx) = channel::<()>();
         scope.spawn(move || loop {
             let recycled = recycle_rx.try_recv().ok();
@@ -1092,15 +1081,15 @@ fn pipeline<S: Sink>(
             let mut stats = Stats::default();
             let mut order = InOrder::new();
             let write_all = || -> io::Result<()> {
-                for done in done_rx {
-                    order.put(done);
-                    while let Some((results, bytes)) = order.next() {
-                        let mut parts = Vec::with_capacity(results.len());
-                        for (sink, s) in results {
+                for computed in done_rx {
+                    order.put(computed);
+                    while let Some(chunk) = order.next() {
+                        let mut parts = Vec::with_capacity(chunk.results.len());
+                        for (sink, s) in chunk.results {
                             parts.push(sink);
                             stats.merge(s);
                         }
-                        progress.set_position(bytes);
+                        progress.set_position(chunk.bytes);
                         progress.set_message(format!("{} rows", stats.rows));
                         writer.write(parts)?;
                         let _ = written_tx.send(());
@@ -1112,7 +1101,7 @@ fn pipeline<S: Sink>(
             (stats, result)
         });
         let mut failure = None;
-        let (scratches, recycle_tx) = (&scratches, &recycle_tx);
+        let (scratches, recycle_tx) = (&scratches[..], &recycle_tx);
         in_place_scope(pool, |tasks_scope| {
             // Chunks spawned and not yet written.
             let mut unwritten = 0;
@@ -1134,25 +1123,37 @@ fn pipeline<S: Sink>(
                     }
                     unwritten -= 1;
                 }
-                let chunk = Arc::new(chunk);
                 let tasks = chunk.len.div_ceil(TASK_ROWS);
+                let work = Arc::new(Work {
+                    chunk,
+                    done: Mutex::new(TaskResults {
+                        results: (0..tasks).map(|_| None).collect(),
+                        missing: tasks,
+                    }),
+                });
                 for task in 0..tasks {
-                    let (chunk, done_tx) = (Arc::clone(&chunk), done_tx.clone());
+                    let (work, done_tx) = (Arc::clone(&work), done_tx.clone());
                     tasks_scope.spawn(move |_| {
-                        let (sink, stats) = engine.task(&chunk, task, new_sink, scratches);
-                        let bytes = chunk.bytes;
-                        // The chunk's last task gives its storage back to be read into.
-                        if let Some(chunk) = Arc::into_inner(chunk) {
-                            let _ = recycle_tx.try_send(chunk.rows);
+                        let result = engine.task(&work.chunk, task, new_sink, scratches);
+                        let mut done = work.done.lock().unwrap_or_else(PoisonError::into_inner);
+                        done.results[task] = Some(result);
+                        done.missing -= 1;
+                        if done.missing == 0 {
+                            let results = std::mem::take(&mut done.results).into_iter().flatten().collect();
+                            drop(done);
+                            let bytes = work.chunk.bytes;
+                            let _ = done_tx.send(Computed {
+                                chunk: k,
+                                bytes,
+                                results,
+                            });
+                        } else {
+                            drop(done);
                         }
-                        let _ = done_tx.send(Done {
-                            chunk: k,
-                            task,
-                            tasks,
-                            bytes,
-                            sink,
-                            stats,
-                        });
+                        // The chunk's last holder gives its storage back to be read into.
+                        if let Some(work) = Arc::into_inner(work) {
+                            let _ = recycle_tx.try_send(work.chunk.rows);
+                        }
                     });
                 }
                 unwritten += 1;
@@ -1210,45 +1211,37 @@ fn parquet_pipeline(
 
 #[cfg(test)]
 mod tests {
-    use super::{Done, Flusher, InOrder, Stats};
+    use super::{Computed, Flusher, InOrder, Stats};
     use std::io::Write;
 
-    /// Tasks finishing in any order come out a whole chunk at a time, in
-    /// input order, each chunk only once all its tasks are in.
+    /// Chunks computed in any order come out in input order, each once it
+    /// is in, none before the chunks ahead of it.
     #[test]
-    fn results_come_out_in_input_order_whatever_order_they_finish_in() {
+    fn chunks_come_out_in_input_order_whatever_order_they_finish_in() {
         let mut rng = crate::sample::Rng::new(11);
-        for _ in 0..200 {
-            // Chunks of 1 to 5 tasks; a task's sink is its (chunk, task).
-            let tasks: Vec<usize> = (0..1 + rng.pick(6)).map(|_| 1 + rng.pick(5)).collect();
-            let mut all: Vec<(usize, usize)> = (0..tasks.len())
-                .flat_map(|c| (0..tasks[c]).map(move |t| (c, t)))
-                .collect();
-            for i in (1..all.len()).rev() {
-                all.swap(i, rng.pick(i + 1));
+        for _ in 0..500 {
+            let n = 1 + rng.pick(12);
+            let mut finished: Vec<usize> = (0..n).collect();
+            for i in (1..n).rev() {
+                finished.swap(i, rng.pick(i + 1));
             }
             let mut order = InOrder::new();
             let mut out = Vec::new();
-            for (chunk, task) in all {
-                order.put(Done {
+            for (i, &chunk) in finished.iter().enumerate() {
+                order.put(Computed {
                     chunk,
-                    task,
-                    tasks: tasks[chunk],
                     bytes: chunk as u64 * 100,
-                    sink: (chunk, task),
-                    stats: Stats::default(),
+                    results: vec![(chunk, Stats::default())],
                 });
-                while let Some((results, bytes)) = order.next() {
-                    let chunk = results[0].0 .0;
-                    assert_eq!(bytes, chunk as u64 * 100);
-                    assert_eq!(results.len(), tasks[chunk], "the whole chunk at once");
-                    out.extend(results.into_iter().map(|(sink, _)| sink));
+                while let Some(c) = order.next() {
+                    assert_eq!((c.results[0].0, c.bytes), (c.chunk, c.chunk as u64 * 100));
+                    out.push(c.chunk);
                 }
+                // Everything before the first chunk not yet finished is out.
+                let ready = (0..n).find(|c| !finished[..=i].contains(c)).unwrap_or(n);
+                assert_eq!(out, (0..ready).collect::<Vec<_>>());
             }
-            let want: Vec<(usize, usize)> = (0..tasks.len())
-                .flat_map(|c| (0..tasks[c]).map(move |t| (c, t)))
-                .collect();
-            assert_eq!(out, want);
+            assert_eq!(out, (0..n).collect::<Vec<_>>());
         }
     }
 
