@@ -618,9 +618,10 @@ struct Flusher {
 }
 
 impl Flusher {
-    /// Start a flush after this many bytes (32 MiB: a few a run, each
-    /// short; the page cache holds far more).
-    const EVERY: u64 = 32 << 20;
+    /// Start a flush after this many bytes, when none is running: 8 MiB,
+    /// so that little is left for the end (with 32 MiB the final `sync_all`
+    /// took 39–55 ms of a 2 s run on a million rows, with 8 MiB 14–27 ms).
+    const EVERY: u64 = 8 << 20;
 
     /// `written` more bytes of `file`: start a flush of what is written so
     /// far when enough is pending and none is running. An error of an
