@@ -71,3 +71,34 @@ fn the_output_is_the_same_whatever_the_chunks_and_threads() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The thread that spawns a run's tasks waits for them: called from a
+/// thread of rayon's pool (here its only one), the run takes a pool of its
+/// own instead of waiting on itself.
+#[test]
+fn a_run_from_within_a_rayon_pool_does_not_wait_on_itself() {
+    let dir = temp_dir("in-pool");
+    let input = dir.join("in.csv");
+    std::fs::write(&input, rows(600)).unwrap();
+    let out = dir.join("out.csv");
+    let (tx, rx) = std::sync::mpsc::channel();
+    let run = {
+        let (input, out) = (input.clone(), out.clone());
+        std::thread::spawn(move || {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+            let options = BatchOptions {
+                chunk_rows: 100,
+                progress: Progress::Never,
+                ..BatchOptions::default()
+            };
+            let summary = pool.install(|| run_batch(&input, &out, &options)).unwrap();
+            let _ = tx.send(summary.rows);
+        })
+    };
+    let rows = rx
+        .recv_timeout(std::time::Duration::from_secs(120))
+        .expect("the run finishes");
+    assert_eq!(rows, 600);
+    run.join().unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+}
