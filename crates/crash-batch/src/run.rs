@@ -88,8 +88,9 @@ pub struct BatchOptions {
     pub mode: Mode,
     /// CSV delimiter. `None`: detected from the header line (`,` `;` tab).
     pub delimiter: Option<u8>,
-    /// Rows read, computed and written at a time (memory is about this
-    /// many rows, twice over, whatever the file's size).
+    /// Rows read, computed and written at a time (memory is a few times
+    /// this many rows, whatever the file's size: two chunks computed at a
+    /// time, one read ahead).
     pub chunk_rows: usize,
     /// Threads computing. `None`: all cores.
     pub threads: Option<usize>,
