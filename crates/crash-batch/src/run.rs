@@ -1,18 +1,18 @@
 //! The batch run: read in chunks, compute each chunk in parallel, write in
 //! order, into a temporary file renamed over the output only when complete.
 
+use std::collections::VecDeque;
 use std::fmt;
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
-use std::sync::mpsc::{sync_channel, Receiver, SyncSender};
-use std::sync::Mutex;
+use std::sync::mpsc::{channel, sync_channel, Receiver, SyncSender};
+use std::sync::{Arc, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 use crash_core::case::Mode;
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use crash_core::units::UnitSystem;
-use rayon::prelude::*;
 
 use crate::columns::{self, Schema};
 use crate::error::{shorten, Error, ErrorKind, RowError};
@@ -88,8 +88,9 @@ pub struct BatchOptions {
     pub mode: Mode,
     /// CSV delimiter. `None`: detected from the header line (`,` `;` tab).
     pub delimiter: Option<u8>,
-    /// Rows read, computed and written at a time (memory is about this
-    /// many rows, twice over, whatever the file's size).
+    /// Rows read, computed and written at a time (memory is a few times
+    /// this many rows, whatever the file's size: two chunks computed at a
+    /// time, one read ahead).
     pub chunk_rows: usize,
     /// Threads computing. `None`: all cores.
     pub threads: Option<usize>,
@@ -550,36 +551,40 @@ impl<'s> Engine<'s> {
         s.json_fields = fields;
     }
 
-    /// One chunk in parallel, in order: one sink and its counts per task.
-    fn chunk<S: Sink>(&self, chunk: &Chunk, new_sink: &(dyn Fn() -> S + Sync)) -> Vec<(S, Stats)> {
-        let tasks = chunk.len.div_ceil(TASK_ROWS);
-        let units = self.ctx.schema.system;
+    /// Task `t` of a chunk (its rows `t * TASK_ROWS ..`): one sink and its
+    /// counts. The per-thread storage is taken from `scratches` and put back.
+    fn task<S: Sink>(
+        &self,
+        chunk: &Chunk,
+        t: usize,
+        new_sink: &(dyn Fn() -> S + Sync),
+        scratches: &[Mutex<Option<Scratch>>],
+    ) -> (S, Stats) {
         let columns = self.ctx.schema.names.len();
-        (0..tasks)
-            .into_par_iter()
-            .map_init(
-                || Scratch::new(units, columns),
-                |s, t| {
-                    let mut sink = new_sink();
-                    let mut stats = Stats::default();
-                    let range = t * TASK_ROWS..((t + 1) * TASK_ROWS).min(chunk.len);
-                    match &chunk.rows {
-                        Rows::Csv(records) => {
-                            let mut fields = Vec::with_capacity(columns + 1);
-                            for r in &records.records[range] {
-                                self.csv_row(&records.data, r, &mut fields, s, &mut sink, &mut stats);
-                            }
-                        }
-                        Rows::Json(lines) => {
-                            for (line, text) in &lines[range] {
-                                self.json_row(*line, text, s, &mut sink, &mut stats);
-                            }
-                        }
-                    }
-                    (sink, stats)
-                },
-            )
-            .collect()
+        // This thread's own (warm in its caches), or a new one.
+        let slot = rayon::current_thread_index().and_then(|i| scratches.get(i));
+        let reused = slot.and_then(|m| m.lock().ok()?.take());
+        let mut s = reused.unwrap_or_else(|| Scratch::new(self.ctx.schema.system, columns));
+        let mut sink = new_sink();
+        let mut stats = Stats::default();
+        let range = t * TASK_ROWS..((t + 1) * TASK_ROWS).min(chunk.len);
+        match &chunk.rows {
+            Rows::Csv(records) => {
+                let mut fields = Vec::with_capacity(columns + 1);
+                for r in &records.records[range] {
+                    self.csv_row(&records.data, r, &mut fields, &mut s, &mut sink, &mut stats);
+                }
+            }
+            Rows::Json(lines) => {
+                for (line, text) in &lines[range] {
+                    self.json_row(*line, text, &mut s, &mut sink, &mut stats);
+                }
+            }
+        }
+        if let Some(mut held) = slot.and_then(|m| m.lock().ok()) {
+            *held = Some(s);
+        }
+        (sink, stats)
     }
 }
 
@@ -614,9 +619,10 @@ struct Flusher {
 }
 
 impl Flusher {
-    /// Start a flush after this many bytes (32 MiB: a few a run, each
-    /// short; the page cache holds far more).
-    const EVERY: u64 = 32 << 20;
+    /// Start a flush after this many bytes, when none is running: 8 MiB,
+    /// so that little is left for the end (with 32 MiB the final `sync_all`
+    /// took 39–55 ms of a 2 s run on a million rows, with 8 MiB 14–27 ms).
+    const EVERY: u64 = 8 << 20;
 
     /// `written` more bytes of `file`: start a flush of what is written so
     /// far when enough is pending and none is running. An error of an
@@ -661,11 +667,11 @@ impl Writer<CsvSink> for CsvWriter<'_> {
     }
     fn finish(mut self: Box<Self>) -> io::Result<()> {
         self.out.flush()?;
+        // The rest synced while the flush in flight goes on (both wait for
+        // the same writeback: the longer of the two, not their sum).
+        let synced = self.file.as_ref().map_or(Ok(()), File::sync_all);
         self.flusher.wait()?;
-        if let Some(f) = &self.file {
-            f.sync_all()?;
-        }
-        Ok(())
+        synced
     }
 }
 
@@ -875,7 +881,13 @@ pub fn run_batch(input: impl AsRef<Path>, output: impl AsRef<Path>, options: &Ba
         .chain(results.iter().map(|c| c.name.as_str()))
         .collect();
 
-    let (pool, threads) = thread_pool(options.threads)?;
+    // This thread spawns the rows' tasks and waits for them, so it must not
+    // be one of their pool's threads: called from within a rayon pool, the
+    // batch has a pool of its own.
+    let threads = options
+        .threads
+        .or_else(|| rayon::current_thread_index().map(|_| rayon::current_num_threads()));
+    let (pool, threads) = thread_pool(threads)?;
     let progress = progress_bar(options.progress, total_bytes);
 
     // A device or a pipe (`-o /dev/null`, a FIFO) is written as it is: a
@@ -972,8 +984,69 @@ pub(crate) enum Failure {
     Injected(usize),
 }
 
-/// Reader thread → compute (this thread, on the pool) → writer thread,
-/// through bounded channels: at most a few chunks in memory.
+/// Chunks computed or waiting to be written at a time. Two, so that the
+/// next chunk's tasks keep every thread busy while the last tasks of a
+/// chunk finish: with one chunk at a time, each chunk ended with threads
+/// idle, waiting for its slowest task.
+const IN_FLIGHT: usize = 2;
+
+/// A chunk's rows and its tasks' results so far (and how many are still
+/// to come): the task that finishes last hands them to the writer.
+struct Work<S> {
+    chunk: Chunk,
+    done: Mutex<TaskResults<S>>,
+}
+
+/// The results of a chunk's tasks so far, in task order.
+struct TaskResults<S> {
+    results: Vec<Option<(S, Stats)>>,
+    /// Tasks still to finish.
+    missing: usize,
+}
+
+/// A chunk computed: its place, the input bytes read up to its end, its
+/// tasks' results in order.
+struct Computed<S> {
+    chunk: usize,
+    bytes: u64,
+    results: Vec<(S, Stats)>,
+}
+
+/// Chunks computed in any order, given back in input order.
+struct InOrder<S> {
+    /// Chunk `first + i` is `waiting[i]`, once computed.
+    waiting: VecDeque<Option<Computed<S>>>,
+    first: usize,
+}
+
+impl<S> InOrder<S> {
+    fn new() -> Self {
+        InOrder {
+            waiting: VecDeque::new(),
+            first: 0,
+        }
+    }
+
+    fn put(&mut self, computed: Computed<S>) {
+        let i = computed.chunk - self.first;
+        while self.waiting.len() <= i {
+            self.waiting.push_back(None);
+        }
+        self.waiting[i] = Some(computed);
+    }
+
+    /// The first chunk not yet given, once it is computed.
+    fn next(&mut self) -> Option<Computed<S>> {
+        self.waiting.front()?.as_ref()?;
+        self.first += 1;
+        self.waiting.pop_front().flatten()
+    }
+}
+
+/// Reader thread → tasks on the pool (spawned by this thread, at most
+/// [`IN_FLIGHT`] chunks at a time; a chunk's last task to finish hands its
+/// results over) → writer thread, which writes the chunks in input order:
+/// a few chunks in memory at most.
 fn pipeline<S: Sink>(
     engine: &Engine,
     mut source: Source,
@@ -984,10 +1057,13 @@ fn pipeline<S: Sink>(
     progress: &indicatif::ProgressBar,
 ) -> Result<Stats, Failure> {
     let chunk_rows = options.chunk_rows;
+    let threads = pool.map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+    let scratches: Vec<Mutex<Option<Scratch>>> = (0..threads).map(|_| Mutex::new(None)).collect();
     std::thread::scope(|scope| {
         let (chunk_tx, chunk_rx): (SyncSender<io::Result<Chunk>>, Receiver<_>) = sync_channel(1);
         let (recycle_tx, recycle_rx) = sync_channel::<Rows>(4);
-        let (parts_tx, parts_rx) = sync_channel::<Vec<S>>(1);
+        let (done_tx, done_rx) = channel::<Computed<S>>();
+        let (written_tx, written_rx) = channel::<()>();
         scope.spawn(move || loop {
             let recycled = recycle_rx.try_recv().ok();
             match source.next_chunk(chunk_rows, recycled) {
@@ -1003,53 +1079,108 @@ fn pipeline<S: Sink>(
                 }
             }
         });
-        let write = scope.spawn(move || -> io::Result<()> {
-            for parts in parts_rx {
-                writer.write(parts)?;
-            }
-            writer.finish()
+        let write = scope.spawn(move || -> (Stats, io::Result<()>) {
+            let mut stats = Stats::default();
+            let mut order = InOrder::new();
+            let write_all = || -> io::Result<()> {
+                for computed in done_rx {
+                    order.put(computed);
+                    while let Some(chunk) = order.next() {
+                        let mut parts = Vec::with_capacity(chunk.results.len());
+                        for (sink, s) in chunk.results {
+                            parts.push(sink);
+                            stats.merge(s);
+                        }
+                        progress.set_position(chunk.bytes);
+                        progress.set_message(format!("{} rows", stats.rows));
+                        writer.write(parts)?;
+                        let _ = written_tx.send(());
+                    }
+                }
+                writer.finish()
+            };
+            let result = write_all();
+            (stats, result)
         });
-        let mut stats = Stats::default();
         let mut failure = None;
-        for (chunks, chunk) in chunk_rx.iter().enumerate() {
-            let chunk = match chunk {
-                Ok(c) => c,
-                Err(e) => {
-                    failure = Some(Failure::Read(e));
+        let (scratches, recycle_tx) = (&scratches[..], &recycle_tx);
+        in_place_scope(pool, |tasks_scope| {
+            // Chunks spawned and not yet written.
+            let mut unwritten = 0;
+            for (k, chunk) in chunk_rx.iter().enumerate() {
+                let chunk = match chunk {
+                    Ok(c) => c,
+                    Err(e) => {
+                        failure = Some(Failure::Read(e));
+                        break;
+                    }
+                };
+                if options.fail_after_chunks == Some(k) {
+                    failure = Some(Failure::Injected(k));
                     break;
                 }
-            };
-            if options.fail_after_chunks == Some(chunks) {
-                failure = Some(Failure::Injected(chunks));
-                break;
+                if unwritten == IN_FLIGHT {
+                    if written_rx.recv().is_err() {
+                        break; // the writer failed: its error is below
+                    }
+                    unwritten -= 1;
+                }
+                let tasks = chunk.len.div_ceil(TASK_ROWS);
+                let work = Arc::new(Work {
+                    chunk,
+                    done: Mutex::new(TaskResults {
+                        results: (0..tasks).map(|_| None).collect(),
+                        missing: tasks,
+                    }),
+                });
+                for task in 0..tasks {
+                    let (work, done_tx) = (Arc::clone(&work), done_tx.clone());
+                    tasks_scope.spawn(move |_| {
+                        let result = engine.task(&work.chunk, task, new_sink, scratches);
+                        let mut done = work.done.lock().unwrap_or_else(PoisonError::into_inner);
+                        done.results[task] = Some(result);
+                        done.missing -= 1;
+                        if done.missing == 0 {
+                            let results = std::mem::take(&mut done.results).into_iter().flatten().collect();
+                            drop(done);
+                            let bytes = work.chunk.bytes;
+                            let _ = done_tx.send(Computed {
+                                chunk: k,
+                                bytes,
+                                results,
+                            });
+                        } else {
+                            drop(done);
+                        }
+                        // The chunk's last holder gives its storage back to be read into.
+                        if let Some(work) = Arc::into_inner(work) {
+                            let _ = recycle_tx.try_send(work.chunk.rows);
+                        }
+                    });
+                }
+                unwritten += 1;
             }
-            let done = match pool {
-                Some(p) => p.install(|| engine.chunk(&chunk, new_sink)),
-                None => engine.chunk(&chunk, new_sink),
-            };
-            let mut parts = Vec::with_capacity(done.len());
-            for (sink, s) in done {
-                parts.push(sink);
-                stats.merge(s);
-            }
-            progress.set_position(chunk.bytes);
-            progress.set_message(format!("{} rows", stats.rows));
-            let _ = recycle_tx.try_send(chunk.rows);
-            if parts_tx.send(parts).is_err() {
-                break; // the writer failed: its error is below
-            }
-        }
-        drop(parts_tx);
+        });
+        drop(done_tx);
         drop(chunk_rx);
-        let written = write
+        let (stats, written) = write
             .join()
-            .unwrap_or_else(|_| Err(io::Error::other("the writer thread panicked")));
+            .unwrap_or_else(|_| (Stats::default(), Err(io::Error::other("the writer thread panicked"))));
         if let Some(f) = failure {
             return Err(f);
         }
         written.map_err(Failure::Write)?;
         Ok(stats)
     })
+}
+
+/// `op` on this thread, with a scope whose spawned tasks run on `pool`
+/// (`None`: rayon's global pool); returns once they all have.
+fn in_place_scope<'scope, R>(pool: Option<&rayon::ThreadPool>, op: impl FnOnce(&rayon::Scope<'scope>) -> R) -> R {
+    match pool {
+        Some(p) => p.in_place_scope(op),
+        None => rayon::in_place_scope(op),
+    }
 }
 
 /// The run into a Parquet file (an error in a build without the feature).
@@ -1082,8 +1213,39 @@ fn parquet_pipeline(
 
 #[cfg(test)]
 mod tests {
-    use super::Flusher;
+    use super::{Computed, Flusher, InOrder, Stats};
     use std::io::Write;
+
+    /// Chunks computed in any order come out in input order, each once it
+    /// is in, none before the chunks ahead of it.
+    #[test]
+    fn chunks_come_out_in_input_order_whatever_order_they_finish_in() {
+        let mut rng = crate::sample::Rng::new(11);
+        for _ in 0..500 {
+            let n = 1 + rng.pick(12);
+            let mut finished: Vec<usize> = (0..n).collect();
+            for i in (1..n).rev() {
+                finished.swap(i, rng.pick(i + 1));
+            }
+            let mut order = InOrder::new();
+            let mut out = Vec::new();
+            for (i, &chunk) in finished.iter().enumerate() {
+                order.put(Computed {
+                    chunk,
+                    bytes: chunk as u64 * 100,
+                    results: vec![(chunk, Stats::default())],
+                });
+                while let Some(c) = order.next() {
+                    assert_eq!((c.results[0].0, c.bytes), (c.chunk, c.chunk as u64 * 100));
+                    out.push(c.chunk);
+                }
+                // Everything before the first chunk not yet finished is out.
+                let ready = (0..n).find(|c| !finished[..=i].contains(c)).unwrap_or(n);
+                assert_eq!(out, (0..ready).collect::<Vec<_>>());
+            }
+            assert_eq!(out, (0..n).collect::<Vec<_>>());
+        }
+    }
 
     /// A flush starts once `EVERY` bytes are pending, not before, and
     /// waiting for it gives its result.
