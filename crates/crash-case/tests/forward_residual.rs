@@ -50,7 +50,7 @@ fn a_straight_locked_slide_comes_to_rest_where_surveyed() {
 fn the_end_of_rotation_residual_where_surveyed() {
     // The example as it is: its residuals are the simulated poses' distance
     // and heading from the surveyed end of rotation (21.6, -24.9) ft, 61°,
-    // and rest (24.0, -28.1) ft, 61°; docs/simulation.md gives 3.84 ft and
+    // and rest (24.0, -28.1) ft, 61°; docs/simulation.md gives 3.85 ft and
     // 7.23 ft, +23.9° both.
     let (r, _) = sedan(&[]);
     let ft = crash_core::units::FOOT;
@@ -58,6 +58,6 @@ fn the_end_of_rotation_residual_where_surveyed() {
     assert!((distance - pose.at.distance(Point::new(21.6 * ft, -24.9 * ft))).abs() < 1e-12);
     assert!((heading - (pose.heading - 61f64.to_radians())).abs() < 1e-12);
     assert!((r.rest_distance - r.rest.at.distance(Point::new(24.0 * ft, -28.1 * ft))).abs() < 1e-12);
-    assert!((distance / ft - 3.84).abs() < 0.005 && (r.rest_distance / ft - 7.23).abs() < 0.005);
+    assert!((distance / ft - 3.85).abs() < 0.005 && (r.rest_distance / ft - 7.23).abs() < 0.005);
     assert!((r.rest_heading.to_degrees() - 23.9).abs() < 0.05);
 }

@@ -50,7 +50,7 @@
 //! - **Integrator**: Dormand–Prince 5(4) (the fifth-order result kept,
 //!   first-same-as-last: six evaluations a step) with error control: each
 //!   step's error estimate in X, Y and k ψ (m), and in u, v and k r times
-//!   T_v (m), is at most [`Options::tolerance`] (3e-6 m); T_v, half the
+//!   T_v (m), is at most [`Options::tolerance`] (3e-7 m); T_v, half the
 //!   stopping time at the endwise drag and at least 1 s, weighs a velocity
 //!   error by how long it keeps moving the vehicle (minutes for a free
 //!   roll). The next step is 0.9 (1/err)^(1/5) times the last (between 0.2
@@ -292,8 +292,10 @@ pub struct Options {
     pub step: f64,
     /// The local error allowed in one step (m): each step's error
     /// estimate, in X, Y, k ψ and one second's worth of u, v, k r, is at
-    /// most this. Default 1e-5 m (the run-out's error is then below 1 mm
-    /// and 0.01°, docs/simulation.md).
+    /// most this. Default 3e-7 m: the rest pose is then within 1 cm and
+    /// 0.01° of a fixed 1 ms RK4 over the property test's ranges (the
+    /// largest of 100 000 random run-outs: 0.0028°, docs/simulation.md);
+    /// at 3e-6 one run-out in about 10 000 missed the 0.01°.
     pub tolerance: f64,
     /// ε, the creep speed at which Coulomb friction is regularised (m/s).
     /// Default 0.1 m/s.
@@ -316,7 +318,7 @@ impl Default for Options {
     fn default() -> Options {
         Options {
             step: 0.25,
-            tolerance: 3e-6,
+            tolerance: 3e-7,
             creep_speed: 0.1,
             slip_angle: 0.1,
             stop_speed: 0.005,
