@@ -234,35 +234,21 @@ proptest! {
 }
 
 /// The forward property's sweep at scale, for the figure docs/simulation.md
-/// states: N random run-outs (default 100 000, about four minutes) over the
-/// property's ranges, from a fixed seed, against the plain reference; prints
-/// the largest heading and position errors at the default tolerance.
+/// states: N run-outs (default 100 000, about five minutes) drawn from the
+/// property's own strategy by proptest's deterministic runner (a fixed
+/// seed), against the plain reference; prints the largest heading and
+/// position errors at the default tolerance.
 /// `N=100000 cargo test -p crash-core --test simulate_properties -- --ignored --nocapture`
 #[test]
 #[ignore = "a sweep for the documented figure, minutes long"]
 fn forward_error_over_many_run_outs() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
     let n: usize = std::env::var("N").ok().and_then(|v| v.parse().ok()).unwrap_or(100_000);
-    // A plain 64-bit LCG (Knuth's MMIX constants): reproducible anywhere.
-    let mut state: u64 = 12345;
-    let mut u = || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((state >> 11) as f64) / ((1u64 << 53) as f64)
-    };
+    let (strategy, mut runner) = (run_out_strategy(), TestRunner::deterministic());
     let (mut worst_moved, mut worst_turned) = (0.0f64, 0.0f64);
     for _ in 0..n {
-        let m = 800.0 + 2200.0 * u();
-        let (a, b, k, t) = (0.9 + 0.7 * u(), 1.1 + 0.8 * u(), 0.9 + 0.7 * u(), 1.3 + 0.45 * u());
-        let body = Body {
-            mass: m,
-            yaw_inertia: m * k * k,
-            front_axle: a,
-            rear_axle: b,
-            track: t,
-        };
-        let (speed, slip, yaw) = (1.0 + 24.0 * u(), -PI + 2.0 * PI * u(), -8.0 + 16.0 * u());
-        let (theta, mu) = (u(), 0.3 + 0.7 * u());
+        let (body, speed, slip, yaw, theta, mu) = strategy.new_tree(&mut runner).expect("a run-out").current();
         let tyres = Tyres::from_case(theta, mu);
         let start = State::at_separation(origin(0.0), speed, slip, yaw);
         let end = simulate_end(&body, &tyres, &Ground::level(mu), start, &Options::default()).unwrap();
