@@ -7,7 +7,9 @@
 //! revised spin solution alone: two samples' four run-outs by four scalar
 //! solves, by one call in four SIMD lanes (`spin::solve_revised_x4`), and
 //! by two calls in two lanes, each vehicle's pair together
-//! (`spin::solve_revised_x2`, as `fast::runouts_x2`).
+//! (`spin::solve_revised_x2`, as `fast::runouts_x2`), and four samples'
+//! eight run-outs by two calls in four lanes, each vehicle's four together
+//! (as `fast::runouts_x4`, which `crash mc` uses).
 //!
 //! ```text
 //! cargo bench -p crash-mc --bench throughput
@@ -219,6 +221,24 @@ fn spin_vehicle_pairs_lanes(bencher: divan::Bencher) {
         (
             crash_core::spin::solve_revised_x2([lane(0), lane(2)]),
             crash_core::spin::solve_revised_x2([lane(1), lane(3)]),
+        )
+    });
+}
+
+/// Four samples' eight run-outs by two calls in four lanes, each vehicle
+/// of the four samples together (`fast::runouts_x4`'s grouping, as
+/// `crash mc` draws them; per run-out).
+#[divan::bench(sample_size = 2000)]
+fn spin_vehicle_quads_lanes(bencher: divan::Bencher) {
+    let runs = sampled_runouts(512);
+    let mut i = 0;
+    bencher.counter(ItemsCount::new(8u64)).bench_local(|| {
+        let eight = divan::black_box(&runs[i..i + 8]);
+        i = (i + 8) % runs.len();
+        let lane = |l: usize| revised(&eight[l]);
+        (
+            crash_core::spin::solve_revised_x4([lane(0), lane(2), lane(4), lane(6)]),
+            crash_core::spin::solve_revised_x4([lane(1), lane(3), lane(5), lane(7)]),
         )
     });
 }

@@ -14,8 +14,8 @@
 //! range and moment shift before the run; it is not counted in the
 //! statistics.
 //!
-//! Memory: one case per worker thread, cloned once (and a second copy per
-//! chunk, for the samples drawn two at a time); the total's and one
+//! Memory: one case per worker thread, cloned once (and three more copies
+//! per chunk, for the samples drawn four at a time); the total's and one
 //! batch's statistics ([`crate::stats::BINS`] counts per output each):
 //! the same for 10⁸ samples as for 10⁶.
 
@@ -26,7 +26,7 @@ use crate::stats::{Block, Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
-use crash_core::reconstruct::fast::{runouts_x2, Kernel, Skip};
+use crash_core::reconstruct::fast::{runouts_x4, Kernel, Skip};
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use crash_core::spin::Runout;
 use rand_core::SeedableRng;
@@ -189,13 +189,16 @@ impl Plan {
     /// [`Plan::run_chunk`] with the chunk's generator given (`chunk_rng`'s,
     /// or the previous chunk's jumped once: the same state) and its length.
     ///
-    /// With the kernel, two samples at a time: both drawn in the order of
-    /// one at a time (the first's inputs and model errors, then the
-    /// second's, into a second copy of the case), their four run-outs
-    /// solved in one call in SIMD lanes (`fast::runouts_x2`, each the
-    /// scalar solve's bits), then each sample reconstructed and recorded
-    /// in turn as alone. An odd last sample, a case without the kernel or
-    /// with a vehicle without a run-out, go one at a time.
+    /// With the kernel, four samples at a time: drawn in the order of one
+    /// at a time (the first's inputs and model errors, then the second's,
+    /// and so on, each into its own copy of the case), each vehicle's four
+    /// run-outs solved in one call in SIMD lanes (`fast::runouts_x4`, each
+    /// the scalar solve's bits), then each sample reconstructed and
+    /// recorded in turn as alone. The rounds of a run-out are a chain of
+    /// dependent divisions and a square root; four chains in flight keep
+    /// the divider busy where two left it waiting. The last samples of a
+    /// chunk that do not fill a group of four, a case without the kernel
+    /// or with a vehicle without a run-out, go one at a time.
     pub fn run_chunk_with(&self, mut rng: Xoshiro256PlusPlus, len: u64, case: &mut Case, stats: &mut Stats) {
         // No sample's pairs are judged: its warnings are read only as codes
         // of samples with no value, and the check's message would cost more
@@ -204,10 +207,10 @@ impl Plan {
         let mut rec = Reconstruction::blank(case.mode);
         let mut block = Block::for_outputs(&self.outputs);
         let errors = self.model_errors.as_ref();
-        let pairs = if self.kernel.is_some() { len / 2 } else { 0 };
-        let mut second = (pairs > 0).then(|| case.clone());
+        let quads = if self.kernel.is_some() { len / 4 } else { 0 };
+        let mut others = (quads > 0).then(|| [case.clone(), case.clone(), case.clone()]);
         // Each sample's model-error draws, drawn in place when sampled.
-        let (mut draws, mut other_draws) = (Draws::default(), Draws::default());
+        let mut draws = [Draws::default(), Draws::default(), Draws::default(), Draws::default()];
         let sampled = errors.is_some();
         // One sample's inputs into `case`, then its model-error draws.
         let draw = |rng: &mut Xoshiro256PlusPlus, case: &mut Case, draws: &mut Draws| {
@@ -216,19 +219,31 @@ impl Plan {
                 ModelErrors::draw_into(rng, draws);
             }
         };
-        if let Some(other) = second.as_mut() {
-            for _ in 0..pairs {
-                draw(&mut rng, case, &mut draws);
-                draw(&mut rng, other, &mut other_draws);
-                let runouts = runouts_x2([case, other]);
-                let (z, other_z) = (sampled.then_some(&draws), sampled.then_some(&other_draws));
-                self.record(case, runouts.map(|r| r[0]), z, &mut rec, &mut block, stats);
-                self.record(other, runouts.map(|r| r[1]), other_z, &mut rec, &mut block, stats);
+        if let Some([b, c, d]) = others.as_mut() {
+            for _ in 0..quads {
+                let [da, db, dc, dd] = &mut draws;
+                draw(&mut rng, case, da);
+                draw(&mut rng, b, db);
+                draw(&mut rng, c, dc);
+                draw(&mut rng, d, dd);
+                let runouts = runouts_x4([case, b, c, d]);
+                for (k, s) in [&*case, &*b, &*c, &*d].into_iter().enumerate() {
+                    self.record(
+                        s,
+                        runouts.map(|r| r[k]),
+                        sampled.then_some(&draws[k]),
+                        &mut rec,
+                        &mut block,
+                        stats,
+                    );
+                }
             }
         }
+        let pairs = 2 * quads;
+        let draws = &mut draws[0];
         for _ in 2 * pairs..len {
-            draw(&mut rng, case, &mut draws);
-            self.record(case, None, sampled.then_some(&draws), &mut rec, &mut block, stats);
+            draw(&mut rng, case, draws);
+            self.record(case, None, sampled.then_some(&*draws), &mut rec, &mut block, stats);
         }
         stats.push_block(&self.layout, &mut block);
     }

@@ -472,6 +472,31 @@ pub fn runouts_x2(cases: [&Case; 2]) -> Option<[[Option<spin::Runout>; 2]; 2]> {
     Some([[a0.ok(), a1.ok()], [b0.ok(), b1.ok()]])
 }
 
+/// [`runouts_x2`] for four samples: each vehicle's four run-outs in one
+/// call of [`spin::solve_revised_x4`] (each the scalar solve's bits).
+pub fn runouts_x4(cases: [&Case; 4]) -> Option<[[Option<spin::Runout>; 2]; 4]> {
+    fn lane(case: &Case, i: usize) -> Option<spin::RevisedRunout<'_>> {
+        let v = &case.vehicles[i];
+        let t = v.trajectory.as_ref().filter(|_| case.mode == Mode::Revised)?;
+        Some(spin::RevisedRunout {
+            trajectory: t,
+            yaw_radius: v.body.yaw_radius,
+            lever: spin::lever_arm(case.options.lever_arm, v.body.front_axle, v.body.rear_axle),
+            rho_cap: case.options.rho_cap,
+        })
+    }
+    let [a, b, c, d] = cases;
+    // Each vehicle in the four samples together (as in `runouts_x2`).
+    let [a0, b0, c0, d0] = spin::solve_revised_x4([lane(a, 0)?, lane(b, 0)?, lane(c, 0)?, lane(d, 0)?]);
+    let [a1, b1, c1, d1] = spin::solve_revised_x4([lane(a, 1)?, lane(b, 1)?, lane(c, 1)?, lane(d, 1)?]);
+    Some([
+        [a0.ok(), a1.ok()],
+        [b0.ok(), b1.ok()],
+        [c0.ok(), c1.ok()],
+        [d0.ok(), d1.ok()],
+    ])
+}
+
 /// Both separation states (`separation.rs`) from the run-outs' solutions
 /// (`runout(i)`, asked in vehicle order as needed): `false` when a
 /// vehicle has no separation speed (neither given nor from its run-out).
