@@ -6,7 +6,7 @@ use crash_core::case::Mode;
 #[derive(Parser)]
 #[command(
     name = "crash",
-    version,
+    version = crate::build::VERSION,
     about = "Reconstruct two-vehicle collisions (CRASH, as revised by Fonda)"
 )]
 pub(crate) struct Cli {

@@ -6,6 +6,7 @@
 //! else).
 #![forbid(unsafe_code)]
 
+mod build;
 mod cli;
 mod commands;
 
@@ -113,7 +114,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse(); // exits 2 on a bad command line, 0 for --help
+    build::hand_over(); // the x86-64-v3 build, when it is there and the processor has AVX2
+    let cli = Cli::parse_from(build::args()); // exits 2 on a bad command line, 0 for --help
     match cli.color {
         ColorWhen::Auto => {}
         ColorWhen::Always => anstream::ColorChoice::Always.write_global(),

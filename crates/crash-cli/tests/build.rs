@@ -1,0 +1,103 @@
+//! The hand-over to the x86-64-v3 build (crates/crash-cli/src/build.rs):
+//! the portable binary, copied into a folder with a stand-in for
+//! `crash-x86-64-v3` beside it (a shell script that prints what it was
+//! given), hands its command line over when the processor has AVX2 and
+//! FMA, keeps running with `CRASH_BUILD=portable`, and runs alone when
+//! nothing lies beside it. The real x86-64-v3 build's outputs are compared
+//! with the portable build's in CI (`scripts/compare-builds.py`).
+#![cfg(unix)]
+
+use std::os::unix::fs::PermissionsExt;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The portable binary copied into a fresh folder, optionally with the
+/// stand-in beside it.
+fn folder(with_other: bool) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let crash = dir.path().join("crash");
+    std::fs::copy(assert_cmd::cargo::cargo_bin("crash"), &crash).expect("the binary copies");
+    if with_other {
+        let other = dir.path().join("crash-x86-64-v3");
+        std::fs::write(
+            &other,
+            "#!/bin/sh\necho \"stand-in for the x86-64-v3 build: argv0=$0 from=$CRASH_HANDED_OVER_FROM args=$*\"\nexit 7\n",
+        )
+        .expect("the stand-in writes");
+        std::fs::set_permissions(&other, std::fs::Permissions::from_mode(0o755)).expect("executable");
+    }
+    (dir, crash)
+}
+
+fn run(crash: &Path, portable: bool, args: &[&str]) -> std::process::Output {
+    let mut command = Command::new(crash);
+    command.args(args).env_remove("CRASH_HANDED_OVER_FROM");
+    if portable {
+        command.env("CRASH_BUILD", "portable");
+    } else {
+        command.env_remove("CRASH_BUILD");
+    }
+    command.output().expect("the binary runs")
+}
+
+fn has_avx2_and_fma() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// Whether the binary under test is the portable build (a test run built
+/// with `-C target-cpu=x86-64-v3` is the other one, which never hands over).
+fn portable_under_test() -> bool {
+    let (_dir, crash) = folder(false);
+    String::from_utf8_lossy(&run(&crash, true, &["--version"]).stdout).contains("(portable build)")
+}
+
+#[test]
+fn the_portable_build_hands_over_when_the_processor_has_avx2() {
+    let (_dir, crash) = folder(true);
+    let out = run(&crash, false, &["--version", "extra"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    if has_avx2_and_fma() && portable_under_test() {
+        // The other build got the arguments, argv[0] and the exit status.
+        assert_eq!(out.status.code(), Some(7), "{stdout}");
+        assert!(stdout.starts_with("stand-in for the x86-64-v3 build"), "{stdout}");
+        assert!(stdout.contains("args=--version extra"), "{stdout}");
+        // The command the user typed, for the other build's usage lines.
+        assert!(stdout.contains(&format!("from={}", crash.display())), "{stdout}");
+    } else {
+        // Without AVX2 this build runs (and rejects the extra word).
+        assert_eq!(out.status.code(), Some(2), "{stdout}");
+    }
+}
+
+#[test]
+fn crash_build_portable_keeps_the_portable_build() {
+    let (_dir, crash) = folder(true);
+    let out = run(&crash, true, &["--version"]);
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let build = if portable_under_test() { "portable" } else { "x86-64-v3" };
+    assert_eq!(
+        stdout.trim(),
+        format!("crash {} ({build} build)", env!("CARGO_PKG_VERSION"))
+    );
+}
+
+#[test]
+fn alone_the_portable_build_runs() {
+    let (_dir, crash) = folder(false);
+    let out = run(&crash, false, &["--version"]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains(" build)"));
+    // A bad command line names the command the user ran.
+    let out = run(&crash, false, &["no-such-command"]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("Usage: crash "), "{stderr}");
+}
