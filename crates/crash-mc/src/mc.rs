@@ -271,7 +271,7 @@ impl Plan {
             reconstruct_codes_into(case, rec);
         }
         if let (Some(m), Some(z)) = (errors, draws) {
-            m.apply_with_trig(z, rec, fast.map(|e| e.damage_direction_trig));
+            m.apply_with_trig(z, rec, fast.as_ref().map(|e| &e.damage_direction_trig));
         }
         if !block.gather(&self.outputs, rec) {
             if fast.is_some() {
@@ -340,7 +340,11 @@ fn sample(
         reconstruct_codes_into(case, rec);
     }
     if let Some(m) = model_errors {
-        m.apply_with_trig(&ModelErrors::draw(rng), rec, fast.map(|e| e.damage_direction_trig));
+        m.apply_with_trig(
+            &ModelErrors::draw(rng),
+            rec,
+            fast.as_ref().map(|e| &e.damage_direction_trig),
+        );
     }
 }
 

@@ -166,7 +166,10 @@ impl ModelErrors {
     /// [`ModelErrors::apply`], given (sin, cos) of each vehicle's damage ξ_Δ
     /// before the move when the caller has them (the fast path computed
     /// them for 5.1: `crash_core::reconstruct::fast::Extras`); the same
-    /// values, so the same bits.
+    /// values, so the same bits. By reference: the kernel has just stored
+    /// them one `f64` at a time, and a copy of the array by value loaded
+    /// 16 bytes across two of those stores, which waits for both to reach
+    /// the cache instead of being forwarded (≈ 1 % of a sample's time).
     ///
     /// One body for each value of `plain` (a constant in it, not a test a
     /// move), the two vehicles written out rather than looped over (the
@@ -176,7 +179,7 @@ impl ModelErrors {
         &self,
         draws: &Draws,
         rec: &mut Reconstruction,
-        damage_direction_trig: Option<[(f64, f64); 2]>,
+        damage_direction_trig: Option<&[(f64, f64); 2]>,
     ) {
         if self.plain {
             self.apply_in::<true>(draws, rec, damage_direction_trig);
@@ -190,7 +193,7 @@ impl ModelErrors {
         &self,
         draws: &Draws,
         rec: &mut Reconstruction,
-        damage_direction_trig: Option<[(f64, f64); 2]>,
+        damage_direction_trig: Option<&[(f64, f64); 2]>,
     ) {
         use PairKind::*;
         let Reconstruction {
@@ -704,8 +707,8 @@ mod tests {
             let trig = (uniform(0.0, 1.0) < 0.5)
                 .then(|| [0, 1].map(|i| crash_core::angle::sin_cos(rec.damage.vehicles[i].delta_v_direction.unwrap())));
             let (mut a, mut b) = (rec.clone(), rec.clone());
-            all.apply_with_trig(&draws, &mut a, trig);
-            some.apply_with_trig(&draws, &mut b, trig);
+            all.apply_with_trig(&draws, &mut a, trig.as_ref());
+            some.apply_with_trig(&draws, &mut b, trig.as_ref());
             for i in 0..2 {
                 assert_ne!(
                     a.damage.vehicles[i].crosswise_residual,
