@@ -23,7 +23,7 @@ use crash_core::reconstruct::Reconstruction;
 use crash_core::warning::Warning;
 use serde::Serialize;
 use wide::bytemuck::cast;
-use wide::{f64x4, i64x4};
+use wide::{f64x2, i64x2};
 
 /// Bins of each output's histogram.
 pub const BINS: usize = 512;
@@ -92,14 +92,17 @@ const ROW: usize = BINS + 2;
 
 /// A slot index masked by this (k & SLOT_MASK = k, as every slot is
 /// below ROW ≤ 1024) is one the compiler knows to be below 1024, so that
-/// a group's histogram rows, [`SPAN`] counts from its first, need no
+/// a pair's histogram rows, [`SPAN`] counts from its first, need no
 /// bounds check a count.
 const SLOT_MASK: usize = 1023;
 
-/// The counts [`add_lanes`] may index from a group's first row: its
-/// [`LANES`] rows and, past the last, [`SLOT_MASK`] + 1 − [`ROW`] of
-/// padding ([`Stats::hist`] ends with that much, never counted in).
-const SPAN: usize = (LANES - 1) * ROW + SLOT_MASK + 1;
+/// The counts [`add_pair`] may index from its first output's row: the
+/// two rows and, past the second, [`PADDING`] ([`Stats::hist`] ends with
+/// that much, never counted in).
+const SPAN: usize = ROW + SLOT_MASK + 1;
+
+/// What a masked slot of the last output may index past its row.
+const PADDING: usize = SLOT_MASK + 1 - ROW;
 
 /// The histogram ranges and the moment shifts, fixed by the pilot run (SI).
 #[derive(Clone, Debug, PartialEq)]
@@ -319,8 +322,8 @@ pub struct Stats {
     samples: u64,
     accs: Vec<Acc>,
     /// [`ROW`] counts per output, output after output: below the range,
-    /// the bins, above; then [`SPAN`] − [`LANES`] · [`ROW`] zeros, so that
-    /// the last group's rows are [`SPAN`] long too.
+    /// the bins, above; then [`PADDING`] zeros, so that the last pair's
+    /// rows are [`SPAN`] long too.
     hist: Vec<u64>,
     /// The warning codes seen in samples with a missing value, in order of
     /// first appearance.
@@ -333,7 +336,7 @@ impl Stats {
         Stats {
             samples: 0,
             accs: (0..outputs).map(|_| Acc::new()).collect(),
-            hist: vec![0; outputs * ROW + (SPAN - LANES * ROW)],
+            hist: vec![0; outputs * ROW + PADDING],
             codes: Vec::with_capacity(16),
         }
     }
@@ -404,12 +407,18 @@ impl Stats {
             let ks = g * LANES..(g * LANES + LANES).min(outputs);
             let values = &block.values[g * BLOCK..g * BLOCK + n];
             if ks.len() == LANES && block.missing[ks.clone()].iter().all(|&m| m == 0) {
-                let accs: &mut [Acc; LANES] = (&mut accs[ks.clone()]).try_into().expect("LANES outputs");
-                let slots: &[Slot; LANES] = layout.slots[ks.clone()].try_into().expect("LANES outputs");
-                let rows = (&mut hist[ks.start * ROW..ks.start * ROW + SPAN])
-                    .try_into()
-                    .expect("SPAN counts");
-                add_lanes(accs, slots, rows, values);
+                // Two outputs at a time, each pair through the whole block:
+                // its accumulators and constants fit the 16 SSE registers
+                // (all four in f64x4 lanes kept a dozen in stack slots).
+                for h in 0..LANES / 2 {
+                    let first = ks.start + 2 * h;
+                    let accs: &mut [Acc; 2] = (&mut accs[first..first + 2]).try_into().expect("two outputs");
+                    let slots: &[Slot; 2] = layout.slots[first..first + 2].try_into().expect("two outputs");
+                    let rows = (&mut hist[first * ROW..first * ROW + SPAN])
+                        .try_into()
+                        .expect("SPAN counts");
+                    add_pair(accs, slots, rows, values, h);
+                }
                 continue;
             }
             // A partial group, or an output with a sample missing: output by output.
@@ -618,38 +627,41 @@ fn add_one(a: &mut Acc, slot: &Slot, row: &mut [u64], x: f64) {
     row[bin(slot, x)] += 1;
 }
 
-/// Add a group's values, every one present, to its [`LANES`] outputs'
-/// moments and histograms (`rows`: their [`ROW`] counts one after the
-/// other, and padding): [`add_one`]'s arithmetic lane by lane in sample
-/// order, with the accumulators in registers across the block.
+/// Add the values of outputs 2h and 2h + 1 of a group (lanes 2h and
+/// 2h + 1 of `values`), every one present, to their moments and
+/// histograms (`rows`: their two [`ROW`]s of counts one after the other,
+/// and what a masked slot may index past them): [`add_one`]'s arithmetic
+/// in each lane of an `f64x2`, in sample order, with the accumulators in
+/// registers across the block.
 ///
 /// A value that is NaN or ±∞ makes its lane's d = x − s, and so its sum,
 /// NaN or ±∞, and a sum once not finite stays so; finite sums at the end
 /// therefore mean that every value was finite, and the block is kept,
 /// without a pass of its own over the values to check them first. Else
 /// (or if a sum overflowed) the block's counts are taken back, by the
-/// same slots, and the group goes through [`add_one`], output by output.
+/// same slots, and the pair goes through [`add_one`], output by output.
 #[inline]
-fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64; SPAN], values: &[Lanes]) {
-    let lanes = |f: fn(&Slot) -> f64| f64x4::from_array(std::array::from_fn(|l| f(&slots[l])));
+fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u64; SPAN], values: &[Lanes], h: usize) {
+    let lanes = |f: fn(&Slot) -> f64| f64x2::from([f(&slots[0]), f(&slots[1])]);
     let (shift, lo, inv_width) = (lanes(|s| s.shift), lanes(|s| s.lo), lanes(|s| s.inv_width));
-    let mut sum = f64x4::from_array(std::array::from_fn(|l| accs[l].sum));
-    let mut sum2 = f64x4::from_array(std::array::from_fn(|l| accs[l].sum2));
-    let mut min = f64x4::from_array(std::array::from_fn(|l| accs[l].min));
-    let mut max = f64x4::from_array(std::array::from_fn(|l| accs[l].max));
-    let (zero, top) = (f64x4::splat(0.0), f64x4::splat((BINS + 1) as f64));
+    let mut sum = f64x2::from([accs[0].sum, accs[1].sum]);
+    let mut sum2 = f64x2::from([accs[0].sum2, accs[1].sum2]);
+    let mut min = f64x2::from([accs[0].min, accs[1].min]);
+    let mut max = f64x2::from([accs[0].max, accs[1].max]);
+    let (zero, top) = (f64x2::splat(0.0), f64x2::splat((BINS + 1) as f64));
     // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated; the
     // count of lane l's slot k at l · ROW + k.
-    let counts = |x: f64x4| {
-        let t = (x - lo) * inv_width + f64x4::ONE;
+    let counts = |x: f64x2| {
+        let t = (x - lo) * inv_width + f64x2::ONE;
         let t = lt_select(gt_select(t, zero), top);
         let k = truncated(t);
-        std::array::from_fn::<usize, LANES, _>(|l| l * ROW + (k[l] as usize & SLOT_MASK))
+        [k[0] as usize & SLOT_MASK, ROW + (k[1] as usize & SLOT_MASK)]
     };
+    let pair = |x: &Lanes| f64x2::from([x[2 * h], x[2 * h + 1]]);
     // Each lane's operations are add_one's in the same order (IEEE
     // arithmetic rounds the same in a lane as in a scalar).
-    for &x in values {
-        let x = f64x4::from_array(x);
+    for x in values {
+        let x = pair(x);
         let d = x - shift;
         sum += d;
         sum2 += d * d;
@@ -662,22 +674,22 @@ fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64; SP
     }
     let (sum, sum2, min, max) = (sum.to_array(), sum2.to_array(), min.to_array(), max.to_array());
     if sum.iter().all(|s| s.is_finite()) {
-        for l in 0..LANES {
+        for l in 0..2 {
             let a = &mut accs[l];
             a.n += values.len() as u64;
             (a.sum, a.sum2, a.min, a.max) = (sum[l], sum2[l], min[l], max[l]);
         }
         return;
     }
-    for &x in values {
-        for c in counts(f64x4::from_array(x)) {
+    for x in values {
+        for c in counts(pair(x)) {
             rows[c] -= 1;
         }
     }
     for (l, (a, slot)) in accs.iter_mut().zip(slots).enumerate() {
         let row = &mut rows[l * ROW..(l + 1) * ROW];
         for x in values {
-            add_one(a, slot, row, x[l]);
+            add_one(a, slot, row, x[2 * h + l]);
         }
     }
 }
@@ -686,7 +698,7 @@ fn add_lanes(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u64; SP
 /// every one present, to its moments and histogram (`counts`: its row and
 /// what follows, which a masked slot may index): [`add_one`]'s arithmetic
 /// in sample order with the accumulators in registers, and, as in
-/// [`add_lanes`], no test a value for being finite: a finite sum at the end
+/// [`add_pair`], no test a value for being finite: a finite sum at the end
 /// proves them all finite; else the counts are taken back and the values
 /// go through [`add_one`].
 #[inline]
@@ -718,8 +730,8 @@ fn add_column(a: &mut Acc, slot: &Slot, counts: &mut [u64; SLOT_MASK + 1], value
     }
 }
 
-/// The two selects of the extremes, in lanes of `f64x4` (the statistics)
-/// and `f64x2` (the model error's σ): [`lt_select`], [`gt_select`].
+/// The two selects of the extremes, in lanes of `f64x2` (the statistics,
+/// the model error's σ): [`lt_select`], [`gt_select`].
 pub(crate) trait Extremes: Copy {
     /// `if a < b { a } else { b }` in each lane.
     fn lt(a: Self, b: Self) -> Self;
@@ -758,7 +770,7 @@ macro_rules! extremes {
         }
     )*};
 }
-extremes!(f64x4, wide::f64x2);
+extremes!(f64x2);
 
 /// `if a < b { a } else { b }` in each lane ([`Extremes`]).
 #[inline(always)]
@@ -777,18 +789,18 @@ pub(crate) fn gt_select<T: Extremes>(a: T, b: T) -> T {
 const TWO_52: f64 = 4_503_599_627_370_496.0;
 
 /// `t as i32` in each lane, for t in [0, BINS + 1] (never NaN: the clamp
-/// before gives 0 for NaN), by exact lane arithmetic instead of four
+/// before gives 0 for NaN), by exact lane arithmetic instead of two
 /// saturating scalar conversions: s = t + 2^52 holds round(t) in its low
 /// bits, one too many where it rounded up (s − 2^52 > t: both sides
 /// exact), and round(t) − [rounded up] = ⌊t⌋ = t truncated (t ≥ 0).
 #[inline(always)]
-fn truncated(t: f64x4) -> [i64; LANES] {
-    let magic = f64x4::splat(TWO_52);
+fn truncated(t: f64x2) -> [i64; 2] {
+    let magic = f64x2::splat(TWO_52);
     let s = t + magic;
     // The comparison's all-ones lanes are −1 as integers.
-    let up: i64x4 = cast((s - magic).simd_gt(t));
-    let rounded: i64x4 = cast(s);
-    ((rounded + up) & i64x4::splat(0xffff)).to_array()
+    let up: i64x2 = cast((s - magic).simd_gt(t));
+    let rounded: i64x2 = cast(s);
+    ((rounded + up) & i64x2::splat(0xffff)).to_array()
 }
 
 /// The histogram slot of a finite `x`: 0 below the range, 1..=BINS the
@@ -947,15 +959,18 @@ mod tests {
         for _ in 0..100_000 {
             ts.push((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * (BINS + 1) as f64);
         }
-        let clamp = |t: f64x4| lt_select(gt_select(t, f64x4::splat(0.0)), f64x4::splat((BINS + 1) as f64));
-        for w in ts.chunks_exact(LANES) {
-            let t = clamp(f64x4::from_array(w.try_into().unwrap()));
+        let clamp = |t: f64x2| lt_select(gt_select(t, f64x2::splat(0.0)), f64x2::splat((BINS + 1) as f64));
+        for w in ts.chunks_exact(2) {
+            let t = clamp(f64x2::from([w[0], w[1]]));
             let scalar = t.to_array().map(|t| t as i32 as i64);
             assert_eq!(truncated(t), scalar, "{w:?}");
         }
-        // Outside the range and NaN: clamped first, as add_lanes does.
-        let t = clamp(f64x4::from_array([-3.7, f64::NAN, 1e300, -0.2]));
-        assert_eq!(truncated(t), [0, 0, (BINS + 1) as i64, 0]);
+        // Outside the range and NaN: clamped first, as add_pair does.
+        for w in [[-3.7, f64::NAN], [1e300, -0.2]] {
+            let t = clamp(f64x2::from(w));
+            let want = w.map(|x| if x > 1.0 { (BINS + 1) as i64 } else { 0 });
+            assert_eq!(truncated(t), want);
+        }
     }
 
     /// One group of [`LANES`] outputs (each with the pilot's range [−1, 1]
@@ -986,7 +1001,7 @@ mod tests {
     fn lane_extremes_are_the_plain_selects_on_every_pair_of_specials() {
         // `Extremes` must be `if a < b { a } else { b }` (and `>`) bit for
         // bit, NaN and ±0 included: the plain select written here, against
-        // every pair of these values, in each lane of both widths.
+        // every pair of these values, in both lanes.
         let values = [
             f64::NAN,
             -f64::NAN,
@@ -1004,7 +1019,7 @@ mod tests {
         for &a in &values {
             for &b in &values {
                 let (x2, y2) = (wide::f64x2::from([a, -b]), wide::f64x2::from([b, a]));
-                let (x4, y4) = (f64x4::from([a, b, -a, 1.5]), f64x4::from([b, a, b, -b]));
+                let (x4, y4) = (f64x2::from([-a, 1.5]), f64x2::from([b, -b]));
                 let xs = [&x2.to_array()[..], &x4.to_array()[..]].concat();
                 let ys = [&y2.to_array()[..], &y4.to_array()[..]].concat();
                 let mins = [&lt_select(x2, y2).to_array()[..], &lt_select(x4, y4).to_array()[..]].concat();
