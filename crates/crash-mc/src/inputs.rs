@@ -13,6 +13,7 @@
 //!
 //! A distribution of zero width (min = max, sd = 0) is the constant.
 
+use crate::model_error::{Draws, ModelErrors};
 use crate::normal;
 use crate::Error;
 use crash_core::case::Case;
@@ -87,7 +88,7 @@ impl InverseNormal {
 }
 
 impl Sampler {
-    #[inline]
+    #[inline(always)]
     fn sample<R: Rng + Clone>(&self, rng: &mut R) -> f64 {
         match *self {
             Sampler::Constant(x) => x,
@@ -250,7 +251,7 @@ impl Input {
     }
 
     /// Write `value` (SI) into the case, in place, without allocating.
-    #[inline]
+    #[inline(always)]
     pub fn set(&self, case: &mut Case, value: f64) {
         // The same match as `Write::set`'s (one jump for both).
         if let (Write::DamageWidth(i), Some(seg)) = (self.write, &self.segments) {
@@ -263,7 +264,7 @@ impl Input {
     }
 
     /// Draw one value (SI).
-    #[inline]
+    #[inline(always)]
     pub fn sample<R: Rng + Clone>(&self, rng: &mut R) -> f64 {
         self.sampler.sample(rng)
     }
@@ -423,6 +424,25 @@ impl Inputs {
         *rng = local;
     }
 
+    /// [`Inputs::sample_into`], then (when `draws` is given) one sample's
+    /// model-error draws into it ([`ModelErrors::draw_into`]): the same
+    /// draws from the same generator in the same order, in one function so
+    /// that the generator's state stays in registers from the first input
+    /// to the last normal (two calls stored it and loaded it back in
+    /// between, on the chain every draw waits on).
+    #[inline]
+    pub fn sample_with_draws_into<R: Rng + Clone>(&self, rng: &mut R, case: &mut Case, draws: Option<&mut Draws>) {
+        let mut local = rng.clone();
+        for input in &self.list {
+            let x = input.sample(&mut local);
+            input.set(case, x);
+        }
+        if let Some(draws) = draws {
+            ModelErrors::draw_from(&mut local, draws);
+        }
+        *rng = local;
+    }
+
     /// Write the given values (SI, one per input) into the case.
     pub fn set_all(&self, case: &mut Case, values: &[f64]) {
         for (input, &x) in self.list.iter().zip(values) {
@@ -553,6 +573,35 @@ mod tests {
                 assert!(rejected > 500, "{rejected}");
             }
         }
+    }
+
+    #[test]
+    fn inputs_and_draws_in_one_call_are_the_two_calls() {
+        // The same case, the same model-error draws and the generator in
+        // the same state as `sample_into` then `ModelErrors::draw_into`,
+        // sample after sample (the ziggurat's rare draws included), and
+        // without draws the same as `sample_into` alone.
+        use rand_core::SeedableRng;
+        let base = case(include_str!("../../../examples/uncertain-intersection.toml"));
+        let inputs = Inputs::new(&base).expect("the example's inputs");
+        let mut a = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
+        let mut b = a.clone();
+        let (mut case_a, mut case_b) = (base.clone(), base.clone());
+        for n in 0..20_000 {
+            let (mut da, mut db) = (Draws::default(), Draws::default());
+            let with_draws = n % 5 != 0;
+            inputs.sample_with_draws_into(&mut a, &mut case_a, with_draws.then_some(&mut da));
+            inputs.sample_into(&mut b, &mut case_b);
+            if with_draws {
+                ModelErrors::draw_into(&mut b, &mut db);
+            }
+            assert_eq!(a, b, "sample {n}");
+            assert_eq!(format!("{da:?}"), format!("{db:?}"));
+            if n % 1000 == 0 {
+                assert_eq!(format!("{case_a:?}"), format!("{case_b:?}"));
+            }
+        }
+        assert_eq!(format!("{case_a:?}"), format!("{case_b:?}"));
     }
 
     #[test]

@@ -214,10 +214,7 @@ impl Plan {
         let sampled = errors.is_some();
         // One sample's inputs into `case`, then its model-error draws.
         let draw = |rng: &mut Xoshiro256PlusPlus, case: &mut Case, draws: &mut Draws| {
-            self.inputs.sample_into(rng, case);
-            if sampled {
-                ModelErrors::draw_into(rng, draws);
-            }
+            self.inputs.sample_with_draws_into(rng, case, sampled.then_some(draws));
         };
         if let Some([b, c, d]) = others.as_mut() {
             for _ in 0..quads {

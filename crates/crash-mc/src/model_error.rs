@@ -152,10 +152,17 @@ impl ModelErrors {
     #[inline]
     pub fn draw_into<R: Rng + Clone>(rng: &mut R, draws: &mut Draws) {
         let mut local = rng.clone();
-        // `from_fn` calls in index order: site kinds 0..KINDS, then damage.
-        draws.site = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
-        draws.damage = std::array::from_fn(|_| crate::ziggurat::standard_normal(&mut local));
+        Self::draw_from(&mut local, draws);
         *rng = local;
+    }
+
+    /// [`ModelErrors::draw_into`] from `rng` itself (a caller's local copy:
+    /// [`crate::inputs::Inputs::sample_with_draws_into`]).
+    #[inline(always)]
+    pub(crate) fn draw_from<R: Rng + Clone>(rng: &mut R, draws: &mut Draws) {
+        // `from_fn` calls in index order: site kinds 0..KINDS, then damage.
+        draws.site = std::array::from_fn(|_| crate::ziggurat::standard_normal(rng));
+        draws.damage = std::array::from_fn(|_| crate::ziggurat::standard_normal(rng));
     }
 
     /// Move every paired output of `rec` by its branch's model error.
