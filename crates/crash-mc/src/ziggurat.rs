@@ -3,8 +3,12 @@
 //!
 //! `StandardNormal` (rand_distr 0.6) is a 256-layer ziggurat (Doornik
 //! 2005): one word w, layer i = w & 0xff, u = the float of w >> 12 in
-//! [2, 4) less 3, x = u · X[i]; |x| < X[i + 1] returns x (about 97 % of
-//! the draws), else a rarer path draws more words. [`standard_normal`]
+//! [2, 4) less 3, x = u · X[i]; |x| < X[i + 1] returns x (98.5 % of the
+//! draws: the mean of X[i + 1]/X[i] over the layers), else a rarer path
+//! (the wedge's test with libm's `exp`, the tail's with `ln`) draws more
+//! words. In `crash mc` on the uncertain intersection, 0.36 of a sample's
+//! 24 normals go the rare way; what they cost is mostly the mispredicted
+//! branch into `slow` and one `exp` each. [`standard_normal`]
 //! does the first step here, where it stays inlined with the generator's
 //! state in registers, and for the rest restores the generator to before
 //! the word and calls `StandardNormal` itself, which then draws the same
@@ -133,7 +137,8 @@ mod tests {
     #[test]
     fn the_draws_are_the_librarys() {
         // Every value and the generator after it, over 4 M draws (each
-        // layer ≈ 16 000 times; ≈ 120 000 draws go the library's rare way).
+        // layer ≈ 16 000 times; ≈ 60 000 draws, 1.5 %, go the library's
+        // rare way).
         let mut slow_draws = 0;
         for seed in 0..4 {
             let mut a = Xoshiro256PlusPlus::seed_from_u64(seed);
