@@ -214,10 +214,7 @@ impl Plan {
         let sampled = errors.is_some();
         // One sample's inputs into `case`, then its model-error draws.
         let draw = |rng: &mut Xoshiro256PlusPlus, case: &mut Case, draws: &mut Draws| {
-            self.inputs.sample_into(rng, case);
-            if sampled {
-                ModelErrors::draw_into(rng, draws);
-            }
+            self.inputs.sample_with_draws_into(rng, case, sampled.then_some(draws));
         };
         if let Some([b, c, d]) = others.as_mut() {
             for _ in 0..quads {
@@ -271,7 +268,7 @@ impl Plan {
             reconstruct_codes_into(case, rec);
         }
         if let (Some(m), Some(z)) = (errors, draws) {
-            m.apply_with_trig(z, rec, fast.map(|e| e.damage_direction_trig));
+            m.apply_with_trig(z, rec, fast.as_ref().map(|e| &e.damage_direction_trig));
         }
         if !block.gather(&self.outputs, rec) {
             if fast.is_some() {
@@ -340,7 +337,11 @@ fn sample(
         reconstruct_codes_into(case, rec);
     }
     if let Some(m) = model_errors {
-        m.apply_with_trig(&ModelErrors::draw(rng), rec, fast.map(|e| e.damage_direction_trig));
+        m.apply_with_trig(
+            &ModelErrors::draw(rng),
+            rec,
+            fast.as_ref().map(|e| &e.damage_direction_trig),
+        );
     }
 }
 
