@@ -154,23 +154,45 @@ impl Digits {
             bytes.push(end);
             return;
         };
+        let at = bytes.len();
+        if digits == 6 {
+            if let Some((low, high, n)) = six_word(x) {
+                // The text as one 16-byte store from registers, cut, then
+                // its end.
+                let word = u128::from(low) | u128::from(high) << 64;
+                bytes.extend_from_slice(&word.to_le_bytes());
+                bytes.truncate(at + n);
+                bytes.push(end);
+                return;
+            }
+        }
         let n = self.text(x, digits);
         self.out[n] = end;
         // A fixed length (a few vector moves, no call to memcpy), then cut:
         // the text and its end fit in [`TEXT`] bytes.
-        let at = bytes.len();
         bytes.extend_from_slice(&self.out[..TEXT]);
         bytes.truncate(at + n + 1);
     }
 
-    /// [`Digits::fixed`], its code made for 6 digits (the default) apart.
+    /// The text of a finite `x` at the front of `out`: its length. Six
+    /// digits (the default) by [`six_word`] where it can.
     #[inline]
     fn text(&mut self, x: f64, digits: u8) -> usize {
         if digits == 6 {
-            self.fixed(x, 6)
-        } else {
-            self.fixed(x, digits)
+            if let Some((low, high, n)) = six_word(x) {
+                self.out[..8].copy_from_slice(&low.to_le_bytes());
+                self.out[8..16].copy_from_slice(&high.to_le_bytes());
+                return n;
+            }
         }
+        self.fixed_apart(x, digits)
+    }
+
+    /// [`Digits::fixed`] out of line: the other settings of the digits, and
+    /// the six-digit texts [`six_word`] leaves.
+    #[inline(never)]
+    fn fixed_apart(&mut self, x: f64, digits: u8) -> usize {
+        self.fixed(x, digits)
     }
 
     /// The text of a finite `x` with `digits` significant digits at the
@@ -346,6 +368,90 @@ impl Digits {
     }
 }
 
+/// The text of a finite `x` at 6 significant digits, as [`Digits::fixed`]
+/// writes it, as two 8-byte words (the text's first byte the lowest of
+/// the first; the bytes after the text are any) and the text's length,
+/// when it is at most 15
+/// bytes in positional form: `None` for anything else (an exponent, an
+/// integer of 14 digits or more, the rare m of other than 6 digits after
+/// the second try), which [`Digits::fixed`] then writes.
+///
+/// The same steps as [`Digits::fixed`] up to the digits, which are then
+/// put together in registers and stored once, as a word. Why: written a
+/// byte or two at a time into a buffer and copied out of it by wider
+/// loads, the text cost the core a failed store-to-load forwarding (a
+/// wide load of bytes still in narrower stores waits for them to reach
+/// the cache) twice a number: about 40 % of the result columns' time.
+#[inline(always)]
+fn six_word(x: f64) -> Option<(u64, u64, usize)> {
+    if x == 0.0 {
+        return Some((u64::from(b'0'), 0, 1));
+    }
+    let a = x.abs();
+    let e2 = ((a.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    let mut e = (e2 * 78913) >> 18;
+    if !(-8..=15).contains(&e) {
+        return None;
+    }
+    if a >= SCALE[(e + 1 + SCALE_ZERO) as usize] {
+        e += 1;
+    }
+    let mut m = (a * SCALE[(5 - e + SCALE_ZERO) as usize] + 0.5) as i64 as u64;
+    if m >= 1_000_000 {
+        m = (m + 5) / 10;
+        e += 1;
+    } else if m < 100_000 {
+        if e <= -8 {
+            return None;
+        }
+        e -= 1;
+        m = (a * SCALE[(5 - e + SCALE_ZERO) as usize] + 0.5) as i64 as u64;
+    }
+    if !(-7..=15).contains(&e) || !(100_000..1_000_000).contains(&m) {
+        return None;
+    }
+    // The six digits, the first in the lowest byte: three pairs, the two
+    // divisions of m independent of each other.
+    let pair = |k: u64| u64::from(u16::from_le_bytes([PAIRS[2 * k as usize], PAIRS[2 * k as usize + 1]]));
+    let (high, low) = (m / 10_000, m % 10_000);
+    let d = pair(high) | pair(low / 100) << 16 | pair(low % 100) << 32;
+    // Trailing zeros of the digits (at most 5: the first is not 0).
+    let zeros = (((d ^ 0x3030_3030_3030) << 16).leading_zeros() / 8) as usize;
+    // '0' in every byte: OR-ed over a digit it leaves the digit.
+    const ZEROS: u64 = u64::from_le_bytes([b'0'; 8]);
+    // The text's first 8 bytes and the next 8.
+    let (low, high, len) = if e >= 5 {
+        // An integer: the digits, then e − 5 zeros.
+        (d | ZEROS << 48, ZEROS, e as usize + 1)
+    } else if e >= 0 {
+        // k integer digits, a point, the fraction's digits but its
+        // trailing zeros: 7 bytes at most.
+        let k = e as usize + 1;
+        let fraction = 6 - k - zeros.min(6 - k);
+        let int = (1u64 << (8 * k)) - 1;
+        let body = (d & int) | u64::from(b'.') << (8 * k) | (d & !int) << 8;
+        (body, 0, if fraction == 0 { k } else { k + 1 + fraction })
+    } else {
+        // 0.000ddd: −e − 1 zeros after the point (0 to 6), then the digits
+        // from byte 2 + z on.
+        let z = (-e - 1) as usize;
+        let digits = u128::from(d) << (16 + 8 * z);
+        let low = u64::from(u16::from_le_bytes(*b"0.")) | ZEROS << 16 | digits as u64;
+        (low, ZEROS | (digits >> 64) as u64, 2 + z + 6 - zeros)
+    };
+    if x < 0.0 {
+        // The sign first: the text one byte on.
+        if len >= 15 {
+            return None;
+        }
+        Some((low << 8 | u64::from(b'-'), high << 8 | low >> 56, len + 1))
+    } else if len > 15 {
+        None
+    } else {
+        Some((low, high, len))
+    }
+}
+
 /// Index of 10^0 in [`SCALE`].
 const SCALE_ZERO: i32 = 24;
 /// 10^−24 … 10^22 (the negative powers are the nearest doubles).
@@ -482,6 +588,40 @@ mod tests {
             let len = d.general(x, m, e, n);
             assert_eq!(std::str::from_utf8(&d.out[..len]).unwrap(), want, "{m} e{e} n{n}");
         }
+    }
+
+    /// [`six_word`] (the default setting's path) gives [`Digits::fixed`]'s text
+    /// wherever it gives one, through `format` and `write` alike, and
+    /// leaves to it only exponents and long texts.
+    #[test]
+    fn six_in_registers_is_fixed() {
+        let mut values = awkward();
+        values.extend(random());
+        let mut d = Digits::new(Some(6));
+        let (mut taken, mut positional) = (0, 0);
+        let mut bytes = Vec::new();
+        for &x in &values {
+            let n = d.fixed(x, 6);
+            let want = d.out[..n].to_vec();
+            let short = n <= 15 && !want.contains(&b'e');
+            positional += usize::from(short);
+            match six_word(x) {
+                Some((low, high, len)) => {
+                    let text = [low.to_le_bytes(), high.to_le_bytes()].concat();
+                    assert_eq!(&text[..len], &want[..], "{x:e}");
+                    taken += 1;
+                }
+                None => assert!(!short, "{x:e}: {}", String::from_utf8_lossy(&want)),
+            }
+            assert_eq!(d.format(x), &want[..], "{x:e}");
+            bytes.clear();
+            bytes.push(b'a');
+            d.write(x, b';', &mut bytes);
+            assert_eq!(&bytes[1..bytes.len() - 1], &want[..], "{x:e}");
+            assert_eq!((bytes[0], bytes.last()), (b'a', Some(&b';')));
+        }
+        assert_eq!(taken, positional);
+        assert!(taken > values.len() / 2, "{taken} of {}", values.len());
     }
 
     /// Values where the text changes form or rounding carries: powers of
