@@ -19,9 +19,10 @@ use crash_core::reconstruct::{PdofSource, Reconstruction};
 use crash_core::spin::RunoutMethod;
 use crash_core::units::{LengthKind, UnitSystem};
 use crash_core::warning::Code;
-use crash_outputs::quantities::{CaseGet, VehicleGet, CASE, VEHICLE};
+use crash_outputs::quantities::{CASE, VEHICLE};
 use crash_outputs::recorder::{
-    RowFlag, RowNumber, SurplusFlag, SurplusNumber, ROW_FLAGS, ROW_NUMBERS, SURPLUS_FLAGS, SURPLUS_NUMBERS,
+    RowFlag, RowNumber, SurplusFlag, SurplusNumber, ROW_FLAGS, ROW_NUMBERS, SEPARATION_FROM_MOMENTUM, SURPLUS_FLAGS,
+    SURPLUS_NUMBERS,
 };
 
 use crate::error::RowError;
@@ -32,10 +33,10 @@ use crate::num::Digits;
 pub(crate) enum Source {
     /// The input line number.
     Line,
-    /// A number of a vehicle, its getter (held here, not behind the field).
-    Vehicle(usize, VehicleGet),
-    /// A number of the case, its getter.
-    Case(CaseGet),
+    /// A number of vehicle v (its place: [`ResultColumn::index`]).
+    Vehicle(usize),
+    /// A number of the case (its place: [`ResultColumn::index`]).
+    Case,
     /// `pdof_source` of a vehicle (text).
     PdofFrom(usize),
     /// The run-out method of a vehicle (text).
@@ -63,6 +64,9 @@ pub(crate) struct ResultColumn {
     pub(crate) source: Source,
     /// SI value of one output unit.
     factor: f64,
+    /// A number of a vehicle or the case: its place in
+    /// [`vehicle_numbers`]' or [`case_numbers`]' array (else 0).
+    index: usize,
     /// On the first of a vehicle's consecutive recorder columns: how many
     /// there are (written blank at once when that vehicle has no recorder
     /// result); else 0.
@@ -93,7 +97,7 @@ impl Source {
     pub(crate) fn is_number(&self) -> bool {
         matches!(
             self,
-            Source::Vehicle(..) | Source::Case(_) | Source::RecorderNumber(..) | Source::SurplusNumber(..)
+            Source::Vehicle(_) | Source::Case | Source::RecorderNumber(..) | Source::SurplusNumber(..)
         )
     }
 }
@@ -138,44 +142,50 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
         name: "input_line".into(),
         source: Source::Line,
         factor: 1.0,
+        index: 0,
         run: 0,
     }];
     for v in 0..2 {
         let prefix = format!("v{}_", v + 1);
-        for f in VEHICLE {
+        for (index, f) in VEHICLE.iter().enumerate() {
             out.push(ResultColumn {
                 name: name(&prefix, f.group, f.key, system.symbol(f.dim, k)),
-                source: Source::Vehicle(v, f.get),
+                source: Source::Vehicle(v),
                 factor: system.factor(f.dim, k),
+                index,
                 run: 0,
             });
         }
         // Issue 12: not in the catalogue's VEHICLE (docs/edr.md).
-        let f = &crash_outputs::recorder::SEPARATION_FROM_MOMENTUM;
+        let f = &SEPARATION_FROM_MOMENTUM;
         out.push(ResultColumn {
             name: name(&prefix, f.group, f.key, system.symbol(f.dim, k)),
-            source: Source::Vehicle(v, f.get),
+            source: Source::Vehicle(v),
             factor: system.factor(f.dim, k),
+            index: VEHICLE.len(),
             run: 0,
         });
         out.push(ResultColumn {
             name: format!("{prefix}pdof_source"),
             source: Source::PdofFrom(v),
             factor: 1.0,
+            index: 0,
             run: 0,
         });
         out.push(ResultColumn {
             name: format!("{prefix}spin_method"),
             source: Source::SpinMethod(v),
             factor: 1.0,
+            index: 0,
             run: 0,
         });
     }
-    for f in CASE {
+    for (index, f) in CASE.iter().enumerate() {
         out.push(ResultColumn {
             name: name("", f.group, f.key, system.symbol(f.dim, k)),
-            source: Source::Case(f.get),
+            source: Source::Case,
             factor: system.factor(f.dim, k),
+            index,
             run: 0,
         });
     }
@@ -205,6 +215,7 @@ pub(crate) fn result_columns(system: UnitSystem) -> Vec<ResultColumn> {
             name: n.into(),
             source,
             factor: 1.0,
+            index: 0,
             run: 0,
         });
     }
@@ -233,6 +244,7 @@ fn recorder_columns(system: UnitSystem, out: &mut Vec<ResultColumn>) {
                     name: format!("v{n}_{}_{key}_{unit}", q.key()),
                     source: Source::RecorderNumber(v, q, get),
                     factor,
+                    index: 0,
                     run: 0,
                 });
             }
@@ -244,6 +256,7 @@ fn recorder_columns(system: UnitSystem, out: &mut Vec<ResultColumn>) {
                     name: format!("v{n}_{}_{key}", q.key()),
                     source: Source::RecorderFlag(v, q, get),
                     factor: 1.0,
+                    index: 0,
                     run: 0,
                 });
             }
@@ -253,6 +266,7 @@ fn recorder_columns(system: UnitSystem, out: &mut Vec<ResultColumn>) {
                 name: format!("v{n}_recorder_surplus_{key}_{unit}"),
                 source: Source::SurplusNumber(v, get),
                 factor,
+                index: 0,
                 run: 0,
             });
         }
@@ -261,6 +275,7 @@ fn recorder_columns(system: UnitSystem, out: &mut Vec<ResultColumn>) {
                 name: format!("v{n}_recorder_surplus_{key}"),
                 source: Source::SurplusFlag(v, get),
                 factor: 1.0,
+                index: 0,
                 run: 0,
             });
         }
@@ -374,11 +389,13 @@ pub(crate) fn encode_results<S: Sink>(
         [0, 1].map(|v| check.rows.iter().any(|r| r.vehicle == v) || check.surplus.iter().any(|s| s.known == v));
     // A slice iterator (one pointer compared a column), advanced past a
     // blank run of recorder columns at once.
+    let vehicles = [vehicle_numbers(r, 0), vehicle_numbers(r, 1)];
+    let case_values = case_numbers(r);
     let mut rest = columns.iter();
     while let Some(c) = rest.next() {
         match c.source {
-            Source::Vehicle(v, get) => sink.number(value(get(r, v), c.factor)),
-            Source::Case(get) => sink.number(value(get(r), c.factor)),
+            Source::Vehicle(v) => sink.number(value(vehicles[v][c.index], c.factor)),
+            Source::Case => sink.number(value(case_values[c.index], c.factor)),
             // The first of a vehicle's recorder columns, when it has no
             // recorder result: all its recorder columns blank at once.
             Source::RecorderNumber(v, ..)
@@ -414,6 +431,46 @@ pub(crate) fn encode_results<S: Sink>(
         }
     }
     sink.end_row();
+}
+
+/// How many numbers [`vehicle_numbers`] reads.
+const VEHICLE_NUMBERS: usize = VEHICLE.len() + 1;
+
+// The lists below name every getter by its place: a quantity added to the
+// catalogue must be added there too.
+const _: () = assert!(
+    VEHICLE.len() == 31 && CASE.len() == 13,
+    "update vehicle_numbers and case_numbers"
+);
+
+/// Vehicle i's numbers: the catalogue's [`VEHICLE`] in order, then the
+/// separation speed from momentum (SI, as the getters give them).
+///
+/// Each getter named by its constant place, so that each call is direct
+/// and inlined. Through the pointers held in the columns, a row made 62
+/// indirect calls, each to another target, and how well the CPU predicted
+/// them depended on where the code happened to lie in memory (a build of
+/// the same code 16 bytes further on took 10 % more time a row).
+#[inline(always)]
+fn vehicle_numbers(r: &Reconstruction, i: usize) -> [Option<f64>; VEHICLE_NUMBERS] {
+    macro_rules! read {
+        ($($k:literal)*) => {
+            [$((VEHICLE[$k].get)(r, i),)* (SEPARATION_FROM_MOMENTUM.get)(r, i)]
+        };
+    }
+    read!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30)
+}
+
+/// The case's numbers: the catalogue's [`CASE`] in order (as
+/// [`vehicle_numbers`], each getter a direct call).
+#[inline(always)]
+fn case_numbers(r: &Reconstruction) -> [Option<f64>; CASE.len()] {
+    macro_rules! read {
+        ($($k:literal)*) => {
+            [$((CASE[$k].get)(r),)*]
+        };
+    }
+    read!(0 1 2 3 4 5 6 7 8 9 10 11 12)
 }
 
 /// A result in its column's unit (`x / factor`, the JSON's division), or
@@ -683,6 +740,38 @@ mod tests {
                     "{name}"
                 );
             }
+        }
+    }
+
+    /// Each number column's place in [`vehicle_numbers`]' or
+    /// [`case_numbers`]' array is that of its own quantity (its name is
+    /// made from the quantity at that place; the names are unique).
+    #[test]
+    fn number_columns_know_their_place() {
+        let k = LengthKind::Vehicle;
+        for system in [UnitSystem::Us, UnitSystem::Metric] {
+            let (mut vehicle, mut case) = (0, 0);
+            for c in result_columns(system) {
+                let want = match c.source {
+                    Source::Vehicle(v) => {
+                        vehicle += 1;
+                        let f = VEHICLE.get(c.index).unwrap_or(&SEPARATION_FROM_MOMENTUM);
+                        assert!(c.index < VEHICLE_NUMBERS, "{}", c.name);
+                        name(&format!("v{}_", v + 1), f.group, f.key, system.symbol(f.dim, k))
+                    }
+                    Source::Case => {
+                        case += 1;
+                        let f = &CASE[c.index];
+                        name("", f.group, f.key, system.symbol(f.dim, k))
+                    }
+                    _ => {
+                        assert_eq!(c.index, 0, "{}", c.name);
+                        continue;
+                    }
+                };
+                assert_eq!(c.name, want);
+            }
+            assert_eq!((vehicle, case), (2 * VEHICLE_NUMBERS, CASE.len()));
         }
     }
 
