@@ -444,6 +444,19 @@ fn runout(case: &Case, i: usize) -> Option<spin::Runout> {
     .ok()
 }
 
+/// Vehicle `i`'s run-out of a case as the lane solvers take it; `None`
+/// without a run-out or in CRASH3 mode.
+fn revised_runout(case: &Case, i: usize) -> Option<spin::RevisedRunout<'_>> {
+    let v = &case.vehicles[i];
+    let t = v.trajectory.as_ref().filter(|_| case.mode == Mode::Revised)?;
+    Some(spin::RevisedRunout {
+        trajectory: t,
+        yaw_radius: v.body.yaw_radius,
+        lever: spin::lever_arm(case.options.lever_arm, v.body.front_axle, v.body.rear_axle),
+        rho_cap: case.options.rho_cap,
+    })
+}
+
 /// The run-outs of both vehicles of two cases (two samples of a case of
 /// a kernel's shape) in SIMD lanes, each vehicle's two in one call of
 /// [`spin::solve_revised_x2`]: for each
@@ -452,43 +465,33 @@ fn runout(case: &Case, i: usize) -> Option<spin::Runout> {
 /// vehicle has no run-out or a case is in CRASH3 mode (solve them one by
 /// one then).
 pub fn runouts_x2(cases: [&Case; 2]) -> Option<[[Option<spin::Runout>; 2]; 2]> {
-    fn lane(case: &Case, i: usize) -> Option<spin::RevisedRunout<'_>> {
-        let v = &case.vehicles[i];
-        let t = v.trajectory.as_ref().filter(|_| case.mode == Mode::Revised)?;
-        Some(spin::RevisedRunout {
-            trajectory: t,
-            yaw_radius: v.body.yaw_radius,
-            lever: spin::lever_arm(case.options.lever_arm, v.body.front_axle, v.body.rear_axle),
-            rho_cap: case.options.rho_cap,
-        })
-    }
     let [a, b] = cases;
     // Each vehicle in both samples together: its run-outs take alike
     // numbers of rounds (in examples/uncertain-intersection.toml one
     // vehicle 1 or 2, the other 6 or 7), and a call runs its slowest
     // lane's.
-    let [a0, b0] = spin::solve_revised_x2([lane(a, 0)?, lane(b, 0)?]);
-    let [a1, b1] = spin::solve_revised_x2([lane(a, 1)?, lane(b, 1)?]);
+    let [a0, b0] = spin::solve_revised_x2([revised_runout(a, 0)?, revised_runout(b, 0)?]);
+    let [a1, b1] = spin::solve_revised_x2([revised_runout(a, 1)?, revised_runout(b, 1)?]);
     Some([[a0.ok(), a1.ok()], [b0.ok(), b1.ok()]])
 }
 
 /// [`runouts_x2`] for four samples: each vehicle's four run-outs in one
 /// call of [`spin::solve_revised_x4`] (each the scalar solve's bits).
 pub fn runouts_x4(cases: [&Case; 4]) -> Option<[[Option<spin::Runout>; 2]; 4]> {
-    fn lane(case: &Case, i: usize) -> Option<spin::RevisedRunout<'_>> {
-        let v = &case.vehicles[i];
-        let t = v.trajectory.as_ref().filter(|_| case.mode == Mode::Revised)?;
-        Some(spin::RevisedRunout {
-            trajectory: t,
-            yaw_radius: v.body.yaw_radius,
-            lever: spin::lever_arm(case.options.lever_arm, v.body.front_axle, v.body.rear_axle),
-            rho_cap: case.options.rho_cap,
-        })
-    }
     let [a, b, c, d] = cases;
     // Each vehicle in the four samples together (as in `runouts_x2`).
-    let [a0, b0, c0, d0] = spin::solve_revised_x4([lane(a, 0)?, lane(b, 0)?, lane(c, 0)?, lane(d, 0)?]);
-    let [a1, b1, c1, d1] = spin::solve_revised_x4([lane(a, 1)?, lane(b, 1)?, lane(c, 1)?, lane(d, 1)?]);
+    let [a0, b0, c0, d0] = spin::solve_revised_x4([
+        revised_runout(a, 0)?,
+        revised_runout(b, 0)?,
+        revised_runout(c, 0)?,
+        revised_runout(d, 0)?,
+    ]);
+    let [a1, b1, c1, d1] = spin::solve_revised_x4([
+        revised_runout(a, 1)?,
+        revised_runout(b, 1)?,
+        revised_runout(c, 1)?,
+        revised_runout(d, 1)?,
+    ]);
     Some([
         [a0.ok(), a1.ok()],
         [b0.ok(), b1.ok()],
