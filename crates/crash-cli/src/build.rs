@@ -40,6 +40,10 @@ const CHOICE: &str = "CRASH_BUILD";
 /// Set for the other build: the command's own name (argv\[0\]) as the
 /// user typed it, so that usage lines name the command the user ran.
 const HANDED_OVER: &str = "CRASH_HANDED_OVER_FROM";
+/// Set for the other build: the version of the build that handed over.
+const HANDED_OVER_VERSION: &str = "CRASH_HANDED_OVER_VERSION";
+/// Set for the other build: the path of the build that handed over.
+const HANDED_OVER_EXE: &str = "CRASH_HANDED_OVER_EXE";
 
 /// The file name of the x86-64-v3 build beside `exe`.
 fn sibling(exe: &Path) -> PathBuf {
@@ -72,7 +76,20 @@ fn wanted(choice: Option<OsString>) -> bool {
 /// process exits with the child's status). It returns when this build goes
 /// on: not wanted, not there, or it could not be started (a note on
 /// standard error then says why; the results are the same).
+///
+/// A build that was handed over to never hands over again (a portable
+/// binary copied under the other's name would otherwise start itself
+/// forever), and it checks that it is the same version as the build that
+/// handed over: a `crash-x86-64-v3` left from an older release must not
+/// answer for a newer `crash`, so it hands back to the portable build
+/// with a note.
 pub(crate) fn hand_over() {
+    if let Some(from_version) = std::env::var_os(HANDED_OVER_VERSION) {
+        if from_version != env!("CARGO_PKG_VERSION") {
+            hand_back(&from_version);
+        }
+        return;
+    }
     if !wanted(std::env::var_os(CHOICE)) {
         return;
     }
@@ -84,12 +101,45 @@ pub(crate) fn hand_over() {
     let mut args = std::env::args_os();
     let argv0 = args.next().unwrap_or_else(|| OsString::from("crash"));
     let mut command = std::process::Command::new(&other);
-    command.args(args).env(HANDED_OVER, &argv0);
+    command
+        .args(args)
+        .env(HANDED_OVER, &argv0)
+        .env(HANDED_OVER_VERSION, env!("CARGO_PKG_VERSION"))
+        .env(HANDED_OVER_EXE, &exe);
     let error = run(command, &argv0);
     eprintln!(
         "note: could not start {} ({error}); the portable build runs instead, with the same results",
         other.display()
     );
+}
+
+/// Back to the build that handed over (`CRASH_BUILD=portable`), because
+/// this one is another version; this build goes on only if that fails.
+fn hand_back(from_version: &std::ffi::OsStr) {
+    let this = std::env::current_exe()
+        .map(|p| p.display().to_string())
+        .unwrap_or_default();
+    eprintln!(
+        "note: {this} is version {}, but the crash that started it is version {}: the portable build runs; \
+         replace both files together",
+        env!("CARGO_PKG_VERSION"),
+        from_version.to_string_lossy()
+    );
+    let Some(portable) = std::env::var_os(HANDED_OVER_EXE) else {
+        return;
+    };
+    let mut args = std::env::args_os();
+    args.next();
+    let argv0 = std::env::var_os(HANDED_OVER).unwrap_or_else(|| OsString::from("crash"));
+    let mut command = std::process::Command::new(portable);
+    command
+        .args(args)
+        .env(CHOICE, "portable")
+        .env_remove(HANDED_OVER)
+        .env_remove(HANDED_OVER_VERSION)
+        .env_remove(HANDED_OVER_EXE);
+    let error = run(command, &argv0);
+    eprintln!("note: could not start the portable build ({error}); this one goes on");
 }
 
 #[cfg(unix)]

@@ -3,7 +3,8 @@
 //! `crash-x86-64-v3` beside it (a shell script that prints what it was
 //! given), hands its command line over when the processor has AVX2 and
 //! FMA, keeps running with `CRASH_BUILD=portable`, and runs alone when
-//! nothing lies beside it. The real x86-64-v3 build's outputs are compared
+//! nothing lies beside it; a build handed over to never hands over again,
+//! and one of another version hands back. The real x86-64-v3 build's outputs are compared
 //! with the portable build's in CI (`scripts/compare-builds.py`).
 #![cfg(unix)]
 
@@ -31,7 +32,11 @@ fn folder(with_other: bool) -> (tempfile::TempDir, PathBuf) {
 
 fn run(crash: &Path, portable: bool, args: &[&str]) -> std::process::Output {
     let mut command = Command::new(crash);
-    command.args(args).env_remove("CRASH_HANDED_OVER_FROM");
+    command
+        .args(args)
+        .env_remove("CRASH_HANDED_OVER_FROM")
+        .env_remove("CRASH_HANDED_OVER_VERSION")
+        .env_remove("CRASH_HANDED_OVER_EXE");
     if portable {
         command.env("CRASH_BUILD", "portable");
     } else {
@@ -100,4 +105,64 @@ fn alone_the_portable_build_runs() {
     assert_eq!(out.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("Usage: crash "), "{stderr}");
+}
+
+#[test]
+fn a_build_handed_over_to_does_not_hand_over_again() {
+    // The portable binary under the other's name too: without the guard
+    // it would start itself forever.
+    let (dir, crash) = folder(false);
+    let other = dir.path().join("crash-x86-64-v3");
+    std::fs::copy(&crash, &other).expect("the copy");
+    let out = Command::new(&crash)
+        .arg("--version")
+        .env_remove("CRASH_BUILD")
+        .env_remove("CRASH_HANDED_OVER_VERSION")
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains(" build)"));
+}
+
+#[test]
+fn a_build_of_another_version_hands_back_to_the_portable_one() {
+    // As if an old crash-x86-64-v3 had been started by a newer crash (the
+    // stand-in plays the portable build it hands back to).
+    let (dir, crash) = folder(true);
+    let portable = dir.path().join("crash-x86-64-v3");
+    let out = Command::new(&crash)
+        .args(["mc", "case.toml"])
+        .env("CRASH_HANDED_OVER_FROM", "crash")
+        .env("CRASH_HANDED_OVER_VERSION", "99.0.0")
+        .env("CRASH_HANDED_OVER_EXE", &portable)
+        .output()
+        .expect("runs");
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert!(
+        stderr.contains("the crash that started it is version 99.0.0"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("replace both files together"), "{stderr}");
+    assert_eq!(out.status.code(), Some(7), "{stdout}{stderr}");
+    assert!(stdout.contains("args=mc case.toml"), "{stdout}");
+    // The variables are not passed on: the portable build starts afresh.
+    assert!(stdout.contains("from= "), "{stdout}");
+}
+
+#[test]
+fn a_build_of_the_same_version_goes_on() {
+    let (dir, crash) = folder(true);
+    let out = Command::new(&crash)
+        .arg("--version")
+        .env("CRASH_HANDED_OVER_FROM", "crash")
+        .env("CRASH_HANDED_OVER_VERSION", env!("CARGO_PKG_VERSION"))
+        .env("CRASH_HANDED_OVER_EXE", dir.path().join("crash-x86-64-v3"))
+        .output()
+        .expect("runs");
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains(" build)"));
+    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
 }
