@@ -76,8 +76,10 @@ fn the_portable_build_hands_over_when_the_processor_has_avx2() {
         // The command the user typed, for the other build's usage lines.
         assert!(stdout.contains(&format!("from={}", crash.display())), "{stdout}");
     } else {
-        // Without AVX2 this build runs (and rejects the extra word).
-        assert_eq!(out.status.code(), Some(2), "{stdout}");
+        // Without AVX2 this build runs itself (clap prints the version
+        // before it reads the extra word).
+        assert!(out.status.success(), "{stdout}");
+        assert!(stdout.starts_with("crash ") && stdout.contains(" build)"), "{stdout}");
     }
 }
 
