@@ -7,7 +7,7 @@
 //! revised spin solution alone: two samples' four run-outs by four scalar
 //! solves, by one call in four SIMD lanes (`spin::solve_revised_x4`), and
 //! by two calls in two lanes, each vehicle's pair together
-//! (`spin::solve_revised_x2`, as `fast::runouts_x2`), and four samples'
+//! (`spin::solve_revised_x2`, as `crash mc` did before the ninth session), and four samples'
 //! eight run-outs by two calls in four lanes, each vehicle's four together
 //! (as `fast::runouts_x4`, which `crash mc` uses).
 //!
@@ -209,7 +209,7 @@ fn spin_four_lanes(bencher: divan::Bencher) {
 }
 
 /// The same four run-outs by two calls in two lanes, each vehicle of both
-/// samples together (`fast::runouts_x2`'s grouping; per run-out).
+/// samples together (the grouping `crash mc` used before `fast::runouts_x4`; per run-out).
 #[divan::bench(sample_size = 2000)]
 fn spin_vehicle_pairs_lanes(bencher: divan::Bencher) {
     let runs = sampled_runouts(512);

@@ -416,12 +416,7 @@ impl Inputs {
     /// registers across the inputs).
     #[inline]
     pub fn sample_into<R: Rng + Clone>(&self, rng: &mut R, case: &mut Case) {
-        let mut local = rng.clone();
-        for input in &self.list {
-            let x = input.sample(&mut local);
-            input.set(case, x);
-        }
-        *rng = local;
+        self.sample_with_draws_into(rng, case, None);
     }
 
     /// [`Inputs::sample_into`], then (when `draws` is given) one sample's

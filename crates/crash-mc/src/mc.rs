@@ -196,7 +196,7 @@ impl Plan {
     /// the scalar solve's bits), then each sample reconstructed and
     /// recorded in turn as alone. The rounds of a run-out are a chain of
     /// dependent divisions and a square root; four chains in flight keep
-    /// the divider busy where two left it waiting. The last samples of a
+    /// the core busier than two (9 % less time, docs/performance.md). The last samples of a
     /// chunk that do not fill a group of four, a case without the kernel
     /// or with a vehicle without a run-out, go one at a time.
     pub fn run_chunk_with(&self, mut rng: Xoshiro256PlusPlus, len: u64, case: &mut Case, stats: &mut Stats) {
@@ -236,9 +236,8 @@ impl Plan {
                 }
             }
         }
-        let pairs = 2 * quads;
         let draws = &mut draws[0];
-        for _ in 2 * pairs..len {
+        for _ in 4 * quads..len {
             draw(&mut rng, case, draws);
             self.record(case, None, sampled.then_some(&*draws), &mut rec, &mut block, stats);
         }

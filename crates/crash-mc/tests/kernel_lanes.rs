@@ -1,7 +1,6 @@
 //! The kernel with its run-outs solved in SIMD lanes: four samples' eight
 //! run-outs by `fast::runouts_x4` (each vehicle's four in one
-//! `spin::solve_revised_x4` call, as `crash mc` groups them; and two
-//! samples' by `fast::runouts_x2`), then each sample's kernel with them
+//! `spin::solve_revised_x4` call, as `crash mc` groups them), then each sample's kernel with them
 //! given (`Kernel::reconstruct_with_runouts_into`), against the kernel
 //! solving them itself (`Kernel::reconstruct_into`): the same result,
 //! every field (compared as their `Debug` text, which prints each `f64`
@@ -10,7 +9,7 @@
 mod common;
 
 use crash_core::case::Case;
-use crash_core::reconstruct::fast::{runouts_x2, runouts_x4};
+use crash_core::reconstruct::fast::runouts_x4;
 use crash_core::reconstruct::Reconstruction;
 use crash_mc::mc::{chunk_rng, Plan};
 use crash_mc::McOptions;
@@ -26,9 +25,8 @@ fn options() -> McOptions {
 }
 
 /// `quads` groups of four samples of `case`: the lanes' kernel (each
-/// vehicle's four run-outs in one `runouts_x4` call, and the first two
-/// samples' again by `runouts_x2`) against the scalar's; returns how many
-/// samples the kernel reconstructed.
+/// vehicle's four run-outs in one `runouts_x4` call) against the scalar's;
+/// returns how many samples the kernel reconstructed.
 fn compare(case: &Case, quads: usize) -> usize {
     let plan = Plan::new(case, &options()).expect("valid inputs");
     let kernel = plan.kernel.clone().expect("the kernel supports the case");
@@ -42,8 +40,6 @@ fn compare(case: &Case, quads: usize) -> usize {
         }
         let [a, b, c, d] = &group;
         let runouts = runouts_x4([a, b, c, d]).expect("both vehicles have a run-out in revised mode");
-        let pairs = runouts_x2([a, b]).expect("both vehicles have a run-out in revised mode");
-        assert_eq!(format!("{:?}", &runouts[..2]), format!("{pairs:?}"));
         for (case, given) in group.iter().zip(runouts) {
             let x = kernel.reconstruct_with_runouts_into(case, given, &mut lanes);
             let y = kernel.reconstruct_into(case, &mut scalar);
@@ -83,12 +79,9 @@ fn no_lanes_in_crash3_mode_or_without_a_run_out() {
     let case = common::intersection();
     let mut crash3 = case.clone();
     crash3.mode = crash_core::case::Mode::Crash3;
-    assert!(runouts_x2([&case, &crash3]).is_none());
     let mut given = case.clone();
     given.vehicles[1].trajectory = None;
     given.vehicles[1].separation_speed = Some(10.0);
-    assert!(runouts_x2([&given, &case]).is_none());
-    assert!(runouts_x2([&case, &case]).is_some());
     assert!(runouts_x4([&case, &case, &given, &case]).is_none());
     assert!(runouts_x4([&case, &case, &case, &crash3]).is_none());
     assert!(runouts_x4([&case, &case, &case, &case]).is_some());

@@ -250,8 +250,8 @@ impl Kernel {
 
     /// [`Kernel::reconstruct_into`] with the run-outs' solutions given:
     /// `runouts[i]` must be what vehicle i's run-out solve gives (its
-    /// `Ok`; `None` for an error or no run-out), as [`runouts_x2`] gives
-    /// them for two samples at once. The same values, bit for bit.
+    /// `Ok`; `None` for an error or no run-out), as [`runouts_x4`] gives
+    /// them for four samples at once. The same values, bit for bit.
     pub fn reconstruct_with_runouts_into(
         &self,
         case: &Case,
@@ -457,29 +457,18 @@ fn revised_runout(case: &Case, i: usize) -> Option<spin::RevisedRunout<'_>> {
     })
 }
 
-/// The run-outs of both vehicles of two cases (two samples of a case of
-/// a kernel's shape) in SIMD lanes, each vehicle's two in one call of
-/// [`spin::solve_revised_x2`]: for each
-/// case, what [`Kernel::reconstruct_into`] would solve, bit for bit, to
-/// pass to [`Kernel::reconstruct_with_runouts_into`]. `None` when a
-/// vehicle has no run-out or a case is in CRASH3 mode (solve them one by
-/// one then).
-pub fn runouts_x2(cases: [&Case; 2]) -> Option<[[Option<spin::Runout>; 2]; 2]> {
-    let [a, b] = cases;
-    // Each vehicle in both samples together: its run-outs take alike
+/// The run-outs of both vehicles of four cases (four samples of a case of
+/// a kernel's shape) in SIMD lanes, each vehicle's four in one call of
+/// [`spin::solve_revised_x4`]: for each case, what
+/// [`Kernel::reconstruct_into`] would solve, bit for bit, to pass to
+/// [`Kernel::reconstruct_with_runouts_into`]. `None` when a vehicle has no
+/// run-out or a case is in CRASH3 mode (solve them one by one then).
+pub fn runouts_x4(cases: [&Case; 4]) -> Option<[[Option<spin::Runout>; 2]; 4]> {
+    let [a, b, c, d] = cases;
+    // Each vehicle in the four samples together: its run-outs take alike
     // numbers of rounds (in examples/uncertain-intersection.toml one
     // vehicle 1 or 2, the other 6 or 7), and a call runs its slowest
     // lane's.
-    let [a0, b0] = spin::solve_revised_x2([revised_runout(a, 0)?, revised_runout(b, 0)?]);
-    let [a1, b1] = spin::solve_revised_x2([revised_runout(a, 1)?, revised_runout(b, 1)?]);
-    Some([[a0.ok(), a1.ok()], [b0.ok(), b1.ok()]])
-}
-
-/// [`runouts_x2`] for four samples: each vehicle's four run-outs in one
-/// call of [`spin::solve_revised_x4`] (each the scalar solve's bits).
-pub fn runouts_x4(cases: [&Case; 4]) -> Option<[[Option<spin::Runout>; 2]; 4]> {
-    let [a, b, c, d] = cases;
-    // Each vehicle in the four samples together (as in `runouts_x2`).
     let [a0, b0, c0, d0] = spin::solve_revised_x4([
         revised_runout(a, 0)?,
         revised_runout(b, 0)?,
