@@ -1,6 +1,6 @@
 //! Angles in the ground plane (SAE J670: clockwise positive seen from above).
 
-use crate::trig;
+use crate::trig::{self, Lane};
 use std::f64::consts::{PI, TAU};
 
 /// Wrap an angle into (−π, π].
@@ -10,6 +10,19 @@ pub fn wrap(angle: f64) -> f64 {
         return angle; // the usual case, without the division of rem_euclid
     }
     wrap_euclid(angle)
+}
+
+/// [`wrap`] in every lane, bit for bit: the lanes already within
+/// (−π, π] as they are, any other through [`wrap_euclid`] one by one.
+///
+/// Formula: as [`wrap`]. Units: rad.
+#[inline(always)]
+pub fn wrap_lanes<L: Lane>(angle: L) -> L {
+    let inside = L::and(L::splat(-PI).lt(angle), angle.le(L::splat(PI)));
+    if L::all(inside) {
+        return angle;
+    }
+    angle.patch(L::not(inside), angle, wrap_euclid)
 }
 
 /// An angle into (−π, π] by whole turns: `angle.rem_euclid(2π)`, less 2π
@@ -66,10 +79,10 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// Formula: Pol[x, y] of eqs. 2.2 and 2.3.
 /// Units: any; the angle is in rad, in (−π, π].
 /// Reference: Fonda, CRASH Revisited, Figure 1b.
-pub fn pol(x: f64, y: f64) -> (f64, f64) {
+pub fn pol<L: Lane>(x: L, y: L) -> (L, L) {
     // √(x² + y²) rather than `hypot`: speeds and distances are far from
     // overflow, and the library's hypot costs ten times as much (issue 10).
-    (norm(x, y), trig::atan2(y, x))
+    (norm(x, y), trig::atan2_lanes(y, x))
 }
 
 /// [`pol`] of two vectors, the arctangents in one two-lane call
@@ -91,7 +104,7 @@ pub fn pair_pol(x: [f64; 2], y: [f64; 2]) -> [(f64, f64); 2] {
 /// Units: any one unit; returns that unit.
 /// Reference: the polar form of a plane vector (EQUATIONS.md, Conventions).
 #[inline]
-pub fn norm(x: f64, y: f64) -> f64 {
+pub fn norm<L: Lane>(x: L, y: L) -> L {
     (x * x + y * y).sqrt()
 }
 

@@ -236,6 +236,40 @@ pub fn pair_oblique_crush_energy_from_trig(
     (!failed.any()).then(|| energy.to_array())
 }
 
+/// [`oblique_crush_energy_from_trig`] in lanes, one profile a lane
+/// (`widths[j]`, `crush[j]` hold lane l's w_j, C_j in lane l): each lane's
+/// energy, the scalar's bits, and the lanes where the conversion succeeds
+/// (where the scalar gives `Ok`).
+///
+/// Formula: as [`oblique_crush_energy`], a profile a lane.
+/// Units: as [`oblique_crush_energy`].
+/// Reference: Fonda, CRASH Revisited, eqs. 3.2b–d.
+#[inline(always)]
+pub fn oblique_crush_energy_lanes<L: Lane>(
+    stiffness: [L; 3],
+    widths: &[L],
+    crush: &[L],
+    (s, c): (L, L),
+) -> (L, L::Mask) {
+    let [a, b, g] = stiffness;
+    let converts = L::not(c.le(L::splat(1e-9)));
+    let Some(&first) = crush.first() else {
+        return (L::splat(0.0), converts);
+    };
+    let mut failed = L::mask(false);
+    let mut energy = L::splat(0.0);
+    let (mut prev, mut c0) = (first, first / c);
+    let mut sq0 = c0 * c0;
+    for (&w, &next) in widths.iter().zip(&crush[1..]) {
+        let width = oblique_width(w, (prev, next), (s, c));
+        failed = L::or(failed, width.le(L::splat(0.0)));
+        let segment = oblique_segment([a, b, g], c, width, next, (c0, sq0));
+        energy = energy + segment.energy;
+        (prev, c0, sq0) = (next, segment.depth, segment.depth_squared);
+    }
+    (energy, L::and(converts, L::not(failed)))
+}
+
 /// Mean crush as measured: C̄ = Σ w_j (C_{j−1} + C_j) / (2 L).
 ///
 /// Formula: C̄ = Σ_j w_j (C_{j−1} + C_j) / (2 Σ w_j).
@@ -313,7 +347,18 @@ pub fn crush_force_from_cos(stiffness: Stiffness, widths: &[f64], crush: &[f64],
 /// Reference: Fonda, CRASH Revisited, eq. 3.5.
 #[inline]
 pub fn crush_force_from_sums(stiffness: Stiffness, width: f64, mean_measured: f64, cos_crush_angle: f64) -> f64 {
-    width * (stiffness.A * cos_crush_angle + stiffness.B * mean_measured)
+    crush_force_from_sums_lanes([stiffness.A, stiffness.B], width, mean_measured, cos_crush_angle)
+}
+
+/// [`crush_force_from_sums`] in lanes, `a_b` = [A, B]: each lane the
+/// scalar's bits.
+///
+/// Formula: as [`crush_force_from_sums`]. Units: as it.
+/// Reference: Fonda, CRASH Revisited, eq. 3.5.
+#[inline(always)]
+pub fn crush_force_from_sums_lanes<L: Lane>(a_b: [L; 2], width: L, mean_measured: L, cos_crush_angle: L) -> L {
+    let [a, b] = a_b;
+    width * (a * cos_crush_angle + b * mean_measured)
 }
 
 /// CRASH3's energy factor for oblique force, capped.

@@ -3,7 +3,7 @@
 //! rate from damage (4.6), approach speeds from damage (5.1).
 
 use crate::case::ReboundFactor;
-use crate::trig;
+use crate::trig::{self, Lane};
 use crate::units::INCH;
 
 /// SMAC's restitution intercept ε0' = √(2 C0) with C0 = 0.064.
@@ -30,8 +30,10 @@ pub const RESTITUTION_ZERO_CRUSH: f64 = 36.8 * INCH;
 /// assert!((restitution_from_crush(10.0 * INCH) - 0.260_717).abs() < 1e-6);
 /// assert_eq!(restitution_from_crush(50.0 * INCH), 0.0);
 /// ```
-pub fn restitution_from_crush(mean_crush_both: f64) -> f64 {
-    (RESTITUTION_INTERCEPT * (1.0 - mean_crush_both / RESTITUTION_ZERO_CRUSH)).max(0.0)
+pub fn restitution_from_crush<L: Lane>(mean_crush_both: L) -> L {
+    let e = L::splat(RESTITUTION_INTERCEPT) * (L::splat(1.0) - mean_crush_both / L::splat(RESTITUTION_ZERO_CRUSH));
+    // `f64::max(e, 0)`: e where e > 0 (a NaN e gives 0, as `max` does).
+    L::select(L::splat(0.0).lt(e), e, L::splat(0.0))
 }
 
 /// Coefficient of restitution from SMAC's coefficient of recovery.
@@ -60,12 +62,16 @@ pub fn restitution_from_recovery(recovery: f64) -> f64 {
 /// let r_s = crash_core::damage::scraping_factor(20.0, 0.55, 18.0); // any one length unit
 /// assert!((r_s - 1.535_465).abs() < 1e-6);
 /// ```
-pub fn scraping_factor(total_scrape: f64, vehicle_friction: f64, total_mean_crush: f64) -> f64 {
-    if total_mean_crush <= 0.0 {
-        return 1.0;
-    }
-    let z_s = total_scrape * vehicle_friction / (1.0 + vehicle_friction * vehicle_friction).sqrt();
-    1.0 + z_s / total_mean_crush
+pub fn scraping_factor<L: Lane>(total_scrape: L, vehicle_friction: L, total_mean_crush: L) -> L {
+    let one = L::splat(1.0);
+    L::pick(
+        total_mean_crush.le(L::splat(0.0)),
+        || one,
+        || {
+            let z_s = total_scrape * vehicle_friction / (one + vehicle_friction * vehicle_friction).sqrt();
+            one + z_s / total_mean_crush
+        },
+    )
 }
 
 /// Rebound factor that turns crush energy into the equivalent energy.
@@ -73,11 +79,11 @@ pub fn scraping_factor(total_scrape: f64, vehicle_friction: f64, total_mean_crus
 /// Formula: (1 + ε)² (barrier-fitted stiffness) or (1 + ε)²/(1 − ε²) = (1 + ε)/(1 − ε).
 /// Units: pure numbers.
 /// Reference: Fonda, CRASH Revisited, eq. 4.3b; EQUATIONS.md \[CHOICE\].
-pub fn rebound_factor(restitution: f64, reading: ReboundFactor) -> f64 {
-    let e = restitution;
+pub fn rebound_factor<L: Lane>(restitution: L, reading: ReboundFactor) -> L {
+    let (e, one) = (restitution, L::splat(1.0));
     match reading {
-        ReboundFactor::Barrier => (1.0 + e) * (1.0 + e),
-        ReboundFactor::Full => (1.0 + e) / (1.0 - e),
+        ReboundFactor::Barrier => (one + e) * (one + e),
+        ReboundFactor::Full => (one + e) / (one - e),
     }
 }
 
@@ -102,7 +108,7 @@ pub fn rebound_factor(restitution: f64, reading: ReboundFactor) -> f64 {
 /// assert!((equivalent_energy(70_000.0, 1.1, barrier) - 110_880.0).abs() < 1e-6);
 /// assert!((equivalent_energy(70_000.0, 1.1, full) - 115_500.0).abs() < 1e-6);
 /// ```
-pub fn equivalent_energy(factored_crush_energies: f64, scraping: f64, rebound: f64) -> f64 {
+pub fn equivalent_energy<L: Lane>(factored_crush_energies: L, scraping: L, rebound: L) -> L {
     scraping * factored_crush_energies * rebound
 }
 
@@ -123,7 +129,7 @@ pub fn lever_arm(centroid: (f64, f64), force_direction: f64) -> f64 {
 /// Units: x, y in m; returns m.
 /// Reference: Fonda, CRASH Revisited, eq. 4.5a.
 #[inline]
-pub fn lever_arm_from_trig(centroid: (f64, f64), (s, c): (f64, f64)) -> f64 {
+pub fn lever_arm_from_trig<L: Lane>(centroid: (L, L), (s, c): (L, L)) -> L {
     let (x, y) = centroid;
     y * c - x * s
 }
@@ -133,7 +139,7 @@ pub fn lever_arm_from_trig(centroid: (f64, f64), (s, c): (f64, f64)) -> f64 {
 /// Formula: γ = k² / (h² + k²).
 /// Units: k, h in m; returns a pure number in (0, 1].
 /// Reference: Fonda, CRASH Revisited, eq. 4.5b.
-pub fn effective_mass_factor(lever_arm: f64, yaw_radius: f64) -> f64 {
+pub fn effective_mass_factor<L: Lane>(lever_arm: L, yaw_radius: L) -> L {
     let k2 = yaw_radius * yaw_radius;
     k2 / (lever_arm * lever_arm + k2)
 }
@@ -164,8 +170,9 @@ pub fn effective_mass_factor(lever_arm: f64, yaw_radius: f64) -> f64 {
 /// let dv2 = dv1 / (m2 / m1); // 4.6b
 /// assert!((dv1 * m1 - dv2 * m2).abs() < 1e-9 * dv1 * m1);
 /// ```
-pub fn delta_v_from_energy(equivalent_energy: f64, mass_1: f64, mass_ratio: f64, gamma: [f64; 2]) -> f64 {
-    (2.0 * equivalent_energy / (mass_1 * (1.0 / gamma[0] + 1.0 / (mass_ratio * gamma[1])))).sqrt()
+pub fn delta_v_from_energy<L: Lane>(equivalent_energy: L, mass_1: L, mass_ratio: L, gamma: [L; 2]) -> L {
+    let one = L::splat(1.0);
+    (L::splat(2.0) * equivalent_energy / (mass_1 * (one / gamma[0] + one / (mass_ratio * gamma[1])))).sqrt()
 }
 
 /// Separation yaw rate from damage.
@@ -190,7 +197,7 @@ pub fn delta_v_from_energy(equivalent_energy: f64, mass_1: f64, mass_ratio: f64,
 /// assert!((effective_mass_factor(h, 1.2) - 0.8).abs() < 1e-12);
 /// assert!((yaw_rate_from_damage(8.0, h, 1.2, 0.0) - 3.333_333).abs() < 1e-6);
 /// ```
-pub fn yaw_rate_from_damage(delta_v: f64, lever_arm: f64, yaw_radius: f64, approach_yaw_rate: f64) -> f64 {
+pub fn yaw_rate_from_damage<L: Lane>(delta_v: L, lever_arm: L, yaw_radius: L, approach_yaw_rate: L) -> L {
     -delta_v * lever_arm / (yaw_radius * yaw_radius) + approach_yaw_rate
 }
 
@@ -262,7 +269,7 @@ pub fn approach_speed_from_damage(u_s: f64, nu_s: f64, nu_o: f64, delta_v: f64, 
 /// Units: speeds in any one unit; returns that unit.
 /// Reference: Fonda, CRASH Revisited, eq. 5.1.
 #[inline]
-pub fn approach_speed_from_trig(u_s: f64, (s, c): (f64, f64), delta_v: f64, (sx, cx): (f64, f64)) -> (f64, f64) {
+pub fn approach_speed_from_trig<L: Lane>(u_s: L, (s, c): (L, L), delta_v: L, (sx, cx): (L, L)) -> (L, L) {
     (u_s * c - delta_v * cx, u_s * s - delta_v * sx)
 }
 

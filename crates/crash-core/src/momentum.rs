@@ -1,8 +1,8 @@
 //! Impulse (momentum) solution of angular impacts and the site-data
 //! outputs built on it (eqs. 2.1–2.7).
 
-use crate::angle::{pol, wrap};
-use crate::trig;
+use crate::angle::pol;
+use crate::trig::{self, Lane};
 use std::f64::consts::PI;
 
 /// Impact speeds of both vehicles from conservation of linear momentum.
@@ -55,12 +55,7 @@ pub fn impact_speeds(separation: [(f64, f64); 2], approach_courses: [f64; 2], ma
 /// Units: speeds in any one unit, R = M2/M1; returns speeds in that unit.
 /// Reference: Fonda, CRASH Revisited, eq. 2.1a,b.
 #[inline]
-pub fn impact_speeds_from_sines(
-    separation_speeds: [f64; 2],
-    sines: [[f64; 2]; 2],
-    d: f64,
-    mass_ratio: f64,
-) -> (f64, f64) {
+pub fn impact_speeds_from_sines<L: Lane>(separation_speeds: [L; 2], sines: [[L; 2]; 2], d: L, mass_ratio: L) -> (L, L) {
     let [u_s1, u_s2] = separation_speeds;
     let r = mass_ratio;
     let u_o1 = (u_s1 * sines[0][1] + r * u_s2 * sines[1][1]) / d;
@@ -99,7 +94,7 @@ pub fn closing_velocity(u_o1: f64, nu_o1: f64, u_o2: f64, nu_o2: f64) -> (f64, f
 /// Units: speeds in any one unit; returns (that unit, rad).
 /// Reference: Fonda, CRASH Revisited, eq. 2.2.
 #[inline]
-pub fn closing_velocity_from_trig(u_o1: f64, u_o2: f64, (s, c): (f64, f64)) -> (f64, f64) {
+pub fn closing_velocity_from_trig<L: Lane>(u_o1: L, u_o2: L, (s, c): (L, L)) -> (L, L) {
     pol(u_o2 * c - u_o1, u_o2 * s)
 }
 
@@ -110,7 +105,7 @@ pub fn closing_velocity_from_trig(u_o1: f64, u_o2: f64, (s, c): (f64, f64)) -> (
 /// Units: speeds in any one unit; returns that unit.
 /// Reference: Fonda, CRASH Revisited, eq. 2.2.
 #[inline]
-pub fn closing_speed_from_trig(u_o1: f64, u_o2: f64, (s, c): (f64, f64)) -> f64 {
+pub fn closing_speed_from_trig<L: Lane>(u_o1: L, u_o2: L, (s, c): (L, L)) -> L {
     crate::angle::norm(u_o2 * c - u_o1, u_o2 * s)
 }
 
@@ -168,7 +163,7 @@ pub fn speed_changes_from_trig(u_s: [f64; 2], trig: [(f64, f64); 2], u_o: [f64; 
 
 /// 2.3's vector before its polar form: (U_s cos(ν_s − ν_o) − U_o, U_s sin(ν_s − ν_o)).
 #[inline(always)]
-fn speed_change_components(u_s: f64, (s, c): (f64, f64), u_o: f64) -> (f64, f64) {
+pub(crate) fn speed_change_components<L: Lane>(u_s: L, (s, c): (L, L), u_o: L) -> (L, L) {
     (u_s * c - u_o, u_s * s)
 }
 
@@ -177,8 +172,8 @@ fn speed_change_components(u_s: f64, (s, c): (f64, f64), u_o: f64) -> (f64, f64)
 /// Formula: PDOF = β + ξ_Δ + 180°, wrapped to (−180°, 180°].
 /// Units: rad.
 /// Reference: Fonda, CRASH Revisited, text after eq. 2.3.
-pub fn pdof(sideslip: f64, delta_v_direction: f64) -> f64 {
-    wrap(sideslip + delta_v_direction + PI)
+pub fn pdof<L: Lane>(sideslip: L, delta_v_direction: L) -> L {
+    crate::angle::wrap_lanes(sideslip + delta_v_direction + L::splat(PI))
 }
 
 /// Angle of the force from the outward normal of the damaged surface.
@@ -187,8 +182,8 @@ pub fn pdof(sideslip: f64, delta_v_direction: f64) -> f64 {
 /// positive when the shear force turns the vehicle clockwise.
 /// Units: rad.
 /// Reference: Fonda, CRASH Revisited, eq. 2.4.
-pub fn force_angle_from_normal(surface_normal: f64, pdof: f64) -> f64 {
-    wrap(surface_normal - pdof)
+pub fn force_angle_from_normal<L: Lane>(surface_normal: L, pdof: L) -> L {
+    crate::angle::wrap_lanes(surface_normal - pdof)
 }
 
 /// Coulomb's limit on the force angle: arctan μ_v.
@@ -222,7 +217,7 @@ pub fn coulomb_limit(vehicle_friction: f64) -> f64 {
 /// let f = peak_force(20.0 * MPH, b, width, mass) / POUND_FORCE;
 /// assert!((f / 57_766.0 - 1.0).abs() < 1e-4);
 /// ```
-pub fn peak_force(delta_v: f64, stiffness_b: f64, damage_width: f64, mass: f64) -> f64 {
+pub fn peak_force<L: Lane>(delta_v: L, stiffness_b: L, damage_width: L, mass: L) -> L {
     delta_v * (stiffness_b * damage_width * mass).sqrt()
 }
 
@@ -243,7 +238,7 @@ pub fn centroid_separation_term(u_s: f64, nu_s: f64, nu_o: f64, xi_delta: f64, h
 /// Units: speeds in m/s, h in m, ψ̇ in rad/s; returns m/s.
 /// Reference: Fonda, CRASH Revisited, eq. 2.6 (one term).
 #[inline]
-pub fn centroid_separation_term_from_cos(u_s: f64, cos_to_force_line: f64, h: f64, yaw_rate: f64) -> f64 {
+pub fn centroid_separation_term_from_cos<L: Lane>(u_s: L, cos_to_force_line: L, h: L, yaw_rate: L) -> L {
     u_s * cos_to_force_line - h * yaw_rate
 }
 
@@ -264,7 +259,7 @@ pub fn centroid_approach_term(u_o: f64, xi_delta: f64, h: f64, approach_yaw_rate
 /// Units: m/s, m, rad/s; returns m/s.
 /// Reference: Fonda, CRASH Revisited, eq. 2.7 (one term of the denominator).
 #[inline]
-pub fn centroid_approach_term_from_cos(u_o: f64, cos_delta_v_direction: f64, h: f64, approach_yaw_rate: f64) -> f64 {
+pub fn centroid_approach_term_from_cos<L: Lane>(u_o: L, cos_delta_v_direction: L, h: L, approach_yaw_rate: L) -> L {
     u_o * cos_delta_v_direction - h * approach_yaw_rate
 }
 
@@ -275,6 +270,19 @@ pub fn centroid_approach_term_from_cos(u_o: f64, cos_delta_v_direction: f64, h: 
 /// Reference: Fonda, CRASH Revisited, eq. 2.7 (also cited as 2.8).
 pub fn restitution_from_trajectories(separation_at_centroid: f64, approach_sum: f64) -> Option<f64> {
     (approach_sum.abs() > 1e-12).then(|| -separation_at_centroid / approach_sum)
+}
+
+/// [`restitution_from_trajectories`] in lanes: each lane's ε and whether it
+/// has one (|approach| > 1e-12); where it has, the scalar's bits.
+///
+/// Formula: as [`restitution_from_trajectories`]. Units: pure number.
+/// Reference: Fonda, CRASH Revisited, eq. 2.7.
+#[inline(always)]
+pub fn restitution_from_trajectories_lanes<L: Lane>(separation_at_centroid: L, approach_sum: L) -> (L, L::Mask) {
+    (
+        -separation_at_centroid / approach_sum,
+        L::splat(1e-12).lt(approach_sum.abs()),
+    )
 }
 
 /// The other vehicle's impact speed when one vehicle's is known (a

@@ -26,7 +26,7 @@ use crate::stats::{Block, Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
-use crash_core::reconstruct::fast::{runouts_x4, Kernel, Skip};
+use crash_core::reconstruct::fast::{runouts_x4, Extras, Kernel, Skip};
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use crash_core::spin::Runout;
 use rand_core::SeedableRng;
@@ -209,6 +209,8 @@ impl Plan {
         let errors = self.model_errors.as_ref();
         let quads = if self.kernel.is_some() { len / 4 } else { 0 };
         let mut others = (quads > 0).then(|| [case.clone(), case.clone(), case.clone()]);
+        // The four samples' reconstructions of the kernel's lanes.
+        let mut recs = [0; 3].map(|_| Reconstruction::blank(case.mode));
         // Each sample's model-error draws, drawn in place when sampled.
         let mut draws = [Draws::default(), Draws::default(), Draws::default(), Draws::default()];
         let sampled = errors.is_some();
@@ -223,16 +225,24 @@ impl Plan {
                 draw(&mut rng, b, db);
                 draw(&mut rng, c, dc);
                 draw(&mut rng, d, dd);
-                let runouts = runouts_x4([case, b, c, d]);
-                for (k, s) in [&*case, &*b, &*c, &*d].into_iter().enumerate() {
-                    self.record(
-                        s,
-                        runouts.map(|r| r[k]),
-                        sampled.then_some(&draws[k]),
-                        &mut rec,
-                        &mut block,
-                        stats,
-                    );
+                let cases = [&*case, &*b, &*c, &*d];
+                match (runouts_x4(cases), self.kernel.as_ref()) {
+                    (Some(runouts), Some(kernel)) if Self::FOUR_LANE_KERNEL => {
+                        let [rb, rc, rd] = &mut recs;
+                        let all = [&mut rec, rb, rc, rd];
+                        let fast = kernel.reconstruct_x4_into(cases, runouts, all);
+                        let [rb, rc, rd] = &mut recs;
+                        for (k, r) in [&mut rec, rb, rc, rd].into_iter().enumerate() {
+                            let draws = sampled.then_some(&draws[k]);
+                            self.finish(cases[k], fast[k], draws, r, &mut block, stats);
+                        }
+                    }
+                    (runouts, _) => {
+                        for (k, s) in cases.into_iter().enumerate() {
+                            let given = runouts.map(|r| r[k]);
+                            self.record(s, given, sampled.then_some(&draws[k]), &mut rec, &mut block, stats);
+                        }
+                    }
                 }
             }
         }
@@ -243,6 +253,14 @@ impl Plan {
         }
         stats.push_block(&self.layout, &mut block);
     }
+
+    /// Whether `crash mc` reconstructs four samples at once in the kernel's
+    /// lanes (`Kernel::reconstruct_x4_into`): where the build has AVX, so that
+    /// an `f64x4` is one register (the x86-64-v3 build: −17 % CPU time). In
+    /// the portable build, two SSE2 registers a value, the lanes were 4 %
+    /// slower than the scalar kernel sample by sample; it keeps that. The
+    /// values are the same bit for bit either way (`kernel_oracle.rs`).
+    const FOUR_LANE_KERNEL: bool = cfg!(target_feature = "avx");
 
     /// One drawn sample of a chunk: reconstruct into `rec` (by the kernel
     /// where it can, with the run-outs' solutions when given), move by the
@@ -258,11 +276,27 @@ impl Plan {
         block: &mut Block,
         stats: &mut Stats,
     ) {
-        let errors = self.model_errors.as_ref();
         let fast = self.kernel.as_ref().and_then(|k| match runouts {
             Some(r) => k.reconstruct_with_runouts_into(case, r, rec),
             None => k.reconstruct_into(case, rec),
         });
+        self.finish(case, fast, draws, rec, block, stats);
+    }
+
+    /// The rest of [`Plan::record`] once the kernel has run (`fast`: its
+    /// extras, `None` where it had no value): the full reconstruction
+    /// where needed, the model error, the block and the statistics.
+    #[inline]
+    fn finish(
+        &self,
+        case: &Case,
+        fast: Option<Extras>,
+        draws: Option<&Draws>,
+        rec: &mut Reconstruction,
+        block: &mut Block,
+        stats: &mut Stats,
+    ) {
+        let errors = self.model_errors.as_ref();
         if fast.is_none() {
             reconstruct_codes_into(case, rec);
         }

@@ -95,6 +95,10 @@ fn compare(name: &str, base: &Case, varying: &[Target], skip: Skip, n: usize, se
     let mut case = base.clone();
     let mut rec = Reconstruction::blank(base.mode);
     let mut tally = Tally::default();
+    // Every four samples, and the scalar kernel's results of each, for the
+    // four-lane kernel.
+    let mut group: Vec<(Case, Option<String>, Option<String>)> = Vec::new();
+    let mut lanes = [0; 4].map(|_| Reconstruction::blank(base.mode));
     for s in 0..n {
         // The first sample is the case as given.
         for (t, &x) in varying.iter().zip(&nominals) {
@@ -110,7 +114,17 @@ fn compare(name: &str, base: &Case, varying: &[Target], skip: Skip, n: usize, se
         let codes = |r: &Reconstruction| r.warnings.iter().map(|w| w.code).collect::<Vec<_>>();
         assert_eq!(codes(&coded), codes(&full), "{name}, sample {s}: the codes differ");
         tally.disagree += u64::from(codes(&full).contains(&crash_core::agreement::CODE));
-        if let Some(extras) = kernel.reconstruct_into(&case, &mut rec) {
+        let scalar = kernel.reconstruct_into(&case, &mut rec);
+        group.push((
+            case.clone(),
+            scalar.map(|e| format!("{e:?}")),
+            scalar.map(|_| values(&rec)),
+        ));
+        if group.len() == 4 {
+            four_lanes(name, s, &kernel, &group, &mut lanes);
+            group.clear();
+        }
+        if let Some(extras) = scalar {
             tally.fast += 1;
             for i in 0..2 {
                 let xi = full.damage.vehicles[i].delta_v_direction.unwrap();
@@ -135,6 +149,40 @@ fn compare(name: &str, base: &Case, varying: &[Target], skip: Skip, n: usize, se
         }
     }
     Ok(tally)
+}
+
+/// The four-lane kernel (`Kernel::reconstruct_x4_into`) on four samples
+/// against the scalar kernel's results of each (its extras and values,
+/// `None` where it declined): the same lanes declined, every other value
+/// the same, bit for bit.
+fn four_lanes(
+    name: &str,
+    s: usize,
+    kernel: &Kernel,
+    group: &[(Case, Option<String>, Option<String>)],
+    lanes: &mut [Reconstruction; 4],
+) {
+    let cases: [&Case; 4] = std::array::from_fn(|k| &group[k].0);
+    let runouts = cases.map(crash_core::reconstruct::fast::runouts);
+    let [a, b, c, d] = lanes;
+    let out = kernel.reconstruct_x4_into(cases, runouts, [a, b, c, d]);
+    for k in 0..4 {
+        let (_, extras, values_scalar) = &group[k];
+        let sample = s + 1 + k - 4;
+        assert_eq!(
+            out[k].map(|e| format!("{e:?}")),
+            *extras,
+            "{name}, sample {sample}: the four-lane kernel's extras differ"
+        );
+        if out[k].is_some() {
+            assert_eq!(
+                Some(values(&lanes[k])),
+                *values_scalar,
+                "{name}, sample {sample}: the four-lane kernel differs"
+            );
+            assert!(lanes[k].warnings.is_empty());
+        }
+    }
 }
 
 /// The example in each mode and oblique treatment.

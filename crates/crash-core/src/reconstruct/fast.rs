@@ -51,6 +51,16 @@ use crate::uncertain::Target;
 use crate::{crush, damage, momentum, spin};
 use std::f64::consts::PI;
 
+mod quad;
+pub use quad::MAX_POINTS;
+
+/// Vehicle `i`'s crush centroid as located ([`crush::damage_centroid`]).
+fn damage_centroid_of(case: &Case, i: usize) -> (f64, f64) {
+    let v = &case.vehicles[i];
+    let d = v.damage.as_ref().expect("a kernel's case has both damages");
+    crush::damage_centroid(v, d)
+}
+
 /// Why a case is not evaluated by the [`Kernel`] (it is reconstructed in
 /// full instead).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -429,6 +439,15 @@ fn axial(case: &Case) -> bool {
     let [v1, v2] = &case.vehicles;
     let between = wrap(v1.approach_course - v2.approach_course).abs();
     between.min(PI - between) < case.options.axial_limit
+}
+
+/// Both vehicles' run-outs solved one by one, as
+/// [`Kernel::reconstruct_into`] solves them: what
+/// [`Kernel::reconstruct_with_runouts_into`] and
+/// [`Kernel::reconstruct_x4_into`] take (`None` without a run-out or
+/// without a solution).
+pub fn runouts(case: &Case) -> [Option<spin::Runout>; 2] {
+    [runout(case, 0), runout(case, 1)]
 }
 
 /// Vehicle `i`'s run-out solved (`separation.rs`): `None` without a
