@@ -127,8 +127,9 @@ struct Totals {
 impl Kernel {
     /// [`Kernel::reconstruct_with_runouts_into`] of four samples (cases of
     /// the shape this kernel was compiled for), the four in the lanes of
-    /// `wide::f64x4` where the case is of the covered kind ([module
-    /// doc](self)), else one by one: each `Some` lane's `recs[k]` is what
+    /// `wide::f64x4` where the case is of the covered kind (revised mode,
+    /// the oblique conversion, profiles of at most [`MAX_POINTS`] points),
+    /// else one by one: each `Some` lane's `recs[k]` is what
     /// the scalar kernel writes, bit for bit; a `None` lane must be
     /// reconstructed in full.
     pub fn reconstruct_x4_into(
