@@ -26,7 +26,7 @@ use crate::stats::{Block, Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
-use crash_core::reconstruct::fast::{runouts_x4, Extras, Kernel, Skip};
+use crash_core::reconstruct::fast::{runouts_x4, Extras, Kernel, Quad, Skip};
 use crash_core::reconstruct::{reconstruct_codes_into, Reconstruction};
 use crash_core::spin::Runout;
 use rand_core::SeedableRng;
@@ -95,6 +95,11 @@ pub struct Plan {
     /// (`crash_core::reconstruct::fast`); else every sample is
     /// reconstructed in full.
     pub kernel: Option<Kernel>,
+    /// Four samples at a time in the kernel's lanes
+    /// (`Kernel::lanes_x4`, `Kernel::reconstruct_x4_into`): on by default
+    /// where the build has AVX ([`Plan::FOUR_LANE_KERNEL`]); the tests
+    /// turn it on in any build (the values are the same either way).
+    pub four_lanes: bool,
 }
 
 impl Plan {
@@ -146,6 +151,7 @@ impl Plan {
             layout,
             model_errors,
             kernel,
+            four_lanes: Plan::FOUR_LANE_KERNEL,
         })
     }
 
@@ -206,6 +212,10 @@ impl Plan {
         case.options.agreement = AgreementOptions::off();
         let mut rec = Reconstruction::blank(case.mode);
         let mut block = Block::for_outputs(&self.outputs);
+        // The default outputs, read in straight-line code: a group of four
+        // can go from the kernel's lanes to the block.
+        let straight = block.reads_default();
+        let mut quad = Quad::default();
         let errors = self.model_errors.as_ref();
         let quads = if self.kernel.is_some() { len / 4 } else { 0 };
         let mut others = (quads > 0).then(|| [case.clone(), case.clone(), case.clone()]);
@@ -227,7 +237,19 @@ impl Plan {
                 draw(&mut rng, d, dd);
                 let cases = [&*case, &*b, &*c, &*d];
                 match (runouts_x4(cases), self.kernel.as_ref()) {
-                    (Some(runouts), Some(kernel)) if Self::FOUR_LANE_KERNEL => {
+                    (Some(runouts), Some(kernel)) if self.four_lanes => {
+                        // The common case: all four in lanes to the block,
+                        // no result written.
+                        if straight
+                            && kernel.lanes_x4_into(cases, runouts, &mut quad)
+                            && errors.is_none_or(|m| m.apply_x4([0, 1, 2, 3].map(|k| &draws[k]), &mut quad))
+                            && block.put_x4(&quad)
+                        {
+                            if block.is_full() {
+                                stats.push_block(&self.layout, &mut block);
+                            }
+                            continue;
+                        }
                         let [rb, rc, rd] = &mut recs;
                         let all = [&mut rec, rb, rc, rd];
                         let fast = kernel.reconstruct_x4_into(cases, runouts, all);

@@ -27,11 +27,14 @@
 //! speeds) are the model's and are not moved.
 
 use crash_core::agreement::{AgreementOptions, ModelError, PairKind, KINDS};
+use crash_core::angle::wrap_lanes;
+use crash_core::reconstruct::fast::Quad;
 use crash_core::reconstruct::{DamageVehicle, Reconstruction};
+use crash_core::trig::cos_lanes;
 use rand_core::Rng;
 #[cfg(test)]
 use rand_distr::{Distribution as _, StandardNormal};
-use wide::f64x2;
+use wide::{f64x2, f64x4 as F};
 
 /// The priors of one run, by branch and [`PairKind::index`].
 #[derive(Clone, Debug)]
@@ -275,6 +278,95 @@ impl ModelErrors {
         );
         across(Restitution, [&mut s.restitution, &mut d.restitution]);
         across(ClosingSpeed, [&mut s.closing_speed, &mut d.closing_speed]);
+    }
+
+    /// [`ModelErrors::apply_with_trig`] of four samples in lanes (the
+    /// kernel's [`Quad`], `draws[k]` lane k's draws): each lane the
+    /// scalar's arithmetic on its own value, so the same bits. Applies
+    /// only where the scalar's moves are the plain ones (every prior
+    /// `plain`, every moved value present) and the crosswise residual is
+    /// not moved (no tracked output reads it: the default outputs, which
+    /// alone go from the lanes to the statistics): `false`, `quad`
+    /// untouched, otherwise (then move each sample's result alone).
+    pub fn apply_x4(&self, draws: [&Draws; 4], quad: &mut Quad) -> bool {
+        use PairKind::*;
+        if !self.plain || self.residual || quad.damage.iter().any(|w| w.force_angle_estimated.is_none()) {
+            return false;
+        }
+        let z = |b: usize, k: PairKind| {
+            let k = k.index();
+            F::from(draws.map(|d| [&d.site, &d.damage][b][k]))
+        };
+        let prior = |b: usize, k: PairKind| {
+            let e = [&self.site, &self.damage][b][k.index()];
+            (F::splat(e.relative), F::splat(e.absolute))
+        };
+        // v + σ(v)·z, σ = `if p > absolute { p } else { absolute }`, p = relative·|v|.
+        let shift = |b: usize, k: PairKind, v: &mut F, z: F| {
+            let (relative, absolute) = prior(b, k);
+            let p = relative * v.abs();
+            *v += p.simd_gt(absolute).select(p, absolute) * z;
+        };
+        let pair = |b: usize, k: PairKind, xs: [&mut F; 2]| {
+            let z = z(b, k);
+            for x in xs {
+                shift(b, k, x, z);
+            }
+        };
+        let (site_branch, damage_branch) = (0, 1);
+        let Quad {
+            separation_yaw_rate: [y0, y1],
+            site: s,
+            damage: [w0, w1],
+            totals: t,
+            ..
+        } = quad;
+        pair(site_branch, SeparationYawRate, [y0, y1]);
+        pair(damage_branch, SeparationYawRate, [&mut w0.yaw_rate, &mut w1.yaw_rate]);
+        let [p0, p1] = &mut s.peak_force;
+        pair(site_branch, ImpactForce, [p0, p1]);
+        pair(damage_branch, ImpactForce, [&mut w0.force, &mut w1.force]);
+        let [u0, u1] = &mut s.u_o;
+        pair(site_branch, ImpactSpeed, [u0, u1]);
+        let [d0, d1] = &mut s.dv;
+        pair(site_branch, DeltaV, [d0, d1]);
+        let before = [w0.delta_v, w1.delta_v];
+        pair(damage_branch, DeltaV, [&mut w0.delta_v, &mut w1.delta_v]);
+        // A force-angle error δ = σ·z turns the PDOF and the ΔV direction back.
+        let turn = |b: usize, force: &mut F, turned: [&mut F; 2]| {
+            let (relative, absolute) = prior(b, ForceAngle);
+            let p = relative * force.abs();
+            let delta = p.simd_gt(absolute).select(p, absolute) * z(b, ForceAngle);
+            *force = wrap_lanes(*force + delta);
+            for x in turned {
+                *x = wrap_lanes(*x - delta);
+            }
+        };
+        for i in 0..2 {
+            turn(site_branch, &mut s.force_angle[i], [&mut s.pdof[i], &mut s.xi[i]]);
+        }
+        for w in [&mut *w0, &mut *w1] {
+            let estimated = w.force_angle_estimated.as_mut().expect("checked above");
+            turn(damage_branch, estimated, [&mut w.pdof, &mut w.xi]);
+        }
+        // 5.1 passes the damage ΔV's move on (`pass_on`).
+        // The residual is not moved (`!self.residual`, checked above).
+        for (w, old_dv) in [&mut *w0, &mut *w1].into_iter().zip(before) {
+            let old_cos = w.xi_trig.1;
+            w.impact_speed += old_dv * old_cos - w.delta_v * cos_lanes(w.xi);
+        }
+        // The case values: the site branch's and the damage branch's.
+        let across = |k: PairKind, [a, b]: [&mut F; 2]| {
+            shift(site_branch, k, a, z(site_branch, k));
+            shift(damage_branch, k, b, z(damage_branch, k));
+        };
+        across(
+            CentroidSeparationSpeed,
+            [&mut s.separation_at_centroid, &mut t.separation_at_centroid],
+        );
+        across(Restitution, [&mut s.restitution, &mut t.eps]);
+        across(ClosingSpeed, [&mut s.closing, &mut t.closing]);
+        true
     }
 
     /// 5.1's damage impact speed and residual of one vehicle after the

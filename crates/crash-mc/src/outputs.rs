@@ -15,9 +15,11 @@
 //! [`Output::read_from`]). An output whose getter computes anything (the
 //! PDOF clock, a spin value, a centroid coordinate) keeps its getter.
 
+use crash_core::reconstruct::fast::Quad;
 use crash_core::reconstruct::Reconstruction;
 use crash_core::units::{Dimension, LengthKind, UnitSystem};
 use crash_outputs::quantities::{CaseGet, VehicleGet, CASE, VEHICLE};
+use wide::f64x4 as F;
 
 /// How to read an output from a result (SI).
 #[derive(Clone, Copy)]
@@ -172,6 +174,59 @@ straight! {
     damage_1_impact_speed, site_1_pdof, damage_1_pdof, damage_1_force_angle_estimated,
     site_closing_speed, site_separation_speed_at_centroid, site_restitution, damage_restitution,
     damage_equivalent_energy, damage_separation_speed_at_centroid, damage_closing_speed,
+}
+
+/// The default outputs of four samples in lanes (the kernel's [`Quad`],
+/// after the model error's move), in `read_default`'s order: `put(k, x)`
+/// with output k of each lane, lane l being what `read_default` gives as
+/// its k-th value for the result lane l stands for (tested:
+/// `default_x4_reads_what_read_default_reads`). `false`, nothing put,
+/// where a damage has no estimated PDOF (its force angle then has no
+/// value: the samples go one by one).
+#[inline(always)]
+pub(crate) fn read_default_x4(q: &Quad, mut put: impl FnMut(usize, F)) -> bool {
+    if q.damage.iter().any(|w| w.force_angle_estimated.is_none()) {
+        return false;
+    }
+    let (s, t) = (&q.site, &q.totals);
+    let mut k = 0;
+    for i in 0..2 {
+        let w = &q.damage[i];
+        for x in [
+            q.separation_speed[i],
+            q.separation_yaw_rate[i],
+            s.u_o[i],
+            s.dv[i],
+            s.force_angle[i],
+            s.peak_force[i],
+            w.energy,
+            w.ees,
+            w.force,
+            w.delta_v,
+            w.yaw_rate,
+            w.impact_speed,
+            s.pdof[i],
+            w.pdof,
+            w.force_angle_estimated.unwrap_or(F::splat(0.0)),
+        ] {
+            put(k, x);
+            k += 1;
+        }
+    }
+    for x in [
+        s.closing,
+        s.separation_at_centroid,
+        s.restitution,
+        t.eps,
+        t.e_star,
+        t.separation_at_centroid,
+        t.closing,
+    ] {
+        put(k, x);
+        k += 1;
+    }
+    debug_assert_eq!(k, DEFAULT_LEN);
+    true
 }
 
 /// Outputs `read_default` reads: as many as the default selection.

@@ -294,6 +294,33 @@ impl Block {
         all
     }
 
+    /// Four complete samples' default outputs from the kernel's lanes
+    /// (`outputs::read_default_x4`) as the next four, each where
+    /// [`Block::gather`] and [`Block::advance`] put it sample by sample;
+    /// `false`, nothing put, where that has none. The block must read the
+    /// default selection and have room for four.
+    #[inline]
+    pub fn put_x4(&mut self, q: &crash_core::reconstruct::fast::Quad) -> bool {
+        let j = self.len;
+        assert!(self.default && j + 4 <= BLOCK, "a default block with room for four");
+        let values = &mut self.values;
+        let put = crate::outputs::read_default_x4(q, |k, x| {
+            let (g, lane) = (k / LANES, k % LANES);
+            for (l, &v) in x.to_array().iter().enumerate() {
+                values[g * BLOCK + j + l][lane] = v;
+            }
+        });
+        if put {
+            self.len += 4;
+        }
+        put
+    }
+
+    /// Whether the block reads the default selection in straight-line code.
+    pub fn reads_default(&self) -> bool {
+        self.default
+    }
+
     /// The sample gathered last is complete: the next goes after it.
     #[inline]
     pub fn advance(&mut self) {

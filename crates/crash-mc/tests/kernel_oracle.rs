@@ -324,23 +324,29 @@ fn monte_carlo_with_the_kernel_equals_it_without() {
             if case.uncertain.is_empty() {
                 continue;
             }
-            for outputs in [crash_mc::outputs::Selection::All, crash_mc::outputs::Selection::Default] {
+            let selections = [crash_mc::outputs::Selection::All, crash_mc::outputs::Selection::Default];
+            for (outputs, model_error) in selections.into_iter().flat_map(|s| [(s.clone(), true), (s, false)]) {
                 let options = McOptions {
                     samples,
                     seed: 7 + k as u64,
                     threads: Some(1),
-                    model_error: true,
+                    model_error,
                     outputs,
                 };
-                let Ok(with) = Plan::new(&case, &options) else { continue };
+                let Ok(mut with) = Plan::new(&case, &options) else {
+                    continue;
+                };
                 used += with.kernel.is_some() as usize;
                 let mut without = with.clone();
                 without.kernel = None;
-                assert_eq!(
-                    run_plain(&with, &case, &options),
-                    run_plain(&without, &case, &options),
-                    "{label}"
-                );
+                // The kernel sample by sample, and four samples at a time
+                // in its lanes (whatever the build's default).
+                with.four_lanes = false;
+                let mut lanes = with.clone();
+                lanes.four_lanes = true;
+                let plain = run_plain(&without, &case, &options);
+                assert_eq!(run_plain(&with, &case, &options), plain, "{label}");
+                assert_eq!(run_plain(&lanes, &case, &options), plain, "{label}, in lanes");
             }
         }
     }

@@ -52,7 +52,7 @@ use crate::{crush, damage, momentum, spin};
 use std::f64::consts::PI;
 
 mod quad;
-pub use quad::MAX_POINTS;
+pub use quad::{Quad, QuadSite, QuadTotals, QuadVehicle, MAX_POINTS};
 
 /// Vehicle `i`'s crush centroid as located ([`crush::damage_centroid`]).
 fn damage_centroid_of(case: &Case, i: usize) -> (f64, f64) {

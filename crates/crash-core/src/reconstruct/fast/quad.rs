@@ -64,20 +64,34 @@ fn select_or(mask: F, base: F, f: impl FnOnce() -> F) -> F {
     mask.select(base, f())
 }
 
-/// The site branch's values in lanes (`Kernel::site`).
-struct Site {
-    u_o: [F; 2],
-    dv: [F; 2],
-    xi: [F; 2],
-    pdof: [F; 2],
-    force_angle: [F; 2],
-    lever: [F; 2],
-    peak_force: [F; 2],
-    closing: F,
-    closing_direction: Option<F>,
-    restitution: F,
-    separation_at_centroid: F,
-    common_velocity_check: Option<F>,
+/// The site branch's values in lanes (`Kernel::site`), each the field of
+/// [`SiteResult`] or [`SiteVehicle`] (by vehicle) of the same meaning.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct QuadSite {
+    /// U_o (m/s), `impact_speed`.
+    pub u_o: [F; 2],
+    /// U_Δ (m/s), `delta_v`.
+    pub dv: [F; 2],
+    /// ξ_Δ (rad), `delta_v_direction`.
+    pub xi: [F; 2],
+    /// PDOF (rad), `pdof`.
+    pub pdof: [F; 2],
+    /// ξ_r (rad), `force_angle_from_normal`.
+    pub force_angle: [F; 2],
+    /// h (m), `lever_arm`.
+    pub lever: [F; 2],
+    /// Peak force (N), `peak_force`.
+    pub peak_force: [F; 2],
+    /// U_Δo (m/s), `closing_speed`.
+    pub closing: F,
+    /// ξ_Δo (rad), `closing_direction` (`None` when skipped).
+    pub closing_direction: Option<F>,
+    /// ε from 2.7, `restitution`.
+    pub restitution: F,
+    /// `separation_speed_at_centroid` (m/s).
+    pub separation_at_centroid: F,
+    /// `common_velocity_check` (m/s; `None` when skipped).
+    pub common_velocity_check: Option<F>,
 }
 
 /// What the damage branch reads of the site branch's work.
@@ -88,40 +102,89 @@ struct Shared {
     limit: F,
 }
 
-/// One vehicle's damage values in lanes (`vehicle_crush`).
-struct Vehicle {
-    pdof: F,
-    /// Lanes where the momentum PDOF was adopted; where not, `limited`.
-    momentum: F,
-    limited: F,
-    xi: F,
-    xi_trig: Trig,
-    force_angle_estimated: Option<F>,
-    xi_r: F,
-    energy: F,
-    factor: F,
-    ees: F,
-    mean: F,
-    centroid: (F, F),
-    lever: F,
-    gamma: F,
-    delta_v: F,
-    yaw_rate: F,
-    impact_speed: F,
-    residual: F,
-    force: F,
+/// One vehicle's damage values in lanes (`vehicle_crush`), each the field
+/// of [`DamageVehicle`] of the same meaning.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct QuadVehicle {
+    /// The adopted PDOF (rad), `pdof`.
+    pub pdof: F,
+    /// All-ones lanes where the momentum PDOF was adopted.
+    pub momentum: F,
+    /// All-ones lanes where the estimate was limited to Coulomb's angle.
+    pub limited: F,
+    /// ξ_Δ (rad), `delta_v_direction`.
+    pub xi: F,
+    /// (sin, cos) ξ_Δ as 5.1 used them.
+    pub xi_trig: (F, F),
+    /// `force_angle_estimated` (rad; `None` without an estimate).
+    pub force_angle_estimated: Option<F>,
+    /// ξ_r (rad), `crush_angle`.
+    pub xi_r: F,
+    /// E (J), `crush_energy`.
+    pub energy: F,
+    /// `oblique_factor`.
+    pub factor: F,
+    /// EES (m/s), `energy_equivalent_speed`.
+    pub ees: F,
+    /// C̄ (m), `mean_crush`.
+    pub mean: F,
+    /// `crush_centroid` (m, body axes).
+    pub centroid: (F, F),
+    /// h (m), `lever_arm`.
+    pub lever: F,
+    /// γ, `effective_mass_factor`.
+    pub gamma: F,
+    /// U_Δ (m/s), `delta_v`.
+    pub delta_v: F,
+    /// ψ̇ (rad/s), `yaw_rate`.
+    pub yaw_rate: F,
+    /// U'_o (m/s), `impact_speed`.
+    pub impact_speed: F,
+    /// `crosswise_residual` (m/s).
+    pub residual: F,
+    /// Crush force (N), `crush_force`.
+    pub force: F,
 }
 
-/// The damage branch's totals in lanes.
-struct Totals {
-    closing: F,
-    closing_direction: Option<F>,
-    e_star: F,
-    r_s: F,
-    rebound: F,
-    eps: F,
-    separation_at_centroid: F,
-    closing_at_centroid: F,
+/// The damage branch's totals in lanes, each the field of
+/// [`DamageResult`] of the same meaning.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct QuadTotals {
+    /// `closing_speed` (m/s).
+    pub closing: F,
+    /// `closing_direction` (rad; `None` when skipped).
+    pub closing_direction: Option<F>,
+    /// E* (J), `equivalent_energy`.
+    pub e_star: F,
+    /// R_s, `scraping_factor`.
+    pub r_s: F,
+    /// `rebound_factor`.
+    pub rebound: F,
+    /// ε, `restitution`.
+    pub eps: F,
+    /// `separation_speed_at_centroid` (m/s).
+    pub separation_at_centroid: F,
+    /// `closing_speed_at_centroid` (m/s).
+    pub closing_at_centroid: F,
+}
+
+/// Four samples' results in lanes ([`Kernel::lanes_x4_into`]), every lane the
+/// scalar kernel's values bit for bit: what a sampler reads without
+/// writing four [`Reconstruction`]s.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Quad {
+    /// U_s (m/s) by vehicle, `separation[i].speed`.
+    pub separation_speed: [F; 2],
+    /// ψ̇_s (rad/s) by vehicle, `separation[i].yaw_rate`.
+    pub separation_yaw_rate: [F; 2],
+    /// ν_s (rad) by vehicle, `separation[i].course`.
+    pub separation_course: [F; 2],
+    /// The site branch.
+    pub site: QuadSite,
+    /// The damage branch by vehicle.
+    pub damage: [QuadVehicle; 2],
+    /// The damage branch's totals.
+    pub totals: QuadTotals,
 }
 
 impl Kernel {
@@ -154,21 +217,55 @@ impl Kernel {
         if !valid.iter().all(|&v| v) {
             return std::array::from_fn(|k| self.reconstruct_with_runouts_into(cases[k], runouts[k], recs[k]));
         }
+        let mut q = Quad::default();
+        let ok = self.evaluate(&cases, std::array::from_fn(|k| recs[k].separation), &mut q);
+        write_site(&q.site, &mut recs);
+        let extras = write_damage(&q.damage, &q.totals, &mut recs);
+        let ok = ok.to_bits().to_array();
+        std::array::from_fn(|k| (ok[k] != 0).then_some(extras[k]))
+    }
+
+    /// Four samples (cases of the shape this kernel was compiled for) in
+    /// lanes, without writing a result: `Some` when the lanes cover them
+    /// (as [`Kernel::reconstruct_x4_into`]) and every lane has every value
+    /// the scalar kernel gives, each lane's bit for bit, and a separation
+    /// yaw rate besides: `true`, with the results in `q`; `false` otherwise
+    /// (`q` then unspecified: reconstruct them with
+    /// [`Kernel::reconstruct_x4_into`]). `runouts` as there.
+    pub fn lanes_x4_into(&self, cases: [&Case; 4], runouts: [[Option<spin::Runout>; 2]; 4], q: &mut Quad) -> bool {
+        if !self.lanes_cover(&cases) {
+            return false;
+        }
+        let mut separations = [[crate::reconstruct::Separation::default(); 2]; 4];
+        for k in 0..4 {
+            let s = &mut separations[k];
+            if !separation(cases[k], |i| runouts[k][i], s) || s.iter().any(|s| s.yaw_rate.is_none()) {
+                return false;
+            }
+        }
+        self.evaluate(&cases, separations, q).all()
+    }
+
+    /// Both branches of four samples in lanes from their separations: the
+    /// results, and the lanes where the scalar kernel has them all.
+    #[inline(always)]
+    fn evaluate(&self, cases: &[&Case; 4], separations: [[crate::reconstruct::Separation; 2]; 4], q: &mut Quad) -> F {
         let sep = |i: usize, f: fn(&crate::reconstruct::Separation) -> Option<f64>| {
-            F::from(std::array::from_fn::<f64, 4, _>(|k| {
-                f(&recs[k].separation[i]).unwrap_or(0.0)
-            }))
+            F::from(separations.map(|s| f(&s[i]).unwrap_or(0.0)))
         };
         let u_s = [sep(0, |s| s.speed), sep(1, |s| s.speed)];
         let nu_s = [sep(0, |s| s.course), sep(1, |s| s.course)];
         let yaw_s = [sep(0, |s| s.yaw_rate), sep(1, |s| s.yaw_rate)];
         let mut ok = F::from_bits(wide::u64x4::splat(u64::MAX));
-        let (site, shared) = self.site_x4(&cases, u_s, nu_s, yaw_s, &mut ok);
-        let (vehicles, totals) = self.damage_x4(&cases, &site, &shared, u_s, &mut ok);
-        write_site(&site, &mut recs);
-        let extras = write_damage(&vehicles, &totals, &mut recs);
-        let ok = ok.to_bits().to_array();
-        std::array::from_fn(|k| (ok[k] != 0).then_some(extras[k]))
+        q.separation_speed = u_s;
+        q.separation_yaw_rate = yaw_s;
+        q.separation_course = nu_s;
+        let shared = self.site_x4(cases, (u_s, nu_s, yaw_s), &mut ok, &mut q.site);
+        let Quad {
+            site, damage, totals, ..
+        } = q;
+        self.damage_x4(cases, site, &shared, u_s, &mut ok, (damage, totals));
+        ok
     }
 
     /// Whether the four samples go through the lanes: revised mode, the
@@ -203,7 +300,13 @@ impl Kernel {
     /// The site branch (`Kernel::site`) in lanes; clears `ok` where the
     /// scalar returns `None`.
     #[inline(always)]
-    fn site_x4(&self, cases: &[&Case; 4], u_s: [F; 2], nu_s: [F; 2], yaw_s: [F; 2], ok: &mut F) -> (Site, Shared) {
+    fn site_x4(
+        &self,
+        cases: &[&Case; 4],
+        (u_s, nu_s, yaw_s): ([F; 2], [F; 2], [F; 2]),
+        ok: &mut F,
+        out: &mut QuadSite,
+    ) -> Shared {
         let vehicle = |i: usize, f: fn(&crate::case::Vehicle) -> f64| gather(cases, |c| f(&c.vehicles[i]));
         let (c1, c2) = (vehicle(0, |v| v.approach_course), vehicle(1, |v| v.approach_course));
         let mass = [vehicle(0, |v| v.body.mass), vehicle(1, |v| v.body.mass)];
@@ -281,28 +384,26 @@ impl Kernel {
         }
         let (restitution, has) = momentum::restitution_from_trajectories_lanes(sep_c, approach);
         *ok &= has;
-        (
-            Site {
-                u_o,
-                dv,
-                xi,
-                pdof,
-                force_angle,
-                lever,
-                peak_force,
-                closing,
-                closing_direction,
-                restitution,
-                separation_at_centroid: sep_c,
-                common_velocity_check,
-            },
-            Shared {
-                own,
-                closing_trig,
-                centroids,
-                limit,
-            },
-        )
+        *out = QuadSite {
+            u_o,
+            dv,
+            xi,
+            pdof,
+            force_angle,
+            lever,
+            peak_force,
+            closing,
+            closing_direction,
+            restitution,
+            separation_at_centroid: sep_c,
+            common_velocity_check,
+        };
+        Shared {
+            own,
+            closing_trig,
+            centroids,
+            limit,
+        }
     }
 
     /// The damage branch (`damage`, `vehicle_crush`) in lanes, revised mode
@@ -312,11 +413,12 @@ impl Kernel {
     fn damage_x4(
         &self,
         cases: &[&Case; 4],
-        site: &Site,
+        site: &QuadSite,
         shared: &Shared,
         u_s: [F; 2],
         ok: &mut F,
-    ) -> ([Vehicle; 2], Totals) {
+        (out, totals): (&mut [QuadVehicle; 2], &mut QuadTotals),
+    ) {
         let first = cases[0];
         let limit = shared.limit;
         let vehicle = |i: usize, f: fn(&crate::case::Vehicle) -> f64| gather(cases, |c| f(&c.vehicles[i]));
@@ -330,7 +432,6 @@ impl Kernel {
         let mass = [vehicle(0, |v| v.body.mass), vehicle(1, |v| v.body.mass)];
         let yaw_radius = [vehicle(0, |v| v.body.yaw_radius), vehicle(1, |v| v.body.yaw_radius)];
         let beta = [vehicle(0, |v| v.approach_sideslip), vehicle(1, |v| v.approach_sideslip)];
-        let mut out: [Option<Vehicle>; 2] = [None, None];
         for i in 0..2 {
             let fixed = &self.fixed[i];
             let normal = F::splat(fixed.normal);
@@ -398,7 +499,7 @@ impl Kernel {
             let mean = zero.simd_lt(width).select(depth_area / width, zero);
             let centroid = shared.centroids[i];
             let h = damage::lever_arm_from_trig(centroid, phi_trig);
-            out[i] = Some(Vehicle {
+            out[i] = QuadVehicle {
                 pdof,
                 momentum: credible,
                 limited,
@@ -421,11 +522,9 @@ impl Kernel {
                 impact_speed: zero,
                 residual: zero,
                 force,
-            });
+            };
         }
-        let [Some(mut w1), Some(mut w2)] = out else {
-            unreachable!("both vehicles computed above")
-        };
+        let [w1, w2] = out;
         // ε, R_s, the rebound factor and E*.
         let total_crush = w1.mean + w2.mean;
         let mean_crush = total_crush / F::splat(2.0);
@@ -448,7 +547,7 @@ impl Kernel {
         let inverse_mass_sum = dv1 * (one / gamma[0] + one / (r * gamma[1]));
         let approach_yaw = [vehicle(0, |v| v.approach_yaw_rate), vehicle(1, |v| v.approach_yaw_rate)];
         let mut approach = [F::splat(0.0); 2];
-        for (i, w) in [&mut w1, &mut w2].into_iter().enumerate() {
+        for (i, w) in [&mut *w1, &mut *w2].into_iter().enumerate() {
             w.delta_v = dvs[i];
             w.yaw_rate = damage::yaw_rate_from_damage(dvs[i], w.lever, yaw_radius[i], approach_yaw[i]);
             let (u_o, residual) = damage::approach_speed_from_trig(u_s[i], shared.own[i], dvs[i], w.xi_trig);
@@ -459,7 +558,7 @@ impl Kernel {
         let closing = momentum::closing_speed_from_trig(approach[0], approach[1], shared.closing_trig);
         let closing_direction = (!self.skip.closing_directions)
             .then(|| momentum::closing_velocity_from_trig(approach[0], approach[1], shared.closing_trig).1);
-        let totals = Totals {
+        *totals = QuadTotals {
             closing,
             closing_direction,
             e_star,
@@ -469,7 +568,6 @@ impl Kernel {
             separation_at_centroid: eps * inverse_mass_sum / (one + eps),
             closing_at_centroid: inverse_mass_sum / (one + eps),
         };
-        ([w1, w2], totals)
     }
 }
 
@@ -522,7 +620,7 @@ fn arr2(x: [F; 2]) -> [[f64; 4]; 2] {
 /// destructured without `..`, so that a field added must be set here).
 /// Every lane is written: a lane without a value is then reconstructed in
 /// full, which writes over it.
-fn write_site(s: &Site, recs: &mut [&mut Reconstruction; 4]) {
+fn write_site(s: &QuadSite, recs: &mut [&mut Reconstruction; 4]) {
     let (u_o, dv, xi, pdof) = (arr2(s.u_o), arr2(s.dv), arr2(s.xi), arr2(s.pdof));
     let (force_angle, lever, peak_force) = (arr2(s.force_angle), arr2(s.lever), arr2(s.peak_force));
     let (closing, restitution, sep_c) = (arr(s.closing), arr(s.restitution), arr(s.separation_at_centroid));
@@ -558,7 +656,7 @@ fn write_site(s: &Site, recs: &mut [&mut Reconstruction; 4]) {
     }
 }
 
-/// One vehicle's [`Vehicle`] by lane.
+/// One vehicle's [`QuadVehicle`] by lane.
 struct VehicleLanes {
     pdof: [f64; 4],
     momentum: [u64; 4],
@@ -583,7 +681,7 @@ struct VehicleLanes {
 
 impl VehicleLanes {
     #[inline(always)]
-    fn of(v: &Vehicle) -> VehicleLanes {
+    fn of(v: &QuadVehicle) -> VehicleLanes {
         VehicleLanes {
             pdof: arr(v.pdof),
             momentum: v.momentum.to_bits().to_array(),
@@ -611,7 +709,7 @@ impl VehicleLanes {
 /// The damage branch's values into each lane's `rec.damage`, as `damage`
 /// and `vehicle_crush` write them (each `DamageVehicle` built whole); each
 /// lane's [`Extras`] for the model error.
-fn write_damage(w: &[Vehicle; 2], t: &Totals, recs: &mut [&mut Reconstruction; 4]) -> [Extras; 4] {
+fn write_damage(w: &[QuadVehicle; 2], t: &QuadTotals, recs: &mut [&mut Reconstruction; 4]) -> [Extras; 4] {
     let v = [VehicleLanes::of(&w[0]), VehicleLanes::of(&w[1])];
     let (closing, e_star, r_s) = (arr(t.closing), arr(t.e_star), arr(t.r_s));
     let (rebound, eps) = (arr(t.rebound), arr(t.eps));
