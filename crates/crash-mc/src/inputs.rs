@@ -15,6 +15,7 @@
 
 use crate::model_error::{Draws, ModelErrors};
 use crate::normal;
+use crate::streams::{Streams, ALL};
 use crate::Error;
 use crash_core::case::Case;
 use crash_core::uncertain::{Distribution, Target, Uncertain};
@@ -33,7 +34,9 @@ pub const REJECTION_MIN_MASS: f64 = 0.25;
 #[repr(u8)]
 enum Sampler {
     Constant(f64),
-    Uniform(Uniform<f64>),
+    /// `rand_distr::Uniform` on [min, max], and its offset and scale for
+    /// the draws of four samples in lanes ([`UniformLanes`]).
+    Uniform(Uniform<f64>, UniformLanes),
     Triangular(Triangular<f64>),
     /// Normal by rejection inside [min, max].
     NormalRejection {
@@ -87,12 +90,93 @@ impl InverseNormal {
     }
 }
 
+/// `rand`'s `UniformFloat<f64>` as `Uniform::new_inclusive(low, high)`
+/// builds it (its fields are private): x = (v − 1)·scale + low, v in
+/// [1, 2) from the top 52 bits of a draw. The same scale, bit for bit
+/// (tested: the lanes' draws equal `Uniform`'s).
+#[derive(Clone, Copy, Debug)]
+struct UniformLanes {
+    low: f64,
+    scale: f64,
+}
+
+impl UniformLanes {
+    /// rand 0.10 `UniformFloat::new_inclusive` and `new_bounded`: the
+    /// scale range/(1 − ε), lowered one step at a time until the largest
+    /// draw stays ≤ high.
+    fn new_inclusive(low: f64, high: f64) -> UniformLanes {
+        let max_rand = 1.0 - f64::EPSILON;
+        let mut scale = (high - low) / max_rand;
+        while scale * max_rand + low > high {
+            scale = f64::from_bits(scale.to_bits() - 1);
+        }
+        UniformLanes { low, scale }
+    }
+
+    /// `Uniform::sample` of each lane's bits.
+    #[inline(always)]
+    fn sample(&self, bits: wide::u64x4) -> wide::f64x4 {
+        use wide::f64x4;
+        let one_two = f64x4::from_bits((bits >> 12) | wide::u64x4::splat(1.0f64.to_bits()));
+        (one_two - f64x4::splat(1.0)) * f64x4::splat(self.scale) + f64x4::splat(self.low)
+    }
+}
+
 impl Sampler {
+    /// [`Sampler::sample`] of four samples, lane l from stream l of
+    /// `streams`: each lane what the scalar draws from that stream alone,
+    /// bit for bit (a rejection redraws only the lanes it rejected; the
+    /// triangular and the inverse-CDF normal go lane by lane).
+    #[inline(always)]
+    fn sample_x4(&self, streams: &mut Streams) -> wide::f64x4 {
+        use wide::f64x4 as F;
+        match *self {
+            Sampler::Constant(x) => F::splat(x),
+            Sampler::Uniform(_, ref u) => u.sample(streams.next_u64()),
+            Sampler::Normal { mean, sd } => F::splat(mean) + F::splat(sd) * streams.standard_normal(ALL),
+            Sampler::NormalAbove { mean, sd, min } => {
+                let (mean, sd, min) = (F::splat(mean), F::splat(sd), F::splat(min));
+                let (mut out, mut pending) = (F::splat(0.0), ALL);
+                loop {
+                    let x = mean + sd * streams.standard_normal(pending);
+                    let take = pending & x.simd_ge(min).to_bits();
+                    out = F::from_bits(take).select(x, out);
+                    pending &= !take;
+                    if !pending.any() {
+                        break out;
+                    }
+                }
+            }
+            Sampler::NormalRejection { mean, sd, min, max } => {
+                let (mean, sd, min, max) = (F::splat(mean), F::splat(sd), F::splat(min), F::splat(max));
+                let (mut out, mut pending) = (F::splat(0.0), ALL);
+                loop {
+                    let x = mean + sd * streams.standard_normal(pending);
+                    let take = pending & (x.simd_ge(min) & x.simd_le(max)).to_bits();
+                    out = F::from_bits(take).select(x, out);
+                    pending &= !take;
+                    if !pending.any() {
+                        break out;
+                    }
+                }
+            }
+            Sampler::Triangular(_) | Sampler::NormalInverse(_) => {
+                let mut x = [0.0; 4];
+                for (l, x) in x.iter_mut().enumerate() {
+                    let mut g = streams.lane(l);
+                    *x = self.sample(&mut g);
+                    streams.set_lane(l, &g);
+                }
+                F::from(x)
+            }
+        }
+    }
+
     #[inline(always)]
     fn sample<R: Rng + Clone>(&self, rng: &mut R) -> f64 {
         match *self {
             Sampler::Constant(x) => x,
-            Sampler::Uniform(ref u) => u.sample(rng),
+            Sampler::Uniform(ref u, _) => u.sample(rng),
             Sampler::Triangular(ref t) => t.sample(rng),
             Sampler::NormalRejection { mean, sd, min, max } => loop {
                 let z = crate::ziggurat::standard_normal(rng);
@@ -211,6 +295,42 @@ impl Write {
             *slot = value;
         }
     }
+
+    /// [`Write::set`] of `values[l]` into `cases[l]`, the variant matched
+    /// once for the four (a damage width or another target: each through
+    /// `set`).
+    #[inline(always)]
+    fn set_x4(self, cases: [&mut Case; 4], values: [f64; 4]) {
+        macro_rules! each {
+            (|$v:ident| $slot:expr) => {
+                for (case, value) in cases.into_iter().zip(values) {
+                    let $v = &mut case.vehicles;
+                    if let Some(slot) = $slot {
+                        *slot = value;
+                    }
+                }
+            };
+        }
+        match self {
+            Write::Mass(i) => each!(|v| Some(&mut v[i as usize].body.mass)),
+            Write::SeparationCourse(i) => each!(|v| v[i as usize].separation_course.as_mut()),
+            Write::SpinAngle(i) => each!(|v| v[i as usize].trajectory.as_mut().map(|t| &mut t.spin_angle)),
+            Write::SpinDistance(i) => each!(|v| v[i as usize].trajectory.as_mut().map(|t| &mut t.spin_distance)),
+            Write::FinalDistance(i) => each!(|v| v[i as usize].trajectory.as_mut().map(|t| &mut t.final_distance)),
+            Write::Friction(i) => each!(|v| v[i as usize].trajectory.as_mut().map(|t| &mut t.friction)),
+            Write::Braking(i) => each!(|v| v[i as usize].trajectory.as_mut().map(|t| &mut t.braking)),
+            Write::DamageOffset(i) => each!(|v| v[i as usize].damage.as_mut().map(|d| &mut d.offset)),
+            Write::Pdof(i) => each!(|v| v[i as usize].damage.as_mut().and_then(|d| d.pdof.as_mut())),
+            Write::StiffnessA(i) => each!(|v| v[i as usize].damage.as_mut().map(|d| &mut d.stiffness.A)),
+            Write::StiffnessB(i) => each!(|v| v[i as usize].damage.as_mut().map(|d| &mut d.stiffness.B)),
+            Write::StiffnessG(i) => each!(|v| v[i as usize].damage.as_mut().map(|d| &mut d.stiffness.G)),
+            Write::DamageWidth(_) | Write::Target(_) => {
+                for (case, value) in cases.into_iter().zip(values) {
+                    self.set(case, value);
+                }
+            }
+        }
+    }
 }
 
 /// One uncertain input, checked.
@@ -308,7 +428,7 @@ fn check(u: &Uncertain) -> Result<Sampler, Error> {
                 return Ok(Sampler::Constant(min));
             }
             Uniform::new_inclusive(min, max)
-                .map(Sampler::Uniform)
+                .map(|u| Sampler::Uniform(u, UniformLanes::new_inclusive(min, max)))
                 .map_err(|e| bad(p, e.to_string()))
         }
         Distribution::Triangular { min, mode, max } => {
@@ -436,6 +556,28 @@ impl Inputs {
             ModelErrors::draw_from(&mut local, draws);
         }
         *rng = local;
+    }
+
+    /// [`Inputs::sample_with_draws_into`] of four samples at once, sample l
+    /// into `cases[l]` (and `draws[l]`) from stream l of `streams`: each
+    /// what the scalar draws from that stream alone, bit for bit.
+    #[inline]
+    pub fn sample_with_draws_x4(&self, streams: &mut Streams, cases: [&mut Case; 4], draws: Option<[&mut Draws; 4]>) {
+        let [a, b, c, d] = cases;
+        for input in &self.list {
+            let x = input.sampler.sample_x4(streams).to_array();
+            if matches!(input.write, Write::DamageWidth(_)) {
+                // Its write first restores the nominal profile (`Input::set`).
+                for (case, x) in [&mut *a, &mut *b, &mut *c, &mut *d].into_iter().zip(x) {
+                    input.set(case, x);
+                }
+            } else {
+                input.write.set_x4([&mut *a, &mut *b, &mut *c, &mut *d], x);
+            }
+        }
+        if let Some(draws) = draws {
+            ModelErrors::draw_x4(streams, draws);
+        }
     }
 
     /// Write the given values (SI, one per input) into the case.

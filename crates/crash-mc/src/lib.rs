@@ -40,6 +40,7 @@ pub mod rewrite;
 pub mod sensitivity;
 pub mod solve;
 pub mod stats;
+pub mod streams;
 pub mod ziggurat;
 
 pub use error::Error;

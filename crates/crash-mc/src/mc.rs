@@ -23,6 +23,7 @@ use crate::inputs::{InputSummary, Inputs};
 use crate::model_error::{Draws, ModelErrors};
 use crate::outputs::{select, Output, Selection};
 use crate::stats::{Block, Layout, OutputSummary, Pilot, Stats, BINS};
+use crate::streams::Streams;
 use crate::Error;
 use crash_core::agreement::{priors_with_stated, AgreementOptions};
 use crash_core::case::Case;
@@ -62,6 +63,16 @@ pub fn chunk_rng(seed: u64, chunk: u64) -> Xoshiro256PlusPlus {
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
     rng.jump_ce(chunk, 128);
     rng
+}
+
+/// Stream `l` (0 to 3) of chunk `chunk` of a run of `seed`: the chunk's
+/// samples are dealt to its four streams in turn (sample j of the chunk
+/// draws from stream j mod 4, `crate::streams`), stream l being the
+/// (4·chunk + l)-th jump of 2¹²⁸ draws from `seed_from_u64(seed)`
+/// ([`chunk_rng`]`(seed, 4·chunk + l)`): no two streams of a run share a
+/// draw.
+pub fn stream_rng(seed: u64, chunk: u64, l: usize) -> Xoshiro256PlusPlus {
+    chunk_rng(seed, 4 * chunk + l as u64)
 }
 
 /// The generator of the pilot run of `seed`.
@@ -189,7 +200,9 @@ impl Plan {
     /// of [`BLOCK`](crate::stats::BLOCK) samples; each full
     /// block is accumulated output by output.
     pub fn run_chunk(&self, seed: u64, chunk: u64, samples: u64, case: &mut Case, stats: &mut Stats) {
-        self.run_chunk_with(chunk_rng(seed, chunk), chunk_len(chunk, samples), case, stats);
+        let g: [Xoshiro256PlusPlus; 4] = std::array::from_fn(|l| stream_rng(seed, chunk, l));
+        let streams = Streams::new([&g[0], &g[1], &g[2], &g[3]]);
+        self.run_chunk_with(streams, chunk_len(chunk, samples), case, stats);
     }
 
     /// [`Plan::run_chunk`] with the chunk's generator given (`chunk_rng`'s,
@@ -205,7 +218,7 @@ impl Plan {
     /// the core busier than two (9 % less time, docs/performance.md). The last samples of a
     /// chunk that do not fill a group of four, a case without the kernel
     /// or with a vehicle without a run-out, go one at a time.
-    pub fn run_chunk_with(&self, mut rng: Xoshiro256PlusPlus, len: u64, case: &mut Case, stats: &mut Stats) {
+    pub fn run_chunk_with(&self, mut streams: Streams, len: u64, case: &mut Case, stats: &mut Stats) {
         // No sample's pairs are judged: its warnings are read only as codes
         // of samples with no value, and the check's message would cost more
         // than the reconstruction (crash_core::agreement).
@@ -217,61 +230,61 @@ impl Plan {
         let straight = block.reads_default();
         let mut quad = Quad::default();
         let errors = self.model_errors.as_ref();
-        let quads = if self.kernel.is_some() { len / 4 } else { 0 };
-        let mut others = (quads > 0).then(|| [case.clone(), case.clone(), case.clone()]);
+        let [mut b, mut c, mut d] = [case.clone(), case.clone(), case.clone()];
         // The four samples' reconstructions of the kernel's lanes.
         let mut recs = [0; 3].map(|_| Reconstruction::blank(case.mode));
         // Each sample's model-error draws, drawn in place when sampled.
         let mut draws = [Draws::default(), Draws::default(), Draws::default(), Draws::default()];
         let sampled = errors.is_some();
-        // One sample's inputs into `case`, then its model-error draws.
-        let draw = |rng: &mut Xoshiro256PlusPlus, case: &mut Case, draws: &mut Draws| {
-            self.inputs.sample_with_draws_into(rng, case, sampled.then_some(draws));
-        };
-        if let Some([b, c, d]) = others.as_mut() {
-            for _ in 0..quads {
+        let mut left = len;
+        while left > 0 {
+            // Four samples drawn at once, sample l from stream l; the last
+            // group of a chunk whose length is not a multiple of four keeps
+            // only its first `left` samples.
+            let taken = left.min(4) as usize;
+            left -= taken as u64;
+            {
                 let [da, db, dc, dd] = &mut draws;
-                draw(&mut rng, case, da);
-                draw(&mut rng, b, db);
-                draw(&mut rng, c, dc);
-                draw(&mut rng, d, dd);
-                let cases = [&*case, &*b, &*c, &*d];
-                match (runouts_x4(cases), self.kernel.as_ref()) {
-                    (Some(runouts), Some(kernel)) if self.four_lanes => {
-                        // The common case: all four in lanes to the block,
-                        // no result written.
-                        if straight
-                            && kernel.lanes_x4_into(cases, runouts, &mut quad)
-                            && errors.is_none_or(|m| m.apply_x4([0, 1, 2, 3].map(|k| &draws[k]), &mut quad))
-                            && block.put_x4(&quad)
-                        {
-                            if block.is_full() {
-                                stats.push_block(&self.layout, &mut block);
-                            }
-                            continue;
+                let draws = sampled.then_some([da, db, dc, dd]);
+                self.inputs
+                    .sample_with_draws_x4(&mut streams, [&mut *case, &mut b, &mut c, &mut d], draws);
+            }
+            let cases = [&*case, &b, &c, &d];
+            let runouts = if taken == 4 && self.kernel.is_some() {
+                runouts_x4(cases)
+            } else {
+                None
+            };
+            match (runouts, self.kernel.as_ref()) {
+                (Some(runouts), Some(kernel)) if self.four_lanes => {
+                    // The common case: all four in lanes to the block,
+                    // no result written.
+                    if straight
+                        && kernel.lanes_x4_into(cases, runouts, &mut quad)
+                        && errors.is_none_or(|m| m.apply_x4([0, 1, 2, 3].map(|k| &draws[k]), &mut quad))
+                        && block.put_x4(&quad)
+                    {
+                        if block.is_full() {
+                            stats.push_block(&self.layout, &mut block);
                         }
-                        let [rb, rc, rd] = &mut recs;
-                        let all = [&mut rec, rb, rc, rd];
-                        let fast = kernel.reconstruct_x4_into(cases, runouts, all);
-                        let [rb, rc, rd] = &mut recs;
-                        for (k, r) in [&mut rec, rb, rc, rd].into_iter().enumerate() {
-                            let draws = sampled.then_some(&draws[k]);
-                            self.finish(cases[k], fast[k], draws, r, &mut block, stats);
-                        }
+                        continue;
                     }
-                    (runouts, _) => {
-                        for (k, s) in cases.into_iter().enumerate() {
-                            let given = runouts.map(|r| r[k]);
-                            self.record(s, given, sampled.then_some(&draws[k]), &mut rec, &mut block, stats);
-                        }
+                    let [rb, rc, rd] = &mut recs;
+                    let all = [&mut rec, rb, rc, rd];
+                    let fast = kernel.reconstruct_x4_into(cases, runouts, all);
+                    let [rb, rc, rd] = &mut recs;
+                    for (k, r) in [&mut rec, rb, rc, rd].into_iter().enumerate() {
+                        let draws = sampled.then_some(&draws[k]);
+                        self.finish(cases[k], fast[k], draws, r, &mut block, stats);
+                    }
+                }
+                (runouts, _) => {
+                    for (k, s) in cases.into_iter().enumerate().take(taken) {
+                        let given = runouts.map(|r| r[k]);
+                        self.record(s, given, sampled.then_some(&draws[k]), &mut rec, &mut block, stats);
                     }
                 }
             }
-        }
-        let draws = &mut draws[0];
-        for _ in 4 * quads..len {
-            draw(&mut rng, case, draws);
-            self.record(case, None, sampled.then_some(&*draws), &mut rec, &mut block, stats);
         }
         stats.push_block(&self.layout, &mut block);
     }
@@ -351,7 +364,7 @@ impl Plan {
             chunk: CHUNK,
             pilot: PILOT,
             bins: BINS,
-            generator: "rand_xoshiro::Xoshiro256PlusPlus, chunk c = seed_from_u64(seed) jumped by c·2^128",
+            generator: "rand_xoshiro::Xoshiro256PlusPlus; sample j of chunk c from stream 4c + (j mod 4) = seed_from_u64(seed) jumped by (4c + j mod 4)·2^128",
             percentile_note: format!(
                 "percentiles from {BINS}-bin histograms over ranges set by a {PILOT}-sample pilot run, \
                  linear within a bin: each is within one bin width of the sample percentile \
@@ -476,17 +489,22 @@ pub fn run_with_progress(case: &Case, options: &McOptions, progress: &mut dyn Fn
     let mut total = plan.stats();
     let n = options.samples;
     let nchunks = chunks(n);
-    // The chunks' generators in order, each one jump (2^128 draws) past the
-    // last: `chunk_rng(seed, c)` without its jump polynomial of c per chunk.
+    // The chunks' four streams in order, each one jump (2^128 draws) past
+    // the last: `stream_rng(seed, c, l)` without its jump polynomial of
+    // 4c + l per stream.
     let mut next_rng = chunk_rng(options.seed, 0);
-    let mut rngs: Vec<Xoshiro256PlusPlus> = Vec::with_capacity(batch);
+    let mut rngs: Vec<Streams> = Vec::with_capacity(batch);
     let mut first = 0u64;
     while first < nchunks {
         let m = (nchunks - first).min(batch as u64) as usize;
         rngs.clear();
         for _ in 0..m {
-            rngs.push(next_rng.clone());
-            next_rng.jump();
+            let g: [Xoshiro256PlusPlus; 4] = std::array::from_fn(|_| {
+                let g = next_rng.clone();
+                next_rng.jump();
+                g
+            });
+            rngs.push(Streams::new([&g[0], &g[1], &g[2], &g[3]]));
         }
         pool.install(|| {
             slots[..m]

@@ -168,6 +168,21 @@ impl ModelErrors {
         draws.damage = std::array::from_fn(|_| crate::ziggurat::standard_normal(rng));
     }
 
+    /// [`ModelErrors::draw_from`] of four samples, sample l's from stream l
+    /// of `streams`: the same normals in the same order in each lane.
+    #[inline(always)]
+    pub(crate) fn draw_x4(streams: &mut crate::streams::Streams, draws: [&mut Draws; 4]) {
+        let [a, b, c, d] = draws;
+        for k in 0..KINDS {
+            let z = streams.standard_normal(crate::streams::ALL).to_array();
+            (a.site[k], b.site[k], c.site[k], d.site[k]) = (z[0], z[1], z[2], z[3]);
+        }
+        for k in 0..KINDS {
+            let z = streams.standard_normal(crate::streams::ALL).to_array();
+            (a.damage[k], b.damage[k], c.damage[k], d.damage[k]) = (z[0], z[1], z[2], z[3]);
+        }
+    }
+
     /// Move every paired output of `rec` by its branch's model error.
     pub fn apply(&self, draws: &Draws, rec: &mut Reconstruction) {
         self.apply_with_trig(draws, rec, None);

@@ -6,7 +6,7 @@ mod common;
 
 use crash_core::agreement::AgreementOptions;
 use crash_core::reconstruct::reconstruct;
-use crash_mc::mc::{chunk_len, chunk_rng, chunks, Plan, CHUNK};
+use crash_mc::mc::{chunk_len, chunk_rng, chunks, stream_rng, Plan, CHUNK};
 use crash_mc::{run, McOptions};
 
 /// Nine chunks and a partial one: several batches (of four chunks per
@@ -49,12 +49,14 @@ fn parallel_sampler_equals_a_plain_loop_bit_for_bit() {
     work.options.agreement = AgreementOptions::off();
     let mut total = plan.stats();
     for c in 0..chunks(SAMPLES) {
-        let mut rng = chunk_rng(SEED, c);
+        // Sample j of the chunk from its stream j mod 4.
+        let mut streams: [_; 4] = std::array::from_fn(|l| stream_rng(SEED, c, l));
         let mut chunk = plan.stats();
-        for _ in 0..chunk_len(c, SAMPLES) {
-            plan.inputs.sample_into(&mut rng, &mut work);
+        for j in 0..chunk_len(c, SAMPLES) as usize {
+            let rng = &mut streams[j % 4];
+            plan.inputs.sample_into(rng, &mut work);
             let mut rec = reconstruct(&work);
-            plain_model_error(&plan, &mut rng, &mut rec);
+            plain_model_error(&plan, rng, &mut rec);
             chunk.push(&plan.layout, &plan.outputs, &rec);
         }
         total.merge(&chunk);
@@ -90,11 +92,12 @@ fn moments_agree_with_a_naive_computation() {
     let mut work = case.clone();
     let mut values = Vec::new();
     for c in 0..chunks(SAMPLES) {
-        let mut rng = chunk_rng(SEED, c);
-        for _ in 0..chunk_len(c, SAMPLES) {
-            plan.inputs.sample_into(&mut rng, &mut work);
+        let mut streams: [_; 4] = std::array::from_fn(|l| stream_rng(SEED, c, l));
+        for j in 0..chunk_len(c, SAMPLES) as usize {
+            let rng = &mut streams[j % 4];
+            plan.inputs.sample_into(rng, &mut work);
             let mut rec = reconstruct(&work);
-            plain_model_error(&plan, &mut rng, &mut rec);
+            plain_model_error(&plan, rng, &mut rec);
             if let Some(v) = out.get(&rec) {
                 values.push(v / out.factor);
             }
