@@ -344,17 +344,48 @@ fn missing(complete: &mut bool) -> f64 {
 }
 
 /// The statistics of some samples (a chunk, or all of them).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone)]
 pub struct Stats {
     samples: u64,
     accs: Vec<Acc>,
     /// [`ROW`] counts per output, output after output: below the range,
     /// the bins, above; then [`PADDING`] zeros, so that the last pair's
-    /// rows are [`SPAN`] long too.
+    /// rows are [`SPAN`] long too. An output's histogram is these counts
+    /// plus its [`Stats::recent`].
     hist: Vec<u64>,
+    /// The counts [`Stats::push_block`] adds, laid out as `hist`, in 16
+    /// bits: a quarter of the cache lines of a block's increments (the 37
+    /// default outputs' rows in 64-bit counts are 150 KB, far more than
+    /// the L1 cache), added into `hist` before a bin could overflow.
+    recent: Vec<u16>,
+    /// Samples counted in `recent` since it was last added into `hist`
+    /// (no bin of it holds more).
+    recent_samples: u64,
     /// The warning codes seen in samples with a missing value, in order of
     /// first appearance.
     codes: Vec<&'static str>,
+}
+
+/// The counts as one histogram per output (`hist` plus `recent`, however
+/// split between them).
+impl PartialEq for Stats {
+    fn eq(&self, other: &Stats) -> bool {
+        self.samples == other.samples
+            && self.accs == other.accs
+            && self.codes == other.codes
+            && self.counts().eq(other.counts())
+    }
+}
+
+impl std::fmt::Debug for Stats {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Stats")
+            .field("samples", &self.samples)
+            .field("accs", &self.accs)
+            .field("hist", &self.counts().collect::<Vec<_>>())
+            .field("codes", &self.codes)
+            .finish()
+    }
 }
 
 impl Stats {
@@ -364,6 +395,8 @@ impl Stats {
             samples: 0,
             accs: (0..outputs).map(|_| Acc::new()).collect(),
             hist: vec![0; outputs * ROW + PADDING],
+            recent: vec![0; outputs * ROW + PADDING],
+            recent_samples: 0,
             codes: Vec::with_capacity(16),
         }
     }
@@ -375,7 +408,24 @@ impl Stats {
             a.reset();
         }
         self.hist.fill(0);
+        self.recent.fill(0);
+        self.recent_samples = 0;
         self.codes.clear();
+    }
+
+    /// Output k's [`ROW`] counts: below the range, the bins, above.
+    fn row(&self, k: usize) -> Vec<u64> {
+        let range = k * ROW..(k + 1) * ROW;
+        self.hist[range.clone()]
+            .iter()
+            .zip(&self.recent[range])
+            .map(|(&a, &b)| a + u64::from(b))
+            .collect()
+    }
+
+    /// Every output's rows (and the padding), `hist` plus `recent`.
+    fn counts(&self) -> impl Iterator<Item = u64> + '_ {
+        self.hist.iter().zip(&self.recent).map(|(&a, &b)| a + u64::from(b))
     }
 
     /// Samples recorded.
@@ -428,7 +478,14 @@ impl Stats {
     pub fn push_block(&mut self, layout: &Layout, block: &mut Block) {
         let n = block.len;
         self.samples += n as u64;
-        let Stats { accs, hist, .. } = self;
+        if self.recent_samples + n as u64 > u64::from(u16::MAX) {
+            for (a, b) in self.hist.iter_mut().zip(&mut self.recent) {
+                *a += u64::from(std::mem::take(b));
+            }
+            self.recent_samples = 0;
+        }
+        self.recent_samples += n as u64;
+        let Stats { accs, recent: hist, .. } = self;
         let outputs = layout.slots.len();
         for g in 0..outputs.div_ceil(LANES) {
             let ks = g * LANES..(g * LANES + LANES).min(outputs);
@@ -482,7 +539,7 @@ impl Stats {
             a.max = a.max.max(b.max);
             a.non_finite += b.non_finite;
         }
-        for (a, b) in self.hist.iter_mut().zip(&other.hist) {
+        for (a, b) in self.hist.iter_mut().zip(other.counts()) {
             *a += b;
         }
         let mut map = [0u64; 64];
@@ -544,7 +601,7 @@ impl Stats {
         // Stable: ties keep the order of first appearance.
         missing_reasons.sort_by_key(|r| std::cmp::Reverse(r.count));
         let missing = total - m.n;
-        let row = &self.hist[k * ROW..(k + 1) * ROW];
+        let row = self.row(k);
         let histogram = layout.bin_width(k).filter(|_| m.n > 0).map(|w| Histogram {
             lo: slot.lo / f,
             width: w / f,
@@ -555,7 +612,7 @@ impl Stats {
         let percentiles = match (&histogram, m.n) {
             (Some(_), n) if n > 0 => PERCENTILES
                 .iter()
-                .map(|&p| self.percentile(k, layout, p / 100.0, f, p))
+                .map(|&p| self.percentile(k, &row, layout, p / 100.0, f, p))
                 .collect(),
             _ => Vec::new(),
         };
@@ -593,12 +650,11 @@ impl Stats {
     }
 
     /// The q-quantile (0 < q < 1) of output k, in case units, with its error bound.
-    fn percentile(&self, k: usize, layout: &Layout, q: f64, f: f64, p: f64) -> Percentile {
+    fn percentile(&self, k: usize, row: &[u64], layout: &Layout, q: f64, f: f64, p: f64) -> Percentile {
         let m = &self.accs[k];
         let (lo, w) = (layout.slots[k].lo, layout.slots[k].width);
         let hi = lo + w * BINS as f64;
         let target = q * m.n as f64;
-        let row = &self.hist[k * ROW..(k + 1) * ROW];
         let (below, counts, above) = (row[0], &row[1..=BINS], row[BINS + 1]);
         let (value, error) = if target <= below as f64 && below > 0 {
             let gap = (lo - m.min).max(0.0);
@@ -633,10 +689,23 @@ impl Stats {
     }
 }
 
+/// A histogram count: 64 bits in [`Stats::hist`], 16 in [`Stats::recent`].
+trait Count: Copy + std::ops::AddAssign {
+    const ONE: Self;
+}
+
+impl Count for u64 {
+    const ONE: u64 = 1;
+}
+
+impl Count for u16 {
+    const ONE: u16 = 1;
+}
+
 /// Add one present value to an output's moments and histogram (a value
 /// that is NaN or infinite counts as non-finite).
 #[inline]
-fn add_one(a: &mut Acc, slot: &Slot, row: &mut [u64], x: f64) {
+fn add_one<C: Count>(a: &mut Acc, slot: &Slot, row: &mut [C], x: f64) {
     if !x.is_finite() {
         a.non_finite += 1;
         return;
@@ -651,7 +720,7 @@ fn add_one(a: &mut Acc, slot: &Slot, row: &mut [u64], x: f64) {
     if x > a.max {
         a.max = x;
     }
-    row[bin(slot, x)] += 1;
+    row[bin(slot, x)] += C::ONE;
 }
 
 /// Add the values of outputs 2h and 2h + 1 of a group (lanes 2h and
@@ -668,7 +737,7 @@ fn add_one(a: &mut Acc, slot: &Slot, row: &mut [u64], x: f64) {
 /// (or if a sum overflowed) the block's counts are taken back, by the
 /// same slots, and the pair goes through [`add_one`], output by output.
 #[inline]
-fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u64; SPAN], values: &[Lanes], h: usize) {
+fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u16; SPAN], values: &[Lanes], h: usize) {
     let lanes = |f: fn(&Slot) -> f64| f64x2::from([f(&slots[0]), f(&slots[1])]);
     let (shift, lo, inv_width) = (lanes(|s| s.shift), lanes(|s| s.lo), lanes(|s| s.inv_width));
     let mut sum = f64x2::from([accs[0].sum, accs[1].sum]);
@@ -729,7 +798,7 @@ fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u64; SPAN], valu
 /// proves them all finite; else the counts are taken back and the values
 /// go through [`add_one`].
 #[inline]
-fn add_column(a: &mut Acc, slot: &Slot, counts: &mut [u64; SLOT_MASK + 1], values: &[Lanes], l: usize) {
+fn add_column(a: &mut Acc, slot: &Slot, counts: &mut [u16; SLOT_MASK + 1], values: &[Lanes], l: usize) {
     let (mut sum, mut sum2, mut min, mut max) = (a.sum, a.sum2, a.min, a.max);
     for x in values.iter().map(|v| v[l]) {
         let d = x - slot.shift;
@@ -1094,7 +1163,7 @@ mod tests {
         }
         assert_eq!(lanes, plain);
         // The padding past the last row is never counted in.
-        assert!(lanes.hist[LANES * ROW..].iter().all(|&c| c == 0));
+        assert!(lanes.counts().skip(LANES * ROW).all(|c| c == 0));
     }
 
     #[test]
