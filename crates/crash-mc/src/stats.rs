@@ -99,7 +99,13 @@ const SLOT_MASK: usize = 1023;
 /// The counts [`add_pair`] may index from its first output's row: the
 /// two rows and, past the second, [`PADDING`] ([`Stats::hist`] ends with
 /// that much, never counted in).
+#[cfg_attr(target_feature = "avx", allow(dead_code))]
 const SPAN: usize = ROW + SLOT_MASK + 1;
+
+/// The counts [`add_group`] may index from its first output's row: the
+/// four rows and what a masked slot of the fourth may index past them.
+#[cfg(target_feature = "avx")]
+const SPAN4: usize = 3 * ROW + SLOT_MASK + 1;
 
 /// What a masked slot of the last output may index past its row.
 const PADDING: usize = SLOT_MASK + 1 - ROW;
@@ -485,15 +491,30 @@ impl Stats {
             self.recent_samples = 0;
         }
         self.recent_samples += n as u64;
+        // The block's counts go to `recent`.
         let Stats { accs, recent: hist, .. } = self;
         let outputs = layout.slots.len();
         for g in 0..outputs.div_ceil(LANES) {
             let ks = g * LANES..(g * LANES + LANES).min(outputs);
             let values = &block.values[g * BLOCK..g * BLOCK + n];
             if ks.len() == LANES && block.missing[ks.clone()].iter().all(|&m| m == 0) {
-                // Two outputs at a time, each pair through the whole block:
-                // its accumulators and constants fit the 16 SSE registers
-                // (all four in f64x4 lanes kept a dozen in stack slots).
+                // Where the build has AVX, the four outputs in f64x4
+                // lanes, one 256-bit register an accumulator.
+                #[cfg(target_feature = "avx")]
+                {
+                    let first = ks.start;
+                    let accs: &mut [Acc; LANES] = (&mut accs[ks]).try_into().expect("four outputs");
+                    let slots: &[Slot; LANES] = layout.slots[first..first + LANES].try_into().expect("four outputs");
+                    let rows = (&mut hist[first * ROW..first * ROW + SPAN4])
+                        .try_into()
+                        .expect("SPAN4 counts");
+                    add_group(accs, slots, rows, values);
+                }
+                // Elsewhere two outputs at a time, each pair through the
+                // whole block: its accumulators and constants fit the 16
+                // SSE registers (all four in f64x4 lanes, two registers a
+                // value, kept a dozen in stack slots).
+                #[cfg(not(target_feature = "avx"))]
                 for h in 0..LANES / 2 {
                     let first = ks.start + 2 * h;
                     let accs: &mut [Acc; 2] = (&mut accs[first..first + 2]).try_into().expect("two outputs");
@@ -736,6 +757,8 @@ fn add_one<C: Count>(a: &mut Acc, slot: &Slot, row: &mut [C], x: f64) {
 /// without a pass of its own over the values to check them first. Else
 /// (or if a sum overflowed) the block's counts are taken back, by the
 /// same slots, and the pair goes through [`add_one`], output by output.
+/// (Where the build has AVX, [`add_group`] instead.)
+#[cfg_attr(target_feature = "avx", allow(dead_code))]
 #[inline]
 fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u16; SPAN], values: &[Lanes], h: usize) {
     let lanes = |f: fn(&Slot) -> f64| f64x2::from([f(&slots[0]), f(&slots[1])]);
@@ -786,6 +809,63 @@ fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u16; SPAN], valu
         let row = &mut rows[l * ROW..(l + 1) * ROW];
         for x in values {
             add_one(a, slot, row, x[2 * h + l]);
+        }
+    }
+}
+
+/// Add the values of a group's four outputs, every one present, to their
+/// moments and histograms (`rows`: their four [`ROW`]s of counts one after
+/// the other, and what a masked slot may index past them): [`add_pair`]
+/// in the four lanes of an `f64x4` (one AVX register), each lane
+/// [`add_one`]'s arithmetic in sample order, and as there, finite sums at
+/// the end proving every value finite, else the counts taken back and the
+/// values through [`add_one`].
+#[cfg(target_feature = "avx")]
+#[inline]
+fn add_group(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u16; SPAN4], values: &[Lanes]) {
+    use wide::f64x4;
+    let lanes = |f: fn(&Slot) -> f64| f64x4::from(slots.each_ref().map(f));
+    let (shift, lo, inv_width) = (lanes(|s| s.shift), lanes(|s| s.lo), lanes(|s| s.inv_width));
+    let mut sum = f64x4::from(accs.each_ref().map(|a| a.sum));
+    let mut sum2 = f64x4::from(accs.each_ref().map(|a| a.sum2));
+    let mut min = f64x4::from(accs.each_ref().map(|a| a.min));
+    let mut max = f64x4::from(accs.each_ref().map(|a| a.max));
+    let (zero, top) = (f64x4::splat(0.0), f64x4::splat((BINS + 1) as f64));
+    // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated; the
+    // count of lane l's slot k at l · ROW + k.
+    let counts = |x: f64x4| {
+        let t = (x - lo) * inv_width + f64x4::ONE;
+        let k = truncated_x4(lt_select(gt_select(t, zero), top));
+        std::array::from_fn::<usize, LANES, _>(|l| l * ROW + (k[l] as usize & SLOT_MASK))
+    };
+    for x in values {
+        let x = f64x4::from(*x);
+        let d = x - shift;
+        sum += d;
+        sum2 += d * d;
+        min = lt_select(x, min);
+        max = gt_select(x, max);
+        for c in counts(x) {
+            rows[c] += 1;
+        }
+    }
+    let (sum, sum2, min, max) = (sum.to_array(), sum2.to_array(), min.to_array(), max.to_array());
+    if sum.iter().all(|s| s.is_finite()) {
+        for (l, a) in accs.iter_mut().enumerate() {
+            a.n += values.len() as u64;
+            (a.sum, a.sum2, a.min, a.max) = (sum[l], sum2[l], min[l], max[l]);
+        }
+        return;
+    }
+    for x in values {
+        for c in counts(f64x4::from(*x)) {
+            rows[c] -= 1;
+        }
+    }
+    for (l, (a, slot)) in accs.iter_mut().zip(slots).enumerate() {
+        let row = &mut rows[l * ROW..(l + 1) * ROW];
+        for x in values {
+            add_one(a, slot, row, x[l]);
         }
     }
 }
@@ -866,7 +946,7 @@ macro_rules! extremes {
         }
     )*};
 }
-extremes!(f64x2);
+extremes!(f64x2, wide::f64x4);
 
 /// `if a < b { a } else { b }` in each lane ([`Extremes`]).
 #[inline(always)]
@@ -889,6 +969,7 @@ const TWO_52: f64 = 4_503_599_627_370_496.0;
 /// saturating scalar conversions: s = t + 2^52 holds round(t) in its low
 /// bits, one too many where it rounded up (s − 2^52 > t: both sides
 /// exact), and round(t) − [rounded up] = ⌊t⌋ = t truncated (t ≥ 0).
+#[cfg_attr(target_feature = "avx", allow(dead_code))]
 #[inline(always)]
 fn truncated(t: f64x2) -> [i64; 2] {
     let magic = f64x2::splat(TWO_52);
@@ -913,6 +994,16 @@ fn bin(slot: &Slot, x: f64) -> usize {
 #[inline(always)]
 fn slot_of(t: f64) -> usize {
     (t as i32).clamp(0, BINS as i32 + 1) as usize
+}
+
+/// [`truncated`] in the lanes of an `f64x4`, for t in [0, BINS + 1]: t
+/// truncated (one exact rounding instruction with AVX) plus 2^52 holds it
+/// in its low bits.
+#[cfg_attr(not(target_feature = "avx"), allow(dead_code))]
+#[inline(always)]
+fn truncated_x4(t: wide::f64x4) -> [u64; 4] {
+    let s: [u64; 4] = cast(t.trunc() + wide::f64x4::splat(TWO_52));
+    s.map(|s| s & 0xffff)
 }
 
 fn code_bit(codes: &mut Vec<&'static str>, code: &'static str) -> u64 {
@@ -1061,12 +1152,25 @@ mod tests {
             let scalar = t.to_array().map(|t| t as i32 as i64);
             assert_eq!(truncated(t), scalar, "{w:?}");
         }
-        // Outside the range and NaN: clamped first, as add_pair does.
+        let clamp4 = |t: wide::f64x4| {
+            let (zero, top) = (wide::f64x4::splat(0.0), wide::f64x4::splat((BINS + 1) as f64));
+            lt_select(gt_select(t, zero), top)
+        };
+        for w in ts.chunks_exact(4) {
+            let t = clamp4(wide::f64x4::from([w[0], w[1], w[2], w[3]]));
+            let scalar = t.to_array().map(|t| t as i32 as u64);
+            assert_eq!(truncated_x4(t), scalar, "{w:?}");
+        }
+        // Outside the range and NaN: clamped first, as add_pair and
+        // add_group do.
         for w in [[-3.7, f64::NAN], [1e300, -0.2]] {
             let t = clamp(f64x2::from(w));
             let want = w.map(|x| if x > 1.0 { (BINS + 1) as i64 } else { 0 });
             assert_eq!(truncated(t), want);
         }
+        let w = [-3.7, f64::NAN, 1e300, -0.2];
+        let want = w.map(|x| if x > 1.0 { (BINS + 1) as u64 } else { 0 });
+        assert_eq!(truncated_x4(clamp4(wide::f64x4::from(w))), want);
     }
 
     /// One group of [`LANES`] outputs (each with the pilot's range [−1, 1]
@@ -1115,7 +1219,7 @@ mod tests {
         for &a in &values {
             for &b in &values {
                 let (x2, y2) = (wide::f64x2::from([a, -b]), wide::f64x2::from([b, a]));
-                let (x4, y4) = (f64x2::from([-a, 1.5]), f64x2::from([b, -b]));
+                let (x4, y4) = (wide::f64x4::from([-a, 1.5, a, -b]), wide::f64x4::from([b, -b, -a, a]));
                 let xs = [&x2.to_array()[..], &x4.to_array()[..]].concat();
                 let ys = [&y2.to_array()[..], &y4.to_array()[..]].concat();
                 let mins = [&lt_select(x2, y2).to_array()[..], &lt_select(x4, y4).to_array()[..]].concat();
