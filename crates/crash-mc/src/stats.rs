@@ -99,7 +99,13 @@ const SLOT_MASK: usize = 1023;
 /// The counts [`add_pair`] may index from its first output's row: the
 /// two rows and, past the second, [`PADDING`] ([`Stats::hist`] ends with
 /// that much, never counted in).
+#[cfg_attr(target_feature = "avx", allow(dead_code))]
 const SPAN: usize = ROW + SLOT_MASK + 1;
+
+/// The counts [`add_group`] may index from its first output's row: the
+/// four rows and what a masked slot of the fourth may index past them.
+#[cfg(target_feature = "avx")]
+const SPAN4: usize = 3 * ROW + SLOT_MASK + 1;
 
 /// What a masked slot of the last output may index past its row.
 const PADDING: usize = SLOT_MASK + 1 - ROW;
@@ -344,17 +350,48 @@ fn missing(complete: &mut bool) -> f64 {
 }
 
 /// The statistics of some samples (a chunk, or all of them).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone)]
 pub struct Stats {
     samples: u64,
     accs: Vec<Acc>,
     /// [`ROW`] counts per output, output after output: below the range,
     /// the bins, above; then [`PADDING`] zeros, so that the last pair's
-    /// rows are [`SPAN`] long too.
+    /// rows are [`SPAN`] long too. An output's histogram is these counts
+    /// plus its [`Stats::recent`].
     hist: Vec<u64>,
+    /// The counts [`Stats::push_block`] adds, laid out as `hist`, in 16
+    /// bits: a quarter of the cache lines of a block's increments (the 37
+    /// default outputs' rows in 64-bit counts are 150 KB, far more than
+    /// the L1 cache), added into `hist` before a bin could overflow.
+    recent: Vec<u16>,
+    /// Samples counted in `recent` since it was last added into `hist`
+    /// (no bin of it holds more).
+    recent_samples: u64,
     /// The warning codes seen in samples with a missing value, in order of
     /// first appearance.
     codes: Vec<&'static str>,
+}
+
+/// The counts as one histogram per output (`hist` plus `recent`, however
+/// split between them).
+impl PartialEq for Stats {
+    fn eq(&self, other: &Stats) -> bool {
+        self.samples == other.samples
+            && self.accs == other.accs
+            && self.codes == other.codes
+            && self.counts().eq(other.counts())
+    }
+}
+
+impl std::fmt::Debug for Stats {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Stats")
+            .field("samples", &self.samples)
+            .field("accs", &self.accs)
+            .field("hist", &self.counts().collect::<Vec<_>>())
+            .field("codes", &self.codes)
+            .finish()
+    }
 }
 
 impl Stats {
@@ -364,6 +401,8 @@ impl Stats {
             samples: 0,
             accs: (0..outputs).map(|_| Acc::new()).collect(),
             hist: vec![0; outputs * ROW + PADDING],
+            recent: vec![0; outputs * ROW + PADDING],
+            recent_samples: 0,
             codes: Vec::with_capacity(16),
         }
     }
@@ -375,7 +414,24 @@ impl Stats {
             a.reset();
         }
         self.hist.fill(0);
+        self.recent.fill(0);
+        self.recent_samples = 0;
         self.codes.clear();
+    }
+
+    /// Output k's [`ROW`] counts: below the range, the bins, above.
+    fn row(&self, k: usize) -> Vec<u64> {
+        let range = k * ROW..(k + 1) * ROW;
+        self.hist[range.clone()]
+            .iter()
+            .zip(&self.recent[range])
+            .map(|(&a, &b)| a + u64::from(b))
+            .collect()
+    }
+
+    /// Every output's rows (and the padding), `hist` plus `recent`.
+    fn counts(&self) -> impl Iterator<Item = u64> + '_ {
+        self.hist.iter().zip(&self.recent).map(|(&a, &b)| a + u64::from(b))
     }
 
     /// Samples recorded.
@@ -428,15 +484,37 @@ impl Stats {
     pub fn push_block(&mut self, layout: &Layout, block: &mut Block) {
         let n = block.len;
         self.samples += n as u64;
-        let Stats { accs, hist, .. } = self;
+        if self.recent_samples + n as u64 > u64::from(u16::MAX) {
+            for (a, b) in self.hist.iter_mut().zip(&mut self.recent) {
+                *a += u64::from(std::mem::take(b));
+            }
+            self.recent_samples = 0;
+        }
+        self.recent_samples += n as u64;
+        // The block's counts go to `recent`.
+        let Stats { accs, recent: hist, .. } = self;
         let outputs = layout.slots.len();
         for g in 0..outputs.div_ceil(LANES) {
             let ks = g * LANES..(g * LANES + LANES).min(outputs);
             let values = &block.values[g * BLOCK..g * BLOCK + n];
             if ks.len() == LANES && block.missing[ks.clone()].iter().all(|&m| m == 0) {
-                // Two outputs at a time, each pair through the whole block:
-                // its accumulators and constants fit the 16 SSE registers
-                // (all four in f64x4 lanes kept a dozen in stack slots).
+                // Where the build has AVX, the four outputs in f64x4
+                // lanes, one 256-bit register an accumulator.
+                #[cfg(target_feature = "avx")]
+                {
+                    let first = ks.start;
+                    let accs: &mut [Acc; LANES] = (&mut accs[ks]).try_into().expect("four outputs");
+                    let slots: &[Slot; LANES] = layout.slots[first..first + LANES].try_into().expect("four outputs");
+                    let rows = (&mut hist[first * ROW..first * ROW + SPAN4])
+                        .try_into()
+                        .expect("SPAN4 counts");
+                    add_group(accs, slots, rows, values);
+                }
+                // Elsewhere two outputs at a time, each pair through the
+                // whole block: its accumulators and constants fit the 16
+                // SSE registers (all four in f64x4 lanes, two registers a
+                // value, kept a dozen in stack slots).
+                #[cfg(not(target_feature = "avx"))]
                 for h in 0..LANES / 2 {
                     let first = ks.start + 2 * h;
                     let accs: &mut [Acc; 2] = (&mut accs[first..first + 2]).try_into().expect("two outputs");
@@ -482,7 +560,7 @@ impl Stats {
             a.max = a.max.max(b.max);
             a.non_finite += b.non_finite;
         }
-        for (a, b) in self.hist.iter_mut().zip(&other.hist) {
+        for (a, b) in self.hist.iter_mut().zip(other.counts()) {
             *a += b;
         }
         let mut map = [0u64; 64];
@@ -544,7 +622,7 @@ impl Stats {
         // Stable: ties keep the order of first appearance.
         missing_reasons.sort_by_key(|r| std::cmp::Reverse(r.count));
         let missing = total - m.n;
-        let row = &self.hist[k * ROW..(k + 1) * ROW];
+        let row = self.row(k);
         let histogram = layout.bin_width(k).filter(|_| m.n > 0).map(|w| Histogram {
             lo: slot.lo / f,
             width: w / f,
@@ -555,7 +633,7 @@ impl Stats {
         let percentiles = match (&histogram, m.n) {
             (Some(_), n) if n > 0 => PERCENTILES
                 .iter()
-                .map(|&p| self.percentile(k, layout, p / 100.0, f, p))
+                .map(|&p| self.percentile(k, &row, layout, p / 100.0, f, p))
                 .collect(),
             _ => Vec::new(),
         };
@@ -593,12 +671,11 @@ impl Stats {
     }
 
     /// The q-quantile (0 < q < 1) of output k, in case units, with its error bound.
-    fn percentile(&self, k: usize, layout: &Layout, q: f64, f: f64, p: f64) -> Percentile {
+    fn percentile(&self, k: usize, row: &[u64], layout: &Layout, q: f64, f: f64, p: f64) -> Percentile {
         let m = &self.accs[k];
         let (lo, w) = (layout.slots[k].lo, layout.slots[k].width);
         let hi = lo + w * BINS as f64;
         let target = q * m.n as f64;
-        let row = &self.hist[k * ROW..(k + 1) * ROW];
         let (below, counts, above) = (row[0], &row[1..=BINS], row[BINS + 1]);
         let (value, error) = if target <= below as f64 && below > 0 {
             let gap = (lo - m.min).max(0.0);
@@ -633,10 +710,23 @@ impl Stats {
     }
 }
 
+/// A histogram count: 64 bits in [`Stats::hist`], 16 in [`Stats::recent`].
+trait Count: Copy + std::ops::AddAssign {
+    const ONE: Self;
+}
+
+impl Count for u64 {
+    const ONE: u64 = 1;
+}
+
+impl Count for u16 {
+    const ONE: u16 = 1;
+}
+
 /// Add one present value to an output's moments and histogram (a value
 /// that is NaN or infinite counts as non-finite).
 #[inline]
-fn add_one(a: &mut Acc, slot: &Slot, row: &mut [u64], x: f64) {
+fn add_one<C: Count>(a: &mut Acc, slot: &Slot, row: &mut [C], x: f64) {
     if !x.is_finite() {
         a.non_finite += 1;
         return;
@@ -651,7 +741,7 @@ fn add_one(a: &mut Acc, slot: &Slot, row: &mut [u64], x: f64) {
     if x > a.max {
         a.max = x;
     }
-    row[bin(slot, x)] += 1;
+    row[bin(slot, x)] += C::ONE;
 }
 
 /// Add the values of outputs 2h and 2h + 1 of a group (lanes 2h and
@@ -667,8 +757,10 @@ fn add_one(a: &mut Acc, slot: &Slot, row: &mut [u64], x: f64) {
 /// without a pass of its own over the values to check them first. Else
 /// (or if a sum overflowed) the block's counts are taken back, by the
 /// same slots, and the pair goes through [`add_one`], output by output.
+/// (Where the build has AVX, [`add_group`] instead.)
+#[cfg_attr(target_feature = "avx", allow(dead_code))]
 #[inline]
-fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u64; SPAN], values: &[Lanes], h: usize) {
+fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u16; SPAN], values: &[Lanes], h: usize) {
     let lanes = |f: fn(&Slot) -> f64| f64x2::from([f(&slots[0]), f(&slots[1])]);
     let (shift, lo, inv_width) = (lanes(|s| s.shift), lanes(|s| s.lo), lanes(|s| s.inv_width));
     let mut sum = f64x2::from([accs[0].sum, accs[1].sum]);
@@ -721,6 +813,63 @@ fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u64; SPAN], valu
     }
 }
 
+/// Add the values of a group's four outputs, every one present, to their
+/// moments and histograms (`rows`: their four [`ROW`]s of counts one after
+/// the other, and what a masked slot may index past them): [`add_pair`]
+/// in the four lanes of an `f64x4` (one AVX register), each lane
+/// [`add_one`]'s arithmetic in sample order, and as there, finite sums at
+/// the end proving every value finite, else the counts taken back and the
+/// values through [`add_one`].
+#[cfg(target_feature = "avx")]
+#[inline]
+fn add_group(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u16; SPAN4], values: &[Lanes]) {
+    use wide::f64x4;
+    let lanes = |f: fn(&Slot) -> f64| f64x4::from(slots.each_ref().map(f));
+    let (shift, lo, inv_width) = (lanes(|s| s.shift), lanes(|s| s.lo), lanes(|s| s.inv_width));
+    let mut sum = f64x4::from(accs.each_ref().map(|a| a.sum));
+    let mut sum2 = f64x4::from(accs.each_ref().map(|a| a.sum2));
+    let mut min = f64x4::from(accs.each_ref().map(|a| a.min));
+    let mut max = f64x4::from(accs.each_ref().map(|a| a.max));
+    let (zero, top) = (f64x4::splat(0.0), f64x4::splat((BINS + 1) as f64));
+    // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated; the
+    // count of lane l's slot k at l · ROW + k.
+    let counts = |x: f64x4| {
+        let t = (x - lo) * inv_width + f64x4::ONE;
+        let k = truncated_x4(lt_select(gt_select(t, zero), top));
+        std::array::from_fn::<usize, LANES, _>(|l| l * ROW + (k[l] as usize & SLOT_MASK))
+    };
+    for x in values {
+        let x = f64x4::from(*x);
+        let d = x - shift;
+        sum += d;
+        sum2 += d * d;
+        min = lt_select(x, min);
+        max = gt_select(x, max);
+        for c in counts(x) {
+            rows[c] += 1;
+        }
+    }
+    let (sum, sum2, min, max) = (sum.to_array(), sum2.to_array(), min.to_array(), max.to_array());
+    if sum.iter().all(|s| s.is_finite()) {
+        for (l, a) in accs.iter_mut().enumerate() {
+            a.n += values.len() as u64;
+            (a.sum, a.sum2, a.min, a.max) = (sum[l], sum2[l], min[l], max[l]);
+        }
+        return;
+    }
+    for x in values {
+        for c in counts(f64x4::from(*x)) {
+            rows[c] -= 1;
+        }
+    }
+    for (l, (a, slot)) in accs.iter_mut().zip(slots).enumerate() {
+        let row = &mut rows[l * ROW..(l + 1) * ROW];
+        for x in values {
+            add_one(a, slot, row, x[l]);
+        }
+    }
+}
+
 /// Add one output's values of a block (lane `l` of a group's `values`),
 /// every one present, to its moments and histogram (`counts`: its row and
 /// what follows, which a masked slot may index): [`add_one`]'s arithmetic
@@ -729,7 +878,7 @@ fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u64; SPAN], valu
 /// proves them all finite; else the counts are taken back and the values
 /// go through [`add_one`].
 #[inline]
-fn add_column(a: &mut Acc, slot: &Slot, counts: &mut [u64; SLOT_MASK + 1], values: &[Lanes], l: usize) {
+fn add_column(a: &mut Acc, slot: &Slot, counts: &mut [u16; SLOT_MASK + 1], values: &[Lanes], l: usize) {
     let (mut sum, mut sum2, mut min, mut max) = (a.sum, a.sum2, a.min, a.max);
     for x in values.iter().map(|v| v[l]) {
         let d = x - slot.shift;
@@ -797,7 +946,7 @@ macro_rules! extremes {
         }
     )*};
 }
-extremes!(f64x2);
+extremes!(f64x2, wide::f64x4);
 
 /// `if a < b { a } else { b }` in each lane ([`Extremes`]).
 #[inline(always)]
@@ -820,6 +969,7 @@ const TWO_52: f64 = 4_503_599_627_370_496.0;
 /// saturating scalar conversions: s = t + 2^52 holds round(t) in its low
 /// bits, one too many where it rounded up (s − 2^52 > t: both sides
 /// exact), and round(t) − [rounded up] = ⌊t⌋ = t truncated (t ≥ 0).
+#[cfg_attr(target_feature = "avx", allow(dead_code))]
 #[inline(always)]
 fn truncated(t: f64x2) -> [i64; 2] {
     let magic = f64x2::splat(TWO_52);
@@ -844,6 +994,16 @@ fn bin(slot: &Slot, x: f64) -> usize {
 #[inline(always)]
 fn slot_of(t: f64) -> usize {
     (t as i32).clamp(0, BINS as i32 + 1) as usize
+}
+
+/// [`truncated`] in the lanes of an `f64x4`, for t in [0, BINS + 1]: t
+/// truncated (one exact rounding instruction with AVX) plus 2^52 holds it
+/// in its low bits.
+#[cfg_attr(not(target_feature = "avx"), allow(dead_code))]
+#[inline(always)]
+fn truncated_x4(t: wide::f64x4) -> [u64; 4] {
+    let s: [u64; 4] = cast(t.trunc() + wide::f64x4::splat(TWO_52));
+    s.map(|s| s & 0xffff)
 }
 
 fn code_bit(codes: &mut Vec<&'static str>, code: &'static str) -> u64 {
@@ -992,12 +1152,25 @@ mod tests {
             let scalar = t.to_array().map(|t| t as i32 as i64);
             assert_eq!(truncated(t), scalar, "{w:?}");
         }
-        // Outside the range and NaN: clamped first, as add_pair does.
+        let clamp4 = |t: wide::f64x4| {
+            let (zero, top) = (wide::f64x4::splat(0.0), wide::f64x4::splat((BINS + 1) as f64));
+            lt_select(gt_select(t, zero), top)
+        };
+        for w in ts.chunks_exact(4) {
+            let t = clamp4(wide::f64x4::from([w[0], w[1], w[2], w[3]]));
+            let scalar = t.to_array().map(|t| t as i32 as u64);
+            assert_eq!(truncated_x4(t), scalar, "{w:?}");
+        }
+        // Outside the range and NaN: clamped first, as add_pair and
+        // add_group do.
         for w in [[-3.7, f64::NAN], [1e300, -0.2]] {
             let t = clamp(f64x2::from(w));
             let want = w.map(|x| if x > 1.0 { (BINS + 1) as i64 } else { 0 });
             assert_eq!(truncated(t), want);
         }
+        let w = [-3.7, f64::NAN, 1e300, -0.2];
+        let want = w.map(|x| if x > 1.0 { (BINS + 1) as u64 } else { 0 });
+        assert_eq!(truncated_x4(clamp4(wide::f64x4::from(w))), want);
     }
 
     /// One group of [`LANES`] outputs (each with the pilot's range [−1, 1]
@@ -1046,7 +1219,7 @@ mod tests {
         for &a in &values {
             for &b in &values {
                 let (x2, y2) = (wide::f64x2::from([a, -b]), wide::f64x2::from([b, a]));
-                let (x4, y4) = (f64x2::from([-a, 1.5]), f64x2::from([b, -b]));
+                let (x4, y4) = (wide::f64x4::from([-a, 1.5, a, -b]), wide::f64x4::from([b, -b, -a, a]));
                 let xs = [&x2.to_array()[..], &x4.to_array()[..]].concat();
                 let ys = [&y2.to_array()[..], &y4.to_array()[..]].concat();
                 let mins = [&lt_select(x2, y2).to_array()[..], &lt_select(x4, y4).to_array()[..]].concat();
@@ -1094,7 +1267,7 @@ mod tests {
         }
         assert_eq!(lanes, plain);
         // The padding past the last row is never counted in.
-        assert!(lanes.hist[LANES * ROW..].iter().all(|&c| c == 0));
+        assert!(lanes.counts().skip(LANES * ROW).all(|c| c == 0));
     }
 
     #[test]
