@@ -6,8 +6,9 @@ hands over to the other at start, so they must give the same results.
 Both run on this machine with the same C library, so everything is
 compared byte for byte: for every examples/*.toml `crash run --json`,
 `crash compare`, `crash sensitivity --json` and `crash simulate --json`
-(stdout and exit status), `crash mc --all --json` for two seeds on one
-and two threads (without the timing lines), and `crash batch` of the
+(stdout and exit status), `crash mc --json` (every output, the default
+outputs, and those without the model error) for two seeds on one and two
+threads (without the timing lines), and `crash batch` of the
 example CSV. Then the hand-over itself: the two binaries copied into one
 folder, the portable one run by its own name must report the x86-64-v3
 build (`--version`) and give the same Monte Carlo report.
@@ -45,12 +46,16 @@ def main():
             ["sensitivity", name, "--json"],
             ["simulate", name, "--json"],
         ]
+    # Every output (the results written), the default outputs (in the
+    # x86-64-v3 build straight from the kernel's lanes to the statistics),
+    # and the default outputs without the model error.
     for seed in ["1", "7"]:
         for threads in ["1", "2"]:
-            checks.append(
-                ["mc", "examples/uncertain-intersection.toml", "--samples", "100003",
-                 "--all", "--json", "--seed", seed, "--threads", threads]
-            )
+            for outputs in [["--all"], [], ["--inputs-only"]]:
+                checks.append(
+                    ["mc", "examples/uncertain-intersection.toml", "--samples", "100003",
+                     *outputs, "--json", "--seed", seed, "--threads", threads]
+                )
     differ = 0
     with tempfile.TemporaryDirectory() as tmp:
         for args in checks:
