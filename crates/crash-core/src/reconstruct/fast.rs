@@ -149,6 +149,10 @@ struct Fixed {
     centroid: Option<(f64, f64)>,
     /// The profile's sums, when the profile does not vary.
     profile: Option<ProfileSums>,
+    /// The profile in lanes (every lane alike), when it does not vary and
+    /// has at most [`MAX_POINTS`] points: what the four-lane kernel's
+    /// oblique conversion reads.
+    lanes: Option<quad::ProfileLanes>,
 }
 
 /// A crush profile's sums, as `vehicle_crush` computes them.
@@ -233,6 +237,7 @@ impl Kernel {
                 normal: d.surface_normal(),
                 centroid: (!profile_varies && !placed_varies).then(|| crush::damage_centroid(v, d)),
                 profile: (!profile_varies).then(|| ProfileSums::of(d)),
+                lanes: (!profile_varies).then(|| quad::ProfileLanes::of(d)).flatten(),
             }
         });
         Ok(Kernel {

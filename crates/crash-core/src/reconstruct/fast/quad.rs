@@ -100,6 +100,10 @@ struct Shared {
     closing_trig: Trig,
     centroids: [(F, F); 2],
     limit: F,
+    /// Each vehicle's mass, β and approach yaw rate, gathered once.
+    mass: [F; 2],
+    beta: [F; 2],
+    approach_yaw: [F; 2],
 }
 
 /// One vehicle's damage values in lanes (`vehicle_crush`), each the field
@@ -403,6 +407,9 @@ impl Kernel {
             closing_trig,
             centroids,
             limit,
+            mass,
+            beta,
+            approach_yaw,
         }
     }
 
@@ -429,9 +436,8 @@ impl Kernel {
         // together where both satisfy Coulomb's law (the kernel's site
         // branch is never rejected, and gives both force angles).
         let credible = site.force_angle[0].abs().simd_le(limit) & site.force_angle[1].abs().simd_le(limit);
-        let mass = [vehicle(0, |v| v.body.mass), vehicle(1, |v| v.body.mass)];
+        let (mass, beta) = (shared.mass, shared.beta);
         let yaw_radius = [vehicle(0, |v| v.body.yaw_radius), vehicle(1, |v| v.body.yaw_radius)];
-        let beta = [vehicle(0, |v| v.approach_sideslip), vehicle(1, |v| v.approach_sideslip)];
         for i in 0..2 {
             let fixed = &self.fixed[i];
             let normal = F::splat(fixed.normal);
@@ -472,7 +478,7 @@ impl Kernel {
                 dmg(i, |d| d.stiffness.B),
                 dmg(i, |d| d.stiffness.G),
             ];
-            let (energy, converted) = oblique_energy(cases, i, self.fixed[i].profile.is_some(), stiffness, xi_r_trig);
+            let (energy, converted) = oblique_energy(cases, i, fixed.lanes.as_ref(), stiffness, xi_r_trig);
             *ok &= converted;
             let sums = match fixed.profile {
                 Some(s) => [F::splat(s.width), F::splat(s.area), F::splat(s.mean_measured)],
@@ -545,7 +551,7 @@ impl Kernel {
         let dvs = [dv1, dv1 / r];
         let one = F::splat(1.0);
         let inverse_mass_sum = dv1 * (one / gamma[0] + one / (r * gamma[1]));
-        let approach_yaw = [vehicle(0, |v| v.approach_yaw_rate), vehicle(1, |v| v.approach_yaw_rate)];
+        let approach_yaw = shared.approach_yaw;
         let mut approach = [F::splat(0.0); 2];
         for (i, w) in [&mut *w1, &mut *w2].into_iter().enumerate() {
             w.delta_v = dvs[i];
@@ -571,34 +577,65 @@ impl Kernel {
     }
 }
 
+/// A crush profile in lanes, every lane the same point: the depths and
+/// segment widths of a profile that does not vary, splatted once per
+/// kernel (not per four samples).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct ProfileLanes {
+    depths: [F; MAX_POINTS],
+    widths: [F; MAX_POINTS],
+    /// The number of depths.
+    n: usize,
+    /// The number of segment widths.
+    segments: usize,
+}
+
+impl ProfileLanes {
+    /// `d`'s profile in lanes; `None` beyond [`MAX_POINTS`] points.
+    pub(super) fn of(d: &crate::case::Damage) -> Option<ProfileLanes> {
+        let (depths, widths) = (d.profile.depths(), d.profile.segment_widths());
+        if depths.len() > MAX_POINTS || widths.len() > MAX_POINTS {
+            return None;
+        }
+        let mut p = ProfileLanes {
+            depths: [F::splat(0.0); MAX_POINTS],
+            widths: [F::splat(0.0); MAX_POINTS],
+            n: depths.len(),
+            segments: widths.len(),
+        };
+        for (lane, &x) in p.depths.iter_mut().zip(depths) {
+            *lane = F::splat(x);
+        }
+        for (lane, &x) in p.widths.iter_mut().zip(widths) {
+            *lane = F::splat(x);
+        }
+        Some(p)
+    }
+}
+
 /// One vehicle's oblique crush energy (3.2b–d) in lanes, as
 /// [`crush::oblique_crush_energy_from_trig`] computes it for each lane:
 /// the energy and the lanes where the conversion succeeds. `fixed`: the
-/// profile is the same in all four samples (read from the first).
+/// profile the four samples share (the kernel's, which does not vary),
+/// else each sample's is read.
 #[inline(always)]
-fn oblique_energy(cases: &[&Case; 4], i: usize, fixed: bool, k: [F; 3], trig: Trig) -> (F, F) {
+fn oblique_energy(cases: &[&Case; 4], i: usize, fixed: Option<&ProfileLanes>, k: [F; 3], trig: Trig) -> (F, F) {
     fn profile(c: &Case, i: usize) -> &crate::case::CrushProfile {
         &c.vehicles[i].damage.as_ref().expect("checked by lanes_cover").profile
+    }
+    if let Some(p) = fixed {
+        return crush::oblique_crush_energy_lanes(k, &p.widths[..p.segments], &p.depths[..p.n], trig);
     }
     let p0 = profile(cases[0], i);
     let (n, segments) = (p0.depths().len(), p0.segment_widths().len());
     let mut depths = [F::splat(0.0); MAX_POINTS];
     let mut widths = [F::splat(0.0); MAX_POINTS];
-    if fixed {
-        for (lane, &x) in depths.iter_mut().zip(p0.depths()) {
-            *lane = F::splat(x);
-        }
-        for (lane, &x) in widths.iter_mut().zip(p0.segment_widths()) {
-            *lane = F::splat(x);
-        }
-    } else {
-        let p = cases.map(|c| profile(c, i));
-        for (j, lane) in depths.iter_mut().enumerate().take(n) {
-            *lane = F::from(p.map(|p| p.depths()[j]));
-        }
-        for (j, lane) in widths.iter_mut().enumerate().take(segments) {
-            *lane = F::from(p.map(|p| p.segment_widths()[j]));
-        }
+    let p = cases.map(|c| profile(c, i));
+    for (j, lane) in depths.iter_mut().enumerate().take(n) {
+        *lane = F::from(p.map(|p| p.depths()[j]));
+    }
+    for (j, lane) in widths.iter_mut().enumerate().take(segments) {
+        *lane = F::from(p.map(|p| p.segment_widths()[j]));
     }
     crush::oblique_crush_energy_lanes(k, &widths[..segments], &depths[..n], trig)
 }
