@@ -236,6 +236,11 @@ impl Plan {
         // Each sample's model-error draws, drawn in place when sampled.
         let mut draws = [Draws::default(), Draws::default(), Draws::default(), Draws::default()];
         let sampled = errors.is_some();
+        // Without AVX2 the four streams as four scalar generators, each
+        // sample drawn alone from its own: the same draws (tests/streams.rs)
+        // for fewer instructions than `u64x4` in two SSE2 registers.
+        let mut scalar: Option<[Xoshiro256PlusPlus; 4]> =
+            (!Self::LANE_DRAWS).then(|| std::array::from_fn(|l| streams.lane(l)));
         let mut left = len;
         while left > 0 {
             // Four samples drawn at once, sample l from stream l; the last
@@ -245,9 +250,18 @@ impl Plan {
             left -= taken as u64;
             {
                 let [da, db, dc, dd] = &mut draws;
-                let draws = sampled.then_some([da, db, dc, dd]);
-                self.inputs
-                    .sample_with_draws_x4(&mut streams, [&mut *case, &mut b, &mut c, &mut d], draws);
+                let four = [&mut *case, &mut b, &mut c, &mut d];
+                match scalar.as_mut() {
+                    Some(g) => {
+                        for ((g, case), draws) in g.iter_mut().zip(four).zip([da, db, dc, dd]) {
+                            self.inputs.sample_with_draws_into(g, case, sampled.then_some(draws));
+                        }
+                    }
+                    None => {
+                        let draws = sampled.then_some([da, db, dc, dd]);
+                        self.inputs.sample_with_draws_x4(&mut streams, four, draws);
+                    }
+                }
             }
             let cases = [&*case, &b, &c, &d];
             let runouts = if taken == 4 && self.kernel.is_some() {
@@ -296,6 +310,13 @@ impl Plan {
     /// slower than the scalar kernel sample by sample; it keeps that. The
     /// values are the same bit for bit either way (`kernel_oracle.rs`).
     const FOUR_LANE_KERNEL: bool = cfg!(target_feature = "avx");
+
+    /// Whether a chunk's four streams step together in `u64x4` lanes
+    /// (`Inputs::sample_with_draws_x4`): where the build has AVX2's 256-bit
+    /// integer operations (the x86-64-v3 build). Elsewhere each stream is a
+    /// scalar generator and each sample is drawn alone from its own: the
+    /// same draws, bit for bit.
+    const LANE_DRAWS: bool = cfg!(target_feature = "avx2");
 
     /// One drawn sample of a chunk: reconstruct into `rec` (by the kernel
     /// where it can, with the run-outs' solutions when given), move by the
