@@ -170,9 +170,22 @@ mod tests {
         by_definition(angle)
     }
 
-    /// Both wraps against their definitions, bit for bit.
+    /// The wraps against their definitions, bit for bit: `wrap`,
+    /// `wrap_euclid`, and `wrap_lanes` as a scalar and in each lane of an
+    /// `f64x4` (beside lanes that take the other path).
     fn check(x: f64) {
-        assert_eq!(wrap(x).to_bits(), wrap_by_rem_euclid(x).to_bits(), "wrap {x:e}");
+        let want = wrap_by_rem_euclid(x).to_bits();
+        assert_eq!(wrap(x).to_bits(), want, "wrap {x:e}");
+        assert_eq!(wrap_lanes(x).to_bits(), want, "wrap_lanes {x:e}");
+        let lanes = [x, 0.5, 4.0, -x];
+        let got = wrap_lanes(wide::f64x4::from(lanes)).to_array();
+        for (l, (g, a)) in got.iter().zip(lanes).enumerate() {
+            assert_eq!(
+                g.to_bits(),
+                wrap_by_rem_euclid(a).to_bits(),
+                "wrap_lanes lane {l} of {lanes:?}"
+            );
+        }
         assert_eq!(
             wrap_euclid(x).to_bits(),
             by_definition(x).to_bits(),

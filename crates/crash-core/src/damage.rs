@@ -279,6 +279,41 @@ mod tests {
     use crate::units::{FOOT_POUND, MPH, POUND_MASS};
     use approx::assert_relative_eq;
 
+    /// 3.4 as it was written before it served lanes: `f64::max`.
+    fn restitution_by_max(c: f64) -> f64 {
+        (RESTITUTION_INTERCEPT * (1.0 - c / RESTITUTION_ZERO_CRUSH)).max(0.0)
+    }
+
+    #[test]
+    fn restitution_from_crush_is_the_max_form_bit_for_bit() {
+        // Edges (zero, the zero-crush point, signed zeros, infinities,
+        // NaN) and 100 000 random crushes over [−1, 3] m, as a scalar and
+        // in the lanes of an f64x4.
+        use rand_core::{Rng, SeedableRng};
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(34);
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            RESTITUTION_ZERO_CRUSH,
+            f64::from_bits(RESTITUTION_ZERO_CRUSH.to_bits() - 1),
+            f64::from_bits(RESTITUTION_ZERO_CRUSH.to_bits() + 1),
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            1e-300,
+        ];
+        xs.extend((0..100_000).map(|_| -1.0 + 4.0 * ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64)));
+        for chunk in xs.chunks(4) {
+            let mut lanes = [0.1; 4];
+            lanes[..chunk.len()].copy_from_slice(chunk);
+            let got = restitution_from_crush(wide::f64x4::from(lanes)).to_array();
+            for (g, c) in got.iter().zip(lanes) {
+                assert_eq!(restitution_from_crush(c).to_bits(), restitution_by_max(c).to_bits(), "{c:e}");
+                assert_eq!(g.to_bits(), restitution_by_max(c).to_bits(), "lane of {c:e}");
+            }
+        }
+    }
+
     #[test]
     fn smac_restitution_line() {
         // 3.4: ε' = 0.358 at zero crush, 0 at 36.8 in; 10 in → 0.358 (1 − 10/36.8) = 0.26072.

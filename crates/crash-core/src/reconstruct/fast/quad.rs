@@ -181,8 +181,6 @@ pub struct Quad {
     pub separation_speed: [F; 2],
     /// ψ̇_s (rad/s) by vehicle, `separation[i].yaw_rate`.
     pub separation_yaw_rate: [F; 2],
-    /// ν_s (rad) by vehicle, `separation[i].course`.
-    pub separation_course: [F; 2],
     /// The site branch.
     pub site: QuadSite,
     /// The damage branch by vehicle.
@@ -263,7 +261,6 @@ impl Kernel {
         let mut ok = F::from_bits(wide::u64x4::splat(u64::MAX));
         q.separation_speed = u_s;
         q.separation_yaw_rate = yaw_s;
-        q.separation_course = nu_s;
         let shared = self.site_x4(cases, (u_s, nu_s, yaw_s), &mut ok, &mut q.site);
         let Quad {
             site, damage, totals, ..
