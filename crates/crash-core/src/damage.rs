@@ -308,7 +308,11 @@ mod tests {
             lanes[..chunk.len()].copy_from_slice(chunk);
             let got = restitution_from_crush(wide::f64x4::from(lanes)).to_array();
             for (g, c) in got.iter().zip(lanes) {
-                assert_eq!(restitution_from_crush(c).to_bits(), restitution_by_max(c).to_bits(), "{c:e}");
+                assert_eq!(
+                    restitution_from_crush(c).to_bits(),
+                    restitution_by_max(c).to_bits(),
+                    "{c:e}"
+                );
                 assert_eq!(g.to_bits(), restitution_by_max(c).to_bits(), "lane of {c:e}");
             }
         }
