@@ -125,43 +125,18 @@ pub fn spin_time(
     friction: f64,
     braking: f64,
 ) -> Option<f64> {
-    let (T, root) = spin_time_lanes(
-        al,
-        yaw_radius,
-        lever,
+    let run = Spin::new(
         spin_angle,
         spin_distance,
-        post_spin_speed,
         friction,
         braking,
+        yaw_radius,
+        lever,
+        post_spin_speed,
+        0.0,
     );
+    let ((T, _, _), root, _) = evaluate_lanes(al, &run);
     root.then_some(T)
-}
-
-/// [`spin_time`] in lanes: (T, the mask of the lanes where T is a root),
-/// T = √(C + B²) − B computed in every lane (NaN or ≤ 0 where the mask is
-/// false).
-#[allow(clippy::too_many_arguments, non_snake_case)]
-#[inline(always)]
-fn spin_time_lanes<L: Lane>(
-    al: Alphas<L>,
-    yaw_radius: L,
-    lever: L,
-    spin_angle: L,
-    spin_distance: L,
-    post_spin_speed: L,
-    friction: L,
-    braking: L,
-) -> (L, L::Mask) {
-    let mug = friction * c(G);
-    let B = post_spin_speed / (al.a4 * mug);
-    let C = (yaw_radius * yaw_radius * al.a1 * spin_angle * (c::<L>(1.0) - al.a3 * braking / al.a4) / (al.a2 * lever)
-        + al.a5 * spin_distance / al.a4)
-        / mug;
-    let disc = C + B * B;
-    let no_disc = L::or(disc.is_nan(), disc.lt(c(0.0)));
-    let T = disc.sqrt() - B;
-    (T, L::and(L::not(no_disc), c::<L>(0.0).lt(T)))
 }
 
 /// The start of both spin iterations (the revised secant walk and
@@ -295,51 +270,89 @@ type State<L = f64> = (L, L, L);
 
 /// One evaluation of 1.6 at given coefficients: (T, U_s, |ψ̇_s|).
 fn evaluate(al: Alphas, t: &Trajectory, k: f64, lever: f64, u_f: f64) -> Option<State> {
-    let run = Spin {
-        psi: t.spin_angle.abs(),
-        spin_distance: t.spin_distance,
-        friction: t.friction,
-        braking: t.braking,
-        yaw_radius: k,
+    let run = Spin::new(
+        t.spin_angle.abs(),
+        t.spin_distance,
+        t.friction,
+        t.braking,
+        k,
         lever,
         u_f,
-        rho_cap: 0.0, // not read
-    };
-    let (state, root) = evaluate_lanes(al, &run);
+        0.0,
+    );
+    let (state, root, _) = evaluate_lanes(al, &run);
     root.then_some(state)
 }
 
-/// What the revised iteration reads of one run-out (or of several, in
-/// lanes): |ψ_s|, s_s, μ, θ, k, λ, U_f and the cap on ρ*.
+/// What the evaluation of 1.6 and 1.9 reads of one run-out (or of several,
+/// in lanes), with the terms that do not change from round to round
+/// computed once: |ψ_s|, s_s, θ, U_f, the cap on ρ*, k² |ψ_s| / λ,
+/// 1 / (μ g), U_f / (μ g) and 0.001 / (|ψ_s| · 1 in).
 #[derive(Clone, Copy)]
 struct Spin<L> {
     psi: L,
     spin_distance: L,
-    friction: L,
     braking: L,
-    yaw_radius: L,
-    lever: L,
     u_f: L,
     rho_cap: L,
+    /// k² |ψ_s| / λ (m rad).
+    turn: L,
+    /// 1 / (μ g) (s²/m).
+    per_mug: L,
+    /// U_f / (μ g) (s).
+    b_top: L,
+    /// 0.001 / (|ψ_s| · 1 in): from U_s/ψ̇_s-like metres to kilo-inches.
+    to_rho: L,
 }
 
-/// [`evaluate`] in lanes: the state, and the mask of the lanes where 1.6c
-/// has its root (elsewhere the state is not a solution).
+impl<L: Lane> Spin<L> {
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn new(psi: L, spin_distance: L, friction: L, braking: L, yaw_radius: L, lever: L, u_f: L, rho_cap: L) -> Self {
+        let per_mug = c::<L>(1.0) / (friction * c(G));
+        Spin {
+            psi,
+            spin_distance,
+            braking,
+            u_f,
+            rho_cap,
+            turn: yaw_radius * yaw_radius * psi / lever,
+            per_mug,
+            b_top: u_f * per_mug,
+            to_rho: c::<L>(0.001 / INCH) / psi,
+        }
+    }
+}
+
+/// One round of 1.6 and 1.9 at coefficients α, in lanes: the state
+/// (T, U_s, |ψ̇_s|), the mask of the lanes where 1.6c has its root
+/// (elsewhere the state is not a solution), and g = ρ* of 1.9 at that T.
+///
+/// Formulas, as [`spin_time`] (1.6c), 1.6a, 1.6b and [`rho_star`] (1.9),
+/// with one division for the three of α1, α2, α4 (d = 1/(α1 α2 α4), which
+/// the polynomials keep ≥ 0.4³ on [0, 0.3]) and one for T:
+/// B = U_f/(μg) · α1α2 d, C = α1 (k²ψ/λ · α1 (α4 − α3 θ) + α5 s_s α2) d/(μg),
+/// T = √(C + B²) − B, U_s = α5 s_s/T − U_f, ψ̇_s = α1 ψ_s/T,
+/// g = 0.001 (α5 s_s − T U_f) α2α4 d / (ψ_s · 1 in).
+/// The rounds are a chain of dependent operations, so divisions on it are
+/// what a round costs; the plain forms, each a division of its own, are
+/// checked against these in the tests.
 #[inline(always)]
-fn evaluate_lanes<L: Lane>(al: Alphas<L>, r: &Spin<L>) -> (State<L>, L::Mask) {
-    let (time, root) = spin_time_lanes(
-        al,
-        r.yaw_radius,
-        r.lever,
-        r.psi,
-        r.spin_distance,
-        r.u_f,
-        r.friction,
-        r.braking,
-    );
-    let u_s = al.a5 * r.spin_distance / time - r.u_f; // 1.6a
-    let yaw = al.a1 * r.psi / time; // 1.6b
-    ((time, u_s, yaw), root)
+fn evaluate_lanes<L: Lane>(al: Alphas<L>, r: &Spin<L>) -> (State<L>, L::Mask, L) {
+    let a12 = al.a1 * al.a2;
+    let d = c::<L>(1.0) / (a12 * al.a4);
+    let a5s = al.a5 * r.spin_distance;
+    let b = r.b_top * a12 * d;
+    let top = al.a1 * (r.turn * al.a1 * (al.a4 - al.a3 * r.braking) + a5s * al.a2) * r.per_mug;
+    let disc = top * d + b * b;
+    let no_disc = L::or(disc.is_nan(), disc.lt(c(0.0)));
+    let time = disc.sqrt() - b;
+    let root = L::and(L::not(no_disc), c::<L>(0.0).lt(time));
+    let per_time = c::<L>(1.0) / time;
+    let u_s = a5s * per_time - r.u_f; // 1.6a
+    let yaw = al.a1 * r.psi * per_time; // 1.6b
+    let g = (a5s - time * r.u_f) * (al.a2 * al.a4 * r.to_rho * d); // 1.9
+    ((time, u_s, yaw), root, g)
 }
 
 /// Speed and time of the final translation, from rest back to the end of
@@ -490,16 +503,16 @@ fn solve_revised_unchecked(t: &Trajectory, yaw_radius: f64, lever: f64, rho_cap:
         return Ok(pure_slide(t, u_f, u_f_time));
     }
     check_cap(rho_cap);
-    let run = Spin {
-        psi: t.spin_angle.abs(),
-        spin_distance: t.spin_distance,
-        friction: t.friction,
-        braking: t.braking,
+    let run = Spin::new(
+        t.spin_angle.abs(),
+        t.spin_distance,
+        t.friction,
+        t.braking,
         yaw_radius,
         lever,
         u_f,
         rho_cap,
-    };
+    );
     revised_rounds(&run, true).runout(t, yaw_radius, lever, (u_f, u_f_time))
 }
 
@@ -574,8 +587,7 @@ fn revised_rounds<L: Lane>(r: &Spin<L>, active: L::Mask) -> Rounds<L> {
     loop {
         // g(ρ*): the radius that the solution at coefficients α(ρ*) implies (1.9).
         let al = alphas_lanes(rho);
-        let (state, root) = evaluate_lanes(al, r);
-        let g = rho_star_lanes(al, r.spin_distance, state.0, r.u_f, r.psi);
+        let (state, root, g) = evaluate_lanes(al, r);
         round += 1;
         let plain = clamp(g);
         let h = plain - rho;
@@ -858,16 +870,7 @@ fn solve_revised_lanes<L: Lanes<N>, const N: usize>(runs: [RevisedRunout<'_>; N]
             }
         }
         let [psi, spin_distance, friction, braking, yaw_radius, lever, u_f, rho_cap] = fields.map(L::from_array);
-        let run = Spin {
-            psi,
-            spin_distance,
-            friction,
-            braking,
-            yaw_radius,
-            lever,
-            u_f,
-            rho_cap,
-        };
+        let run = Spin::new(psi, spin_distance, friction, braking, yaw_radius, lever, u_f, rho_cap);
         let active = L::mask_from(spinning);
         let lanes = revised_rounds(&run, active).split();
         for l in 0..N {
@@ -1164,6 +1167,53 @@ mod tests {
         assert_relative_eq!(time, 2.07545, max_relative = 2e-5);
         assert_relative_eq!(u_s, 10.07491, max_relative = 2e-5);
         assert_relative_eq!(yaw, 3.02738, max_relative = 2e-5);
+    }
+
+    /// 1.6 and 1.9 as printed, each quotient a division of its own: the
+    /// plain form of `evaluate_lanes`' one-division round.
+    fn plain_round(
+        al: Alphas,
+        (k, lever, psi, s, u_f, mu, theta): (f64, f64, f64, f64, f64, f64, f64),
+    ) -> (f64, f64, f64, f64, f64) {
+        let mug = mu * G;
+        let b = u_f / (al.a4 * mug);
+        let c = (k * k * al.a1 * psi * (1.0 - al.a3 * theta / al.a4) / (al.a2 * lever) + al.a5 * s / al.a4) / mug;
+        let time = (c + b * b).sqrt() - b;
+        let u_s = al.a5 * s / time - u_f;
+        let yaw = al.a1 * psi / time;
+        let g = 0.001 * (al.a5 * s - time * u_f) / (al.a1 * psi) / INCH;
+        (time, u_s, yaw, g, (c + b * b).sqrt() + b)
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(20_000))]
+
+        /// The round with one division for α1, α2, α4 is the printed
+        /// round to rounding, over the accepted ranges: ρ* in [0, 0.3],
+        /// |ψ_s| to 4π, s_s to 100 m, U_f to 30 m/s, μ 0.1–1.2, θ 0–1, k
+        /// and λ 0.5–2.5 m. The allowance is 1e-13 of the magnitudes of the
+        /// terms that T and g are differences of (√(C+B²) + B, α5 s_s + T U_f).
+        #[test]
+        fn one_division_round_is_the_printed_round(
+            rho in 0.0..=0.3f64, psi in 1e-3..12.6f64, s in 0.01..100.0f64, u_f in 0.0..30.0f64,
+            mu in 0.1..1.2f64, theta in 0.0..=1.0f64, k in 0.5..2.5f64, lever in 0.5..2.5f64,
+        ) {
+            let al = alphas(rho);
+            let (time, u_s, yaw, g, time_scale) = plain_round(al, (k, lever, psi, s, u_f, mu, theta));
+            let run = Spin::new(psi, s, mu, theta, k, lever, u_f, 0.3);
+            let ((t2, u2, y2), root, g2) = evaluate_lanes(al, &run);
+            proptest::prop_assert!(root && time > 0.0);
+            let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-13 * scale;
+            proptest::prop_assert!(close(t2, time, time_scale), "T {t2} vs {time}");
+            let speed_scale = (al.a5 * s / time + u_f) * time_scale / time;
+            proptest::prop_assert!(close(u2, u_s, speed_scale), "U_s {u2} vs {u_s}");
+            proptest::prop_assert!(close(y2, yaw, yaw * time_scale / time), "yaw {y2} vs {yaw}");
+            let g_scale = 0.001 * (al.a5 * s + time * u_f) * time_scale / time / (al.a1 * psi) / INCH;
+            proptest::prop_assert!(close(g2, g, g_scale), "g {g2} vs {g}");
+            // And the public 1.6c and 1.9 are that round.
+            proptest::prop_assert_eq!(spin_time(al, k, lever, psi, s, u_f, mu, theta), Some(t2));
+            proptest::prop_assert!(close(rho_star(al, s, t2, u_f, psi), g2, g_scale));
+        }
     }
 
     /// The paper's plain iteration, the slow oracle of the secant solver.
