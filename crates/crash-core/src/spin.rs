@@ -139,7 +139,7 @@ pub fn spin_time(
     root.then_some(T)
 }
 
-/// The start of both spin iterations (the revised secant walk and
+/// The start of both spin iterations (the revised Newton walk and
 /// CRASH3's trial walk): ρ* (1.9) at the paper's α1 = α5 = T = 2.0,
 /// α2 = α3 = α4 = 0.
 ///
@@ -355,6 +355,42 @@ fn evaluate_lanes<L: Lane>(al: Alphas<L>, r: &Spin<L>) -> (State<L>, L::Mask, L)
     ((time, u_s, yaw), root, g)
 }
 
+/// The slope dg/dρ* of the closed loop's map g (1.9 after 1.6c at α(ρ*))
+/// at ρ*, from the round's T and g: Newton's step on the residual.
+///
+/// Formula, with α′ the polynomials' derivatives (α1′ = −7.5 + 30ρ*,
+/// α2′ = −4 + 16ρ*, α3′ = 5 − 20ρ*, α4′ = 1.6 − 10ρ* + 18ρ*²,
+/// α5′ = 17 − 198ρ* + 543ρ*²), w = α4 − α3 θ, X = k²ψ/λ · α1 w/(α2 α4),
+/// Y = α5 s_s/α4 (so C = (X + Y)/(μg), B = U_f/(α4 μg)):
+/// B′ = −B α4′/α4, X′ = k²ψ/λ · [α1′ w + α1 w′ − α1 w (α2′/α2 + α4′/α4)]/(α2 α4),
+/// Y′ = s_s (α5′ − α5 α4′/α4)/α4, C′ = (X′ + Y′)/(μg),
+/// T′ = (C′ − 2 B′ T)/(2 (T + B)) (from T² + 2BT − C = 0),
+/// g′ = 0.001 (α5′ s_s − T′ U_f)/(α1 ψ · 1 in) − g α1′/α1.
+/// Units: ρ* in kilo-inches; returns kin/kin. Only the step uses it: a
+/// wrong slope would slow the rounds, never move the root they stop at
+/// (checked against central differences in the tests).
+#[inline(always)]
+fn slope_lanes<L: Lane>(rho: L, al: Alphas<L>, r: &Spin<L>, time: L, g: L) -> L {
+    let [d1, d2, d3] = [
+        c::<L>(-7.5) + c::<L>(30.0) * rho,
+        c::<L>(-4.0) + c::<L>(16.0) * rho,
+        c::<L>(5.0) - c::<L>(20.0) * rho,
+    ];
+    let d4 = c::<L>(1.6) - c::<L>(10.0) * rho + c::<L>(18.0) * rho * rho;
+    let d5 = c::<L>(17.0) - c::<L>(198.0) * rho + c::<L>(543.0) * rho * rho;
+    let d = c::<L>(1.0) / (al.a1 * al.a2 * al.a4);
+    let (per1, per2, per4) = (al.a2 * al.a4 * d, al.a1 * al.a4 * d, al.a1 * al.a2 * d);
+    let b = r.b_top * per4;
+    let db = -b * d4 * per4;
+    let w = al.a4 - al.a3 * r.braking;
+    let dw = d4 - d3 * r.braking;
+    let dx = r.turn * per2 * per4 * (d1 * w + al.a1 * dw - al.a1 * w * (d2 * per2 + d4 * per4));
+    let dy = r.spin_distance * (d5 - al.a5 * d4 * per4) * per4;
+    let dc = (dx + dy) * r.per_mug;
+    let dt = (dc - c::<L>(2.0) * db * time) / (c::<L>(2.0) * (time + b));
+    r.to_rho * (d5 * r.spin_distance - dt * r.u_f) * per1 - g * d1 * per1
+}
+
 /// Speed and time of the final translation, from rest back to the end of
 /// rotation.
 ///
@@ -443,7 +479,7 @@ fn finish(
 /// Formula: start α1 = α5 = T = 2.0; repeat ρ* = clamp(1.9, 0, cap),
 /// α(ρ*), T from 1.6c, until ρ* converges; U_s = α5 s_s/T − U_f (1.6a),
 /// ψ̇_s = α1 ψ_s / T (1.6b). Solved as the root of the residual
-/// clamp(g(ρ*)) − ρ* in the bracket [0, cap] (secant, plain step or
+/// clamp(g(ρ*)) − ρ* in the bracket [0, cap] (Newton, plain step or
 /// bisection, whichever stays inside), accepted on the residual; a round
 /// limit reached is reported as `converged = false`.
 /// Units: trajectory in SI, k and the axle distances in m; speeds in m/s;
@@ -547,14 +583,17 @@ struct Rounds<L: Lane> {
 /// The fixed point ρ* = clamp(g(ρ*), 0, cap) is the root of the residual
 /// H(ρ) = clamp(g(ρ)) − ρ. H(0) ≥ 0 and H(cap) ≤ 0 by construction, so
 /// [0, cap] brackets it; each round narrows the bracket by the sign of H.
-/// The step is the secant's when it falls strictly inside the bracket,
-/// else the paper's plain step clamp(g(ρ)), else bisection. It stops on
+/// The step is Newton's, ρ − H/H′ with H′ = g′ − 1 ([`slope_lanes`];
+/// −1 where clamp(g) is at a bound, which makes it the plain step), when
+/// it falls strictly inside the bracket, else the paper's plain step
+/// clamp(g(ρ)), else bisection. (Until the eleventh session the secant
+/// through the last two rounds: 6–7 rounds where Newton takes 4–5.) It stops on
 /// the residual |H| ≤ tolerance, never on a small step: a step clamped to
 /// a bound is small without being a solution (the defect of issue 9).
 /// The bounds 0 and cap themselves are candidates until evaluated (the
 /// fixed point is often the cap itself).
 ///
-/// In lanes, every lane keeps its own bracket, previous point and step;
+/// In lanes, every lane keeps its own bracket and step;
 /// the rounds go on while any lane is unfinished, and a lane that has
 /// finished (or met no root) keeps what it had then, so that each lane's
 /// result is the scalar's (`f64`: one lane, the loop ends with it).
@@ -573,7 +612,6 @@ fn revised_rounds<L: Lane>(r: &Spin<L>, active: L::Mask) -> Rounds<L> {
     let (mut lo_open, mut hi_open) = (L::mask(true), L::mask(true));
     let mut rho = clamp(start_rho_lanes(r.spin_distance, r.u_f, r.psi));
     // (ρ, H) of the last round, where `previous` holds.
-    let (mut rho0, mut h0, mut previous) = (zero, zero, none);
     let mut active = active;
     let mut out = Rounds {
         al: alphas_lanes(zero),
@@ -588,6 +626,9 @@ fn revised_rounds<L: Lane>(r: &Spin<L>, active: L::Mask) -> Rounds<L> {
         // g(ρ*): the radius that the solution at coefficients α(ρ*) implies (1.9).
         let al = alphas_lanes(rho);
         let (state, root, g) = evaluate_lanes(al, r);
+        // Where clamp(g) is at a bound, H′ = −1 and Newton's step is the plain one.
+        let free = L::and(zero.lt(g), g.lt(cap));
+        let slope = L::select(free, slope_lanes(rho, al, r, state.0, g), zero) - c(1.0);
         round += 1;
         let plain = clamp(g);
         let h = plain - rho;
@@ -667,14 +708,12 @@ fn revised_rounds<L: Lane>(r: &Spin<L>, active: L::Mask) -> Rounds<L> {
                 L::or_else(x.lt(hi), || L::and(hi_open, x.le(hi)))
             })
         };
-        let secant = L::pick(previous, || rho - h * (rho - rho0) / (h - h0), || zero);
-        let take_secant = L::and_then(previous, || L::and_then(zero.lt((h - h0).abs()), || inside(secant)));
+        let newton = rho - h / slope;
         let next = L::pick(
-            take_secant,
-            || secant,
+            inside(newton),
+            || newton,
             || L::pick(inside(plain), || plain, || c::<L>(0.5) * (lo + hi)),
         );
-        (rho0, h0, previous) = (rho, h, L::mask(true));
         // A finished lane stays where it finished.
         rho = L::select(active, next, rho);
     }
@@ -1144,6 +1183,37 @@ mod tests {
     }
 
     #[test]
+    fn newtons_rounds_are_few() {
+        // Newton's step on the residual (its slope checked against the map's
+        // differences below) takes 4–5 rounds for most run-outs where the
+        // secant it replaced took 6–7; the cap's lanes 1–2. Over 20 000
+        // random run-outs across the accepted ranges: every solution
+        // converged, in at most 15 rounds, 4.5 on average at most.
+        use rand_core::{Rng, SeedableRng};
+        let mut g = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
+        let mut u = |a: f64, b: f64| a + (b - a) * ((g.next_u64() >> 11) as f64 / (1u64 << 53) as f64);
+        let (mut rounds, mut solved) = (0u64, 0u64);
+        for _ in 0..20_000 {
+            let t = Trajectory {
+                spin_angle: u(0.2, 12.0),
+                spin_distance: u(1.0, 40.0),
+                final_distance: u(0.0, 10.0),
+                friction: u(0.3, 1.0),
+                braking: u(0.1, 1.0),
+                final_drag: None,
+            };
+            if let Ok(r) = solve_revised(&t, u(0.9, 1.6), u(1.0, 1.7), PAPER_RHO_CAP) {
+                assert!(r.converged && r.iterations <= 15, "{t:?}: {r:?}");
+                rounds += u64::from(r.iterations);
+                solved += 1;
+            }
+        }
+        assert!(solved > 15_000);
+        let mean = rounds as f64 / solved as f64;
+        assert!(mean <= 4.5, "{mean} rounds on average");
+    }
+
+    #[test]
     fn spin_hand_calculation_one_round() {
         // Hand calculation of 1.6 at ρ* = 0.1: α1 = 2.6 − 0.75 + 0.15 = 2.0,
         // α2 = 0.9 − 0.4 + 0.08 = 0.58, α3 = 0.23 + 0.5 − 0.1 = 0.63,
@@ -1214,9 +1284,31 @@ mod tests {
             proptest::prop_assert_eq!(spin_time(al, k, lever, psi, s, u_f, mu, theta), Some(t2));
             proptest::prop_assert!(close(rho_star(al, s, t2, u_f, psi), g2, g_scale));
         }
+
+        /// Newton's slope is the map's: g′(ρ*) against the central
+        /// difference (g(ρ* + δ) − g(ρ* − δ))/2δ, δ = 1e-6 kin, to 1e-6 of
+        /// the map's scale (the difference's own error is ~δ² g‴ and
+        /// 1e-16 g/δ), where 1.6c has its root on both sides.
+        #[test]
+        fn newtons_slope_is_the_maps(
+            rho in 1e-5..0.3f64, psi in 0.2..12.6f64, s in 0.5..100.0f64, u_f in 0.0..30.0f64,
+            mu in 0.1..1.2f64, theta in 0.0..=1.0f64, k in 0.5..2.5f64, lever in 0.5..2.5f64,
+        ) {
+            let run = Spin::new(psi, s, mu, theta, k, lever, u_f, 0.3);
+            let at = |x: f64| evaluate_lanes(alphas(x), &run);
+            let delta = 1e-6;
+            let ((time, _, _), root, g) = at(rho);
+            let ((_, _, _), root_up, up) = at(rho + delta);
+            let ((_, _, _), root_down, down) = at(rho - delta);
+            proptest::prop_assume!(root && root_up && root_down);
+            let difference = (up - down) / (2.0 * delta);
+            let slope = slope_lanes(rho, alphas(rho), &run, time, g);
+            let scale = 1.0 + g.abs() + difference.abs();
+            proptest::prop_assert!((slope - difference).abs() <= 1e-6 * scale, "g′ {slope} vs difference {difference}");
+        }
     }
 
-    /// The paper's plain iteration, the slow oracle of the secant solver.
+    /// The paper's plain iteration, the slow oracle of the bracketed Newton solver.
     fn plain_iteration(t: &Trajectory, k: f64, lever: f64, cap: f64) -> (f64, u32) {
         let (u_f, _) = post_spin(t).unwrap();
         let psi = t.spin_angle.abs();
@@ -1234,7 +1326,7 @@ mod tests {
     }
 
     #[test]
-    fn secant_solver_finds_the_plain_iterations_root() {
+    fn newton_solver_finds_the_plain_iterations_root() {
         for psi in [25.0, 60.0, 180.0, 400.0, 720.0] {
             for theta in [0.05, 0.5, 1.0] {
                 for (s_s, s_f) in [(15.0, 0.0), (45.0, 12.0), (100.0, 0.0)] {
