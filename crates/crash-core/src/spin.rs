@@ -33,7 +33,13 @@ fn c<L: Lane>(x: f64) -> L {
 /// assert!((u / MPH - 32.357).abs() < 1e-3);
 /// ```
 pub fn slide_speed(end_speed: f64, braking: f64, friction: f64, distance: f64) -> f64 {
-    (end_speed * end_speed + 2.0 * braking * friction * G * distance).sqrt()
+    slide_speed_lanes(end_speed, braking, friction, distance)
+}
+
+/// [`slide_speed`] in lanes.
+#[inline(always)]
+fn slide_speed_lanes<L: Lane>(end_speed: L, braking: L, friction: L, distance: L) -> L {
+    (end_speed * end_speed + c::<L>(2.0) * braking * friction * c(G) * distance).sqrt()
 }
 
 /// The five empirical coefficients of CRASH's spin-out fit (of one
@@ -408,13 +414,7 @@ pub fn post_spin(t: &Trajectory) -> Result<(f64, f64), RunoutError> {
         if t.final_distance > 0.0 && t.braking <= 0.0 {
             return Err(RunoutError::NoFinalDeceleration);
         }
-        let u_f = slide_speed(0.0, t.braking, t.friction, t.final_distance);
-        let time = if u_f > 0.0 {
-            u_f / (t.braking * t.friction * G)
-        } else {
-            0.0
-        };
-        return Ok((u_f, time));
+        return Ok(final_translation_lanes(t.braking, t.friction, t.final_distance));
     };
     if t.final_distance > 0.0 && (drag.is_nan() || drag <= 0.0) {
         return Err(RunoutError::NoFinalDeceleration);
@@ -422,6 +422,23 @@ pub fn post_spin(t: &Trajectory) -> Result<(f64, f64), RunoutError> {
     let u_f = slide_speed(0.0, 1.0, drag, t.final_distance);
     let time = if u_f > 0.0 { u_f / (drag * G) } else { 0.0 };
     Ok((u_f, time))
+}
+
+/// [`post_spin`] at the paper's drag θμ (no `final_drag`), where s_f = 0 or
+/// θ > 0 (else there is no deceleration), in lanes: (U_f, its time).
+#[inline(always)]
+fn final_translation_lanes<L: Lane>(braking: L, friction: L, final_distance: L) -> (L, L) {
+    let zero = c::<L>(0.0);
+    let u_f = slide_speed_lanes(zero, braking, friction, final_distance);
+    let time = L::select(zero.lt(u_f), u_f / (braking * friction * c(G)), zero);
+    (u_f, time)
+}
+
+/// t1 from 1.4, m k² ψ̇_s = α2 λ μ m g t1: the endwise time (s), from k and
+/// λ (m), μ, α2 and |ψ̇_s| (rad/s); in lanes.
+#[inline(always)]
+fn endwise_time_lanes<L: Lane>(k: L, lever: L, friction: L, a2: L, yaw: L) -> L {
+    k * k * yaw / (a2 * lever * friction * c(G))
 }
 
 fn pure_slide(t: &Trajectory, u_f: f64, u_f_time: f64) -> Runout {
@@ -449,17 +466,13 @@ fn pure_slide(t: &Trajectory, u_f: f64, u_f_time: f64) -> Runout {
 fn finish(
     method: RunoutMethod,
     t: &Trajectory,
-    k: f64,
-    lever: f64,
-    al: Alphas,
+    endwise_time: f64,
     rho: f64,
     (time, u_s, yaw): State,
     (u_f, u_f_time): (f64, f64),
     iterations: u32,
     converged: bool,
 ) -> Runout {
-    // t1 from 1.4: m k² ψ̇_s = α2 λ μ m g t1.
-    let endwise_time = k * k * yaw / (al.a2 * lever * t.friction * G);
     Runout {
         method,
         separation_speed: u_s,
@@ -549,7 +562,9 @@ fn solve_revised_unchecked(t: &Trajectory, yaw_radius: f64, lever: f64, rho_cap:
         u_f,
         rho_cap,
     );
-    revised_rounds(&run, true).runout(t, yaw_radius, lever, (u_f, u_f_time))
+    let rounds = revised_rounds(&run, true);
+    let endwise = endwise_time_lanes(yaw_radius, lever, t.friction, rounds.al.a2, rounds.state.2);
+    rounds.runout(t, (u_f, u_f_time), endwise)
 }
 
 /// The cap must bound [0, cap] (as `f64::clamp(0, cap)` asserts, which the
@@ -721,16 +736,15 @@ fn revised_rounds<L: Lane>(r: &Spin<L>, active: L::Mask) -> Rounds<L> {
 
 impl Rounds<f64> {
     /// The run-out of one lane's rounds (before the check U_s ≥ 0).
-    fn runout(&self, t: &Trajectory, yaw_radius: f64, lever: f64, post: (f64, f64)) -> Result<Runout, RunoutError> {
+    /// `endwise`: t1 ([`endwise_time_lanes`]) at this lane's α2 and ψ̇_s.
+    fn runout(&self, t: &Trajectory, post: (f64, f64), endwise: f64) -> Result<Runout, RunoutError> {
         if self.no_root {
             return Err(RunoutError::NoRealRoot);
         }
         Ok(finish(
             RunoutMethod::Spin,
             t,
-            yaw_radius,
-            lever,
-            self.al,
+            endwise,
             self.rho,
             self.state,
             post,
@@ -872,18 +886,38 @@ pub fn solve_revised_x2(runs: [RevisedRunout<'_>; 2]) -> [Result<Runout, RunoutE
 
 #[inline(always)]
 fn solve_revised_lanes<L: Lanes<N>, const N: usize>(runs: [RevisedRunout<'_>; N]) -> [Result<Runout, RunoutError>; N] {
-    let mut results: [Option<Result<Runout, RunoutError>>; N] = [None; N];
+    // Filled lane by lane (a lane not spinning has its answer here; a
+    // spinning one after the rounds); no `Option` to unwrap and copy after.
+    let mut results = [Err(RunoutError::NoRealRoot); N];
     let mut post = [(0.0, 0.0); N];
     let mut spinning = [false; N];
-    for l in 0..N {
-        let t = runs[l].trajectory;
-        match post_spin(t) {
-            Err(e) => results[l] = Some(Err(e)),
-            Ok((u_f, u_f_time)) if t.spin_angle == 0.0 => results[l] = Some(positive(pure_slide(t, u_f, u_f_time))),
-            Ok(p) => {
-                check_cap(runs[l].rho_cap);
-                post[l] = p;
-                spinning[l] = true;
+    // The common case: every run-out spinning, with its final translation
+    // at θμ and decelerating, 1.1 for all in lanes.
+    let common = runs.iter().all(|r| {
+        let t = r.trajectory;
+        t.final_drag.is_none() && t.spin_angle != 0.0 && !(t.final_distance > 0.0 && t.braking <= 0.0)
+    });
+    if common {
+        let field = |f: fn(&Trajectory) -> f64| L::from_array(std::array::from_fn(|l| f(runs[l].trajectory)));
+        let (u_f, time) =
+            final_translation_lanes(field(|t| t.braking), field(|t| t.friction), field(|t| t.final_distance));
+        let (u_f, time) = (u_f.to_array(), time.to_array());
+        for l in 0..N {
+            check_cap(runs[l].rho_cap);
+            post[l] = (u_f[l], time[l]);
+            spinning[l] = true;
+        }
+    } else {
+        for l in 0..N {
+            let t = runs[l].trajectory;
+            match post_spin(t) {
+                Err(e) => results[l] = Err(e),
+                Ok((u_f, u_f_time)) if t.spin_angle == 0.0 => results[l] = positive(pure_slide(t, u_f, u_f_time)),
+                Ok(p) => {
+                    check_cap(runs[l].rho_cap);
+                    post[l] = p;
+                    spinning[l] = true;
+                }
             }
         }
     }
@@ -911,19 +945,17 @@ fn solve_revised_lanes<L: Lanes<N>, const N: usize>(runs: [RevisedRunout<'_>; N]
         let [psi, spin_distance, friction, braking, yaw_radius, lever, u_f, rho_cap] = fields.map(L::from_array);
         let run = Spin::new(psi, spin_distance, friction, braking, yaw_radius, lever, u_f, rho_cap);
         let active = L::mask_from(spinning);
-        let lanes = revised_rounds(&run, active).split();
+        let rounds = revised_rounds(&run, active);
+        let endwise = endwise_time_lanes(yaw_radius, lever, friction, rounds.al.a2, rounds.state.2).to_array();
+        let lanes = rounds.split();
         for l in 0..N {
             if spinning[l] {
                 let run = &runs[l];
-                results[l] = Some(
-                    lanes[l]
-                        .runout(run.trajectory, run.yaw_radius, run.lever, post[l])
-                        .and_then(positive),
-                );
+                results[l] = lanes[l].runout(run.trajectory, post[l], endwise[l]).and_then(positive);
             }
         }
     }
-    results.map(|r| r.expect("every run-out is solved"))
+    results
 }
 
 /// The paper's cap on ρ* in the revised solution, and the largest accepted:
@@ -1027,9 +1059,7 @@ fn solve_crash3_unchecked(t: &Trajectory, yaw_radius: f64, lever: f64) -> Result
     let runout = finish(
         RunoutMethod::Spin,
         t,
-        yaw_radius,
-        lever,
-        al,
+        endwise_time_lanes(yaw_radius, lever, t.friction, al.a2, state.2),
         trial.min(CRASH3_RHO_LOCK),
         state,
         (u_f, u_f_time),
