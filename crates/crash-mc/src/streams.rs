@@ -11,9 +11,8 @@
 //! [`Inputs::sample_with_draws_into`](crate::inputs::Inputs::sample_with_draws_into)
 //! on each stream alone: `crates/crash-mc/tests/streams.rs`).
 
-use crate::ziggurat::X;
+use crate::ziggurat::{after_fast_test, X};
 use rand_core::SeedableRng;
-use rand_distr::{Distribution as _, StandardNormal};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use wide::{f64x4, u64x4};
 
@@ -49,8 +48,8 @@ impl Streams {
     /// Lane `l` as a scalar generator (its state now).
     pub fn lane(&self, l: usize) -> Xoshiro256PlusPlus {
         let mut bytes = [0u8; 32];
-        for i in 0..4 {
-            bytes[8 * i..8 * i + 8].copy_from_slice(&self.s[i].to_array()[l].to_le_bytes());
+        for (i, s) in self.s.iter().enumerate() {
+            bytes[8 * i..8 * i + 8].copy_from_slice(&s.as_array()[l].to_le_bytes());
         }
         // A state reached from a seed is never all zero: `from_seed` keeps it.
         Xoshiro256PlusPlus::from_seed(bytes)
@@ -58,11 +57,8 @@ impl Streams {
 
     /// Lane `l` set to the state of `g`.
     pub fn set_lane(&mut self, l: usize, g: &Xoshiro256PlusPlus) {
-        let w = words(g);
-        for (i, word) in w.into_iter().enumerate() {
-            let mut a = self.s[i].to_array();
-            a[l] = word;
-            self.s[i] = u64x4::from(a);
+        for (s, word) in self.s.iter_mut().zip(words(g)) {
+            s.as_mut_array()[l] = word;
         }
     }
 
@@ -100,13 +96,11 @@ impl Streams {
 
     /// A standard normal in each lane of `mask`, each what
     /// [`crate::ziggurat::standard_normal`] draws from that lane's stream
-    /// (the ziggurat's fast test in lanes; a lane that fails it is drawn
-    /// again from its state before, alone, by `rand_distr`'s
-    /// `StandardNormal`, as the scalar does). Lanes outside `mask`: their
-    /// streams untouched, their values not to be read.
+    /// (the ziggurat's fast test in lanes; a lane that fails it goes on
+    /// alone from its state after the word, as the scalar does). Lanes
+    /// outside `mask`: their streams untouched, their values not to be read.
     #[inline(always)]
     pub fn standard_normal(&mut self, mask: u64x4) -> f64x4 {
-        let before = self.s;
         let bits = self.next_where(mask);
         let b = bits.to_array();
         let i = b.map(|b| (b & 0xff) as usize);
@@ -117,21 +111,20 @@ impl Streams {
         if !slow.any() {
             return x;
         }
-        self.slow(before, slow, x)
+        self.slow(slow, x, bits)
     }
 
-    /// The lanes of `slow` drawn again from their states `before`, one by
-    /// one (out of line: 1.5 % of draws).
+    /// The lanes of `slow` finished one by one (out of line: 1.5 % of
+    /// draws) as the scalar draw finishes them, each from its state after
+    /// its word `bits` ([`crate::ziggurat::after_fast_test`]).
     #[cold]
     #[inline(never)]
-    fn slow(&mut self, before: [u64x4; 4], slow: u64x4, x: f64x4) -> f64x4 {
-        let (slow, mut x) = (slow.to_array(), x.to_array());
-        let mut start = self.clone();
-        start.s = before;
+    fn slow(&mut self, slow: u64x4, x: f64x4, bits: u64x4) -> f64x4 {
+        let (slow, mut x, bits) = (slow.to_array(), x.to_array(), bits.to_array());
         for l in 0..4 {
             if slow[l] != 0 {
-                let mut g = start.lane(l);
-                x[l] = StandardNormal.sample(&mut g);
+                let (value, g) = after_fast_test(self.lane(l), bits[l]);
+                x[l] = value;
                 self.set_lane(l, &g);
             }
         }
