@@ -310,10 +310,17 @@ impl Block {
         let j = self.len;
         assert!(self.default && j + 4 <= BLOCK, "a default block with room for four");
         let values = &mut self.values;
+        // A group's four outputs gathered, then put as four samples' rows
+        // (a 4 × 4 transpose: whole rows stored, not single values).
+        let mut group = [[0.0; 4]; LANES];
         let put = crate::outputs::read_default_x4(q, |k, x| {
             let (g, lane) = (k / LANES, k % LANES);
-            for (l, &v) in x.to_array().iter().enumerate() {
-                values[g * BLOCK + j + l][lane] = v;
+            group[lane] = x.to_array();
+            if lane == LANES - 1 || k + 1 == DEFAULT_LEN {
+                for l in 0..4 {
+                    values[g * BLOCK + j + l] = std::array::from_fn(|o| group[o][l]);
+                }
+                group = [[0.0; 4]; LANES];
             }
         });
         if put {
