@@ -13,7 +13,7 @@
 //!
 //! A distribution of zero width (min = max, sd = 0) is the constant.
 
-use crate::model_error::{Draws, ModelErrors};
+use crate::model_error::{Draws, DrawsX4, ModelErrors};
 use crate::normal;
 use crate::streams::{Streams, ALL};
 use crate::Error;
@@ -562,7 +562,7 @@ impl Inputs {
     /// into `cases[l]` (and `draws[l]`) from stream l of `streams`: each
     /// what the scalar draws from that stream alone, bit for bit.
     #[inline]
-    pub fn sample_with_draws_x4(&self, streams: &mut Streams, cases: [&mut Case; 4], draws: Option<[&mut Draws; 4]>) {
+    pub fn sample_with_draws_x4(&self, streams: &mut Streams, cases: [&mut Case; 4], draws: Option<&mut DrawsX4>) {
         let [a, b, c, d] = cases;
         for input in &self.list {
             let x = input.sampler.sample_x4(streams).to_array();

@@ -20,7 +20,7 @@
 //! the same for 10⁸ samples as for 10⁶.
 
 use crate::inputs::{InputSummary, Inputs};
-use crate::model_error::{Draws, ModelErrors};
+use crate::model_error::{Draws, DrawsX4, ModelErrors};
 use crate::outputs::{select, Output, Selection};
 use crate::stats::{Block, Layout, OutputSummary, Pilot, Stats, BINS};
 use crate::streams::Streams;
@@ -235,6 +235,10 @@ impl Plan {
         let mut recs = [0; 3].map(|_| Reconstruction::blank(case.mode));
         // Each sample's model-error draws, drawn in place when sampled.
         let mut draws = [Draws::default(), Draws::default(), Draws::default(), Draws::default()];
+        // The same four in lanes, which the lanes' path reads; drawn there
+        // in lanes, each sample's `Draws` taken from them only when a
+        // sample goes the written way.
+        let mut lane_draws = DrawsX4::default();
         let sampled = errors.is_some();
         // Without AVX2 the four streams as four scalar generators, each
         // sample drawn alone from its own: the same draws (tests/streams.rs)
@@ -253,16 +257,25 @@ impl Plan {
                 let four = [&mut *case, &mut b, &mut c, &mut d];
                 match scalar.as_mut() {
                     Some(g) => {
-                        for ((g, case), draws) in g.iter_mut().zip(four).zip([da, db, dc, dd]) {
+                        for ((g, case), draws) in g.iter_mut().zip(four).zip([&mut *da, &mut *db, &mut *dc, &mut *dd]) {
                             self.inputs.sample_with_draws_into(g, case, sampled.then_some(draws));
+                        }
+                        if sampled && self.four_lanes {
+                            lane_draws = DrawsX4::from_samples([&*da, &*db, &*dc, &*dd]);
                         }
                     }
                     None => {
-                        let draws = sampled.then_some([da, db, dc, dd]);
-                        self.inputs.sample_with_draws_x4(&mut streams, four, draws);
+                        self.inputs
+                            .sample_with_draws_x4(&mut streams, four, sampled.then_some(&mut lane_draws));
                     }
                 }
             }
+            // Each sample's draws from the lanes, for the written way.
+            let spread = |draws: &mut [Draws; 4]| {
+                if sampled && scalar.is_none() {
+                    *draws = std::array::from_fn(|k| lane_draws.lane(k));
+                }
+            };
             let cases = [&*case, &b, &c, &d];
             let runouts = if taken == 4 && self.kernel.is_some() {
                 runouts_x4(cases)
@@ -275,7 +288,7 @@ impl Plan {
                     // no result written.
                     if straight
                         && kernel.lanes_x4_into(cases, runouts, &mut quad)
-                        && errors.is_none_or(|m| m.apply_x4([0, 1, 2, 3].map(|k| &draws[k]), &mut quad))
+                        && errors.is_none_or(|m| m.apply_x4(&lane_draws, &mut quad))
                         && block.put_x4(&quad)
                     {
                         if block.is_full() {
@@ -283,6 +296,7 @@ impl Plan {
                         }
                         continue;
                     }
+                    spread(&mut draws);
                     let [rb, rc, rd] = &mut recs;
                     let all = [&mut rec, rb, rc, rd];
                     let fast = kernel.reconstruct_x4_into(cases, runouts, all);
@@ -293,6 +307,7 @@ impl Plan {
                     }
                 }
                 (runouts, _) => {
+                    spread(&mut draws);
                     for (k, s) in cases.into_iter().enumerate().take(taken) {
                         let given = runouts.map(|r| r[k]);
                         self.record(s, given, sampled.then_some(&draws[k]), &mut rec, &mut block, stats);

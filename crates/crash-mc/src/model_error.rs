@@ -97,6 +97,34 @@ pub struct Draws {
     pub damage: [f64; KINDS],
 }
 
+/// Four samples' draws in SIMD lanes, as [`ModelErrors::draw_x4`] draws
+/// them: lane l of each is sample l's [`Draws`].
+#[derive(Clone, Copy, Debug, Default)]
+pub struct DrawsX4 {
+    /// Site branch, by [`PairKind::index`].
+    pub site: [F; KINDS],
+    /// Damage branch, by [`PairKind::index`].
+    pub damage: [F; KINDS],
+}
+
+impl DrawsX4 {
+    /// Sample `l`'s draws.
+    pub fn lane(&self, l: usize) -> Draws {
+        Draws {
+            site: self.site.map(|z| z.as_array()[l]),
+            damage: self.damage.map(|z| z.as_array()[l]),
+        }
+    }
+
+    /// Four samples' draws in lanes, sample l in lane l.
+    pub fn from_samples(d: [&Draws; 4]) -> DrawsX4 {
+        DrawsX4 {
+            site: std::array::from_fn(|k| F::from(d.map(|d| d.site[k]))),
+            damage: std::array::from_fn(|k| F::from(d.map(|d| d.damage[k]))),
+        }
+    }
+}
+
 impl ModelErrors {
     /// The priors of `options` (the case's, after `priors_with_stated`).
     pub fn new(options: &AgreementOptions) -> ModelErrors {
@@ -171,15 +199,12 @@ impl ModelErrors {
     /// [`ModelErrors::draw_from`] of four samples, sample l's from stream l
     /// of `streams`: the same normals in the same order in each lane.
     #[inline(always)]
-    pub(crate) fn draw_x4(streams: &mut crate::streams::Streams, draws: [&mut Draws; 4]) {
-        let [a, b, c, d] = draws;
-        for k in 0..KINDS {
-            let z = streams.standard_normal(crate::streams::ALL).to_array();
-            (a.site[k], b.site[k], c.site[k], d.site[k]) = (z[0], z[1], z[2], z[3]);
+    pub(crate) fn draw_x4(streams: &mut crate::streams::Streams, draws: &mut DrawsX4) {
+        for z in &mut draws.site {
+            *z = streams.standard_normal(crate::streams::ALL);
         }
-        for k in 0..KINDS {
-            let z = streams.standard_normal(crate::streams::ALL).to_array();
-            (a.damage[k], b.damage[k], c.damage[k], d.damage[k]) = (z[0], z[1], z[2], z[3]);
+        for z in &mut draws.damage {
+            *z = streams.standard_normal(crate::streams::ALL);
         }
     }
 
@@ -303,15 +328,12 @@ impl ModelErrors {
     /// not moved (no tracked output reads it: the default outputs, which
     /// alone go from the lanes to the statistics): `false`, `quad`
     /// untouched, otherwise (then move each sample's result alone).
-    pub fn apply_x4(&self, draws: [&Draws; 4], quad: &mut Quad) -> bool {
+    pub fn apply_x4(&self, draws: &DrawsX4, quad: &mut Quad) -> bool {
         use PairKind::*;
         if !self.plain || self.residual || quad.damage.iter().any(|w| w.force_angle_estimated.is_none()) {
             return false;
         }
-        let z = |b: usize, k: PairKind| {
-            let k = k.index();
-            F::from(draws.map(|d| [&d.site, &d.damage][b][k]))
-        };
+        let z = |b: usize, k: PairKind| [&draws.site, &draws.damage][b][k.index()];
         let prior = |b: usize, k: PairKind| {
             let e = [&self.site, &self.damage][b][k.index()];
             (F::splat(e.relative), F::splat(e.absolute))

@@ -11,7 +11,7 @@ use crash_core::case::Case;
 use crash_core::uncertain::{Distribution, Target, Uncertain};
 use crash_core::units::{Dimension, LengthKind, DEGREE};
 use crash_mc::inputs::Inputs;
-use crash_mc::model_error::Draws;
+use crash_mc::model_error::{Draws, DrawsX4};
 use crash_mc::streams::Streams;
 use rand_core::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -136,11 +136,10 @@ fn compare(case: &Case, seed: u64, quads: usize) {
     let mut lanes = Streams::new([&scalar[0], &scalar[1], &scalar[2], &scalar[3]]);
     let mut four = [case.clone(), case.clone(), case.clone(), case.clone()];
     let mut alone = case.clone();
-    let (mut draws, mut draw) = ([0; 4].map(|_| Draws::default()), Draws::default());
+    let (mut draws, mut draw) = (DrawsX4::default(), Draws::default());
     for q in 0..quads {
         let [a, b, c, d] = &mut four;
-        let [da, db, dc, dd] = &mut draws;
-        inputs.sample_with_draws_x4(&mut lanes, [a, b, c, d], Some([da, db, dc, dd]));
+        inputs.sample_with_draws_x4(&mut lanes, [a, b, c, d], Some(&mut draws));
         for l in 0..4 {
             inputs.sample_with_draws_into(&mut scalar[l], &mut alone, Some(&mut draw));
             assert_eq!(
@@ -149,7 +148,7 @@ fn compare(case: &Case, seed: u64, quads: usize) {
                 "quad {q}, lane {l}: the case"
             );
             assert_eq!(
-                format!("{:?}", draws[l]),
+                format!("{:?}", draws.lane(l)),
                 format!("{draw:?}"),
                 "quad {q}, lane {l}: the draws"
             );
