@@ -41,7 +41,13 @@ pub const CHUNK: u64 = 8192;
 /// Samples of the pilot run that sets the histogram ranges.
 pub const PILOT: u64 = 10_000;
 /// Chunks per thread in one batch (merged before the next batch starts).
-const BATCH_PER_THREAD: usize = 4;
+/// Each batch ends in a wait for its last chunk, in which rayon's idle
+/// workers spin; 16 (a batch of 16 chunks' statistics, ≈ 3 MB a thread
+/// with the default outputs) instead of 4 took a quarter of those waits
+/// away: 2 threads' CPU time for 4 M samples 1.76–1.82 → 1.68–1.73 s, the
+/// wall clock 0.93–0.96 → 0.87–0.92 s (docs/performance.md, eleventh
+/// session).
+const BATCH_PER_THREAD: usize = 16;
 
 /// What to run.
 #[derive(Clone, Debug)]
