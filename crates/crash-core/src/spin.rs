@@ -601,8 +601,8 @@ struct Rounds<L: Lane> {
 /// The step is Newton's, ρ − H/H′ with H′ = g′ − 1 ([`slope_lanes`];
 /// −1 where clamp(g) is at a bound, which makes it the plain step), when
 /// it falls strictly inside the bracket, else the paper's plain step
-/// clamp(g(ρ)), else bisection. (Until the eleventh session the secant
-/// through the last two rounds: 6–7 rounds where Newton takes 4–5.) It stops on
+/// clamp(g(ρ)), else bisection (docs/decisions.md: Newton replaced the
+/// secant through the last two rounds in the eleventh session). It stops on
 /// the residual |H| ≤ tolerance, never on a small step: a step clamped to
 /// a bound is small without being a solution (the defect of issue 9).
 /// The bounds 0 and cap themselves are candidates until evaluated (the
@@ -626,7 +626,6 @@ fn revised_rounds<L: Lane>(r: &Spin<L>, active: L::Mask) -> Rounds<L> {
     // Each bound a candidate itself until it has been evaluated.
     let (mut lo_open, mut hi_open) = (L::mask(true), L::mask(true));
     let mut rho = clamp(start_rho_lanes(r.spin_distance, r.u_f, r.psi));
-    // (ρ, H) of the last round, where `previous` holds.
     let mut active = active;
     let mut out = Rounds {
         al: alphas_lanes(zero),
@@ -839,8 +838,9 @@ pub struct RevisedRunout<'a> {
 /// result is [`solve_revised`]'s for that run-out, bit for bit (the same
 /// value, rounds, convergence and error).
 ///
-/// The final translation (1.1) and a pure slide (ψ_s = 0) are computed per
-/// run-out; the rounds of 1.6–1.9 of the spinning ones run together, each
+/// The final translation (1.1) is computed in lanes where every run-out
+/// spins with the paper's drag θμ (else it and a pure slide, ψ_s = 0, per
+/// run-out); the rounds of 1.6–1.9 of the spinning ones run together, each
 /// lane with its own bracket and step, until the last has finished (the
 /// one piece of code of [`solve_revised`], generic over [`Lane`]).
 /// Units and reference: as [`solve_revised`].
@@ -1215,8 +1215,9 @@ mod tests {
     #[test]
     fn newtons_rounds_are_few() {
         // Newton's step on the residual (its slope checked against the map's
-        // differences below) takes 4–5 rounds for most run-outs where the
-        // secant it replaced took 6–7; the cap's lanes 1–2. Over 20 000
+        // differences below) takes 4–5 rounds for most spinning run-outs
+        // where the secant it replaced took 5–7, and 1–2 at the cap: 3.7 on
+        // average against the secant's 4.9 over these ranges. Over 20 000
         // random run-outs across the accepted ranges: every solution
         // converged, in at most 15 rounds, 4.5 on average at most.
         use rand_core::{Rng, SeedableRng};

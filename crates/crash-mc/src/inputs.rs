@@ -559,7 +559,7 @@ impl Inputs {
     }
 
     /// [`Inputs::sample_with_draws_into`] of four samples at once, sample l
-    /// into `cases[l]` (and `draws[l]`) from stream l of `streams`: each
+    /// into `cases[l]` (and lane l of `draws`) from stream l of `streams`: each
     /// what the scalar draws from that stream alone, bit for bit.
     #[inline]
     pub fn sample_with_draws_x4(&self, streams: &mut Streams, cases: [&mut Case; 4], draws: Option<&mut DrawsX4>) {

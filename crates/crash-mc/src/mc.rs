@@ -46,8 +46,8 @@ pub const PILOT: u64 = 10_000;
 /// with the default outputs) instead of 4 took a quarter of those waits
 /// away: 2 threads' CPU time for 4 M samples 1.76–1.82 → 1.68–1.73 s, the
 /// wall clock 0.93–0.96 → 0.87–0.92 s (docs/performance.md, eleventh
-/// session).
-const BATCH_PER_THREAD: usize = 16;
+/// session). Public for the determinism test, which runs several batches.
+pub const BATCH_PER_THREAD: usize = 16;
 
 /// What to run.
 #[derive(Clone, Debug)]
@@ -239,7 +239,8 @@ impl Plan {
         let [mut b, mut c, mut d] = [case.clone(), case.clone(), case.clone()];
         // The four samples' reconstructions of the kernel's lanes.
         let mut recs = [0; 3].map(|_| Reconstruction::blank(case.mode));
-        // Each sample's model-error draws, drawn in place when sampled.
+        // Each sample's model-error draws: drawn in place by the scalar
+        // generators, else copied out of `lane_draws` (`spread`).
         let mut draws = [Draws::default(), Draws::default(), Draws::default(), Draws::default()];
         // The same four in lanes, which the lanes' path reads; drawn there
         // in lanes, each sample's `Draws` taken from them only when a

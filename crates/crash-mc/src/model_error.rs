@@ -321,7 +321,7 @@ impl ModelErrors {
     }
 
     /// [`ModelErrors::apply_with_trig`] of four samples in lanes (the
-    /// kernel's [`Quad`], `draws[k]` lane k's draws): each lane the
+    /// kernel's [`Quad`], lane k of `draws` sample k's): each lane the
     /// scalar's arithmetic on its own value, so the same bits. Applies
     /// only where the scalar's moves are the plain ones (every prior
     /// `plain`, every moved value present) and the crosswise residual is

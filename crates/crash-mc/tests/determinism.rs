@@ -6,12 +6,15 @@ mod common;
 
 use crash_core::agreement::AgreementOptions;
 use crash_core::reconstruct::reconstruct;
-use crash_mc::mc::{chunk_len, chunk_rng, chunks, stream_rng, Plan, CHUNK};
+use crash_mc::mc::{chunk_len, chunk_rng, chunks, stream_rng, Plan, BATCH_PER_THREAD, CHUNK};
 use crash_mc::{run, McOptions};
 
-/// Nine chunks and a partial one: several batches (of four chunks per
-/// thread) with one and two threads, chunks shared unevenly with four.
-const SAMPLES: u64 = 9 * CHUNK + 77;
+/// One chunk more than two threads' batch and a partial one: several
+/// batches (of `BATCH_PER_THREAD` chunks a thread) with one and two
+/// threads, each batch's statistics slots used again, the generator
+/// carried from one batch to the next, the merges in chunk order; chunks
+/// shared unevenly with four threads.
+const SAMPLES: u64 = (2 * BATCH_PER_THREAD as u64 + 1) * CHUNK + 77;
 const SEED: u64 = 20_240_917;
 
 fn options(threads: usize) -> McOptions {
