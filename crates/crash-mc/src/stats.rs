@@ -92,20 +92,16 @@ const ROW: usize = BINS + 2;
 
 /// A slot index masked by this (k & SLOT_MASK = k, as every slot is
 /// below ROW ≤ 1024) is one the compiler knows to be below 1024, so that
-/// a pair's histogram rows, [`SPAN`] counts from its first, need no
+/// a group's histogram rows, [`span`] counts from its first, need no
 /// bounds check a count.
 const SLOT_MASK: usize = 1023;
 
-/// The counts [`add_pair`] may index from its first output's row: the
-/// two rows and, past the second, [`PADDING`] ([`Stats::hist`] ends with
+/// The counts [`add_lanes`] may index from the first row of `n` outputs:
+/// the `n` rows and, past the last, [`PADDING`] ([`Stats::hist`] ends with
 /// that much, never counted in).
-#[cfg_attr(target_feature = "avx", allow(dead_code))]
-const SPAN: usize = ROW + SLOT_MASK + 1;
-
-/// The counts [`add_group`] may index from its first output's row: the
-/// four rows and what a masked slot of the fourth may index past them.
-#[cfg(target_feature = "avx")]
-const SPAN4: usize = 3 * ROW + SLOT_MASK + 1;
+const fn span(n: usize) -> usize {
+    (n - 1) * ROW + SLOT_MASK + 1
+}
 
 /// What a masked slot of the last output may index past its row.
 const PADDING: usize = SLOT_MASK + 1 - ROW;
@@ -362,8 +358,8 @@ pub struct Stats {
     samples: u64,
     accs: Vec<Acc>,
     /// [`ROW`] counts per output, output after output: below the range,
-    /// the bins, above; then [`PADDING`] zeros, so that the last pair's
-    /// rows are [`SPAN`] long too. An output's histogram is these counts
+    /// the bins, above; then [`PADDING`] zeros, so that the last group's
+    /// rows are [`span`] long too. An output's histogram is these counts
     /// plus its [`Stats::recent`].
     hist: Vec<u64>,
     /// The counts [`Stats::push_block`] adds, laid out as `hist`, in 16
@@ -512,10 +508,7 @@ impl Stats {
                     let first = ks.start;
                     let accs: &mut [Acc; LANES] = (&mut accs[ks]).try_into().expect("four outputs");
                     let slots: &[Slot; LANES] = layout.slots[first..first + LANES].try_into().expect("four outputs");
-                    let rows = (&mut hist[first * ROW..first * ROW + SPAN4])
-                        .try_into()
-                        .expect("SPAN4 counts");
-                    add_group(accs, slots, rows, values);
+                    add_lanes::<wide::f64x4, LANES>(accs, slots, &mut hist[first * ROW..], values, 0);
                 }
                 // Elsewhere two outputs at a time, each pair through the
                 // whole block: its accumulators and constants fit the 16
@@ -526,10 +519,7 @@ impl Stats {
                     let first = ks.start + 2 * h;
                     let accs: &mut [Acc; 2] = (&mut accs[first..first + 2]).try_into().expect("two outputs");
                     let slots: &[Slot; 2] = layout.slots[first..first + 2].try_into().expect("two outputs");
-                    let rows = (&mut hist[first * ROW..first * ROW + SPAN])
-                        .try_into()
-                        .expect("SPAN counts");
-                    add_pair(accs, slots, rows, values, h);
+                    add_lanes::<f64x2, 2>(accs, slots, &mut hist[first * ROW..], values, 2 * h);
                 }
                 continue;
             }
@@ -751,105 +741,54 @@ fn add_one<C: Count>(a: &mut Acc, slot: &Slot, row: &mut [C], x: f64) {
     row[bin(slot, x)] += C::ONE;
 }
 
-/// Add the values of outputs 2h and 2h + 1 of a group (lanes 2h and
-/// 2h + 1 of `values`), every one present, to their moments and
-/// histograms (`rows`: their two [`ROW`]s of counts one after the other,
-/// and what a masked slot may index past them): [`add_one`]'s arithmetic
-/// in each lane of an `f64x2`, in sample order, with the accumulators in
-/// registers across the block.
+/// Add the values of `N` outputs of a group (lanes `first`..`first + N`
+/// of `values`), every one present, to their moments and histograms
+/// (`rows`: from the first one's row, their `N` [`ROW`]s of counts one
+/// after the other and what a masked slot may index past them):
+/// [`add_one`]'s arithmetic in each lane of `V`, in sample order, with the
+/// accumulators in registers across the block. Where the build has AVX,
+/// all four of a group in one `f64x4` (one register a value); elsewhere
+/// two at a time in `f64x2`, each pair through the whole block, so that
+/// its accumulators and constants fit the 16 SSE registers.
 ///
 /// A value that is NaN or ±∞ makes its lane's d = x − s, and so its sum,
 /// NaN or ±∞, and a sum once not finite stays so; finite sums at the end
 /// therefore mean that every value was finite, and the block is kept,
 /// without a pass of its own over the values to check them first. Else
 /// (or if a sum overflowed) the block's counts are taken back, by the
-/// same slots, and the pair goes through [`add_one`], output by output.
-/// (Where the build has AVX, [`add_group`] instead.)
-#[cfg_attr(target_feature = "avx", allow(dead_code))]
+/// same slots, and the outputs go through [`add_one`], one by one.
 #[inline]
-fn add_pair(accs: &mut [Acc; 2], slots: &[Slot; 2], rows: &mut [u16; SPAN], values: &[Lanes], h: usize) {
-    let lanes = |f: fn(&Slot) -> f64| f64x2::from([f(&slots[0]), f(&slots[1])]);
+fn add_lanes<V: BinLanes<N>, const N: usize>(
+    accs: &mut [Acc; N],
+    slots: &[Slot; N],
+    rows: &mut [u16],
+    values: &[Lanes],
+    first: usize,
+) {
+    let rows = &mut rows[..span(N)];
+    let lanes = |f: fn(&Slot) -> f64| V::from_array(slots.each_ref().map(f));
     let (shift, lo, inv_width) = (lanes(|s| s.shift), lanes(|s| s.lo), lanes(|s| s.inv_width));
-    let mut sum = f64x2::from([accs[0].sum, accs[1].sum]);
-    let mut sum2 = f64x2::from([accs[0].sum2, accs[1].sum2]);
-    let mut min = f64x2::from([accs[0].min, accs[1].min]);
-    let mut max = f64x2::from([accs[0].max, accs[1].max]);
-    let (zero, top) = (f64x2::splat(0.0), f64x2::splat((BINS + 1) as f64));
+    let mut sum = V::from_array(accs.each_ref().map(|a| a.sum));
+    let mut sum2 = V::from_array(accs.each_ref().map(|a| a.sum2));
+    let mut min = V::from_array(accs.each_ref().map(|a| a.min));
+    let mut max = V::from_array(accs.each_ref().map(|a| a.max));
+    let (zero, one, top) = (V::splat(0.0), V::splat(1.0), V::splat((BINS + 1) as f64));
     // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated; the
     // count of lane l's slot k at l · ROW + k.
-    let counts = |x: f64x2| {
-        let t = (x - lo) * inv_width + f64x2::ONE;
-        let t = lt_select(gt_select(t, zero), top);
-        let k = truncated(t);
-        [k[0] as usize & SLOT_MASK, ROW + (k[1] as usize & SLOT_MASK)]
+    let counts = |x: V| {
+        let t = (x - lo) * inv_width + one;
+        let k = lt_select(gt_select(t, zero), top).truncated();
+        std::array::from_fn::<usize, N, _>(|l| l * ROW + (k[l] & SLOT_MASK))
     };
-    let pair = |x: &Lanes| f64x2::from([x[2 * h], x[2 * h + 1]]);
+    let pick = |x: &Lanes| V::from_array(std::array::from_fn(|l| x[first + l]));
     // Each lane's operations are add_one's in the same order (IEEE
     // arithmetic rounds the same in a lane as in a scalar).
     for x in values {
-        let x = pair(x);
+        let x = pick(x);
         let d = x - shift;
-        sum += d;
-        sum2 += d * d;
+        sum = sum + d;
+        sum2 = sum2 + d * d;
         // The same comparisons as add_one's, so the same extremes (x is finite).
-        min = lt_select(x, min);
-        max = gt_select(x, max);
-        for c in counts(x) {
-            rows[c] += 1;
-        }
-    }
-    let (sum, sum2, min, max) = (sum.to_array(), sum2.to_array(), min.to_array(), max.to_array());
-    if sum.iter().all(|s| s.is_finite()) {
-        for l in 0..2 {
-            let a = &mut accs[l];
-            a.n += values.len() as u64;
-            (a.sum, a.sum2, a.min, a.max) = (sum[l], sum2[l], min[l], max[l]);
-        }
-        return;
-    }
-    for x in values {
-        for c in counts(pair(x)) {
-            rows[c] -= 1;
-        }
-    }
-    for (l, (a, slot)) in accs.iter_mut().zip(slots).enumerate() {
-        let row = &mut rows[l * ROW..(l + 1) * ROW];
-        for x in values {
-            add_one(a, slot, row, x[2 * h + l]);
-        }
-    }
-}
-
-/// Add the values of a group's four outputs, every one present, to their
-/// moments and histograms (`rows`: their four [`ROW`]s of counts one after
-/// the other, and what a masked slot may index past them): [`add_pair`]
-/// in the four lanes of an `f64x4` (one AVX register), each lane
-/// [`add_one`]'s arithmetic in sample order, and as there, finite sums at
-/// the end proving every value finite, else the counts taken back and the
-/// values through [`add_one`].
-#[cfg(target_feature = "avx")]
-#[inline]
-fn add_group(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u16; SPAN4], values: &[Lanes]) {
-    use wide::f64x4;
-    let lanes = |f: fn(&Slot) -> f64| f64x4::from(slots.each_ref().map(f));
-    let (shift, lo, inv_width) = (lanes(|s| s.shift), lanes(|s| s.lo), lanes(|s| s.inv_width));
-    let mut sum = f64x4::from(accs.each_ref().map(|a| a.sum));
-    let mut sum2 = f64x4::from(accs.each_ref().map(|a| a.sum2));
-    let mut min = f64x4::from(accs.each_ref().map(|a| a.min));
-    let mut max = f64x4::from(accs.each_ref().map(|a| a.max));
-    let (zero, top) = (f64x4::splat(0.0), f64x4::splat((BINS + 1) as f64));
-    // bin(): t clamped to [0, BINS + 1] (a NaN to 0), then truncated; the
-    // count of lane l's slot k at l · ROW + k.
-    let counts = |x: f64x4| {
-        let t = (x - lo) * inv_width + f64x4::ONE;
-        let k = truncated_x4(lt_select(gt_select(t, zero), top));
-        std::array::from_fn::<usize, LANES, _>(|l| l * ROW + (k[l] as usize & SLOT_MASK))
-    };
-    for x in values {
-        let x = f64x4::from(*x);
-        let d = x - shift;
-        sum += d;
-        sum2 += d * d;
         min = lt_select(x, min);
         max = gt_select(x, max);
         for c in counts(x) {
@@ -865,15 +804,65 @@ fn add_group(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u16; SP
         return;
     }
     for x in values {
-        for c in counts(f64x4::from(*x)) {
+        for c in counts(pick(x)) {
             rows[c] -= 1;
         }
     }
     for (l, (a, slot)) in accs.iter_mut().zip(slots).enumerate() {
         let row = &mut rows[l * ROW..(l + 1) * ROW];
         for x in values {
-            add_one(a, slot, row, x[l]);
+            add_one(a, slot, row, x[first + l]);
         }
+    }
+}
+
+/// What [`add_lanes`] needs of a SIMD type of `N` lanes: the arithmetic,
+/// the extremes' selects, to and from arrays, and the bins' truncation.
+trait BinLanes<const N: usize>:
+    Extremes + std::ops::Add<Output = Self> + std::ops::Sub<Output = Self> + std::ops::Mul<Output = Self>
+{
+    fn from_array(a: [f64; N]) -> Self;
+    fn to_array(self) -> [f64; N];
+    fn splat(x: f64) -> Self;
+    /// t truncated in each lane, for t in [0, BINS + 1], in its low 16 bits.
+    fn truncated(self) -> [usize; N];
+}
+
+impl BinLanes<2> for f64x2 {
+    #[inline(always)]
+    fn from_array(a: [f64; 2]) -> Self {
+        f64x2::from(a)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 2] {
+        f64x2::to_array(self)
+    }
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        f64x2::splat(x)
+    }
+    #[inline(always)]
+    fn truncated(self) -> [usize; 2] {
+        truncated(self).map(|k| k as usize)
+    }
+}
+
+impl BinLanes<4> for wide::f64x4 {
+    #[inline(always)]
+    fn from_array(a: [f64; 4]) -> Self {
+        wide::f64x4::from(a)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        wide::f64x4::to_array(self)
+    }
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        wide::f64x4::splat(x)
+    }
+    #[inline(always)]
+    fn truncated(self) -> [usize; 4] {
+        truncated_x4(self).map(|k| k as usize)
     }
 }
 
@@ -881,7 +870,7 @@ fn add_group(accs: &mut [Acc; LANES], slots: &[Slot; LANES], rows: &mut [u16; SP
 /// every one present, to its moments and histogram (`counts`: its row and
 /// what follows, which a masked slot may index): [`add_one`]'s arithmetic
 /// in sample order with the accumulators in registers, and, as in
-/// [`add_pair`], no test a value for being finite: a finite sum at the end
+/// [`add_lanes`], no test a value for being finite: a finite sum at the end
 /// proves them all finite; else the counts are taken back and the values
 /// go through [`add_one`].
 #[inline]
@@ -976,7 +965,6 @@ const TWO_52: f64 = 4_503_599_627_370_496.0;
 /// saturating scalar conversions: s = t + 2^52 holds round(t) in its low
 /// bits, one too many where it rounded up (s − 2^52 > t: both sides
 /// exact), and round(t) − [rounded up] = ⌊t⌋ = t truncated (t ≥ 0).
-#[cfg_attr(target_feature = "avx", allow(dead_code))]
 #[inline(always)]
 fn truncated(t: f64x2) -> [i64; 2] {
     let magic = f64x2::splat(TWO_52);
@@ -1006,7 +994,6 @@ fn slot_of(t: f64) -> usize {
 /// [`truncated`] in the lanes of an `f64x4`, for t in [0, BINS + 1]: t
 /// truncated (one exact rounding instruction with AVX) plus 2^52 holds it
 /// in its low bits.
-#[cfg_attr(not(target_feature = "avx"), allow(dead_code))]
 #[inline(always)]
 fn truncated_x4(t: wide::f64x4) -> [u64; 4] {
     let s: [u64; 4] = cast(t.trunc() + wide::f64x4::splat(TWO_52));
@@ -1168,8 +1155,8 @@ mod tests {
             let scalar = t.to_array().map(|t| t as i32 as u64);
             assert_eq!(truncated_x4(t), scalar, "{w:?}");
         }
-        // Outside the range and NaN: clamped first, as add_pair and
-        // add_group do.
+        // Outside the range and NaN: clamped first, as add_lanes does
+        // in both widths.
         for w in [[-3.7, f64::NAN], [1e300, -0.2]] {
             let t = clamp(f64x2::from(w));
             let want = w.map(|x| if x > 1.0 { (BINS + 1) as i64 } else { 0 });
